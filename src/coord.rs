@@ -1,0 +1,101 @@
+//! Points in `f32` or `f64`, and their exact reduction modulo the tile period.
+//!
+//! Every evaluation reduces its point modulo `N` before anything else. The remainder of a
+//! floating-point division is exact, and so is scaling by a power of two, so a point far from
+//! the origin keeps every bit of fraction its own type carries (the published code computes
+//! `2 * p * pow(2, b)` in single precision and loses it).
+
+mod sealed {
+    pub trait Sealed {}
+    impl Sealed for f32 {}
+    impl Sealed for f64 {}
+}
+
+/// A coordinate type accepted by the evaluation functions: `f32` or `f64`.
+///
+/// `f32` points are widened to `f64` (exactly) and take the same path, so a point gives the
+/// same value whichever of the two types carries it.
+pub trait Coord: Copy + sealed::Sealed {
+    /// The coordinate as `f64` (exact for both implementations).
+    fn to_f64(self) -> f64;
+}
+
+impl Coord for f32 {
+    #[inline]
+    fn to_f64(self) -> f64 {
+        f64::from(self)
+    }
+}
+
+impl Coord for f64 {
+    #[inline]
+    fn to_f64(self) -> f64 {
+        self
+    }
+}
+
+/// `2^40`: below this quotient `floor(x / period) * period` is an exact product.
+const EXACT_QUOTIENT: f64 = 1_099_511_627_776.0;
+
+/// `x mod period` in `[0, period)` for finite `x` and a finite `period > 0`.
+///
+/// The remainder is exact (it equals `x - q * period` for an integer `q` without rounding);
+/// only a negative remainder smaller in magnitude than half an ulp of `period` rounds up to
+/// `period`, and is then returned as `0.0`, its periodic twin.
+#[inline]
+pub(crate) fn reduce(x: f64, period: f64) -> f64 {
+    if (0.0..period).contains(&x) {
+        return x;
+    }
+    let quotient = x / period;
+    let mut r = if quotient.abs() < EXACT_QUOTIENT {
+        // q * period is exact (an integer times a power-of-two multiple of N that fits in 53
+        // bits) and the subtraction is exact because its true result needs fewer bits than x.
+        x - libm::floor(quotient) * period
+    } else {
+        libm::fmod(x, period)
+    };
+    // The rounded quotient may be one off; the exact remainder then lies in (-period, 0) or
+    // [period, 2 * period).
+    if r < 0.0 {
+        r += period;
+    }
+    if r >= period {
+        r -= period;
+    }
+    if (0.0..period).contains(&r) {
+        r
+    } else {
+        0.0
+    }
+}
+
+/// `(x * 2^exponent) mod period`, exact, for finite `x`, an integer-valued `period > 0` and
+/// `exponent` in the band range: reduces before scaling so that nothing overflows.
+#[inline]
+pub(crate) fn reduce_scaled(x: f64, exponent: i32, period: f64) -> f64 {
+    if exponent >= 0 {
+        // x * 2^e mod P == ((x mod P * 2^-e) * 2^e): both scalings are exact because
+        // P * 2^-e is a normal number for every exponent in the band range.
+        let r = reduce(x, libm::ldexp(period, -exponent));
+        reduce(libm::ldexp(r, exponent), period)
+    } else {
+        reduce(libm::ldexp(x, exponent), period)
+    }
+}
+
+/// Where a reduced coordinate `r` in `[0, N)` falls on the B-spline lattice: the index of the
+/// middle coefficient (`ceil(r - 0.5)`, in `0..=N`) and `t = mid - (r - 0.5)` in `[0, 1]`.
+///
+/// Computed from the cell's integer part and fraction, so `t` carries the full precision of
+/// the fraction instead of that of `r - 0.5`.
+#[inline]
+pub(crate) fn lattice(r: f64) -> (usize, f32) {
+    let cell = r as usize; // r >= 0, so the cast is floor
+    let frac = r - cell as f64;
+    if frac > 0.5 {
+        (cell + 1, (1.5 - frac) as f32)
+    } else {
+        (cell, (0.5 - frac) as f32)
+    }
+}

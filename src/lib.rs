@@ -1,0 +1,59 @@
+//! Band-limited wavelet noise (Cook & DeRose, "Wavelet Noise", SIGGRAPH 2005): a `no_std`,
+//! allocation-free, deterministic kernel.
+//!
+//! A [`Tile`] is a periodic grid of `N^D` coefficients built from Gaussian values minus what a
+//! half-resolution grid can represent of them; evaluated with quadratic B-splines it gives
+//! noise whose energy sits almost entirely in one octave. A renderer can then drop exactly the
+//! bands that would alias at a pixel ([`Bands`], [`Tile::multiband`]) and lose nothing else,
+//! and project 3D noise onto surfaces ([`Tile::sample_projected`]) so that 2D views of it stay
+//! band-limited.
+//!
+//! # Example
+//! ```
+//! use wavelet_noise::{Bands, Tile};
+//!
+//! // A 32^3 tile in a caller-supplied buffer (any `AsRef<[f32]> + AsMut<[f32]>` storage).
+//! let tile = Tile::<_, 32, 3>::generate(vec![0.0f32; 32 * 32 * 32], 2005)?;
+//! let single = tile.sample([1.5f32, 2.25, -7.0]);
+//! let on_surface = tile.sample_projected([1.5f32, 2.25, -7.0], [0.0, 0.0, 1.0]);
+//!
+//! // Five octaves; a pixel that covers 2^-3 units keeps only the bands it can show.
+//! let bands = Bands::new(-2, [1.0, 0.5, 0.25, 0.125, 0.0625])?;
+//! let pixel = tile.multiband([1.5f32, 2.25, -7.0], &bands, -3.0);
+//! assert!(single.is_finite() && on_surface.is_finite() && pixel.is_finite());
+//! # Ok::<(), wavelet_noise::Error>(())
+//! ```
+//!
+//! # Determinism
+//! The same `(N, D, seed)` gives the same tile bits on every platform and build: the random
+//! stream is PCG32, Gaussian values go through `libm` (never the platform's math library), and
+//! every sum runs in a fixed order without fused multiply-adds. Evaluation is deterministic in
+//! the same way. Golden hashes of tiles are pinned in the tests; a change of tile bits is a
+//! breaking change and gets a major version bump.
+//!
+//! # Features
+//! - `std` (default): nothing in the kernel needs it; it only lets `std` users depend on the
+//!   crate without thinking about `no_std`. The core never uses `alloc`.
+#![no_std]
+#![forbid(unsafe_code)]
+#![deny(missing_docs)]
+
+#[cfg(feature = "std")]
+extern crate std;
+
+mod bands;
+pub mod bspline;
+mod coord;
+mod error;
+pub mod filter;
+mod gaussian;
+mod projected;
+mod sample;
+mod tile;
+mod variance;
+
+pub use bands::{Bands, MAX_BAND, MIN_BAND};
+pub use coord::Coord;
+pub use error::Error;
+pub use gaussian::SEED_STREAM;
+pub use tile::{tile_len, Tile, MAX_COEFFICIENT, MAX_N};

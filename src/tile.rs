@@ -1,0 +1,473 @@
+//! The noise tile: Cook & DeRose 2005, section 3.2 and appendix 1 (`GenerateNoiseTile`),
+//! built in the caller's buffer with O(N) stack and nothing else.
+
+use rand_core::Rng;
+use rand_pcg::Pcg32;
+
+use crate::bands::{band_offset, Bands};
+use crate::coord::{reduce, reduce_scaled, Coord};
+use crate::filter::{downsample_row, upsample_row, ANALYSIS_COEFFS};
+use crate::gaussian::{Gaussians, SEED_STREAM};
+use crate::projected::{projected_value, unit_normal};
+use crate::sample::Stencil;
+use crate::{variance, Error};
+
+/// The largest tile size supported (rows of `N` values live on the stack during generation).
+pub const MAX_N: usize = 4096;
+
+/// The largest coefficient magnitude [`Tile::from_coefficients`] accepts. Every evaluation is a
+/// weighted sum with weights of magnitude at most a few units, so this keeps all of them
+/// (plain, gradient, projected and multiband) finite.
+pub const MAX_COEFFICIENT: f32 = 1e30;
+
+/// The number of coefficients of a tile of size `n` in `d` dimensions, `n^d`, or `None` on
+/// overflow. Handy for sizing arrays: `[0.0; wavelet_noise::tile_len(16, 3).unwrap()]`.
+///
+/// # Examples
+/// ```
+/// assert_eq!(wavelet_noise::tile_len(16, 3), Some(4096));
+/// let buffer = [0.0f32; match wavelet_noise::tile_len(8, 2) { Some(l) => l, None => 0 }];
+/// assert_eq!(buffer.len(), 64);
+/// ```
+pub const fn tile_len(n: usize, d: usize) -> Option<usize> {
+    n.checked_pow(d as u32)
+}
+
+/// A periodic wavelet noise tile of `N^D` coefficients in storage `S`.
+///
+/// The coefficient of the integer point `(x0, x1, …)` is at index `x0 + N*(x1 + N*(x2 + …))`
+/// (axis 0 fastest). `N` must be even, at least 2 and at most [`MAX_N`]; `D` must be 1 to 4;
+/// anything else is a compile-time error.
+///
+/// Storage is anything that derefs to a slice: `&mut [f32]`, `[f32; K]`, `heapless::Vec`,
+/// `Vec<f32>`, `Box<[f32]>`. The tile never allocates.
+///
+/// # Examples
+/// ```
+/// use wavelet_noise::Tile;
+/// let tile = Tile::<_, 16, 2>::generate([0.0f32; 256], 7)?;
+/// let v = tile.sample([3.25f32, 9.5]);
+/// assert!(v.is_finite());
+/// // Periodic with period N on every axis.
+/// assert_eq!(v, tile.sample([3.25f32 + 16.0, 9.5 - 32.0]));
+/// # Ok::<(), wavelet_noise::Error>(())
+/// ```
+#[derive(Clone, Debug)]
+pub struct Tile<S, const N: usize, const D: usize> {
+    storage: S,
+    variance: f32,
+    projected_variance: f32,
+    inv_std: f64,
+    inv_std_projected: f64,
+}
+
+impl<S, const N: usize, const D: usize> Tile<S, N, D> {
+    /// `N^D`, the number of coefficients. Naming it checks `N` and `D` at compile time.
+    pub const LEN: usize = {
+        assert!(N >= 2 && N % 2 == 0, "Tile: N must be even and at least 2");
+        assert!(N <= MAX_N, "Tile: N must be at most MAX_N");
+        assert!(D >= 1 && D <= 4, "Tile: D must be 1, 2, 3 or 4");
+        match tile_len(N, D) {
+            Some(len) => len,
+            None => panic!("Tile: N^D overflows usize"),
+        }
+    };
+}
+
+impl<S: AsRef<[f32]> + AsMut<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
+    /// Fill `buffer` with the tile for `seed`.
+    ///
+    /// The tile is the paper's: `N^D` standard normal values `R`, minus what the
+    /// half-resolution grid represents of them (downsample and upsample along every axis), plus
+    /// a copy of itself shifted by the odd offset `N/2` (or `N/2 + 1`) on every axis. The same
+    /// `(N, D, seed)` gives the same bits on every platform and build, whatever `buffer` held.
+    ///
+    /// The random stream is PCG32 with state `seed` and stream [`SEED_STREAM`]; this is
+    /// [`generate_with_rng`](Self::generate_with_rng) with that generator.
+    ///
+    /// # Errors
+    /// [`Error::BufferLength`] unless `buffer` holds exactly `N^D` values.
+    ///
+    /// # Examples
+    /// ```
+    /// use wavelet_noise::Tile;
+    /// let mut storage = vec![0.0f32; 32 * 32 * 32];
+    /// let tile = Tile::<_, 32, 3>::generate(&mut storage[..], 1)?;
+    /// assert!((tile.variance() - 0.19).abs() < 0.02);
+    /// # Ok::<(), wavelet_noise::Error>(())
+    /// ```
+    pub fn generate(buffer: S, seed: u64) -> Result<Self, Error> {
+        Self::generate_with_rng(buffer, &mut Pcg32::new(seed, SEED_STREAM))
+    }
+
+    /// Fill `buffer` with a tile whose Gaussian values come from `rng`.
+    ///
+    /// The generator is cloned once: the copy replays the same values after the coarse part
+    /// has been computed in place, which is what lets the tile be built in the caller's buffer
+    /// alone (the published code needs three buffers). `rng` advances past the `N^D` normal
+    /// values it supplied (`N^D` 64-bit words).
+    ///
+    /// # Errors
+    /// [`Error::BufferLength`] unless `buffer` holds exactly `N^D` values; `rng` is untouched
+    /// then.
+    pub fn generate_with_rng<R: Rng + Clone>(mut buffer: S, rng: &mut R) -> Result<Self, Error> {
+        let len = Self::LEN;
+        let coeffs = buffer.as_mut();
+        if coeffs.len() != len {
+            return Err(Error::BufferLength {
+                expected: len,
+                actual: coeffs.len(),
+            });
+        }
+        let mut replay = rng.clone();
+        // Step 1: the random values.
+        let mut gauss = Gaussians::new(rng);
+        for c in coeffs.iter_mut() {
+            *c = gauss.next_value();
+        }
+        // Steps 2 and 3: the coarse part, in place, axis by axis.
+        for axis in 0..D {
+            project_to_coarse_along::<N>(coeffs, axis);
+        }
+        // Step 4: noise = R - coarse, with R replayed from the cloned generator.
+        let mut gauss = Gaussians::new(&mut replay);
+        for c in coeffs.iter_mut() {
+            *c = gauss.next_value() - *c;
+        }
+        add_odd_offset_copy::<N, D>(coeffs);
+        Ok(Self::with_statistics(buffer))
+    }
+}
+
+impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
+    /// Wrap existing coefficients (a tile loaded from disk or flash) as a tile.
+    ///
+    /// The single-band variances that normalise multiband noise are computed from the data
+    /// (one pass over the tile, plus a fixed 16384-point estimate for projected noise in 3D).
+    ///
+    /// # Errors
+    /// [`Error::BufferLength`] unless `buffer` holds exactly `N^D` values;
+    /// [`Error::InvalidCoefficient`] for a NaN, infinite or larger than [`MAX_COEFFICIENT`]
+    /// value.
+    ///
+    /// # Examples
+    /// ```
+    /// use wavelet_noise::Tile;
+    /// let tile = Tile::<_, 4, 1>::from_coefficients([1.0f32, -1.0, 1.0, -1.0])?;
+    /// assert_eq!(tile.sample([0.0f32]), 1.0 * 0.75 - 2.0 * 0.125);
+    /// # Ok::<(), wavelet_noise::Error>(())
+    /// ```
+    pub fn from_coefficients(buffer: S) -> Result<Self, Error> {
+        let len = Self::LEN;
+        let coeffs = buffer.as_ref();
+        if coeffs.len() != len {
+            return Err(Error::BufferLength {
+                expected: len,
+                actual: coeffs.len(),
+            });
+        }
+        if let Some(index) = coeffs
+            .iter()
+            .position(|c| !c.is_finite() || c.abs() > MAX_COEFFICIENT)
+        {
+            return Err(Error::InvalidCoefficient { index });
+        }
+        Ok(Self::with_statistics(buffer))
+    }
+
+    fn with_statistics(storage: S) -> Self {
+        let coeffs = storage.as_ref();
+        let plain = variance::plain_variance::<D>(coeffs, N);
+        let projected = if D == 3 {
+            variance::projected_variance(coeffs, N, plain)
+        } else {
+            0.0
+        };
+        let inv = |v: f64| if v > 0.0 { 1.0 / libm::sqrt(v) } else { 0.0 };
+        Tile {
+            variance: plain as f32,
+            projected_variance: projected as f32,
+            inv_std: inv(plain),
+            inv_std_projected: inv(projected),
+            storage,
+        }
+    }
+
+    /// The coefficients, `N^D` of them, axis 0 fastest.
+    pub fn coefficients(&self) -> &[f32] {
+        self.storage.as_ref()
+    }
+
+    /// The storage back.
+    pub fn into_inner(self) -> S {
+        self.storage
+    }
+
+    /// The mean of the squared plain noise over all positions (exact for this tile's data;
+    /// about 0.19 for N = 32 in 3D). Multiband noise divides by its square root.
+    pub fn variance(&self) -> f32 {
+        self.variance
+    }
+
+    /// The mean of the squared projected noise over positions and normal directions (3D tiles
+    /// only; 0 otherwise). Estimated from a fixed set of 16384 points and normals: about 0.28 for N = 32.
+    pub fn projected_variance(&self) -> f32 {
+        self.projected_variance
+    }
+
+    /// The noise at `p`: the quadratic B-spline through the coefficients.
+    ///
+    /// `p` is reduced modulo `N` exactly before anything else, so `sample(p)` equals
+    /// `sample(p + k·N)` whenever both are representable, and points far from the origin keep
+    /// the precision their type carries. A NaN or infinite coordinate gives `0.0` (the mean).
+    ///
+    /// # Examples
+    /// ```
+    /// use wavelet_noise::Tile;
+    /// let tile = Tile::<_, 8, 3>::generate([0.0f32; 512], 3)?;
+    /// let near = tile.sample([1.5f64, 2.25, 0.125]);
+    /// let far = tile.sample([1.5f64 + 8.0e12, 2.25, 0.125]);
+    /// assert_eq!(near, far);
+    /// assert_eq!(tile.sample([f32::NAN, 0.0, 0.0]), 0.0);
+    /// # Ok::<(), wavelet_noise::Error>(())
+    /// ```
+    #[inline]
+    pub fn sample<T: Coord>(&self, p: [T; D]) -> f32 {
+        match reduced::<T, N, D>(p) {
+            Some(r) => Stencil::at(r, N).value(self.coefficients()),
+            None => 0.0,
+        }
+    }
+
+    /// The noise at `p` and its analytic gradient (per unit of `p`).
+    ///
+    /// A NaN or infinite coordinate gives `(0.0, [0.0; D])`.
+    ///
+    /// # Examples
+    /// ```
+    /// use wavelet_noise::Tile;
+    /// let tile = Tile::<_, 8, 2>::generate([0.0f32; 64], 3)?;
+    /// let (v, g) = tile.sample_with_gradient([2.3f64, 4.1]);
+    /// let h = 1e-4;
+    /// let dx = (tile.sample([2.3 + h, 4.1]) - tile.sample([2.3 - h, 4.1])) / (2.0 * h as f32);
+    /// assert_eq!(v, tile.sample([2.3f64, 4.1]));
+    /// assert!((g[0] - dx).abs() < 1e-2);
+    /// # Ok::<(), wavelet_noise::Error>(())
+    /// ```
+    #[inline]
+    pub fn sample_with_gradient<T: Coord>(&self, p: [T; D]) -> (f32, [f32; D]) {
+        match reduced::<T, N, D>(p) {
+            Some(r) => {
+                let stencil = Stencil::at(r, N);
+                let c = self.coefficients();
+                (stencil.value(c), stencil.gradient(c))
+            }
+            None => (0.0, [0.0; D]),
+        }
+    }
+
+    /// Multiband noise: `Σ_b w_b · fade_b(s) · noise(p · 2^(first_band + b + 1) + o_b)`,
+    /// divided by the tile's single-band standard deviation.
+    ///
+    /// `s` is log2 of the pixel's footprint in units of `p`: band `b` keeps the fraction
+    /// [`Bands::fade`] of its weight, and bands that are culled completely are not evaluated.
+    /// `s = f32::NEG_INFINITY` keeps every band; a NaN `s` does too. With nothing culled the
+    /// output has variance 1; culled bands still count in the normalisation, so distant
+    /// surfaces fade towards the mean as a filtered texture would. `o_b` is a fixed
+    /// pseudo-random offset per band that keeps the bands off each other's lattice.
+    ///
+    /// A NaN or infinite coordinate gives `0.0`.
+    ///
+    /// # Examples
+    /// ```
+    /// use wavelet_noise::{Bands, Tile};
+    /// let tile = Tile::<_, 16, 2>::generate(vec![0.0f32; 256], 11)?;
+    /// let bands = Bands::new(-4, [1.0, 0.7, 0.5, 0.35])?;
+    /// let all = tile.multiband([10.3f32, -4.2], &bands, f32::NEG_INFINITY);
+    /// // At a footprint of 2^2 units every band would alias: all are culled.
+    /// assert_eq!(tile.multiband([10.3f32, -4.2], &bands, 2.0), 0.0);
+    /// assert!(all != 0.0);
+    /// # Ok::<(), wavelet_noise::Error>(())
+    /// ```
+    pub fn multiband<T: Coord, const K: usize>(&self, p: [T; D], bands: &Bands<K>, s: f32) -> f32 {
+        let p = p.map(Coord::to_f64);
+        if p.iter().any(|x| !x.is_finite()) {
+            return 0.0;
+        }
+        let c = self.coefficients();
+        let mut sum = 0.0f64;
+        for (b, &w) in bands.unit_weights().iter().enumerate() {
+            let weight = w * bands.fade(b, s);
+            if weight == 0.0 {
+                continue;
+            }
+            let r = band_point::<N, D>(p, bands.exponent(b));
+            sum += f64::from(weight) * f64::from(Stencil::at(r, N).value(c));
+        }
+        (sum * self.inv_std) as f32
+    }
+}
+
+impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
+    /// Projected noise: the 3D noise as seen on a surface through `p` with normal `normal`
+    /// (the paper's remedy for 2D slices of 3D noise, which are not band-limited).
+    ///
+    /// The normal need not have unit length: it is normalised (after dividing by its largest
+    /// component, so `1e-30` and `1e30` times a vector give the same direction). Infinite
+    /// components dominate the direction. A zero or NaN normal has no direction and gives
+    /// `0.0`, as does a NaN or infinite coordinate.
+    ///
+    /// # Examples
+    /// ```
+    /// use wavelet_noise::Tile;
+    /// let tile = Tile::<_, 8, 3>::generate(vec![0.0f32; 512], 5)?;
+    /// let a = tile.sample_projected([1.2f32, 3.4, 5.6], [0.0, 0.0, 1.0]);
+    /// let b = tile.sample_projected([1.2f32, 3.4, 5.6], [0.0, 0.0, 1e-20]);
+    /// assert_eq!(a, b);
+    /// assert_eq!(tile.sample_projected([1.2f32, 3.4, 5.6], [0.0; 3]), 0.0);
+    /// # Ok::<(), wavelet_noise::Error>(())
+    /// ```
+    pub fn sample_projected<T: Coord>(&self, p: [T; 3], normal: [f32; 3]) -> f32 {
+        match (reduced::<T, N, 3>(p), unit_normal(normal)) {
+            (Some(r), Some(n)) => projected_value(self.coefficients(), N, r, n),
+            _ => 0.0,
+        }
+    }
+
+    /// Multiband projected noise: [`multiband`](Self::multiband) with each band evaluated by
+    /// [`sample_projected`](Self::sample_projected), normalised by the projected variance.
+    pub fn multiband_projected<T: Coord, const K: usize>(
+        &self,
+        p: [T; 3],
+        normal: [f32; 3],
+        bands: &Bands<K>,
+        s: f32,
+    ) -> f32 {
+        let p = p.map(Coord::to_f64);
+        let normal = match unit_normal(normal) {
+            Some(n) if p.iter().all(|x| x.is_finite()) => n,
+            _ => return 0.0,
+        };
+        let c = self.coefficients();
+        let mut sum = 0.0f64;
+        for (b, &w) in bands.unit_weights().iter().enumerate() {
+            let weight = w * bands.fade(b, s);
+            if weight == 0.0 {
+                continue;
+            }
+            let r = band_point::<N, 3>(p, bands.exponent(b));
+            sum += f64::from(weight) * f64::from(projected_value(c, N, r, normal));
+        }
+        (sum * self.inv_std_projected) as f32
+    }
+}
+
+/// `p` reduced into `[0, N)^D`, or `None` if a coordinate is not finite.
+#[inline]
+fn reduced<T: Coord, const N: usize, const D: usize>(p: [T; D]) -> Option<[f64; D]> {
+    let p = p.map(Coord::to_f64);
+    if p.iter().all(|x| x.is_finite()) {
+        Some(p.map(|x| reduce(x, N as f64)))
+    } else {
+        None
+    }
+}
+
+/// The reduced point at which band `exponent` is evaluated: `p · 2^exponent`, reduced, plus
+/// the band's offset, reduced again (the offset has a short fraction, so the sum is exact).
+#[inline]
+fn band_point<const N: usize, const D: usize>(p: [f64; D], exponent: i32) -> [f64; D] {
+    let mut r = [0.0f64; D];
+    for axis in 0..D {
+        let x = reduce_scaled(p[axis], exponent, N as f64);
+        r[axis] = reduce(x + band_offset(exponent, axis, N), N as f64);
+    }
+    r
+}
+
+/// Replace every row along `axis` by its coarse part, `upsample(downsample(row))`.
+fn project_to_coarse_along<const N: usize>(coeffs: &mut [f32], axis: usize) {
+    let stride = N.pow(axis as u32);
+    let span = stride * N;
+    let mut row = [0.0f32; N];
+    let mut half = [0.0f32; N];
+    for outer in (0..coeffs.len()).step_by(span) {
+        for inner in 0..stride {
+            let start = outer + inner;
+            for (j, v) in row.iter_mut().enumerate() {
+                *v = coeffs[start + j * stride];
+            }
+            downsample_row(&ANALYSIS_COEFFS, &row, &mut half[..N / 2]);
+            upsample_row(&half[..N / 2], &mut row);
+            for (j, v) in row.iter().enumerate() {
+                coeffs[start + j * stride] = *v;
+            }
+        }
+    }
+}
+
+/// The odd offset: `N/2`, plus one if that is even.
+pub(crate) const fn odd_offset(n: usize) -> usize {
+    let o = n / 2;
+    if o % 2 == 0 {
+        o + 1
+    } else {
+        o
+    }
+}
+
+const fn gcd(mut a: usize, mut b: usize) -> usize {
+    while b != 0 {
+        let t = a % b;
+        a = b;
+        b = t;
+    }
+    a
+}
+
+/// `noise[x] += noise[(x + o) mod N]` on every axis at once, in place.
+///
+/// Adding a copy shifted by an odd amount evens out the variance difference between even and
+/// odd coefficient positions that the downsample/upsample pair leaves. The shift permutes the
+/// rows along axis 0 (each row moves by `o` on axes 1.. and rotates by `o` within itself), so
+/// the add walks the cycles of that permutation and keeps one row of the cycle on the stack:
+/// no second buffer is needed.
+fn add_odd_offset_copy<const N: usize, const D: usize>(coeffs: &mut [f32]) {
+    let o = odd_offset(N);
+    let rows = coeffs.len() / N;
+    // Every cycle of the row shift passes exactly once through a row whose axis-1 coordinate
+    // is below gcd(o, N) (for D = 1 the single row is its own cycle).
+    let cycle_starts = if D == 1 { 1 } else { gcd(o, N) };
+    let shift_row = |r: usize| -> usize {
+        let (mut r, mut out, mut stride) = (r, 0, 1);
+        for _ in 1..D {
+            out += ((r % N + o) % N) * stride;
+            r /= N;
+            stride *= N;
+        }
+        out
+    };
+    let mut first = [0.0f32; N];
+    for start in 0..rows {
+        if D > 1 && start % N >= cycle_starts {
+            continue;
+        }
+        first.copy_from_slice(&coeffs[start * N..start * N + N]);
+        let mut cur = start;
+        loop {
+            let next = shift_row(cur);
+            for x in 0..N {
+                let src = if next == start {
+                    first[(x + o) % N]
+                } else {
+                    coeffs[next * N + (x + o) % N]
+                };
+                coeffs[cur * N + x] += src;
+            }
+            if next == start {
+                break;
+            }
+            cur = next;
+        }
+    }
+}

@@ -1,0 +1,85 @@
+//! The single-band variance of a tile, computed from its coefficients, which is what
+//! normalises multiband noise (the paper hard-codes 0.210 and 0.296, right only for its N = 128
+//! tiles).
+
+use crate::projected::{projected_value, unit_normal};
+use crate::sample::{weighted_sum, wrapped_neighbours, Stencil};
+
+/// A three-tap spectral factor `h` of the quadratic B-spline's autocorrelation
+/// `g = (1/120, 13/60, 11/20, 13/60, 1/120)`: `Σ_k h_k h_{k+d} = g_d`. It turns the exact mean
+/// of the squared noise into a sum of squares of a 3^D stencil.
+pub(crate) const AUTOCORRELATION_FACTOR: [f32; 3] =
+    [0.670_138_953_880_429_7, 0.317_425_814_164_944_6, 0.012_435_231_954_625_664];
+
+/// The mean over all positions of the squared plain noise, exactly: with `x` the coefficients
+/// and `G` the B-spline autocorrelation, the mean is `<x, G x> / N^D`, and `G = HᵀH` with the
+/// separable three-tap `H` above, so it is `|H x|² / N^D`.
+pub(crate) fn plain_variance<const D: usize>(coeffs: &[f32], n: usize) -> f64 {
+    let weights = [AUTOCORRELATION_FACTOR; D];
+    let mut sum = 0.0f64;
+    let mut point = [0usize; D];
+    for _ in 0..coeffs.len() {
+        let mut offsets = [[0usize; 3]; D];
+        let mut stride = 1;
+        for axis in 0..D {
+            // Neighbours point, point + 1, point + 2 (mod n).
+            offsets[axis] = wrapped_neighbours(point[axis] + 1, n).map(|i| i * stride);
+            stride *= n;
+        }
+        let v = f64::from(weighted_sum(coeffs, &offsets, &weights));
+        sum += v * v;
+        // Advance the odometer, axis 0 fastest.
+        for p in point.iter_mut() {
+            *p += 1;
+            if *p < n {
+                break;
+            }
+            *p = 0;
+        }
+    }
+    sum / coeffs.len() as f64
+}
+
+/// Points of the quasi-random sequence that estimates the projected variance.
+const PROJECTED_SAMPLES: usize = 16384;
+
+/// The mean squared projected noise over positions and uniformly distributed normal directions.
+///
+/// No closed form as cheap as [`plain_variance`] exists (the weight depends on the normal), so
+/// it is estimated at a fixed low-discrepancy set of points and normals, as a ratio to the plain
+/// noise at the same points: local fluctuations of the tile's energy cancel in the ratio, and
+/// the exact plain variance carries the rest.
+pub(crate) fn projected_variance(coeffs: &[f32], n: usize, plain: f64) -> f64 {
+    // A five-dimensional Kronecker sequence (inverse powers of the root of x^6 = x + 1):
+    // three coordinates for the point, two for a uniformly distributed normal.
+    const G: f64 = 1.134_724_138_401_519_5;
+    let mut alpha = [0.0f64; 5];
+    let mut g = 1.0;
+    for a in alpha.iter_mut() {
+        g *= G;
+        *a = 1.0 / g;
+    }
+    let nf = n as f64;
+    let (mut proj, mut flat) = (0.0f64, 0.0f64);
+    for i in 0..PROJECTED_SAMPLES {
+        let u = alpha.map(|a| {
+            let v = 0.5 + a * (i as f64 + 1.0);
+            v - libm::floor(v)
+        });
+        let r = [u[0] * nf, u[1] * nf, u[2] * nf];
+        let z = 2.0 * u[3] - 1.0;
+        let rho = libm::sqrt((1.0 - z * z).max(0.0));
+        let (s, c) = libm::sincos(core::f64::consts::TAU * u[4]);
+        let normal =
+            unit_normal([(rho * c) as f32, (rho * s) as f32, z as f32]).unwrap_or([0.0, 0.0, 1.0]);
+        let p = f64::from(projected_value(coeffs, n, r, normal));
+        proj += p * p;
+        let v = f64::from(Stencil::at(r, n).value(coeffs));
+        flat += v * v;
+    }
+    if flat > 0.0 {
+        plain * proj / flat
+    } else {
+        0.0
+    }
+}
