@@ -1,0 +1,120 @@
+//! Shared by the examples: a periodic 2D DFT for band energy, and PNG output.
+#![allow(dead_code)]
+
+use std::fs::File;
+use std::io::BufWriter;
+use std::path::Path;
+
+/// Energy fractions of a periodic `w × h` image (row-major): below the band (every |k| < lo),
+/// inside, and above it (some |k| >= hi), with k in cycles per image.
+#[derive(Clone, Copy, Debug)]
+pub struct BandEnergy {
+    pub below: f64,
+    pub inside: f64,
+    pub above: f64,
+}
+
+/// The power spectrum of a periodic image by a separable DFT (f64; the mean is removed).
+pub fn power_spectrum(img: &[f32], w: usize, h: usize) -> Vec<f64> {
+    let mean = img.iter().map(|&v| f64::from(v)).sum::<f64>() / img.len() as f64;
+    let mut re: Vec<f64> = img.iter().map(|&v| f64::from(v) - mean).collect();
+    let mut im = vec![0.0; img.len()];
+    dft_axis(&mut re, &mut im, w, h, true);
+    dft_axis(&mut re, &mut im, w, h, false);
+    re.iter().zip(&im).map(|(r, i)| r * r + i * i).collect()
+}
+
+fn dft_axis(re: &mut [f64], im: &mut [f64], w: usize, h: usize, rows: bool) {
+    let (len, count) = if rows { (w, h) } else { (h, w) };
+    let twiddle: Vec<(f64, f64)> = (0..len)
+        .map(|j| {
+            let a = -2.0 * std::f64::consts::PI * j as f64 / len as f64;
+            (a.cos(), a.sin())
+        })
+        .collect();
+    let (mut out_re, mut out_im) = (vec![0.0; len], vec![0.0; len]);
+    for line in 0..count {
+        let at = |j: usize| if rows { line * w + j } else { j * w + line };
+        for k in 0..len {
+            let (mut sr, mut si) = (0.0, 0.0);
+            for j in 0..len {
+                let (c, s) = twiddle[(j * k) % len];
+                let (r, i) = (re[at(j)], im[at(j)]);
+                sr += r * c - i * s;
+                si += r * s + i * c;
+            }
+            out_re[k] = sr;
+            out_im[k] = si;
+        }
+        for k in 0..len {
+            re[at(k)] = out_re[k];
+            im[at(k)] = out_im[k];
+        }
+    }
+}
+
+/// Split the spectrum of a periodic image at frequencies `lo` and `hi` (cycles per image).
+pub fn band_energy(img: &[f32], w: usize, h: usize, lo: usize, hi: usize) -> BandEnergy {
+    let power = power_spectrum(img, w, h);
+    let signed = |k: usize, n: usize| if k > n / 2 { n - k } else { k };
+    let (mut below, mut above, mut total) = (0.0, 0.0, 0.0);
+    for y in 0..h {
+        for x in 0..w {
+            let e = power[y * w + x];
+            let (kx, ky) = (signed(x, w), signed(y, h));
+            total += e;
+            if kx < lo && ky < lo {
+                below += e;
+            } else if kx >= hi || ky >= hi {
+                above += e;
+            }
+        }
+    }
+    BandEnergy {
+        below: below / total,
+        inside: (total - below - above) / total,
+        above: above / total,
+    }
+}
+
+/// Write a grey image, mapping `[-range, range]` to black..white.
+pub fn write_grey(path: &Path, img: &[f32], w: usize, h: usize, range: f32) -> std::io::Result<()> {
+    let bytes: Vec<u8> = img
+        .iter()
+        .map(|&v| ((v / range * 0.5 + 0.5).clamp(0.0, 1.0) * 255.0).round() as u8)
+        .collect();
+    write_png(path, &bytes, w, h, png::ColorType::Grayscale)
+}
+
+/// Write 8-bit pixels (`Grayscale` or `Rgb`).
+pub fn write_png(
+    path: &Path,
+    bytes: &[u8],
+    w: usize,
+    h: usize,
+    color: png::ColorType,
+) -> std::io::Result<()> {
+    if let Some(dir) = path.parent() {
+        std::fs::create_dir_all(dir)?;
+    }
+    let file = BufWriter::new(File::create(path)?);
+    let mut enc = png::Encoder::new(file, w as u32, h as u32);
+    enc.set_color(color);
+    enc.set_depth(png::BitDepth::Eight);
+    let mut writer = enc.write_header().map_err(std::io::Error::other)?;
+    writer
+        .write_image_data(bytes)
+        .map_err(std::io::Error::other)?;
+    Ok(())
+}
+
+/// Standard deviation of a slice.
+pub fn std_dev(v: &[f32]) -> f32 {
+    let n = v.len() as f64;
+    let mean = v.iter().map(|&x| f64::from(x)).sum::<f64>() / n;
+    (v.iter()
+        .map(|&x| (f64::from(x) - mean).powi(2))
+        .sum::<f64>()
+        / n)
+        .sqrt() as f32
+}

@@ -1,0 +1,133 @@
+//! Renders a 2D tile, an axis-aligned slice of a 3D tile and the projected noise on the same
+//! plane, writes them as PNGs and prints each image's band energies, measured by a DFT of the
+//! image itself, plus generation and evaluation times.
+//!
+//! `cargo run --release --example render [output-dir]` (default `out/`).
+
+mod common;
+
+use std::path::PathBuf;
+use std::time::Instant;
+use wavelet_noise::{Bands, Tile};
+
+/// Image samples per unit of the noise's input.
+const SAMPLES_PER_UNIT: usize = 4;
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let dir = PathBuf::from(std::env::args().nth(1).unwrap_or_else(|| "out".into()));
+
+    let start = Instant::now();
+    let tile2 = Tile::<_, 64, 2>::generate(vec![0.0f32; 64 * 64], 2005)?;
+    let gen2 = start.elapsed();
+    let start = Instant::now();
+    let tile3 = Tile::<_, 32, 3>::generate(vec![0.0f32; 32 * 32 * 32], 2005)?;
+    let gen3 = start.elapsed();
+
+    // One full period of each tile, so the image DFT sees a periodic signal.
+    let side2 = 64 * SAMPLES_PER_UNIT;
+    let side3 = 32 * SAMPLES_PER_UNIT;
+    let at = |i: usize| (i as f64 + 0.5) / SAMPLES_PER_UNIT as f64;
+
+    let start = Instant::now();
+    let plain: Vec<f32> = (0..side2 * side2)
+        .map(|i| tile2.sample([at(i % side2), at(i / side2)]))
+        .collect();
+    let plain_ns = start.elapsed().as_nanos() as f64 / plain.len() as f64;
+
+    let z = 5.3;
+    let start = Instant::now();
+    let slice: Vec<f32> = (0..side3 * side3)
+        .map(|i| tile3.sample([at(i % side3), at(i / side3), z]))
+        .collect();
+    let slice_ns = start.elapsed().as_nanos() as f64 / slice.len() as f64;
+    let start = Instant::now();
+    let projected: Vec<f32> = (0..side3 * side3)
+        .map(|i| tile3.sample_projected([at(i % side3), at(i / side3), z], [0.0, 0.0, 1.0]))
+        .collect();
+    let projected_ns = start.elapsed().as_nanos() as f64 / projected.len() as f64;
+
+    // Exponents 0..=4: every band repeats within the 64-unit image, so its std is the
+    // normalised one.
+    let bands = Bands::new(-1, [1.0, 0.7071, 0.5, 0.3536, 0.25])?;
+    let side_mb = 256;
+    let start = Instant::now();
+    let multiband: Vec<f32> = (0..side_mb * side_mb)
+        .map(|i| {
+            tile2.multiband(
+                [at(i % side_mb), at(i / side_mb)],
+                &bands,
+                f32::NEG_INFINITY,
+            )
+        })
+        .collect();
+    let multiband_ns = start.elapsed().as_nanos() as f64 / multiband.len() as f64;
+
+    common::write_grey(
+        &dir.join("tile2d.png"),
+        &plain,
+        side2,
+        side2,
+        3.0 * common::std_dev(&plain),
+    )?;
+    common::write_grey(
+        &dir.join("slice.png"),
+        &slice,
+        side3,
+        side3,
+        3.0 * common::std_dev(&slice),
+    )?;
+    common::write_grey(
+        &dir.join("projected.png"),
+        &projected,
+        side3,
+        side3,
+        3.0 * common::std_dev(&projected),
+    )?;
+    common::write_grey(
+        &dir.join("multiband.png"),
+        &multiband,
+        side_mb,
+        side_mb,
+        3.0,
+    )?;
+
+    // The tile's band: N/4 <= |k| < N/2 cycles per tile period (the image spans one period).
+    let e2 = common::band_energy(&plain, side2, side2, 64 / 4, 64 / 2);
+    let es = common::band_energy(&slice, side3, side3, 32 / 4, 32 / 2);
+    let ep = common::band_energy(&projected, side3, side3, 32 / 4, 32 / 2);
+
+    println!("wavelet-noise render: images in {}", dir.display());
+    println!();
+    println!("| image | size | below band | in band | above band | ns/sample |");
+    println!("|---|---|---|---|---|---|");
+    let row = |name: &str, side: usize, e: common::BandEnergy, ns: f64| {
+        println!(
+            "| {name} | {side}x{side} | {:.1}% | {:.1}% | {:.1}% | {ns:.1} |",
+            100.0 * e.below,
+            100.0 * e.inside,
+            100.0 * e.above
+        );
+    };
+    row("2D tile N=64 (tile2d.png)", side2, e2, plain_ns);
+    row("3D N=32 slice z=5.3 (slice.png)", side3, es, slice_ns);
+    row(
+        "3D N=32 projected, n=z (projected.png)",
+        side3,
+        ep,
+        projected_ns,
+    );
+    println!();
+    println!(
+        "multiband.png: 5 bands, {multiband_ns:.1} ns/sample, std {:.3} (normalised to 1)",
+        common::std_dev(&multiband)
+    );
+    println!(
+        "generation: 2D N=64 {:.2} ms, 3D N=32 {:.2} ms; single-band variance 2D {:.3}, 3D {:.3}, projected {:.3}",
+        gen2.as_secs_f64() * 1e3,
+        gen3.as_secs_f64() * 1e3,
+        tile2.variance(),
+        tile3.variance(),
+        tile3.projected_variance()
+    );
+    Ok(())
+}

@@ -1,0 +1,72 @@
+//! Builds a 16^3 tile in a stack buffer without std or alloc, samples it, and checks the
+//! tile's bits against the hash pinned in tests/core.rs (`golden_tile_hashes`, case 0).
+//! Exit status 0 and a `no_std tile hash ...` line mean the no_std build gives the same bits
+//! as the std build.
+#![no_std]
+#![no_main]
+
+use wavelet_noise::{Bands, Tile};
+
+/// FNV-1a of tile (N = 16, D = 3, seed 0), the same value tests/core.rs pins for the std build.
+const GOLDEN: u64 = 0x6760_337c_c2a2_e6d5;
+
+#[panic_handler]
+fn panic(_: &core::panic::PanicInfo) -> ! {
+    loop {}
+}
+
+// core ships with unwind tables that name this symbol; nothing unwinds under panic = "abort".
+#[no_mangle]
+extern "C" fn rust_eh_personality() {}
+
+#[link(name = "c")]
+extern "C" {
+    fn write(fd: i32, buf: *const u8, count: usize) -> isize;
+}
+
+fn print(bytes: &[u8]) {
+    // SAFETY: `bytes` is a valid, initialised buffer of `bytes.len()` bytes for the duration
+    // of the call; fd 1 is stdout and `write` does not retain the pointer.
+    unsafe {
+        write(1, bytes.as_ptr(), bytes.len());
+    }
+}
+
+fn hex(mut v: u64, out: &mut [u8; 16]) {
+    for slot in out.iter_mut().rev() {
+        *slot = b"0123456789abcdef"[(v & 0xf) as usize];
+        v >>= 4;
+    }
+}
+
+#[no_mangle]
+extern "C" fn main(_argc: i32, _argv: *const *const u8) -> i32 {
+    let tile = match Tile::<_, 16, 3>::generate([0.0f32; 4096], 0) {
+        Ok(t) => t,
+        Err(_) => return 2,
+    };
+    let mut h = 0xcbf2_9ce4_8422_2325u64;
+    for v in tile.coefficients() {
+        for b in v.to_bits().to_le_bytes() {
+            h ^= u64::from(b);
+            h = h.wrapping_mul(0x0100_0000_01b3);
+        }
+    }
+    let bands = match Bands::new(-3, [1.0, 0.5, 0.25, 0.125]) {
+        Ok(b) => b,
+        Err(_) => return 2,
+    };
+    let v = tile.sample([1.25f32, 2.5, 3.75])
+        + tile.sample_projected([1.25f32, 2.5, 3.75], [0.0, 0.6, 0.8])
+        + tile.multiband([1.25f32, 2.5, 3.75], &bands, -2.0);
+    let mut digits = [0u8; 16];
+    hex(h, &mut digits);
+    print(b"no_std tile hash 0x");
+    print(&digits);
+    print(if h == GOLDEN { b" (matches std)\n" } else { b" (DIFFERS from std)\n" });
+    if h == GOLDEN && v.is_finite() {
+        0
+    } else {
+        1
+    }
+}
