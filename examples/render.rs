@@ -48,7 +48,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
 
     // Exponents 0..=4: every band repeats within the 64-unit image, so its std is the
     // normalised one.
-    let bands = Bands::new(-1, [1.0, 0.7071, 0.5, 0.3536, 0.25])?;
+    let bands = Bands::new(-1, [1.0, 0.707, 0.5, 0.354, 0.25])?;
     let side_mb = 256;
     let start = Instant::now();
     let multiband: Vec<f32> = (0..side_mb * side_mb)

@@ -93,7 +93,7 @@ pub fn upsample(from: &[f32], to: &mut [f32], n: usize, stride: usize) -> Result
 
 /// Check the row length and stride shared by both slices of a filter call.
 fn check_row_shape(n: usize, stride: usize) -> Result<(), Error> {
-    if n == 0 || n % 2 != 0 {
+    if n == 0 || !n.is_multiple_of(2) {
         return Err(Error::RowLength { n });
     }
     if stride == 0 {
@@ -163,7 +163,7 @@ pub(crate) fn upsample_sources(i: usize, half: usize) -> (usize, usize) {
 /// The refinement taps for output `i`: `(p[i - 2k0], p[i - 2k1])`.
 #[inline]
 pub(crate) fn upsample_taps(i: usize) -> (f32, f32) {
-    if i % 2 == 0 {
+    if i.is_multiple_of(2) {
         (REFINEMENT_COEFFS[2], REFINEMENT_COEFFS[0])
     } else {
         (REFINEMENT_COEFFS[3], REFINEMENT_COEFFS[1])

@@ -64,7 +64,10 @@ pub struct Tile<S, const N: usize, const D: usize> {
 impl<S, const N: usize, const D: usize> Tile<S, N, D> {
     /// `N^D`, the number of coefficients. Naming it checks `N` and `D` at compile time.
     pub const LEN: usize = {
-        assert!(N >= 2 && N % 2 == 0, "Tile: N must be even and at least 2");
+        assert!(
+            N >= 2 && N.is_multiple_of(2),
+            "Tile: N must be even and at least 2"
+        );
         assert!(N <= MAX_N, "Tile: N must be at most MAX_N");
         assert!(D >= 1 && D <= 4, "Tile: D must be 1, 2, 3 or 4");
         match tile_len(N, D) {
@@ -409,7 +412,7 @@ fn project_to_coarse_along<const N: usize>(coeffs: &mut [f32], axis: usize) {
 /// The odd offset: `N/2`, plus one if that is even.
 pub(crate) const fn odd_offset(n: usize) -> usize {
     let o = n / 2;
-    if o % 2 == 0 {
+    if o.is_multiple_of(2) {
         o + 1
     } else {
         o

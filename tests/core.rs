@@ -123,12 +123,16 @@ fn naive_tile(n: usize, d: usize, seed: u64) -> Vec<f32> {
                 continue;
             }
             naive_downsample(&temp2[start..], &mut temp1[start..], n, stride);
-            naive_upsample(&temp1[start..].to_vec(), &mut temp2[start..], n, stride);
+            naive_upsample(&temp1[start..], &mut temp2[start..], n, stride);
         }
         stride *= n;
     }
     let residual: Vec<f32> = noise.iter().zip(&temp2).map(|(r, c)| r - c).collect();
-    let offset = if (n / 2) % 2 == 0 { n / 2 + 1 } else { n / 2 };
+    let offset = if (n / 2).is_multiple_of(2) {
+        n / 2 + 1
+    } else {
+        n / 2
+    };
     let mut out = residual.clone();
     for (idx, v) in out.iter_mut().enumerate() {
         let (mut rest, mut shifted, mut s) = (idx, 0, 1);
@@ -287,7 +291,7 @@ fn golden_tile_hashes() {
             0xc68a_8ce2_20ef_c338,
         ),
     ];
-    for (i, (got, want)) in cases.iter().enumerate() {
+    for (i, (got, _)) in cases.iter().enumerate() {
         println!("golden hash {i}: {got:#018x}");
     }
     for (i, (got, want)) in cases.iter().enumerate() {
