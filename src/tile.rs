@@ -146,7 +146,7 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
     /// Wrap existing coefficients (a tile loaded from disk or flash) as a tile.
     ///
     /// The single-band variances that normalise multiband noise are computed from the data
-    /// (one pass over the tile, plus a fixed 16384-point estimate for projected noise in 3D).
+    /// (one pass over the tile, plus the projected variance in 3D from the tile's autocorrelation).
     ///
     /// # Errors
     /// [`Error::BufferLength`] unless `buffer` holds exactly `N^D` values;
@@ -213,7 +213,7 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
     }
 
     /// The mean of the squared projected noise over positions and normal directions (3D tiles
-    /// only; 0 otherwise). Estimated from a fixed set of 16384 points and normals: about 0.28 for N = 32.
+    /// only; 0 otherwise), from the tile's autocorrelation: about 0.29 for N = 32.
     pub fn projected_variance(&self) -> f32 {
         self.projected_variance
     }

@@ -2,8 +2,7 @@
 //! normalises multiband noise (the paper hard-codes 0.210 and 0.296, right only for its N = 128
 //! tiles).
 
-use crate::projected::{projected_value, unit_normal};
-use crate::sample::{weighted_sum, wrapped_neighbours, Stencil};
+use crate::sample::{weighted_sum, wrapped_neighbours};
 
 /// A three-tap spectral factor `h` of the quadratic B-spline's autocorrelation
 /// `g = (1/120, 13/60, 11/20, 13/60, 1/120)`: `Σ_k h_k h_{k+d} = g_d`. It is the scaled
@@ -41,45 +40,121 @@ pub(crate) fn plain_variance<const D: usize>(coeffs: &[f32], n: usize) -> f64 {
     sum / coeffs.len() as f64
 }
 
-/// Points of the quasi-random sequence that estimates the projected variance.
-const PROJECTED_SAMPLES: usize = 16384;
+/// The projected noise's autocorrelation kernel averaged over uniformly distributed normals,
+/// `K(δ) = 2 E_n[Π_i B5((δ - n (n·δ)/2)_i)]`, for each lag class `(a, b, c)` (the sorted
+/// absolute lag components; the kernel has the cube's symmetries). Derived by
+/// `tools/projected_kernel.py`, converged to about 1e-12. Lags with a component of 5 (at most
+/// 2.3e-6, against 0.333 at the origin) are left out; the kernel vanishes from 6 on.
+const PROJECTED_AUTOCORRELATION: [(usize, usize, usize, f64); 35] = [
+    (0, 0, 0, 0.3327500000000008),
+    (0, 0, 1, 0.17019208628509666),
+    (0, 0, 2, 0.027216807335856796),
+    (0, 0, 3, 0.002768218703879044),
+    (0, 0, 4, 0.00017546382918680033),
+    (0, 1, 1, 0.09107154370457313),
+    (0, 1, 2, 0.017006237954590844),
+    (0, 1, 3, 0.00198570239655329),
+    (0, 1, 4, 0.00013320507159948362),
+    (0, 2, 2, 0.004734974324627279),
+    (0, 2, 3, 0.0007339987772738313),
+    (0, 2, 4, 5.602666694505597e-05),
+    (0, 3, 3, 0.00013930630802006845),
+    (0, 3, 4, 1.191713704254451e-05),
+    (0, 4, 4, 1.0691850398243474e-06),
+    (1, 1, 1, 0.0510883360320183),
+    (1, 1, 2, 0.010986301153908789),
+    (1, 1, 3, 0.0014339317920919778),
+    (1, 1, 4, 0.00010111009821750219),
+    (1, 2, 2, 0.0032956507580211053),
+    (1, 2, 3, 0.0005398657960200231),
+    (1, 2, 4, 4.26434921676077e-05),
+    (1, 3, 3, 0.00010470396065295434),
+    (1, 3, 4, 9.144292479265504e-06),
+    (1, 4, 4, 8.313613547925422e-07),
+    (2, 2, 2, 0.0011554271870653915),
+    (2, 2, 3, 0.00021308946437371943),
+    (2, 2, 4, 1.8211348764511878e-05),
+    (2, 3, 3, 4.3590484689614495e-05),
+    (2, 3, 4, 3.999346474110813e-06),
+    (2, 4, 4, 3.7596024711163437e-07),
+    (3, 3, 3, 9.445485205819396e-06),
+    (3, 3, 4, 9.07726825749222e-07),
+    (3, 4, 4, 8.832649664106196e-08),
+    (4, 4, 4, 8.685697724740824e-09),
+];
 
-/// The mean squared projected noise over positions and uniformly distributed normal directions.
+/// Lag radius of [`PROJECTED_AUTOCORRELATION`].
+const LAG_RADIUS: usize = 4;
+
+/// Positions per axis over which the autocorrelation of a large tile is averaged.
+const AUTOCORRELATION_BOX: usize = 32;
+
+/// The quadratic B-spline's autocorrelation at integer lags 0, 1, 2 (the quintic B-spline).
+const PLAIN_AUTOCORRELATION: [f64; 3] = [11.0 / 20.0, 13.0 / 60.0, 1.0 / 120.0];
+
+/// The mean squared projected noise over positions and uniformly distributed normals:
+/// `Σ_δ R(δ) K(δ)`, with `R(δ)` the tile's autocorrelation at lag `δ` in `[-4, 4]^3`.
 ///
-/// No closed form as cheap as [`plain_variance`] exists (the weight depends on the normal), so
-/// it is estimated at a fixed low-discrepancy set of points and normals, as a ratio to the plain
-/// noise at the same points: local fluctuations of the tile's energy cancel in the ratio, and
-/// the exact plain variance carries the rest.
+/// `R` is averaged over the positions of the tile's `32^3` corner box (all of it for `N <= 32`)
+/// with lags wrapping round the whole tile, which bounds the cost at about 12 M multiply-adds.
+/// The box's local energy is then divided out with the plain kernel on the same box:
+/// `plain * Σ R K / Σ R G`, where `Σ R G` over the whole tile is `plain` exactly. For tiles up
+/// to `32^3` the result is exact up to the kernel's truncation.
 pub(crate) fn projected_variance(coeffs: &[f32], n: usize, plain: f64) -> f64 {
-    // A five-dimensional Kronecker sequence (inverse powers of the root of x^6 = x + 1):
-    // three coordinates for the point, two for a uniformly distributed normal.
-    const G: f64 = 1.134_724_138_401_519_5;
-    let mut alpha = [0.0f64; 5];
-    let mut g = 1.0;
-    for a in alpha.iter_mut() {
-        g *= G;
-        *a = 1.0 / g;
+    let mut kernel = [0.0f64; (LAG_RADIUS + 1) * (LAG_RADIUS + 1) * (LAG_RADIUS + 1)];
+    let class = |a: usize, b: usize, c: usize| {
+        let mut v = [a, b, c];
+        v.sort_unstable();
+        (v[0] * (LAG_RADIUS + 1) + v[1]) * (LAG_RADIUS + 1) + v[2]
+    };
+    for &(a, b, c, k) in &PROJECTED_AUTOCORRELATION {
+        kernel[class(a, b, c)] = k;
     }
-    let nf = n as f64;
-    let (mut proj, mut flat) = (0.0f64, 0.0f64);
-    for i in 0..PROJECTED_SAMPLES {
-        let u = alpha.map(|a| {
-            let v = 0.5 + a * (i as f64 + 1.0);
-            v - libm::floor(v)
-        });
-        let r = [u[0] * nf, u[1] * nf, u[2] * nf];
-        let z = 2.0 * u[3] - 1.0;
-        let rho = libm::sqrt((1.0 - z * z).max(0.0));
-        let (s, c) = libm::sincos(core::f64::consts::TAU * u[4]);
-        let normal =
-            unit_normal([(rho * c) as f32, (rho * s) as f32, z as f32]).unwrap_or([0.0, 0.0, 1.0]);
-        let p = f64::from(projected_value(coeffs, n, r, normal));
-        proj += p * p;
-        let v = f64::from(Stencil::at(r, n).value(coeffs));
-        flat += v * v;
+    let span = n.min(AUTOCORRELATION_BOX);
+    let r = LAG_RADIUS as isize;
+    // For each lag along an axis, where each box position lands (wrapped).
+    let mut shifted = [[0usize; AUTOCORRELATION_BOX]; 2 * LAG_RADIUS + 1];
+    for (j, row) in shifted.iter_mut().enumerate() {
+        for (x, slot) in row.iter_mut().enumerate().take(span) {
+            *slot = (x as isize + j as isize - r).rem_euclid(n as isize) as usize;
+        }
+    }
+    let (mut projected, mut flat) = (0.0f64, 0.0f64);
+    for dz in -r..=r {
+        for dy in -r..=r {
+            for dx in -r..=r {
+                // R(δ) = R(-δ): visit one of each pair and count it twice.
+                let lag = (dz, dy, dx);
+                if lag < (0, 0, 0) {
+                    continue;
+                }
+                let (ax, ay, az) = (dx.unsigned_abs(), dy.unsigned_abs(), dz.unsigned_abs());
+                let xs = &shifted[(dx + r) as usize];
+                let mut sum = 0.0f64;
+                for z in 0..span {
+                    let z2 = shifted[(dz + r) as usize][z];
+                    for y in 0..span {
+                        let y2 = shifted[(dy + r) as usize][y];
+                        let row = &coeffs[(z * n + y) * n..][..span];
+                        let row2 = &coeffs[(z2 * n + y2) * n..][..n];
+                        let mut acc = 0.0f32;
+                        for (x, &c) in row.iter().enumerate() {
+                            acc += c * row2[xs[x]];
+                        }
+                        sum += f64::from(acc);
+                    }
+                }
+                let pairs = if lag == (0, 0, 0) { 1.0 } else { 2.0 };
+                projected += pairs * kernel[class(ax, ay, az)] * sum;
+                if ax <= 2 && ay <= 2 && az <= 2 {
+                    let g = PLAIN_AUTOCORRELATION;
+                    flat += pairs * g[ax] * g[ay] * g[az] * sum;
+                }
+            }
+        }
     }
     if flat > 0.0 {
-        plain * proj / flat
+        plain * projected / flat
     } else {
         0.0
     }

@@ -321,9 +321,9 @@ fn golden_sampled_values() {
         0x3e8e_4168,
         0xbeb2_6b93,
         0x3f53_da99,
-        0xbe47_084d,
+        0xbe47_e289,
         0x3e46_8e59,
-        0x3e98_75d1,
+        0x3e97_299d,
     ];
     assert_eq!(got, want);
 }
@@ -633,4 +633,25 @@ fn culled_bands_fade_towards_the_mean() {
     println!("variance: all bands {full:.3}, 3 of 4 {culled:.3}, none {none}");
     assert!((culled - 0.75).abs() < 0.05, "{culled}");
     assert_eq!(none, 0.0);
+}
+
+#[test]
+fn single_band_variances_match_the_measured_mean_square() {
+    // plain: exact quadratic form; projected: autocorrelation against the normal-averaged
+    // kernel. Both against the mean square of the noise at random points (and normals).
+    for seed in 0..3 {
+        let tile = Tile::<_, 8, 3>::generate(vec![0.0f32; 512], seed).unwrap();
+        let plain = moments::<3>(200_000, 8.0, |p, _| tile.sample(p));
+        let projected = moments::<3>(200_000, 8.0, |p, n| tile.sample_projected(p, n));
+        let ms = |(mean, var): (f64, f64)| var + mean * mean;
+        let (vp, vq) = (
+            ms(plain) / f64::from(tile.variance()),
+            ms(projected) / f64::from(tile.projected_variance()),
+        );
+        println!("seed {seed}: measured / computed variance: plain {vp:.4}, projected {vq:.4}");
+        assert!(
+            (vp - 1.0).abs() < 0.01 && (vq - 1.0).abs() < 0.01,
+            "{vp} {vq}"
+        );
+    }
 }
