@@ -53,6 +53,36 @@ pub enum Error {
         /// The number of bands.
         count: usize,
     },
+    /// A value a [`Quantiles`](crate::Quantiles) table is built from (a quantile, a sample, a
+    /// histogram edge or weight) is NaN or infinite, or an inverse CDF left the `f32` range.
+    NonFiniteValue {
+        /// Which input: `"values"`, `"inverse_cdf"`, `"samples"`, `"edges"` or `"weights"`.
+        which: &'static str,
+        /// Position of the first offending value.
+        index: usize,
+    },
+    /// Values that must be in non-decreasing order (quantiles, sorted samples, histogram
+    /// edges) are not.
+    Unsorted {
+        /// Which input: `"values"`, `"samples"` or `"edges"`.
+        which: &'static str,
+        /// Position of the first value that is smaller than the one before it.
+        index: usize,
+    },
+    /// A histogram weight is negative.
+    NegativeWeight {
+        /// Position of the first negative weight.
+        index: usize,
+    },
+    /// A histogram needs one more edge than it has bins.
+    HistogramShape {
+        /// The number of edges that was passed.
+        edges: usize,
+        /// The number of weights that was passed.
+        weights: usize,
+    },
+    /// No samples, no bins, or a total weight of zero: there is no distribution to build.
+    EmptyDistribution,
 }
 
 impl fmt::Display for Error {
@@ -87,6 +117,26 @@ impl fmt::Display for Error {
                 "bands {first_band}..{first_band}+{count} leave the supported exponent range {}..={}",
                 crate::MIN_BAND,
                 crate::MAX_BAND
+            ),
+            Error::NonFiniteValue { which, index } => write!(
+                f,
+                "`{which}` value {index} is NaN, infinite or outside the f32 range"
+            ),
+            Error::Unsorted { which, index } => write!(
+                f,
+                "`{which}` must be in non-decreasing order, but value {index} is smaller than the one before it"
+            ),
+            Error::NegativeWeight { index } => {
+                write!(f, "histogram weight {index} is negative")
+            }
+            Error::HistogramShape { edges, weights } => write!(
+                f,
+                "a histogram of {weights} bins needs {} edges, got {edges}",
+                weights + 1
+            ),
+            Error::EmptyDistribution => write!(
+                f,
+                "no samples or no histogram mass: there is no distribution to build"
             ),
         }
     }

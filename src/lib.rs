@@ -44,6 +44,7 @@ extern crate std;
 mod bands;
 pub mod bspline;
 mod coord;
+pub mod distribution;
 mod error;
 pub mod filter;
 mod gaussian;
@@ -54,6 +55,7 @@ mod variance;
 
 pub use bands::{Bands, MAX_BAND, MIN_BAND};
 pub use coord::Coord;
+pub use distribution::{inverse_normal_cdf, threshold_for_coverage, to_uniform, Quantiles};
 pub use error::Error;
 pub use gaussian::SEED_STREAM;
 pub use tile::{tile_len, Tile, MAX_COEFFICIENT, MAX_N};
