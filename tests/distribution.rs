@@ -694,8 +694,12 @@ fn quantile_constructors_reject_bad_input() {
 }
 
 // (p, Φ⁻¹(p)): p exactly as written (a round-tripping f64 literal), Φ⁻¹ evaluated at that
-// exact binary value with mpmath 1.3 at 60 digits (sqrt(2)·erfinv(2p-1), or Newton on
-// log Φ for tails beyond 1e-10) by /tmp/dist/ref.py, rounded to 21 significant digits.
+// exact binary value with python3's mpmath 1.3 at `mp.dps = 60`, independently of the crate:
+//     x = sqrt(2) * erfinv(2 * mpf(p) - 1)                    for 1e-10 <= p <= 1 - 1e-10,
+//     x = findroot(lambda x: log(ncdf(x)) - log(p), -sqrt(-2 * log(p)))   below (and the
+//         mirror image with ncdf(-x) and 1 - p above), tol = 1e-50,
+// printed with mp.nstr(x, 21).
+#[allow(clippy::excessive_precision)] // mpmath's digits, as printed
 const INVERSE_REFERENCE: [(f64, f64); 68] = [
     (5e-324, -3.84674056171443462508e+1),
     (1e-323, -3.84493944808759868578e+1),
@@ -766,7 +770,9 @@ const INVERSE_REFERENCE: [(f64, f64); 68] = [
     (0.9999999999999998, 8.12589066470190685851),
     (0.9999999999999999, 8.20953615160138685563),
 ];
-// (c as f32, t = -Φ⁻¹(c) at the exact f32 value of c), same method.
+// (c, t = -Φ⁻¹(c)) with Φ⁻¹ evaluated the same way at the exact f32 value of c (c rounded
+// with struct.pack('f', c); the literal is the shortest that rounds to it).
+#[allow(clippy::excessive_precision)] // mpmath's digits, as printed
 const THRESHOLD_REFERENCE: [(f32, f64); 21] = [
     (1e-45, 1.41214266133504985387e+1),
     (1e-30, 1.14640246881690630126e+1),
