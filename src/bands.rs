@@ -117,7 +117,7 @@ impl<const K: usize> Bands<K> {
 }
 
 /// The decorrelating offset of the band with frequency exponent `exponent` along `axis`, in
-/// `[0, n)` with a fraction of at most 8 bits (so adding it to a reduced coordinate is exact).
+/// `[0, n)` in steps of 1/256.
 ///
 /// The offsets move each band off the lattice of the others (the paper's remedy for bands that
 /// share the tile's grid); they depend only on the exponent, so a band looks the same in every

@@ -377,7 +377,8 @@ fn reduced<T: Coord, const N: usize, const D: usize>(p: [T; D]) -> Option<[f64; 
 }
 
 /// The reduced point at which band `exponent` is evaluated: `p · 2^exponent`, reduced, plus
-/// the band's offset, reduced again (the offset has a short fraction, so the sum is exact).
+/// the band's offset, reduced again. The sum rounds at most once, at the ulp of `2N` (below
+/// 1e-12 for every supported N), far under what the `f32` weights resolve.
 #[inline]
 fn band_point<const N: usize, const D: usize>(p: [f64; D], exponent: i32) -> [f64; D] {
     let mut r = [0.0f64; D];
