@@ -40,6 +40,35 @@ pub enum Error {
         /// Position of the first offending coefficient.
         index: usize,
     },
+    /// An output byte buffer is too short for what an [`export`](crate::export) writer puts
+    /// into it.
+    OutputTooShort {
+        /// The number of bytes the writer needs.
+        needed: usize,
+        /// The length of the buffer that was passed.
+        actual: usize,
+    },
+    /// Bytes passed as a raw tile do not start with
+    /// [`RAW_MAGIC`](crate::export::RAW_MAGIC).
+    NotRawTile,
+    /// A raw tile's header names another size or dimension than the tile type it is read as.
+    RawShape {
+        /// `N` of the tile type.
+        expected_n: usize,
+        /// `D` of the tile type.
+        expected_d: usize,
+        /// `N` in the header.
+        n: u32,
+        /// `D` in the header.
+        d: u32,
+    },
+    /// A raw tile is not exactly [`raw_len`](crate::export::raw_len)`(N, D)` bytes long.
+    RawLength {
+        /// `16 + 4 N^D`.
+        expected: usize,
+        /// The number of bytes that was passed.
+        actual: usize,
+    },
     /// A band weight is NaN or infinite.
     NonFiniteWeight {
         /// Position of the first offending weight.
@@ -78,6 +107,27 @@ impl fmt::Display for Error {
             Error::InvalidCoefficient { index } => write!(
                 f,
                 "coefficient {index} is not finite or exceeds the supported magnitude"
+            ),
+            Error::OutputTooShort { needed, actual } => write!(
+                f,
+                "output buffer has {actual} bytes, the writer needs at least {needed}"
+            ),
+            Error::NotRawTile => write!(
+                f,
+                "bytes do not start with the raw tile magic `WNTILEv1`"
+            ),
+            Error::RawShape {
+                expected_n,
+                expected_d,
+                n,
+                d,
+            } => write!(
+                f,
+                "raw tile is N = {n}, D = {d}, expected N = {expected_n}, D = {expected_d}"
+            ),
+            Error::RawLength { expected, actual } => write!(
+                f,
+                "raw tile has {actual} bytes, expected 16 + 4 N^D = {expected}"
             ),
             Error::NonFiniteWeight { index } => {
                 write!(f, "band weight {index} is not finite")

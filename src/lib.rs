@@ -45,6 +45,7 @@ mod bands;
 pub mod bspline;
 mod coord;
 mod error;
+pub mod export;
 pub mod filter;
 mod gaussian;
 mod projected;
