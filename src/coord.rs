@@ -39,9 +39,13 @@ const EXACT_QUOTIENT: f64 = 1_099_511_627_776.0;
 
 /// `x mod period` in `[0, period)` for finite `x` and a finite `period > 0`.
 ///
-/// The remainder is exact (it equals `x - q * period` for an integer `q` without rounding);
-/// only a negative remainder smaller in magnitude than half an ulp of `period` rounds up to
-/// `period`, and is then returned as `0.0`, its periodic twin.
+/// The remainder is exact (it equals `x - q * period` for an integer `q` without rounding),
+/// except for a negative `x` closer to zero than `period / 2`: its remainder `x + period` is
+/// larger than `|x|`, and is rounded once to nearest if `x` has bits below the `f64` grid at
+/// `period` (for an `f32` point that happens only within `period * 2^-29` of zero; for `f64`
+/// points in most of `(-period / 2, 0)`). The `t` that [`lattice`] derives from such a
+/// remainder is then rounded twice and can be one `f32` ulp off the correctly rounded value.
+/// A remainder that rounds up to `period` is returned as `0.0`, its periodic twin.
 #[inline]
 pub(crate) fn reduce(x: f64, period: f64) -> f64 {
     if (0.0..period).contains(&x) {
@@ -50,7 +54,7 @@ pub(crate) fn reduce(x: f64, period: f64) -> f64 {
     let quotient = x / period;
     let mut r = if quotient.abs() < EXACT_QUOTIENT {
         // q * period is exact (an integer times a power-of-two multiple of N that fits in 53
-        // bits) and the subtraction is exact because its true result needs fewer bits than x.
+        // bits) and the subtraction is exact when its true result is at most |x| (see above).
         x - libm::floor(quotient) * period
     } else {
         libm::fmod(x, period)

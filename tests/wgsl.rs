@@ -483,10 +483,10 @@ fn probe_coordinates(rng: &mut Pcg32, count: usize, n: u32) -> Vec<f32> {
 }
 
 /// Whether the crate's `f64` remainder of `x` may round: `x + N` for a negative `x` in
-/// `(-N * 2^-30, 0)` has bits below the `f64` grid at `N` (see docs/gpu.md). The shader's
+/// `(-N * 2^-29, 0)` has bits below the `f64` grid at `N` (see docs/gpu.md). The shader's
 /// `t` is then the exact value rounded once, the crate's `t` is rounded twice.
 fn crate_remainder_rounds(x: f32, n: usize) -> bool {
-    x < 0.0 && f64::from(x) > -(n as f64) * 2f64.powi(-30)
+    x < 0.0 && f64::from(x) > -(n as f64) * 2f64.powi(-29)
 }
 
 /// `Σ |W_j c_j|` over the 3^D terms of a plain evaluation, in f64: the scale of the rounding
