@@ -13,8 +13,10 @@
 // - The crate reduces a point modulo N exactly and splits the remainder into a cell and a
 //   fraction. WGSL has no f64, and `p - floor(p / N) * N` rounds in f32, so this file splits
 //   the point itself into `floor(p)` and the fraction (both exact in f32) and reduces the
-//   integer cell modulo N in integer arithmetic (`wn_wrap`): the same cell, fraction and
-//   `t = mid - (p - 0.5)` as the crate, for every finite f32 coordinate.
+//   integer cell modulo N in integer arithmetic (`wn_wrap`): the same cell and fraction as the
+//   crate for every finite f32 coordinate, and `t = mid - (p - 0.5)` exact and rounded once.
+//   (The crate's t is the same except for negative coordinates within N * 2^-29 of zero, where
+//   its f64 remainder rounds first: one f32 ulp of t at most.)
 // - The 3^D plain sum is nested with axis 0 innermost, `(w0*a + w1*b) + w2*c` at every level;
 //   the projected sum runs over the same box in the same order and skips the same zero terms.
 // - A NaN or infinite coordinate gives 0.0, like the crate (tested through the bit pattern,
