@@ -46,6 +46,7 @@ pub mod bspline;
 mod coord;
 pub mod distribution;
 mod error;
+pub mod export;
 pub mod filter;
 mod gaussian;
 mod projected;
