@@ -284,8 +284,9 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
     /// let tile = Tile::<_, 16, 2>::generate(vec![0.0f32; 256], 11)?;
     /// let bands = Bands::new(-4, [1.0, 0.7, 0.5, 0.35])?;
     /// let all = tile.multiband([10.3f32, -4.2], &bands, f32::NEG_INFINITY);
-    /// // At a footprint of 2^2 units every band would alias: all are culled.
-    /// assert_eq!(tile.multiband([10.3f32, -4.2], &bands, 2.0), 0.0);
+    /// // At a footprint of 2^4 units every band would alias (band b is kept while
+    /// // s + first_band + b < 0): all are culled.
+    /// assert_eq!(tile.multiband([10.3f32, -4.2], &bands, 4.0), 0.0);
     /// assert!(all != 0.0);
     /// # Ok::<(), wavelet_noise::Error>(())
     /// ```
