@@ -37,7 +37,10 @@ pub const fn tile_len(n: usize, d: usize) -> Option<usize> {
 ///
 /// The coefficient of the integer point `(x0, x1, …)` is at index `x0 + N*(x1 + N*(x2 + …))`
 /// (axis 0 fastest). `N` must be even, at least 2 and at most [`MAX_N`]; `D` must be 1 to 4;
-/// anything else is a compile-time error.
+/// anything else is a compile-time error. [`generate`](Self::generate) also rejects `N = 2` in
+/// 1D at compile time: a 2-periodic row holds nothing above the half-resolution grid but the
+/// alternating pattern, which the odd-offset copy cancels, so the tile would be zero (bar the
+/// 1e-6 residue of the published taps).
 ///
 /// Storage is anything that derefs to a slice: `&mut [f32]`, `[f32; K]`, `heapless::Vec`,
 /// `Vec<f32>`, `Box<[f32]>`. The tile never allocates.
@@ -72,6 +75,12 @@ impl<S, const N: usize, const D: usize> Tile<S, N, D> {
             None => panic!("Tile: N^D overflows usize"),
         }
     };
+
+    /// Naming it checks at compile time that [`generate`](Self::generate) has a band to build.
+    const HAS_BAND: () = assert!(
+        !(N == 2 && D == 1),
+        "Tile::generate: N = 2 in 1D has no band (the tile would be zero)"
+    );
 }
 
 impl<S: AsRef<[f32]> + AsMut<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
@@ -79,7 +88,9 @@ impl<S: AsRef<[f32]> + AsMut<[f32]>, const N: usize, const D: usize> Tile<S, N, 
     ///
     /// The tile is the paper's: `N^D` standard normal values `R`, minus what the
     /// half-resolution grid represents of them (downsample and upsample along every axis), plus
-    /// a copy of itself shifted by the odd offset `N/2` (or `N/2 + 1`) on every axis. The same
+    /// a copy of itself shifted by an odd offset on every axis: `N/2 + 1` if `N/2` is even (the
+    /// paper's rule), `N/2 + 2` if `N/2` is odd and `N > 2` (a shift by exactly half the period
+    /// would make the tile invariant under it). The same
     /// `(N, D, seed)` gives the same bits on every platform and build, whatever `buffer` held.
     ///
     /// The random stream is PCG32 with state `seed` and stream [`SEED_STREAM`]; this is
@@ -87,6 +98,11 @@ impl<S: AsRef<[f32]> + AsMut<[f32]>, const N: usize, const D: usize> Tile<S, N, 
     ///
     /// # Errors
     /// [`Error::BufferLength`] unless `buffer` holds exactly `N^D` values.
+    ///
+    /// `N = 2` in 1D does not compile (there is no band to build):
+    /// ```compile_fail
+    /// let tile = wavelet_noise::Tile::<_, 2, 1>::generate([0.0f32; 2], 1);
+    /// ```
     ///
     /// # Examples
     /// ```
@@ -111,6 +127,7 @@ impl<S: AsRef<[f32]> + AsMut<[f32]>, const N: usize, const D: usize> Tile<S, N, 
     /// [`Error::BufferLength`] unless `buffer` holds exactly `N^D` values; `rng` is untouched
     /// then.
     pub fn generate_with_rng<R: Rng + Clone>(mut buffer: S, rng: &mut R) -> Result<Self, Error> {
+        let () = Self::HAS_BAND;
         let len = Self::LEN;
         let coeffs = buffer.as_mut();
         if coeffs.len() != len {
@@ -407,11 +424,18 @@ fn project_to_coarse_along<const N: usize>(coeffs: &mut [f32], axis: usize) {
     }
 }
 
-/// The odd offset: `N/2`, plus one if that is even.
+/// The odd offset: `N/2 + 1` if `N/2` is even (the paper's rule), `N/2 + 2` if it is odd.
+///
+/// The paper keeps an odd `N/2` as it is, but a copy shifted by exactly half the period makes
+/// the sum invariant under that shift (`x` and `x + N/2` get the same two terms), so a tile of
+/// size `N = 2 (mod 4)` would repeat itself along the diagonal. `N = 2` has no other odd
+/// offset.
 pub(crate) const fn odd_offset(n: usize) -> usize {
     let o = n / 2;
     if o % 2 == 0 {
         o + 1
+    } else if n > 2 {
+        o + 2
     } else {
         o
     }
