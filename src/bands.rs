@@ -53,7 +53,9 @@ impl<const K: usize> Bands<K> {
                 count: K,
             });
         }
-        let largest = weights.iter().fold(0.0f64, |m, w| m.max(f64::from(w.abs())));
+        let largest = weights
+            .iter()
+            .fold(0.0f64, |m, w| m.max(f64::from(w.abs())));
         let mut unit_weights = [0.0f32; K];
         if largest > 0.0 {
             let sum_sq: f64 = weights

@@ -48,7 +48,9 @@ pub(crate) fn projected_value(coeffs: &[f32], n: usize, r: [f64; 3], normal: [f3
         hi[i] = libm::floorf(frac[i] + support) as i32;
     }
     let ni = n as i64;
-    let wrap = |axis: usize, k: i32| -> usize { (cell[axis] as i64 + i64::from(k)).rem_euclid(ni) as usize };
+    let wrap = |axis: usize, k: i32| -> usize {
+        (cell[axis] as i64 + i64::from(k)).rem_euclid(ni) as usize
+    };
     let mut sum = 0.0f32;
     for k2 in lo[2]..=hi[2] {
         let d2 = frac[2] - k2 as f32;

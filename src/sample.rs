@@ -92,7 +92,9 @@ fn volume(c: &[f32], base: usize, off: &[[usize; 3]], w: &[[f32; 3]]) -> f32 {
 #[inline(always)]
 fn hypervolume(c: &[f32], off: &[[usize; 3]], w: &[[f32; 3]]) -> f32 {
     let (o, wa) = (&off[3], &w[3]);
-    wa[0] * volume(c, o[0], off, w) + wa[1] * volume(c, o[1], off, w) + wa[2] * volume(c, o[2], off, w)
+    wa[0] * volume(c, o[0], off, w)
+        + wa[1] * volume(c, o[1], off, w)
+        + wa[2] * volume(c, o[2], off, w)
 }
 
 /// `Σ Π_axis w[axis][j_axis] · c[Σ offsets[axis][j_axis]]`, nested with axis 0 innermost:
