@@ -137,11 +137,10 @@ pub(crate) fn projected_variance(coeffs: &[f32], n: usize, plain: f64) -> f64 {
                         let y2 = shifted[(dy + r) as usize][y];
                         let row = &coeffs[(z * n + y) * n..][..span];
                         let row2 = &coeffs[(z2 * n + y2) * n..][..n];
-                        let mut acc = 0.0f32;
+                        // f64 products: squares of coefficients up to MAX_COEFFICIENT stay finite.
                         for (x, &c) in row.iter().enumerate() {
-                            acc += c * row2[xs[x]];
+                            sum += f64::from(c) * f64::from(row2[xs[x]]);
                         }
-                        sum += f64::from(acc);
                     }
                 }
                 let pairs = if lag == (0, 0, 0) { 1.0 } else { 2.0 };

@@ -128,10 +128,14 @@ fn naive_tile(n: usize, d: usize, seed: u64) -> Vec<f32> {
         stride *= n;
     }
     let residual: Vec<f32> = noise.iter().zip(&temp2).map(|(r, c)| r - c).collect();
+    // The paper's odd offset (N/2, or N/2 + 1 if that is even), except that an odd N/2 becomes
+    // N/2 + 2: a copy shifted by exactly half the period would make the tile repeat itself.
     let offset = if (n / 2).is_multiple_of(2) {
         n / 2 + 1
+    } else if n > 2 {
+        n / 2 + 2
     } else {
-        n / 2
+        1
     };
     let mut out = residual.clone();
     for (idx, v) in out.iter_mut().enumerate() {
@@ -156,7 +160,7 @@ fn generate_equals_the_three_buffer_transcription() {
             "N={N} D={D}"
         );
     }
-    check::<2, 1>(1);
+    check::<2, 2>(1);
     check::<4, 1>(2);
     check::<6, 2>(3);
     check::<8, 2>(4);
