@@ -1633,7 +1633,11 @@ fn bands_extreme_exponents() {
         for _ in 0..200 {
             let p = [
                 f64::from(f32::from_bits(rng.next() as u32 & 0x7fff_ffff))
-                    * if rng.next() % 2 == 0 { 1.0 } else { -1.0 },
+                    * if rng.next().is_multiple_of(2) {
+                        1.0
+                    } else {
+                        -1.0
+                    },
                 f64::from_bits(rng.next()),
             ];
             let v = tile.multiband(p, &band, f32::NEG_INFINITY);
