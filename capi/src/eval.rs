@@ -1,0 +1,253 @@
+//! What to evaluate: plain, projected or multiband noise, checked once per call.
+//!
+//! C passes band parameters as `(first_band, weights, count)` with a run-time count; the core's
+//! `Bands<K>` has a compile-time one. Every count is mapped onto `Bands<WN_MAX_BANDS>` with the
+//! missing weights zero, which gives the same bits as `Bands<count>` (see [`padded_bands`]), so
+//! one instantiation per tile size serves every count.
+
+use wavelet_noise::{Bands, MAX_BAND, MIN_BAND};
+
+use crate::ptr;
+use crate::status::WnStatus;
+
+/// The largest band count of a multiband call.
+pub const WN_MAX_BANDS: usize = 16;
+
+/// `WnEval::mode`: the plain noise (`wn_sample`).
+pub const WN_EVAL_PLAIN: u32 = 0;
+/// `WnEval::mode`: projected noise with `normal` (`wn_sample_projected`); 3D tiles only.
+pub const WN_EVAL_PROJECTED: u32 = 1;
+/// `WnEval::mode`: multiband noise with `first_band`, `weights`, `band_count` and `footprint`
+/// (`wn_multiband`).
+pub const WN_EVAL_MULTIBAND: u32 = 2;
+/// `WnEval::mode`: multiband projected noise (`wn_multiband_projected`); 3D tiles only.
+pub const WN_EVAL_MULTIBAND_PROJECTED: u32 = 3;
+
+/// What a fill evaluates at each of its points. Fields a mode does not use are ignored (and
+/// `weights` may then be NULL).
+#[repr(C)]
+#[derive(Clone, Copy, Debug)]
+pub struct WnEval {
+    /// One of `WN_EVAL_PLAIN`, `WN_EVAL_PROJECTED`, `WN_EVAL_MULTIBAND`,
+    /// `WN_EVAL_MULTIBAND_PROJECTED`; anything else is `WN_ERR_UNSUPPORTED`.
+    pub mode: u32,
+    /// The first band (multiband modes): band `b` is evaluated at `p * 2^(first_band + b + 1)`.
+    pub first_band: i32,
+    /// The surface normal (projected modes); it need not have unit length.
+    pub normal: [f32; 3],
+    /// `band_count` band weights (multiband modes); NULL only if `band_count` is 0.
+    pub weights: *const f32,
+    /// The number of bands, at most `WN_MAX_BANDS` (multiband modes).
+    pub band_count: usize,
+    /// The footprint width in input units (multiband modes); see `wn_multiband`.
+    pub footprint: f64,
+}
+
+/// A checked evaluation request.
+#[derive(Clone, Copy, Debug)]
+pub enum Eval {
+    /// `Tile::sample`.
+    Plain,
+    /// `Tile::sample_projected` (3D tiles only).
+    Projected {
+        /// The normal as given.
+        normal: [f32; 3],
+    },
+    /// `Tile::multiband`.
+    Multiband {
+        /// The bands, padded to `WN_MAX_BANDS`.
+        bands: Bands<WN_MAX_BANDS>,
+        /// log2 of the footprint.
+        s: f32,
+    },
+    /// `Tile::multiband_projected` (3D tiles only).
+    MultibandProjected {
+        /// The normal as given.
+        normal: [f32; 3],
+        /// The bands, padded to `WN_MAX_BANDS`.
+        bands: Bands<WN_MAX_BANDS>,
+        /// log2 of the footprint.
+        s: f32,
+    },
+}
+
+impl Eval {
+    /// The request `eval` points to (NULL: plain) for a tile of dimension `d`.
+    ///
+    /// # Safety
+    /// A non-NULL, aligned `eval` must point to a readable `WnEval` whose `weights`, in the
+    /// multiband modes, satisfy [`Eval::bands`]'s requirement.
+    pub unsafe fn from_ffi(eval: *const WnEval, d: usize) -> Result<Eval, WnStatus> {
+        if eval.is_null() {
+            return Ok(Eval::Plain);
+        }
+        // SAFETY: forwarded: the caller guarantees a readable `WnEval`.
+        let [e] = unsafe { ptr::read_array::<WnEval, 1>(eval) }?;
+        let projected = matches!(e.mode, WN_EVAL_PROJECTED | WN_EVAL_MULTIBAND_PROJECTED);
+        if projected && d != 3 {
+            return Err(WnStatus::WnErrDimension);
+        }
+        let bands = || {
+            // SAFETY: forwarded: the caller guarantees `weights` for the multiband modes.
+            unsafe { Eval::bands(e.first_band, e.weights, e.band_count, e.footprint) }
+        };
+        match e.mode {
+            WN_EVAL_PLAIN => Ok(Eval::Plain),
+            WN_EVAL_PROJECTED => Ok(Eval::Projected { normal: e.normal }),
+            WN_EVAL_MULTIBAND => bands().map(|(bands, s)| Eval::Multiband { bands, s }),
+            WN_EVAL_MULTIBAND_PROJECTED => bands().map(|(bands, s)| Eval::MultibandProjected {
+                normal: e.normal,
+                bands,
+                s,
+            }),
+            _ => Err(WnStatus::WnErrUnsupported),
+        }
+    }
+
+    /// Checked band parameters and the footprint's `s`.
+    ///
+    /// # Safety
+    /// If `count > 0` and `weights` is non-NULL and aligned, it must be valid for reads of
+    /// `count` floats (only the first `WN_MAX_BANDS` are ever read).
+    pub unsafe fn bands(
+        first_band: i32,
+        weights: *const f32,
+        count: usize,
+        footprint: f64,
+    ) -> Result<(Bands<WN_MAX_BANDS>, f32), WnStatus> {
+        if count > WN_MAX_BANDS {
+            return Err(WnStatus::WnErrSize);
+        }
+        let weights: &[f32] = if count == 0 {
+            &[]
+        } else {
+            // SAFETY: forwarded: the caller guarantees `count` readable floats.
+            unsafe { ptr::slice(weights, count) }?
+        };
+        Ok((
+            padded_bands(first_band, weights)?,
+            footprint_log2(footprint),
+        ))
+    }
+}
+
+/// `Bands<WN_MAX_BANDS>` that evaluates exactly like `Bands::<K>::new(first_band, weights)`
+/// with `K = weights.len() <= WN_MAX_BANDS`, and fails exactly when that would.
+///
+/// The real weights go first and zeros after them (or, when the padded bands would pass
+/// `MAX_BAND`, zeros first and `first_band` lowered to match: every real band keeps its
+/// exponent). The same bits follow because the normalisation adds only `0.0` terms for the
+/// zeros, the evaluation skips zero-weight bands, a band's exponent is `first_band + b + 1` in
+/// both, and its fade `clamp(-(s + first_band + b))` differs only in how the integers are
+/// split: where the fade is strictly between 0 and 1, `|s|` is below 2^11 with at most 24
+/// significant bits, so both sums are exact; elsewhere rounding is monotone and both clamp to
+/// the same end.
+pub fn padded_bands(first_band: i32, weights: &[f32]) -> Result<Bands<WN_MAX_BANDS>, WnStatus> {
+    let count = weights.len();
+    if count > WN_MAX_BANDS {
+        return Err(WnStatus::WnErrSize);
+    }
+    // The checks of `Bands::<count>::new`, in its order: weights, then the exponent range.
+    if weights.iter().any(|w| !w.is_finite()) {
+        return Err(WnStatus::WnErrWeight);
+    }
+    let lowest = i64::from(first_band) + 1;
+    let highest = lowest + count as i64 - 1;
+    if count > 0 && (lowest < i64::from(MIN_BAND) || highest > i64::from(MAX_BAND)) {
+        return Err(WnStatus::WnErrBandRange);
+    }
+    let mut padded = [0.0f32; WN_MAX_BANDS];
+    let spare = WN_MAX_BANDS - count;
+    let (start, first) = if count == 0 {
+        (0, 0)
+    } else if lowest + WN_MAX_BANDS as i64 - 1 <= i64::from(MAX_BAND) {
+        (0, first_band)
+    } else {
+        // In range: `first_band > MAX_BAND - WN_MAX_BANDS`, so this stays above `MIN_BAND`.
+        (spare, first_band - spare as i32)
+    };
+    padded[start..start + count].copy_from_slice(weights);
+    Bands::new(first, padded).map_err(WnStatus::from)
+}
+
+/// `s = log2(width)` for an isotropic footprint `width > 0` (computed in `f64` through
+/// `libm`, then rounded to `f32`); a width `<= 0` or NaN gives `-inf`, which culls nothing.
+/// An infinite width gives `+inf`, which culls every band.
+pub fn footprint_log2(width: f64) -> f32 {
+    if width > 0.0 {
+        libm::log2(width) as f32
+    } else {
+        f32::NEG_INFINITY
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn footprint_conversion() {
+        assert_eq!(footprint_log2(0.25), -2.0);
+        assert_eq!(footprint_log2(8.0), 3.0);
+        assert_eq!(footprint_log2(libm::exp2(-1.5)), -1.5);
+        assert_eq!(footprint_log2(0.0), f32::NEG_INFINITY);
+        assert_eq!(footprint_log2(-0.0), f32::NEG_INFINITY);
+        assert_eq!(footprint_log2(-3.0), f32::NEG_INFINITY);
+        assert_eq!(footprint_log2(f64::NAN), f32::NEG_INFINITY);
+        assert_eq!(footprint_log2(f64::INFINITY), f32::INFINITY);
+        assert_eq!(footprint_log2(f64::from_bits(1)), -1074.0);
+    }
+
+    #[test]
+    fn padded_bands_fail_like_the_core() {
+        assert_eq!(
+            padded_bands(0, &[1.0, f32::NAN]),
+            Err(WnStatus::WnErrWeight)
+        );
+        // Weights are checked before the range, as in `Bands::new`.
+        assert_eq!(
+            padded_bands(5000, &[f32::INFINITY]),
+            Err(WnStatus::WnErrWeight)
+        );
+        assert_eq!(padded_bands(1000, &[1.0]), Err(WnStatus::WnErrBandRange));
+        assert_eq!(padded_bands(-1002, &[1.0]), Err(WnStatus::WnErrBandRange));
+        assert_eq!(
+            padded_bands(i32::MAX, &[1.0]),
+            Err(WnStatus::WnErrBandRange)
+        );
+        assert_eq!(
+            padded_bands(i32::MIN, &[1.0]),
+            Err(WnStatus::WnErrBandRange)
+        );
+        assert_eq!(padded_bands(0, &[1.0; 17]), Err(WnStatus::WnErrSize));
+        // The edges the core accepts.
+        assert!(padded_bands(999, &[1.0]).is_ok());
+        assert!(padded_bands(-1001, &[1.0]).is_ok());
+        assert!(padded_bands(984, &[1.0; 16]).is_ok());
+        assert!(padded_bands(998, &[1.0, 2.0]).is_ok());
+        // No bands: any first band, like `Bands::<0>::new`.
+        assert!(padded_bands(i32::MIN, &[]).is_ok());
+    }
+
+    #[test]
+    fn padding_keeps_exponents_and_unit_weights() {
+        for (first, weights) in [
+            (-3, &[1.0f32, 0.5, 0.25][..]),
+            (995, &[2.0, -1.0][..]),
+            (-1001, &[1.0; 16][..]),
+            (984, &[0.5; 16][..]),
+        ] {
+            let padded = padded_bands(first, weights).unwrap();
+            let live: Vec<(i32, f32)> = (0..WN_MAX_BANDS)
+                .filter(|&b| padded.unit_weights()[b] != 0.0)
+                .map(|b| (padded.exponent(b), padded.unit_weights()[b]))
+                .collect();
+            let norm = weights.iter().map(|w| w * w).sum::<f32>().sqrt();
+            assert_eq!(live.len(), weights.len());
+            for (b, (exponent, unit)) in live.iter().enumerate() {
+                assert_eq!(*exponent, first + b as i32 + 1);
+                assert!((unit - weights[b] / norm).abs() < 1e-6);
+            }
+        }
+    }
+}

@@ -1,0 +1,284 @@
+//! The supported tile sizes and the run-time dispatch onto the core's const-generic tiles.
+//!
+//! `Tile<S, N, D>` fixes `N` and `D` at compile time; C chooses them at run time. Each
+//! supported `(N, D)` is one instantiation of the same kernel, reached through a `match`
+//! ([`with_tile_size!`]) and, for handles, through the object-safe [`Kernel`] trait.
+//!
+//! Supported: `N` a power of two from 4 up to `WN_MAX_N_1D` (4096), `WN_MAX_N_2D` (1024),
+//! `WN_MAX_N_3D` (128) or `WN_MAX_N_4D` (32) for `D` = 1, 2, 3, 4; the largest tiles are
+//! 16 KiB, 4 MiB, 8 MiB and 4 MiB of coefficients.
+
+use wavelet_noise::{Bands, Tile};
+
+use crate::eval::{Eval, WN_MAX_BANDS};
+use crate::status::WnStatus;
+
+/// The largest supported `n` of a 1D tile.
+pub const WN_MAX_N_1D: u32 = 4096;
+/// The largest supported `n` of a 2D tile.
+pub const WN_MAX_N_2D: u32 = 1024;
+/// The largest supported `n` of a 3D tile.
+pub const WN_MAX_N_3D: u32 = 128;
+/// The largest supported `n` of a 4D tile.
+pub const WN_MAX_N_4D: u32 = 32;
+/// The smallest supported `n` of every dimension.
+pub const WN_MIN_N: u32 = 4;
+
+/// Evaluate `$body` with consts `$N` and `$D` set to `(n, d)` when that pair is supported,
+/// `$otherwise` if not. The list of arms is the one place that names the supported sizes.
+macro_rules! with_tile_size {
+    ($n:expr, $d:expr, |$N:ident, $D:ident| $body:expr, $otherwise:expr) => {
+        with_tile_size!(@arms ($n, $d), $N, $D, $body, $otherwise;
+            (4, 1) (8, 1) (16, 1) (32, 1) (64, 1) (128, 1) (256, 1) (512, 1) (1024, 1)
+            (2048, 1) (4096, 1)
+            (4, 2) (8, 2) (16, 2) (32, 2) (64, 2) (128, 2) (256, 2) (512, 2) (1024, 2)
+            (4, 3) (8, 3) (16, 3) (32, 3) (64, 3) (128, 3)
+            (4, 4) (8, 4) (16, 4) (32, 4)
+        )
+    };
+    (@arms $nd:expr, $N:ident, $D:ident, $body:expr, $otherwise:expr;
+        $( ($nn:literal, $dd:literal) )*) => {
+        match $nd {
+            $( ($nn, $dd) => {
+                #[allow(dead_code)]
+                const $N: usize = $nn;
+                #[allow(dead_code)]
+                const $D: usize = $dd;
+                $body
+            } )*
+            _ => $otherwise,
+        }
+    };
+}
+
+/// `true` if `(n, d)` is a supported tile size.
+pub fn is_supported(n: u32, d: u32) -> bool {
+    with_tile_size!(n as usize, d as usize, |N, D| true, false)
+}
+
+/// `n^d` for a supported size.
+pub fn tile_len(n: u32, d: u32) -> Result<usize, WnStatus> {
+    with_tile_size!(
+        n as usize,
+        d as usize,
+        |N, D| Ok(Tile::<&[f32], N, D>::LEN),
+        Err(WnStatus::WnErrUnsupported)
+    )
+}
+
+/// Generate the tile `(n, d, seed)` into `buf` (exactly `n^d` values).
+pub fn generate_into(buf: &mut [f32], n: u32, d: u32, seed: u64) -> Result<(), WnStatus> {
+    with_tile_size!(
+        n as usize,
+        d as usize,
+        |N, D| Tile::<&mut [f32], N, D>::generate(buf, seed)
+            .map(drop)
+            .map_err(WnStatus::from),
+        Err(WnStatus::WnErrUnsupported)
+    )
+}
+
+/// The tile of size `(n, d)` over the coefficients in `storage`, either generated from `seed`
+/// (`Some`) or taken as they are (`None`, `Tile::from_coefficients`).
+pub fn new_kernel(
+    storage: Box<[f32]>,
+    n: u32,
+    d: u32,
+    seed: Option<u64>,
+) -> Result<Box<dyn Kernel>, WnStatus> {
+    with_tile_size!(
+        n as usize,
+        d as usize,
+        |N, D| {
+            let tile = match seed {
+                Some(seed) => Tile::<Box<[f32]>, N, D>::generate(storage, seed),
+                None => Tile::<Box<[f32]>, N, D>::from_coefficients(storage),
+            }?;
+            Ok(Box::new(tile) as Box<dyn Kernel>)
+        },
+        Err(WnStatus::WnErrUnsupported)
+    )
+}
+
+/// A tile of any supported size, behind a vtable.
+pub trait Kernel: Send + Sync {
+    /// The `N^D` coefficients, axis 0 fastest.
+    fn coefficients(&self) -> &[f32];
+    /// `Tile::variance` and `Tile::projected_variance`.
+    fn variances(&self) -> (f32, f32);
+    /// The value of `eval` at the point whose first `D` coordinates are `p`.
+    fn value(&self, eval: &Eval, p: &[f64; 4]) -> f32;
+    /// `Tile::sample_with_gradient` at `p`: the value, and the gradient in `grad[..D]`.
+    fn gradient(&self, p: &[f64; 4], grad: &mut [f32; 4]) -> f32;
+    /// `out[i]` = the value of `eval` at `origin + i * step` (per coordinate, in `f64`).
+    fn fill_row(&self, eval: &Eval, origin: &[f64; 4], step: &[f64; 4], out: &mut [f32]);
+}
+
+/// Projected evaluation, which the core offers for `D = 3` only: the other dimensions get an
+/// implementation that is never called ([`Eval::from_ffi`] and the `wn_*_projected` entry
+/// points reject projected requests for them) and answers the mean, 0.
+pub trait Projection<const D: usize> {
+    /// `Tile::sample_projected`.
+    fn projected(&self, p: [f64; D], normal: [f32; 3]) -> f32;
+    /// `Tile::multiband_projected`.
+    fn multiband_projected(
+        &self,
+        p: [f64; D],
+        normal: [f32; 3],
+        bands: &Bands<WN_MAX_BANDS>,
+        s: f32,
+    ) -> f32;
+}
+
+impl<const N: usize> Projection<3> for Tile<Box<[f32]>, N, 3> {
+    #[inline]
+    fn projected(&self, p: [f64; 3], normal: [f32; 3]) -> f32 {
+        self.sample_projected(p, normal)
+    }
+
+    #[inline]
+    fn multiband_projected(
+        &self,
+        p: [f64; 3],
+        normal: [f32; 3],
+        bands: &Bands<WN_MAX_BANDS>,
+        s: f32,
+    ) -> f32 {
+        Tile::multiband_projected(self, p, normal, bands, s)
+    }
+}
+
+macro_rules! no_projection {
+    ($($d:literal)*) => {$(
+        impl<const N: usize> Projection<$d> for Tile<Box<[f32]>, N, $d> {
+            fn projected(&self, _: [f64; $d], _: [f32; 3]) -> f32 {
+                0.0
+            }
+
+            fn multiband_projected(
+                &self,
+                _: [f64; $d],
+                _: [f32; 3],
+                _: &Bands<WN_MAX_BANDS>,
+                _: f32,
+            ) -> f32 {
+                0.0
+            }
+        }
+    )*};
+}
+no_projection!(1 2 4);
+
+impl<const N: usize, const D: usize> Kernel for Tile<Box<[f32]>, N, D>
+where
+    Tile<Box<[f32]>, N, D>: Projection<D>,
+{
+    fn coefficients(&self) -> &[f32] {
+        Tile::coefficients(self)
+    }
+
+    fn variances(&self) -> (f32, f32) {
+        (self.variance(), self.projected_variance())
+    }
+
+    fn value(&self, eval: &Eval, p: &[f64; 4]) -> f32 {
+        let p: [f64; D] = core::array::from_fn(|a| p[a]);
+        match eval {
+            Eval::Plain => self.sample(p),
+            Eval::Projected { normal } => self.projected(p, *normal),
+            Eval::Multiband { bands, s } => self.multiband(p, bands, *s),
+            Eval::MultibandProjected { normal, bands, s } => {
+                Projection::multiband_projected(self, p, *normal, bands, *s)
+            }
+        }
+    }
+
+    fn gradient(&self, p: &[f64; 4], grad: &mut [f32; 4]) -> f32 {
+        let p: [f64; D] = core::array::from_fn(|a| p[a]);
+        let (value, g) = self.sample_with_gradient(p);
+        grad[..D].copy_from_slice(&g);
+        value
+    }
+
+    fn fill_row(&self, eval: &Eval, origin: &[f64; 4], step: &[f64; 4], out: &mut [f32]) {
+        // One loop per mode, so that each is a straight loop over the inlined evaluation.
+        match eval {
+            Eval::Plain => row::<D>(origin, step, out, |p| self.sample(p)),
+            Eval::Projected { normal } => {
+                row::<D>(origin, step, out, |p| self.projected(p, *normal))
+            }
+            Eval::Multiband { bands, s } => {
+                row::<D>(origin, step, out, |p| self.multiband(p, bands, *s))
+            }
+            Eval::MultibandProjected { normal, bands, s } => row::<D>(origin, step, out, |p| {
+                Projection::multiband_projected(self, p, *normal, bands, *s)
+            }),
+        }
+    }
+}
+
+/// `out[i] = f(origin + i * step)`, each coordinate `origin[a] + (i as f64) * step[a]` (one
+/// product and one sum, no accumulated error along the row).
+#[inline]
+fn row<const D: usize>(
+    origin: &[f64; 4],
+    step: &[f64; 4],
+    out: &mut [f32],
+    f: impl Fn([f64; D]) -> f32,
+) {
+    for (i, o) in out.iter_mut().enumerate() {
+        let t = i as f64;
+        *o = f(core::array::from_fn(|a| origin[a] + t * step[a]));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn max_n(d: u32) -> u32 {
+        match d {
+            1 => WN_MAX_N_1D,
+            2 => WN_MAX_N_2D,
+            3 => WN_MAX_N_3D,
+            4 => WN_MAX_N_4D,
+            _ => 0,
+        }
+    }
+
+    #[test]
+    fn supported_sizes_follow_the_documented_rule() {
+        let mut count = 0;
+        for d in 0..=6u32 {
+            for n in 0..=9000u32 {
+                let rule = n.is_power_of_two() && n >= WN_MIN_N && n <= max_n(d);
+                assert_eq!(is_supported(n, d), rule, "n = {n}, d = {d}");
+                assert_eq!(tile_len(n, d).is_ok(), rule);
+                if rule {
+                    assert_eq!(tile_len(n, d), Ok((n as usize).pow(d)));
+                    count += 1;
+                }
+            }
+        }
+        assert_eq!(count, 30);
+        for (n, d) in [(u32::MAX, 1), (1 << 31, 2), (8, u32::MAX)] {
+            assert!(!is_supported(n, d));
+        }
+    }
+
+    #[test]
+    fn generate_into_checks_size_and_length() {
+        let mut buf = vec![0.0f32; 64];
+        assert_eq!(
+            generate_into(&mut buf, 6, 2, 0),
+            Err(WnStatus::WnErrUnsupported)
+        );
+        assert_eq!(
+            generate_into(&mut buf[..63], 8, 2, 0),
+            Err(WnStatus::WnErrSize)
+        );
+        assert_eq!(generate_into(&mut buf, 8, 2, 0), Ok(()));
+        let direct = Tile::<_, 8, 2>::generate(vec![0.0f32; 64], 0).unwrap();
+        assert_eq!(buf.as_slice(), direct.coefficients());
+    }
+}

@@ -1,0 +1,209 @@
+//! Status codes, and the guard that keeps panics on the Rust side of the boundary.
+
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+use wavelet_noise::Error;
+
+/// The result of every fallible call. `WN_OK` is zero; every error is positive. On an error the
+/// call's outputs are left unwritten (except `wn_tile_new*`, which set `*out` to NULL), and
+/// after `WN_ERR_PANIC` they are unspecified.
+// The variant names carry the `Wn` prefix so that cbindgen's ScreamingSnakeCase rename gives the
+// C names `WN_OK`, `WN_ERR_NULL`, … (a per-variant rename does not exist in cbindgen).
+#[allow(clippy::enum_variant_names)]
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum WnStatus {
+    /// Success.
+    WnOk = 0,
+    /// A required pointer argument is NULL.
+    WnErrNull = 1,
+    /// A length does not match: a buffer is not `n^d` long, a band count exceeds
+    /// `WN_MAX_BANDS`, a plane's row stride is smaller than its width, or a size overflows.
+    WnErrSize = 2,
+    /// The `(n, d)` pair is not one of the supported tile sizes (see `wn_tile_len`), or an
+    /// evaluation mode is unknown.
+    WnErrUnsupported = 3,
+    /// A band weight is NaN or infinite.
+    WnErrWeight = 4,
+    /// A band's frequency exponent `first_band + b + 1` leaves `-1000..=1000`.
+    WnErrBandRange = 5,
+    /// A panic inside the library was caught before it reached the caller (a bug: please
+    /// report it). The call's outputs are unspecified.
+    WnErrPanic = 6,
+    /// A coefficient passed to `wn_tile_new` is NaN, infinite or larger in magnitude than
+    /// `1e30`.
+    WnErrCoefficient = 7,
+    /// The point's dimension differs from the tile's, or a projected evaluation was asked of a
+    /// tile that is not 3D.
+    WnErrDimension = 8,
+    /// A pointer is not aligned for its type.
+    WnErrAlign = 9,
+    /// The coefficient copy of a new tile could not be allocated.
+    WnErrAlloc = 10,
+    /// The core reported an error this version of the C API does not know.
+    WnErrInternal = 11,
+}
+
+/// Every status, in code order (for tests and `wn_status_message`).
+pub const ALL_STATUSES: [WnStatus; 12] = [
+    WnStatus::WnOk,
+    WnStatus::WnErrNull,
+    WnStatus::WnErrSize,
+    WnStatus::WnErrUnsupported,
+    WnStatus::WnErrWeight,
+    WnStatus::WnErrBandRange,
+    WnStatus::WnErrPanic,
+    WnStatus::WnErrCoefficient,
+    WnStatus::WnErrDimension,
+    WnStatus::WnErrAlign,
+    WnStatus::WnErrAlloc,
+    WnStatus::WnErrInternal,
+];
+
+impl WnStatus {
+    /// A NUL-terminated, static description of the status.
+    pub const fn message(self) -> &'static core::ffi::CStr {
+        match self {
+            WnStatus::WnOk => c"ok",
+            WnStatus::WnErrNull => c"a required pointer argument is NULL",
+            WnStatus::WnErrSize => c"a length or count does not match what the call needs",
+            WnStatus::WnErrUnsupported => c"unsupported tile size (n, d) or evaluation mode",
+            WnStatus::WnErrWeight => c"a band weight is NaN or infinite",
+            WnStatus::WnErrBandRange => c"a band exponent leaves the supported range -1000..=1000",
+            WnStatus::WnErrPanic => c"internal panic caught at the C boundary (a bug)",
+            WnStatus::WnErrCoefficient => {
+                c"a coefficient is NaN, infinite or larger in magnitude than 1e30"
+            }
+            WnStatus::WnErrDimension => {
+                c"the point's dimension does not match the tile, or projection needs a 3D tile"
+            }
+            WnStatus::WnErrAlign => c"a pointer is not aligned for its type",
+            WnStatus::WnErrAlloc => c"the tile's coefficients could not be allocated",
+            WnStatus::WnErrInternal => c"the core reported an error unknown to the C API",
+        }
+    }
+
+    /// The status with code `code`, if there is one.
+    pub fn from_code(code: i32) -> Option<WnStatus> {
+        ALL_STATUSES.iter().copied().find(|s| *s as i32 == code)
+    }
+}
+
+impl From<Error> for WnStatus {
+    fn from(e: Error) -> Self {
+        match e {
+            Error::BufferLength { .. } => WnStatus::WnErrSize,
+            Error::InvalidCoefficient { .. } => WnStatus::WnErrCoefficient,
+            Error::NonFiniteWeight { .. } => WnStatus::WnErrWeight,
+            Error::BandOutOfRange { .. } => WnStatus::WnErrBandRange,
+            _ => WnStatus::WnErrInternal,
+        }
+    }
+}
+
+/// Run `body`, turning its `Err` into the status and a panic into [`WnStatus::WnErrPanic`].
+///
+/// Every `extern "C"` function runs its body through this, so no panic unwinds into C (since
+/// Rust 1.81 an unwind escaping an `extern "C"` function would abort the process instead, but a
+/// status is the better answer for a plugin host). The payload is dropped inside a second
+/// guard: a payload whose destructor panics must not escape either.
+pub fn guard(body: impl FnOnce() -> Result<(), WnStatus>) -> WnStatus {
+    match catch_unwind(AssertUnwindSafe(body)) {
+        Ok(Ok(())) => WnStatus::WnOk,
+        Ok(Err(status)) => status,
+        Err(payload) => {
+            let _ = catch_unwind(AssertUnwindSafe(move || drop(payload)));
+            WnStatus::WnErrPanic
+        }
+    }
+}
+
+/// [`guard`] for the calls that return nothing (`wn_tile_free`): a panic is swallowed.
+pub fn guard_void(body: impl FnOnce()) {
+    let _ = guard(|| {
+        body();
+        Ok(())
+    });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn codes_are_dense_and_ordered() {
+        for (i, s) in ALL_STATUSES.iter().enumerate() {
+            assert_eq!(*s as i32, i as i32);
+            assert_eq!(WnStatus::from_code(i as i32), Some(*s));
+        }
+        assert_eq!(WnStatus::from_code(-1), None);
+        assert_eq!(WnStatus::from_code(ALL_STATUSES.len() as i32), None);
+    }
+
+    #[test]
+    fn messages_are_distinct_and_non_empty() {
+        for (i, a) in ALL_STATUSES.iter().enumerate() {
+            assert!(!a.message().is_empty());
+            for b in &ALL_STATUSES[i + 1..] {
+                assert_ne!(a.message(), b.message(), "{a:?} and {b:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn guard_turns_a_panic_into_a_status() {
+        assert_eq!(guard(|| Ok(())), WnStatus::WnOk);
+        assert_eq!(guard(|| Err(WnStatus::WnErrSize)), WnStatus::WnErrSize);
+        let index = std::hint::black_box(7usize);
+        let status = guard(|| {
+            let v = [1.0f32; 3];
+            // An out-of-bounds index: the panic a bug in the library would raise.
+            if v[index] > 0.0 {
+                return Ok(());
+            }
+            Ok(())
+        });
+        assert_eq!(status, WnStatus::WnErrPanic);
+    }
+
+    #[test]
+    fn guard_survives_a_payload_whose_drop_panics() {
+        struct Bomb;
+        impl Drop for Bomb {
+            fn drop(&mut self) {
+                panic!("payload destructor");
+            }
+        }
+        let status = guard(|| std::panic::panic_any(Bomb));
+        assert_eq!(status, WnStatus::WnErrPanic);
+    }
+
+    #[test]
+    fn core_errors_map_to_their_codes() {
+        let cases = [
+            (
+                Error::BufferLength {
+                    expected: 4,
+                    actual: 3,
+                },
+                WnStatus::WnErrSize,
+            ),
+            (
+                Error::InvalidCoefficient { index: 0 },
+                WnStatus::WnErrCoefficient,
+            ),
+            (Error::NonFiniteWeight { index: 0 }, WnStatus::WnErrWeight),
+            (
+                Error::BandOutOfRange {
+                    first_band: 0,
+                    count: 1,
+                },
+                WnStatus::WnErrBandRange,
+            ),
+            (Error::ZeroStride, WnStatus::WnErrInternal),
+        ];
+        for (e, s) in cases {
+            assert_eq!(WnStatus::from(e), s);
+        }
+    }
+}

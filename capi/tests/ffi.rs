@@ -1,0 +1,726 @@
+//! The C entry points called from Rust: every error code, outputs untouched on errors, and the
+//! values equal to the core's own (bit for bit) for every band count and evaluation mode.
+#![allow(clippy::undocumented_unsafe_blocks)] // every call below passes valid, live pointers
+
+use std::ptr::{null, null_mut};
+
+use wavelet_noise::{Bands, Tile};
+use wavelet_noise_capi::*;
+
+const OK: WnStatus = WnStatus::WnOk;
+const SENTINEL: f32 = -12345.0;
+
+struct Handle(*mut WnTile);
+
+impl Handle {
+    fn generated(n: u32, d: u32, seed: u64) -> Handle {
+        let mut t = null_mut();
+        assert_eq!(unsafe { wn_tile_new_generated(n, d, seed, &mut t) }, OK);
+        assert!(!t.is_null());
+        Handle(t)
+    }
+}
+
+impl Drop for Handle {
+    fn drop(&mut self) {
+        unsafe { wn_tile_free(self.0) };
+    }
+}
+
+fn sample(t: &Handle, p: &[f64]) -> f32 {
+    let mut v = SENTINEL;
+    assert_eq!(unsafe { wn_sample(t.0, p.as_ptr(), p.len(), &mut v) }, OK);
+    v
+}
+
+fn multiband(t: &Handle, p: &[f64], first: i32, w: &[f32], footprint: f64) -> (WnStatus, f32) {
+    let mut v = SENTINEL;
+    let s = unsafe {
+        wn_multiband(
+            t.0,
+            p.as_ptr(),
+            p.len(),
+            first,
+            w.as_ptr(),
+            w.len(),
+            footprint,
+            &mut v,
+        )
+    };
+    (s, v)
+}
+
+fn fnv1a(values: &[f32]) -> u64 {
+    let mut h = 0xcbf2_9ce4_8422_2325u64;
+    for v in values {
+        for b in v.to_bits().to_le_bytes() {
+            h ^= u64::from(b);
+            h = h.wrapping_mul(0x0100_0000_01b3);
+        }
+    }
+    h
+}
+
+/// A pointer one byte past an aligned one: misaligned for every type wider than a byte.
+fn misaligned<T>(p: *const T) -> *const T {
+    p.cast::<u8>().wrapping_add(1).cast()
+}
+
+fn misaligned_mut<T>(p: *mut T) -> *mut T {
+    p.cast::<u8>().wrapping_add(1).cast()
+}
+
+#[test]
+fn status_messages() {
+    for code in 0..12 {
+        let m = unsafe { std::ffi::CStr::from_ptr(wn_status_message(code)) };
+        assert!(!m.is_empty());
+        assert_eq!(m, WnStatus::from_code(code).unwrap().message());
+    }
+    for code in [-1, 12, i32::MAX, i32::MIN] {
+        let m = unsafe { std::ffi::CStr::from_ptr(wn_status_message(code)) };
+        assert_eq!(m.to_str().unwrap(), "unknown status");
+    }
+}
+
+#[test]
+fn tile_len_and_generate_errors() {
+    let mut len = 0usize;
+    assert_eq!(unsafe { wn_tile_len(16, 3, &mut len) }, OK);
+    assert_eq!(len, 4096);
+    assert_eq!(
+        unsafe { wn_tile_len(16, 3, null_mut()) },
+        WnStatus::WnErrNull
+    );
+    assert_eq!(
+        unsafe { wn_tile_len(16, 3, misaligned_mut(&mut len)) },
+        WnStatus::WnErrAlign
+    );
+    for (n, d) in [(6, 2), (2, 1), (256, 3), (64, 4), (8, 0), (8, 5), (8192, 1)] {
+        assert_eq!(
+            unsafe { wn_tile_len(n, d, &mut len) },
+            WnStatus::WnErrUnsupported,
+            "({n}, {d})"
+        );
+    }
+
+    let mut buf = vec![SENTINEL; 65];
+    let g = |buf: *mut f32, len, n, d| unsafe { wn_tile_generate(buf, len, n, d, 1) };
+    assert_eq!(g(null_mut(), 64, 8, 2), WnStatus::WnErrNull);
+    assert_eq!(
+        g(misaligned_mut(buf.as_mut_ptr()), 64, 8, 2),
+        WnStatus::WnErrAlign
+    );
+    assert_eq!(g(buf.as_mut_ptr(), 64, 6, 2), WnStatus::WnErrUnsupported);
+    assert_eq!(g(buf.as_mut_ptr(), 63, 8, 2), WnStatus::WnErrSize);
+    assert_eq!(g(buf.as_mut_ptr(), 65, 8, 2), WnStatus::WnErrSize);
+    assert!(buf.iter().all(|&v| v == SENTINEL), "written on an error");
+    assert_eq!(g(buf.as_mut_ptr(), 64, 8, 2), OK);
+    assert_eq!(buf[64], SENTINEL, "written past len");
+    let direct = Tile::<_, 8, 2>::generate(vec![0.0f32; 64], 1).unwrap();
+    assert_eq!(&buf[..64], direct.coefficients());
+}
+
+/// The FNV-1a hashes pinned in tests/core.rs (`golden_tile_hashes`), through the C entry point.
+#[test]
+fn golden_hashes_through_the_c_entry_point() {
+    for (n, d, seed, want) in [
+        (16u32, 3u32, 0u64, 0x6760_337c_c2a2_e6d5u64),
+        (8, 2, 42, 0xcdbd_9292_3a63_2c27),
+        (32, 1, 7, 0xabfd_214b_4fb5_7065),
+        (4, 4, 1, 0xc68a_8ce2_20ef_c338),
+    ] {
+        let len = (n as usize).pow(d);
+        let mut buf = vec![f32::NAN; len];
+        assert_eq!(
+            unsafe { wn_tile_generate(buf.as_mut_ptr(), len, n, d, seed) },
+            OK
+        );
+        assert_eq!(fnv1a(&buf), want, "({n}, {d}, {seed})");
+        let t = Handle::generated(n, d, seed);
+        let (mut data, mut l) = (null(), 0usize);
+        assert_eq!(unsafe { wn_tile_coefficients(t.0, &mut data, &mut l) }, OK);
+        let coeffs = unsafe { std::slice::from_raw_parts(data, l) };
+        assert_eq!(fnv1a(coeffs), want);
+    }
+}
+
+#[test]
+fn tile_new_errors_and_copy_semantics() {
+    let mut buf = vec![0.0f32; 512];
+    assert_eq!(
+        unsafe { wn_tile_generate(buf.as_mut_ptr(), 512, 8, 3, 9) },
+        OK
+    );
+    let mut t: *mut WnTile = std::ptr::dangling_mut::<WnTile>(); // garbage the call must overwrite
+    let new = |c: *const f32, len, n, d, out| unsafe { wn_tile_new(c, len, n, d, out) };
+    assert_eq!(
+        new(buf.as_ptr(), 512, 8, 3, null_mut()),
+        WnStatus::WnErrNull
+    );
+    assert_eq!(new(null(), 512, 8, 3, &mut t), WnStatus::WnErrNull);
+    assert!(t.is_null(), "*out must be NULL after an error");
+    t = std::ptr::dangling_mut::<WnTile>();
+    assert_eq!(
+        new(misaligned(buf.as_ptr()), 512, 8, 3, &mut t),
+        WnStatus::WnErrAlign
+    );
+    assert!(t.is_null());
+    assert_eq!(
+        new(buf.as_ptr(), 512, 6, 3, &mut t),
+        WnStatus::WnErrUnsupported
+    );
+    assert_eq!(new(buf.as_ptr(), 511, 8, 3, &mut t), WnStatus::WnErrSize);
+    for bad in [f32::NAN, f32::INFINITY, -f32::INFINITY, 1.0e31] {
+        let mut copy = buf.clone();
+        copy[100] = bad;
+        t = std::ptr::dangling_mut::<WnTile>();
+        assert_eq!(
+            new(copy.as_ptr(), 512, 8, 3, &mut t),
+            WnStatus::WnErrCoefficient
+        );
+        assert!(t.is_null());
+    }
+    assert_eq!(new(buf.as_ptr(), 512, 8, 3, &mut t), OK);
+    let t = Handle(t);
+    let p = [1.3, 2.7, -4.1];
+    let before = sample(&t, &p);
+    // The tile holds a copy: changing the caller's buffer changes nothing.
+    buf.iter_mut().for_each(|c| *c = 7.0);
+    assert_eq!(sample(&t, &p), before);
+    let direct = Tile::<_, 8, 3>::generate(vec![0.0f32; 512], 9).unwrap();
+    assert_eq!(before, direct.sample(p));
+
+    let (mut n, mut d) = (0u32, 0u32);
+    assert_eq!(unsafe { wn_tile_info(t.0, &mut n, &mut d) }, OK);
+    assert_eq!((n, d), (8, 3));
+    assert_eq!(
+        unsafe { wn_tile_info(null(), &mut n, &mut d) },
+        WnStatus::WnErrNull
+    );
+    assert_eq!(
+        unsafe { wn_tile_info(t.0, null_mut(), &mut d) },
+        WnStatus::WnErrNull
+    );
+    let (mut v, mut pv) = (SENTINEL, SENTINEL);
+    assert_eq!(unsafe { wn_tile_variance(t.0, &mut v, &mut pv) }, OK);
+    assert_eq!((v, pv), (direct.variance(), direct.projected_variance()));
+    assert_eq!(
+        unsafe { wn_tile_variance(t.0, &mut v, null_mut()) },
+        WnStatus::WnErrNull
+    );
+    let mut data = null();
+    assert_eq!(
+        unsafe { wn_tile_coefficients(t.0, &mut data, null_mut()) },
+        WnStatus::WnErrNull
+    );
+
+    let mut g = null_mut();
+    assert_eq!(
+        unsafe { wn_tile_new_generated(7, 2, 0, &mut g) },
+        WnStatus::WnErrUnsupported
+    );
+    assert!(g.is_null());
+    assert_eq!(
+        unsafe { wn_tile_new_generated(8, 2, 0, null_mut()) },
+        WnStatus::WnErrNull
+    );
+    unsafe { wn_tile_free(null_mut()) };
+}
+
+#[test]
+fn single_point_errors_leave_outputs_alone() {
+    let t2 = Handle::generated(16, 2, 3);
+    let t3 = Handle::generated(8, 3, 3);
+    let p = [0.5f64, 1.5, 2.5, 3.5];
+    let normal = [0.0f32, 0.0, 1.0];
+    let w = [1.0f32, 0.5];
+    let mut out = SENTINEL;
+    let mut grad = [SENTINEL; 4];
+
+    let s = |t: *const WnTile, p: *const f64, dims, out: *mut f32| unsafe {
+        wn_sample(t, p, dims, out)
+    };
+    assert_eq!(s(null(), p.as_ptr(), 2, &mut out), WnStatus::WnErrNull);
+    assert_eq!(s(t2.0, null(), 2, &mut out), WnStatus::WnErrNull);
+    assert_eq!(s(t2.0, p.as_ptr(), 2, null_mut()), WnStatus::WnErrNull);
+    assert_eq!(
+        s(t2.0, misaligned(p.as_ptr()), 2, &mut out),
+        WnStatus::WnErrAlign
+    );
+    assert_eq!(
+        s(t2.0, p.as_ptr(), 2, misaligned_mut(&mut out)),
+        WnStatus::WnErrAlign
+    );
+    for dims in [0, 1, 3, 4, 5, usize::MAX] {
+        assert_eq!(
+            s(t2.0, p.as_ptr(), dims, &mut out),
+            WnStatus::WnErrDimension
+        );
+    }
+    // NULL is reported before the dimension.
+    assert_eq!(s(t2.0, null(), 7, &mut out), WnStatus::WnErrNull);
+    assert_eq!(out, SENTINEL);
+
+    let gr = |dims, value: *mut f32, g: *mut f32| unsafe {
+        wn_sample_gradient(t2.0, p.as_ptr(), dims, value, g)
+    };
+    assert_eq!(gr(2, null_mut(), grad.as_mut_ptr()), WnStatus::WnErrNull);
+    assert_eq!(gr(2, &mut out, null_mut()), WnStatus::WnErrNull);
+    assert_eq!(gr(3, &mut out, grad.as_mut_ptr()), WnStatus::WnErrDimension);
+    assert_eq!((out, grad), (SENTINEL, [SENTINEL; 4]));
+    assert_eq!(gr(2, &mut out, grad.as_mut_ptr()), OK);
+    assert_eq!(grad[2..], [SENTINEL; 2], "gradient written past dims");
+    out = SENTINEL;
+
+    let pr = |t: *const WnTile, n: *const f32, out: *mut f32| unsafe {
+        wn_sample_projected(t, p.as_ptr(), n, out)
+    };
+    assert_eq!(
+        pr(t2.0, normal.as_ptr(), &mut out),
+        WnStatus::WnErrDimension
+    );
+    assert_eq!(pr(t3.0, null(), &mut out), WnStatus::WnErrNull);
+    assert_eq!(pr(t3.0, normal.as_ptr(), null_mut()), WnStatus::WnErrNull);
+    assert_eq!(
+        pr(t3.0, misaligned(normal.as_ptr()), &mut out),
+        WnStatus::WnErrAlign
+    );
+    assert_eq!(out, SENTINEL);
+
+    let p2 = &p[..2];
+    assert_eq!(
+        multiband(&t2, p2, 0, &[1.0, f32::NAN], -1.0),
+        (WnStatus::WnErrWeight, SENTINEL)
+    );
+    assert_eq!(
+        multiband(&t2, p2, 0, &[f32::INFINITY], -1.0).0,
+        WnStatus::WnErrWeight
+    );
+    assert_eq!(
+        multiband(&t2, p2, 1000, &w, 1.0),
+        (WnStatus::WnErrBandRange, SENTINEL)
+    );
+    assert_eq!(
+        multiband(&t2, p2, -1002, &w, 1.0).0,
+        WnStatus::WnErrBandRange
+    );
+    assert_eq!(multiband(&t2, p2, 999, &w, 1.0).0, WnStatus::WnErrBandRange);
+    assert_eq!(multiband(&t2, p2, 998, &w, 1.0).0, OK);
+    assert_eq!(
+        multiband(&t2, p2, 0, &[1.0; 17], 1.0),
+        (WnStatus::WnErrSize, SENTINEL)
+    );
+    assert_eq!(
+        multiband(&t2, &p[..3], 0, &w, 1.0).0,
+        WnStatus::WnErrDimension
+    );
+    let mb = |weights: *const f32, count| unsafe {
+        let mut v = SENTINEL;
+        let s = wn_multiband(t2.0, p.as_ptr(), 2, 0, weights, count, 1.0, &mut v);
+        (s, v)
+    };
+    assert_eq!(mb(null(), 2), (WnStatus::WnErrNull, SENTINEL));
+    // No bands: NULL weights are fine, and the noise is 0.
+    assert_eq!(mb(null(), 0), (OK, 0.0));
+
+    let mbp = |t: *const WnTile, n: *const f32, count| unsafe {
+        let mut v = SENTINEL;
+        let s = wn_multiband_projected(t, p.as_ptr(), n, -2, w.as_ptr(), count, 0.0, &mut v);
+        (s, v)
+    };
+    assert_eq!(
+        mbp(t2.0, normal.as_ptr(), 2),
+        (WnStatus::WnErrDimension, SENTINEL)
+    );
+    assert_eq!(mbp(t3.0, null(), 2), (WnStatus::WnErrNull, SENTINEL));
+    assert_eq!(
+        mbp(t3.0, normal.as_ptr(), 17),
+        (WnStatus::WnErrSize, SENTINEL)
+    );
+    assert_eq!(mbp(t3.0, normal.as_ptr(), 2).0, OK);
+}
+
+/// The C multiband equals the core's `Bands<K>` of exactly the given count, bit for bit, for
+/// every K (including the zero padding near the top of the band range).
+#[test]
+fn multiband_equals_bands_of_every_count() {
+    let tile = Tile::<_, 16, 2>::generate(vec![0.0f32; 256], 5).unwrap();
+    let t = Handle::generated(16, 2, 5);
+    let tile3 = Tile::<_, 8, 3>::generate(vec![0.0f32; 512], 6).unwrap();
+    let t3 = Handle::generated(8, 3, 6);
+    let weights: [f32; 16] =
+        core::array::from_fn(|i| (0.8f32).powi(i as i32) * if i % 3 == 2 { -1.0 } else { 1.0 });
+    let points = [[0.3f64, 7.9], [-1234.5625, 0.001], [1.0e9 + 0.25, -3.75]];
+    // Footprints given as widths; `s` is their log2, the documented conversion.
+    let widths = [
+        0.0,
+        f64::NAN,
+        0.03,
+        0.125,
+        libm::exp2(-2.5),
+        1.0,
+        3.0e3,
+        f64::INFINITY,
+    ];
+    let normal = [0.3f32, -0.4, 0.5];
+    macro_rules! check_k {
+        ($($k:literal)*) => {$(
+            for first in [-8i32, -3, 0, 2, 980, 990, 1000 - $k, -1001] {
+                let w: [f32; $k] = core::array::from_fn(|i| weights[i]);
+                let Ok(bands) = Bands::<$k>::new(first, w) else {
+                    assert_eq!(multiband(&t, &points[0], first, &w, 1.0).0, WnStatus::WnErrBandRange);
+                    continue;
+                };
+                for p in points {
+                    for width in widths {
+                        let s = if width > 0.0 { libm::log2(width) as f32 } else { f32::NEG_INFINITY };
+                        // Footprints that put the fade inside the top bands' range, too.
+                        for s in [s, -(first as f32) - 0.25, -(first as f32) - $k as f32 + 0.5] {
+                            let width = libm::exp2(f64::from(s));
+                            let s = if width > 0.0 { libm::log2(width) as f32 } else { f32::NEG_INFINITY };
+                            let want = tile.multiband(p, &bands, s);
+                            let (status, got) = multiband(&t, &p, first, &w, width);
+                            assert_eq!(status, OK);
+                            assert_eq!(got.to_bits(), want.to_bits(), "K = {}, first {first}, p {p:?}, s {s}", $k);
+                            let p3 = [p[0], p[1], 0.5 * p[0]];
+                            let want = tile3.multiband_projected(p3, normal, &bands, s);
+                            let mut got = SENTINEL;
+                            assert_eq!(unsafe { wn_multiband_projected(t3.0, p3.as_ptr(), normal.as_ptr(), first, w.as_ptr(), $k, width, &mut got) }, OK);
+                            assert_eq!(got.to_bits(), want.to_bits(), "projected K = {}, first {first}", $k);
+                        }
+                    }
+                }
+            }
+        )*};
+    }
+    check_k!(1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16);
+}
+
+#[test]
+fn every_mode_equals_the_core() {
+    let tile = Tile::<_, 16, 3>::generate(vec![0.0f32; 4096], 0).unwrap();
+    let t = Handle::generated(16, 3, 0);
+    let p = [1.25f64, -7.5, 1000.0625];
+    let normal = [0.3f32, -0.4, 0.5];
+    assert_eq!(sample(&t, &p).to_bits(), tile.sample(p).to_bits());
+    let (mut v, mut g) = (SENTINEL, [SENTINEL; 3]);
+    assert_eq!(
+        unsafe { wn_sample_gradient(t.0, p.as_ptr(), 3, &mut v, g.as_mut_ptr()) },
+        OK
+    );
+    assert_eq!((v, g), tile.sample_with_gradient(p));
+    let mut pr = SENTINEL;
+    assert_eq!(
+        unsafe { wn_sample_projected(t.0, p.as_ptr(), normal.as_ptr(), &mut pr) },
+        OK
+    );
+    assert_eq!(pr.to_bits(), tile.sample_projected(p, normal).to_bits());
+    // The golden values of tests/core.rs (`golden_sampled_values`), through the C entry points.
+    let bands = [1.0f32, 0.5, 0.25, 0.125];
+    let width = libm::exp2(-1.5);
+    let (status, mb) = multiband(&t, &p, -3, &bands, width);
+    assert_eq!(status, OK);
+    let mut mbp = SENTINEL;
+    assert_eq!(
+        unsafe {
+            wn_multiband_projected(
+                t.0,
+                p.as_ptr(),
+                normal.as_ptr(),
+                -3,
+                bands.as_ptr(),
+                4,
+                width,
+                &mut mbp,
+            )
+        },
+        OK
+    );
+    let (mut var, mut pvar) = (0.0f32, 0.0f32);
+    assert_eq!(unsafe { wn_tile_variance(t.0, &mut var, &mut pvar) }, OK);
+    let got = [sample(&t, &p), g[2], pr, mb, mbp, var, pvar].map(f32::to_bits);
+    assert_eq!(
+        got,
+        [
+            0x3e46_e4b8,
+            0x3e8e_4168,
+            0xbeb2_6b93,
+            0x3f53_da99,
+            0xbe47_084d,
+            0x3e46_8e59,
+            0x3e98_75d1
+        ]
+    );
+}
+
+#[test]
+fn footprint_edges() {
+    let t = Handle::generated(16, 2, 1);
+    let p = [3.3f64, 4.4];
+    let w = [1.0f32, 0.5, 0.25];
+    let none = multiband(&t, &p, -2, &w, 0.0).1;
+    assert_ne!(none, 0.0);
+    for width in [-1.0, -0.0, f64::NAN, f64::NEG_INFINITY, 1.0e-300] {
+        assert_eq!(
+            multiband(&t, &p, -2, &w, width).1.to_bits(),
+            none.to_bits(),
+            "{width}"
+        );
+    }
+    assert_eq!(multiband(&t, &p, -2, &w, f64::INFINITY).1, 0.0);
+    // Band b is culled completely once s + first_band + b >= 0: here every band at s >= 2.
+    assert_eq!(multiband(&t, &p, -2, &w, 4.0).1, 0.0);
+    assert_ne!(multiband(&t, &p, -2, &w, 3.9).1, 0.0);
+}
+
+fn eval(mode: u32, normal: [f32; 3], first: i32, w: &[f32], footprint: f64) -> WnEval {
+    WnEval {
+        mode,
+        first_band: first,
+        normal,
+        weights: w.as_ptr(),
+        band_count: w.len(),
+        footprint,
+    }
+}
+
+#[test]
+fn fills_equal_single_point_calls() {
+    let t = Handle::generated(16, 3, 4);
+    let w = [1.0f32, 0.6, 0.3];
+    let normal = [0.2f32, 0.9, -0.1];
+    let origin = [0.1f64, -3.7, 1.0e6 + 0.5];
+    let step = [0.37f64, 0.011, -0.25];
+    let step_v = [-0.05f64, 0.43, 0.125];
+    let single = |mode: u32, p: [f64; 3]| -> f32 {
+        let mut v = SENTINEL;
+        let s = unsafe {
+            match mode {
+                WN_EVAL_PLAIN => wn_sample(t.0, p.as_ptr(), 3, &mut v),
+                WN_EVAL_PROJECTED => wn_sample_projected(t.0, p.as_ptr(), normal.as_ptr(), &mut v),
+                WN_EVAL_MULTIBAND => {
+                    wn_multiband(t.0, p.as_ptr(), 3, -4, w.as_ptr(), 3, 0.01, &mut v)
+                }
+                _ => wn_multiband_projected(
+                    t.0,
+                    p.as_ptr(),
+                    normal.as_ptr(),
+                    -4,
+                    w.as_ptr(),
+                    3,
+                    0.01,
+                    &mut v,
+                ),
+            }
+        };
+        assert_eq!(s, OK);
+        v
+    };
+    for mode in [
+        WN_EVAL_PLAIN,
+        WN_EVAL_PROJECTED,
+        WN_EVAL_MULTIBAND,
+        WN_EVAL_MULTIBAND_PROJECTED,
+    ] {
+        let e = eval(mode, normal, -4, &w, 0.01);
+        let mut row = [SENTINEL; 37];
+        assert_eq!(
+            unsafe {
+                wn_fill_row(
+                    t.0,
+                    &e,
+                    origin.as_ptr(),
+                    step.as_ptr(),
+                    3,
+                    37,
+                    row.as_mut_ptr(),
+                )
+            },
+            OK
+        );
+        for (i, &v) in row.iter().enumerate() {
+            let p = core::array::from_fn(|a| origin[a] + i as f64 * step[a]);
+            assert_eq!(v.to_bits(), single(mode, p).to_bits(), "mode {mode}, i {i}");
+        }
+        let (width, height, stride) = (9usize, 5usize, 12usize);
+        let mut plane = vec![SENTINEL; (height - 1) * stride + width + 3];
+        assert_eq!(
+            unsafe {
+                wn_fill_plane(
+                    t.0,
+                    &e,
+                    origin.as_ptr(),
+                    step.as_ptr(),
+                    step_v.as_ptr(),
+                    3,
+                    width,
+                    height,
+                    plane.as_mut_ptr(),
+                    stride,
+                )
+            },
+            OK
+        );
+        for j in 0..height {
+            for i in 0..stride {
+                let v = plane[j * stride + i];
+                if i >= width {
+                    if j * stride + i < plane.len() {
+                        assert_eq!(v, SENTINEL, "gap ({i}, {j}) written");
+                    }
+                    continue;
+                }
+                let o: [f64; 3] = core::array::from_fn(|a| origin[a] + j as f64 * step_v[a]);
+                let p = core::array::from_fn(|a| o[a] + i as f64 * step[a]);
+                assert_eq!(
+                    v.to_bits(),
+                    single(mode, p).to_bits(),
+                    "mode {mode}, ({i}, {j})"
+                );
+            }
+        }
+        assert_eq!(
+            plane[plane.len() - 3..],
+            [SENTINEL; 3],
+            "written past the plane"
+        );
+    }
+    // NULL eval: plain.
+    let mut a = [SENTINEL; 5];
+    let mut b = [SENTINEL; 5];
+    let plain = eval(WN_EVAL_PLAIN, normal, 0, &[], 0.0);
+    unsafe {
+        assert_eq!(
+            wn_fill_row(
+                t.0,
+                null(),
+                origin.as_ptr(),
+                step.as_ptr(),
+                3,
+                5,
+                a.as_mut_ptr()
+            ),
+            OK
+        );
+        assert_eq!(
+            wn_fill_row(
+                t.0,
+                &plain,
+                origin.as_ptr(),
+                step.as_ptr(),
+                3,
+                5,
+                b.as_mut_ptr()
+            ),
+            OK
+        );
+    }
+    assert_eq!(a, b);
+}
+
+#[test]
+fn fill_errors_write_nothing() {
+    let t2 = Handle::generated(8, 2, 1);
+    let o = [0.0f64; 4];
+    let st = [0.5f64; 4];
+    let w = [1.0f32, f32::NAN];
+    let mut out = vec![SENTINEL; 64];
+    let row = |t: *const WnTile, e: *const WnEval, dims, out: *mut f32| unsafe {
+        wn_fill_row(t, e, o.as_ptr(), st.as_ptr(), dims, 8, out)
+    };
+    let o_ = out.as_mut_ptr();
+    assert_eq!(row(null(), null(), 2, o_), WnStatus::WnErrNull);
+    assert_eq!(row(t2.0, null(), 2, null_mut()), WnStatus::WnErrNull);
+    assert_eq!(row(t2.0, null(), 3, o_), WnStatus::WnErrDimension);
+    assert_eq!(
+        row(t2.0, null(), 2, misaligned_mut(o_)),
+        WnStatus::WnErrAlign
+    );
+    let bad_mode = eval(7, [0.0; 3], 0, &[], 0.0);
+    assert_eq!(row(t2.0, &bad_mode, 2, o_), WnStatus::WnErrUnsupported);
+    let projected = eval(WN_EVAL_PROJECTED, [0.0, 0.0, 1.0], 0, &[], 0.0);
+    assert_eq!(row(t2.0, &projected, 2, o_), WnStatus::WnErrDimension);
+    let nan_weight = eval(WN_EVAL_MULTIBAND, [0.0; 3], 0, &w, 0.0);
+    assert_eq!(row(t2.0, &nan_weight, 2, o_), WnStatus::WnErrWeight);
+    let range = eval(WN_EVAL_MULTIBAND, [0.0; 3], 1000, &w[..1], 0.0);
+    assert_eq!(row(t2.0, &range, 2, o_), WnStatus::WnErrBandRange);
+    let mut too_many = eval(WN_EVAL_MULTIBAND, [0.0; 3], 0, &w[..1], 0.0);
+    too_many.band_count = 17;
+    assert_eq!(row(t2.0, &too_many, 2, o_), WnStatus::WnErrSize);
+    let mut null_weights = eval(WN_EVAL_MULTIBAND, [0.0; 3], 0, &w[..1], 0.0);
+    null_weights.weights = null();
+    assert_eq!(row(t2.0, &null_weights, 2, o_), WnStatus::WnErrNull);
+    // `weights` is not read by the plain mode: NULL is fine there.
+    let plain_null = WnEval {
+        weights: null(),
+        ..bad_mode
+    };
+    let plain_null = WnEval {
+        mode: WN_EVAL_PLAIN,
+        ..plain_null
+    };
+    assert!(out.iter().all(|&v| v == SENTINEL));
+    assert_eq!(row(t2.0, &plain_null, 2, o_), OK);
+    out.fill(SENTINEL);
+    let o_ = out.as_mut_ptr();
+    unsafe {
+        assert_eq!(
+            wn_fill_row(t2.0, null(), o.as_ptr(), st.as_ptr(), 2, usize::MAX / 2, o_),
+            WnStatus::WnErrSize
+        );
+        let plane = |u: *const f64, v: *const f64, w, h, stride| {
+            wn_fill_plane(t2.0, null(), o.as_ptr(), u, v, 2, w, h, o_, stride)
+        };
+        assert_eq!(plane(st.as_ptr(), null(), 4, 4, 4), WnStatus::WnErrNull);
+        assert_eq!(plane(null(), st.as_ptr(), 4, 4, 4), WnStatus::WnErrNull);
+        assert_eq!(
+            plane(st.as_ptr(), st.as_ptr(), 5, 4, 4),
+            WnStatus::WnErrSize
+        );
+        assert_eq!(
+            plane(st.as_ptr(), st.as_ptr(), 4, usize::MAX, 4),
+            WnStatus::WnErrSize
+        );
+        assert_eq!(
+            plane(st.as_ptr(), st.as_ptr(), 4, 3, usize::MAX / 2),
+            WnStatus::WnErrSize
+        );
+        assert!(out.iter().all(|&v| v == SENTINEL));
+        // Empty fills are fine and write nothing.
+        assert_eq!(plane(st.as_ptr(), st.as_ptr(), 0, 4, 0), OK);
+        assert_eq!(plane(st.as_ptr(), st.as_ptr(), 4, 0, 4), OK);
+        assert_eq!(
+            wn_fill_row(t2.0, null(), o.as_ptr(), st.as_ptr(), 2, 0, o_),
+            OK
+        );
+    }
+    assert!(out.iter().all(|&v| v == SENTINEL));
+}
+
+/// Every `extern "C"` function runs its body through `guard`/`guard_void`, so none can let a
+/// panic escape (the guard itself is tested in src/status.rs).
+#[test]
+fn every_entry_point_is_guarded() {
+    let src = include_str!("../src/lib.rs");
+    let mut count = 0;
+    for (at, _) in src.match_indices("extern \"C\" fn ") {
+        let name: String = src[at + 14..]
+            .chars()
+            .take_while(|c| c.is_alphanumeric() || *c == '_')
+            .collect();
+        // Parameters hold no brace: the first one opens the body.
+        let body = &src[at + src[at..].find('{').unwrap() + 1..];
+        let first_statement = body
+            .lines()
+            .map(str::trim)
+            .find(|l| !l.is_empty() && !l.starts_with("let mut message"))
+            .unwrap();
+        assert!(
+            first_statement.starts_with("guard(") || first_statement.starts_with("guard_void("),
+            "{name} does not start with guard: {first_statement}"
+        );
+        count += 1;
+    }
+    assert_eq!(count, 16, "entry points found");
+}
