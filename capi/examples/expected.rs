@@ -1,0 +1,519 @@
+//! Writes the values the C test (tests/c/test_capi.c) expects, as a C header: every value is
+//! computed here by the core (`wavelet_noise::Tile`, `Bands<K>` of the exact band count)
+//! directly, never through the C API, so the C test compares the FFI path against Rust.
+//!
+//! `cargo run --release --example expected -- OUT.h` (run-c-test.sh does this).
+
+use std::fmt::Write as _;
+
+use wavelet_noise::{Bands, Tile};
+
+/// FNV-1a over the bit patterns, as in tests/core.rs.
+fn fnv1a(values: &[f32]) -> u64 {
+    let mut h = 0xcbf2_9ce4_8422_2325u64;
+    for v in values {
+        for b in v.to_bits().to_le_bytes() {
+            h ^= u64::from(b);
+            h = h.wrapping_mul(0x0100_0000_01b3);
+        }
+    }
+    h
+}
+
+/// The documented footprint conversion: `s = (float)log2(width)` for `width > 0`, else `-inf`.
+fn s_of(width: f64) -> f32 {
+    if width > 0.0 {
+        libm::log2(width) as f32
+    } else {
+        f32::NEG_INFINITY
+    }
+}
+
+/// Band parameters as C passes them.
+#[derive(Clone)]
+struct BandCase {
+    first: i32,
+    weights: Vec<f32>,
+    footprint: f64,
+}
+
+fn band_cases() -> Vec<BandCase> {
+    let sixteen: Vec<f32> = (0..16)
+        .map(|i| 0.8f32.powi(i) * if i % 3 == 2 { -1.0 } else { 1.0 })
+        .collect();
+    let four = vec![1.0f32, 0.5, 0.25, 0.125];
+    vec![
+        BandCase {
+            first: -3,
+            weights: four.clone(),
+            footprint: libm::exp2(-1.5),
+        },
+        BandCase {
+            first: -5,
+            weights: sixteen.clone(),
+            footprint: 0.0,
+        },
+        BandCase {
+            first: 0,
+            weights: vec![1.0],
+            footprint: 1.0e-3,
+        },
+        // Near the top of the band range: the C API pads these bands at the front.
+        BandCase {
+            first: 990,
+            weights: vec![1.0, -0.5, 0.25, 0.7, 0.1, 0.3, 0.2],
+            footprint: libm::exp2(-994.3),
+        },
+        BandCase {
+            first: -2,
+            weights: vec![],
+            footprint: 1.0,
+        },
+        BandCase {
+            first: -4,
+            weights: four.clone(),
+            footprint: f64::NAN,
+        },
+        BandCase {
+            first: -4,
+            weights: four,
+            footprint: f64::INFINITY,
+        },
+        BandCase {
+            first: -8,
+            weights: sixteen,
+            footprint: 0.02,
+        },
+    ]
+}
+
+/// `f(Bands::<K>::new(first, weights))` with `K` the exact count.
+fn with_bands<R>(case: &BandCase, f: impl BandsFn<R>) -> R {
+    fn go<const K: usize, R>(case: &BandCase, f: impl BandsFn<R>) -> R {
+        let w: [f32; K] = core::array::from_fn(|i| case.weights[i]);
+        f.call(&Bands::new(case.first, w).expect("valid bands"))
+    }
+    match case.weights.len() {
+        0 => go::<0, R>(case, f),
+        1 => go::<1, R>(case, f),
+        3 => go::<3, R>(case, f),
+        4 => go::<4, R>(case, f),
+        7 => go::<7, R>(case, f),
+        16 => go::<16, R>(case, f),
+        k => panic!("no Bands<{k}> instantiated here"),
+    }
+}
+
+/// A closure generic over the band count.
+trait BandsFn<R> {
+    fn call<const K: usize>(self, bands: &Bands<K>) -> R;
+}
+
+struct Multiband<'a, const N: usize, const D: usize> {
+    tile: &'a Tile<Vec<f32>, N, D>,
+    p: [f64; D],
+    s: f32,
+}
+
+impl<const N: usize, const D: usize> BandsFn<f32> for Multiband<'_, N, D> {
+    fn call<const K: usize>(self, bands: &Bands<K>) -> f32 {
+        self.tile.multiband(self.p, bands, self.s)
+    }
+}
+
+struct MultibandProjected<'a, const N: usize> {
+    tile: &'a Tile<Vec<f32>, N, 3>,
+    p: [f64; 3],
+    normal: [f32; 3],
+    s: f32,
+}
+
+impl<const N: usize> BandsFn<f32> for MultibandProjected<'_, N> {
+    fn call<const K: usize>(self, bands: &Bands<K>) -> f32 {
+        self.tile
+            .multiband_projected(self.p, self.normal, bands, self.s)
+    }
+}
+
+const POINTS: [[f64; 4]; 11] = [
+    [0.0, 0.0, 0.0, 0.0],
+    [0.5, 1.5, 2.5, 3.5],
+    [1.25, -7.5, 1000.0625, 3.3],
+    [-0.1, 2.9, 15.999, -31.5],
+    [1.0e9 + 0.25, -2.0e9 - 0.75, 3.0e9 + 0.125, 7.0],
+    [1.0e15 + 0.5, 0.3, -1.0e15 - 0.25, 1.0e15],
+    [f64::NAN, 1.0, 2.0, 3.0],
+    [1.0, f64::INFINITY, 2.0, 3.0],
+    [-1.0e-310, 1.0e-40, 5.0e-324, -0.0],
+    [f32::MAX as f64, -(f32::MAX as f64), 1.0e30, 1.0e300],
+    [12.7, 0.33, -5.9, 2.2],
+];
+
+const NORMALS: [[f32; 3]; 6] = [
+    [0.0, 0.0, 1.0],
+    [0.3, -0.4, 0.5],
+    [1.0e-20, 2.0e-20, -1.0e-20],
+    [0.0, 0.0, 0.0],
+    [f32::INFINITY, 1.0, 0.0],
+    [10.0, 10.0, 10.0],
+];
+
+struct PointCase {
+    n: usize,
+    d: usize,
+    seed: u64,
+    p: [f64; 4],
+    normal: [f32; 3],
+    bands: BandCase,
+    sample: f32,
+    gradient: [f32; 4],
+    projected: f32,
+    multiband: f32,
+    multiband_projected: f32,
+}
+
+fn point_cases<const N: usize, const D: usize>(
+    seed: u64,
+    projected: impl Fn(&Tile<Vec<f32>, N, D>, [f64; D], [f32; 3], &BandCase) -> (f32, f32),
+    out: &mut Vec<PointCase>,
+) {
+    let tile =
+        Tile::<_, N, D>::generate(vec![0.0f32; Tile::<Vec<f32>, N, D>::LEN], seed).expect("tile");
+    let bands = band_cases();
+    for (i, p4) in POINTS.iter().enumerate() {
+        let p: [f64; D] = core::array::from_fn(|a| p4[a]);
+        let normal = NORMALS[i % NORMALS.len()];
+        // Shifted by D so that every band case meets finite points on some tile.
+        let band = bands[(i + D) % bands.len()].clone();
+        let (value, g) = tile.sample_with_gradient(p);
+        assert_eq!(value.to_bits(), tile.sample(p).to_bits());
+        let mut gradient = [0.0f32; 4];
+        gradient[..D].copy_from_slice(&g);
+        let multiband = with_bands(
+            &band,
+            Multiband {
+                tile: &tile,
+                p,
+                s: s_of(band.footprint),
+            },
+        );
+        let (pr, mbp) = projected(&tile, p, normal, &band);
+        out.push(PointCase {
+            n: N,
+            d: D,
+            seed,
+            p: *p4,
+            normal,
+            bands: band,
+            sample: value,
+            gradient,
+            projected: pr,
+            multiband,
+            multiband_projected: mbp,
+        });
+    }
+}
+
+fn no_projection<const N: usize, const D: usize>(
+    _: &Tile<Vec<f32>, N, D>,
+    _: [f64; D],
+    _: [f32; 3],
+    _: &BandCase,
+) -> (f32, f32) {
+    (0.0, 0.0)
+}
+
+fn projection<const N: usize>(
+    tile: &Tile<Vec<f32>, N, 3>,
+    p: [f64; 3],
+    normal: [f32; 3],
+    band: &BandCase,
+) -> (f32, f32) {
+    let s = s_of(band.footprint);
+    (
+        tile.sample_projected(p, normal),
+        with_bands(band, MultibandProjected { tile, p, normal, s }),
+    )
+}
+
+const WN_EVAL_PLAIN: u32 = 0;
+const WN_EVAL_PROJECTED: u32 = 1;
+const WN_EVAL_MULTIBAND: u32 = 2;
+const WN_EVAL_MULTIBAND_PROJECTED: u32 = 3;
+const ROW: usize = 32;
+
+struct RowCase {
+    n: usize,
+    d: usize,
+    seed: u64,
+    mode: u32,
+    normal: [f32; 3],
+    bands: BandCase,
+    origin: [f64; 4],
+    step: [f64; 4],
+    values: [f32; ROW],
+}
+
+/// The row's points by the documented formula `origin[a] + (double)i * step[a]`.
+fn row_points<const D: usize>(origin: [f64; 4], step: [f64; 4]) -> [[f64; D]; ROW] {
+    core::array::from_fn(|i| core::array::from_fn(|a| origin[a] + i as f64 * step[a]))
+}
+
+fn row_case<const N: usize, const D: usize>(
+    seed: u64,
+    mode: u32,
+    bands: BandCase,
+    origin: [f64; 4],
+    step: [f64; 4],
+    eval: impl Fn(&Tile<Vec<f32>, N, D>, [f64; D]) -> f32,
+) -> RowCase {
+    let tile =
+        Tile::<_, N, D>::generate(vec![0.0f32; Tile::<Vec<f32>, N, D>::LEN], seed).expect("tile");
+    let values = row_points::<D>(origin, step).map(|p| eval(&tile, p));
+    RowCase {
+        n: N,
+        d: D,
+        seed,
+        mode,
+        normal: ROW_NORMAL,
+        bands,
+        origin,
+        step,
+        values,
+    }
+}
+
+const ROW_NORMAL: [f32; 3] = [0.2, 0.9, -0.1];
+
+fn row_cases() -> Vec<RowCase> {
+    let mb = BandCase {
+        first: -4,
+        weights: vec![1.0, 0.6, 0.3],
+        footprint: 0.01,
+    };
+    let many = band_cases()[1].clone();
+    let none = BandCase {
+        first: 0,
+        weights: vec![],
+        footprint: 0.0,
+    };
+    let o3 = [0.1, -3.7, 1.0e6 + 0.5, 0.0];
+    let s3 = [0.37, 0.011, -0.25, 0.0];
+    vec![
+        row_case::<64, 1>(
+            2,
+            WN_EVAL_PLAIN,
+            none.clone(),
+            [-5.5, 0.0, 0.0, 0.0],
+            [0.77, 0.0, 0.0, 0.0],
+            |t, p| t.sample(p),
+        ),
+        row_case::<32, 2>(
+            11,
+            WN_EVAL_PLAIN,
+            none.clone(),
+            [0.1, -3.3, 0.0, 0.0],
+            [0.37, 0.05, 0.0, 0.0],
+            |t, p| t.sample(p),
+        ),
+        row_case::<16, 3>(0, WN_EVAL_PROJECTED, none, o3, s3, |t, p| {
+            t.sample_projected(p, ROW_NORMAL)
+        }),
+        row_case::<16, 3>(0, WN_EVAL_MULTIBAND, mb.clone(), o3, s3, |t, p| {
+            with_bands(
+                &mb,
+                Multiband {
+                    tile: t,
+                    p,
+                    s: s_of(mb.footprint),
+                },
+            )
+        }),
+        row_case::<16, 3>(
+            0,
+            WN_EVAL_MULTIBAND_PROJECTED,
+            mb.clone(),
+            o3,
+            s3,
+            |t, p| {
+                with_bands(
+                    &mb,
+                    MultibandProjected {
+                        tile: t,
+                        p,
+                        normal: ROW_NORMAL,
+                        s: s_of(mb.footprint),
+                    },
+                )
+            },
+        ),
+        row_case::<8, 4>(
+            1,
+            WN_EVAL_MULTIBAND,
+            many.clone(),
+            [0.3, 0.6, 0.9, 1.2],
+            [0.1, -0.2, 0.3, 0.45],
+            |t, p| {
+                with_bands(
+                    &many,
+                    Multiband {
+                        tile: t,
+                        p,
+                        s: s_of(many.footprint),
+                    },
+                )
+            },
+        ),
+    ]
+}
+
+macro_rules! all_sizes {
+    ($($n:literal x $d:literal),* $(,)?) => {
+        vec![$(($n, $d, size_seed($n, $d), {
+            let tile = Tile::<_, $n, $d>::generate(
+                vec![0.0f32; Tile::<Vec<f32>, $n, $d>::LEN],
+                size_seed($n, $d),
+            )
+            .expect("tile");
+            fnv1a(tile.coefficients())
+        })),*]
+    };
+}
+
+fn size_seed(n: u64, d: u64) -> u64 {
+    n * 131 + d
+}
+
+fn hex_floats(values: &[f32]) -> String {
+    values
+        .iter()
+        .map(|v| format!("0x{:08x}u", v.to_bits()))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+fn hex_doubles(values: &[f64]) -> String {
+    values
+        .iter()
+        .map(|v| format!("0x{:016x}ull", v.to_bits()))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+fn bands_fields(b: &BandCase) -> String {
+    let mut w = [0.0f32; 16];
+    w[..b.weights.len()].copy_from_slice(&b.weights);
+    format!(
+        "{}, {}, {{{}}}, 0x{:016x}ull",
+        b.first,
+        b.weights.len(),
+        hex_floats(&w),
+        b.footprint.to_bits()
+    )
+}
+
+fn main() {
+    let path = std::env::args().nth(1).expect("usage: expected OUT.h");
+    let mut h = String::new();
+    writeln!(
+        h,
+        "/* Generated by capi/examples/expected.rs: values computed by the Rust core"
+    )
+    .unwrap();
+    writeln!(
+        h,
+        " * directly (not through the C API). Floats and doubles are bit patterns. */"
+    )
+    .unwrap();
+    writeln!(h, "#include <stddef.h>\n#include <stdint.h>\n").unwrap();
+
+    // The layout of WnEval as Rust sees it (repr(C)); the C compiler must agree.
+    use core::mem::{offset_of, size_of};
+    use wavelet_noise_capi::WnEval;
+    for (name, value) in [
+        ("SIZEOF_EVAL", size_of::<WnEval>()),
+        ("OFFSETOF_EVAL_MODE", offset_of!(WnEval, mode)),
+        ("OFFSETOF_EVAL_FIRST_BAND", offset_of!(WnEval, first_band)),
+        ("OFFSETOF_EVAL_NORMAL", offset_of!(WnEval, normal)),
+        ("OFFSETOF_EVAL_WEIGHTS", offset_of!(WnEval, weights)),
+        ("OFFSETOF_EVAL_BAND_COUNT", offset_of!(WnEval, band_count)),
+        ("OFFSETOF_EVAL_FOOTPRINT", offset_of!(WnEval, footprint)),
+        ("SIZEOF_STATUS", size_of::<wavelet_noise_capi::WnStatus>()),
+    ] {
+        writeln!(h, "#define WN_EXPECT_{name} {value}u").unwrap();
+    }
+
+    let sizes: Vec<(u64, u64, u64, u64)> = all_sizes![
+        4 x 1, 8 x 1, 16 x 1, 32 x 1, 64 x 1, 128 x 1, 256 x 1, 512 x 1, 1024 x 1, 2048 x 1, 4096 x 1,
+        4 x 2, 8 x 2, 16 x 2, 32 x 2, 64 x 2, 128 x 2, 256 x 2, 512 x 2, 1024 x 2,
+        4 x 3, 8 x 3, 16 x 3, 32 x 3, 64 x 3, 128 x 3,
+        4 x 4, 8 x 4, 16 x 4, 32 x 4,
+    ];
+    writeln!(
+        h,
+        "\ntypedef struct {{ uint32_t n, d; uint64_t seed, hash; }} WnExpectTile;"
+    )
+    .unwrap();
+    writeln!(h, "static const WnExpectTile WN_EXPECT_TILES[] = {{").unwrap();
+    for (n, d, seed, hash) in &sizes {
+        writeln!(h, "    {{{n}u, {d}u, {seed}ull, 0x{hash:016x}ull}},").unwrap();
+    }
+    writeln!(h, "}};").unwrap();
+
+    writeln!(h, "\ntypedef struct {{ int32_t first_band; uint32_t count; uint32_t weights[16]; uint64_t footprint; }} WnExpectBands;").unwrap();
+    writeln!(h, "typedef struct {{\n    uint32_t n, d; uint64_t seed;\n    uint64_t p[4]; uint32_t normal[3]; WnExpectBands bands;\n    uint32_t sample, gradient[4], projected, multiband, multiband_projected;\n}} WnExpectPoint;").unwrap();
+    let mut points = Vec::new();
+    point_cases::<16, 1>(21, no_projection, &mut points);
+    point_cases::<32, 2>(22, no_projection, &mut points);
+    point_cases::<16, 3>(0, projection, &mut points);
+    point_cases::<128, 3>(23, projection, &mut points);
+    point_cases::<8, 4>(24, no_projection, &mut points);
+    writeln!(h, "static const WnExpectPoint WN_EXPECT_POINTS[] = {{").unwrap();
+    for c in &points {
+        writeln!(
+            h,
+            "    {{{}u, {}u, {}ull, {{{}}}, {{{}}}, {{{}}}, {}, {{{}}}, {}, {}, {}}},",
+            c.n,
+            c.d,
+            c.seed,
+            hex_doubles(&c.p),
+            hex_floats(&c.normal),
+            bands_fields(&c.bands),
+            hex_floats(&[c.sample]),
+            hex_floats(&c.gradient),
+            hex_floats(&[c.projected]),
+            hex_floats(&[c.multiband]),
+            hex_floats(&[c.multiband_projected]),
+        )
+        .unwrap();
+    }
+    writeln!(h, "}};").unwrap();
+
+    writeln!(h, "\n#define WN_EXPECT_ROW {ROW}").unwrap();
+    writeln!(h, "typedef struct {{\n    uint32_t n, d; uint64_t seed; uint32_t mode; uint32_t normal[3]; WnExpectBands bands;\n    uint64_t origin[4], step[4]; uint32_t values[WN_EXPECT_ROW];\n}} WnExpectRow;").unwrap();
+    writeln!(h, "static const WnExpectRow WN_EXPECT_ROWS[] = {{").unwrap();
+    for r in row_cases() {
+        writeln!(
+            h,
+            "    {{{}u, {}u, {}ull, {}u, {{{}}}, {{{}}}, {{{}}}, {{{}}}, {{{}}}}},",
+            r.n,
+            r.d,
+            r.seed,
+            r.mode,
+            hex_floats(&r.normal),
+            bands_fields(&r.bands),
+            hex_doubles(&r.origin),
+            hex_doubles(&r.step),
+            hex_floats(&r.values),
+        )
+        .unwrap();
+    }
+    writeln!(h, "}};").unwrap();
+    std::fs::write(&path, h).expect("write the expected-values header");
+    println!(
+        "expected values: {} tile sizes, {} points, {} rows -> {path}",
+        sizes.len(),
+        points.len(),
+        6
+    );
+}

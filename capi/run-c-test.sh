@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# Checks the C API end to end: formatting, lints and Rust tests of capi/ (error codes, bit
+# equality with the core, the committed header equal to cbindgen's output), then builds the
+# static library in release, writes the expected values from the Rust core, compiles
+# tests/c/test_capi.c with the system cc against the library and runs it, then does the same
+# for the example in docs/capi.md and compiles the header as C++.
+# Run from anywhere: `bash capi/run-c-test.sh`.
+set -euo pipefail
+cd "$(dirname "$0")"
+
+step() { printf '\n=== capi: %s ===\n' "$*"; }
+out=target/c-test
+mkdir -p "$out"
+
+step "format"
+cargo fmt --all -- --check
+
+step "clippy (all targets)"
+cargo clippy --all-targets -- -D warnings
+
+step "Rust tests (error codes, equality with the core, header up to date)"
+cargo test
+
+step "docs (warnings are errors)"
+RUSTDOCFLAGS="-D warnings" cargo doc --no-deps
+
+step "static library (release)"
+cargo build --release --lib
+lib=target/release/libwavelet_noise_capi.a
+ls -l "$lib"
+
+step "expected values, computed by the Rust core"
+cargo run --release --example expected -- "$out/wn_expected.h"
+
+step "C test: cc -std=c99 -Wall -Wextra -Werror -pedantic"
+cc --version | head -n 1
+cc -std=c99 -Wall -Wextra -Werror -pedantic -Iinclude -I"$out" tests/c/test_capi.c "$lib" \
+  -lm -lpthread -ldl -o "$out/test_capi"
+"$out/test_capi"
+
+step "the example in docs/capi.md"
+awk '/^```c$/ { inside = 1; next } /^```$/ { if (inside) exit } inside' ../docs/capi.md \
+  >"$out/docs_example.c"
+test -s "$out/docs_example.c"
+cc -std=c99 -Wall -Wextra -Werror -pedantic -Iinclude "$out/docs_example.c" "$lib" \
+  -lm -lpthread -ldl -o "$out/docs_example"
+"$out/docs_example"
+
+if command -v c++ >/dev/null 2>&1; then
+  step "header compiles as C++ too"
+  printf '#include "wavelet_noise.h"\nint main() { return wn_status_message(WN_OK) == nullptr; }\n' \
+    >"$out/header.cpp"
+  c++ -std=c++11 -Wall -Wextra -Werror -Iinclude -c "$out/header.cpp" -o "$out/header.o"
+fi
