@@ -9,7 +9,8 @@ set -euo pipefail
 cd "$(dirname "$0")"
 
 step() { printf '\n=== capi: %s ===\n' "$*"; }
-out=target/c-test
+target="${CARGO_TARGET_DIR:-target}"
+out="$target/c-test"
 mkdir -p "$out"
 
 step "format"
@@ -26,7 +27,7 @@ RUSTDOCFLAGS="-D warnings" cargo doc --no-deps
 
 step "static library (release)"
 cargo build --release --lib
-lib=target/release/libwavelet_noise_capi.a
+lib="$target/release/libwavelet_noise_capi.a"
 ls -l "$lib"
 
 step "expected values, computed by the Rust core"
