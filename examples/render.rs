@@ -6,6 +6,7 @@
 
 mod common;
 
+use std::f32::consts::FRAC_1_SQRT_2;
 use std::path::PathBuf;
 use std::time::Instant;
 use wavelet_noise::{Bands, Tile};
@@ -48,7 +49,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
 
     // Exponents 0..=4: every band repeats within the 64-unit image, so its std is the
     // normalised one.
-    let bands = Bands::new(-1, [1.0, 0.7071, 0.5, 0.3536, 0.25])?;
+    let bands = Bands::new(-1, [1.0, FRAC_1_SQRT_2, 0.5, 0.3536, 0.25])?;
     let side_mb = 256;
     let start = Instant::now();
     let multiband: Vec<f32> = (0..side_mb * side_mb)

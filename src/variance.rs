@@ -7,12 +7,9 @@ use crate::sample::{weighted_sum, wrapped_neighbours, Stencil};
 
 /// A three-tap spectral factor `h` of the quadratic B-spline's autocorrelation
 /// `g = (1/120, 13/60, 11/20, 13/60, 1/120)`: `Σ_k h_k h_{k+d} = g_d`. It turns the exact mean
-/// of the squared noise into a sum of squares of a 3^D stencil.
-pub(crate) const AUTOCORRELATION_FACTOR: [f32; 3] = [
-    0.670_138_953_880_429_7,
-    0.317_425_814_164_944_6,
-    0.012_435_231_954_625_664,
-];
+/// of the squared noise into a sum of squares of a 3^D stencil. (The `f32` roundings of
+/// 0.6701389538804297, 0.3174258141649446 and 0.012435231954625664.)
+pub(crate) const AUTOCORRELATION_FACTOR: [f32; 3] = [0.670_138_96, 0.317_425_82, 0.012_435_232];
 
 /// The mean over all positions of the squared plain noise, exactly: with `x` the coefficients
 /// and `G` the B-spline autocorrelation, the mean is `<x, G x> / N^D`, and `G = HᵀH` with the
