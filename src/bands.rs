@@ -31,6 +31,42 @@ pub const MAX_BAND: i32 = 1000;
 pub struct Bands<const K: usize> {
     first_band: i32,
     unit_weights: [f32; K],
+    decorrelation: Decorrelation,
+}
+
+/// How the bands of a [`Bands`] are kept off each other's lattice.
+///
+/// Every band is the same tile at another scale, so without decorrelation the lattice points
+/// of a coarse band are lattice points of every finer band, and their grid-aligned patterns
+/// (a band's variance is about twice as large at lattice points as between them) add up in
+/// step.
+///
+/// # Examples
+/// ```
+/// use wavelet_noise::{Bands, Decorrelation, Tile};
+/// let tile = Tile::<_, 16, 2>::generate(vec![0.0f32; 256], 3)?;
+/// let offsets = Bands::new(-3, [1.0, 0.5, 0.25])?;
+/// let rotated = offsets.with_decorrelation(Decorrelation::Rotations);
+/// let (a, b) = (tile.multiband([2.5f32, 7.0], &offsets, f32::NEG_INFINITY),
+///               tile.multiband([2.5f32, 7.0], &rotated, f32::NEG_INFINITY));
+/// assert!(a.is_finite() && b.is_finite() && a != b);
+/// # Ok::<(), wavelet_noise::Error>(())
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+#[non_exhaustive]
+pub enum Decorrelation {
+    /// A fixed offset per band exponent (the default): the bands' lattices are shifted
+    /// against each other but stay parallel.
+    #[default]
+    Offsets,
+    /// The offset and, for `D = 2` and `D = 3`, a fixed rotation per band exponent, so no two
+    /// bands share lattice directions either; the variance pattern of a band no longer lines
+    /// up with the coordinate grid. The rotations are rational (entries `k / m`, `m` at most
+    /// 61) and each band's point is reduced modulo `m * N` before it is rotated, so the
+    /// reduction stays exact and the noise stays continuous everywhere. One and four
+    /// dimensional tiles use the offsets alone. Costs a 3x3 (2x2) product per band and
+    /// rotates the normal of projected noise with the band.
+    Rotations,
 }
 
 impl<const K: usize> Bands<K> {
@@ -73,7 +109,20 @@ impl<const K: usize> Bands<K> {
         Ok(Bands {
             first_band,
             unit_weights,
+            decorrelation: Decorrelation::Offsets,
         })
+    }
+
+    /// These bands with decorrelation `decorrelation` (the default is
+    /// [`Decorrelation::Offsets`]).
+    pub const fn with_decorrelation(mut self, decorrelation: Decorrelation) -> Self {
+        self.decorrelation = decorrelation;
+        self
+    }
+
+    /// How the bands are decorrelated.
+    pub fn decorrelation(&self) -> Decorrelation {
+        self.decorrelation
     }
 
     /// The index of the first band (the paper's `firstBand`).
@@ -132,4 +181,116 @@ pub(crate) fn band_offset(exponent: i32, axis: usize, n: usize) -> f64 {
     z ^= z >> 31;
     let steps = (n as u64) * 256;
     (z % steps) as f64 / 256.0
+}
+
+/// A rotation with rational entries, `matrix / denominator` (orthogonal: `AᵀA = m² I`).
+///
+/// A rational rotation maps the lattice `(m N)Z^D` into `N Z^D`, so a point reduced modulo
+/// `m N` and then rotated lands on the same point modulo `N` as the unreduced point would:
+/// the reduction stays exact and the rotated noise has no seams.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct BandRotation {
+    matrix: [[i32; 3]; 3],
+    denominator: i32,
+}
+
+/// Plane rotations `(cos, sin) = (a, b) / c` from Pythagorean triples, by exponent mod 8.
+/// Their angles (36.9°, 67.4°, 16.3°, 46.4°, 77.3°, 28.1°, 58.1°, 10.4°) differ by at least
+/// 26° modulo the square's 90° symmetry from one exponent to the next.
+const PLANE_ROTATIONS: [(i32, i32, i32); 8] = [
+    (4, 3, 5),
+    (5, 12, 13),
+    (24, 7, 25),
+    (20, 21, 29),
+    (9, 40, 41),
+    (15, 8, 17),
+    (28, 45, 53),
+    (60, 11, 61),
+];
+
+/// Space rotations from integer quaternions `(w, x, y, z)`, by exponent mod 8 (the matrix is
+/// `A / (w² + x² + y² + z²)`). Chosen (offline, by a search over quaternions with norm at
+/// most 60) so that each is at least 49° from every symmetry of the cube and no axis maps
+/// within 0.85 of an axis, and so that the relative rotation of neighbouring exponents is at
+/// least 34° from the cube's symmetries.
+const SPACE_ROTATIONS: [[i32; 4]; 8] = [
+    [0, 1, 1, 3],
+    [1, -2, -4, -1],
+    [5, -1, 2, -2],
+    [5, 3, 4, 0],
+    [3, 6, 2, 0],
+    [6, 1, -3, -2],
+    [1, -3, -6, 2],
+    [6, 3, -2, 0],
+];
+
+/// The rotation of the band with frequency exponent `exponent` in `d` dimensions, if
+/// [`Decorrelation::Rotations`] rotates it.
+#[inline]
+pub(crate) fn band_rotation(
+    decorrelation: Decorrelation,
+    exponent: i32,
+    d: usize,
+) -> Option<BandRotation> {
+    if decorrelation != Decorrelation::Rotations {
+        return None;
+    }
+    let index = exponent.rem_euclid(8) as usize;
+    match d {
+        2 => {
+            let (a, b, c) = PLANE_ROTATIONS[index];
+            Some(BandRotation {
+                matrix: [[a, -b, 0], [b, a, 0], [0, 0, c]],
+                denominator: c,
+            })
+        }
+        3 => {
+            let [w, x, y, z] = SPACE_ROTATIONS[index];
+            Some(BandRotation {
+                matrix: [
+                    [
+                        w * w + x * x - y * y - z * z,
+                        2 * (x * y - w * z),
+                        2 * (x * z + w * y),
+                    ],
+                    [
+                        2 * (x * y + w * z),
+                        w * w - x * x + y * y - z * z,
+                        2 * (y * z - w * x),
+                    ],
+                    [
+                        2 * (x * z - w * y),
+                        2 * (y * z + w * x),
+                        w * w - x * x - y * y + z * z,
+                    ],
+                ],
+                denominator: w * w + x * x + y * y + z * z,
+            })
+        }
+        _ => None,
+    }
+}
+
+impl BandRotation {
+    /// The period, `m`, of the rotation's lattice in units of `N`: reduce points modulo `m N`
+    /// before [`rotate`](Self::rotate).
+    #[inline]
+    pub(crate) fn denominator(&self) -> f64 {
+        f64::from(self.denominator)
+    }
+
+    /// `A x / m` for the first `D <= 3` axes, summed in axis order.
+    #[inline]
+    pub(crate) fn rotate<const D: usize>(&self, x: [f64; D]) -> [f64; D] {
+        let m = self.denominator();
+        let mut y = [0.0f64; D];
+        for (row, out) in self.matrix.iter().zip(y.iter_mut()) {
+            let mut sum = 0.0f64;
+            for (&a, &v) in row.iter().zip(&x) {
+                sum += f64::from(a) * v;
+            }
+            *out = sum / m;
+        }
+        y
+    }
 }

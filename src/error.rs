@@ -53,6 +53,24 @@ pub enum Error {
         /// The number of bands.
         count: usize,
     },
+    /// An [`AnalysisFilter`](crate::filter::AnalysisFilter) radius outside `1..=max`.
+    FilterRadius {
+        /// The radius that was asked for.
+        radius: usize,
+        /// The largest radius of the filter it was cut from.
+        max: usize,
+    },
+    /// A list of analysis taps whose length is zero, odd or more than
+    /// `2 * MAX_ANALYSIS_RADIUS`.
+    TapCount {
+        /// The number of taps that was passed.
+        len: usize,
+    },
+    /// An analysis tap that is NaN, infinite or larger than 1 in magnitude.
+    InvalidTap {
+        /// Position of the first offending tap.
+        index: usize,
+    },
 }
 
 impl fmt::Display for Error {
@@ -88,6 +106,18 @@ impl fmt::Display for Error {
                 crate::MIN_BAND,
                 crate::MAX_BAND
             ),
+            Error::FilterRadius { radius, max } => write!(
+                f,
+                "analysis filter radius must be between 1 and {max}, got {radius}"
+            ),
+            Error::TapCount { len } => write!(
+                f,
+                "an analysis filter needs an even number of taps from 2 to {}, got {len}",
+                2 * crate::filter::MAX_ANALYSIS_RADIUS
+            ),
+            Error::InvalidTap { index } => {
+                write!(f, "analysis tap {index} is not finite or exceeds 1 in magnitude")
+            }
         }
     }
 }

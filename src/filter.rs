@@ -27,6 +27,229 @@ pub const ANALYSIS_COEFFS: [f32; 2 * ANALYSIS_RADIUS] = [
 /// The refinement (upsample) coefficients `p[-2..2]` of the quadratic B-spline.
 pub const REFINEMENT_COEFFS: [f32; 4] = [0.25, 0.75, 0.75, 0.25];
 
+/// The largest radius an [`AnalysisFilter`] may have (64 taps).
+pub const MAX_ANALYSIS_RADIUS: usize = 32;
+
+/// The exact least-squares analysis filter `a[-32..32]` (index `k + 32` holds `a[k]`), rounded
+/// to `f32`: the filter that [`ANALYSIS_COEFFS`] truncates.
+///
+/// Derived offline by `docs/exact_taps.py` (mpmath, 40 significant digits): the Gram system
+/// of the quadratic B-spline `phi(x - k)` against the coarse basis `phi(x/2 - i)`, solved on a
+/// periodic grid of 256 fine values (the taps decay by about 0.43 every two steps, so the wrap
+/// is far below `f32` precision), gives the projection `(UᵀGU)⁻¹UᵀG` whose rows are these taps.
+/// The 64 taps sum to `0.9999988`; the taps beyond radius 32 are below `2.1e-7` and dropped.
+/// Against the published taps: equal to within `1e-6` for `|k + 1/2| < 9`, within `1e-5` up to
+/// radius 15, and the published end taps (`+0.000334`) are the exact ones (`-0.000173`) plus
+/// the tail beyond radius 16 on their side (`0.000512`).
+pub const EXACT_ANALYSIS_COEFFS: [f32; 2 * MAX_ANALYSIS_RADIUS] = [
+    -2.0471596e-7,
+    -1.8030693e-6,
+    4.7544748e-7,
+    4.187581e-6,
+    -1.1042143e-6,
+    -9.725548e-6,
+    2.564509e-6,
+    2.2587332e-5,
+    -5.956005e-6,
+    -5.2458487e-5,
+    1.3832667e-5,
+    0.000121833466,
+    -3.212601e-5,
+    -0.00028295504,
+    7.461181e-5,
+    0.0006571557,
+    -0.00017328397,
+    -0.001526227,
+    0.00040244733,
+    0.0035446228,
+    -0.0009346696,
+    -0.008232308,
+    0.002170655,
+    0.019119626,
+    -0.005039188,
+    -0.04441197,
+    0.011654616,
+    0.10331125,
+    -0.025935978,
+    -0.24378043,
+    0.033978976,
+    0.6553403,
+    0.6553403,
+    0.033978976,
+    -0.24378043,
+    -0.025935978,
+    0.10331125,
+    0.011654616,
+    -0.04441197,
+    -0.005039188,
+    0.019119626,
+    0.002170655,
+    -0.008232308,
+    -0.0009346696,
+    0.0035446228,
+    0.00040244733,
+    -0.001526227,
+    -0.00017328397,
+    0.0006571557,
+    7.461181e-5,
+    -0.00028295504,
+    -3.212601e-5,
+    0.000121833466,
+    1.3832667e-5,
+    -5.2458487e-5,
+    -5.956005e-6,
+    2.2587332e-5,
+    2.564509e-6,
+    -9.725548e-6,
+    -1.1042143e-6,
+    4.187581e-6,
+    4.7544748e-7,
+    -1.8030693e-6,
+    -2.0471596e-7,
+];
+
+/// What a filter cut down to a shorter radius does with the taps it drops.
+///
+/// Every analysis filter of the crate sums to one before it is cut (a constant row stays
+/// constant), and the cut taps carry about `1 - Σ` of it: `-0.38` at radius 2, `0.16` at 4,
+/// `0.03` at 8, `0.001` at 16.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Truncation {
+    /// Keep the remaining taps as they are; their sum is no longer one, so the coarse part
+    /// misses (or overshoots) the row's mean by `1 - Σ` and the tile keeps that much of its
+    /// zero frequency.
+    Drop,
+    /// Scale the remaining taps so that they sum to one.
+    Rescale,
+    /// Add half of `1 - Σ` to each end tap, the way the published taps carry the tail beyond
+    /// radius 16 (see [`EXACT_ANALYSIS_COEFFS`]).
+    FoldIntoEnds,
+}
+
+/// The analysis (downsample) filter a tile is generated with: `2r` taps `a[-r..r]`, `r` from 1
+/// to [`MAX_ANALYSIS_RADIUS`].
+///
+/// The cost of generation grows linearly with the radius (each downsampled value is a sum of
+/// `2r` products); the accuracy (how little of the tile's energy falls below its band) stops
+/// improving at about radius 8. [`AnalysisFilter::PUBLISHED`], the default, is the paper's 32
+/// taps and gives the tiles every other implementation gives.
+///
+/// # Examples
+/// ```
+/// use wavelet_noise::filter::{AnalysisFilter, Truncation, ANALYSIS_COEFFS};
+/// assert_eq!(AnalysisFilter::default().taps(), &ANALYSIS_COEFFS[..]);
+/// let short = AnalysisFilter::exact(4, Truncation::Rescale)?;
+/// assert_eq!(short.radius(), 4);
+/// let sum: f32 = short.taps().iter().sum();
+/// assert!((sum - 1.0).abs() < 1e-6);
+/// # Ok::<(), wavelet_noise::Error>(())
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AnalysisFilter {
+    /// The taps in `taps[..2 * radius]`; the rest is zero.
+    taps: [f32; 2 * MAX_ANALYSIS_RADIUS],
+    radius: usize,
+}
+
+impl AnalysisFilter {
+    /// The published 32 taps, [`ANALYSIS_COEFFS`], verbatim (radius 16).
+    pub const PUBLISHED: AnalysisFilter = {
+        let mut taps = [0.0f32; 2 * MAX_ANALYSIS_RADIUS];
+        let mut i = 0;
+        while i < 2 * ANALYSIS_RADIUS {
+            taps[i] = ANALYSIS_COEFFS[i];
+            i += 1;
+        }
+        AnalysisFilter {
+            taps,
+            radius: ANALYSIS_RADIUS,
+        }
+    };
+
+    /// The published taps cut to `radius` (1 to 16) around their centre. Radius 16 with
+    /// [`Truncation::Drop`] is [`PUBLISHED`](Self::PUBLISHED) itself.
+    ///
+    /// # Errors
+    /// [`Error::FilterRadius`] unless `1 <= radius <= 16`.
+    pub fn published(radius: usize, truncation: Truncation) -> Result<Self, Error> {
+        Self::cut(&ANALYSIS_COEFFS, radius, truncation)
+    }
+
+    /// The exact least-squares filter, [`EXACT_ANALYSIS_COEFFS`], cut to `radius` (1 to 32).
+    /// Up to radius 8 it equals [`published`](Self::published) to within `1e-6` per tap.
+    ///
+    /// # Errors
+    /// [`Error::FilterRadius`] unless `1 <= radius <= 32`.
+    pub fn exact(radius: usize, truncation: Truncation) -> Result<Self, Error> {
+        Self::cut(&EXACT_ANALYSIS_COEFFS, radius, truncation)
+    }
+
+    /// A filter with the given taps, `taps[j]` being `a[j - taps.len() / 2]`.
+    ///
+    /// # Errors
+    /// [`Error::TapCount`] unless `taps.len()` is even and between 2 and 64;
+    /// [`Error::InvalidTap`] for a tap that is not finite or exceeds 1 in magnitude (which
+    /// bounds every intermediate value of generation, so tiles stay finite).
+    pub fn from_taps(taps: &[f32]) -> Result<Self, Error> {
+        let len = taps.len();
+        if len == 0 || len % 2 != 0 || len > 2 * MAX_ANALYSIS_RADIUS {
+            return Err(Error::TapCount { len });
+        }
+        if let Some(index) = taps.iter().position(|a| a.is_nan() || a.abs() > 1.0) {
+            return Err(Error::InvalidTap { index });
+        }
+        let mut filter = AnalysisFilter {
+            taps: [0.0; 2 * MAX_ANALYSIS_RADIUS],
+            radius: len / 2,
+        };
+        filter.taps[..len].copy_from_slice(taps);
+        Ok(filter)
+    }
+
+    /// `source` (symmetric about its middle) cut to `radius`, its dropped part treated as
+    /// `truncation` says; the arithmetic runs in `f64` and is rounded once.
+    fn cut(source: &[f32], radius: usize, truncation: Truncation) -> Result<Self, Error> {
+        let max = source.len() / 2;
+        if radius == 0 || radius > max {
+            return Err(Error::FilterRadius { radius, max });
+        }
+        let kept = &source[max - radius..max + radius];
+        let mut filter = AnalysisFilter {
+            taps: [0.0; 2 * MAX_ANALYSIS_RADIUS],
+            radius,
+        };
+        let sum: f64 = kept.iter().map(|&a| f64::from(a)).sum();
+        let last = 2 * radius - 1;
+        for (j, (out, &a)) in filter.taps.iter_mut().zip(kept).enumerate() {
+            let a = f64::from(a);
+            *out = match truncation {
+                Truncation::Drop => a,
+                Truncation::Rescale => a / sum,
+                Truncation::FoldIntoEnds if j == 0 || j == last => a + (1.0 - sum) * 0.5,
+                Truncation::FoldIntoEnds => a,
+            } as f32;
+        }
+        Ok(filter)
+    }
+
+    /// The taps `a[-r..r]`, `2r` of them.
+    pub fn taps(&self) -> &[f32] {
+        &self.taps[..2 * self.radius]
+    }
+
+    /// The radius `r`: the filter has `2r` taps.
+    pub fn radius(&self) -> usize {
+        self.radius
+    }
+}
+
+impl Default for AnalysisFilter {
+    /// [`AnalysisFilter::PUBLISHED`].
+    fn default() -> Self {
+        Self::PUBLISHED
+    }
+}
+
 /// Downsample a periodic row of `n` values to `n / 2` values.
 ///
 /// `to[i] = Σ a[k - 2i] · from[k mod n]` for `k` in `2i - 16 .. 2i + 16` (half-open: the

@@ -47,13 +47,15 @@ mod coord;
 mod error;
 pub mod filter;
 mod gaussian;
+mod options;
 mod projected;
 mod sample;
 mod tile;
 mod variance;
 
-pub use bands::{Bands, MAX_BAND, MIN_BAND};
+pub use bands::{Bands, Decorrelation, MAX_BAND, MIN_BAND};
 pub use coord::Coord;
 pub use error::Error;
 pub use gaussian::SEED_STREAM;
+pub use options::GenerateOptions;
 pub use tile::{tile_len, Tile, MAX_COEFFICIENT, MAX_N};

@@ -4,13 +4,13 @@
 use rand_core::Rng;
 use rand_pcg::Pcg32;
 
-use crate::bands::{band_offset, Bands};
+use crate::bands::{band_offset, band_rotation, Bands, Decorrelation};
 use crate::coord::{reduce, reduce_scaled, Coord};
-use crate::filter::{downsample_row, upsample_row, ANALYSIS_COEFFS};
+use crate::filter::{downsample_row, upsample_row};
 use crate::gaussian::{Gaussians, SEED_STREAM};
 use crate::projected::{projected_value, unit_normal};
 use crate::sample::Stencil;
-use crate::{variance, Error};
+use crate::{variance, Error, GenerateOptions};
 
 /// The largest tile size supported (rows of `N` values live on the stack during generation).
 pub const MAX_N: usize = 4096;
@@ -110,7 +110,42 @@ impl<S: AsRef<[f32]> + AsMut<[f32]>, const N: usize, const D: usize> Tile<S, N, 
     /// # Errors
     /// [`Error::BufferLength`] unless `buffer` holds exactly `N^D` values; `rng` is untouched
     /// then.
-    pub fn generate_with_rng<R: Rng + Clone>(mut buffer: S, rng: &mut R) -> Result<Self, Error> {
+    pub fn generate_with_rng<R: Rng + Clone>(buffer: S, rng: &mut R) -> Result<Self, Error> {
+        Self::generate_with_rng_options(buffer, rng, &GenerateOptions::new())
+    }
+
+    /// [`generate`](Self::generate) with the construction `options` asks for (the analysis
+    /// filter). The default options give the same bits as `generate`.
+    ///
+    /// # Errors
+    /// [`Error::BufferLength`] unless `buffer` holds exactly `N^D` values.
+    ///
+    /// # Examples
+    /// ```
+    /// use wavelet_noise::filter::{AnalysisFilter, Truncation};
+    /// use wavelet_noise::{GenerateOptions, Tile};
+    /// let a = Tile::<_, 16, 2>::generate_with([0.0f32; 256], 9, &GenerateOptions::new())?;
+    /// let b = Tile::<_, 16, 2>::generate([0.0f32; 256], 9)?;
+    /// assert_eq!(a.coefficients(), b.coefficients());
+    /// let short = GenerateOptions::new().with_filter(AnalysisFilter::exact(8, Truncation::Rescale)?);
+    /// let c = Tile::<_, 16, 2>::generate_with([0.0f32; 256], 9, &short)?;
+    /// assert_ne!(a.coefficients(), c.coefficients());
+    /// # Ok::<(), wavelet_noise::Error>(())
+    /// ```
+    pub fn generate_with(buffer: S, seed: u64, options: &GenerateOptions) -> Result<Self, Error> {
+        Self::generate_with_rng_options(buffer, &mut Pcg32::new(seed, SEED_STREAM), options)
+    }
+
+    /// [`generate_with_rng`](Self::generate_with_rng) with the construction `options` asks for.
+    ///
+    /// # Errors
+    /// [`Error::BufferLength`] unless `buffer` holds exactly `N^D` values; `rng` is untouched
+    /// then.
+    pub fn generate_with_rng_options<R: Rng + Clone>(
+        mut buffer: S,
+        rng: &mut R,
+        options: &GenerateOptions,
+    ) -> Result<Self, Error> {
         let len = Self::LEN;
         let coeffs = buffer.as_mut();
         if coeffs.len() != len {
@@ -127,7 +162,7 @@ impl<S: AsRef<[f32]> + AsMut<[f32]>, const N: usize, const D: usize> Tile<S, N, 
         }
         // Steps 2 and 3: the coarse part, in place, axis by axis.
         for axis in 0..D {
-            project_to_coarse_along::<N>(coeffs, axis);
+            project_to_coarse_along::<N>(coeffs, axis, options.filter.taps());
         }
         // Step 4: noise = R - coarse, with R replayed from the cloned generator.
         let mut gauss = Gaussians::new(&mut replay);
@@ -274,7 +309,8 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
     /// `s = f32::NEG_INFINITY` keeps every band; a NaN `s` does too. With nothing culled the
     /// output has variance 1; culled bands still count in the normalisation, so distant
     /// surfaces fade towards the mean as a filtered texture would. `o_b` is a fixed
-    /// pseudo-random offset per band that keeps the bands off each other's lattice.
+    /// pseudo-random offset per band that keeps the bands off each other's lattice; with
+    /// [`Decorrelation::Rotations`](crate::Decorrelation) each band's point is also rotated.
     ///
     /// A NaN or infinite coordinate gives `0.0`.
     ///
@@ -301,7 +337,7 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
             if weight == 0.0 {
                 continue;
             }
-            let r = band_point::<N, D>(p, bands.exponent(b));
+            let r = band_point::<N, D>(p, bands.exponent(b), bands.decorrelation());
             sum += f64::from(weight) * f64::from(Stencil::at(r, N).value(c));
         }
         (sum * self.inv_std) as f32
@@ -355,8 +391,10 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
             if weight == 0.0 {
                 continue;
             }
-            let r = band_point::<N, 3>(p, bands.exponent(b));
-            sum += f64::from(weight) * f64::from(projected_value(c, N, r, normal));
+            let (exponent, decorrelation) = (bands.exponent(b), bands.decorrelation());
+            let r = band_point::<N, 3>(p, exponent, decorrelation);
+            let n = band_normal(normal, exponent, decorrelation);
+            sum += f64::from(weight) * f64::from(projected_value(c, N, r, n));
         }
         (sum * self.inv_std_projected) as f32
     }
@@ -375,18 +413,43 @@ fn reduced<T: Coord, const N: usize, const D: usize>(p: [T; D]) -> Option<[f64; 
 
 /// The reduced point at which band `exponent` is evaluated: `p · 2^exponent`, reduced, plus
 /// the band's offset, reduced again (the offset has a short fraction, so the sum is exact).
+///
+/// With a band rotation `A / m` the scaled point is reduced modulo `m N` (exactly), rotated
+/// and reduced modulo `N`: the rotation maps `(m N)Z^D` into `N Z^D`, so this is the rotated
+/// point modulo `N`, without seams.
 #[inline]
-fn band_point<const N: usize, const D: usize>(p: [f64; D], exponent: i32) -> [f64; D] {
+fn band_point<const N: usize, const D: usize>(
+    p: [f64; D],
+    exponent: i32,
+    decorrelation: Decorrelation,
+) -> [f64; D] {
     let mut r = [0.0f64; D];
-    for axis in 0..D {
-        let x = reduce_scaled(p[axis], exponent, N as f64);
-        r[axis] = reduce(x + band_offset(exponent, axis, N), N as f64);
+    if let Some(rotation) = band_rotation(decorrelation, exponent, D) {
+        let period = rotation.denominator() * N as f64;
+        let scaled = p.map(|x| reduce_scaled(x, exponent, period));
+        r = rotation.rotate(scaled).map(|x| reduce(x, N as f64));
+    } else {
+        for axis in 0..D {
+            r[axis] = reduce_scaled(p[axis], exponent, N as f64);
+        }
+    }
+    for (axis, x) in r.iter_mut().enumerate() {
+        *x = reduce(*x + band_offset(exponent, axis, N), N as f64);
     }
     r
 }
 
+/// The normal of projected band `exponent`: `normal` turned by the band's rotation, if any.
+#[inline]
+fn band_normal(normal: [f32; 3], exponent: i32, decorrelation: Decorrelation) -> [f32; 3] {
+    match band_rotation(decorrelation, exponent, 3) {
+        Some(rotation) => rotation.rotate(normal.map(f64::from)).map(|x| x as f32),
+        None => normal,
+    }
+}
+
 /// Replace every row along `axis` by its coarse part, `upsample(downsample(row))`.
-fn project_to_coarse_along<const N: usize>(coeffs: &mut [f32], axis: usize) {
+fn project_to_coarse_along<const N: usize>(coeffs: &mut [f32], axis: usize, taps: &[f32]) {
     let stride = N.pow(axis as u32);
     let span = stride * N;
     let mut row = [0.0f32; N];
@@ -397,7 +460,7 @@ fn project_to_coarse_along<const N: usize>(coeffs: &mut [f32], axis: usize) {
             for (j, v) in row.iter_mut().enumerate() {
                 *v = coeffs[start + j * stride];
             }
-            downsample_row(&ANALYSIS_COEFFS, &row, &mut half[..N / 2]);
+            downsample_row(taps, &row, &mut half[..N / 2]);
             upsample_row(&half[..N / 2], &mut row);
             for (j, v) in row.iter().enumerate() {
                 coeffs[start + j * stride] = *v;
