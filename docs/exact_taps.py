@@ -11,13 +11,24 @@ Gram system of phi(x) against phi(2x - i) (up to the scale of the variable). The
 taps are a[j] = D[i, 2i + j] with D = (U^T G U)^-1 U^T G, on a periodic grid long enough that
 the wrap-around is far below f32 precision (the taps decay by about 0.43 every two steps).
 
-Usage: python3 docs/exact_taps.py [radius]   (mpmath, 40 significant digits)
+With `--constrained R` it also prints the best filter of radius R in the same least-squares
+sense: for white-noise coefficients x, the residual x - U D x should have no component in the
+coarse space; that component is U (D_exact - D) x, whose expected squared L2 norm is
+d^T Q d for d = a_exact - a, with Q[j, k] = (U^T G U)[(k - j) / 2] when k - j is even and 0
+otherwise. Minimising over taps supported on [-R, R) gives Q_SS a = (Q a_exact)_S.
+
+Usage: python3 docs/exact_taps.py [radius] [--constrained R]   (mpmath, 40 significant digits)
 """
-import sys
+import argparse
 from mpmath import mp, mpf, matrix, lu_solve
 
 mp.dps = 40
-RADIUS = int(sys.argv[1]) if len(sys.argv) > 1 else 32
+parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+parser.add_argument("radius", type=int, nargs="?", default=32, help="radius of the printed taps")
+parser.add_argument("--constrained", type=int, metavar="R", default=0,
+                    help="also print the best filter of radius R")
+ARGS = parser.parse_args()
+RADIUS, CONSTRAINED = ARGS.radius, ARGS.constrained
 N = 256  # fine periodic grid; coarse grid N/2
 H = N // 2
 
@@ -71,3 +82,23 @@ print(f"// sum of all {N} taps: {mp.nstr(sum(row), 30)}")
 print(f"// sum of the {2 * RADIUS} taps printed: {mp.nstr(sum(taps), 30)}")
 for j, a in zip(range(-RADIUS, RADIUS), taps):
     print(f"a[{j:3}] = {mp.nstr(a, 25)}")
+
+if CONSTRAINED:
+    R = CONSTRAINED
+    full = {j: row[(2 * centre + j) % N] for j in range(-N // 4, N // 4)}
+    coarse_gram = {d: M[centre, (centre + d) % H] for d in range(-2, 3)}
+
+    def q(j, k):
+        d = k - j
+        return coarse_gram.get(d // 2, mpf(0)) if d % 2 == 0 else mpf(0)
+
+    support = list(range(-R, R))
+    A = matrix(len(support), len(support))
+    b = matrix(len(support), 1)
+    for r_, j in enumerate(support):
+        b[r_] = sum(q(j, k) * full[k] for k in full)
+        for c_, k in enumerate(support):
+            A[r_, c_] = q(j, k)
+    best = lu_solve(A, b)
+    print(f"// constrained least-squares taps, radius {R}, sum {mp.nstr(sum(best), 12)}:")
+    print(", ".join(mp.nstr(v, 12) for v in best))

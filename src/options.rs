@@ -19,11 +19,19 @@ use crate::filter::AnalysisFilter;
 /// assert!(tile.sample([3.5f32, 1.25]).is_finite());
 /// # Ok::<(), wavelet_noise::Error>(())
 /// ```
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 #[non_exhaustive]
 pub struct GenerateOptions {
     /// The analysis filter of the downsample step; [`AnalysisFilter::PUBLISHED`] by default.
     pub filter: AnalysisFilter,
+    /// How many points estimate a 3D tile's projected variance (the normalisation of
+    /// [`Tile::multiband_projected`](crate::Tile::multiband_projected)); 16384 by default.
+    /// Each point is one projected and one plain evaluation, and at the default this estimate
+    /// is most of the cost of generating a 3D tile of up to 64^3. Zero skips it: the tile's
+    /// [`projected_variance`](crate::Tile::projected_variance) is then 0 and
+    /// `multiband_projected` returns 0, as for tiles of other dimensions. Ignored unless
+    /// `D = 3`.
+    pub projected_variance_samples: usize,
 }
 
 impl GenerateOptions {
@@ -31,6 +39,7 @@ impl GenerateOptions {
     pub const fn new() -> Self {
         GenerateOptions {
             filter: AnalysisFilter::PUBLISHED,
+            projected_variance_samples: crate::variance::PROJECTED_SAMPLES,
         }
     }
 
@@ -38,5 +47,18 @@ impl GenerateOptions {
     pub const fn with_filter(mut self, filter: AnalysisFilter) -> Self {
         self.filter = filter;
         self
+    }
+
+    /// These options with `samples` points for the projected variance estimate.
+    pub const fn with_projected_variance_samples(mut self, samples: usize) -> Self {
+        self.projected_variance_samples = samples;
+        self
+    }
+}
+
+impl Default for GenerateOptions {
+    /// [`GenerateOptions::new`].
+    fn default() -> Self {
+        Self::new()
     }
 }

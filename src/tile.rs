@@ -170,7 +170,10 @@ impl<S: AsRef<[f32]> + AsMut<[f32]>, const N: usize, const D: usize> Tile<S, N, 
             *c = gauss.next_value() - *c;
         }
         add_odd_offset_copy::<N, D>(coeffs);
-        Ok(Self::with_statistics(buffer))
+        Ok(Self::with_statistics(
+            buffer,
+            options.projected_variance_samples,
+        ))
     }
 }
 
@@ -207,14 +210,14 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
         {
             return Err(Error::InvalidCoefficient { index });
         }
-        Ok(Self::with_statistics(buffer))
+        Ok(Self::with_statistics(buffer, variance::PROJECTED_SAMPLES))
     }
 
-    fn with_statistics(storage: S) -> Self {
+    fn with_statistics(storage: S, projected_samples: usize) -> Self {
         let coeffs = storage.as_ref();
         let plain = variance::plain_variance::<D>(coeffs, N);
         let projected = if D == 3 {
-            variance::projected_variance(coeffs, N, plain)
+            variance::projected_variance(coeffs, N, plain, projected_samples)
         } else {
             0.0
         };
@@ -245,7 +248,8 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
     }
 
     /// The mean of the squared projected noise over positions and normal directions (3D tiles
-    /// only; 0 otherwise). Estimated from a fixed set of 16384 points and normals: about 0.28 for N = 32.
+    /// only; 0 otherwise). Estimated from a fixed set of 16384 points and normals (or as many
+    /// as [`GenerateOptions::projected_variance_samples`] says): about 0.28 for N = 32.
     pub fn projected_variance(&self) -> f32 {
         self.projected_variance
     }

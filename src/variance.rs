@@ -40,8 +40,8 @@ pub(crate) fn plain_variance<const D: usize>(coeffs: &[f32], n: usize) -> f64 {
     sum / coeffs.len() as f64
 }
 
-/// Points of the quasi-random sequence that estimates the projected variance.
-const PROJECTED_SAMPLES: usize = 16384;
+/// Points of the quasi-random sequence that estimates the projected variance, by default.
+pub(crate) const PROJECTED_SAMPLES: usize = 16384;
 
 /// The mean squared projected noise over positions and uniformly distributed normal directions.
 ///
@@ -49,7 +49,10 @@ const PROJECTED_SAMPLES: usize = 16384;
 /// it is estimated at a fixed low-discrepancy set of points and normals, as a ratio to the plain
 /// noise at the same points: local fluctuations of the tile's energy cancel in the ratio, and
 /// the exact plain variance carries the rest.
-pub(crate) fn projected_variance(coeffs: &[f32], n: usize, plain: f64) -> f64 {
+///
+/// `samples` points of the sequence are used (its first `samples`, so a shorter estimate is a
+/// prefix of a longer one); zero gives 0.
+pub(crate) fn projected_variance(coeffs: &[f32], n: usize, plain: f64, samples: usize) -> f64 {
     // A five-dimensional Kronecker sequence (inverse powers of the root of x^6 = x + 1):
     // three coordinates for the point, two for a uniformly distributed normal.
     const G: f64 = 1.134_724_138_401_519_5;
@@ -61,7 +64,7 @@ pub(crate) fn projected_variance(coeffs: &[f32], n: usize, plain: f64) -> f64 {
     }
     let nf = n as f64;
     let (mut proj, mut flat) = (0.0f64, 0.0f64);
-    for i in 0..PROJECTED_SAMPLES {
+    for i in 0..samples {
         let u = alpha.map(|a| {
             let v = 0.5 + a * (i as f64 + 1.0);
             v - libm::floor(v)

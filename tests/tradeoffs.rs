@@ -83,6 +83,43 @@ fn default_decorrelation_gives_the_golden_multiband_bits() {
     );
 }
 
+#[test]
+fn fewer_projected_variance_samples_estimate_the_same_variance() {
+    let default = Tile::<_, 32, 3>::generate(vec![0.0f32; 32768], 4).unwrap();
+    let with = |samples| {
+        let options = GenerateOptions::new().with_projected_variance_samples(samples);
+        Tile::<_, 32, 3>::generate_with(vec![0.0f32; 32768], 4, &options).unwrap()
+    };
+    let same = with(16384);
+    assert_eq!(
+        same.projected_variance().to_bits(),
+        default.projected_variance().to_bits()
+    );
+    // The estimate behaves like random sampling (the low-discrepancy points do not converge
+    // faster on this integrand): about 1% off at the default, a few percent at 1024 points.
+    let reference = f64::from(with(1 << 18).projected_variance());
+    for samples in [1024, 4096, 16384] {
+        let tile = with(samples);
+        assert_eq!(tile.coefficients(), default.coefficients());
+        assert_eq!(tile.variance(), default.variance());
+        let error = (f64::from(tile.projected_variance()) / reference - 1.0).abs();
+        println!("projected variance from {samples} points: relative error {error:.2e}");
+        assert!(error < 0.05, "{samples}: {error}");
+    }
+    let none = with(0);
+    assert_eq!(none.projected_variance(), 0.0);
+    let bands = Bands::new(-2, [1.0, 0.5]).unwrap();
+    assert_eq!(
+        none.multiband_projected(
+            [1.0f32, 2.0, 3.0],
+            [0.0, 0.0, 1.0],
+            &bands,
+            f32::NEG_INFINITY
+        ),
+        0.0
+    );
+}
+
 // ---------------------------------------------------------------------------------------------
 // Filters
 
