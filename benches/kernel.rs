@@ -36,11 +36,28 @@ fn filters() -> Vec<(String, AnalysisFilter)> {
     out
 }
 
+/// Generation per filter. In 3D the filter benches skip the projected variance estimate (a
+/// fixed cost of 16384 projected evaluations that would hide the filter's cost); one more
+/// bench, `r16_published_projected_variance`, is the default generation with it.
 fn generate_case<const N: usize, const D: usize>(group: &mut BenchmarkGroup<'_, WallTime>) {
     let mut buffer = vec![0.0f32; N.pow(D as u32)];
     group.throughput(Throughput::Elements(buffer.len() as u64));
-    for (label, filter) in filters() {
-        let options = GenerateOptions::new().with_filter(filter);
+    let mut cases: Vec<(String, GenerateOptions)> = filters()
+        .into_iter()
+        .map(|(label, filter)| {
+            let options = GenerateOptions::new()
+                .with_filter(filter)
+                .with_projected_variance_samples(0);
+            (label, options)
+        })
+        .collect();
+    if D == 3 {
+        cases.push((
+            "r16_published_projected_variance".into(),
+            GenerateOptions::new(),
+        ));
+    }
+    for (label, options) in cases {
         group.bench_function(format!("N{N}_D{D}/{label}"), |b| {
             b.iter(|| {
                 let tile = Tile::<_, N, D>::generate_with(&mut buffer[..], black_box(7), &options)

@@ -113,6 +113,11 @@ pub const EXACT_ANALYSIS_COEFFS: [f32; 2 * MAX_ANALYSIS_RADIUS] = [
 /// Every analysis filter of the crate sums to one before it is cut (a constant row stays
 /// constant), and the cut taps carry about `1 - Σ` of it: `-0.38` at radius 2, `0.16` at 4,
 /// `0.03` at 8, `0.001` at 16.
+///
+/// Which is better depends on the radius (measured by the energy a tile keeps below its band,
+/// docs/tradeoffs.md): [`Drop`](Self::Drop) from radius 4 up, [`Rescale`](Self::Rescale) at
+/// radius 2; rescaling the radius-4 taps (sum 0.84) more than doubles the energy below the
+/// band, and [`FoldIntoEnds`](Self::FoldIntoEnds) is never the best.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Truncation {
     /// Keep the remaining taps as they are; their sum is no longer one, so the coarse part
@@ -129,9 +134,12 @@ pub enum Truncation {
 /// The analysis (downsample) filter a tile is generated with: `2r` taps `a[-r..r]`, `r` from 1
 /// to [`MAX_ANALYSIS_RADIUS`].
 ///
-/// The cost of generation grows linearly with the radius (each downsampled value is a sum of
-/// `2r` products); the accuracy (how little of the tile's energy falls below its band) stops
-/// improving at about radius 8. [`AnalysisFilter::PUBLISHED`], the default, is the paper's 32
+/// The filter's share of generation grows linearly with the radius (each downsampled value is
+/// a sum of `2r` products); the accuracy (how little of the tile's energy falls below its band)
+/// improves little beyond radius 8 and not at all beyond 12. Measured in 2D, N = 64 (mean of
+/// four tiles; `cargo run --release --example tradeoffs`): radius 2 leaves 11.7% of the energy
+/// below the band ([`Truncation::Rescale`]: 10.7%), radius 4 4.5%, radius 8 2.2%, radius 16
+/// and the exact filter 2.0%. [`AnalysisFilter::PUBLISHED`], the default, is the paper's 32
 /// taps and gives the tiles every other implementation gives.
 ///
 /// # Examples

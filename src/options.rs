@@ -12,9 +12,9 @@ use crate::filter::AnalysisFilter;
 /// use wavelet_noise::filter::{AnalysisFilter, Truncation};
 /// use wavelet_noise::{GenerateOptions, Tile};
 ///
-/// // Radius 4 generates about three times faster than the published radius 16 and leaves
-/// // about twice as much energy below the band (see docs/tradeoffs.md).
-/// let fast = GenerateOptions::new().with_filter(AnalysisFilter::exact(4, Truncation::Rescale)?);
+/// // Radius 4 does a quarter of the published filter's work and leaves about twice as much
+/// // of the tile's energy below its band (docs/tradeoffs.md has the measurements).
+/// let fast = GenerateOptions::new().with_filter(AnalysisFilter::exact(4, Truncation::Drop)?);
 /// let tile = Tile::<_, 32, 2>::generate_with(vec![0.0f32; 32 * 32], 7, &fast)?;
 /// assert!(tile.sample([3.5f32, 1.25]).is_finite());
 /// # Ok::<(), wavelet_noise::Error>(())

@@ -181,9 +181,7 @@ fn filter_constructors_validate_and_treat_the_tail_as_documented() {
         let ratio = f64::from(rescale.taps()[radius]) / f64::from(centre[radius]);
         assert!((ratio * sum(&drop) - 1.0).abs() < 1e-6, "{radius}");
         let last = 2 * radius - 1;
-        for j in 1..last {
-            assert_eq!(fold.taps()[j], centre[j]);
-        }
+        assert_eq!(fold.taps()[1..last], centre[1..last]);
     }
     // Folding the tail beyond radius 16 into the end taps is how the published taps were made:
     // the exact filter folded at 16 is the published one to within 1e-5 everywhere.

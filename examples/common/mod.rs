@@ -118,3 +118,86 @@ pub fn std_dev(v: &[f32]) -> f32 {
         / n)
         .sqrt() as f32
 }
+
+/// Fraction of the energy of a periodic D-dimensional grid (side `n`, a power of two, axis 0
+/// fastest) at frequencies with every |k_i| < n/4: a tile's energy below its band. Separable
+/// radix-2 FFT in f64; the zero frequency counts as below the band (it is not removed).
+pub fn tile_energy_below_band(values: &[f32], n: usize, d: usize) -> f64 {
+    assert!(n.is_power_of_two() && values.len() == n.pow(d as u32));
+    let mut re: Vec<f64> = values.iter().map(|&v| f64::from(v)).collect();
+    let mut im = vec![0.0f64; re.len()];
+    let twiddles: Vec<(f64, f64)> = (0..n / 2)
+        .map(|k| {
+            let a = -2.0 * std::f64::consts::PI * k as f64 / n as f64;
+            (a.cos(), a.sin())
+        })
+        .collect();
+    let (mut row_re, mut row_im) = (vec![0.0; n], vec![0.0; n]);
+    let mut stride = 1;
+    for _ in 0..d {
+        for start in 0..re.len() {
+            if (start / stride) % n != 0 {
+                continue;
+            }
+            for j in 0..n {
+                row_re[j] = re[start + j * stride];
+                row_im[j] = im[start + j * stride];
+            }
+            fft_in_place(&mut row_re, &mut row_im, &twiddles);
+            for j in 0..n {
+                re[start + j * stride] = row_re[j];
+                im[start + j * stride] = row_im[j];
+            }
+        }
+        stride *= n;
+    }
+    let (mut below, mut total) = (0.0, 0.0);
+    for idx in 0..re.len() {
+        let e = re[idx] * re[idx] + im[idx] * im[idx];
+        total += e;
+        let (mut rest, mut inside) = (idx, true);
+        for _ in 0..d {
+            let k = rest % n;
+            rest /= n;
+            inside &= k.min(n - k) < n / 4;
+        }
+        if inside {
+            below += e;
+        }
+    }
+    below / total
+}
+
+/// Iterative radix-2 forward DFT of a power-of-two row; `twiddles[k] = exp(-2 pi i k / n)`.
+fn fft_in_place(re: &mut [f64], im: &mut [f64], twiddles: &[(f64, f64)]) {
+    let n = re.len();
+    let mut j = 0;
+    for i in 1..n {
+        let mut bit = n >> 1;
+        while j & bit != 0 {
+            j ^= bit;
+            bit >>= 1;
+        }
+        j |= bit;
+        if i < j {
+            re.swap(i, j);
+            im.swap(i, j);
+        }
+    }
+    let mut len = 2;
+    while len <= n {
+        let step = n / len;
+        for start in (0..n).step_by(len) {
+            for k in 0..len / 2 {
+                let (c, s) = twiddles[k * step];
+                let (a, b) = (start + k, start + k + len / 2);
+                let (vr, vi) = (re[b] * c - im[b] * s, re[b] * s + im[b] * c);
+                re[b] = re[a] - vr;
+                im[b] = im[a] - vi;
+                re[a] += vr;
+                im[a] += vi;
+            }
+        }
+        len <<= 1;
+    }
+}

@@ -5,7 +5,8 @@
 #![no_std]
 #![no_main]
 
-use wavelet_noise::{Bands, Tile};
+use wavelet_noise::filter::{AnalysisFilter, Truncation};
+use wavelet_noise::{Bands, Decorrelation, GenerateOptions, Tile};
 
 /// FNV-1a of tile (N = 16, D = 3, seed 0), the same value tests/core.rs pins for the std build.
 const GOLDEN: u64 = 0x6760_337c_c2a2_e6d5;
@@ -56,9 +57,21 @@ extern "C" fn main(_argc: i32, _argv: *const *const u8) -> i32 {
         Ok(b) => b,
         Err(_) => return 2,
     };
+    // The accuracy knobs: a short analysis filter and rotated bands.
+    let short = match AnalysisFilter::exact(4, Truncation::Drop) {
+        Ok(f) => GenerateOptions::new().with_filter(f),
+        Err(_) => return 2,
+    };
+    let fast = match Tile::<_, 8, 2>::generate_with([0.0f32; 64], 0, &short) {
+        Ok(t) => t,
+        Err(_) => return 2,
+    };
+    let rotated = bands.with_decorrelation(Decorrelation::Rotations);
     let v = tile.sample([1.25f32, 2.5, 3.75])
         + tile.sample_projected([1.25f32, 2.5, 3.75], [0.0, 0.6, 0.8])
-        + tile.multiband([1.25f32, 2.5, 3.75], &bands, -2.0);
+        + tile.multiband([1.25f32, 2.5, 3.75], &bands, -2.0)
+        + tile.multiband([1.25f32, 2.5, 3.75], &rotated, -2.0)
+        + fast.multiband([1.25f32, 2.5], &rotated, -2.0);
     let mut digits = [0u8; 16];
     hex(h, &mut digits);
     print(b"no_std tile hash 0x");
