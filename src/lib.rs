@@ -49,14 +49,16 @@ mod error;
 pub mod export;
 pub mod filter;
 mod gaussian;
+mod options;
 mod projected;
 mod sample;
 mod tile;
 mod variance;
 
-pub use bands::{Bands, MAX_BAND, MIN_BAND};
+pub use bands::{Bands, Decorrelation, MAX_BAND, MIN_BAND};
 pub use coord::Coord;
 pub use distribution::{inverse_normal_cdf, threshold_for_coverage, to_uniform, Quantiles};
 pub use error::Error;
 pub use gaussian::SEED_STREAM;
+pub use options::GenerateOptions;
 pub use tile::{tile_len, Tile, MAX_COEFFICIENT, MAX_N};
