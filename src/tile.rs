@@ -205,12 +205,19 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
 
     /// The mean of the squared plain noise over all positions (exact for this tile's data;
     /// about 0.19 for N = 32 in 3D). Multiband noise divides by its square root.
+    ///
+    /// A mean of squares overflows `f32` for coefficients beyond about `1.8e19` (which
+    /// [`from_coefficients`](Self::from_coefficients) accepts up to [`MAX_COEFFICIENT`]): the
+    /// value is then `f32::INFINITY`. Evaluation is unaffected, because the normalisation is
+    /// kept in `f64`; multiband noise stays finite.
     pub fn variance(&self) -> f32 {
         self.variance
     }
 
     /// The mean of the squared projected noise over positions and normal directions (3D tiles
     /// only; 0 otherwise). Estimated from a fixed set of 16384 points and normals: about 0.28 for N = 32.
+    ///
+    /// Like [`variance`](Self::variance), `f32::INFINITY` when the mean square overflows `f32`.
     pub fn projected_variance(&self) -> f32 {
         self.projected_variance
     }

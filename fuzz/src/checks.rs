@@ -1,0 +1,946 @@
+//! The invariants the fuzz targets check, as plain functions over raw bytes.
+//!
+//! Each `check_*` function decodes its input with [`Bytes`] and panics when the crate breaks a
+//! promise; the libFuzzer targets in `fuzz_targets/` are one-line wrappers, and
+//! `tests/fuzz_corpus.rs` includes this file with `#[path]` to replay the committed corpora on
+//! stable. The file therefore depends on nothing but `wavelet_noise` and `std`.
+
+use std::sync::OnceLock;
+
+use wavelet_noise::filter::{downsample, upsample, ANALYSIS_COEFFS, REFINEMENT_COEFFS};
+use wavelet_noise::{Bands, Error, Tile, MAX_BAND, MAX_COEFFICIENT, MIN_BAND};
+
+// ---------------------------------------------------------------------------------------------
+// Input decoding
+
+/// A reader over fuzz input that never fails: past the end every read gives zero, so every
+/// input, including the empty one, decodes to some case.
+pub struct Bytes<'a> {
+    data: &'a [u8],
+}
+
+impl<'a> Bytes<'a> {
+    /// A reader over `data`.
+    pub fn new(data: &'a [u8]) -> Self {
+        Bytes { data }
+    }
+
+    /// The next byte, or 0.
+    pub fn u8(&mut self) -> u8 {
+        match self.data.split_first() {
+            Some((&b, rest)) => {
+                self.data = rest;
+                b
+            }
+            None => 0,
+        }
+    }
+
+    fn array<const K: usize>(&mut self) -> [u8; K] {
+        let mut out = [0u8; K];
+        for b in out.iter_mut() {
+            *b = self.u8();
+        }
+        out
+    }
+
+    /// The next two bytes, little-endian.
+    pub fn u16(&mut self) -> u16 {
+        u16::from_le_bytes(self.array())
+    }
+
+    /// The next four bytes, little-endian.
+    pub fn u32(&mut self) -> u32 {
+        u32::from_le_bytes(self.array())
+    }
+
+    /// The next eight bytes, little-endian.
+    pub fn u64(&mut self) -> u64 {
+        u64::from_le_bytes(self.array())
+    }
+
+    /// An arbitrary `f32` bit pattern.
+    pub fn f32(&mut self) -> f32 {
+        f32::from_bits(self.u32())
+    }
+
+    /// An arbitrary `f64` bit pattern.
+    pub fn f64(&mut self) -> f64 {
+        f64::from_bits(self.u64())
+    }
+
+    /// An `f32` that is often special: a tag byte picks NaN, an infinity, a huge, tiny or
+    /// boundary value, or (for most tags) the raw bits that follow. The fuzzer finds the edge
+    /// cases from one byte instead of four.
+    pub fn f32_edgy(&mut self) -> f32 {
+        match self.u8() {
+            0 => 0.0,
+            1 => -0.0,
+            2 => f32::NAN,
+            3 => f32::INFINITY,
+            4 => f32::NEG_INFINITY,
+            5 => f32::MAX,
+            6 => f32::MIN,
+            7 => MAX_COEFFICIENT,
+            8 => -MAX_COEFFICIENT,
+            9 => f32::from_bits(MAX_COEFFICIENT.to_bits() + 1),
+            10 => f32::from_bits(1), // the smallest subnormal
+            11 => f32::MIN_POSITIVE,
+            12 => f32::EPSILON,
+            13 => 1.0,
+            14 => -1.0,
+            15 => 0.5,
+            16..=63 => f32::from(self.u8() as i8) * 0.125,
+            _ => self.f32(),
+        }
+    }
+
+    /// An `f64` that is often special (as [`f32_edgy`](Self::f32_edgy)).
+    pub fn f64_edgy(&mut self) -> f64 {
+        match self.u8() {
+            0 => 0.0,
+            1 => -0.0,
+            2 => f64::NAN,
+            3 => f64::INFINITY,
+            4 => f64::NEG_INFINITY,
+            5 => f64::MAX,
+            6 => f64::MIN,
+            7 => 9.007_199_254_740_992e15, // 2^53
+            8 => -1.0e300,
+            9 => f64::from_bits(1),
+            10 => f64::MIN_POSITIVE,
+            11 => f64::EPSILON,
+            12 => -f64::EPSILON,
+            13 => 0.5,
+            14 => -0.5,
+            15 => 1.0 - f64::EPSILON / 2.0, // just below 1
+            16..=63 => f64::from(self.u16() as i16) * (1.0 / 64.0),
+            _ => self.f64(),
+        }
+    }
+
+    /// A length near `around`: usually `around` shifted by a small signed delta (so that both
+    /// the exact length and its neighbours come up often), sometimes anything up to `max`.
+    pub fn len_near(&mut self, around: usize, max: usize) -> usize {
+        let tag = self.u8();
+        let len = if tag < 192 {
+            let delta = self.u8() as i8 as isize;
+            let delta = if tag < 128 { 0 } else { delta };
+            (around as isize).saturating_add(delta).max(0) as usize
+        } else {
+            self.u16() as usize
+        };
+        len.min(max)
+    }
+}
+
+/// `a == b` as values, bit for bit, except that the sign of a zero and the payload of a NaN
+/// do not count: the crate and the naive sums below run the same operations in the same
+/// order, so they agree exactly, but the naive sums start from their first term while the
+/// crate's start from `+0.0`.
+fn same_value(a: f32, b: f32) -> bool {
+    a.to_bits() == b.to_bits() || (a == 0.0 && b == 0.0) || (a.is_nan() && b.is_nan())
+}
+
+// ---------------------------------------------------------------------------------------------
+// Filters
+
+/// The analysis taps `a[-16..16]` as DESIGN.md publishes them, typed in independently of the
+/// crate's table.
+pub const PUBLISHED_ANALYSIS: [f32; 32] = [
+    0.000334, -0.001528, 0.000410, 0.003545, -0.000938, -0.008233, 0.002172, 0.019120, -0.005040,
+    -0.044412, 0.011655, 0.103311, -0.025936, -0.243780, 0.033979, 0.655340, 0.655340, 0.033979,
+    -0.243780, -0.025936, 0.103311, 0.011655, -0.044412, -0.005040, 0.019120, 0.002172, -0.008233,
+    -0.000938, 0.003546, 0.000410, -0.001528, 0.000334,
+];
+
+/// `p[-2..2]` of the quadratic B-spline refinement.
+pub const PUBLISHED_REFINEMENT: [f32; 4] = [0.25, 0.75, 0.75, 0.25];
+
+/// `a[j]` for `j` in `-16..16`.
+fn a(j: i64) -> f32 {
+    PUBLISHED_ANALYSIS[(j + 16) as usize]
+}
+
+/// `p[j]` for `j` in `-2..2`.
+fn p(j: i64) -> f32 {
+    PUBLISHED_REFINEMENT[(j + 2) as usize]
+}
+
+/// Naive downsample, written from the formula and nothing else:
+/// `to[i] = Σ_{k = 2i-16}^{2i+15} a[k - 2i] · from[(k mod n) · stride]`, `k` ascending.
+/// Returns the `n / 2` outputs.
+pub fn naive_downsample(from: &[f32], n: usize, stride: usize) -> Vec<f32> {
+    let n_i = n as i64;
+    (0..n / 2)
+        .map(|i| {
+            let c = 2 * i as i64;
+            (c - 16..c + 16)
+                .map(|k| a(k - c) * from[k.rem_euclid(n_i) as usize * stride])
+                .reduce(|s, t| s + t)
+                .unwrap_or(0.0)
+        })
+        .collect()
+}
+
+/// Naive upsample: `to[i] = Σ_{k ∈ {i/2, i/2+1}} p[i - 2k] · from[(k mod n/2) · stride]`,
+/// `k` ascending. Returns the `n` outputs.
+pub fn naive_upsample(from: &[f32], n: usize, stride: usize) -> Vec<f32> {
+    let half = (n / 2) as i64;
+    (0..n as i64)
+        .map(|i| {
+            (i / 2..=i / 2 + 1)
+                .map(|k| p(i - 2 * k) * from[k.rem_euclid(half) as usize * stride])
+                .reduce(|s, t| s + t)
+                .unwrap_or(0.0)
+        })
+        .collect()
+}
+
+/// The error a filter call must return for these arguments, or `None` if it must succeed.
+/// `from_count` and `to_count` are the numbers of values each slice must hold.
+fn expected_filter_error(
+    n: usize,
+    stride: usize,
+    from_len: usize,
+    to_len: usize,
+    from_count: usize,
+    to_count: usize,
+) -> Option<Error> {
+    if n == 0 || n % 2 == 1 {
+        return Some(Error::RowLength { n });
+    }
+    if stride == 0 {
+        return Some(Error::ZeroStride);
+    }
+    for (which, len, count) in [("from", from_len, from_count), ("to", to_len, to_count)] {
+        // (count - 1) * stride + 1 in u128, which cannot overflow, then compared with usize.
+        let needed = (count as u128 - 1) * stride as u128 + 1;
+        let Ok(needed) = usize::try_from(needed) else {
+            return Some(Error::Overflow);
+        };
+        if len < needed {
+            return Some(Error::SliceTooShort {
+                which,
+                needed,
+                actual: len,
+            });
+        }
+    }
+    None
+}
+
+/// The largest slice the filters target allocates: keeps executions fast.
+const MAX_ROW_SLICE: usize = 1 << 13;
+
+/// Fuzz `downsample` and `upsample` with arbitrary shapes and contents.
+///
+/// Every call returns the exact error the documentation lists for its arguments, or succeeds;
+/// on success every written value equals the naive formula, and no other element of `to`
+/// changes (on error none does).
+pub fn check_filters(data: &[u8]) {
+    assert_eq!(ANALYSIS_COEFFS, PUBLISHED_ANALYSIS, "analysis taps");
+    assert_eq!(REFINEMENT_COEFFS, PUBLISHED_REFINEMENT, "refinement taps");
+
+    let mut input = Bytes::new(data);
+    let op = input.u8();
+    let is_down = op & 1 == 0;
+    // Mostly small rows (where the taps wrap several times round the row), some long ones,
+    // and rarely huge values that only the overflow and length checks may see.
+    let n = match op >> 1 {
+        0..=99 => usize::from(input.u8()),
+        100..=119 => usize::from(input.u16() % 600),
+        _ => usize::MAX - usize::from(input.u8()),
+    };
+    let stride = match input.u8() {
+        0..=239 => usize::from(input.u8() % 9),
+        240..=247 => usize::from(input.u16()),
+        _ => usize::MAX - usize::from(input.u8()),
+    };
+    let (from_count, to_count) = if is_down { (n, n / 2) } else { (n / 2, n) };
+    let span = |count: usize| {
+        count
+            .saturating_sub(1)
+            .saturating_mul(stride)
+            .saturating_add(1)
+    };
+    let from_len = input.len_near(span(from_count), MAX_ROW_SLICE);
+    let to_len = input.len_near(span(to_count), MAX_ROW_SLICE);
+
+    // Contents: a short cycle of values drawn from the input (NaN, infinities, huge values
+    // included), so that short inputs still fill long rows.
+    let cycle: Vec<f32> = (0..usize::from(input.u8() % 16) + 1)
+        .map(|_| input.f32_edgy())
+        .collect();
+    let from: Vec<f32> = (0..from_len)
+        .map(|j| cycle[j % cycle.len()] * if j % 3 == 1 { -0.5 } else { 1.0 })
+        .collect();
+    // `to` starts as a distinctive pattern (bit patterns the filters never produce by chance,
+    // NaN payloads included) so that any stray write shows.
+    let salt = input.u32();
+    let before: Vec<f32> = (0..to_len)
+        .map(|j| f32::from_bits(0x7fc0_1234 ^ salt.wrapping_mul(j as u32 | 1)))
+        .collect();
+    let mut to = before.clone();
+
+    let result = if is_down {
+        downsample(&from, &mut to, n, stride)
+    } else {
+        upsample(&from, &mut to, n, stride)
+    };
+    let expected = expected_filter_error(n, stride, from_len, to_len, from_count, to_count);
+    let what = if is_down { "downsample" } else { "upsample" };
+    match (result, expected) {
+        (Err(e), Some(x)) => {
+            assert_eq!(e, x, "{what}(n = {n}, stride = {stride}): wrong error");
+            let unchanged = to
+                .iter()
+                .zip(&before)
+                .all(|(t, b)| t.to_bits() == b.to_bits());
+            assert!(unchanged, "{what} wrote to `to` before returning {e:?}");
+        }
+        (Ok(()), None) => {
+            let want = if is_down {
+                naive_downsample(&from, n, stride)
+            } else {
+                naive_upsample(&from, n, stride)
+            };
+            assert_eq!(want.len(), to_count);
+            for (j, (got, old)) in to.iter().zip(&before).enumerate() {
+                if j % stride == 0 && j / stride < to_count {
+                    let w = want[j / stride];
+                    assert!(
+                        same_value(*got, w),
+                        "{what}(n = {n}, stride = {stride}): output {} is {got:e} ({:#x}), \
+                         the formula gives {w:e} ({:#x})",
+                        j / stride,
+                        got.to_bits(),
+                        w.to_bits()
+                    );
+                } else {
+                    assert_eq!(
+                        got.to_bits(),
+                        old.to_bits(),
+                        "{what}(n = {n}, stride = {stride}) wrote to[{j}], which is not an output"
+                    );
+                }
+            }
+        }
+        (got, want) => {
+            panic!("{what}(n = {n}, stride = {stride}, from {from_len}, to {to_len}): returned {got:?}, expected {want:?}")
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Tiles
+
+/// A few points for evaluating a fuzzed tile: decoded from the input, finite or not.
+fn points<const D: usize>(input: &mut Bytes<'_>) -> [[f64; D]; 3] {
+    let mut pts = [[0.0; D]; 3];
+    for p in pts.iter_mut() {
+        for x in p.iter_mut() {
+            *x = input.f64_edgy();
+        }
+    }
+    pts
+}
+
+/// Evaluate `tile` at `pts` in every way its dimension offers: nothing may panic, a finite
+/// point gives a finite value and a non-finite one gives the documented `0.0`.
+fn evaluate_tile<S: AsRef<[f32]>, const N: usize, const D: usize>(
+    tile: &Tile<S, N, D>,
+    pts: &[[f64; D]],
+    input: &mut Bytes<'_>,
+) where
+    Dim<D>: Projection<D>,
+{
+    let bands = Bands::new(-2, [1.0, 0.5, 0.25]).expect("valid bands");
+    for p in pts {
+        let finite = p.iter().all(|x| x.is_finite());
+        let v = tile.sample(*p);
+        let (g, grad) = tile.sample_with_gradient(*p);
+        let m = tile.multiband(*p, &bands, f32::NEG_INFINITY);
+        if finite {
+            assert!(v.is_finite(), "sample({p:?}) = {v}");
+            assert_eq!(g.to_bits(), v.to_bits(), "gradient's value at {p:?}");
+            assert!(
+                grad.iter().all(|d| d.is_finite()),
+                "gradient {grad:?} at {p:?}"
+            );
+            assert!(m.is_finite(), "multiband({p:?}) = {m}");
+        } else {
+            assert_eq!((v, g, grad, m), (0.0, 0.0, [0.0; D], 0.0), "at {p:?}");
+        }
+    }
+    // The variances are means of squares in f32: never NaN or negative, and finite unless
+    // the coefficients pass sqrt(f32::MAX) ~ 1.84e19 (the documented overflow to +inf).
+    let largest = tile
+        .coefficients()
+        .iter()
+        .fold(0.0f32, |m, c| m.max(c.abs()));
+    let (plain, projected) = (tile.variance(), tile.projected_variance());
+    assert!(
+        plain >= 0.0 && projected >= 0.0,
+        "variances {plain}, {projected}"
+    );
+    if largest <= 1.8e19 {
+        assert!(
+            plain.is_finite(),
+            "variance {plain} for coefficients up to {largest}"
+        );
+    }
+    let normal = [input.f32_edgy(), input.f32_edgy(), input.f32_edgy()];
+    Dim::<D>::evaluate_projected(tile, pts, normal);
+}
+
+/// Has a normal a direction (the crate's rule: no NaN, not all zero)?
+fn has_direction(normal: [f32; 3]) -> bool {
+    !normal.iter().any(|c| c.is_nan()) && normal.iter().any(|&c| c != 0.0)
+}
+
+/// The dimension of a tile as a type, so that generic checks can add projected evaluation
+/// exactly when `D == 3`.
+pub struct Dim<const D: usize>;
+
+/// Projected evaluation where the dimension has it (3), nothing elsewhere.
+pub trait Projection<const D: usize> {
+    /// Projected evaluation of `tile` at `pts` with `normal`: finite for a finite point and a
+    /// normal with a direction, `0.0` otherwise.
+    fn evaluate_projected<S: AsRef<[f32]>, const N: usize>(
+        tile: &Tile<S, N, D>,
+        pts: &[[f64; D]],
+        normal: [f32; 3],
+    );
+}
+
+macro_rules! no_projection {
+    ($($d:literal),*) => {$(
+        impl Projection<$d> for Dim<$d> {
+            fn evaluate_projected<S: AsRef<[f32]>, const N: usize>(
+                _: &Tile<S, N, $d>,
+                _: &[[f64; $d]],
+                _: [f32; 3],
+            ) {
+            }
+        }
+    )*};
+}
+no_projection!(1, 2, 4);
+
+impl Projection<3> for Dim<3> {
+    fn evaluate_projected<S: AsRef<[f32]>, const N: usize>(
+        tile: &Tile<S, N, 3>,
+        pts: &[[f64; 3]],
+        normal: [f32; 3],
+    ) {
+        let bands = Bands::new(-3, [1.0, 0.7]).expect("valid bands");
+        let directed = has_direction(normal);
+        for p in pts {
+            let finite = p.iter().all(|x| x.is_finite());
+            let v = tile.sample_projected(*p, normal);
+            let m = tile.multiband_projected(*p, normal, &bands, f32::NEG_INFINITY);
+            if finite && directed {
+                assert!(v.is_finite(), "sample_projected({p:?}, {normal:?}) = {v}");
+                assert!(
+                    m.is_finite(),
+                    "multiband_projected({p:?}, {normal:?}) = {m}"
+                );
+            } else {
+                assert_eq!((v, m), (0.0, 0.0), "at {p:?}, {normal:?}");
+            }
+        }
+    }
+}
+
+/// One (N, D) case of the tile targets: a buffer of a fuzzed length, filled by `generate` or
+/// handed to `from_coefficients` with fuzzed contents.
+///
+/// A 3D tile that is accepted costs tens of milliseconds (its projected variance is estimated
+/// from 16384 projected samples), which would starve the fuzzer; with `build_3d == false` the
+/// 3D cases stop where the crate would accept the buffer, after checking that prediction is
+/// the only thing left (the `tiles3d` target runs them whole).
+fn check_tile_case<const N: usize, const D: usize>(input: &mut Bytes<'_>, build_3d: bool)
+where
+    Dim<D>: Projection<D>,
+{
+    let expected = N.pow(D as u32);
+    let len = input.len_near(expected, 4 * expected + 8);
+    let mode = input.u8();
+    let skip_accepted = D == 3 && !build_3d;
+
+    if mode & 1 == 0 {
+        // generate: any length but N^D is refused and leaves the buffer alone; N^D gives a
+        // finite tile, the same bits whatever the buffer held before.
+        let seed = input.u64();
+        let junk = input.f32_edgy();
+        if skip_accepted && len == expected {
+            return;
+        }
+        let mut buffer = vec![junk; len];
+        let variance = match Tile::<_, N, D>::generate(&mut buffer[..], seed) {
+            Err(e) => {
+                assert_ne!(len, expected, "generate refused a buffer of N^D: {e:?}");
+                assert_eq!(
+                    e,
+                    Error::BufferLength {
+                        expected,
+                        actual: len
+                    }
+                );
+                let untouched = buffer.iter().all(|c| c.to_bits() == junk.to_bits());
+                assert!(untouched, "generate wrote to a buffer it refused");
+                return;
+            }
+            Ok(tile) => {
+                assert_eq!(len, expected, "generate accepted a wrong length");
+                let pts = points::<D>(input);
+                evaluate_tile(&tile, &pts, input);
+                tile.variance()
+            }
+        };
+        // Not `> 0`: a 2-periodic 1D tile is zero up to rounding (the odd-offset copy cancels
+        // the only frequency the coarse grid leaves), and its variance can round to 0.
+        assert!(
+            variance >= 0.0 && variance.is_finite(),
+            "variance {variance}"
+        );
+        assert!(
+            buffer.iter().all(|c| c.is_finite()),
+            "non-finite tile coefficient"
+        );
+        let mut clean = vec![0.0f32; expected];
+        let again = Tile::<_, N, D>::generate(&mut clean[..], seed).expect("N^D buffer");
+        assert_eq!(again.variance().to_bits(), variance.to_bits());
+        let same = buffer
+            .iter()
+            .zip(&clean)
+            .all(|(a, b)| a.to_bits() == b.to_bits());
+        assert!(same, "generate's tile depends on the buffer's old contents");
+    } else {
+        // from_coefficients: the length is checked first, then the first coefficient that is
+        // not finite or exceeds MAX_COEFFICIENT is named; anything else gives a tile that
+        // evaluates to finite values.
+        let cycle: Vec<f32> = (0..usize::from(input.u8() % 8) + 1)
+            .map(|_| input.f32_edgy())
+            .collect();
+        let stretch = usize::from(input.u8()) + 1;
+        let buffer: Vec<f32> = (0..len)
+            .map(|j| cycle[(j / stretch) % cycle.len()])
+            .collect();
+        let first_bad = buffer
+            .iter()
+            .position(|c| c.is_nan() || c.is_infinite() || c.abs() > MAX_COEFFICIENT);
+        if skip_accepted && len == expected && first_bad.is_none() {
+            return;
+        }
+        match Tile::<_, N, D>::from_coefficients(&buffer[..]) {
+            Err(Error::BufferLength {
+                expected: e,
+                actual,
+            }) => {
+                assert_eq!((e, actual), (expected, len), "BufferLength fields");
+                assert_ne!(len, expected, "from_coefficients refused a buffer of N^D");
+            }
+            Err(Error::InvalidCoefficient { index }) => {
+                assert_eq!(len, expected, "content checked before length");
+                assert_eq!(Some(index), first_bad, "InvalidCoefficient index");
+            }
+            Err(e) => panic!("from_coefficients: unexpected error {e:?}"),
+            Ok(tile) => {
+                assert_eq!(len, expected, "from_coefficients accepted a wrong length");
+                assert_eq!(
+                    first_bad, None,
+                    "from_coefficients accepted a bad coefficient"
+                );
+                let pts = points::<D>(input);
+                evaluate_tile(&tile, &pts, input);
+            }
+        }
+    }
+}
+
+/// Fuzz tile construction for several (N, D), the smallest N and D = 1..4 included (3D only
+/// up to the point where the crate accepts the buffer: see [`check_tiles3d`]).
+pub fn check_tiles(data: &[u8]) {
+    let mut input = Bytes::new(data);
+    match input.u8() % 10 {
+        0 => check_tile_case::<2, 1>(&mut input, false),
+        1 => check_tile_case::<2, 2>(&mut input, false),
+        2 => check_tile_case::<2, 3>(&mut input, false),
+        3 => check_tile_case::<2, 4>(&mut input, false),
+        4 => check_tile_case::<4, 1>(&mut input, false),
+        5 => check_tile_case::<4, 3>(&mut input, false),
+        6 => check_tile_case::<4, 4>(&mut input, false),
+        7 => check_tile_case::<6, 2>(&mut input, false),
+        8 => check_tile_case::<8, 2>(&mut input, false),
+        _ => check_tile_case::<16, 1>(&mut input, false),
+    }
+}
+
+/// The 3D tile cases whole: accepted tiles are built (slow: see [`check_tile_case`]) and
+/// evaluated, projected noise included.
+pub fn check_tiles3d(data: &[u8]) {
+    let mut input = Bytes::new(data);
+    match input.u8() % 2 {
+        0 => check_tile_case::<2, 3>(&mut input, true),
+        _ => check_tile_case::<4, 3>(&mut input, true),
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Evaluation
+
+/// The fixed tiles of the evaluate target, generated once per process.
+struct Fixed {
+    d1: Tile<Vec<f32>, 8, 1>,
+    d1_small: Tile<Vec<f32>, 2, 1>,
+    d2: Tile<Vec<f32>, 8, 2>,
+    d3: Tile<Vec<f32>, 8, 3>,
+    d3_small: Tile<Vec<f32>, 2, 3>,
+    d4: Tile<Vec<f32>, 4, 4>,
+    /// A 3D tile at the limits of `from_coefficients`: a checkerboard of `±MAX_COEFFICIENT`.
+    d3_huge: Tile<Vec<f32>, 4, 3>,
+    /// A 3D tile of subnormal coefficients, whose variance is tiny: the normalisation of
+    /// multiband noise must not blow up.
+    d3_tiny: Tile<Vec<f32>, 4, 3>,
+}
+
+fn fixed() -> &'static Fixed {
+    static FIXED: OnceLock<Fixed> = OnceLock::new();
+    FIXED.get_or_init(|| Fixed {
+        d1: Tile::generate(vec![0.0; 8], 1).expect("N^D"),
+        d1_small: Tile::generate(vec![0.0; 2], 2).expect("N^D"),
+        d2: Tile::generate(vec![0.0; 64], 3).expect("N^D"),
+        d3: Tile::generate(vec![0.0; 512], 4).expect("N^D"),
+        d3_small: Tile::generate(vec![0.0; 8], 5).expect("N^D"),
+        d4: Tile::generate(vec![0.0; 256], 6).expect("N^D"),
+        d3_huge: Tile::from_coefficients(
+            (0..64)
+                .map(|i: usize| match (i ^ (i >> 2) ^ (i >> 4)) & 1 {
+                    0 => MAX_COEFFICIENT,
+                    _ => -MAX_COEFFICIENT,
+                })
+                .collect(),
+        )
+        .expect("valid coefficients"),
+        d3_tiny: Tile::from_coefficients(
+            (0..64u32)
+                .map(|i| f32::from_bits(i.wrapping_mul(2_654_435_761) % 7))
+                .collect(),
+        )
+        .expect("valid coefficients"),
+    })
+}
+
+/// `a + b` if the sum is exact in `f64` (its rounding error, by TwoSum, is zero).
+fn exact_sum64(a: f64, b: f64) -> Option<f64> {
+    let s = a + b;
+    let bb = s - a;
+    let err = (a - (s - bb)) + (b - bb);
+    (s.is_finite() && err == 0.0).then_some(s)
+}
+
+/// `a + b` if the sum is exact in `f32`.
+fn exact_sum32(a: f32, b: f32) -> Option<f32> {
+    let s = a + b;
+    let bb = s - a;
+    let err = (a - (s - bb)) + (b - bb);
+    (s.is_finite() && err == 0.0).then_some(s)
+}
+
+/// The bands of an evaluate case, or `None` when `Bands::new` rightly refused them (the
+/// refusal itself is checked here).
+fn fuzzed_bands<const K: usize>(first_band: i32, weights: [f32; K]) -> Option<Bands<K>> {
+    let bad_weight = weights.iter().position(|w| !w.is_finite());
+    let lowest = i64::from(first_band) + 1;
+    let highest = lowest + K as i64 - 1;
+    let out_of_range = K > 0 && (lowest < i64::from(MIN_BAND) || highest > i64::from(MAX_BAND));
+    match Bands::new(first_band, weights) {
+        Ok(bands) => {
+            assert_eq!(bad_weight, None, "Bands accepted weight {weights:?}");
+            assert!(
+                !out_of_range,
+                "Bands accepted first_band {first_band} with {K} bands"
+            );
+            let u = bands.unit_weights();
+            assert!(u.iter().all(|w| w.is_finite() && w.abs() <= 1.0 + 1e-6));
+            Some(bands)
+        }
+        Err(Error::NonFiniteWeight { index }) => {
+            assert_eq!(Some(index), bad_weight, "NonFiniteWeight index");
+            None
+        }
+        Err(Error::BandOutOfRange {
+            first_band: f,
+            count,
+        }) => {
+            assert_eq!(bad_weight, None, "weights are checked first");
+            assert!(out_of_range, "BandOutOfRange for {first_band}, {K}");
+            assert_eq!((f, count), (first_band, K));
+            None
+        }
+        Err(e) => panic!("Bands::new: unexpected {e:?}"),
+    }
+}
+
+/// The checks of one fuzzed point against one fixed tile (any D).
+fn check_point<const N: usize, const D: usize, const K: usize>(
+    tile: &Tile<Vec<f32>, N, D>,
+    p32: [f32; D],
+    p64: [f64; D],
+    bands: Option<&Bands<K>>,
+    s: f32,
+) {
+    let nf = N as f64;
+    // f64 points
+    let finite = p64.iter().all(|x| x.is_finite());
+    let v = tile.sample(p64);
+    let (g, grad) = tile.sample_with_gradient(p64);
+    if finite {
+        assert!(v.is_finite(), "sample({p64:?}) = {v}");
+        assert_eq!(v.to_bits(), g.to_bits(), "gradient's value at {p64:?}");
+        assert!(
+            grad.iter().all(|d| d.is_finite()),
+            "gradient {grad:?} at {p64:?}"
+        );
+        // Periodicity on every axis, and on all at once, wherever p + k N is exact.
+        for k in [1.0, -1.0, 3.0] {
+            let mut all = p64;
+            let mut all_exact = true;
+            for axis in 0..D {
+                let Some(q) = exact_sum64(p64[axis], k * nf) else {
+                    all_exact = false;
+                    continue;
+                };
+                all[axis] = q;
+                let mut shifted = p64;
+                shifted[axis] = q;
+                assert_eq!(
+                    tile.sample(shifted).to_bits(),
+                    v.to_bits(),
+                    "sample not periodic: {p64:?} vs {shifted:?}"
+                );
+            }
+            if all_exact {
+                assert_eq!(
+                    tile.sample_with_gradient(all),
+                    (v, grad),
+                    "{p64:?} vs {all:?}"
+                );
+            }
+        }
+    } else {
+        assert_eq!(
+            (v, g, grad),
+            (0.0, 0.0, [0.0; D]),
+            "non-finite point {p64:?}"
+        );
+    }
+
+    // f32 points: the same value as the same point in f64, and periodic too.
+    let w = tile.sample(p32);
+    assert_eq!(
+        w.to_bits(),
+        tile.sample(p32.map(f64::from)).to_bits(),
+        "f32 and f64 disagree at {p32:?}"
+    );
+    if p32.iter().all(|x| x.is_finite()) {
+        assert!(w.is_finite(), "sample({p32:?}) = {w}");
+        for axis in 0..D {
+            if let Some(q) = exact_sum32(p32[axis], N as f32) {
+                let mut shifted = p32;
+                shifted[axis] = q;
+                assert_eq!(
+                    tile.sample(shifted).to_bits(),
+                    w.to_bits(),
+                    "{p32:?} vs {shifted:?}"
+                );
+            }
+        }
+    }
+
+    let Some(bands) = bands else { return };
+    let m = tile.multiband(p64, bands, s);
+    if !finite {
+        assert_eq!(m, 0.0, "multiband at non-finite {p64:?}");
+        return;
+    }
+    assert!(m.is_finite(), "multiband({p64:?}, {bands:?}, {s}) = {m}");
+    assert_eq!(
+        tile.multiband(p64, bands, f32::INFINITY),
+        0.0,
+        "s = +inf culls every band"
+    );
+    if s.is_nan() {
+        let all = tile.multiband(p64, bands, f32::NEG_INFINITY);
+        assert_eq!(m.to_bits(), all.to_bits(), "NaN s must keep every band");
+    }
+    let m32 = tile.multiband(p32, bands, s);
+    if p32.iter().all(|x| x.is_finite()) {
+        assert!(
+            m32.is_finite(),
+            "multiband({p32:?}, {bands:?}, {s}) = {m32}"
+        );
+    }
+    assert_eq!(
+        m32.to_bits(),
+        tile.multiband(p32.map(f64::from), bands, s).to_bits()
+    );
+    // Every band is periodic in p with period N * 2^-exponent, so the sum is periodic with
+    // the largest of them (N for bands at exponents >= 0).
+    let lowest = bands.exponent(0).min(0);
+    if K > 0 && lowest > -40 {
+        let period = nf * (1u64 << -lowest) as f64;
+        for axis in 0..D {
+            if let Some(q) = exact_sum64(p64[axis], period) {
+                let mut shifted = p64;
+                shifted[axis] = q;
+                assert_eq!(
+                    tile.multiband(shifted, bands, s).to_bits(),
+                    m.to_bits(),
+                    "multiband not periodic with period {period}: {p64:?} vs {shifted:?}"
+                );
+            }
+        }
+    }
+}
+
+/// Projected checks for a fixed 3D tile.
+fn check_projected<const N: usize, const K: usize>(
+    tile: &Tile<Vec<f32>, N, 3>,
+    p32: [f32; 3],
+    p64: [f64; 3],
+    normal: [f32; 3],
+    bands: Option<&Bands<K>>,
+    s: f32,
+) {
+    let finite = p64.iter().all(|x| x.is_finite());
+    let directed = has_direction(normal);
+    let v = tile.sample_projected(p64, normal);
+    if !(finite && directed) {
+        assert_eq!(v, 0.0, "sample_projected({p64:?}, {normal:?})");
+        if let Some(bands) = bands {
+            assert_eq!(tile.multiband_projected(p64, normal, bands, s), 0.0);
+        }
+        return;
+    }
+    assert!(v.is_finite(), "sample_projected({p64:?}, {normal:?}) = {v}");
+    // Only the line of the normal counts: the weights depend on n_i (n . d), which is even in
+    // n, and the support on |n_i|, so the opposite normal gives the same bits; and so does an
+    // exact power-of-two rescaling, as the normal is divided by its largest component first.
+    let opposite = tile.sample_projected(p64, normal.map(|c| -c));
+    assert_eq!(
+        opposite.to_bits(),
+        v.to_bits(),
+        "normal {normal:?} against its opposite"
+    );
+    const TWO_POW_64: f32 = 18_446_744_073_709_551_616.0;
+    for scale in [1.0 / TWO_POW_64, TWO_POW_64] {
+        let scaled = normal.map(|c| c * scale);
+        let exact = scaled
+            .iter()
+            .zip(&normal)
+            .all(|(s, c)| s.is_finite() && (s / scale).to_bits() == c.to_bits());
+        if exact {
+            assert_eq!(
+                tile.sample_projected(p64, scaled).to_bits(),
+                v.to_bits(),
+                "normal {normal:?} scaled by {scale}"
+            );
+        }
+    }
+    assert_eq!(
+        tile.sample_projected(p32, normal).to_bits(),
+        tile.sample_projected(p32.map(f64::from), normal).to_bits()
+    );
+    for axis in 0..3 {
+        if let Some(q) = exact_sum64(p64[axis], N as f64) {
+            let mut shifted = p64;
+            shifted[axis] = q;
+            assert_eq!(
+                tile.sample_projected(shifted, normal).to_bits(),
+                v.to_bits(),
+                "sample_projected not periodic: {p64:?} vs {shifted:?}"
+            );
+        }
+    }
+    if let Some(bands) = bands {
+        let m = tile.multiband_projected(p64, normal, bands, s);
+        assert!(
+            m.is_finite(),
+            "multiband_projected({p64:?}, {normal:?}, {bands:?}, {s}) = {m}"
+        );
+        assert_eq!(
+            tile.multiband_projected(p64, normal, bands, f32::INFINITY),
+            0.0
+        );
+        if s.is_nan() {
+            let all = tile.multiband_projected(p64, normal, bands, f32::NEG_INFINITY);
+            assert_eq!(m.to_bits(), all.to_bits(), "NaN s must keep every band");
+        }
+    }
+}
+
+fn check_evaluate_k<const K: usize>(input: &mut Bytes<'_>, which: u8) {
+    let f = fixed();
+    // Band parameters: first_band mostly small, sometimes at or beyond the range limits.
+    let first_band = match input.u8() {
+        0..=199 => i32::from(input.u8() as i8) / 4,
+        200..=219 => MAX_BAND - i32::from(input.u8() % 8),
+        220..=239 => MIN_BAND - 2 + i32::from(input.u8() % 8),
+        _ => input.u32() as i32,
+    };
+    let weights: [f32; K] = core::array::from_fn(|_| input.f32_edgy());
+    let s = input.f32_edgy();
+    let bands = fuzzed_bands(first_band, weights);
+    let bands = bands.as_ref();
+
+    let mut p64 = [0.0f64; 4];
+    for x in p64.iter_mut() {
+        *x = input.f64_edgy();
+    }
+    let mut p32 = [0.0f32; 4];
+    for x in p32.iter_mut() {
+        *x = input.f32_edgy();
+    }
+    let normal = [input.f32_edgy(), input.f32_edgy(), input.f32_edgy()];
+    match which % 8 {
+        0 => check_point(&f.d1, [p32[0]], [p64[0]], bands, s),
+        1 => check_point(&f.d1_small, [p32[0]], [p64[0]], bands, s),
+        2 => check_point(&f.d2, [p32[0], p32[1]], [p64[0], p64[1]], bands, s),
+        3 => {
+            let (q32, q64) = ([p32[0], p32[1], p32[2]], [p64[0], p64[1], p64[2]]);
+            check_point(&f.d3, q32, q64, bands, s);
+            check_projected(&f.d3, q32, q64, normal, bands, s);
+        }
+        4 => {
+            let (q32, q64) = ([p32[0], p32[1], p32[2]], [p64[0], p64[1], p64[2]]);
+            check_point(&f.d3_small, q32, q64, bands, s);
+            check_projected(&f.d3_small, q32, q64, normal, bands, s);
+        }
+        5 | 6 => {
+            let (q32, q64) = ([p32[0], p32[1], p32[2]], [p64[0], p64[1], p64[2]]);
+            let tile = if which % 8 == 5 {
+                &f.d3_huge
+            } else {
+                &f.d3_tiny
+            };
+            check_point(tile, q32, q64, bands, s);
+            check_projected(tile, q32, q64, normal, bands, s);
+        }
+        _ => check_point(&f.d4, p32, p64, bands, s),
+    }
+}
+
+/// Fuzz evaluation of fixed tiles in D = 1..4 with arbitrary points, normals and bands.
+pub fn check_evaluate(data: &[u8]) {
+    let mut input = Bytes::new(data);
+    let tag = input.u8();
+    match tag >> 4 {
+        0 => check_evaluate_k::<0>(&mut input, tag),
+        1..=3 => check_evaluate_k::<1>(&mut input, tag),
+        4..=11 => check_evaluate_k::<3>(&mut input, tag),
+        _ => check_evaluate_k::<6>(&mut input, tag),
+    }
+}
