@@ -94,10 +94,19 @@ impl<const K: usize> Bands<K> {
         &self.unit_weights
     }
 
-    /// Band `b`'s frequency exponent: it is evaluated at `p * 2^exponent(b)`.
+    /// Band `b`'s frequency exponent `first_band + b + 1`: it is evaluated at
+    /// `p * 2^exponent(b)`.
+    ///
+    /// For `b < len()` it lies in [`MIN_BAND`]`..=`[`MAX_BAND`]. Past the last band (which no
+    /// evaluation asks for, but a caller may: `first_band` of an empty set is unchecked) the
+    /// sum saturates at `i32::MIN` or `i32::MAX` instead of overflowing.
     #[inline]
     pub fn exponent(&self, b: usize) -> i32 {
-        self.first_band + b as i32 + 1
+        let b = i64::try_from(b).unwrap_or(i64::MAX);
+        let e = i64::from(self.first_band)
+            .saturating_add(b)
+            .saturating_add(1);
+        e.clamp(i64::from(i32::MIN), i64::from(i32::MAX)) as i32
     }
 
     /// How much of band `b` a pixel of footprint `2^s` keeps: `clamp(-(s + first_band + b), 0,

@@ -153,3 +153,23 @@ fn huge_coefficients_overflow_only_the_variance_accessors() {
     let ratio = f64::from(big.variance()) / f64::from(unit.variance());
     assert!((ratio / 1.0e38 - 1.0).abs() < 1e-5, "{ratio:e}");
 }
+
+// Found by the evaluate target (corpus file `k0-first-band-i32-max-exponent-overflow`): an empty
+// band set accepts any `first_band`, and `Bands::exponent(0)` computed `i32::MAX + 0 + 1`,
+// which panics with overflow checks on. It now saturates past the last band.
+#[test]
+fn band_exponent_never_overflows() {
+    use wavelet_noise::{Bands, MAX_BAND};
+    let empty = Bands::<0>::new(i32::MAX, []).unwrap();
+    assert_eq!(empty.exponent(0), i32::MAX);
+    assert_eq!(
+        Bands::<0>::new(i32::MIN, []).unwrap().exponent(0),
+        i32::MIN + 1
+    );
+    let bands = Bands::new(MAX_BAND - 2, [1.0, 1.0]).unwrap();
+    assert_eq!(
+        (bands.exponent(0), bands.exponent(1)),
+        (MAX_BAND - 1, MAX_BAND)
+    );
+    assert_eq!(bands.exponent(usize::MAX), i32::MAX);
+}
