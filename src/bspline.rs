@@ -51,3 +51,81 @@ pub fn basis(t: f32) -> f32 {
         0.0
     }
 }
+
+/// [`basis`] without branches, bit for bit: `B(t) = B(3 - t)` holds exactly (for `t >= 1.5`,
+/// `3 - t`, `u - 1` and `2 - u` are exact by Sterbenz's lemma and the middle piece only swaps
+/// the two squares it adds), so the half `u = min(t, 3 - t)` picks the piece, and `u <= 0`
+/// (or NaN) is exactly the outside of the support. Lane-wise code of this form vectorises.
+#[inline(always)]
+pub(crate) fn basis_branch_free(t: f32) -> f32 {
+    let mirrored = 3.0 - t;
+    // A select rather than `f32::min`: the same for every t, NaN included (both sides are NaN
+    // then), and a single `minss` on x86.
+    let u = if t < mirrored { t } else { mirrored };
+    let outer = u * u * 0.5;
+    let a = u - 1.0;
+    let b = 2.0 - u;
+    let middle = 1.0 - (a * a + b * b) * 0.5;
+    let v = if u < 1.0 { outer } else { middle };
+    if u > 0.0 {
+        v
+    } else {
+        0.0
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn branch_free_basis_has_the_bits_of_basis() {
+        let specials = [
+            0.0f32,
+            -0.0,
+            1.0,
+            1.5,
+            2.0,
+            3.0,
+            f32::MIN_POSITIVE,
+            f32::EPSILON,
+            3.0 - f32::EPSILON,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            f32::NAN,
+            1e30,
+            -1e30,
+        ];
+        for t in specials {
+            assert_eq!(
+                basis_branch_free(t).to_bits(),
+                basis(t).to_bits(),
+                "t = {t}"
+            );
+        }
+        // Every 29th f32 bit pattern in [-1, 4] and all of them near the piece boundaries.
+        let (from, to) = ((-1.0f32).to_bits(), 4.0f32.to_bits());
+        let mut checked = 0u32;
+        for bits in (0..=to).step_by(29).chain((0x8000_0000..=from).step_by(29)) {
+            let t = f32::from_bits(bits);
+            assert_eq!(
+                basis_branch_free(t).to_bits(),
+                basis(t).to_bits(),
+                "t = {t:e}"
+            );
+            checked += 1;
+        }
+        for centre in [0.0f32, 1.0, 1.5, 2.0, 3.0] {
+            let c = centre.to_bits();
+            for bits in c.saturating_sub(100_000)..c + 100_000 {
+                let t = f32::from_bits(bits);
+                assert_eq!(
+                    basis_branch_free(t).to_bits(),
+                    basis(t).to_bits(),
+                    "t = {t:e}"
+                );
+            }
+        }
+        assert!(checked > 25_000_000);
+    }
+}

@@ -51,7 +51,7 @@ pub(crate) fn reduce(x: f64, period: f64) -> f64 {
     let mut r = if quotient.abs() < EXACT_QUOTIENT {
         // q * period is exact (an integer times a power-of-two multiple of N that fits in 53
         // bits) and the subtraction is exact because its true result needs fewer bits than x.
-        x - libm::floor(quotient) * period
+        x - floor_small(quotient) * period
     } else {
         libm::fmod(x, period)
     };
@@ -70,6 +70,30 @@ pub(crate) fn reduce(x: f64, period: f64) -> f64 {
     }
 }
 
+/// `floor(q)` for `|q| < 2^40`, equal to `libm::floor` there (the integer conversion truncates
+/// towards zero in one instruction; libm's portable floor works on the bit pattern).
+///
+/// A `-0.0` or a negative `q` above `-1` gives `0.0` or `-1.0` as floor does, except that
+/// `floor(-0.0)` is `-0.0` and this gives `+0.0`; callers only multiply the result by a
+/// positive period and subtract it from a non-zero `x`, where the sign of a zero is lost.
+#[inline]
+fn floor_small(q: f64) -> f64 {
+    let t = q as i64 as f64;
+    if t > q {
+        t - 1.0
+    } else {
+        t
+    }
+}
+
+/// `2^e` as an `f64`, for `e` in `-1022..=1023` (a normal number, so `x * pow2(e)` is the
+/// correctly rounded `x · 2^e`, which is what `ldexp` returns: both round once).
+#[inline]
+pub(crate) fn pow2(e: i32) -> f64 {
+    debug_assert!((-1022..=1023).contains(&e));
+    f64::from_bits(((1023 + e) as u64) << 52)
+}
+
 /// `(x * 2^exponent) mod period`, exact, for finite `x`, an integer-valued `period > 0` and
 /// `exponent` in the band range: reduces before scaling so that nothing overflows.
 #[inline]
@@ -77,10 +101,10 @@ pub(crate) fn reduce_scaled(x: f64, exponent: i32, period: f64) -> f64 {
     if exponent >= 0 {
         // x * 2^e mod P == ((x mod P * 2^-e) * 2^e): both scalings are exact because
         // P * 2^-e is a normal number for every exponent in the band range.
-        let r = reduce(x, libm::ldexp(period, -exponent));
-        reduce(libm::ldexp(r, exponent), period)
+        let r = reduce(x, period * pow2(-exponent));
+        reduce(r * pow2(exponent), period)
     } else {
-        reduce(libm::ldexp(x, exponent), period)
+        reduce(x * pow2(exponent), period)
     }
 }
 
@@ -91,7 +115,8 @@ pub(crate) fn reduce_scaled(x: f64, exponent: i32, period: f64) -> f64 {
 /// the fraction instead of that of `r - 0.5`.
 #[inline]
 pub(crate) fn lattice(r: f64) -> (usize, f32) {
-    let cell = r as usize; // r >= 0, so the cast is floor
+    // r is in [0, N] with N <= MAX_N, so the 32-bit conversion (one instruction) is floor.
+    let cell = r as u32 as usize;
     let frac = r - cell as f64;
     if frac > 0.5 {
         (cell + 1, (1.5 - frac) as f32)

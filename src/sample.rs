@@ -46,6 +46,15 @@ impl<const D: usize> Stencil<D> {
         weighted_sum(coeffs, &self.offsets, &self.weights)
     }
 
+    /// [`value`](Self::value) over a tile of exactly `coeffs.len() == mask + 1` coefficients
+    /// when that is a power of two (`mask = usize::MAX` otherwise): every index is already
+    /// below the length, and masking it lets the compiler see that and drop the 3^D bounds
+    /// checks. Same terms, same order, same bits.
+    #[inline]
+    pub(crate) fn value_masked(&self, coeffs: &[f32], mask: usize) -> f32 {
+        weighted_sum_masked(coeffs, &self.offsets, &self.weights, mask)
+    }
+
     /// The gradient: one sum per axis with that axis's weights replaced by their derivatives.
     #[inline]
     pub(crate) fn gradient(&self, coeffs: &[f32]) -> [f32; D] {
@@ -69,32 +78,34 @@ pub(crate) fn wrapped_neighbours(mid: usize, n: usize) -> [usize; 3] {
 }
 
 #[inline(always)]
-fn row(c: &[f32], base: usize, off: &[usize; 3], w: &[f32; 3]) -> f32 {
-    w[0] * c[base + off[0]] + w[1] * c[base + off[1]] + w[2] * c[base + off[2]]
+fn row(c: &[f32], base: usize, off: &[usize; 3], w: &[f32; 3], mask: usize) -> f32 {
+    w[0] * c[(base + off[0]) & mask]
+        + w[1] * c[(base + off[1]) & mask]
+        + w[2] * c[(base + off[2]) & mask]
 }
 
 #[inline(always)]
-fn plane(c: &[f32], base: usize, off: &[[usize; 3]], w: &[[f32; 3]]) -> f32 {
+fn plane(c: &[f32], base: usize, off: &[[usize; 3]], w: &[[f32; 3]], mask: usize) -> f32 {
     let (o, wa) = (&off[1], &w[1]);
-    wa[0] * row(c, base + o[0], &off[0], &w[0])
-        + wa[1] * row(c, base + o[1], &off[0], &w[0])
-        + wa[2] * row(c, base + o[2], &off[0], &w[0])
+    wa[0] * row(c, base + o[0], &off[0], &w[0], mask)
+        + wa[1] * row(c, base + o[1], &off[0], &w[0], mask)
+        + wa[2] * row(c, base + o[2], &off[0], &w[0], mask)
 }
 
 #[inline(always)]
-fn volume(c: &[f32], base: usize, off: &[[usize; 3]], w: &[[f32; 3]]) -> f32 {
+fn volume(c: &[f32], base: usize, off: &[[usize; 3]], w: &[[f32; 3]], mask: usize) -> f32 {
     let (o, wa) = (&off[2], &w[2]);
-    wa[0] * plane(c, base + o[0], off, w)
-        + wa[1] * plane(c, base + o[1], off, w)
-        + wa[2] * plane(c, base + o[2], off, w)
+    wa[0] * plane(c, base + o[0], off, w, mask)
+        + wa[1] * plane(c, base + o[1], off, w, mask)
+        + wa[2] * plane(c, base + o[2], off, w, mask)
 }
 
 #[inline(always)]
-fn hypervolume(c: &[f32], off: &[[usize; 3]], w: &[[f32; 3]]) -> f32 {
+fn hypervolume(c: &[f32], off: &[[usize; 3]], w: &[[f32; 3]], mask: usize) -> f32 {
     let (o, wa) = (&off[3], &w[3]);
-    wa[0] * volume(c, o[0], off, w)
-        + wa[1] * volume(c, o[1], off, w)
-        + wa[2] * volume(c, o[2], off, w)
+    wa[0] * volume(c, o[0], off, w, mask)
+        + wa[1] * volume(c, o[1], off, w, mask)
+        + wa[2] * volume(c, o[2], off, w, mask)
 }
 
 /// `Σ Π_axis w[axis][j_axis] · c[Σ offsets[axis][j_axis]]`, nested with axis 0 innermost:
@@ -105,10 +116,22 @@ pub(crate) fn weighted_sum<const D: usize>(
     offsets: &[[usize; 3]; D],
     w: &[[f32; 3]; D],
 ) -> f32 {
+    weighted_sum_masked(c, offsets, w, usize::MAX)
+}
+
+/// [`weighted_sum`] with every index masked by `mask` (a no-op for indices below the length
+/// when `c.len() == mask + 1`; see [`Stencil::value_masked`]).
+#[inline(always)]
+pub(crate) fn weighted_sum_masked<const D: usize>(
+    c: &[f32],
+    offsets: &[[usize; 3]; D],
+    w: &[[f32; 3]; D],
+    mask: usize,
+) -> f32 {
     match D {
-        1 => row(c, 0, &offsets[0], &w[0]),
-        2 => plane(c, 0, offsets, w),
-        3 => volume(c, 0, offsets, w),
-        _ => hypervolume(c, offsets, w),
+        1 => row(c, 0, &offsets[0], &w[0], mask),
+        2 => plane(c, 0, offsets, w, mask),
+        3 => volume(c, 0, offsets, w, mask),
+        _ => hypervolume(c, offsets, w, mask),
     }
 }

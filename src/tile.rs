@@ -72,6 +72,14 @@ impl<S, const N: usize, const D: usize> Tile<S, N, D> {
             None => panic!("Tile: N^D overflows usize"),
         }
     };
+
+    /// `N^D - 1` when `N^D` is a power of two, else `usize::MAX`: masking an index that is
+    /// already in range with it changes nothing, and lets the compiler drop bounds checks.
+    pub(crate) const INDEX_MASK: usize = if Self::LEN.is_power_of_two() {
+        Self::LEN - 1
+    } else {
+        usize::MAX
+    };
 }
 
 impl<S: AsRef<[f32]> + AsMut<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
@@ -198,6 +206,13 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
         self.storage.as_ref()
     }
 
+    /// The coefficients as a slice whose length the compiler knows is `N^D` (the constructors
+    /// checked it), for the kernels that index them with [`Self::INDEX_MASK`].
+    #[inline]
+    pub(crate) fn coefficients_exact(&self) -> &[f32] {
+        &self.storage.as_ref()[..Self::LEN]
+    }
+
     /// The storage back.
     pub fn into_inner(self) -> S {
         self.storage
@@ -234,7 +249,7 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
     #[inline]
     pub fn sample<T: Coord>(&self, p: [T; D]) -> f32 {
         match reduced::<T, N, D>(p) {
-            Some(r) => Stencil::at(r, N).value(self.coefficients()),
+            Some(r) => Stencil::at(r, N).value_masked(self.coefficients_exact(), Self::INDEX_MASK),
             None => 0.0,
         }
     }
@@ -294,7 +309,7 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
         if p.iter().any(|x| !x.is_finite()) {
             return 0.0;
         }
-        let c = self.coefficients();
+        let c = self.coefficients_exact();
         let mut sum = 0.0f64;
         for (b, &w) in bands.unit_weights().iter().enumerate() {
             let weight = w * bands.fade(b, s);
@@ -302,7 +317,8 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
                 continue;
             }
             let r = band_point::<N, D>(p, bands.exponent(b));
-            sum += f64::from(weight) * f64::from(Stencil::at(r, N).value(c));
+            sum +=
+                f64::from(weight) * f64::from(Stencil::at(r, N).value_masked(c, Self::INDEX_MASK));
         }
         (sum * self.inv_std) as f32
     }
