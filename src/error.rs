@@ -53,6 +53,13 @@ pub enum Error {
         /// The number of bands.
         count: usize,
     },
+    /// The output buffer of a batched fill does not hold exactly one value per grid point.
+    FillLength {
+        /// The number of grid points.
+        expected: usize,
+        /// The length of the buffer that was passed.
+        actual: usize,
+    },
 }
 
 impl fmt::Display for Error {
@@ -87,6 +94,10 @@ impl fmt::Display for Error {
                 "bands {first_band}..{first_band}+{count} leave the supported exponent range {}..={}",
                 crate::MIN_BAND,
                 crate::MAX_BAND
+            ),
+            Error::FillLength { expected, actual } => write!(
+                f,
+                "fill buffer has {actual} values, the grid has {expected} points"
             ),
         }
     }

@@ -146,6 +146,7 @@ impl Projection {
     /// `k2` (`lower`, `upper`) and `g_i = c_i + A[i][2] k2`: Fourier–Motzkin elimination of
     /// `k0` from the support conditions, with [`ROW_SLACK`].
     #[inline(always)]
+    #[allow(clippy::needless_range_loop)]
     fn row_range(
         &self,
         lower: [f64; 3],
@@ -188,6 +189,8 @@ impl Projection {
     }
 
     /// Projected noise at `r` in `[0, n)^3`: the canonical value of [`projected_value`].
+    // `!(a <= b)` is meant: it is also true when a bound is NaN.
+    #[allow(clippy::neg_cmp_op_on_partial_ord)]
     pub(crate) fn value(&self, coeffs: &[f32], n: usize, r: [f64; 3]) -> f32 {
         let normal = self.normal;
         // r < n <= MAX_N, so the 32-bit conversion is floor.
@@ -408,7 +411,11 @@ impl Batch {
                 let w0 = basis_branch_free(e0[q] + n0 * half);
                 let w1 = basis_branch_free(e1[q] + n1 * half);
                 let w2 = basis_branch_free(e2[q] + n2 * half);
-                coeff[q] = w0 * w1 * w2 * coeff[q];
+                // Spelled out: ((w0 w1) w2) c is the canonical product.
+                #[allow(clippy::assign_op_pattern)]
+                {
+                    coeff[q] = w0 * w1 * w2 * coeff[q];
+                }
             }
         }
         for &t in &self.coeff[..self.len] {

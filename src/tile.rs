@@ -206,6 +206,18 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
         self.storage.as_ref()
     }
 
+    /// `1 / sqrt(variance)` (0 for a flat tile): the multiband normalisation.
+    #[inline]
+    pub(crate) fn inv_std(&self) -> f64 {
+        self.inv_std
+    }
+
+    /// `1 / sqrt(projected_variance)` (0 for a flat tile or `D != 3`).
+    #[inline]
+    pub(crate) fn inv_std_projected(&self) -> f64 {
+        self.inv_std_projected
+    }
+
     /// The coefficients as a slice whose length the compiler knows is `N^D` (the constructors
     /// checked it), for the kernels that index them with [`Self::INDEX_MASK`].
     #[inline]
@@ -395,10 +407,17 @@ fn reduced<T: Coord, const N: usize, const D: usize>(p: [T; D]) -> Option<[f64; 
 fn band_point<const N: usize, const D: usize>(p: [f64; D], exponent: i32) -> [f64; D] {
     let mut r = [0.0f64; D];
     for axis in 0..D {
-        let x = reduce_scaled(p[axis], exponent, N as f64);
-        r[axis] = reduce(x + band_offset(exponent, axis, N), N as f64);
+        r[axis] = band_coordinate::<N>(p[axis], exponent, axis);
     }
     r
+}
+
+/// One coordinate of [`band_point`]: each axis is reduced on its own, which is what lets a
+/// batched fill share the work of an axis between the points that have the same coordinate.
+#[inline]
+pub(crate) fn band_coordinate<const N: usize>(x: f64, exponent: i32, axis: usize) -> f64 {
+    let x = reduce_scaled(x, exponent, N as f64);
+    reduce(x + band_offset(exponent, axis, N), N as f64)
 }
 
 /// Replace every row along `axis` by its coarse part, `upsample(downsample(row))`.

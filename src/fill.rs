@@ -1,0 +1,737 @@
+//! Batched evaluation: rows, planes and volumes of regularly spaced points written into a
+//! caller's buffer, with the bits of the per-point calls and nothing allocated.
+//!
+//! A point's value is defined by the per-point call alone, so a batch may share any work that
+//! gives the same intermediate values. For grids whose first step runs along axis 0 (the usual
+//! case: a row of texels), every point of a row has the same lattice position on the other
+//! axes, and the three-tap sums along axis 0 (the innermost level of the canonical order, see
+//! `sample.rs`) depend on the coefficient row and on the point's axis-0 position only. They
+//! are computed once per coefficient row and reused by every output row that needs that
+//! coefficient row, which leaves about three taps per point instead of 27 in 3D.
+
+use crate::bands::Bands;
+use crate::bspline;
+use crate::coord::{lattice, reduce, Coord};
+use crate::projected::{unit_normal, Projection};
+use crate::sample::wrapped_neighbours;
+use crate::tile::{band_coordinate, Tile};
+use crate::Error;
+
+/// A regular grid of `G` dimensions (1: row, 2: plane, 3: volume) of points in `D`
+/// dimensions: the point of index `[i0, i1, …]` is `origin + i0·steps[0] + i1·steps[1] + …`,
+/// evaluated per coordinate in `f64` in that order (see [`point`](Self::point)).
+///
+/// A fill writes the value of point `[i0, i1, i2]` at `i0 + dims[0]·(i1 + dims[1]·i2)`
+/// (index 0 fastest, like the tile itself).
+///
+/// # Examples
+/// ```
+/// use wavelet_noise::{Grid, Tile};
+/// let tile = Tile::<_, 16, 2>::generate(vec![0.0f32; 256], 1)?;
+/// // A 4 x 3 plane of points half a lattice unit apart.
+/// let grid = Grid::plane([0.25f32, 1.0], [[0.5, 0.0], [0.0, 0.5]], 4, 3);
+/// let mut out = [0.0f32; 12];
+/// tile.fill(&grid, &mut out)?;
+/// assert_eq!(out[4 * 2 + 1], tile.sample(grid.point([1, 2])));
+/// # Ok::<(), wavelet_noise::Error>(())
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Grid<const D: usize, const G: usize> {
+    origin: [f64; D],
+    steps: [[f64; D]; G],
+    dims: [usize; G],
+}
+
+impl<const D: usize> Grid<D, 1> {
+    /// `count` points `start + i·step`.
+    pub fn row<T: Coord>(start: [T; D], step: [T; D], count: usize) -> Self {
+        Grid {
+            origin: start.map(Coord::to_f64),
+            steps: [step.map(Coord::to_f64)],
+            dims: [count],
+        }
+    }
+}
+
+impl<const D: usize> Grid<D, 2> {
+    /// `width × height` points `origin + i·steps[0] + j·steps[1]`, `i` fastest.
+    pub fn plane<T: Coord>(
+        origin: [T; D],
+        steps: [[T; D]; 2],
+        width: usize,
+        height: usize,
+    ) -> Self {
+        Grid {
+            origin: origin.map(Coord::to_f64),
+            steps: steps.map(|s| s.map(Coord::to_f64)),
+            dims: [width, height],
+        }
+    }
+}
+
+impl<const D: usize> Grid<D, 3> {
+    /// `dims[0] × dims[1] × dims[2]` points `origin + i·steps[0] + j·steps[1] + k·steps[2]`.
+    pub fn volume<T: Coord>(origin: [T; D], steps: [[T; D]; 3], dims: [usize; 3]) -> Self {
+        Grid {
+            origin: origin.map(Coord::to_f64),
+            steps: steps.map(|s| s.map(Coord::to_f64)),
+            dims,
+        }
+    }
+}
+
+impl<const D: usize, const G: usize> Grid<D, G> {
+    /// The number of points, or `None` if it overflows `usize`.
+    pub fn len(&self) -> Option<usize> {
+        self.dims.iter().try_fold(1usize, |n, &d| n.checked_mul(d))
+    }
+
+    /// `true` if some dimension is 0.
+    pub fn is_empty(&self) -> bool {
+        self.dims.contains(&0)
+    }
+
+    /// The number of points along each grid axis.
+    pub fn dims(&self) -> [usize; G] {
+        self.dims
+    }
+
+    /// The point of index `index`: coordinate `a` is
+    /// `((origin[a] + i0·steps[0][a]) + i1·steps[1][a]) + …` in `f64`, each index converted
+    /// exactly. A fill writes `tile.sample(grid.point(index))` (or the multiband or projected
+    /// value there) bit for bit.
+    pub fn point(&self, index: [usize; G]) -> [f64; D] {
+        core::array::from_fn(|a| self.coordinate(index, a))
+    }
+
+    /// Coordinate `a` of [`point`](Self::point).
+    #[inline]
+    fn coordinate(&self, index: [usize; G], a: usize) -> f64 {
+        let mut x = self.origin[a];
+        for (g, &i) in index.iter().enumerate() {
+            x += i as f64 * self.steps[g][a];
+        }
+        x
+    }
+
+    /// The points per output row (`dims[0]`) and the number of rows.
+    fn shape(&self) -> (usize, usize) {
+        let rows = self.dims[1..].iter().product();
+        (self.dims[0], rows)
+    }
+
+    /// The grid index of element `i0` of output row `row`.
+    fn index(&self, i0: usize, row: usize) -> [usize; G] {
+        let mut index = [0usize; G];
+        index[0] = i0;
+        let mut rest = row;
+        for (g, slot) in index.iter_mut().enumerate().skip(1) {
+            *slot = rest % self.dims[g];
+            rest /= self.dims[g];
+        }
+        index
+    }
+
+    /// Step 0 moves along axis 0 only: along an output row every other coordinate keeps its
+    /// value (up to the sign of a zero, which no evaluation distinguishes).
+    fn rows_along_axis_0(&self) -> bool {
+        G > 0 && self.steps[0][1..].iter().all(|&s| s == 0.0)
+    }
+
+    /// No step but the first moves along axis 0: every output row has the same axis-0
+    /// coordinates (again up to the sign of a zero).
+    fn shared_axis_0(&self) -> bool {
+        self.steps[1..].iter().all(|s| s[0] == 0.0)
+    }
+
+    /// Check `out` against the grid's size.
+    fn check(&self, out: &[f32]) -> Result<(), Error> {
+        let expected = self.len().ok_or(Error::Overflow)?;
+        if out.len() != expected {
+            return Err(Error::FillLength {
+                expected,
+                actual: out.len(),
+            });
+        }
+        Ok(())
+    }
+}
+
+/// Points per chunk of an output row: the unit of reuse of the axis-0 work.
+const CHUNK: usize = 64;
+/// Cached three-tap rows: the 9 a 3D row needs at once, and room for the next ones.
+const SLOTS: usize = 12;
+/// Output rows whose multiband sums are accumulated together (in `f64`, `BLOCK × CHUNK`).
+const BLOCK: usize = 16;
+
+/// How a grid coordinate becomes a reduced tile coordinate: the plain reduction, or the
+/// band transform of `multiband` (scale by `2^exponent`, reduce, add the band offset).
+#[derive(Clone, Copy)]
+enum Transform {
+    Plain,
+    Band(i32),
+}
+
+impl Transform {
+    #[inline]
+    fn apply<const N: usize>(self, x: f64, axis: usize) -> f64 {
+        match self {
+            Transform::Plain => reduce(x, N as f64),
+            Transform::Band(e) => band_coordinate::<N>(x, e, axis),
+        }
+    }
+}
+
+/// The axis-0 part of the stencils of up to [`CHUNK`] points.
+struct AxisStencils {
+    len: usize,
+    offsets: [[usize; 3]; CHUNK],
+    weights: [[f32; 3]; CHUNK],
+    /// Points whose coordinate is not finite (their value is 0).
+    invalid: [bool; CHUNK],
+    any_invalid: bool,
+}
+
+impl AxisStencils {
+    fn new() -> Self {
+        AxisStencils {
+            len: 0,
+            offsets: [[0; 3]; CHUNK],
+            weights: [[0.0; 3]; CHUNK],
+            invalid: [false; CHUNK],
+            any_invalid: false,
+        }
+    }
+
+    /// The stencils of the coordinates `x(l)` for `l` in `0..len`, as `Stencil::at` builds
+    /// them (`wrapped_neighbours` and `bspline::weights` of the lattice position).
+    #[inline]
+    fn compute<const N: usize>(&mut self, len: usize, t: Transform, x: impl Fn(usize) -> f64) {
+        self.len = len;
+        self.any_invalid = false;
+        for l in 0..len {
+            let x = x(l);
+            let ok = x.is_finite();
+            self.invalid[l] = !ok;
+            self.any_invalid |= !ok;
+            let (mid, ta) = lattice(if ok { t.apply::<N>(x, 0) } else { 0.0 });
+            self.offsets[l] = wrapped_neighbours(mid, N);
+            self.weights[l] = bspline::weights(ta);
+        }
+    }
+}
+
+/// The per-output-row part: offsets (times the axis stride) and weights of axes `1..D`.
+struct RowStencil<const D: usize> {
+    offsets: [[usize; 3]; D],
+    weights: [[f32; 3]; D],
+}
+
+impl<const D: usize> RowStencil<D> {
+    /// The stencil of a point's coordinates on axes `1..D`, or `None` if one is not finite.
+    #[inline]
+    fn at<const N: usize>(p: [f64; D], t: Transform) -> Option<Self> {
+        let mut offsets = [[0usize; 3]; D];
+        let mut weights = [[0.0f32; 3]; D];
+        let mut stride = N;
+        for axis in 1..D {
+            if !p[axis].is_finite() {
+                return None;
+            }
+            let (mid, ta) = lattice(t.apply::<N>(p[axis], axis));
+            offsets[axis] = wrapped_neighbours(mid, N).map(|i| i * stride);
+            weights[axis] = bspline::weights(ta);
+            stride *= N;
+        }
+        Some(RowStencil { offsets, weights })
+    }
+
+    /// The start of every coefficient row the stencil touches, axis 1 fastest.
+    #[inline]
+    fn row_bases(&self) -> ([usize; 9], usize) {
+        let mut bases = [0usize; 9];
+        match D {
+            2 => {
+                bases[..3].copy_from_slice(&self.offsets[1]);
+                (bases, 3)
+            }
+            _ => {
+                for kz in 0..3 {
+                    for ky in 0..3 {
+                        bases[ky + 3 * kz] = self.offsets[1][ky] + self.offsets[2][kz];
+                    }
+                }
+                (bases, 9)
+            }
+        }
+    }
+}
+
+/// Three-tap sums along axis 0 (`(w0·a + w1·b) + w2·c` over one coefficient row) for the
+/// points of an [`AxisStencils`], kept per coefficient row and reused until the stencils
+/// change.
+struct RowCache {
+    tags: [usize; SLOTS],
+    stamps: [u32; SLOTS],
+    clock: u32,
+    rows: [[f32; CHUNK]; SLOTS],
+}
+
+impl RowCache {
+    fn new() -> Self {
+        RowCache {
+            tags: [usize::MAX; SLOTS],
+            stamps: [0; SLOTS],
+            clock: 0,
+            rows: [[0.0; CHUNK]; SLOTS],
+        }
+    }
+
+    fn clear(&mut self) {
+        self.tags = [usize::MAX; SLOTS];
+    }
+
+    /// The slots holding the rows that start at `bases[..count]`, computing the missing ones
+    /// into the least recently used slots that this call does not need.
+    #[inline]
+    fn fetch<const N: usize>(
+        &mut self,
+        coeffs: &[f32],
+        bases: &[usize; 9],
+        count: usize,
+        axis: &AxisStencils,
+    ) -> [usize; 9] {
+        self.clock = self.clock.wrapping_add(1);
+        let mut pinned = [false; SLOTS];
+        let mut slot_of = [usize::MAX; 9];
+        for k in 0..count {
+            if let Some(s) = self.tags.iter().position(|&t| t == bases[k]) {
+                slot_of[k] = s;
+                pinned[s] = true;
+                self.stamps[s] = self.clock;
+            }
+        }
+        for k in 0..count {
+            if slot_of[k] != usize::MAX {
+                continue;
+            }
+            // A base met twice in this call (a short tile wraps round) is computed once.
+            if let Some(s) = self.tags.iter().position(|&t| t == bases[k]) {
+                slot_of[k] = s;
+                continue;
+            }
+            // The oldest stamp is the smallest `stamp - clock` (wrapping).
+            let age = |s: usize| self.stamps[s].wrapping_sub(self.clock);
+            let victim = (0..SLOTS)
+                .filter(|&s| !pinned[s])
+                .min_by_key(|&s| age(s))
+                .expect("at most 9 of the 12 slots are pinned");
+            let row = &coeffs[bases[k]..bases[k] + N];
+            three_tap_sums::<N>(row, axis, &mut self.rows[victim]);
+            self.tags[victim] = bases[k];
+            self.stamps[victim] = self.clock;
+            pinned[victim] = true;
+            slot_of[k] = victim;
+        }
+        slot_of
+    }
+}
+
+/// `(w0·row[o0] + w1·row[o1]) + w2·row[o2]` for every point of `axis`: the innermost level of
+/// the canonical sum.
+#[inline]
+fn three_tap_sums<const N: usize>(row: &[f32], axis: &AxisStencils, out: &mut [f32; CHUNK]) {
+    // Indices are below N already; the mask lets the compiler see it for powers of two.
+    let mask = if N.is_power_of_two() {
+        N - 1
+    } else {
+        usize::MAX
+    };
+    let row = &row[..N];
+    let points = axis.offsets.iter().zip(&axis.weights).take(axis.len);
+    for (v, (o, w)) in out.iter_mut().zip(points) {
+        *v = w[0] * row[o[0] & mask] + w[1] * row[o[1] & mask] + w[2] * row[o[2] & mask];
+    }
+}
+
+/// The values of one output row chunk from its cached three-tap rows, in the canonical
+/// order: `(wy0·r0 + wy1·r1) + wy2·r2` per coefficient plane, then the same over the planes.
+#[inline]
+fn combine<const D: usize>(
+    cache: &RowCache,
+    slots: &[usize; 9],
+    stencil: &RowStencil<D>,
+    len: usize,
+    out: &mut [f32],
+) {
+    let r = |k: usize| &cache.rows[slots[k]];
+    let wy = stencil.weights[1];
+    let out = &mut out[..len];
+    if D == 2 {
+        let (r0, r1, r2) = (r(0), r(1), r(2));
+        for (l, v) in out.iter_mut().enumerate() {
+            *v = wy[0] * r0[l] + wy[1] * r1[l] + wy[2] * r2[l];
+        }
+    } else {
+        let wz = stencil.weights[2];
+        let rows: [&[f32; CHUNK]; 9] = core::array::from_fn(r);
+        for (l, v) in out.iter_mut().enumerate() {
+            let plane = |kz: usize| {
+                wy[0] * rows[3 * kz][l] + wy[1] * rows[3 * kz + 1][l] + wy[2] * rows[3 * kz + 2][l]
+            };
+            *v = wz[0] * plane(0) + wz[1] * plane(1) + wz[2] * plane(2);
+        }
+    }
+}
+
+/// The reusable state of the row kernel (about 8 KB, on the stack of the fill).
+struct RowKernel {
+    axis: AxisStencils,
+    cache: RowCache,
+}
+
+impl RowKernel {
+    fn new() -> Self {
+        RowKernel {
+            axis: AxisStencils::new(),
+            cache: RowCache::new(),
+        }
+    }
+
+    /// The values of the chunk `i0 in start..start + len` of output row `row` under transform
+    /// `t`, into `out[..len]`. `fresh_axis` recomputes the axis-0 stencils (and drops the
+    /// cached rows); otherwise those of the previous call are reused.
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    fn chunk<const N: usize, const D: usize, const G: usize>(
+        &mut self,
+        coeffs: &[f32],
+        grid: &Grid<D, G>,
+        t: Transform,
+        row: usize,
+        (start, len): (usize, usize),
+        fresh_axis: bool,
+        out: &mut [f32],
+    ) {
+        if fresh_axis {
+            self.axis
+                .compute::<N>(len, t, |l| grid.coordinate(grid.index(start + l, row), 0));
+            self.cache.clear();
+        }
+        let out = &mut out[..len];
+        if D == 1 {
+            let mut sums = [0.0f32; CHUNK];
+            three_tap_sums::<N>(coeffs, &self.axis, &mut sums);
+            out.copy_from_slice(&sums[..len]);
+        } else {
+            match RowStencil::<D>::at::<N>(grid.point(grid.index(start, row)), t) {
+                Some(stencil) => {
+                    let (bases, count) = stencil.row_bases();
+                    let slots = self.cache.fetch::<N>(coeffs, &bases, count, &self.axis);
+                    combine(&self.cache, &slots, &stencil, len, out);
+                }
+                None => {
+                    out.fill(0.0);
+                    return;
+                }
+            }
+        }
+        if self.axis.any_invalid {
+            for (v, &bad) in out.iter_mut().zip(&self.axis.invalid) {
+                if bad {
+                    *v = 0.0;
+                }
+            }
+        }
+    }
+}
+
+impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
+    /// Fill `out` with [`sample`](Self::sample) at every point of `grid`, bit for bit.
+    ///
+    /// Grids whose first step runs along axis 0 share the axis-0 work of each point between
+    /// all the output rows (and, when no other step moves along axis 0, between all of them):
+    /// in 3D about three taps per point instead of 27.
+    ///
+    /// # Errors
+    /// [`Error::FillLength`] unless `out.len()` is the number of grid points,
+    /// [`Error::Overflow`] if that number overflows `usize`. Nothing is written then.
+    ///
+    /// # Examples
+    /// ```
+    /// use wavelet_noise::{Grid, Tile};
+    /// let tile = Tile::<_, 16, 3>::generate(vec![0.0f32; 4096], 3)?;
+    /// let grid = Grid::row([0.5f64, 2.0, 3.0], [0.25, 0.0, 0.0], 100);
+    /// let mut out = vec![0.0f32; 100];
+    /// tile.fill(&grid, &mut out)?;
+    /// assert!((0..100).all(|i| out[i] == tile.sample(grid.point([i]))));
+    /// assert!(tile.fill(&grid, &mut out[..99]).is_err());
+    /// # Ok::<(), wavelet_noise::Error>(())
+    /// ```
+    pub fn fill<const G: usize>(&self, grid: &Grid<D, G>, out: &mut [f32]) -> Result<(), Error> {
+        grid.check(out)?;
+        let (_, rows) = grid.shape();
+        self.fill_rows(grid, 0..rows, out);
+        Ok(())
+    }
+
+    /// Fill `out` with [`multiband`](Self::multiband) at every point of `grid`, bit for bit.
+    ///
+    /// # Errors
+    /// As [`fill`](Self::fill).
+    ///
+    /// # Examples
+    /// ```
+    /// use wavelet_noise::{Bands, Grid, Tile};
+    /// let tile = Tile::<_, 16, 2>::generate(vec![0.0f32; 256], 3)?;
+    /// let bands = Bands::new(-4, [1.0, 0.5, 0.25])?;
+    /// let grid = Grid::plane([0.0f32, 0.0], [[0.125, 0.0], [0.0, 0.125]], 32, 32);
+    /// let mut out = vec![0.0f32; 32 * 32];
+    /// tile.fill_multiband(&grid, &bands, -3.0, &mut out)?;
+    /// assert_eq!(out[33], tile.multiband(grid.point([1, 1]), &bands, -3.0));
+    /// # Ok::<(), wavelet_noise::Error>(())
+    /// ```
+    pub fn fill_multiband<const G: usize, const K: usize>(
+        &self,
+        grid: &Grid<D, G>,
+        bands: &Bands<K>,
+        s: f32,
+        out: &mut [f32],
+    ) -> Result<(), Error> {
+        grid.check(out)?;
+        let (_, rows) = grid.shape();
+        self.fill_multiband_rows(grid, bands, s, 0..rows, out);
+        Ok(())
+    }
+
+    /// `fill` for the output rows `rows` only; `out` holds exactly those rows.
+    pub(crate) fn fill_rows<const G: usize>(
+        &self,
+        grid: &Grid<D, G>,
+        rows: core::ops::Range<usize>,
+        out: &mut [f32],
+    ) {
+        let (width, _) = grid.shape();
+        if width == 0 {
+            return;
+        }
+        if D > 3 || !grid.rows_along_axis_0() {
+            for (r, out_row) in rows.zip(out.chunks_exact_mut(width)) {
+                for (i0, v) in out_row.iter_mut().enumerate() {
+                    *v = self.sample(grid.point(grid.index(i0, r)));
+                }
+            }
+            return;
+        }
+        let c = self.coefficients_exact();
+        let shared = grid.shared_axis_0();
+        let mut kernel = RowKernel::new();
+        for start in (0..width).step_by(CHUNK) {
+            let len = CHUNK.min(width - start);
+            for (k, r) in rows.clone().enumerate() {
+                let at = k * width + start;
+                kernel.chunk::<N, D, G>(
+                    c,
+                    grid,
+                    Transform::Plain,
+                    r,
+                    (start, len),
+                    !shared || k == 0,
+                    &mut out[at..at + len],
+                );
+            }
+        }
+    }
+
+    /// `fill_multiband` for the output rows `rows` only.
+    pub(crate) fn fill_multiband_rows<const G: usize, const K: usize>(
+        &self,
+        grid: &Grid<D, G>,
+        bands: &Bands<K>,
+        s: f32,
+        rows: core::ops::Range<usize>,
+        out: &mut [f32],
+    ) {
+        let (width, _) = grid.shape();
+        if width == 0 {
+            return;
+        }
+        if D > 3 || !grid.rows_along_axis_0() {
+            for (r, out_row) in rows.zip(out.chunks_exact_mut(width)) {
+                for (i0, v) in out_row.iter_mut().enumerate() {
+                    *v = self.multiband(grid.point(grid.index(i0, r)), bands, s);
+                }
+            }
+            return;
+        }
+        let c = self.coefficients_exact();
+        let shared = grid.shared_axis_0();
+        let mut kernel = RowKernel::new();
+        let mut acc = [[0.0f64; CHUNK]; BLOCK];
+        let mut values = [0.0f32; CHUNK];
+        let mut finite = [true; BLOCK];
+        let first_row = rows.start;
+        for start in (0..width).step_by(CHUNK) {
+            let len = CHUNK.min(width - start);
+            for block in rows.clone().step_by(BLOCK) {
+                let block_rows = BLOCK.min(rows.end - block);
+                for (b, row_acc) in acc.iter_mut().enumerate().take(block_rows) {
+                    row_acc.fill(0.0);
+                    // The per-point call gives 0 for a point with any non-finite coordinate.
+                    let p = grid.point(grid.index(start, block + b));
+                    finite[b] = p[1..].iter().all(|x| x.is_finite());
+                }
+                for (b, &w) in bands.unit_weights().iter().enumerate() {
+                    let weight = w * bands.fade(b, s);
+                    if weight == 0.0 {
+                        continue;
+                    }
+                    let t = Transform::Band(bands.exponent(b));
+                    for (k, row_acc) in acc.iter_mut().enumerate().take(block_rows) {
+                        kernel.chunk::<N, D, G>(
+                            c,
+                            grid,
+                            t,
+                            block + k,
+                            (start, len),
+                            !shared || k == 0,
+                            &mut values,
+                        );
+                        for (a, &v) in row_acc[..len].iter_mut().zip(&values[..len]) {
+                            *a += f64::from(weight) * f64::from(v);
+                        }
+                    }
+                }
+                for k in 0..block_rows {
+                    let at = (block + k - first_row) * width + start;
+                    let dst = &mut out[at..at + len];
+                    for (l, (v, &a)) in dst.iter_mut().zip(&acc[k][..len]).enumerate() {
+                        let x = grid.coordinate(grid.index(start + l, block + k), 0);
+                        let bad = !finite[k] || !x.is_finite();
+                        *v = if bad {
+                            0.0
+                        } else {
+                            (a * self.inv_std()) as f32
+                        };
+                    }
+                }
+            }
+        }
+    }
+}
+
+impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
+    /// Fill `out` with [`sample_projected`](Self::sample_projected) at every point of `grid`,
+    /// bit for bit. The normal is normalised once for the whole grid.
+    ///
+    /// # Errors
+    /// As [`fill`](Self::fill).
+    ///
+    /// # Examples
+    /// ```
+    /// use wavelet_noise::{Grid, Tile};
+    /// let tile = Tile::<_, 16, 3>::generate(vec![0.0f32; 4096], 3)?;
+    /// let grid = Grid::plane([0.0f32, 0.0, 2.5], [[0.5, 0.0, 0.0], [0.0, 0.5, 0.0]], 8, 8);
+    /// let mut out = [0.0f32; 64];
+    /// tile.fill_projected(&grid, [0.0, 0.0, 1.0], &mut out)?;
+    /// assert_eq!(out[9], tile.sample_projected(grid.point([1, 1]), [0.0, 0.0, 1.0]));
+    /// # Ok::<(), wavelet_noise::Error>(())
+    /// ```
+    pub fn fill_projected<const G: usize>(
+        &self,
+        grid: &Grid<3, G>,
+        normal: [f32; 3],
+        out: &mut [f32],
+    ) -> Result<(), Error> {
+        grid.check(out)?;
+        let (_, rows) = grid.shape();
+        self.fill_projected_rows(grid, normal, 0..rows, out);
+        Ok(())
+    }
+
+    /// Fill `out` with [`multiband_projected`](Self::multiband_projected) at every point of
+    /// `grid`, bit for bit.
+    ///
+    /// # Errors
+    /// As [`fill`](Self::fill).
+    pub fn fill_multiband_projected<const G: usize, const K: usize>(
+        &self,
+        grid: &Grid<3, G>,
+        normal: [f32; 3],
+        bands: &Bands<K>,
+        s: f32,
+        out: &mut [f32],
+    ) -> Result<(), Error> {
+        grid.check(out)?;
+        let (_, rows) = grid.shape();
+        self.fill_multiband_projected_rows(grid, normal, bands, s, 0..rows, out);
+        Ok(())
+    }
+
+    /// `fill_projected` for the output rows `rows` only.
+    pub(crate) fn fill_projected_rows<const G: usize>(
+        &self,
+        grid: &Grid<3, G>,
+        normal: [f32; 3],
+        rows: core::ops::Range<usize>,
+        out: &mut [f32],
+    ) {
+        let (width, _) = grid.shape();
+        let Some(projection) = unit_normal(normal).map(Projection::new) else {
+            out.fill(0.0);
+            return;
+        };
+        let c = self.coefficients();
+        for (r, out_row) in rows.zip(out.chunks_exact_mut(width.max(1))) {
+            for (i0, v) in out_row.iter_mut().enumerate() {
+                let p = grid.point(grid.index(i0, r));
+                *v = if p.iter().all(|x| x.is_finite()) {
+                    projection.value(c, N, p.map(|x| reduce(x, N as f64)))
+                } else {
+                    0.0
+                };
+            }
+        }
+    }
+
+    /// `fill_multiband_projected` for the output rows `rows` only.
+    pub(crate) fn fill_multiband_projected_rows<const G: usize, const K: usize>(
+        &self,
+        grid: &Grid<3, G>,
+        normal: [f32; 3],
+        bands: &Bands<K>,
+        s: f32,
+        rows: core::ops::Range<usize>,
+        out: &mut [f32],
+    ) {
+        let (width, _) = grid.shape();
+        let Some(projection) = unit_normal(normal).map(Projection::new) else {
+            out.fill(0.0);
+            return;
+        };
+        let c = self.coefficients();
+        let mut weights = [0.0f32; K];
+        for (b, w) in weights.iter_mut().enumerate() {
+            *w = bands.unit_weights()[b] * bands.fade(b, s);
+        }
+        for (r, out_row) in rows.zip(out.chunks_exact_mut(width.max(1))) {
+            for (i0, v) in out_row.iter_mut().enumerate() {
+                let p = grid.point(grid.index(i0, r));
+                if !p.iter().all(|x| x.is_finite()) {
+                    *v = 0.0;
+                    continue;
+                }
+                let mut sum = 0.0f64;
+                for (b, &weight) in weights.iter().enumerate() {
+                    if weight == 0.0 {
+                        continue;
+                    }
+                    let e = bands.exponent(b);
+                    let q = [0, 1, 2].map(|a| band_coordinate::<N>(p[a], e, a));
+                    sum += f64::from(weight) * f64::from(projection.value(c, N, q));
+                }
+                *v = (sum * self.inv_std_projected()) as f32;
+            }
+        }
+    }
+}

@@ -1,0 +1,292 @@
+//! Batched fills: every value has the bits of the per-point call at `grid.point(index)`, for
+//! rows, planes and volumes of every orientation, tile sizes and dimensions; wrong buffer
+//! sizes are errors.
+
+mod common;
+
+use common::Points;
+use wavelet_noise::{Bands, Error, Grid, Tile};
+
+fn random_tile<const N: usize, const D: usize>(seed: u64) -> Tile<Vec<f32>, N, D> {
+    let mut p = Points(seed | 1);
+    let len = N.pow(D as u32);
+    Tile::from_coefficients((0..len).map(|_| (p.unit() * 2.0 - 1.0) as f32).collect()).unwrap()
+}
+
+/// Steps of every kind the fast paths distinguish: along axis 0 only, along other axes, mixed,
+/// negative, zero, long (several cells), tiny, non-finite.
+fn steps<const D: usize>(points: &mut Points) -> [[f64; D]; 3] {
+    let mut s = [[0.0f64; D]; 3];
+    let kind = (points.unit() * 7.0) as u32;
+    for (g, step) in s.iter_mut().enumerate() {
+        for (a, v) in step.iter_mut().enumerate() {
+            let u = points.unit() * 2.0 - 1.0;
+            *v = match kind {
+                // Axis-aligned: step g along axis g.
+                0..=2 => {
+                    if a == g {
+                        [0.5, 0.37, -0.25, 3.75][(points.unit() * 4.0) as usize]
+                    } else {
+                        0.0
+                    }
+                }
+                // Step 0 along axis 0, the others anywhere (incl. along axis 0).
+                3 => {
+                    if g == 0 {
+                        if a == 0 {
+                            0.3 + u
+                        } else {
+                            0.0
+                        }
+                    } else {
+                        u * 2.0
+                    }
+                }
+                4 => u * 0.7,
+                5 => {
+                    if a == g {
+                        u * 1e-7
+                    } else {
+                        -0.0
+                    }
+                }
+                _ => {
+                    if a == g && g == 1 {
+                        f64::INFINITY
+                    } else if a == g {
+                        0.5
+                    } else {
+                        0.0
+                    }
+                }
+            };
+        }
+    }
+    s
+}
+
+fn origin<const D: usize>(points: &mut Points, n: usize) -> [f64; D] {
+    core::array::from_fn(|_| match (points.unit() * 5.0) as u32 {
+        0 => -0.0,
+        1 => (points.unit() - 0.5) * 1e9,
+        _ => (points.unit() - 0.3) * 3.0 * n as f64,
+    })
+}
+
+fn bands() -> Bands<5> {
+    Bands::new(-4, [1.0, 0.6, 0.4, 0.3, 0.2]).unwrap()
+}
+
+fn check_plain<const N: usize, const D: usize>(cases: usize) {
+    let tile = random_tile::<N, D>(N as u64 + 10 * D as u64);
+    let mut points = Points(0xf111 + N as u64 * 3 + D as u64);
+    let bands = bands();
+    for case in 0..cases {
+        let o = origin::<D>(&mut points, N);
+        let s = steps::<D>(&mut points);
+        let width = [1, 3, 64, 70, 150][case % 5];
+        let fade = [f32::NEG_INFINITY, -2.5, 1.0][case % 3];
+
+        let row = Grid::row(o, s[0], width);
+        let mut out = vec![f32::NAN; width];
+        tile.fill(&row, &mut out).unwrap();
+        for (i, &v) in out.iter().enumerate() {
+            let want = tile.sample(row.point([i]));
+            assert_eq!(
+                v.to_bits(),
+                want.to_bits(),
+                "row N={N} D={D} {o:?} {s:?} i={i}"
+            );
+        }
+        tile.fill_multiband(&row, &bands, fade, &mut out).unwrap();
+        for (i, &v) in out.iter().enumerate() {
+            let want = tile.multiband(row.point([i]), &bands, fade);
+            assert_eq!(
+                v.to_bits(),
+                want.to_bits(),
+                "multiband row {o:?} {s:?} i={i}"
+            );
+        }
+
+        let (w, h) = (width.min(70), 1 + case % 19);
+        let plane = Grid::plane(o, [s[0], s[1]], w, h);
+        let mut out = vec![f32::NAN; w * h];
+        tile.fill(&plane, &mut out).unwrap();
+        for j in 0..h {
+            for i in 0..w {
+                let want = tile.sample(plane.point([i, j]));
+                assert_eq!(
+                    out[i + w * j].to_bits(),
+                    want.to_bits(),
+                    "plane {o:?} {s:?}"
+                );
+            }
+        }
+        tile.fill_multiband(&plane, &bands, fade, &mut out).unwrap();
+        for j in 0..h {
+            for i in 0..w {
+                let want = tile.multiband(plane.point([i, j]), &bands, fade);
+                assert_eq!(
+                    out[i + w * j].to_bits(),
+                    want.to_bits(),
+                    "mb plane {o:?} {s:?}"
+                );
+            }
+        }
+
+        let dims = [w.min(67), 1 + case % 6, 1 + case % 4];
+        let volume = Grid::volume(o, s, dims);
+        let mut out = vec![f32::NAN; dims.iter().product()];
+        tile.fill(&volume, &mut out).unwrap();
+        tile_matches(&out, dims, |idx| tile.sample(volume.point(idx)));
+        tile.fill_multiband(&volume, &bands, fade, &mut out)
+            .unwrap();
+        tile_matches(&out, dims, |idx| {
+            tile.multiband(volume.point(idx), &bands, fade)
+        });
+    }
+}
+
+fn tile_matches(out: &[f32], dims: [usize; 3], want: impl Fn([usize; 3]) -> f32) {
+    for k in 0..dims[2] {
+        for j in 0..dims[1] {
+            for i in 0..dims[0] {
+                let got = out[i + dims[0] * (j + dims[1] * k)];
+                assert_eq!(
+                    got.to_bits(),
+                    want([i, j, k]).to_bits(),
+                    "at {:?}",
+                    [i, j, k]
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn plain_and_multiband_fills_have_the_bits_of_per_point_calls() {
+    check_plain::<2, 1>(20);
+    check_plain::<6, 1>(20);
+    check_plain::<64, 1>(20);
+    check_plain::<2, 2>(20);
+    check_plain::<6, 2>(20);
+    check_plain::<32, 2>(40);
+    check_plain::<2, 3>(20);
+    check_plain::<4, 3>(20);
+    check_plain::<6, 3>(20);
+    check_plain::<16, 3>(60);
+    check_plain::<4, 4>(10);
+}
+
+#[test]
+fn projected_fills_have_the_bits_of_per_point_calls() {
+    let tile = random_tile::<16, 3>(99);
+    let mut points = Points(0x9009);
+    let bands = bands();
+    for case in 0..30 {
+        let o = origin::<3>(&mut points, 16);
+        let s = steps::<3>(&mut points);
+        let normal = match case % 4 {
+            0 => [0.0, 0.0, 1.0],
+            1 => [0.0, 0.0, 0.0],
+            _ => [0, 1, 2].map(|_| (points.unit() * 2.0 - 1.0) as f32),
+        };
+        let dims = [1 + case % 9, 1 + case % 5, 1 + case % 3];
+        let fade = [f32::NEG_INFINITY, -1.5][case % 2];
+        let volume = Grid::volume(o, s, dims);
+        let mut out = vec![f32::NAN; dims.iter().product()];
+        tile.fill_projected(&volume, normal, &mut out).unwrap();
+        tile_matches(&out, dims, |idx| {
+            tile.sample_projected(volume.point(idx), normal)
+        });
+        tile.fill_multiband_projected(&volume, normal, &bands, fade, &mut out)
+            .unwrap();
+        tile_matches(&out, dims, |idx| {
+            tile.multiband_projected(volume.point(idx), normal, &bands, fade)
+        });
+        let row = Grid::row(o, s[0], 40);
+        let mut out = vec![f32::NAN; 40];
+        tile.fill_projected(&row, normal, &mut out).unwrap();
+        for (i, &v) in out.iter().enumerate() {
+            let want = tile.sample_projected(row.point([i]), normal);
+            assert_eq!(v.to_bits(), want.to_bits());
+        }
+    }
+}
+
+#[test]
+fn a_volume_fill_is_a_stack_of_row_fills() {
+    // The same points reached three ways: a volume, its planes and its rows.
+    let tile = random_tile::<32, 3>(5);
+    let (o, s) = (
+        [0.3f64, -4.1, 7.7],
+        [[0.25, 0.0, 0.0], [0.0, 0.5, 0.0], [0.0, 0.0, 0.75]],
+    );
+    let dims = [100, 7, 5];
+    let mut volume = vec![0.0f32; 3500];
+    tile.fill(&Grid::volume(o, s, dims), &mut volume).unwrap();
+    for k in 0..5 {
+        let mut plane = vec![0.0f32; 700];
+        let po = Grid::volume(o, s, dims).point([0, 0, k]);
+        tile.fill(&Grid::plane(po, [s[0], s[1]], 100, 7), &mut plane)
+            .unwrap();
+        for j in 0..7 {
+            let ro = Grid::volume(o, s, dims).point([0, j, k]);
+            let mut row = vec![0.0f32; 100];
+            tile.fill(&Grid::row(ro, s[0], 100), &mut row).unwrap();
+            // The origins are exact here (multiples of powers of two), so the points agree.
+            assert_eq!(&row[..], &volume[100 * (j + 7 * k)..100 * (j + 7 * k + 1)]);
+            assert_eq!(&row[..], &plane[100 * j..100 * (j + 1)]);
+        }
+    }
+}
+
+#[test]
+fn wrong_buffer_sizes_are_errors_and_leave_the_buffer_alone() {
+    let tile = random_tile::<8, 3>(1);
+    let grid = Grid::plane([0.0f32; 3], [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]], 5, 4);
+    let mut short = vec![7.0f32; 19];
+    let err = tile.fill(&grid, &mut short).unwrap_err();
+    assert_eq!(
+        err,
+        Error::FillLength {
+            expected: 20,
+            actual: 19
+        }
+    );
+    let msg = err.to_string();
+    assert!(msg.contains("20") && msg.contains("19"), "{msg}");
+    assert!(short.iter().all(|&v| v == 7.0));
+    let mut long = vec![7.0f32; 21];
+    assert!(tile
+        .fill_projected(&grid, [0.0, 0.0, 1.0], &mut long)
+        .is_err());
+    assert!(tile
+        .fill_multiband(&grid, &bands(), 0.0, &mut long)
+        .is_err());
+    assert!(tile
+        .fill_multiband_projected(&grid, [1.0, 0.0, 0.0], &bands(), 0.0, &mut long)
+        .is_err());
+    assert!(long.iter().all(|&v| v == 7.0));
+
+    let huge = Grid::volume([0.0f32; 3], [[1.0, 0.0, 0.0]; 3], [usize::MAX, 2, 1]);
+    assert_eq!(huge.len(), None);
+    assert_eq!(tile.fill(&huge, &mut long), Err(Error::Overflow));
+
+    let empty = Grid::volume([0.0f32; 3], [[1.0, 0.0, 0.0]; 3], [4, 0, 3]);
+    assert!(empty.is_empty());
+    assert_eq!(tile.fill(&empty, &mut []), Ok(()));
+}
+
+#[test]
+fn non_finite_points_give_zero_in_fills_too() {
+    let tile = random_tile::<8, 2>(2);
+    let grid = Grid::row([0.5f64, f64::NAN], [0.5, 0.0], 10);
+    let mut out = vec![1.0f32; 10];
+    tile.fill(&grid, &mut out).unwrap();
+    assert!(out.iter().all(|&v| v.to_bits() == 0.0f32.to_bits()));
+    let grid = Grid::row([f64::MAX, 0.0], [f64::MAX, 0.0], 3);
+    tile.fill(&grid, &mut out[..3]).unwrap();
+    assert_eq!(out[0], tile.sample([f64::MAX, 0.0]));
+    assert_eq!(out[1].to_bits(), 0.0f32.to_bits()); // MAX + MAX = inf
+}
