@@ -48,6 +48,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
 
     // Exponents 0..=4: every band repeats within the 64-unit image, so its std is the
     // normalised one.
+    // Amplitudes 2^(-b/2), rounded: not meant as the constant 1/sqrt(2).
+    #[allow(clippy::approx_constant)]
     let bands = Bands::new(-1, [1.0, 0.7071, 0.5, 0.3536, 0.25])?;
     let side_mb = 256;
     let start = Instant::now();

@@ -8,6 +8,8 @@ use crate::sample::{weighted_sum, wrapped_neighbours, Stencil};
 /// A three-tap spectral factor `h` of the quadratic B-spline's autocorrelation
 /// `g = (1/120, 13/60, 11/20, 13/60, 1/120)`: `Σ_k h_k h_{k+d} = g_d`. It turns the exact mean
 /// of the squared noise into a sum of squares of a 3^D stencil.
+// The digits are those of the exact factor; the f32 rounding of them is what is used.
+#[allow(clippy::excessive_precision)]
 pub(crate) const AUTOCORRELATION_FACTOR: [f32; 3] = [
     0.670_138_953_880_429_7,
     0.317_425_814_164_944_6,

@@ -41,9 +41,7 @@ fn canonical_sample<const D: usize>(c: &[f32], n: usize, p: [f64; D]) -> f32 {
     let mut weight = [[0.0f32; 3]; D];
     for axis in 0..D {
         let (mid, t) = lattice(reduce(p[axis], n as f64));
-        for j in 0..3 {
-            index[axis][j] = (mid + n + j - 1) % n;
-        }
+        index[axis] = [0, 1, 2].map(|j| (mid + n + j - 1) % n);
         weight[axis] = [
             t * t * 0.5,
             1.0 - t * t * 0.5 - (1.0 - t) * (1.0 - t) * 0.5,

@@ -123,7 +123,7 @@ fn naive_tile(n: usize, d: usize, seed: u64) -> Vec<f32> {
                 continue;
             }
             naive_downsample(&temp2[start..], &mut temp1[start..], n, stride);
-            naive_upsample(&temp1[start..].to_vec(), &mut temp2[start..], n, stride);
+            naive_upsample(&temp1[start..], &mut temp2[start..], n, stride);
         }
         stride *= n;
     }
@@ -287,7 +287,7 @@ fn golden_tile_hashes() {
             0xc68a_8ce2_20ef_c338,
         ),
     ];
-    for (i, (got, want)) in cases.iter().enumerate() {
+    for (i, (got, _)) in cases.iter().enumerate() {
         println!("golden hash {i}: {got:#018x}");
     }
     for (i, (got, want)) in cases.iter().enumerate() {
