@@ -170,20 +170,43 @@ pub(crate) fn upsample_taps(i: usize) -> (f32, f32) {
     }
 }
 
-/// Downsample a contiguous periodic row: `to.len() == from.len() / 2`.
-pub(crate) fn downsample_row(taps: &[f32], from: &[f32], to: &mut [f32]) {
+/// Rows filtered together by [`downsample_lanes`] and [`upsample_lanes`].
+pub(crate) const LANES: usize = 8;
+
+/// Downsample [`LANES`] periodic rows at once: element `j` of row `l` is `from[j][l]`, and
+/// `to.len() == from.len() / 2`. Each lane is exactly [`downsample_tap_sum`] of its row (the
+/// same taps in the same order, from `0.0`); only the rows run side by side, which
+/// vectorises and reads memory in whole cache lines when the rows are strided columns.
+pub(crate) fn downsample_lanes(taps: &[f32], from: &[[f32; LANES]], to: &mut [[f32; LANES]]) {
     let n = from.len();
+    let r = taps.len() / 2;
     for (i, out) in to.iter_mut().enumerate() {
-        *out = downsample_tap_sum(taps, i, n, |k| from[k]);
+        let mut sum = [0.0f32; LANES];
+        let mut k = (2 * i as isize - r as isize).rem_euclid(n as isize) as usize;
+        for &a in taps {
+            let x = &from[k];
+            for l in 0..LANES {
+                sum[l] += a * x[l];
+            }
+            k += 1;
+            if k == n {
+                k = 0;
+            }
+        }
+        *out = sum;
     }
 }
 
-/// Upsample a contiguous periodic row: `to.len() == 2 * from.len()`.
-pub(crate) fn upsample_row(from: &[f32], to: &mut [f32]) {
+/// Upsample [`LANES`] periodic rows at once: `to.len() == 2 * from.len()`, each lane
+/// `p0 · from[k0] + p1 · from[k1]` as in [`upsample`].
+pub(crate) fn upsample_lanes(from: &[[f32; LANES]], to: &mut [[f32; LANES]]) {
     let half = from.len();
     for (i, out) in to.iter_mut().enumerate() {
         let (k0, k1) = upsample_sources(i, half);
         let (p0, p1) = upsample_taps(i);
-        *out = p0 * from[k0] + p1 * from[k1];
+        let (a, b) = (&from[k0], &from[k1]);
+        for l in 0..LANES {
+            out[l] = p0 * a[l] + p1 * b[l];
+        }
     }
 }

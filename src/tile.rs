@@ -6,7 +6,7 @@ use rand_pcg::Pcg32;
 
 use crate::bands::{band_offset, Bands};
 use crate::coord::{reduce, reduce_scaled, Coord};
-use crate::filter::{downsample_row, upsample_row, ANALYSIS_COEFFS};
+use crate::filter::{downsample_lanes, upsample_lanes, ANALYSIS_COEFFS, LANES};
 use crate::gaussian::{Gaussians, SEED_STREAM};
 use crate::projected::{projected_value, unit_normal};
 use crate::sample::Stencil;
@@ -185,7 +185,7 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
 
     fn with_statistics(storage: S) -> Self {
         let coeffs = storage.as_ref();
-        let plain = variance::plain_variance::<D>(coeffs, N);
+        let plain = variance::plain_variance::<N, D>(coeffs);
         let projected = if D == 3 {
             variance::projected_variance(coeffs, N, plain)
         } else {
@@ -421,21 +421,49 @@ pub(crate) fn band_coordinate<const N: usize>(x: f64, exponent: i32, axis: usize
 }
 
 /// Replace every row along `axis` by its coarse part, `upsample(downsample(row))`.
+///
+/// Rows are independent, so [`LANES`] of them are filtered side by side: along axis 0 that
+/// many consecutive rows (gathered across), along the strided axes that many neighbouring
+/// columns, which turns the cache-hostile stride-`N^axis` walk into reads of whole lines.
+/// Every row gets exactly the arithmetic of the one-row filters (`64 N` bytes of stack).
 fn project_to_coarse_along<const N: usize>(coeffs: &mut [f32], axis: usize) {
     let stride = N.pow(axis as u32);
     let span = stride * N;
-    let mut row = [0.0f32; N];
-    let mut half = [0.0f32; N];
-    for outer in (0..coeffs.len()).step_by(span) {
-        for inner in 0..stride {
-            let start = outer + inner;
-            for (j, v) in row.iter_mut().enumerate() {
-                *v = coeffs[start + j * stride];
+    let mut rows = [[0.0f32; LANES]; N];
+    let mut half = [[0.0f32; LANES]; N];
+    let mut filter = |rows: &mut [[f32; LANES]; N]| {
+        downsample_lanes(&ANALYSIS_COEFFS, &rows[..], &mut half[..N / 2]);
+        upsample_lanes(&half[..N / 2], &mut rows[..]);
+    };
+    if axis == 0 {
+        for first in (0..coeffs.len()).step_by(N * LANES) {
+            let lanes = LANES.min((coeffs.len() - first) / N);
+            for (j, lane_values) in rows.iter_mut().enumerate() {
+                for (l, v) in lane_values.iter_mut().enumerate().take(lanes) {
+                    *v = coeffs[first + l * N + j];
+                }
             }
-            downsample_row(&ANALYSIS_COEFFS, &row, &mut half[..N / 2]);
-            upsample_row(&half[..N / 2], &mut row);
-            for (j, v) in row.iter().enumerate() {
-                coeffs[start + j * stride] = *v;
+            filter(&mut rows);
+            for (j, lane_values) in rows.iter().enumerate() {
+                for (l, v) in lane_values.iter().enumerate().take(lanes) {
+                    coeffs[first + l * N + j] = *v;
+                }
+            }
+        }
+        return;
+    }
+    for outer in (0..coeffs.len()).step_by(span) {
+        for inner in (0..stride).step_by(LANES) {
+            let lanes = LANES.min(stride - inner);
+            let start = outer + inner;
+            for (j, lane_values) in rows.iter_mut().enumerate() {
+                let at = start + j * stride;
+                lane_values[..lanes].copy_from_slice(&coeffs[at..at + lanes]);
+            }
+            filter(&mut rows);
+            for (j, lane_values) in rows.iter().enumerate() {
+                let at = start + j * stride;
+                coeffs[at..at + lanes].copy_from_slice(&lane_values[..lanes]);
             }
         }
     }

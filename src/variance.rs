@@ -19,7 +19,16 @@ pub(crate) const AUTOCORRELATION_FACTOR: [f32; 3] = [
 /// The mean over all positions of the squared plain noise, exactly: with `x` the coefficients
 /// and `G` the B-spline autocorrelation, the mean is `<x, G x> / N^D`, and `G = HᵀH` with the
 /// separable three-tap `H` above, so it is `|H x|² / N^D`.
-pub(crate) fn plain_variance<const D: usize>(coeffs: &[f32], n: usize) -> f64 {
+pub(crate) fn plain_variance<const N: usize, const D: usize>(coeffs: &[f32]) -> f64 {
+    // Up to 36 N bytes of stack for the row ring.
+    if N <= 1024 && (D == 2 || D == 3) {
+        return plain_variance_by_rows::<N, D>(coeffs);
+    }
+    plain_variance_by_points::<D>(coeffs, N)
+}
+
+/// [`plain_variance`] point by point, through the generic stencil.
+fn plain_variance_by_points<const D: usize>(coeffs: &[f32], n: usize) -> f64 {
     let weights = [AUTOCORRELATION_FACTOR; D];
     let mut sum = 0.0f64;
     let mut point = [0usize; D];
@@ -43,6 +52,61 @@ pub(crate) fn plain_variance<const D: usize>(coeffs: &[f32], n: usize) -> f64 {
         }
     }
     sum / coeffs.len() as f64
+}
+
+/// [`plain_variance`] for `D` = 2 or 3 with the same bits: the three-tap sums along axis 0
+/// (the innermost level of the stencil) of each coefficient row are computed once into a
+/// ring of rows and shared by the 3 (2D) or 9 (3D) output rows that use them; the squares
+/// are still added point by point, axis 0 fastest.
+fn plain_variance_by_rows<const N: usize, const D: usize>(c: &[f32]) -> f64 {
+    let h = AUTOCORRELATION_FACTOR;
+    // Row (y', z') of the unwrapped neighbour indices lives in slot y' % 3 + 3 (z' % 3).
+    let mut ring = [[0.0f32; N]; 9];
+    let planes = if D == 3 { N } else { 1 };
+    let depth = if D == 3 { 3 } else { 1 };
+    let mut sum = 0.0f64;
+    for z in 0..planes {
+        for y in 0..N {
+            let first_new = if y == 0 { 0 } else { 2 };
+            for ky in first_new..3 {
+                for kz in 0..depth {
+                    let (yy, zz) = (y + ky, z + kz);
+                    let start = (yy % N + N * (zz % N)) * N;
+                    three_tap_sums::<N>(&c[start..start + N], &mut ring[yy % 3 + 3 * (zz % 3)]);
+                }
+            }
+            let slot = |ky: usize, kz: usize| &ring[(y + ky) % 3 + 3 * ((z + kz) % 3)];
+            let [r00, r10, r20] = [0, 1, 2].map(|ky| slot(ky, 0));
+            if D == 2 {
+                for x in 0..N {
+                    let v = f64::from(h[0] * r00[x] + h[1] * r10[x] + h[2] * r20[x]);
+                    sum += v * v;
+                }
+                continue;
+            }
+            let [r01, r11, r21] = [0, 1, 2].map(|ky| slot(ky, 1));
+            let [r02, r12, r22] = [0, 1, 2].map(|ky| slot(ky, 2));
+            for x in 0..N {
+                let p0 = h[0] * r00[x] + h[1] * r10[x] + h[2] * r20[x];
+                let p1 = h[0] * r01[x] + h[1] * r11[x] + h[2] * r21[x];
+                let p2 = h[0] * r02[x] + h[1] * r12[x] + h[2] * r22[x];
+                let v = f64::from(h[0] * p0 + h[1] * p1 + h[2] * p2);
+                sum += v * v;
+            }
+        }
+    }
+    sum / (N.pow(D as u32)) as f64
+}
+
+/// `h0 row[x] + h1 row[x + 1] + h2 row[x + 2]` (indices mod N) for every `x`.
+#[inline]
+fn three_tap_sums<const N: usize>(row: &[f32], out: &mut [f32; N]) {
+    let h = AUTOCORRELATION_FACTOR;
+    let row = &row[..N];
+    for x in 0..N {
+        let (x1, x2) = ((x + 1) % N, (x + 2) % N);
+        out[x] = h[0] * row[x] + h[1] * row[x1] + h[2] * row[x2];
+    }
 }
 
 /// Points of the quasi-random sequence that estimates the projected variance.

@@ -248,3 +248,68 @@ fn projected_has_the_bits_of_the_full_box_loop() {
     check_projected::<16>(20000);
     check_projected::<32>(2000);
 }
+
+/// The exact plain variance as documented in `src/variance.rs`: at every integer point, the
+/// canonical three-level sum of the neighbours `p, p + 1, p + 2` weighted by the spectral
+/// factor `h`, squared in `f64` and added point by point (axis 0 fastest), over `N^D`.
+fn canonical_variance<const D: usize>(c: &[f32], n: usize) -> f64 {
+    // The factor as `src/variance.rs` documents it, to its f32 rounding.
+    #[allow(clippy::excessive_precision)]
+    const H: [f32; 3] = [
+        0.670_138_953_880_429_7,
+        0.317_425_814_164_944_6,
+        0.012_435_231_954_625_664,
+    ];
+    let mut sum = 0.0f64;
+    for point in 0..c.len() {
+        let mut coord = [0usize; D];
+        let mut rest = point;
+        for x in coord.iter_mut() {
+            *x = rest % n;
+            rest /= n;
+        }
+        fn level<const D: usize>(
+            c: &[f32],
+            n: usize,
+            axis: usize,
+            base: usize,
+            p: &[usize; D],
+        ) -> f32 {
+            let stride = n.pow(axis as u32);
+            let v = |j: usize| {
+                let at = base + (p[axis] + j) % n * stride;
+                if axis == 0 {
+                    c[at]
+                } else {
+                    level(c, n, axis - 1, at, p)
+                }
+            };
+            H[0] * v(0) + H[1] * v(1) + H[2] * v(2)
+        }
+        let v = f64::from(level(c, n, D - 1, 0, &coord));
+        sum += v * v;
+    }
+    sum / c.len() as f64
+}
+
+fn check_variance<const N: usize, const D: usize>() {
+    let tile = random_tile::<N, D>(N as u64 * 5 + D as u64);
+    let want = canonical_variance::<D>(tile.coefficients(), N) as f32;
+    assert_eq!(tile.variance().to_bits(), want.to_bits(), "N={N} D={D}");
+}
+
+#[test]
+fn variance_has_the_bits_of_the_point_by_point_sum() {
+    check_variance::<2, 1>();
+    check_variance::<8, 1>();
+    check_variance::<2, 2>();
+    check_variance::<4, 2>();
+    check_variance::<6, 2>();
+    check_variance::<64, 2>();
+    check_variance::<2, 3>();
+    check_variance::<4, 3>();
+    check_variance::<6, 3>();
+    check_variance::<10, 3>();
+    check_variance::<32, 3>();
+    check_variance::<4, 4>();
+}
