@@ -115,7 +115,7 @@ impl<const D: usize, const G: usize> Grid<D, G> {
     }
 
     /// The points per output row (`dims[0]`) and the number of rows.
-    fn shape(&self) -> (usize, usize) {
+    pub(crate) fn shape(&self) -> (usize, usize) {
         let rows = self.dims[1..].iter().product();
         (self.dims[0], rows)
     }
@@ -145,7 +145,7 @@ impl<const D: usize, const G: usize> Grid<D, G> {
     }
 
     /// Check `out` against the grid's size.
-    fn check(&self, out: &[f32]) -> Result<(), Error> {
+    pub(crate) fn check(&self, out: &[f32]) -> Result<(), Error> {
         let expected = self.len().ok_or(Error::Overflow)?;
         if out.len() != expected {
             return Err(Error::FillLength {

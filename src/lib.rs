@@ -34,6 +34,8 @@
 //! # Features
 //! - `std` (default): nothing in the kernel needs it; it only lets `std` users depend on the
 //!   crate without thinking about `no_std`. The core never uses `alloc`.
+//! - `rayon` (implies `std`): `Tile::par_generate` and the `par_fill*` family run on the
+//!   rayon thread pool and give the bits of their serial twins.
 #![no_std]
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
@@ -48,6 +50,8 @@ mod error;
 mod fill;
 pub mod filter;
 mod gaussian;
+#[cfg(feature = "rayon")]
+mod parallel;
 mod projected;
 mod sample;
 mod tile;

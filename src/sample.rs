@@ -16,6 +16,8 @@ pub(crate) struct Stencil<const D: usize> {
     pub(crate) weights: [[f32; 3]; D],
     /// The `t` of each axis, kept for gradients.
     pub(crate) t: [f32; D],
+    /// The tile size.
+    pub(crate) n: usize,
 }
 
 impl<const D: usize> Stencil<D> {
@@ -37,22 +39,14 @@ impl<const D: usize> Stencil<D> {
             offsets,
             weights,
             t,
+            n,
         }
     }
 
     /// The value of the stencil over `coeffs`, in the canonical order.
     #[inline]
     pub(crate) fn value(&self, coeffs: &[f32]) -> f32 {
-        weighted_sum(coeffs, &self.offsets, &self.weights)
-    }
-
-    /// [`value`](Self::value) over a tile of exactly `coeffs.len() == mask + 1` coefficients
-    /// when that is a power of two (`mask = usize::MAX` otherwise): every index is already
-    /// below the length, and masking it lets the compiler see that and drop the 3^D bounds
-    /// checks. Same terms, same order, same bits.
-    #[inline]
-    pub(crate) fn value_masked(&self, coeffs: &[f32], mask: usize) -> f32 {
-        weighted_sum_masked(coeffs, &self.offsets, &self.weights, mask)
+        weighted_sum(coeffs, self.n, &self.offsets, &self.weights)
     }
 
     /// The gradient: one sum per axis with that axis's weights replaced by their derivatives.
@@ -62,7 +56,7 @@ impl<const D: usize> Stencil<D> {
         for (axis, g) in grad.iter_mut().enumerate() {
             let mut w = self.weights;
             w[axis] = bspline::derivative_weights(self.t[axis]);
-            *g = weighted_sum(coeffs, &self.offsets, &w);
+            *g = weighted_sum(coeffs, self.n, &self.offsets, &w);
         }
         grad
     }
@@ -77,61 +71,59 @@ pub(crate) fn wrapped_neighbours(mid: usize, n: usize) -> [usize; 3] {
     [lo, m, hi]
 }
 
+/// The three taps of the coefficient row starting at `start`: the row is taken as one slice
+/// of `n` values, so a single bounds check covers it, and the axis-0 offsets (the same for
+/// all rows of a stencil, below `n`) are checked once, or seen in range when `n` is a power
+/// of two.
 #[inline(always)]
-fn row(c: &[f32], base: usize, off: &[usize; 3], w: &[f32; 3], mask: usize) -> f32 {
-    w[0] * c[(base + off[0]) & mask]
-        + w[1] * c[(base + off[1]) & mask]
-        + w[2] * c[(base + off[2]) & mask]
+fn row(c: &[f32], start: usize, n: usize, off: &[usize; 3], w: &[f32; 3]) -> f32 {
+    let r = &c[start..start + n];
+    let mask = if n.is_power_of_two() {
+        n - 1
+    } else {
+        usize::MAX
+    };
+    w[0] * r[off[0] & mask] + w[1] * r[off[1] & mask] + w[2] * r[off[2] & mask]
 }
 
 #[inline(always)]
-fn plane(c: &[f32], base: usize, off: &[[usize; 3]], w: &[[f32; 3]], mask: usize) -> f32 {
+fn plane(c: &[f32], base: usize, n: usize, off: &[[usize; 3]], w: &[[f32; 3]]) -> f32 {
     let (o, wa) = (&off[1], &w[1]);
-    wa[0] * row(c, base + o[0], &off[0], &w[0], mask)
-        + wa[1] * row(c, base + o[1], &off[0], &w[0], mask)
-        + wa[2] * row(c, base + o[2], &off[0], &w[0], mask)
+    wa[0] * row(c, base + o[0], n, &off[0], &w[0])
+        + wa[1] * row(c, base + o[1], n, &off[0], &w[0])
+        + wa[2] * row(c, base + o[2], n, &off[0], &w[0])
 }
 
 #[inline(always)]
-fn volume(c: &[f32], base: usize, off: &[[usize; 3]], w: &[[f32; 3]], mask: usize) -> f32 {
+fn volume(c: &[f32], base: usize, n: usize, off: &[[usize; 3]], w: &[[f32; 3]]) -> f32 {
     let (o, wa) = (&off[2], &w[2]);
-    wa[0] * plane(c, base + o[0], off, w, mask)
-        + wa[1] * plane(c, base + o[1], off, w, mask)
-        + wa[2] * plane(c, base + o[2], off, w, mask)
+    wa[0] * plane(c, base + o[0], n, off, w)
+        + wa[1] * plane(c, base + o[1], n, off, w)
+        + wa[2] * plane(c, base + o[2], n, off, w)
 }
 
 #[inline(always)]
-fn hypervolume(c: &[f32], off: &[[usize; 3]], w: &[[f32; 3]], mask: usize) -> f32 {
+fn hypervolume(c: &[f32], n: usize, off: &[[usize; 3]], w: &[[f32; 3]]) -> f32 {
     let (o, wa) = (&off[3], &w[3]);
-    wa[0] * volume(c, o[0], off, w, mask)
-        + wa[1] * volume(c, o[1], off, w, mask)
-        + wa[2] * volume(c, o[2], off, w, mask)
+    wa[0] * volume(c, o[0], n, off, w)
+        + wa[1] * volume(c, o[1], n, off, w)
+        + wa[2] * volume(c, o[2], n, off, w)
 }
 
 /// `Σ Π_axis w[axis][j_axis] · c[Σ offsets[axis][j_axis]]`, nested with axis 0 innermost:
-/// `((w0·a + w1·b) + w2·c)` at every level.
-#[inline]
+/// `((w0·a + w1·b) + w2·c)` at every level. `offsets[0]` are indices within a row of `n`
+/// (below `n`), the others multiples of the axis stride.
+#[inline(always)]
 pub(crate) fn weighted_sum<const D: usize>(
     c: &[f32],
+    n: usize,
     offsets: &[[usize; 3]; D],
     w: &[[f32; 3]; D],
-) -> f32 {
-    weighted_sum_masked(c, offsets, w, usize::MAX)
-}
-
-/// [`weighted_sum`] with every index masked by `mask` (a no-op for indices below the length
-/// when `c.len() == mask + 1`; see [`Stencil::value_masked`]).
-#[inline(always)]
-pub(crate) fn weighted_sum_masked<const D: usize>(
-    c: &[f32],
-    offsets: &[[usize; 3]; D],
-    w: &[[f32; 3]; D],
-    mask: usize,
 ) -> f32 {
     match D {
-        1 => row(c, 0, &offsets[0], &w[0], mask),
-        2 => plane(c, 0, offsets, w, mask),
-        3 => volume(c, 0, offsets, w, mask),
-        _ => hypervolume(c, offsets, w, mask),
+        1 => row(c, 0, n, &offsets[0], &w[0]),
+        2 => plane(c, 0, n, offsets, w),
+        3 => volume(c, 0, n, offsets, w),
+        _ => hypervolume(c, n, offsets, w),
     }
 }

@@ -72,14 +72,6 @@ impl<S, const N: usize, const D: usize> Tile<S, N, D> {
             None => panic!("Tile: N^D overflows usize"),
         }
     };
-
-    /// `N^D - 1` when `N^D` is a power of two, else `usize::MAX`: masking an index that is
-    /// already in range with it changes nothing, and lets the compiler drop bounds checks.
-    pub(crate) const INDEX_MASK: usize = if Self::LEN.is_power_of_two() {
-        Self::LEN - 1
-    } else {
-        usize::MAX
-    };
 }
 
 impl<S: AsRef<[f32]> + AsMut<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
@@ -191,6 +183,11 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
         } else {
             0.0
         };
+        Self::with_variances(storage, plain, projected)
+    }
+
+    /// The tile over `storage` with its single-band variances already computed.
+    pub(crate) fn with_variances(storage: S, plain: f64, projected: f64) -> Self {
         let inv = |v: f64| if v > 0.0 { 1.0 / libm::sqrt(v) } else { 0.0 };
         Tile {
             variance: plain as f32,
@@ -218,8 +215,8 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
         self.inv_std_projected
     }
 
-    /// The coefficients as a slice whose length the compiler knows is `N^D` (the constructors
-    /// checked it), for the kernels that index them with [`Self::INDEX_MASK`].
+    /// The coefficients as a slice whose length the compiler knows is `N^D` (the
+    /// constructors checked it).
     #[inline]
     pub(crate) fn coefficients_exact(&self) -> &[f32] {
         &self.storage.as_ref()[..Self::LEN]
@@ -261,7 +258,7 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
     #[inline]
     pub fn sample<T: Coord>(&self, p: [T; D]) -> f32 {
         match reduced::<T, N, D>(p) {
-            Some(r) => Stencil::at(r, N).value_masked(self.coefficients_exact(), Self::INDEX_MASK),
+            Some(r) => Stencil::at(r, N).value(self.coefficients()),
             None => 0.0,
         }
     }
@@ -329,8 +326,7 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
                 continue;
             }
             let r = band_point::<N, D>(p, bands.exponent(b));
-            sum +=
-                f64::from(weight) * f64::from(Stencil::at(r, N).value_masked(c, Self::INDEX_MASK));
+            sum += f64::from(weight) * f64::from(Stencil::at(r, N).value(c));
         }
         (sum * self.inv_std) as f32
     }
@@ -393,12 +389,18 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
 /// `p` reduced into `[0, N)^D`, or `None` if a coordinate is not finite.
 #[inline]
 fn reduced<T: Coord, const N: usize, const D: usize>(p: [T; D]) -> Option<[f64; D]> {
-    let p = p.map(Coord::to_f64);
-    if p.iter().all(|x| x.is_finite()) {
-        Some(p.map(|x| reduce(x, N as f64)))
-    } else {
-        None
+    // Loops rather than `array::map`, which the compiler leaves out of line here.
+    let mut r = [0.0f64; D];
+    for (r, x) in r.iter_mut().zip(p) {
+        *r = x.to_f64();
+        if !r.is_finite() {
+            return None;
+        }
     }
+    for r in r.iter_mut() {
+        *r = reduce(*r, N as f64);
+    }
+    Some(r)
 }
 
 /// The reduced point at which band `exponent` is evaluated: `p · 2^exponent`, reduced, plus
@@ -426,15 +428,12 @@ pub(crate) fn band_coordinate<const N: usize>(x: f64, exponent: i32, axis: usize
 /// many consecutive rows (gathered across), along the strided axes that many neighbouring
 /// columns, which turns the cache-hostile stride-`N^axis` walk into reads of whole lines.
 /// Every row gets exactly the arithmetic of the one-row filters (`64 N` bytes of stack).
-fn project_to_coarse_along<const N: usize>(coeffs: &mut [f32], axis: usize) {
+pub(crate) fn project_to_coarse_along<const N: usize>(coeffs: &mut [f32], axis: usize) {
     let stride = N.pow(axis as u32);
     let span = stride * N;
     let mut rows = [[0.0f32; LANES]; N];
     let mut half = [[0.0f32; LANES]; N];
-    let mut filter = |rows: &mut [[f32; LANES]; N]| {
-        downsample_lanes(&ANALYSIS_COEFFS, &rows[..], &mut half[..N / 2]);
-        upsample_lanes(&half[..N / 2], &mut rows[..]);
-    };
+    let mut filter = |rows: &mut [[f32; LANES]; N]| coarse_part_of_lanes::<N>(rows, &mut half);
     if axis == 0 {
         for first in (0..coeffs.len()).step_by(N * LANES) {
             let lanes = LANES.min((coeffs.len() - first) / N);
@@ -469,6 +468,16 @@ fn project_to_coarse_along<const N: usize>(coeffs: &mut [f32], axis: usize) {
     }
 }
 
+/// `upsample(downsample(row))` of the [`LANES`] rows held lane-wise in `rows`, in place.
+#[inline]
+pub(crate) fn coarse_part_of_lanes<const N: usize>(
+    rows: &mut [[f32; LANES]; N],
+    half: &mut [[f32; LANES]; N],
+) {
+    downsample_lanes(&ANALYSIS_COEFFS, &rows[..], &mut half[..N / 2]);
+    upsample_lanes(&half[..N / 2], &mut rows[..]);
+}
+
 /// The odd offset: `N/2`, plus one if that is even.
 pub(crate) const fn odd_offset(n: usize) -> usize {
     let o = n / 2;
@@ -495,7 +504,7 @@ const fn gcd(mut a: usize, mut b: usize) -> usize {
 /// rows along axis 0 (each row moves by `o` on axes 1.. and rotates by `o` within itself), so
 /// the add walks the cycles of that permutation and keeps one row of the cycle on the stack:
 /// no second buffer is needed.
-fn add_odd_offset_copy<const N: usize, const D: usize>(coeffs: &mut [f32]) {
+pub(crate) fn add_odd_offset_copy<const N: usize, const D: usize>(coeffs: &mut [f32]) {
     let o = odd_offset(N);
     let rows = coeffs.len() / N;
     // Every cycle of the row shift passes exactly once through a row whose axis-1 coordinate

@@ -1,0 +1,275 @@
+//! Parallel generation and fills on the rayon thread pool (feature `rayon`), with the bits of
+//! the serial calls.
+//!
+//! Only work that is independent in the serial definition runs in parallel: blocks of the
+//! Gaussian stream (PCG32 jumps ahead exactly), rows of the coarse projection, rows of a fill,
+//! samples of the projected-variance estimate. Every sum keeps its serial order: where the
+//! serial code adds values one after the other (the variances), the values are computed in
+//! parallel and added in order afterwards.
+
+use std::vec::Vec;
+
+use rand_pcg::Pcg32;
+use rayon::prelude::*;
+
+use crate::bands::Bands;
+use crate::fill::Grid;
+use crate::filter::LANES;
+use crate::gaussian::{Gaussians, SEED_STREAM};
+use crate::tile::{add_odd_offset_copy, coarse_part_of_lanes, project_to_coarse_along, Tile};
+use crate::{variance, Error};
+
+/// Values of the Gaussian stream per parallel task (even: a task starts on a fresh pair).
+const GAUSSIAN_BLOCK: usize = 1 << 14;
+
+/// Fill `coeffs` with `f(previous, gaussian)` where `gaussian` is the stream of
+/// [`Tile::generate`] for `seed`. Each pair of values takes four PCG32 steps (two 64-bit
+/// words, each two 32-bit outputs), so the task starting at value `i` jumps `2 i` steps.
+fn par_gaussians(coeffs: &mut [f32], seed: u64, f: impl Fn(f32, f32) -> f32 + Sync) {
+    coeffs
+        .par_chunks_mut(GAUSSIAN_BLOCK)
+        .enumerate()
+        .for_each(|(block, values)| {
+            let mut rng = Pcg32::new(seed, SEED_STREAM);
+            rng.advance(2 * (block * GAUSSIAN_BLOCK) as u64);
+            let mut gauss = Gaussians::new(&mut rng);
+            for v in values {
+                *v = f(*v, gauss.next_value());
+            }
+        });
+}
+
+/// [`project_to_coarse_along`] with its independent rows spread over the pool.
+fn par_project_to_coarse_along<const N: usize, const D: usize>(coeffs: &mut [f32], axis: usize) {
+    let stride = N.pow(axis as u32);
+    if axis + 1 < D {
+        // Rows along this axis never leave a slab of N^(axis+1) values.
+        let span = stride * N;
+        let slabs = (coeffs.len() / span / (4 * rayon::current_num_threads())).max(1);
+        coeffs
+            .par_chunks_mut(span * slabs)
+            .for_each(|slab| project_to_coarse_along::<N>(slab, axis));
+        return;
+    }
+    // The outermost axis: every row spans the tile. Cut each of the N planes into the same
+    // column segments and give every task its segment of every plane.
+    let tasks = (4 * rayon::current_num_threads())
+        .min(stride.div_ceil(LANES))
+        .max(1);
+    let segment = stride.div_ceil(tasks).div_ceil(LANES) * LANES;
+    let mut columns: Vec<Vec<&mut [f32]>> = Vec::new();
+    for plane in coeffs.chunks_mut(stride) {
+        for (t, piece) in plane.chunks_mut(segment).enumerate() {
+            if columns.len() <= t {
+                columns.push(Vec::with_capacity(N));
+            }
+            columns[t].push(piece);
+        }
+    }
+    columns.par_iter_mut().for_each(|planes| {
+        let mut rows = [[0.0f32; LANES]; N];
+        let mut half = [[0.0f32; LANES]; N];
+        let width = planes[0].len();
+        for inner in (0..width).step_by(LANES) {
+            let lanes = LANES.min(width - inner);
+            for (j, lane_values) in rows.iter_mut().enumerate() {
+                lane_values[..lanes].copy_from_slice(&planes[j][inner..inner + lanes]);
+            }
+            coarse_part_of_lanes::<N>(&mut rows, &mut half);
+            for (j, lane_values) in rows.iter().enumerate() {
+                planes[j][inner..inner + lanes].copy_from_slice(&lane_values[..lanes]);
+            }
+        }
+    });
+}
+
+/// Output rows per parallel fill task: about 16 tasks per thread.
+fn rows_per_task(rows: usize) -> usize {
+    (rows / (16 * rayon::current_num_threads())).max(1)
+}
+
+impl<S: AsRef<[f32]> + AsMut<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
+    /// [`generate`](Self::generate) on the rayon thread pool: the same tile, bit for bit.
+    ///
+    /// The Gaussian stream is produced in blocks (PCG32 jumps to each block's start), the
+    /// coarse projection filters rows in parallel and the projected-variance estimate
+    /// evaluates its samples in parallel; the odd-offset copy and the ordered sums of the
+    /// variances stay serial. Needs a little heap for the task lists (the tile still lives in
+    /// `buffer` alone).
+    ///
+    /// # Errors
+    /// [`Error::BufferLength`] unless `buffer` holds exactly `N^D` values.
+    ///
+    /// # Examples
+    /// ```
+    /// use wavelet_noise::Tile;
+    /// let serial = Tile::<_, 16, 3>::generate(vec![0.0f32; 4096], 9)?;
+    /// let parallel = Tile::<_, 16, 3>::par_generate(vec![0.0f32; 4096], 9)?;
+    /// assert_eq!(serial.coefficients(), parallel.coefficients());
+    /// assert_eq!(serial.variance().to_bits(), parallel.variance().to_bits());
+    /// # Ok::<(), wavelet_noise::Error>(())
+    /// ```
+    pub fn par_generate(mut buffer: S, seed: u64) -> Result<Self, Error> {
+        let len = Self::LEN;
+        let coeffs = buffer.as_mut();
+        if coeffs.len() != len {
+            return Err(Error::BufferLength {
+                expected: len,
+                actual: coeffs.len(),
+            });
+        }
+        // Step 1: the random values.
+        par_gaussians(coeffs, seed, |_, g| g);
+        // Steps 2 and 3: the coarse part, in place, axis by axis.
+        for axis in 0..D {
+            par_project_to_coarse_along::<N, D>(coeffs, axis);
+        }
+        // Step 4: noise = R - coarse, with R replayed.
+        par_gaussians(coeffs, seed, |coarse, g| g - coarse);
+        add_odd_offset_copy::<N, D>(coeffs);
+        let (plain, projected) = par_variances::<N, D>(buffer.as_ref());
+        Ok(Self::with_variances(buffer, plain, projected))
+    }
+}
+
+/// The two single-band variances of a tile, as `Tile::from_coefficients` computes them.
+fn par_variances<const N: usize, const D: usize>(coeffs: &[f32]) -> (f64, f64) {
+    let plain = if variance::uses_rows::<N, D>() {
+        // The stencil values of each plane in parallel; their squares added in point order.
+        let planes = if D == 3 { N } else { 1 };
+        let per_task = (planes / (4 * rayon::current_num_threads())).max(1);
+        let values: Vec<Vec<f32>> = (0..planes)
+            .step_by(per_task)
+            .collect::<Vec<_>>()
+            .into_par_iter()
+            .map(|first| {
+                let mut v = Vec::with_capacity(per_task * N * N);
+                let last = (first + per_task).min(planes);
+                variance::stencil_values_by_rows::<N, D>(coeffs, first..last, |x| v.push(x));
+                v
+            })
+            .collect();
+        let mut sum = 0.0f64;
+        for v in values.iter().flatten() {
+            let v = f64::from(*v);
+            sum += v * v;
+        }
+        sum / coeffs.len() as f64
+    } else {
+        variance::plain_variance::<N, D>(coeffs)
+    };
+    let projected = if D == 3 {
+        let samples: Vec<(f64, f64)> = (0..variance::PROJECTED_SAMPLES)
+            .into_par_iter()
+            .map(|i| variance::projected_sample(coeffs, N, i))
+            .collect();
+        let (mut proj, mut flat) = (0.0f64, 0.0f64);
+        for (p, v) in samples {
+            proj += p * p;
+            flat += v * v;
+        }
+        variance::projected_ratio(plain, proj, flat)
+    } else {
+        0.0
+    };
+    (plain, projected)
+}
+
+impl<S: AsRef<[f32]> + Sync, const N: usize, const D: usize> Tile<S, N, D> {
+    /// [`fill`](Self::fill) with the output rows spread over the rayon thread pool.
+    ///
+    /// # Errors
+    /// As [`fill`](Self::fill).
+    ///
+    /// # Examples
+    /// ```
+    /// use wavelet_noise::{Grid, Tile};
+    /// let tile = Tile::<_, 16, 3>::generate(vec![0.0f32; 4096], 9)?;
+    /// let grid = Grid::volume([0.1f32; 3], [[0.5, 0.0, 0.0], [0.0, 0.5, 0.0], [0.0, 0.0, 0.5]], [32, 32, 8]);
+    /// let (mut a, mut b) = (vec![0.0f32; 8192], vec![0.0f32; 8192]);
+    /// tile.fill(&grid, &mut a)?;
+    /// tile.par_fill(&grid, &mut b)?;
+    /// assert_eq!(a, b);
+    /// # Ok::<(), wavelet_noise::Error>(())
+    /// ```
+    pub fn par_fill<const G: usize>(
+        &self,
+        grid: &Grid<D, G>,
+        out: &mut [f32],
+    ) -> Result<(), Error> {
+        self.par_rows(grid, out, |rows, part| self.fill_rows(grid, rows, part))
+    }
+
+    /// [`fill_multiband`](Self::fill_multiband) with the output rows spread over the pool.
+    ///
+    /// # Errors
+    /// As [`fill`](Self::fill).
+    pub fn par_fill_multiband<const G: usize, const K: usize>(
+        &self,
+        grid: &Grid<D, G>,
+        bands: &Bands<K>,
+        s: f32,
+        out: &mut [f32],
+    ) -> Result<(), Error> {
+        self.par_rows(grid, out, |rows, part| {
+            self.fill_multiband_rows(grid, bands, s, rows, part)
+        })
+    }
+
+    /// Check `out`, then run `fill(rows, part)` over blocks of output rows in parallel.
+    fn par_rows<const G: usize>(
+        &self,
+        grid: &Grid<D, G>,
+        out: &mut [f32],
+        fill: impl Fn(core::ops::Range<usize>, &mut [f32]) + Sync,
+    ) -> Result<(), Error> {
+        grid.check(out)?;
+        let (width, rows) = grid.shape();
+        if width == 0 || rows == 0 {
+            return Ok(());
+        }
+        let per_task = rows_per_task(rows);
+        out.par_chunks_mut(width * per_task)
+            .enumerate()
+            .for_each(|(task, part)| {
+                let first = task * per_task;
+                fill(first..first + part.len() / width, part);
+            });
+        Ok(())
+    }
+}
+
+impl<S: AsRef<[f32]> + Sync, const N: usize> Tile<S, N, 3> {
+    /// [`fill_projected`](Self::fill_projected) with the output rows spread over the pool.
+    ///
+    /// # Errors
+    /// As [`fill`](Self::fill).
+    pub fn par_fill_projected<const G: usize>(
+        &self,
+        grid: &Grid<3, G>,
+        normal: [f32; 3],
+        out: &mut [f32],
+    ) -> Result<(), Error> {
+        self.par_rows(grid, out, |rows, part| {
+            self.fill_projected_rows(grid, normal, rows, part)
+        })
+    }
+
+    /// [`fill_multiband_projected`](Self::fill_multiband_projected) with the output rows
+    /// spread over the pool.
+    ///
+    /// # Errors
+    /// As [`fill`](Self::fill).
+    pub fn par_fill_multiband_projected<const G: usize, const K: usize>(
+        &self,
+        grid: &Grid<3, G>,
+        normal: [f32; 3],
+        bands: &Bands<K>,
+        s: f32,
+        out: &mut [f32],
+    ) -> Result<(), Error> {
+        self.par_rows(grid, out, |rows, part| {
+            self.fill_multiband_projected_rows(grid, normal, bands, s, rows, part)
+        })
+    }
+}

@@ -1,0 +1,71 @@
+//! The `rayon` build: parallel generation and fills give the bits of the serial calls.
+#![cfg(feature = "rayon")]
+
+use wavelet_noise::{Bands, Grid, Tile};
+
+fn same_tile<const N: usize, const D: usize>(seed: u64) {
+    let len = N.pow(D as u32);
+    let serial = Tile::<_, N, D>::generate(vec![0.0f32; len], seed).unwrap();
+    let parallel = Tile::<_, N, D>::par_generate(vec![1.0f32; len], seed).unwrap();
+    let bits = |t: &Tile<Vec<f32>, N, D>| {
+        t.coefficients()
+            .iter()
+            .map(|v| v.to_bits())
+            .collect::<Vec<_>>()
+    };
+    assert!(bits(&serial) == bits(&parallel), "N={N} D={D}");
+    assert_eq!(serial.variance().to_bits(), parallel.variance().to_bits());
+    assert_eq!(
+        serial.projected_variance().to_bits(),
+        parallel.projected_variance().to_bits()
+    );
+    assert!(Tile::<_, N, D>::par_generate(vec![0.0f32; len + 1], seed).is_err());
+}
+
+#[test]
+fn par_generate_gives_the_serial_tile() {
+    same_tile::<2, 1>(1);
+    same_tile::<64, 1>(2);
+    same_tile::<6, 2>(3);
+    same_tile::<128, 2>(4);
+    same_tile::<4, 3>(5);
+    same_tile::<10, 3>(6);
+    same_tile::<32, 3>(7);
+    same_tile::<64, 3>(8);
+    same_tile::<6, 4>(9);
+}
+
+#[test]
+fn par_fills_give_the_serial_values() {
+    let tile = Tile::<_, 32, 3>::generate(vec![0.0f32; 32 * 32 * 32], 3).unwrap();
+    let bands = Bands::new(-5, [1.0, 0.5, 0.25, 0.125]).unwrap();
+    let steps = [[0.37, 0.0, 0.0], [0.0, 0.5, 0.0], [0.1, 0.0, 0.75]];
+    let grid = Grid::volume([1.3f64, -2.0, 5.5], steps, [70, 33, 9]);
+    let len = 70 * 33 * 9;
+    let (mut a, mut b) = (vec![0.0f32; len], vec![1.0f32; len]);
+    tile.fill(&grid, &mut a).unwrap();
+    tile.par_fill(&grid, &mut b).unwrap();
+    assert_eq!(a, b);
+    tile.fill_multiband(&grid, &bands, -2.0, &mut a).unwrap();
+    tile.par_fill_multiband(&grid, &bands, -2.0, &mut b)
+        .unwrap();
+    assert_eq!(a, b);
+    let plane = Grid::plane(
+        [0.5f32, 0.25, 3.0],
+        [[0.5, 0.0, 0.1], [0.0, 0.5, 0.0]],
+        40,
+        30,
+    );
+    let (mut a, mut b) = (vec![0.0f32; 1200], vec![1.0f32; 1200]);
+    tile.fill_projected(&plane, [0.2, 0.3, 0.9], &mut a)
+        .unwrap();
+    tile.par_fill_projected(&plane, [0.2, 0.3, 0.9], &mut b)
+        .unwrap();
+    assert_eq!(a, b);
+    tile.fill_multiband_projected(&plane, [0.2, 0.3, 0.9], &bands, -2.0, &mut a)
+        .unwrap();
+    tile.par_fill_multiband_projected(&plane, [0.2, 0.3, 0.9], &bands, -2.0, &mut b)
+        .unwrap();
+    assert_eq!(a, b);
+    assert!(tile.par_fill(&plane, &mut b[..1199]).is_err());
+}
