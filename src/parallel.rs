@@ -135,24 +135,26 @@ impl<S: AsRef<[f32]> + AsMut<[f32]>, const N: usize, const D: usize> Tile<S, N, 
 /// The two single-band variances of a tile, as `Tile::from_coefficients` computes them.
 fn par_variances<const N: usize, const D: usize>(coeffs: &[f32]) -> (f64, f64) {
     let plain = if variance::uses_rows::<N, D>() {
-        // The stencil values of each plane in parallel; their squares added in point order.
+        // The stencil values of a few planes at a time in parallel (one buffer per thread,
+        // N^2 values each), their squares added in point order.
         let planes = if D == 3 { N } else { 1 };
-        let per_task = (planes / (4 * rayon::current_num_threads())).max(1);
-        let values: Vec<Vec<f32>> = (0..planes)
-            .step_by(per_task)
-            .collect::<Vec<_>>()
-            .into_par_iter()
-            .map(|first| {
-                let mut v = Vec::with_capacity(per_task * N * N);
-                let last = (first + per_task).min(planes);
-                variance::stencil_values_by_rows::<N, D>(coeffs, first..last, |x| v.push(x));
-                v
-            })
-            .collect();
+        let threads = rayon::current_num_threads();
+        let mut values: Vec<Vec<f32>> = (0..threads).map(|_| Vec::with_capacity(N * N)).collect();
         let mut sum = 0.0f64;
-        for v in values.iter().flatten() {
-            let v = f64::from(*v);
-            sum += v * v;
+        for first in (0..planes).step_by(threads) {
+            let batch = threads.min(planes - first);
+            values[..batch]
+                .par_iter_mut()
+                .enumerate()
+                .for_each(|(k, v)| {
+                    v.clear();
+                    let z = first + k;
+                    variance::stencil_values_by_rows::<N, D>(coeffs, z..z + 1, |x| v.push(x));
+                });
+            for v in values[..batch].iter().flatten() {
+                let v = f64::from(*v);
+                sum += v * v;
+            }
         }
         sum / coeffs.len() as f64
     } else {
