@@ -44,10 +44,11 @@ const EXACT_QUOTIENT: f64 = 1_099_511_627_776.0;
 /// `period`, and is then returned as `0.0`, its periodic twin.
 #[inline]
 pub(crate) fn reduce(x: f64, period: f64) -> f64 {
-    // No early return for x already in [0, period): there the quotient's floor is 0 and the
-    // result is x itself, and a branch on the range mispredicts on mixed coordinates.
+    if (0.0..period).contains(&x) {
+        return x;
+    }
     let quotient = x / period;
-    let r = if quotient.abs() < EXACT_QUOTIENT {
+    let mut r = if quotient.abs() < EXACT_QUOTIENT {
         // q * period is exact (an integer times a power-of-two multiple of N that fits in 53
         // bits) and the subtraction is exact because its true result needs fewer bits than x.
         x - floor_small(quotient) * period
@@ -55,10 +56,14 @@ pub(crate) fn reduce(x: f64, period: f64) -> f64 {
         libm::fmod(x, period)
     };
     // The rounded quotient may be one off; the exact remainder then lies in (-period, 0) or
-    // [period, 2 * period). Selects, not branches.
-    let r = if r < 0.0 { r + period } else { r };
-    let r = if r >= period { r - period } else { r };
-    if r >= 0.0 && r < period {
+    // [period, 2 * period).
+    if r < 0.0 {
+        r += period;
+    }
+    if r >= period {
+        r -= period;
+    }
+    if (0.0..period).contains(&r) {
         r
     } else {
         0.0

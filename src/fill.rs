@@ -13,7 +13,7 @@ use crate::bands::Bands;
 use crate::bspline;
 use crate::coord::{lattice, reduce, Coord};
 use crate::projected::{unit_normal, Projection};
-use crate::sample::wrapped_neighbours;
+use crate::sample::{weighted_sum, wrapped_neighbours};
 use crate::tile::{band_coordinate, Tile};
 use crate::Error;
 
@@ -388,13 +388,18 @@ fn combine<const D: usize>(
 struct RowKernel {
     axis: AxisStencils,
     cache: RowCache,
+    /// Whether output rows share the axis-0 stencils, so that cached three-tap rows pay off;
+    /// otherwise each point goes straight through the canonical sum with the row's shared
+    /// axis 1.. stencil (no cache traffic).
+    reuse: bool,
 }
 
 impl RowKernel {
-    fn new() -> Self {
+    fn new(reuse: bool) -> Self {
         RowKernel {
             axis: AxisStencils::new(),
             cache: RowCache::new(),
+            reuse,
         }
     }
 
@@ -425,6 +430,14 @@ impl RowKernel {
             out.copy_from_slice(&sums[..len]);
         } else {
             match RowStencil::<D>::at::<N>(grid.point(grid.index(start, row)), t) {
+                Some(stencil) if !self.reuse => {
+                    let (mut offsets, mut weights) = (stencil.offsets, stencil.weights);
+                    for (l, v) in out.iter_mut().enumerate() {
+                        offsets[0] = self.axis.offsets[l];
+                        weights[0] = self.axis.weights[l];
+                        *v = weighted_sum(coeffs, N, &offsets, &weights);
+                    }
+                }
                 Some(stencil) => {
                     let (bases, count) = stencil.row_bases();
                     let slots = self.cache.fetch::<N>(coeffs, &bases, count, &self.axis);
@@ -525,7 +538,7 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
         }
         let c = self.coefficients_exact();
         let shared = grid.shared_axis_0();
-        let mut kernel = RowKernel::new();
+        let mut kernel = RowKernel::new(shared && rows.len() > 1);
         for start in (0..width).step_by(CHUNK) {
             let len = CHUNK.min(width - start);
             for (k, r) in rows.clone().enumerate() {
@@ -566,7 +579,7 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
         }
         let c = self.coefficients_exact();
         let shared = grid.shared_axis_0();
-        let mut kernel = RowKernel::new();
+        let mut kernel = RowKernel::new(shared && rows.len() > 1);
         let mut acc = [[0.0f64; CHUNK]; BLOCK];
         let mut values = [0.0f32; CHUNK];
         let mut finite = [true; BLOCK];
