@@ -57,11 +57,14 @@ fn sample(c: &mut Criterion) {
                 .sum::<f32>()
         })
     });
+    g.finish();
+    // The published projected noise is slow: a sixteenth of the points.
+    let mut g = c.benchmark_group("sample_projected_published_subset");
+    g.throughput(Throughput::Elements((POINTS / 16) as u64));
     g.bench_function("published WProjectedNoise", |b| {
         b.iter(|| {
             let pn = points.iter().zip(&normals).take(POINTS / 16);
-            16.0 * pn
-                .map(|(&p, &n)| published.w_projected_noise(black_box(p), n))
+            pn.map(|(&p, &n)| published.w_projected_noise(black_box(p), n))
                 .sum::<f32>()
         })
     });
