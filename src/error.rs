@@ -130,6 +130,13 @@ pub enum Error {
         /// Position of the first offending tap.
         index: usize,
     },
+    /// The output buffer of a batched fill does not hold exactly one value per grid point.
+    FillLength {
+        /// The number of grid points.
+        expected: usize,
+        /// The length of the buffer that was passed.
+        actual: usize,
+    },
 }
 
 impl fmt::Display for Error {
@@ -218,6 +225,10 @@ impl fmt::Display for Error {
             Error::InvalidTap { index } => {
                 write!(f, "analysis tap {index} is not finite or exceeds 1 in magnitude")
             }
+            Error::FillLength { expected, actual } => write!(
+                f,
+                "fill buffer has {actual} values, the grid has {expected} points"
+            ),
         }
     }
 }

@@ -34,6 +34,8 @@
 //! # Features
 //! - `std` (default): nothing in the kernel needs it; it only lets `std` users depend on the
 //!   crate without thinking about `no_std`. The core never uses `alloc`.
+//! - `rayon` (implies `std`): `Tile::par_generate` and the `par_fill*` family run on the
+//!   rayon thread pool and give the bits of their serial twins.
 #![no_std]
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
@@ -47,9 +49,12 @@ mod coord;
 pub mod distribution;
 mod error;
 pub mod export;
+mod fill;
 pub mod filter;
 mod gaussian;
 mod options;
+#[cfg(feature = "rayon")]
+mod parallel;
 mod projected;
 mod sample;
 mod tile;
@@ -59,6 +64,7 @@ pub use bands::{Bands, Decorrelation, MAX_BAND, MIN_BAND};
 pub use coord::Coord;
 pub use distribution::{inverse_normal_cdf, threshold_for_coverage, to_uniform, Quantiles};
 pub use error::Error;
+pub use fill::Grid;
 pub use gaussian::SEED_STREAM;
 pub use options::GenerateOptions;
 pub use tile::{tile_len, Tile, MAX_COEFFICIENT, MAX_N};

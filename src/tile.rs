@@ -6,7 +6,7 @@ use rand_pcg::Pcg32;
 
 use crate::bands::{band_offset, band_rotation, Bands, Decorrelation};
 use crate::coord::{reduce, reduce_scaled, Coord};
-use crate::filter::{downsample_row, upsample_row};
+use crate::filter::{downsample_lanes, upsample_lanes, LANES};
 use crate::gaussian::{Gaussians, SEED_STREAM};
 use crate::projected::{projected_value, unit_normal};
 use crate::sample::Stencil;
@@ -80,7 +80,7 @@ impl<S, const N: usize, const D: usize> Tile<S, N, D> {
     };
 
     /// Naming it checks at compile time that [`generate`](Self::generate) has a band to build.
-    const HAS_BAND: () = assert!(
+    pub(crate) const HAS_BAND: () = assert!(
         !(N == 2 && D == 1),
         "Tile::generate: N = 2 in 1D has no band (the tile would be zero)"
     );
@@ -232,12 +232,17 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
 
     fn with_statistics(storage: S, with_projected: bool) -> Self {
         let coeffs = storage.as_ref();
-        let plain = variance::plain_variance::<D>(coeffs, N);
+        let plain = variance::plain_variance::<N, D>(coeffs);
         let projected = if D == 3 && with_projected {
             variance::projected_variance(coeffs, N, plain)
         } else {
             0.0
         };
+        Self::with_variances(storage, plain, projected)
+    }
+
+    /// The tile over `storage` with its single-band variances already computed.
+    pub(crate) fn with_variances(storage: S, plain: f64, projected: f64) -> Self {
         let inv = |v: f64| if v > 0.0 { 1.0 / libm::sqrt(v) } else { 0.0 };
         Tile {
             variance: plain as f32,
@@ -251,6 +256,25 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
     /// The coefficients, `N^D` of them, axis 0 fastest.
     pub fn coefficients(&self) -> &[f32] {
         self.storage.as_ref()
+    }
+
+    /// `1 / sqrt(variance)` (0 for a flat tile): the multiband normalisation.
+    #[inline]
+    pub(crate) fn inv_std(&self) -> f64 {
+        self.inv_std
+    }
+
+    /// `1 / sqrt(projected_variance)` (0 for a flat tile or `D != 3`).
+    #[inline]
+    pub(crate) fn inv_std_projected(&self) -> f64 {
+        self.inv_std_projected
+    }
+
+    /// The coefficients as a slice whose length the compiler knows is `N^D` (the
+    /// constructors checked it).
+    #[inline]
+    pub(crate) fn coefficients_exact(&self) -> &[f32] {
+        &self.storage.as_ref()[..Self::LEN]
     }
 
     /// The storage back.
@@ -358,7 +382,7 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
         if p.iter().any(|x| !x.is_finite()) {
             return 0.0;
         }
-        let c = self.coefficients();
+        let c = self.coefficients_exact();
         let mut sum = 0.0f64;
         for (b, &w) in bands.unit_weights().iter().enumerate() {
             let weight = w * bands.fade(b, s);
@@ -431,12 +455,18 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
 /// `p` reduced into `[0, N)^D`, or `None` if a coordinate is not finite.
 #[inline]
 fn reduced<T: Coord, const N: usize, const D: usize>(p: [T; D]) -> Option<[f64; D]> {
-    let p = p.map(Coord::to_f64);
-    if p.iter().all(|x| x.is_finite()) {
-        Some(p.map(|x| reduce(x, N as f64)))
-    } else {
-        None
+    // Loops rather than `array::map`, which the compiler leaves out of line here.
+    let mut r = [0.0f64; D];
+    for (r, x) in r.iter_mut().zip(p) {
+        *r = x.to_f64();
+        if !r.is_finite() {
+            return None;
+        }
     }
+    for r in r.iter_mut() {
+        *r = reduce(*r, N as f64);
+    }
+    Some(r)
 }
 
 /// The reduced point at which band `exponent` is evaluated: `p · 2^exponent`, reduced, plus
@@ -457,13 +487,13 @@ fn band_point<const N: usize, const D: usize>(
         let period = rotation.denominator() * N as f64;
         let scaled = p.map(|x| reduce_scaled(x, exponent, period));
         r = rotation.rotate(scaled).map(|x| reduce(x, N as f64));
+        for (axis, x) in r.iter_mut().enumerate() {
+            *x = reduce(*x + band_offset(exponent, axis, N), N as f64);
+        }
     } else {
         for axis in 0..D {
-            r[axis] = reduce_scaled(p[axis], exponent, N as f64);
+            r[axis] = band_coordinate::<N>(p[axis], exponent, axis);
         }
-    }
-    for (axis, x) in r.iter_mut().enumerate() {
-        *x = reduce(*x + band_offset(exponent, axis, N), N as f64);
     }
     r
 }
@@ -477,25 +507,74 @@ fn band_normal(normal: [f32; 3], exponent: i32, decorrelation: Decorrelation) ->
     }
 }
 
+/// One coordinate of [`band_point`]: each axis is reduced on its own, which is what lets a
+/// batched fill share the work of an axis between the points that have the same coordinate.
+#[inline]
+pub(crate) fn band_coordinate<const N: usize>(x: f64, exponent: i32, axis: usize) -> f64 {
+    let x = reduce_scaled(x, exponent, N as f64);
+    reduce(x + band_offset(exponent, axis, N), N as f64)
+}
+
 /// Replace every row along `axis` by its coarse part, `upsample(downsample(row))`.
-fn project_to_coarse_along<const N: usize>(coeffs: &mut [f32], axis: usize, taps: &[f32]) {
+///
+/// Rows are independent, so [`LANES`] of them are filtered side by side: along axis 0 that
+/// many consecutive rows (gathered across), along the strided axes that many neighbouring
+/// columns, which turns the cache-hostile stride-`N^axis` walk into reads of whole lines.
+/// Every row gets exactly the arithmetic of the one-row filters (`64 N` bytes of stack).
+pub(crate) fn project_to_coarse_along<const N: usize>(
+    coeffs: &mut [f32],
+    axis: usize,
+    taps: &[f32],
+) {
     let stride = N.pow(axis as u32);
     let span = stride * N;
-    let mut row = [0.0f32; N];
-    let mut half = [0.0f32; N];
-    for outer in (0..coeffs.len()).step_by(span) {
-        for inner in 0..stride {
-            let start = outer + inner;
-            for (j, v) in row.iter_mut().enumerate() {
-                *v = coeffs[start + j * stride];
+    let mut rows = [[0.0f32; LANES]; N];
+    let mut half = [[0.0f32; LANES]; N];
+    let mut filter =
+        |rows: &mut [[f32; LANES]; N]| coarse_part_of_lanes::<N>(rows, &mut half, taps);
+    if axis == 0 {
+        for first in (0..coeffs.len()).step_by(N * LANES) {
+            let lanes = LANES.min((coeffs.len() - first) / N);
+            for (j, lane_values) in rows.iter_mut().enumerate() {
+                for (l, v) in lane_values.iter_mut().enumerate().take(lanes) {
+                    *v = coeffs[first + l * N + j];
+                }
             }
-            downsample_row(taps, &row, &mut half[..N / 2]);
-            upsample_row(&half[..N / 2], &mut row);
-            for (j, v) in row.iter().enumerate() {
-                coeffs[start + j * stride] = *v;
+            filter(&mut rows);
+            for (j, lane_values) in rows.iter().enumerate() {
+                for (l, v) in lane_values.iter().enumerate().take(lanes) {
+                    coeffs[first + l * N + j] = *v;
+                }
+            }
+        }
+        return;
+    }
+    for outer in (0..coeffs.len()).step_by(span) {
+        for inner in (0..stride).step_by(LANES) {
+            let lanes = LANES.min(stride - inner);
+            let start = outer + inner;
+            for (j, lane_values) in rows.iter_mut().enumerate() {
+                let at = start + j * stride;
+                lane_values[..lanes].copy_from_slice(&coeffs[at..at + lanes]);
+            }
+            filter(&mut rows);
+            for (j, lane_values) in rows.iter().enumerate() {
+                let at = start + j * stride;
+                coeffs[at..at + lanes].copy_from_slice(&lane_values[..lanes]);
             }
         }
     }
+}
+
+/// `upsample(downsample(row))` of the [`LANES`] rows held lane-wise in `rows`, in place.
+#[inline]
+pub(crate) fn coarse_part_of_lanes<const N: usize>(
+    rows: &mut [[f32; LANES]; N],
+    half: &mut [[f32; LANES]; N],
+    taps: &[f32],
+) {
+    downsample_lanes(taps, &rows[..], &mut half[..N / 2]);
+    upsample_lanes(&half[..N / 2], &mut rows[..]);
 }
 
 /// The odd offset: `N/2 + 1` if `N/2` is even (the paper's rule), `N/2 + 2` if it is odd.
@@ -531,7 +610,7 @@ const fn gcd(mut a: usize, mut b: usize) -> usize {
 /// rows along axis 0 (each row moves by `o` on axes 1.. and rotates by `o` within itself), so
 /// the add walks the cycles of that permutation and keeps one row of the cycle on the stack:
 /// no second buffer is needed.
-fn add_odd_offset_copy<const N: usize, const D: usize>(coeffs: &mut [f32]) {
+pub(crate) fn add_odd_offset_copy<const N: usize, const D: usize>(coeffs: &mut [f32]) {
     let o = odd_offset(N);
     let rows = coeffs.len() / N;
     // Every cycle of the row shift passes exactly once through a row whose axis-1 coordinate
