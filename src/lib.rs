@@ -8,6 +8,10 @@
 //! and project 3D noise onto surfaces ([`Tile::sample_projected`]) so that 2D views of it stay
 //! band-limited.
 //!
+//! Whole rows, planes and volumes of regularly spaced points ([`Grid`]) fill a caller's buffer
+//! in one call ([`Tile::fill`] and its multiband and projected twins), with the bits of the
+//! per-point calls and several times their speed.
+//!
 //! # Example
 //! ```
 //! use wavelet_noise::{Bands, Tile};
