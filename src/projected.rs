@@ -58,7 +58,7 @@ const BOX: usize = 8;
 const PADDED: usize = 16;
 
 /// Terms gathered before they are weighted and summed (a multiple of 8, the lane count).
-const BATCH: usize = 32;
+const BATCH: usize = 64;
 
 /// The part of projected evaluation that depends on the normal only.
 ///
@@ -160,9 +160,9 @@ impl Projection {
             let rhs = upper[q] - lower[p];
             let bound = rhs * inv_beta;
             if inv_beta > 0.0 {
-                last = last.min(bound + ROW_SLACK);
+                last = min(bound + ROW_SLACK, last);
             } else if inv_beta < 0.0 {
-                first = first.max(bound - ROW_SLACK);
+                first = max(bound - ROW_SLACK, first);
             } else if rhs < 0.0 {
                 return (1.0, 0.0);
             }
@@ -182,8 +182,8 @@ impl Projection {
             }
             let (p, q) = ((t_lo - g[i]) / a1, (t_hi - g[i]) / a1);
             let (from, to) = if p < q { (p, q) } else { (q, p) };
-            first = first.max(from - ROW_SLACK);
-            last = last.min(to + ROW_SLACK);
+            first = max(from - ROW_SLACK, first);
+            last = min(to + ROW_SLACK, last);
         }
         (first, last)
     }
@@ -267,8 +267,8 @@ impl Projection {
                 for i in 0..3 {
                     let from = lower2[i] - self.mu[i] * k1;
                     let to = upper2[i] - self.mu[i] * k1;
-                    first = if from > first { from } else { first };
-                    last = if to < last { to } else { last };
+                    first = max(from, first);
+                    last = min(to, last);
                 }
                 if !(first <= last) {
                     continue;
@@ -428,6 +428,27 @@ impl Batch {
     fn finish(&mut self) -> f32 {
         self.flush();
         self.sum
+    }
+}
+
+/// The larger of a candidate bound `a` and the current one `b` (a select; a NaN candidate
+/// would leave `b`, the wider window, though none arises).
+#[inline(always)]
+fn max(a: f64, b: f64) -> f64 {
+    if a > b {
+        a
+    } else {
+        b
+    }
+}
+
+/// The smaller of a candidate bound `a` and the current one `b`.
+#[inline(always)]
+fn min(a: f64, b: f64) -> f64 {
+    if a < b {
+        a
+    } else {
+        b
     }
 }
 
