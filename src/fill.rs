@@ -166,6 +166,10 @@ const BLOCK: usize = 16;
 
 /// How a grid coordinate becomes a reduced tile coordinate: the plain reduction, or the
 /// band transform of `multiband` (scale by `2^exponent`, reduce, add the band offset).
+///
+/// The row kernel needs the transform to act on each axis alone (that is what lets a row share
+/// its axis 1.. stencil and a plane its axis-0 stencils); a band transform that mixes axes
+/// (a rotation) has to take the per-point path of the fills.
 #[derive(Clone, Copy)]
 enum Transform {
     Plain,
