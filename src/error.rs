@@ -45,6 +45,8 @@ pub enum Error {
         /// Position of the first offending weight.
         index: usize,
     },
+    /// A [`FadeWindow`](crate::FadeWindow) needs finite `start <= end`.
+    InvalidFadeWindow,
     /// A band's frequency exponent `first_band + b + 1` lies outside
     /// [`MIN_BAND`](crate::MIN_BAND)`..=`[`MAX_BAND`](crate::MAX_BAND).
     BandOutOfRange {
@@ -81,6 +83,9 @@ impl fmt::Display for Error {
             ),
             Error::NonFiniteWeight { index } => {
                 write!(f, "band weight {index} is not finite")
+            }
+            Error::InvalidFadeWindow => {
+                write!(f, "fade window must have finite start <= end")
             }
             Error::BandOutOfRange { first_band, count } => write!(
                 f,

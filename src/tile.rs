@@ -471,3 +471,24 @@ fn add_odd_offset_copy<const N: usize, const D: usize>(coeffs: &mut [f32]) {
         }
     }
 }
+
+// Crate-internal access for the footprint-driven kernels (src/footprint.rs, src/curl.rs), which
+// evaluate bands one by one as `multiband` does.
+impl<S, const N: usize, const D: usize> Tile<S, N, D> {
+    /// `1 / sqrt(variance())` in `f64` (0 for a tile of zeros): what multiband noise is
+    /// multiplied by.
+    pub(crate) fn inv_std(&self) -> f64 {
+        self.inv_std
+    }
+
+    /// `1 / sqrt(projected_variance())` in `f64` (0 when there is none).
+    pub(crate) fn inv_std_projected(&self) -> f64 {
+        self.inv_std_projected
+    }
+
+    /// The reduced point at which band `exponent` is evaluated, as in `multiband`.
+    #[inline]
+    pub(crate) fn band_point(p: [f64; D], exponent: i32) -> [f64; D] {
+        band_point::<N, D>(p, exponent)
+    }
+}

@@ -1,0 +1,152 @@
+//! Curl noise: a divergence-free 3D vector field, the curl of a vector potential made of three
+//! decorrelated wavelet noise evaluations (Bridson, Houriham and Nordenstam 2007, "Curl-noise
+//! for procedural fluid flow"; Kim et al. 2008, "Wavelet turbulence", section 4), taken from
+//! the tile's analytic gradients.
+//!
+//! The divergence of a curl is zero whenever the potential's mixed second derivatives commute,
+//! which they do for the tensor-product quadratic B-spline: the field is divergence-free by
+//! construction, not by correction. Each band is band-limited (a derivative keeps a band in
+//! its octave), so the field culls by footprint exactly as the scalar noise does.
+
+use crate::bspline;
+use crate::coord::{reduce, Coord};
+use crate::footprint::{Footprint, FootprintBands};
+use crate::sample::{weighted_sum, Stencil};
+use crate::tile::Tile;
+
+/// The offsets, in tile units, of the three components of the vector potential of a tile of
+/// size `n`: component `c` of the potential is the noise at `p + curl_offset(n, c)`.
+///
+/// They spread the components a third of the tile apart on every axis (the farthest three
+/// points can be from each other on a circle of length `n`), so their values are uncorrelated
+/// for every tile larger than a few cells, and give them different fractional positions on
+/// the lattice (0, 3/8, 3/4), so that the cell-aligned variance pattern of one component is
+/// not that of the others. Every offset has at most two fraction bits: adding it to a reduced
+/// coordinate is exact.
+///
+/// # Examples
+/// ```
+/// assert_eq!(wavelet_noise::curl_offset(32, 0), [0.0; 3]);
+/// assert_eq!(wavelet_noise::curl_offset(32, 1), [10.375; 3]);
+/// assert_eq!(wavelet_noise::curl_offset(32, 2), [21.75; 3]);
+/// ```
+pub fn curl_offset(n: usize, component: usize) -> [f64; 3] {
+    let c = (component % 3) as f64;
+    let v = libm::floor(c * n as f64 / 3.0) + c * 0.375;
+    [v; 3]
+}
+
+/// `∂/∂p_axis` of the stencil's value: the axis's weights replaced by their derivatives.
+#[inline]
+fn partial(stencil: &Stencil<3>, coeffs: &[f32], axis: usize) -> f32 {
+    let mut w = stencil.weights;
+    w[axis] = bspline::derivative_weights(stencil.t[axis]);
+    weighted_sum(coeffs, &stencil.offsets, &w)
+}
+
+/// The curl of the potential whose components sit at `r + curl_offset(n, c)`, per unit of the
+/// reduced coordinate. Only the six partial derivatives a curl uses are computed.
+#[inline]
+fn curl_at(coeffs: &[f32], n: usize, r: [f64; 3]) -> [f32; 3] {
+    let at = |c: usize| {
+        let o = curl_offset(n, c);
+        Stencil::at([0, 1, 2].map(|i| reduce(r[i] + o[i], n as f64)), n)
+    };
+    let (s0, s1, s2) = (at(0), at(1), at(2));
+    [
+        partial(&s2, coeffs, 1) - partial(&s1, coeffs, 2),
+        partial(&s0, coeffs, 2) - partial(&s2, coeffs, 0),
+        partial(&s1, coeffs, 0) - partial(&s0, coeffs, 1),
+    ]
+}
+
+impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
+    /// Single-band curl noise: `∇ × (ψ0, ψ1, ψ2)` at `p`, where `ψc` is the noise at
+    /// `p + `[`curl_offset`]`(N, c)`, from analytic gradients (per unit of `p`).
+    ///
+    /// The result equals the curl assembled from [`sample_with_gradient`](Self::sample_with_gradient)
+    /// at the three points bit for bit, at the cost of six derivative sums instead of twelve
+    /// sums. A NaN or infinite coordinate gives zero.
+    ///
+    /// # Examples
+    /// ```
+    /// use wavelet_noise::{curl_offset, Tile};
+    /// let tile = Tile::<_, 16, 3>::generate(vec![0.0f32; 4096], 9)?;
+    /// let v = tile.curl([2.3f64, 4.1, 7.7]);
+    /// let g = |c: usize| {
+    ///     let o = curl_offset(16, c);
+    ///     tile.sample_with_gradient([2.3 + o[0], 4.1 + o[1], 7.7 + o[2]]).1
+    /// };
+    /// assert_eq!(v[0], g(2)[1] - g(1)[2]);
+    /// # Ok::<(), wavelet_noise::Error>(())
+    /// ```
+    pub fn curl<T: Coord>(&self, p: [T; 3]) -> [f32; 3] {
+        let p = p.map(Coord::to_f64);
+        if p.iter().any(|x| !x.is_finite()) {
+            return [0.0; 3];
+        }
+        curl_at(self.coefficients(), N, p.map(|x| reduce(x, N as f64)))
+    }
+
+    /// Multiband curl noise filtered by a pixel's (or a grid cell's) footprint: the curl of the
+    /// potential whose components are multiband noise, each band at its band point plus
+    /// [`curl_offset`], culled and faded as [`sample_footprint`](Self::sample_footprint) culls
+    /// and fades (component 0 of the potential is exactly that scalar noise).
+    ///
+    /// The potential is normalised as multiband noise is (variance 1 when nothing is culled);
+    /// the field is its curl per unit of `p`, so band `b` contributes in proportion to
+    /// `w_b · 2^(first_band + b + 1)`: choose weights falling faster than `2^-b` for a field
+    /// dominated by its large scales. Only the visible bands are evaluated, six derivative sums
+    /// each. A NaN or infinite coordinate gives zero. Components beyond `f32::MAX` (band
+    /// exponents above about 120) saturate to `±f32::MAX`, and one whose `f64` sum overflows
+    /// in both directions (exponents near [`MAX_BAND`](crate::MAX_BAND) with huge
+    /// coefficients) is `0.0`: the result is always finite.
+    ///
+    /// # Examples
+    /// ```
+    /// use wavelet_noise::{Bands, Footprint, FootprintBands, Tile};
+    /// let tile = Tile::<_, 16, 3>::generate(vec![0.0f32; 4096], 9)?;
+    /// let bands = FootprintBands::new(Bands::new(-3, [1.0, 0.35, 0.125])?);
+    /// let v = tile.curl_footprint([2.3f64, 4.1, 7.7], &Footprint::Width(0.05), &bands);
+    /// assert!(v.iter().all(|c| c.is_finite()));
+    /// // A cell larger than every band's wavelength sees no flow.
+    /// assert_eq!(tile.curl_footprint([2.3f64, 4.1, 7.7], &Footprint::Width(64.0), &bands), [0.0; 3]);
+    /// # Ok::<(), wavelet_noise::Error>(())
+    /// ```
+    pub fn curl_footprint<T: Coord, const K: usize>(
+        &self,
+        p: [T; 3],
+        footprint: &Footprint<3>,
+        bands: &FootprintBands<K>,
+    ) -> [f32; 3] {
+        let p = p.map(Coord::to_f64);
+        if p.iter().any(|x| !x.is_finite()) {
+            return [0.0; 3];
+        }
+        let c = self.coefficients();
+        let s = footprint.log2_width();
+        let weights = bands.bands().unit_weights();
+        let mut sum = [0.0f64; 3];
+        for b in bands.visible(s) {
+            let weight = weights[b] * bands.fade(b, s);
+            if weight == 0.0 {
+                continue;
+            }
+            let exponent = bands.bands().exponent(b);
+            // d/dp of noise(p · 2^e) is 2^e times the gradient in band coordinates.
+            let scale = libm::ldexp(f64::from(weight), exponent);
+            let v = curl_at(c, N, Self::band_point(p, exponent));
+            for (acc, &vk) in sum.iter_mut().zip(&v) {
+                *acc += scale * f64::from(vk);
+            }
+        }
+        sum.map(|x| {
+            let v = x * self.inv_std();
+            if v.is_nan() {
+                0.0
+            } else {
+                v.clamp(-f64::from(f32::MAX), f64::from(f32::MAX)) as f32
+            }
+        })
+    }
+}
