@@ -56,14 +56,11 @@ impl<const D: usize> Footprint<D> {
     /// component NaN, which [`FootprintBands`] treats as [`Bands::fade`] does: nothing culled.
     pub fn log2_width(&self) -> f32 {
         match *self {
-            Footprint::Width(w) => libm::log2(f64::from(w).abs()) as f32,
+            Footprint::Width(w) => libm::log2f(w.abs()),
             Footprint::Differentials { dx, dy } => {
-                let all = dx.iter().chain(dy.iter());
-                if all.clone().any(|c| c.is_nan()) {
-                    return f32::NAN;
-                }
-                if all.clone().any(|c| c.is_infinite()) {
-                    return f32::INFINITY;
+                if !dx.iter().chain(&dy).all(|c| c.is_finite()) {
+                    let nan = dx.iter().chain(&dy).any(|c| c.is_nan());
+                    return if nan { f32::NAN } else { f32::INFINITY };
                 }
                 // f32 squares cannot overflow f64: the Gram matrix is exact enough as it is.
                 let (mut a, mut b, mut c) = (0.0f64, 0.0f64, 0.0f64);
@@ -75,9 +72,24 @@ impl<const D: usize> Footprint<D> {
                 }
                 let half_diff = 0.5 * (a - b);
                 let largest = 0.5 * (a + b) + libm::sqrt(half_diff * half_diff + c * c);
-                (0.5 * libm::log2(largest)) as f32
+                0.5 * log2_as_f32(largest)
             }
         }
+    }
+}
+
+/// `log2(x)` rounded to `f32`, for any `x >= 0` in `f64` range: the exponent is split off
+/// exactly (`frexp`), so only the mantissa's logarithm is computed, in `f32`, which is all the
+/// precision an `f32` result has (and several times cheaper than the `f64` logarithm, which
+/// is a sizeable part of a culled lookup's cost).
+#[inline]
+fn log2_as_f32(x: f64) -> f32 {
+    if x > 0.0 && x.is_finite() {
+        let (mantissa, exponent) = libm::frexp(x);
+        exponent as f32 + libm::log2f(mantissa as f32)
+    } else {
+        // 0 gives -inf, +inf gives +inf, NaN stays NaN.
+        libm::log2(x) as f32
     }
 }
 
@@ -139,9 +151,10 @@ impl Footprint<3> {
         if !finite || facing == 0.0 || !facing.is_finite() {
             return Footprint::Width(f32::INFINITY);
         }
+        let per_facing = 1.0 / facing;
         let moved = |dd: [f32; 3]| {
             let dd = dd.map(f64::from);
-            let along = dot(dd, n) / facing;
+            let along = dot(dd, n) * per_facing;
             [0, 1, 2].map(|i| (t * (dd[i] - along * dir[i])) as f32)
         };
         Footprint::Differentials {
@@ -196,8 +209,9 @@ impl FadeWindow {
     /// the pixel's sampling frequency (`j = 1`), at which a one-pixel box filter has its first
     /// zero. Against a box-filtered truth it has the lowest RMS error of the windows measured
     /// on the scene of `examples/scene.rs` that cost the same (the cost depends only on `end`:
-    /// this one evaluates one band more than the paper's where a band is fading), and wider
-    /// windows buy at most 3% more for 15% more evaluations (docs/scene.md).
+    /// this one evaluates one band more than the paper's where a band is fading): 24% below
+    /// the paper's window there, while ending later buys only 3% more for 15% more
+    /// evaluations (docs/scene.md).
     ///
     /// It keeps up to half of a band that lies above the Nyquist frequency, which a box
     /// filter passes too; for animation, where such energy shimmers, [`PAPER`](Self::PAPER)
@@ -327,14 +341,14 @@ impl<const K: usize> FootprintBands<K> {
     }
 }
 
-/// `Σ_b w_b · fade_b(s) · value(band point b)` over the visible bands, in band order (the
-/// order and the arithmetic of `Tile::multiband`).
+/// `Σ_b w_b · fade_b(s) · value(exponent_b, band point b)` over the visible bands, in band
+/// order (the order and the arithmetic of `Tile::multiband`).
 #[inline]
 pub(crate) fn faded_sum<const N: usize, const D: usize, const K: usize>(
     p: [f64; D],
     s: f32,
     bands: &FootprintBands<K>,
-    mut value: impl FnMut([f64; D]) -> f32,
+    mut value: impl FnMut(i32, [f64; D]) -> f32,
 ) -> f64 {
     let weights = bands.bands.unit_weights();
     let mut sum = 0.0f64;
@@ -343,8 +357,9 @@ pub(crate) fn faded_sum<const N: usize, const D: usize, const K: usize>(
         if weight == 0.0 {
             continue;
         }
-        let r = Tile::<(), N, D>::band_point(p, bands.bands.exponent(b));
-        sum += f64::from(weight) * f64::from(value(r));
+        let exponent = bands.bands.exponent(b);
+        let r = Tile::<(), N, D>::band_point(p, exponent);
+        sum += f64::from(weight) * f64::from(value(exponent, r));
     }
     sum
 }
@@ -379,7 +394,7 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
         }
         let c = self.coefficients();
         let s = footprint.log2_width();
-        let sum = faded_sum::<N, D, K>(p, s, bands, |r| Stencil::at(r, N).value(c));
+        let sum = faded_sum::<N, D, K>(p, s, bands, |_, r| Stencil::at(r, N).value(c));
         (sum * self.inv_std()) as f32
     }
 }
@@ -417,7 +432,7 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
         };
         let c = self.coefficients();
         let s = footprint.in_plane(n).log2_width();
-        let sum = faded_sum::<N, 3, K>(p, s, bands, |r| projected_value(c, N, r, n));
+        let sum = faded_sum::<N, 3, K>(p, s, bands, |_, r| projected_value(c, N, r, n));
         (sum * self.inv_std_projected()) as f32
     }
 }
@@ -457,7 +472,7 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 4> {
         }
         let c = self.coefficients();
         let s = footprint.log2_width();
-        let sum = faded_sum::<N, 4, K>(q, s, bands, |r| Stencil::at(r, N).value(c));
+        let sum = faded_sum::<N, 4, K>(q, s, bands, |_, r| Stencil::at(r, N).value(c));
         (sum * self.inv_std()) as f32
     }
 }

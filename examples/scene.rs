@@ -1,0 +1,403 @@
+//! The paper's classic test, rendered: a noise-textured infinite plane receding to the horizon
+//! under a perspective camera, and a noise-textured sphere, with each pixel's footprint taken
+//! from the camera (ray differentials). Writes four renderings as PNGs and prints, as markdown,
+//! their RMS error against the truth (overall and per unit of `s`), the render times, the
+//! fade-window and anisotropy measurements.
+//!
+//! 1. truth: full-band noise box-filtered by 16x16 jittered samples per pixel;
+//! 2. full band, one sample per pixel;
+//! 3. ours: footprint-culled (`Tile::sample_footprint*`), one sample per pixel;
+//! 4. the same culling over white-coefficient tiles (no downsample/upsample step), against the
+//!    truth of those tiles.
+//!
+//! `cargo run --release --example scene [output-dir] [size] [truth-samples-per-axis]`
+//! (defaults `out/`, 512, 16). `docs/scene-strip.png` gets crops of (2) and (3) side by side.
+
+mod common;
+#[path = "common/scene.rs"]
+mod scene;
+
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+use scene::{Anisotropy, Lookup, PixelInfo, Render, Scene, Surface, Textures};
+use wavelet_noise::{Bands, FadeWindow, Footprint, FootprintBands, Tile};
+
+/// Grey levels: the noise (unit variance) mapped from `[-RANGE, RANGE]` to black..white.
+const RANGE: f32 = 2.5;
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let mut args = std::env::args().skip(1);
+    let dir = PathBuf::from(args.next().unwrap_or_else(|| "out".into()));
+    let size: usize = args.next().map_or(Ok(512), |a| a.parse())?;
+    let per_axis: usize = args.next().map_or(Ok(16), |a| a.parse())?;
+    let threads = scene::threads();
+    let total = Instant::now();
+
+    let wavelet = Textures::wavelet(2005);
+    let white = Textures::white(2005);
+    let bands = scene::bands();
+    let view = Scene::horizon(size, size);
+    let info = scene::pixel_info(&view);
+
+    let start = Instant::now();
+    let truth = scene::render_truth(&view, &wavelet, &bands, per_axis, threads);
+    let white_truth = scene::render_truth(&view, &white, &bands, per_axis, threads);
+    let truth_time = start.elapsed();
+
+    // (2) and (3) timed on this thread with their rows interleaved (a row of (2), the same
+    // row of (3), ...), five frames each: whatever else runs on the machine slows both alike,
+    // so the ratio of the sums is the ratio of their costs.
+    let ours = Lookup::Culled(FadeWindow::default());
+    let frames = 5;
+    let (mut full_time, mut ours_time) = (Duration::ZERO, Duration::ZERO);
+    let (mut full_rows, mut ours_rows) = (Vec::new(), Vec::new());
+    for _ in 0..frames {
+        full_rows.clear();
+        ours_rows.clear();
+        for y in 0..size {
+            let t = Instant::now();
+            full_rows.push(scene::render_row(
+                &view,
+                &wavelet,
+                &bands,
+                Lookup::FullBand,
+                y,
+            ));
+            full_time += t.elapsed();
+            let t = Instant::now();
+            ours_rows.push(scene::render_row(&view, &wavelet, &bands, ours, y));
+            ours_time += t.elapsed();
+        }
+    }
+    let (full_time, ours_time) = (full_time / frames, ours_time / frames);
+    let full = Render {
+        values: full_rows.concat(),
+    };
+    let culled = Render {
+        values: ours_rows.concat(),
+    };
+    let full_evals = scene::evaluations(&view, &bands, Lookup::FullBand);
+    let ours_evals = scene::evaluations(&view, &bands, ours);
+    let white_culled = scene::render(&view, &white, &bands, ours, threads);
+    let white_full = scene::render(&view, &white, &bands, Lookup::FullBand, threads);
+
+    let interior = |i: usize| truth.interior[i];
+    let surface_count = info.iter().filter(|p| p.surface.is_some()).count();
+    let (e_full, n) = scene::rms(&full.values, &truth.values, interior);
+    let (e_ours, _) = scene::rms(&culled.values, &truth.values, interior);
+    let (e_white, _) = scene::rms(&white_culled.values, &white_truth.values, interior);
+    let (e_white_full, _) = scene::rms(&white_full.values, &white_truth.values, interior);
+
+    println!("## Scene: {size}x{size}, truth {per_axis}x{per_axis} jittered samples per pixel, {threads} threads");
+    println!();
+    println!(
+        "RMS over the {n} interior surface pixels (of {surface_count} surface pixels; edge pixels, whose samples see more than one surface or the sky, are left out). Noise has unit variance."
+    );
+    println!();
+    let ms = |d: Duration| d.as_secs_f64() * 1e3;
+    println!(
+        "| rendering | RMS error | vs (2) | band evaluations | time per frame, 1 thread (ms) |"
+    );
+    println!("|---|---|---|---|---|");
+    println!(
+        "| (1) truth, wavelet + white ({per_axis}x{per_axis} jittered spp, {threads} threads) | 0 | | | {:.0} (both) |",
+        ms(truth_time)
+    );
+    println!(
+        "| (2) full band, 1 spp | {e_full:.4} | 1.00 | {} | {:.1} |",
+        full_evals.total(),
+        ms(full_time)
+    );
+    println!(
+        "| (3) ours: footprint-culled, 1 spp | {e_ours:.4} | {:.2} | {} ({:.2}x fewer) | {:.1} ({:.2}x faster) |",
+        e_ours / e_full,
+        ours_evals.total(),
+        full_evals.total() as f64 / ours_evals.total() as f64,
+        ms(ours_time),
+        full_time.as_secs_f64() / ours_time.as_secs_f64()
+    );
+    println!(
+        "| (4) white-coefficient bands, culled, 1 spp (vs its own truth) | {e_white:.4} | {:.2} | {} (as (3)) | |",
+        e_white / e_full,
+        ours_evals.total()
+    );
+    println!(
+        "| (4') white-coefficient bands, full band, 1 spp (vs its own truth) | {e_white_full:.4} | {:.2} | {} | |",
+        e_white_full / e_full,
+        full_evals.total()
+    );
+    println!();
+    println!(
+        "Band evaluations on the plane {} -> {} ({:.2}x fewer), on the sphere {} -> {} ({:.2}x fewer).",
+        full_evals.plane,
+        ours_evals.plane,
+        full_evals.plane as f64 / ours_evals.plane as f64,
+        full_evals.sphere,
+        ours_evals.sphere,
+        full_evals.sphere as f64 / ours_evals.sphere as f64
+    );
+    println!();
+
+    // Per distance band: floor(s) of the pixel centre's footprint.
+    let (lo, hi) = (-9, 3);
+    println!("### Per distance band (s = log2 of the pixel footprint in noise units)");
+    println!();
+    println!("| s | pixels | visible bands (of {}) | (2) full | (3) ours | (4) white culled | (4') white full | (3) - (2) | (4) - (4') |", scene::BANDS);
+    println!("|---|---|---|---|---|---|---|---|---|");
+    let ours_bands = wavelet_noise::FootprintBands::new(bands);
+    for bin in lo..=hi {
+        let in_bin = |i: usize| interior(i) && scene::distance_bin(info[i].s, lo, hi) == bin;
+        let (a, count) = scene::rms(&full.values, &truth.values, in_bin);
+        if count == 0 {
+            continue;
+        }
+        let (b, _) = scene::rms(&culled.values, &truth.values, in_bin);
+        let (c, _) = scene::rms(&white_culled.values, &white_truth.values, in_bin);
+        let (d, _) = scene::rms(&white_full.values, &white_truth.values, in_bin);
+        let visible: usize = (0..info.len())
+            .filter(|&i| in_bin(i))
+            .map(|i| ours_bands.visible(info[i].s).len())
+            .sum();
+        let label = if bin == lo {
+            format!("< {}", lo + 1)
+        } else if bin == hi {
+            format!(">= {hi}")
+        } else {
+            format!("{bin}..{}", bin + 1)
+        };
+        println!(
+            "| {label} | {count} | {:.1} | {a:.4} | {b:.4} | {c:.4} | {d:.4} | {:+.4} | {:+.4} |",
+            visible as f64 / count as f64,
+            b - a,
+            c - d
+        );
+    }
+    println!();
+
+    // Fade windows, with the crate's anisotropy rule.
+    println!("### Fade window (j = s + first_band + b; a band fades from 1 at start to 0 at end)");
+    println!();
+    println!("| window | RMS (3) wavelet | RMS (4) white | band evaluations |");
+    println!("|---|---|---|---|");
+    let windows = [
+        ("paper -1..0", FadeWindow::PAPER),
+        (
+            "hard cut at 0 (integer culling)",
+            FadeWindow::new(0.0, 0.0)?,
+        ),
+        ("hard cut at -0.5", FadeWindow::new(-0.5, -0.5)?),
+        ("-0.5..0.5 (the issue's proposal)", FadeWindow::CENTRED),
+        ("-1..0.5", FadeWindow::new(-1.0, 0.5)?),
+        ("-0.75..0.75", FadeWindow::new(-0.75, 0.75)?),
+        ("-1..1 (default)", FadeWindow::WIDE),
+        ("-0.5..1", FadeWindow::new(-0.5, 1.0)?),
+        ("-1.5..1", FadeWindow::new(-1.5, 1.0)?),
+        ("-1..1.5", FadeWindow::new(-1.0, 1.5)?),
+        ("-1.5..1.5", FadeWindow::new(-1.5, 1.5)?),
+        ("-1.5..2", FadeWindow::new(-1.5, 2.0)?),
+        ("-2..2", FadeWindow::new(-2.0, 2.0)?),
+    ];
+    for (name, w) in windows {
+        let r = scene::render(&view, &wavelet, &bands, Lookup::Culled(w), threads);
+        let rw = scene::render(&view, &white, &bands, Lookup::Culled(w), threads);
+        let (e, _) = scene::rms(&r.values, &truth.values, interior);
+        let (ew, _) = scene::rms(&rw.values, &white_truth.values, interior);
+        let count = scene::evaluations(&view, &bands, Lookup::Culled(w)).total();
+        println!("| {name} | {e:.4} | {ew:.4} | {count} |");
+    }
+    println!();
+
+    println!("### Anisotropic footprint: which width decides s (default window)");
+    println!();
+    println!("| rule | RMS (3) | RMS (3), pixels with -4 <= s < 0 (where the bands run out) | band evaluations |");
+    println!("|---|---|---|---|");
+    for (name, rule) in [
+        (
+            "longer axis (largest singular value; the crate's)",
+            Anisotropy::LongerAxis,
+        ),
+        (
+            "longer differential, max(‖dp/dx‖, ‖dp/dy‖)",
+            Anisotropy::LongerDifferential,
+        ),
+        (
+            "geometric mean of the axes, sqrt(area)",
+            Anisotropy::GeometricMean,
+        ),
+        ("shorter axis", Anisotropy::ShorterAxis),
+    ] {
+        let r = scene::render(
+            &view,
+            &wavelet,
+            &bands,
+            Lookup::CulledBy(FadeWindow::default(), rule),
+            threads,
+        );
+        let (e, _) = scene::rms(&r.values, &truth.values, interior);
+        let (ef, _) = scene::rms(&r.values, &truth.values, |i| {
+            interior(i) && (-4.0..0.0).contains(&info[i].s)
+        });
+        let count =
+            scene::evaluations(&view, &bands, Lookup::CulledBy(FadeWindow::default(), rule))
+                .total();
+        println!("| {name} | {e:.4} | {ef:.4} | {count} |");
+    }
+    println!();
+
+    opt_in_costs(&wavelet, &bands)?;
+
+    let images = [
+        ("scene-truth.png", &truth.values),
+        ("scene-full-band.png", &full.values),
+        ("scene-culled.png", &culled.values),
+        ("scene-white-culled.png", &white_culled.values),
+    ];
+    for (name, values) in images {
+        write_image(&dir.join(name), values, &info, size)?;
+    }
+    let sphere_pixels = info
+        .iter()
+        .filter(|p| p.surface == Some(Surface::Sphere))
+        .count();
+    if size == 512 {
+        write_strip(
+            Path::new("docs/scene-strip.png"),
+            &full,
+            &culled,
+            &info,
+            size,
+        )?;
+    }
+    println!(
+        "Images: {}/scene-{{truth,full-band,culled,white-culled}}.png{}; sphere pixels {sphere_pixels}; total {:.1} s",
+        dir.display(),
+        if size == 512 { ", docs/scene-strip.png" } else { "" },
+        total.elapsed().as_secs_f64()
+    );
+    Ok(())
+}
+
+/// What each opt-in effect costs per lookup, at a footprint that leaves 4 of the bands
+/// visible: the plain 3D lookup, projected (normal given), time-varying (4D tile), curl.
+fn opt_in_costs(
+    tex: &Textures,
+    bands: &Bands<{ scene::BANDS }>,
+) -> Result<(), Box<dyn std::error::Error>> {
+    let fb = FootprintBands::new(*bands);
+    // visible = ceil(1 - s - first_band) = 4 for s in [-6, -5).
+    let fp = Footprint::Width((-5.5f32).exp2());
+    let visible = fb.visible(fp.log2_width()).len();
+    let tile4 = Tile::<_, 16, 4>::generate(vec![0.0f32; 16 * 16 * 16 * 16], 2005)?;
+    let points: Vec<[f64; 4]> = (0..20_000)
+        .map(|i| {
+            let u =
+                |k: u64| ((i as u64 * 0x9e37_79b9 + k * 0x85eb_ca6b) % 1_000_003) as f64 / 31.25;
+            [u(1), u(2), u(3), u(4)]
+        })
+        .collect();
+    let normal = [0.36f32, 0.48, 0.8];
+    let mut sink = 0.0f64;
+    // Best of three passes over the points.
+    let mut time = |f: &mut dyn FnMut(&[f64; 4]) -> f64| {
+        let mut best = Duration::MAX;
+        for _ in 0..3 {
+            let t = Instant::now();
+            sink += points.iter().map(&mut *f).sum::<f64>();
+            best = best.min(t.elapsed());
+        }
+        best.as_secs_f64() * 1e9 / points.len() as f64
+    };
+    let rows = [
+        (
+            "plain 3D (`sample_footprint`, N=32)",
+            time(&mut |p| f64::from(tex.sphere.sample_footprint([p[0], p[1], p[2]], &fp, &fb))),
+        ),
+        (
+            "projected 3D (`sample_footprint_on_surface`)",
+            time(&mut |p| {
+                f64::from(tex.sphere.sample_footprint_on_surface(
+                    [p[0], p[1], p[2]],
+                    &fp,
+                    normal,
+                    &fb,
+                ))
+            }),
+        ),
+        (
+            "time-varying 4D (`sample_footprint_at_time`, N=16)",
+            time(&mut |p| {
+                f64::from(tile4.sample_footprint_at_time([p[0], p[1], p[2]], p[3], &fp, &fb))
+            }),
+        ),
+        (
+            "curl, 3 components (`curl_footprint`)",
+            time(&mut |p| f64::from(tex.sphere.curl_footprint([p[0], p[1], p[2]], &fp, &fb)[0])),
+        ),
+    ];
+    println!(
+        "### Opt-in effects: cost per lookup ({visible} of {} bands visible, 1 thread)",
+        scene::BANDS
+    );
+    println!();
+    println!("| lookup | ns per lookup | ns per visible band |");
+    println!("|---|---|---|");
+    for (name, ns) in rows {
+        println!("| {name} | {ns:.0} | {:.0} |", ns / visible as f64);
+    }
+    println!();
+    std::hint::black_box(sink);
+    Ok(())
+}
+
+/// The colour of a pixel: the noise in grey (`[-RANGE, RANGE]` to black..white) where the
+/// pixel's centre sees a surface, a pale blue where it sees the sky (for the eye only: the sky
+/// has no noise, and the errors are measured on surface pixels).
+fn colour(value: f32, sky: bool) -> [u8; 3] {
+    if sky {
+        [176, 200, 228]
+    } else {
+        let g = ((value / RANGE * 0.5 + 0.5).clamp(0.0, 1.0) * 255.0).round() as u8;
+        [g, g, g]
+    }
+}
+
+/// A rendering as an RGB PNG.
+fn write_image(
+    path: &Path,
+    values: &[f32],
+    info: &[PixelInfo],
+    size: usize,
+) -> std::io::Result<()> {
+    let px: Vec<u8> = values
+        .iter()
+        .zip(info)
+        .flat_map(|(&v, p)| colour(v, p.surface.is_none()))
+        .collect();
+    common::write_png(path, &px, size, size, png::ColorType::Rgb)
+}
+
+/// Crops of (2) and (3) around the horizon and the sphere (256x160 pixels of the 512x512
+/// images), side by side with a white gap.
+fn write_strip(
+    path: &Path,
+    full: &Render,
+    culled: &Render,
+    info: &[PixelInfo],
+    size: usize,
+) -> std::io::Result<()> {
+    let (x0, y0, w, h) = (64, 228, 256, 160);
+    let gap = 8;
+    let stride = 2 * w + gap;
+    let mut px = vec![255u8; 3 * stride * h];
+    for (k, img) in [&full.values, &culled.values].into_iter().enumerate() {
+        for y in 0..h {
+            for x in 0..w {
+                let i = (y0 + y) * size + x0 + x;
+                let at = 3 * (y * stride + k * (w + gap) + x);
+                px[at..at + 3].copy_from_slice(&colour(img[i], info[i].surface.is_none()));
+            }
+        }
+    }
+    common::write_png(path, &px, stride, h, png::ColorType::Rgb)
+}
