@@ -48,15 +48,16 @@ pub enum Footprint<const D: usize> {
 
 impl<const D: usize> Footprint<D> {
     /// `s`, the log2 of the footprint's width: `log2(|width|)`, or for differentials the log2
-    /// of the longer semi-axis of the parallelogram they span (the largest singular value of
-    /// the `D x 2` matrix `[dx dy]`, which unlike `max(|dx|, |dy|)` does not change when the
-    /// image is rotated).
+    /// of the farthest `p` moves for a one-pixel step in any direction of the image: the
+    /// largest singular value of the `D x 2` matrix `[dx dy]`, the longer semi-axis of the
+    /// ellipse a unit circle of the image maps to. Unlike `max(|dx|, |dy|)` it does not change
+    /// when the image is rotated.
     ///
     /// A zero footprint gives `-inf` (every band visible), an infinite one `+inf` (none), a NaN
     /// component NaN, which [`FootprintBands`] treats as [`Bands::fade`] does: nothing culled.
     pub fn log2_width(&self) -> f32 {
         match *self {
-            Footprint::Width(w) => libm::log2f(w.abs()),
+            Footprint::Width(w) => libm::log2(f64::from(w).abs()) as f32,
             Footprint::Differentials { dx, dy } => {
                 if !dx.iter().chain(&dy).all(|c| c.is_finite()) {
                     let nan = dx.iter().chain(&dy).any(|c| c.is_nan());
@@ -72,24 +73,9 @@ impl<const D: usize> Footprint<D> {
                 }
                 let half_diff = 0.5 * (a - b);
                 let largest = 0.5 * (a + b) + libm::sqrt(half_diff * half_diff + c * c);
-                0.5 * log2_as_f32(largest)
+                (0.5 * libm::log2(largest)) as f32
             }
         }
-    }
-}
-
-/// `log2(x)` rounded to `f32`, for any `x >= 0` in `f64` range: the exponent is split off
-/// exactly (`frexp`), so only the mantissa's logarithm is computed, in `f32`, which is all the
-/// precision an `f32` result has (and several times cheaper than the `f64` logarithm, which
-/// is a sizeable part of a culled lookup's cost).
-#[inline]
-fn log2_as_f32(x: f64) -> f32 {
-    if x > 0.0 && x.is_finite() {
-        let (mantissa, exponent) = libm::frexp(x);
-        exponent as f32 + libm::log2f(mantissa as f32)
-    } else {
-        // 0 gives -inf, +inf gives +inf, NaN stays NaN.
-        libm::log2(x) as f32
     }
 }
 
