@@ -50,11 +50,13 @@ extern crate std;
 mod bands;
 pub mod bspline;
 mod coord;
+mod curl;
 pub mod distribution;
 mod error;
 pub mod export;
 mod fill;
 pub mod filter;
+mod footprint;
 mod gaussian;
 mod options;
 #[cfg(feature = "rayon")]
@@ -66,9 +68,11 @@ mod variance;
 
 pub use bands::{Bands, Decorrelation, MAX_BAND, MIN_BAND};
 pub use coord::Coord;
+pub use curl::curl_offset;
 pub use distribution::{inverse_normal_cdf, threshold_for_coverage, to_uniform, Quantiles};
 pub use error::Error;
 pub use fill::Grid;
+pub use footprint::{FadeWindow, Footprint, FootprintBands};
 pub use gaussian::SEED_STREAM;
 pub use options::GenerateOptions;
 pub use tile::{tile_len, Tile, MAX_COEFFICIENT, MAX_N};

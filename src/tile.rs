@@ -500,7 +500,11 @@ fn band_point<const N: usize, const D: usize>(
 
 /// The normal of projected band `exponent`: `normal` turned by the band's rotation, if any.
 #[inline]
-fn band_normal(normal: [f32; 3], exponent: i32, decorrelation: Decorrelation) -> [f32; 3] {
+pub(crate) fn band_normal(
+    normal: [f32; 3],
+    exponent: i32,
+    decorrelation: Decorrelation,
+) -> [f32; 3] {
     match band_rotation(decorrelation, exponent, 3) {
         Some(rotation) => rotation.rotate(normal.map(f64::from)).map(|x| x as f32),
         None => normal,
@@ -647,5 +651,15 @@ pub(crate) fn add_odd_offset_copy<const N: usize, const D: usize>(coeffs: &mut [
             }
             cur = next;
         }
+    }
+}
+
+// Crate-internal access for the footprint-driven kernels (src/footprint.rs, src/curl.rs), which
+// evaluate bands one by one as `multiband` does.
+impl<S, const N: usize, const D: usize> Tile<S, N, D> {
+    /// The reduced point at which band `exponent` is evaluated, as in `multiband`.
+    #[inline]
+    pub(crate) fn band_point(p: [f64; D], exponent: i32, decorrelation: Decorrelation) -> [f64; D] {
+        band_point::<N, D>(p, exponent, decorrelation)
     }
 }
