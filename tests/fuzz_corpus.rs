@@ -173,3 +173,8 @@ fn band_exponent_never_overflows() {
     );
     assert_eq!(bands.exponent(usize::MAX), i32::MAX);
 }
+
+#[test]
+fn fills_corpus() {
+    replay("fills", checks::check_fills);
+}
