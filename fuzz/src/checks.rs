@@ -1017,7 +1017,7 @@ pub fn check_fills(data: &[u8]) {
         usize::from(input.u8() % 4),
     ];
     let coordinate = |input: &mut Bytes<'_>| {
-        if input.u8() % 4 == 0 {
+        if input.u8().is_multiple_of(4) {
             input.f64_edgy()
         } else {
             f64::from(input.u8() as i8) / 8.0
