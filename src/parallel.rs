@@ -111,14 +111,8 @@ impl<S: AsRef<[f32]> + AsMut<[f32]>, const N: usize, const D: usize> Tile<S, N, 
     /// ```
     pub fn par_generate(mut buffer: S, seed: u64) -> Result<Self, Error> {
         let () = Self::HAS_BAND;
-        let len = Self::LEN;
+        Self::check_len(buffer.as_ref().len())?;
         let coeffs = buffer.as_mut();
-        if coeffs.len() != len {
-            return Err(Error::BufferLength {
-                expected: len,
-                actual: coeffs.len(),
-            });
-        }
         // Step 1: the random values.
         par_gaussians(coeffs, seed, |_, g| g);
         // Steps 2 and 3: the coarse part, in place, axis by axis.

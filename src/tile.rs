@@ -86,6 +86,20 @@ impl<S, const N: usize, const D: usize> Tile<S, N, D> {
     );
 }
 
+impl<S, const N: usize, const D: usize> Tile<S, N, D> {
+    /// [`Error::BufferLength`] unless `len` is `N^D`.
+    pub(crate) fn check_len(len: usize) -> Result<(), Error> {
+        if len == Self::LEN {
+            Ok(())
+        } else {
+            Err(Error::BufferLength {
+                expected: Self::LEN,
+                actual: len,
+            })
+        }
+    }
+}
+
 impl<S: AsRef<[f32]> + AsMut<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
     /// Fill `buffer` with the tile for `seed`.
     ///
@@ -166,14 +180,8 @@ impl<S: AsRef<[f32]> + AsMut<[f32]>, const N: usize, const D: usize> Tile<S, N, 
         options: &GenerateOptions,
     ) -> Result<Self, Error> {
         let () = Self::HAS_BAND;
-        let len = Self::LEN;
+        Self::check_len(buffer.as_ref().len())?;
         let coeffs = buffer.as_mut();
-        if coeffs.len() != len {
-            return Err(Error::BufferLength {
-                expected: len,
-                actual: coeffs.len(),
-            });
-        }
         let mut replay = rng.clone();
         // Step 1: the random values.
         let mut gauss = Gaussians::new(rng);
@@ -213,14 +221,8 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
     /// # Ok::<(), wavelet_noise::Error>(())
     /// ```
     pub fn from_coefficients(buffer: S) -> Result<Self, Error> {
-        let len = Self::LEN;
         let coeffs = buffer.as_ref();
-        if coeffs.len() != len {
-            return Err(Error::BufferLength {
-                expected: len,
-                actual: coeffs.len(),
-            });
-        }
+        Self::check_len(coeffs.len())?;
         if let Some(index) = coeffs
             .iter()
             .position(|c| !c.is_finite() || c.abs() > MAX_COEFFICIENT)
