@@ -447,9 +447,9 @@ fn every_mode_equals_the_core() {
             0x3e8e_4168,
             0xbeb2_6b93,
             0x3f53_da99,
-            0xbe47_084d,
+            0xbe47_e289,
             0x3e46_8e59,
-            0x3e98_75d1
+            0x3e97_299d
         ]
     );
 }

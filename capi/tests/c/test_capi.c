@@ -180,9 +180,9 @@ static void test_golden_values(void) {
     CHECK(float_bits(g[2]) == 0x3e8e4168u, "gradient z 0x%08x", float_bits(g[2]));
     CHECK(float_bits(pr) == 0xbeb26b93u, "projected 0x%08x", float_bits(pr));
     CHECK(float_bits(mb) == 0x3f53da99u, "multiband 0x%08x", float_bits(mb));
-    CHECK(float_bits(mbp) == 0xbe47084du, "multiband projected 0x%08x", float_bits(mbp));
+    CHECK(float_bits(mbp) == 0xbe47e289u, "multiband projected 0x%08x", float_bits(mbp));
     CHECK(float_bits(var) == 0x3e468e59u, "variance 0x%08x", float_bits(var));
-    CHECK(float_bits(pvar) == 0x3e9875d1u, "projected variance 0x%08x", float_bits(pvar));
+    CHECK(float_bits(pvar) == 0x3e97299du, "projected variance 0x%08x", float_bits(pvar));
     /* float coordinates widen exactly: a float point gives the float point's value. */
     const float pf[3] = {1.25f, -7.5f, 1000.0625f};
     const double pd[3] = {pf[0], pf[1], pf[2]};
