@@ -134,6 +134,22 @@ impl<const D: usize, const G: usize> Grid<D, G> {
 
     /// Step 0 moves along axis 0 only: along an output row every other coordinate keeps its
     /// value (up to the sign of a zero, which no evaluation distinguishes).
+    /// `f` at every point of the output rows `rows`, in order; `out` holds exactly those rows.
+    /// The fallback of every fill whose points share nothing that could be reused.
+    fn per_point_rows(
+        &self,
+        rows: core::ops::Range<usize>,
+        out: &mut [f32],
+        mut f: impl FnMut([f64; D]) -> f32,
+    ) {
+        let (width, _) = self.shape();
+        for (r, out_row) in rows.zip(out.chunks_exact_mut(width.max(1))) {
+            for (i0, v) in out_row.iter_mut().enumerate() {
+                *v = f(self.point(self.index(i0, r)));
+            }
+        }
+    }
+
     fn rows_along_axis_0(&self) -> bool {
         G > 0 && self.steps[0][1..].iter().all(|&s| s == 0.0)
     }
@@ -533,11 +549,7 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
             return;
         }
         if D > 3 || !grid.rows_along_axis_0() {
-            for (r, out_row) in rows.zip(out.chunks_exact_mut(width)) {
-                for (i0, v) in out_row.iter_mut().enumerate() {
-                    *v = self.sample(grid.point(grid.index(i0, r)));
-                }
-            }
+            grid.per_point_rows(rows, out, |p| self.sample(p));
             return;
         }
         let c = self.coefficients_exact();
@@ -576,11 +588,7 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
         // Rotated bands mix the axes, so no axis can be shared between points: per point.
         let rotated = bands.decorrelation() != Decorrelation::Offsets;
         if D > 3 || !grid.rows_along_axis_0() || rotated {
-            for (r, out_row) in rows.zip(out.chunks_exact_mut(width)) {
-                for (i0, v) in out_row.iter_mut().enumerate() {
-                    *v = self.multiband(grid.point(grid.index(i0, r)), bands, s);
-                }
-            }
+            grid.per_point_rows(rows, out, |p| self.multiband(p, bands, s));
             return;
         }
         let c = self.coefficients_exact();
@@ -695,22 +703,18 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
         rows: core::ops::Range<usize>,
         out: &mut [f32],
     ) {
-        let (width, _) = grid.shape();
         let Some(projection) = unit_normal(normal).map(Projection::new) else {
             out.fill(0.0);
             return;
         };
         let c = self.coefficients();
-        for (r, out_row) in rows.zip(out.chunks_exact_mut(width.max(1))) {
-            for (i0, v) in out_row.iter_mut().enumerate() {
-                let p = grid.point(grid.index(i0, r));
-                *v = if p.iter().all(|x| x.is_finite()) {
-                    projection.value(c, N, p.map(|x| reduce(x, N as f64)))
-                } else {
-                    0.0
-                };
+        grid.per_point_rows(rows, out, |p| {
+            if p.iter().all(|x| x.is_finite()) {
+                projection.value(c, N, p.map(|x| reduce(x, N as f64)))
+            } else {
+                0.0
             }
-        }
+        });
     }
 
     /// `fill_multiband_projected` for the output rows `rows` only.
@@ -723,51 +727,34 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
         rows: core::ops::Range<usize>,
         out: &mut [f32],
     ) {
-        let (width, _) = grid.shape();
+        // Rotated bands mix the axes: evaluate point by point.
         if bands.decorrelation() != Decorrelation::Offsets {
-            for (r, out_row) in rows.zip(out.chunks_exact_mut(width.max(1))) {
-                for (i0, v) in out_row.iter_mut().enumerate() {
-                    *v = self.multiband_projected(grid.point(grid.index(i0, r)), normal, bands, s);
-                }
-            }
+            grid.per_point_rows(rows, out, |p| self.multiband_projected(p, normal, bands, s));
             return;
         }
         let Some(projection) = unit_normal(normal).map(Projection::new) else {
             out.fill(0.0);
             return;
         };
-        // Rotated bands mix the axes: evaluate point by point.
-        if bands.decorrelation() != Decorrelation::Offsets {
-            for (r, out_row) in rows.zip(out.chunks_exact_mut(width.max(1))) {
-                for (i0, v) in out_row.iter_mut().enumerate() {
-                    *v = self.multiband_projected(grid.point(grid.index(i0, r)), normal, bands, s);
-                }
-            }
-            return;
-        }
         let c = self.coefficients();
         let mut weights = [0.0f32; K];
         for (b, w) in weights.iter_mut().enumerate() {
             *w = bands.unit_weights()[b] * bands.fade(b, s);
         }
-        for (r, out_row) in rows.zip(out.chunks_exact_mut(width.max(1))) {
-            for (i0, v) in out_row.iter_mut().enumerate() {
-                let p = grid.point(grid.index(i0, r));
-                if !p.iter().all(|x| x.is_finite()) {
-                    *v = 0.0;
+        grid.per_point_rows(rows, out, |p| {
+            if !p.iter().all(|x| x.is_finite()) {
+                return 0.0;
+            }
+            let mut sum = 0.0f64;
+            for (b, &weight) in weights.iter().enumerate() {
+                if weight == 0.0 {
                     continue;
                 }
-                let mut sum = 0.0f64;
-                for (b, &weight) in weights.iter().enumerate() {
-                    if weight == 0.0 {
-                        continue;
-                    }
-                    let e = bands.exponent(b);
-                    let q = [0, 1, 2].map(|a| band_coordinate::<N>(p[a], e, a));
-                    sum += f64::from(weight) * f64::from(projection.value(c, N, q));
-                }
-                *v = (sum * self.inv_std_projected()) as f32;
+                let e = bands.exponent(b);
+                let q = [0, 1, 2].map(|a| band_coordinate::<N>(p[a], e, a));
+                sum += f64::from(weight) * f64::from(projection.value(c, N, q));
             }
-        }
+            (sum * self.inv_std_projected()) as f32
+        });
     }
 }
