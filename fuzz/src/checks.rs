@@ -456,10 +456,11 @@ impl Projection<3> for Dim<3> {
 /// One (N, D) case of the tile targets: a buffer of a fuzzed length, filled by `generate` or
 /// handed to `from_coefficients` with fuzzed contents.
 ///
-/// A 3D tile that is accepted costs tens of milliseconds (its projected variance is estimated
-/// from 16384 projected samples), which would starve the fuzzer; with `build_3d == false` the
-/// 3D cases stop where the crate would accept the buffer, after checking that prediction is
-/// the only thing left (the `tiles3d` target runs them whole).
+/// With `build_3d == false` the 3D cases stop where the crate would accept the buffer, after
+/// checking that prediction is the only thing left; the `tiles3d` target runs them whole. The
+/// split dates from when an accepted 3D tile cost ~40 ms (its projected variance was then
+/// estimated from 16384 samples). It is computed exactly now and a small 3D case costs about
+/// as much as the others, but the split is kept so each target's corpus stays its own.
 fn check_tile_case<const N: usize, const D: usize>(input: &mut Bytes<'_>, build_3d: bool)
 where
     Dim<D>: Projection<D>,
@@ -579,8 +580,8 @@ pub fn check_tiles(data: &[u8]) {
     }
 }
 
-/// The 3D tile cases whole: accepted tiles are built (slow: see [`check_tile_case`]) and
-/// evaluated, projected noise included.
+/// The 3D tile cases whole: accepted tiles are built and evaluated, projected noise included
+/// (see [`check_tile_case`] for why this is its own target).
 pub fn check_tiles3d(data: &[u8]) {
     let mut input = Bytes::new(data);
     match input.u8() % 2 {
@@ -1033,7 +1034,7 @@ pub fn check_fills(data: &[u8]) {
         1 => n.saturating_sub(1),
         _ => n,
     };
-    match tag % 4 {
+    match tag % 5 {
         0 => {
             let grid = Grid::row([origin[0]], [steps[0][0]], dims[0]);
             let t = &f.d1;
@@ -1064,10 +1065,28 @@ pub fn check_fills(data: &[u8]) {
                 |p| t.multiband(p, &bands, s),
             );
         }
+        4 => {
+            // 4D: no fast path, so every fill takes the per-point fallback.
+            let w = coordinate(&mut input);
+            let dw: [f64; 3] = core::array::from_fn(|_| coordinate(&mut input));
+            let o4 = [origin[0], origin[1], origin[2], w];
+            let st: [[f64; 4]; 3] =
+                core::array::from_fn(|g| [steps[g][0], steps[g][1], steps[g][2], dw[g]]);
+            let grid = Grid::volume(o4, st, [dims[0], dims[1], dims[2]]);
+            let len = len_for(dims[0] * dims[1] * dims[2]);
+            let t = &f.d4;
+            check_one_fill(&grid, len, |o| t.fill(&grid, o), |p| t.sample(p));
+            check_one_fill(
+                &grid,
+                len,
+                |o| t.fill_multiband(&grid, &bands, s, o),
+                |p| t.multiband(p, &bands, s),
+            );
+        }
         _ => {
             let grid = Grid::volume(origin, steps, [dims[0], dims[1], dims[2]]);
             let len = len_for(dims[0] * dims[1] * dims[2]);
-            if tag % 4 == 2 {
+            if tag % 5 == 2 {
                 check_volume_fills(&f.d3, &grid, len, normal, &bands, s);
             } else {
                 check_volume_fills(&f.d3_small, &grid, len, normal, &bands, s);
