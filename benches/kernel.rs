@@ -36,9 +36,9 @@ fn filters() -> Vec<(String, AnalysisFilter)> {
     out
 }
 
-/// Generation per filter. In 3D the filter benches skip the projected variance estimate (a
-/// fixed cost of 16384 projected evaluations that would hide the filter's cost); one more
-/// bench, `r16_published_projected_variance`, is the default generation with it.
+/// Generation per filter. In 3D the filter benches skip the projected variance (an
+/// autocorrelation over at most a 32^3 box, a cost of its own that would hide the filter's);
+/// one more bench, `r16_published_projected_variance`, is the default generation with it.
 fn generate_case<const N: usize, const D: usize>(group: &mut BenchmarkGroup<'_, WallTime>) {
     let mut buffer = vec![0.0f32; N.pow(D as u32)];
     group.throughput(Throughput::Elements(buffer.len() as u64));

@@ -112,7 +112,7 @@ fn filters(out: &mut String, panels: &mut Vec<Panel>) -> Result<(), Box<dyn std:
          (2D: mean of 4 tiles; 3D: of 2), and of an image of the 2D tile at {SAMPLES_PER_UNIT} \
          samples per unit over one period (mean of 2; above = some |k_i| >= N/2). White noise \
          has 25% (2D) and 12.5% (3D) below. Generation: coefficients and plain variance (3D \
-         without the projected variance estimate, see the next table); filters with the same \
+         without the projected variance, see the next table); filters with the same \
          number of taps do the same work, so their times are pooled (the fastest run of any)."
     )?;
     writeln!(out)?;
@@ -226,7 +226,7 @@ fn sizes(out: &mut String) -> Result<(), Box<dyn std::error::Error>> {
          1/4, 1/8), variance of the normalised output at 40000 random points (1 is exact). \
          Sampling: plain f64 points, random in [0, 1000)^D or along a row at 1/16 spacing. \
          Generation: default options; in 3D, in parentheses, without the projected variance \
-         estimate (16384 projected evaluations)."
+         (`with_projected_variance(false)`: the tile's autocorrelation over at most a 32^3 box)."
     )?;
     writeln!(out)?;
     writeln!(

@@ -2,8 +2,9 @@
 //! the serial calls.
 //!
 //! Only work that is independent in the serial definition runs in parallel: blocks of the
-//! Gaussian stream (PCG32 jumps ahead exactly), rows of the coarse projection, rows of a fill,
-//! samples of the projected-variance estimate. Every sum keeps its serial order: where the
+//! Gaussian stream (PCG32 jumps ahead exactly), rows of the coarse projection, rows of a fill.
+//! The projected variance (a fixed-size autocorrelation sum) stays serial. Every sum keeps its
+//! serial order: where the
 //! serial code adds values one after the other (the variances), the values are computed in
 //! parallel and added in order afterwards.
 

@@ -266,8 +266,7 @@ fn reference_projected(c: &[f32], n: usize, r: [f64; 3], normal: [f64; 3]) -> (f
     (value, abs)
 }
 
-/// An R_d low-discrepancy sequence (Roberts) in `[0, 1)^K`, started at 0.2 (the crate's own
-/// projected-variance estimate starts its sequence at 0.5: these are other points).
+/// An R_d low-discrepancy sequence (Roberts) in `[0, 1)^K`, started at 0.2.
 struct Rd<const K: usize>([f64; K]);
 
 impl<const K: usize> Rd<K> {
@@ -1306,7 +1305,7 @@ fn check_tile<const N: usize, const D: usize>(seed: u64) -> (f64, f64) {
             .collect(),
     ];
     let mut words = vec![0u64, u64::MAX];
-    // 3D tiles also estimate the projected variance (16384 projected samples): fewer variants.
+    // 3D tiles also compute the projected variance (an autocorrelation sum): fewer variants.
     if D != 3 {
         garbage.push(
             (0..len)
@@ -2102,9 +2101,7 @@ fn plain_power<const N: usize, const D: usize, const K: usize>(
     }))
 }
 
-/// The same for projected multiband noise, at independent uniform points and normals (the
-/// crate estimates the projected variance on an R_d sequence of its own; independent points
-/// keep this measurement unbiased by it).
+/// The same for projected multiband noise, at independent uniform points and normals.
 fn projected_power<const N: usize, const K: usize>(
     tile: &Tile<Vec<f32>, N, 3>,
     bands: &Bands<K>,
@@ -2259,9 +2256,13 @@ fn variance_projected() {
     report_variance("projected |E[M²] - 1| - 3σ, N = 8..128", &rows);
 }
 
-/// The projected normalisation is an estimate (16384 points): its error is a random quantity
-/// per tile. Over 64 tiles of 16^3 (seeds 0..64), each measured at 2^17 independent points, the
-/// mean error must be within 0.5% and its spread (standard deviation) below 1.5%.
+/// The projected normalisation is computed from the tile (exact for 16^3 up to the kernel's
+/// truncation, ~1e-5), so what this measures over 64 tiles of 16^3 (seeds 0..64), each at 2^17
+/// independent points and normals, is the measurement's own noise: for Gaussian values the
+/// mean of M² over n points has sd sqrt(2 / n) = 0.39% at n = 2^17 (measured: 0.42%), and the
+/// mean over 64 tiles has sd 0.05%. The bounds: |mean error| below 0.2% (4 of those sd) and a
+/// spread (sd) below 0.6%; an estimated normalisation with a per-tile error of its own, as the
+/// former 16384-point estimate had, widens the spread.
 /// `cargo test --release --test stability -- --ignored`.
 #[test]
 #[ignore]
@@ -2279,12 +2280,12 @@ fn variance_projected_statistics() {
     report(
         "variance: projected normalisation, |mean error| over 64 tiles",
         mean.abs(),
-        0.005,
+        0.002,
     );
     report(
         "variance: projected normalisation, sd of the error over 64 tiles",
         sd,
-        0.015,
+        0.006,
     );
 }
 
