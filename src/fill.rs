@@ -132,8 +132,6 @@ impl<const D: usize, const G: usize> Grid<D, G> {
         index
     }
 
-    /// Step 0 moves along axis 0 only: along an output row every other coordinate keeps its
-    /// value (up to the sign of a zero, which no evaluation distinguishes).
     /// `f` at every point of the output rows `rows`, in order; `out` holds exactly those rows.
     /// The fallback of every fill whose points share nothing that could be reused.
     fn per_point_rows(
@@ -150,6 +148,8 @@ impl<const D: usize, const G: usize> Grid<D, G> {
         }
     }
 
+    /// Step 0 moves along axis 0 only: along an output row every other coordinate keeps its
+    /// value (up to the sign of a zero, which no evaluation distinguishes).
     fn rows_along_axis_0(&self) -> bool {
         G > 0 && self.steps[0][1..].iter().all(|&s| s == 0.0)
     }
