@@ -8,7 +8,7 @@
 //! `WN_MAX_N_3D` (128) or `WN_MAX_N_4D` (32) for `D` = 1, 2, 3, 4; the largest tiles are
 //! 16 KiB, 4 MiB, 8 MiB and 4 MiB of coefficients.
 
-use wavelet_noise::{Bands, Tile};
+use wavelet_noise::{Bands, Grid, Tile};
 
 use crate::eval::{Eval, WN_MAX_BANDS};
 use crate::status::WnStatus;
@@ -110,7 +110,9 @@ pub trait Kernel: Send + Sync {
     fn value(&self, eval: &Eval, p: &[f64; 4]) -> f32;
     /// `Tile::sample_with_gradient` at `p`: the value, and the gradient in `grad[..D]`.
     fn gradient(&self, p: &[f64; 4], grad: &mut [f32; 4]) -> f32;
-    /// `out[i]` = the value of `eval` at `origin + i * step` (per coordinate, in `f64`).
+    /// `out[i]` = the value of `eval` at `origin + i * step` (per coordinate, in `f64`): the
+    /// core's batched fill of a [`Grid::row`], which computes its points the same way and
+    /// reproduces the single-point values bit for bit.
     fn fill_row(&self, eval: &Eval, origin: &[f64; 4], step: &[f64; 4], out: &mut [f32]);
 }
 
@@ -128,6 +130,17 @@ pub trait Projection<const D: usize> {
         bands: &Bands<WN_MAX_BANDS>,
         s: f32,
     ) -> f32;
+    /// `Tile::fill_projected` over a row.
+    fn fill_projected(&self, grid: &Grid<D, 1>, normal: [f32; 3], out: &mut [f32]);
+    /// `Tile::fill_multiband_projected` over a row.
+    fn fill_multiband_projected(
+        &self,
+        grid: &Grid<D, 1>,
+        normal: [f32; 3],
+        bands: &Bands<WN_MAX_BANDS>,
+        s: f32,
+        out: &mut [f32],
+    );
 }
 
 impl<const N: usize> Projection<3> for Tile<Box<[f32]>, N, 3> {
@@ -146,6 +159,23 @@ impl<const N: usize> Projection<3> for Tile<Box<[f32]>, N, 3> {
     ) -> f32 {
         Tile::multiband_projected(self, p, normal, bands, s)
     }
+
+    fn fill_projected(&self, grid: &Grid<3, 1>, normal: [f32; 3], out: &mut [f32]) {
+        let done = Tile::fill_projected(self, grid, normal, out);
+        debug_assert!(done.is_ok(), "the row has out.len() points");
+    }
+
+    fn fill_multiband_projected(
+        &self,
+        grid: &Grid<3, 1>,
+        normal: [f32; 3],
+        bands: &Bands<WN_MAX_BANDS>,
+        s: f32,
+        out: &mut [f32],
+    ) {
+        let done = Tile::fill_multiband_projected(self, grid, normal, bands, s, out);
+        debug_assert!(done.is_ok(), "the row has out.len() points");
+    }
 }
 
 macro_rules! no_projection {
@@ -163,6 +193,21 @@ macro_rules! no_projection {
                 _: f32,
             ) -> f32 {
                 0.0
+            }
+
+            fn fill_projected(&self, _: &Grid<$d, 1>, _: [f32; 3], out: &mut [f32]) {
+                out.fill(0.0);
+            }
+
+            fn fill_multiband_projected(
+                &self,
+                _: &Grid<$d, 1>,
+                _: [f32; 3],
+                _: &Bands<WN_MAX_BANDS>,
+                _: f32,
+                out: &mut [f32],
+            ) {
+                out.fill(0.0);
             }
         }
     )*};
@@ -201,34 +246,25 @@ where
     }
 
     fn fill_row(&self, eval: &Eval, origin: &[f64; 4], step: &[f64; 4], out: &mut [f32]) {
-        // One loop per mode, so that each is a straight loop over the inlined evaluation.
+        // Point i of the row is origin[a] + (i as f64) * step[a], one product and one sum per
+        // coordinate, exactly as `Grid::point` computes it.
+        let origin: [f64; D] = core::array::from_fn(|a| origin[a]);
+        let step: [f64; D] = core::array::from_fn(|a| step[a]);
+        let grid = Grid::row(origin, step, out.len());
         match eval {
-            Eval::Plain => row::<D>(origin, step, out, |p| self.sample(p)),
-            Eval::Projected { normal } => {
-                row::<D>(origin, step, out, |p| self.projected(p, *normal))
+            Eval::Plain => {
+                let done = self.fill(&grid, out);
+                debug_assert!(done.is_ok(), "the row has out.len() points");
             }
             Eval::Multiband { bands, s } => {
-                row::<D>(origin, step, out, |p| self.multiband(p, bands, *s))
+                let done = self.fill_multiband(&grid, bands, *s, out);
+                debug_assert!(done.is_ok(), "the row has out.len() points");
             }
-            Eval::MultibandProjected { normal, bands, s } => row::<D>(origin, step, out, |p| {
-                Projection::multiband_projected(self, p, *normal, bands, *s)
-            }),
+            Eval::Projected { normal } => Projection::fill_projected(self, &grid, *normal, out),
+            Eval::MultibandProjected { normal, bands, s } => {
+                Projection::fill_multiband_projected(self, &grid, *normal, bands, *s, out)
+            }
         }
-    }
-}
-
-/// `out[i] = f(origin + i * step)`, each coordinate `origin[a] + (i as f64) * step[a]` (one
-/// product and one sum, no accumulated error along the row).
-#[inline]
-fn row<const D: usize>(
-    origin: &[f64; 4],
-    step: &[f64; 4],
-    out: &mut [f32],
-    f: impl Fn([f64; D]) -> f32,
-) {
-    for (i, o) in out.iter_mut().enumerate() {
-        let t = i as f64;
-        *o = f(core::array::from_fn(|a| origin[a] + t * step[a]));
     }
 }
 

@@ -499,9 +499,8 @@ pub unsafe extern "C" fn wn_multiband_projected(
 // ---------------------------------------------------------------------------------------------
 // Fills
 //
-// A fill evaluates one `WnEval` at a grid of points. Today it is the per-point evaluation in a
-// loop (monomorphised per tile size, so it inlines); the signatures leave room for a batched
-// kernel in the core, which is expected to reproduce the per-point values.
+// A fill evaluates one `WnEval` at a grid of points: each row is the core's batched fill of a
+// `Grid::row` (monomorphised per tile size), which reproduces the per-point values bit for bit.
 
 /// Fill `out[0..count]` with `eval` (NULL: plain noise) at the points
 /// `p_i[a] = origin[a] + (double)i * step[a]`, `a < dims` (one product and one sum per

@@ -487,12 +487,70 @@ fn eval(mode: u32, normal: [f32; 3], first: i32, w: &[f32], footprint: f64) -> W
 
 #[test]
 fn fills_equal_single_point_calls() {
+    // Oblique rows (the core's per-point path) and rows along axis 0 (its batched path, which
+    // shares the lattice work of the other axes along a row).
+    fills_equal_single_point_calls_at(
+        [0.1, -3.7, 1.0e6 + 0.5],
+        [0.37, 0.011, -0.25],
+        [-0.05, 0.43, 0.125],
+    );
+    fills_equal_single_point_calls_at(
+        [0.1, -3.7, 1.0e6 + 0.5],
+        [0.37, 0.0, 0.0],
+        [0.0, 0.43, 0.125],
+    );
+    fills_equal_single_point_calls_at([-7.3, 2.0, 5.5], [0.125, 0.0, 0.0], [0.0, 0.0, -0.25]);
+}
+
+/// Plain and multiband fills of 1D, 2D and 4D tiles along axis 0 and obliquely.
+#[test]
+fn fills_of_other_dimensions_equal_single_point_calls() {
+    let w = [1.0f32, 0.5, 0.25, 0.125];
+    for d in [1u32, 2, 4] {
+        let t = Handle::generated(8, d, 11);
+        let dims = d as usize;
+        let origin: Vec<f64> = (0..dims).map(|a| 0.3 - 1.7 * a as f64).collect();
+        for step in [
+            (0..dims)
+                .map(|a| if a == 0 { 0.2 } else { 0.0 })
+                .collect::<Vec<f64>>(),
+            (0..dims).map(|a| 0.2 + 0.05 * a as f64).collect(),
+        ] {
+            for mode in [WN_EVAL_PLAIN, WN_EVAL_MULTIBAND] {
+                let e = eval(mode, [0.0; 3], -2, &w, 0.02);
+                let mut row = [SENTINEL; 29];
+                let status = unsafe {
+                    wn_fill_row(
+                        t.0,
+                        &e,
+                        origin.as_ptr(),
+                        step.as_ptr(),
+                        dims,
+                        29,
+                        row.as_mut_ptr(),
+                    )
+                };
+                assert_eq!(status, OK);
+                for (i, &v) in row.iter().enumerate() {
+                    let p: Vec<f64> = (0..dims).map(|a| origin[a] + i as f64 * step[a]).collect();
+                    let want = if mode == WN_EVAL_PLAIN {
+                        sample(&t, &p)
+                    } else {
+                        let (s, v) = multiband(&t, &p, -2, &w, 0.02);
+                        assert_eq!(s, OK);
+                        v
+                    };
+                    assert_eq!(v.to_bits(), want.to_bits(), "d {d}, mode {mode}, i {i}");
+                }
+            }
+        }
+    }
+}
+
+fn fills_equal_single_point_calls_at(origin: [f64; 3], step: [f64; 3], step_v: [f64; 3]) {
     let t = Handle::generated(16, 3, 4);
     let w = [1.0f32, 0.6, 0.3];
     let normal = [0.2f32, 0.9, -0.1];
-    let origin = [0.1f64, -3.7, 1.0e6 + 0.5];
-    let step = [0.37f64, 0.011, -0.25];
-    let step_v = [-0.05f64, 0.43, 0.125];
     let single = |mode: u32, p: [f64; 3]| -> f32 {
         let mut v = SENTINEL;
         let s = unsafe {
