@@ -302,4 +302,18 @@ impl BandRotation {
         }
         y
     }
+
+    /// The inverse rotation, `Aᵀ x / m` (the transpose, as the rotation is orthogonal), summed
+    /// in axis order: turns a gradient taken in band coordinates back to the input's axes.
+    #[inline]
+    pub(crate) fn rotate_back(&self, x: [f64; 3]) -> [f64; 3] {
+        let m = self.denominator();
+        core::array::from_fn(|column| {
+            let mut sum = 0.0f64;
+            for (row, &v) in self.matrix.iter().zip(&x) {
+                sum += f64::from(row[column]) * v;
+            }
+            sum / m
+        })
+    }
 }

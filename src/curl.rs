@@ -8,7 +8,7 @@
 //! construction, not by correction. Each band is band-limited (a derivative keeps a band in
 //! its octave), so the field culls by footprint exactly as the scalar noise does.
 
-use crate::bands::Decorrelation;
+use crate::bands::{band_rotation, BandRotation};
 use crate::bspline;
 use crate::coord::{reduce, Coord};
 use crate::footprint::{Footprint, FootprintBands};
@@ -61,6 +61,22 @@ fn curl_at(coeffs: &[f32], n: usize, r: [f64; 3]) -> [f32; 3] {
     ]
 }
 
+/// [`curl_at`] for a rotated band: the potential's components are the noise at the rotated
+/// band point `r` (plus their offsets), so the gradient of each with respect to the input
+/// point is its full gradient in band coordinates turned back by the rotation's transpose
+/// (the chain rule through `r = R p`); the curl is then assembled from those. Nine derivative
+/// sums instead of six.
+#[inline]
+fn rotated_curl_at(coeffs: &[f32], n: usize, r: [f64; 3], rotation: &BandRotation) -> [f64; 3] {
+    let grad = |c: usize| {
+        let o = curl_offset(n, c);
+        let stencil = Stencil::at([0, 1, 2].map(|i| reduce(r[i] + o[i], n as f64)), n);
+        rotation.rotate_back(stencil.gradient(coeffs).map(f64::from))
+    };
+    let (g0, g1, g2) = (grad(0), grad(1), grad(2));
+    [g2[1] - g1[2], g0[2] - g2[0], g1[0] - g0[1]]
+}
+
 impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
     /// Single-band curl noise: `∇ × (ψ0, ψ1, ψ2)` at `p`, where `ψc` is the noise at
     /// `p + `[`curl_offset`]`(N, c)`, from analytic gradients (per unit of `p`).
@@ -92,13 +108,15 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
     /// Multiband curl noise filtered by a pixel's (or a grid cell's) footprint: the curl of the
     /// potential whose components are multiband noise, each band at its band point plus
     /// [`curl_offset`], culled and faded as [`sample_footprint`](Self::sample_footprint) culls
-    /// and fades (component 0 of the potential is exactly that scalar noise).
+    /// and fades (component 0 of the potential is exactly that scalar noise). Bands decorrelated
+    /// by [`Decorrelation::Rotations`](crate::Decorrelation::Rotations) are rotated here too:
+    /// their gradients are turned back to the axes of `p` before the curl is taken.
     ///
     /// The potential is normalised as multiband noise is (variance 1 when nothing is culled);
     /// the field is its curl per unit of `p`, so band `b` contributes in proportion to
     /// `w_b · 2^(first_band + b + 1)`: choose weights falling faster than `2^-b` for a field
     /// dominated by its large scales. Only the visible bands are evaluated, six derivative sums
-    /// each. A NaN or infinite coordinate gives zero. Components beyond `f32::MAX` (band
+    /// each (nine for a rotated band). A NaN or infinite coordinate gives zero. Components beyond `f32::MAX` (band
     /// exponents above about 120) saturate to `±f32::MAX`, and one whose `f64` sum overflows
     /// in both directions (exponents near [`MAX_BAND`](crate::MAX_BAND) with huge
     /// coefficients) is `0.0`: the result is always finite.
@@ -136,11 +154,14 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
             let exponent = bands.bands().exponent(b);
             // d/dp of noise(p · 2^e) is 2^e times the gradient in band coordinates.
             let scale = libm::ldexp(f64::from(weight), exponent);
-            // Curl noise decorrelates its bands by offsets only: a rotation would have to turn
-            // the derivatives back, and the potential's own offsets already decorrelate them.
-            let v = curl_at(c, N, Self::band_point(p, exponent, Decorrelation::Offsets));
+            let decorrelation = bands.bands().decorrelation();
+            let r = Self::band_point(p, exponent, decorrelation);
+            let v = match band_rotation(decorrelation, exponent, 3) {
+                Some(rotation) => rotated_curl_at(c, N, r, &rotation),
+                None => curl_at(c, N, r).map(f64::from),
+            };
             for (acc, &vk) in sum.iter_mut().zip(&v) {
-                *acc += scale * f64::from(vk);
+                *acc += scale * vk;
             }
         }
         sum.map(|x| {
@@ -151,5 +172,100 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
                 v.clamp(-f64::from(f32::MAX), f64::from(f32::MAX)) as f32
             }
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::bands::{Bands, Decorrelation};
+    use crate::footprint::faded_sum;
+    use std::vec;
+    use std::vec::Vec;
+
+    type T3 = Tile<Vec<f32>, 16, 3>;
+
+    /// Component `c` of the potential of `curl_footprint` at `p`, from values alone: the faded
+    /// multiband sum at the band points (offset, or rotated and offset) plus `curl_offset`.
+    fn potential(
+        t: &T3,
+        p: [f64; 3],
+        s: f32,
+        bands: &FootprintBands<3>,
+        as_if: Decorrelation,
+        c: usize,
+    ) -> f64 {
+        let as_if = FootprintBands::new(bands.bands().with_decorrelation(as_if));
+        let o = curl_offset(16, c);
+        let sum = faded_sum::<16, 3, 3>(p, s, &as_if, |_, r| {
+            let q = [0, 1, 2].map(|i| reduce(r[i] + o[i], 16.0));
+            Stencil::at(q, 16).value(t.coefficients())
+        });
+        sum * t.inv_std()
+    }
+
+    /// RMS of `curl_footprint` minus the central-difference curl of the potential built as if
+    /// the bands were decorrelated by `as_if`, and RMS of `curl_footprint` itself.
+    fn curl_against_differences(
+        t: &T3,
+        bands: &FootprintBands<3>,
+        as_if: Decorrelation,
+    ) -> (f64, f64) {
+        let h = 1e-3;
+        let fp = Footprint::Width(0.0f32);
+        let s = fp.log2_width();
+        let (mut err2, mut norm2) = (0.0f64, 0.0f64);
+        let mut z = 0x1234_5678_9abc_def0u64;
+        for _ in 0..400 {
+            let p: [f64; 3] = core::array::from_fn(|_| {
+                z = z
+                    .wrapping_mul(6_364_136_223_846_793_005)
+                    .wrapping_add(1_442_695_040_888_963_407);
+                (z >> 11) as f64 / (1u64 << 53) as f64 * 64.0
+            });
+            // d[c][a]: ∂ψc/∂p_a.
+            let d: [[f64; 3]; 3] = core::array::from_fn(|c| {
+                core::array::from_fn(|a| {
+                    let (mut hi, mut lo) = (p, p);
+                    hi[a] += h;
+                    lo[a] -= h;
+                    (potential(t, hi, s, bands, as_if, c) - potential(t, lo, s, bands, as_if, c))
+                        / (2.0 * h)
+                })
+            });
+            let want = [d[2][1] - d[1][2], d[0][2] - d[2][0], d[1][0] - d[0][1]];
+            let got = t.curl_footprint(p, &fp, bands);
+            for i in 0..3 {
+                err2 += (f64::from(got[i]) - want[i]).powi(2);
+                norm2 += f64::from(got[i]).powi(2);
+            }
+        }
+        (err2.sqrt(), norm2.sqrt())
+    }
+
+    #[test]
+    fn rotated_bands_give_the_curl_of_the_rotated_potential() {
+        let t = T3::generate(vec![0.0f32; 4096], 31).unwrap();
+        let bands = Bands::new(-3, [1.0, 0.5, 0.25]).unwrap();
+        for decorrelation in [Decorrelation::Offsets, Decorrelation::Rotations] {
+            let fb = FootprintBands::new(bands.with_decorrelation(decorrelation));
+            let (err, norm) = curl_against_differences(&t, &fb, decorrelation);
+            std::println!(
+                "{decorrelation:?}: |curl - differences| / |curl| = {:.2e}",
+                err / norm
+            );
+            assert!(err < 1e-3 * norm, "{decorrelation:?}: {err} vs {norm}");
+        }
+        // The control: the rotated field is not the curl of the unrotated potential.
+        let rotated = FootprintBands::new(bands.with_decorrelation(Decorrelation::Rotations));
+        let (err, norm) = curl_against_differences(&t, &rotated, Decorrelation::Offsets);
+        std::println!(
+            "rotated field against the unrotated potential: {:.2e}",
+            err / norm
+        );
+        assert!(
+            err > 0.5 * norm,
+            "the test must be able to fail: {err} vs {norm}"
+        );
     }
 }
