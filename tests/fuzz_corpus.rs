@@ -178,3 +178,13 @@ fn band_exponent_never_overflows() {
 fn fills_corpus() {
     replay("fills", checks::check_fills);
 }
+
+#[test]
+fn footprint_corpus() {
+    replay("footprint", checks::check_footprint);
+}
+
+#[test]
+fn distribution_corpus() {
+    replay("distribution", checks::check_distribution);
+}

@@ -7,8 +7,13 @@
 
 use std::sync::OnceLock;
 
+use wavelet_noise::distribution::normal_cdf;
 use wavelet_noise::filter::{downsample, upsample, ANALYSIS_COEFFS, REFINEMENT_COEFFS};
-use wavelet_noise::{Bands, Decorrelation, Error, Grid, Tile, MAX_BAND, MAX_COEFFICIENT, MIN_BAND};
+use wavelet_noise::{
+    inverse_normal_cdf, threshold_for_coverage, to_uniform, Bands, Decorrelation, Error,
+    FadeWindow, Footprint, FootprintBands, Grid, Quantiles, Tile, MAX_BAND, MAX_COEFFICIENT,
+    MIN_BAND,
+};
 
 // ---------------------------------------------------------------------------------------------
 // Input decoding
@@ -1123,4 +1128,503 @@ fn check_volume_fills<const N: usize, const K: usize>(
         |o| t.fill_multiband_projected(grid, normal, bands, s, o),
         |p| t.multiband_projected(p, normal, bands, s),
     );
+}
+
+// ---------------------------------------------------------------------------------------------
+// Footprint-driven evaluation
+
+/// A footprint: a width, or differentials, each component often special.
+fn fuzzed_footprint<const D: usize>(input: &mut Bytes<'_>) -> Footprint<D> {
+    if input.u8().is_multiple_of(2) {
+        Footprint::Width(input.f32_edgy())
+    } else {
+        Footprint::Differentials {
+            dx: core::array::from_fn(|_| input.f32_edgy()),
+            dy: core::array::from_fn(|_| input.f32_edgy()),
+        }
+    }
+}
+
+/// One of the named windows, or a fuzzed one (whose refusal is checked).
+fn fuzzed_window(input: &mut Bytes<'_>) -> FadeWindow {
+    match input.u8() % 4 {
+        0 => FadeWindow::PAPER,
+        1 => FadeWindow::WIDE,
+        2 => FadeWindow::CENTRED,
+        _ => {
+            let (start, end) = (input.f32_edgy(), input.f32_edgy());
+            let valid = start.is_finite() && end.is_finite() && start <= end;
+            match FadeWindow::new(start, end) {
+                Ok(w) => {
+                    assert!(valid, "FadeWindow::new accepted {start}..{end}");
+                    assert_eq!(
+                        (w.start().to_bits(), w.end().to_bits()),
+                        (start.to_bits(), end.to_bits())
+                    );
+                    w
+                }
+                Err(Error::InvalidFadeWindow) => {
+                    assert!(!valid, "FadeWindow::new refused {start}..{end}");
+                    FadeWindow::WIDE
+                }
+                Err(e) => panic!("FadeWindow::new: unexpected {e:?}"),
+            }
+        }
+    }
+}
+
+/// `visible(s)` is a prefix of the bands, and exactly those whose fade is not zero.
+fn check_visible<const K: usize>(bands: &FootprintBands<K>, s: f32) {
+    let visible = bands.visible(s);
+    assert_eq!(visible.start, 0, "visible({s}) = {visible:?}");
+    assert!(visible.end <= K, "visible({s}) = {visible:?} of {K}");
+    for b in 0..K {
+        let fade = bands.fade(b, s);
+        assert!((0.0..=1.0).contains(&fade), "fade({b}, {s}) = {fade}");
+        assert_eq!(
+            b < visible.end,
+            fade != 0.0,
+            "band {b} at s = {s}: visible {visible:?}, fade {fade}, window {:?}",
+            bands.window()
+        );
+    }
+}
+
+/// A coordinate that is usually a small multiple of 1/8 and sometimes anything.
+fn coordinate(input: &mut Bytes<'_>) -> f64 {
+    if input.u8().is_multiple_of(4) {
+        input.f64_edgy()
+    } else {
+        f64::from(input.u8() as i8) / 8.0
+    }
+}
+
+/// The checks every footprint-driven value shares: finite, 0 for a non-finite point, and
+/// equal to the f64 point's value for the same point in f32 when it is exact.
+fn check_footprint_value(v: f32, finite_point: bool, what: &str) {
+    assert!(v.is_finite(), "{what}: {v}");
+    if !finite_point {
+        assert_eq!(v, 0.0, "{what}: non-finite point gave {v}");
+    }
+}
+
+fn check_curl_footprint<const N: usize>(
+    tile: &Tile<Vec<f32>, N, 3>,
+    p: [f64; 3],
+    footprint: &Footprint<3>,
+    bands: &FootprintBands<3>,
+) {
+    let v = tile.curl_footprint(p, footprint, bands);
+    assert!(v.iter().all(|c| c.is_finite()), "curl_footprint {v:?}");
+    let culled = bands.visible(footprint.log2_width()).is_empty();
+    if !p.iter().all(|x| x.is_finite()) || culled {
+        assert_eq!(v, [0.0; 3], "curl_footprint: nothing to show but {v:?}");
+    }
+    let single = tile.curl(p);
+    assert!(single.iter().all(|c| c.is_finite()), "curl {single:?}");
+}
+
+/// Fuzz the footprint-driven entry points (`sample_footprint` in 2D and 3D,
+/// `sample_footprint_on_surface`, `sample_footprint_at_time`, `curl_footprint`) and the
+/// footprint arithmetic (`log2_width`, `in_plane`, `transfer`, `FadeWindow`, `visible`)
+/// against fixed tiles. Besides no panic and finite output: `visible` is exactly the bands
+/// with a non-zero fade, and with the paper's window every footprint-driven value equals the
+/// `multiband` call at the footprint's `s` bit for bit.
+pub fn check_footprint(data: &[u8]) {
+    let mut input = Bytes::new(data);
+    let tag = input.u8();
+    let f = fixed();
+    let weights = [input.f32_edgy(), input.f32_edgy(), input.f32_edgy()];
+    let first_band = i32::from(input.u8() as i8) / 2;
+    let bands = fuzzed_bands(first_band, weights)
+        .unwrap_or_else(|| Bands::new(-2, [1.0, 0.5, 0.25]).expect("bands"));
+    let bands = if tag & 0x80 != 0 {
+        bands.with_decorrelation(Decorrelation::Rotations)
+    } else {
+        bands
+    };
+    let window = fuzzed_window(&mut input);
+    let fb = FootprintBands::with_window(bands, window);
+    let paper = FootprintBands::with_window(bands, FadeWindow::PAPER);
+    let s = input.f32_edgy();
+    check_visible(&fb, s);
+    check_visible(&paper, s);
+    for b in 0..3 {
+        // As values: at j = 0 exactly, Bands::fade clamps -0.0 and gives -0.0.
+        let (a, b2) = (paper.fade(b, s), bands.fade(b, s));
+        assert!(
+            same_value(a, b2),
+            "the paper's window is Bands::fade (band {b}, s = {s}): {a} vs {b2}"
+        );
+    }
+    let p: [f64; 4] = core::array::from_fn(|_| coordinate(&mut input));
+    let finite = |q: &[f64]| q.iter().all(|x| x.is_finite());
+    match tag % 4 {
+        0 => {
+            let fp = fuzzed_footprint::<2>(&mut input);
+            let s = fp.log2_width();
+            check_visible(&fb, s);
+            let q = [p[0], p[1]];
+            let v = f.d2.sample_footprint(q, &fp, &fb);
+            check_footprint_value(v, finite(&q), "sample_footprint 2D");
+            let v = f.d2.sample_footprint(q, &fp, &paper);
+            let want = f.d2.multiband(q, &bands, s);
+            assert!(
+                same_value(v, want),
+                "2D paper window {v} vs multiband {want}"
+            );
+        }
+        1 => {
+            let fp = fuzzed_footprint::<3>(&mut input);
+            let normal = [input.f32_edgy(), input.f32_edgy(), input.f32_edgy()];
+            let q = [p[0], p[1], p[2]];
+            let flat = fp.in_plane(normal);
+            let _ = flat.log2_width();
+            check_visible(&fb, flat.log2_width());
+            let v = f.d3.sample_footprint_on_surface(q, &fp, normal, &fb);
+            check_footprint_value(v, finite(&q), "sample_footprint_on_surface");
+            if !has_direction(normal) {
+                assert_eq!(v, 0.0, "no normal gave {v}");
+            }
+            if let Footprint::Width(_) = fp {
+                // A width lies in every plane: the same s as the plain footprint.
+                let v = f.d3.sample_footprint_on_surface(q, &fp, normal, &paper);
+                let want = f.d3.multiband_projected(q, normal, &bands, fp.log2_width());
+                assert!(
+                    same_value(v, want),
+                    "surface paper window {v} vs multiband_projected {want}"
+                );
+            }
+            let v = f.d3.sample_footprint(q, &fp, &paper);
+            let want = f.d3.multiband(q, &bands, fp.log2_width());
+            assert!(
+                same_value(v, want),
+                "3D paper window {v} vs multiband {want}"
+            );
+            // The transfer of a ray's differentials to the surface: an infinite width for a
+            // ray along the surface or non-finite input, differentials otherwise.
+            let direction = [input.f32_edgy(), input.f32_edgy(), input.f32_edgy()];
+            let dd = [
+                [input.f32_edgy(), input.f32_edgy(), input.f32_edgy()],
+                [input.f32_edgy(), input.f32_edgy(), input.f32_edgy()],
+            ];
+            let distance = input.f32_edgy();
+            let moved = Footprint::transfer(direction, dd, distance, normal);
+            let facing: f64 = (0..3)
+                .map(|i| f64::from(direction[i]) * f64::from(normal[i]))
+                .sum();
+            let all_finite =
+                direction.iter().chain(&normal).all(|c| c.is_finite()) && distance.is_finite();
+            if !all_finite || facing == 0.0 || !facing.is_finite() {
+                assert_eq!(moved, Footprint::Width(f32::INFINITY), "transfer {moved:?}");
+            } else {
+                assert!(
+                    matches!(moved, Footprint::Differentials { .. }),
+                    "transfer {moved:?}"
+                );
+            }
+            let v = f.d3.sample_footprint_on_surface(q, &moved, normal, &fb);
+            check_footprint_value(v, finite(&q), "sample_footprint_on_surface, transferred");
+        }
+        2 => {
+            let fp = fuzzed_footprint::<3>(&mut input);
+            let q = [p[0], p[1], p[2]];
+            let v = f.d4.sample_footprint_at_time(q, p[3], &fp, &fb);
+            check_footprint_value(v, finite(&p), "sample_footprint_at_time");
+            let v = f.d4.sample_footprint_at_time(q, p[3], &fp, &paper);
+            let want = f.d4.multiband(p, &bands, fp.log2_width());
+            assert!(
+                same_value(v, want),
+                "4D paper window {v} vs multiband {want}"
+            );
+        }
+        _ => {
+            let fp = fuzzed_footprint::<3>(&mut input);
+            let q = [p[0], p[1], p[2]];
+            match input.u8() % 3 {
+                0 => check_curl_footprint(&f.d3, q, &fp, &fb),
+                1 => check_curl_footprint(&f.d3_huge, q, &fp, &fb),
+                _ => check_curl_footprint(&f.d3_tiny, q, &fp, &fb),
+            }
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Distribution control
+
+/// The documented error of `check_sorted` over `values` named `which`, if any.
+fn expected_sorted_error(which: &'static str, values: &[f32]) -> Option<Error> {
+    if let Some(index) = values.iter().position(|v| !v.is_finite()) {
+        return Some(Error::NonFiniteValue { which, index });
+    }
+    values
+        .windows(2)
+        .position(|w| w[1] < w[0])
+        .map(|i| Error::Unsorted {
+            which,
+            index: i + 1,
+        })
+}
+
+/// A table's promises: sorted nodes; `apply` within the end nodes, monotone, NaN the median;
+/// `remap` is `apply` of `to_uniform`.
+fn check_table<const K: usize>(q: &Quantiles<K>, input: &mut Bytes<'_>) {
+    let v = q.values();
+    assert!(v.iter().all(|x| x.is_finite()), "table {v:?}");
+    assert!(
+        v.windows(2).all(|w| w[0] <= w[1]),
+        "table not sorted: {v:?}"
+    );
+    let mut us = [
+        input.f32_edgy(),
+        input.f32_edgy(),
+        input.f32_edgy(),
+        0.0,
+        1.0,
+    ];
+    us.sort_by(f32::total_cmp);
+    let mut last = f32::NEG_INFINITY;
+    for &u in us.iter().filter(|u| !u.is_nan()) {
+        let a = q.apply(u);
+        assert!(
+            (v[0]..=v[K - 1]).contains(&a),
+            "apply({u}) = {a} outside {v:?}"
+        );
+        assert!(a >= last, "apply not monotone at {u}: {a} < {last}");
+        last = a;
+    }
+    assert_eq!(
+        q.apply(f32::NAN).to_bits(),
+        q.apply(0.5).to_bits(),
+        "apply(NaN)"
+    );
+    assert_eq!(q.apply(0.0).to_bits(), v[0].to_bits(), "apply(0)");
+    assert_eq!(q.apply(1.0).to_bits(), v[K - 1].to_bits(), "apply(1)");
+    let noise = input.f32_edgy();
+    assert_eq!(
+        q.remap(noise).to_bits(),
+        q.apply(to_uniform(noise)).to_bits(),
+        "remap({noise})"
+    );
+}
+
+/// Samples: a fuzzed count of values, usually small multiples of 1/4 so that ties and order
+/// come up, sometimes special.
+fn fuzzed_samples(input: &mut Bytes<'_>) -> Vec<f32> {
+    let len = usize::from(input.u8() % 48);
+    (0..len)
+        .map(|_| {
+            let b = input.u8();
+            if b < 224 {
+                f32::from(b as i8) * 0.25
+            } else {
+                input.f32_edgy()
+            }
+        })
+        .collect()
+}
+
+fn check_quantiles_k<const K: usize>(input: &mut Bytes<'_>, which: u8) {
+    match which % 4 {
+        0 => {
+            let values: [f32; K] = core::array::from_fn(|_| input.f32_edgy());
+            let want = expected_sorted_error("values", &values);
+            match (Quantiles::<K>::from_values(values), want) {
+                (Ok(q), None) => {
+                    assert_eq!(q.values(), &values);
+                    check_table(&q, input);
+                }
+                (Err(e), Some(w)) => assert_eq!(e, w, "from_values({values:?})"),
+                (got, want) => panic!("from_values({values:?}): {got:?}, expected {want:?}"),
+            }
+        }
+        1 => {
+            let mut samples = fuzzed_samples(input);
+            if input.u8().is_multiple_of(2) {
+                // Mostly sorted input, so that the success path is fuzzed too.
+                samples.sort_by(f32::total_cmp);
+            }
+            let want = if samples.is_empty() {
+                Some(Error::EmptyDistribution)
+            } else {
+                expected_sorted_error("samples", &samples)
+            };
+            match (Quantiles::<K>::from_sorted_samples(&samples), want) {
+                (Ok(q), None) => {
+                    let v = q.values();
+                    let last = samples.len() - 1;
+                    assert_eq!(v[0].to_bits(), samples[0].to_bits(), "first node");
+                    assert_eq!(v[K - 1].to_bits(), samples[last].to_bits(), "last node");
+                    for (i, &x) in v.iter().enumerate() {
+                        // Node i lies between the order statistics around i·last/(K-1).
+                        let lo = i * last / (K - 1);
+                        let hi = (lo + 1).min(last);
+                        let exact = (i * last) % (K - 1) == 0;
+                        if exact {
+                            assert_eq!(x.to_bits(), samples[lo].to_bits(), "node {i}");
+                        } else {
+                            assert!(
+                                (samples[lo]..=samples[hi]).contains(&x),
+                                "node {i} = {x} outside samples[{lo}..={hi}]"
+                            );
+                        }
+                    }
+                    check_table(&q, input);
+                }
+                (Err(e), Some(w)) => assert_eq!(e, w, "from_sorted_samples"),
+                (got, want) => {
+                    panic!("from_sorted_samples({samples:?}): {got:?}, expected {want:?}")
+                }
+            }
+        }
+        2 => {
+            let samples = fuzzed_samples(input);
+            let mut sorted = samples.clone();
+            sorted.sort_by(f32::total_cmp);
+            let mut work = samples.clone();
+            let got = Quantiles::<K>::from_samples(&mut work);
+            if let Some(index) = samples.iter().position(|v| !v.is_finite()) {
+                assert_eq!(
+                    got,
+                    Err(Error::NonFiniteValue {
+                        which: "samples",
+                        index
+                    })
+                );
+                assert_eq!(
+                    work.iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
+                    samples.iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
+                    "from_samples reordered its input before refusing it"
+                );
+            } else {
+                assert_eq!(
+                    got,
+                    Quantiles::<K>::from_sorted_samples(&sorted),
+                    "from_samples"
+                );
+                if let Ok(q) = got {
+                    check_table(&q, input);
+                }
+            }
+        }
+        _ => {
+            let bins = usize::from(input.u8() % 12);
+            let edge_count = match input.u8() % 8 {
+                0 => bins,
+                1 => bins + 2,
+                _ => bins + 1,
+            };
+            let mut edges: Vec<f32> = fuzzed_samples(input);
+            edges.resize(edge_count, 1.0);
+            if input.u8() % 4 != 0 {
+                edges.sort_by(f32::total_cmp);
+            }
+            let weights: Vec<f32> = (0..bins)
+                .map(|_| match input.u8() {
+                    0..=31 => 0.0,
+                    32..=39 => input.f32_edgy(),
+                    b => f32::from(b - 39),
+                })
+                .collect();
+            let got = Quantiles::<K>::from_histogram(&edges, &weights);
+            let total: f64 = weights.iter().map(|&w| f64::from(w)).sum();
+            let want = if edges.len() != weights.len() + 1 {
+                Some(Error::HistogramShape {
+                    edges: edges.len(),
+                    weights: weights.len(),
+                })
+            } else if let Some(e) = expected_sorted_error("edges", &edges) {
+                Some(e)
+            } else if let Some(index) = weights.iter().position(|w| !w.is_finite()) {
+                Some(Error::NonFiniteValue {
+                    which: "weights",
+                    index,
+                })
+            } else if let Some(index) = weights.iter().position(|&w| w < 0.0) {
+                Some(Error::NegativeWeight { index })
+            } else if total <= 0.0 {
+                Some(Error::EmptyDistribution)
+            } else {
+                None
+            };
+            match (got, want) {
+                (Ok(q), None) => {
+                    let first = weights.iter().position(|&w| w > 0.0).expect("some mass");
+                    let last = weights.iter().rposition(|&w| w > 0.0).expect("some mass");
+                    let v = q.values();
+                    assert_eq!(v[0].to_bits(), edges[first].to_bits(), "first node");
+                    assert_eq!(v[K - 1].to_bits(), edges[last + 1].to_bits(), "last node");
+                    check_table(&q, input);
+                }
+                (Err(e), Some(w)) => assert_eq!(e, w, "from_histogram({edges:?}, {weights:?})"),
+                (got, want) => {
+                    panic!("from_histogram({edges:?}, {weights:?}): {got:?}, expected {want:?}")
+                }
+            }
+        }
+    }
+}
+
+/// Fuzz the distribution control: `Quantiles` built from values, sorted and unsorted samples
+/// and histograms (the exact documented error, or a table whose nodes are where the docs say),
+/// every table's `apply` / `remap`, and the scalar maps `to_uniform`, `normal_cdf`,
+/// `inverse_normal_cdf` and `threshold_for_coverage` (in range, finite, monotone, and their
+/// documented values at NaN and at the ends).
+pub fn check_distribution(data: &[u8]) {
+    let mut input = Bytes::new(data);
+    let tag = input.u8();
+    match tag % 4 {
+        0 => check_quantiles_k::<2>(&mut input, tag >> 2),
+        1 => check_quantiles_k::<3>(&mut input, tag >> 2),
+        2 => check_quantiles_k::<17>(&mut input, tag >> 2),
+        _ => {
+            let (a, b) = (input.f32_edgy(), input.f32_edgy());
+            let (lo, hi) = if a <= b { (a, b) } else { (b, a) };
+            let (ua, ub) = (to_uniform(lo), to_uniform(hi));
+            for (x, u) in [(lo, ua), (hi, ub)] {
+                assert!((0.0..=1.0).contains(&u), "to_uniform({x}) = {u}");
+            }
+            if lo <= hi {
+                assert!(
+                    ua <= ub,
+                    "to_uniform not monotone: {lo} -> {ua}, {hi} -> {ub}"
+                );
+            }
+            assert_eq!(to_uniform(f32::NAN), 0.5);
+            let x = input.f64_edgy();
+            let c = normal_cdf(x);
+            if x.is_nan() {
+                assert_eq!(c, 0.5);
+            } else {
+                assert!((0.0..=1.0).contains(&c), "normal_cdf({x}) = {c}");
+            }
+            let (pa, pb) = (input.f64_edgy(), input.f64_edgy());
+            let (plo, phi) = if pa <= pb { (pa, pb) } else { (pb, pa) };
+            let (za, zb) = (inverse_normal_cdf(plo), inverse_normal_cdf(phi));
+            for (p, z) in [(plo, za), (phi, zb)] {
+                assert!(z.is_finite(), "inverse_normal_cdf({p}) = {z}");
+                if p <= 0.0 {
+                    assert_eq!(z, -f64::MAX, "inverse_normal_cdf({p})");
+                } else if p >= 1.0 {
+                    assert_eq!(z, f64::MAX, "inverse_normal_cdf({p})");
+                }
+            }
+            if plo <= phi {
+                assert!(
+                    za <= zb,
+                    "inverse_normal_cdf not monotone: {plo} -> {za}, {phi} -> {zb}"
+                );
+            }
+            assert_eq!(inverse_normal_cdf(f64::NAN), 0.0);
+            let coverage = input.f32_edgy();
+            let t = threshold_for_coverage(coverage);
+            assert!(t.is_finite(), "threshold_for_coverage({coverage}) = {t}");
+            if coverage.is_nan() || coverage <= 0.0 {
+                assert_eq!(t, f32::MAX, "threshold_for_coverage({coverage})");
+            } else if coverage >= 1.0 {
+                assert_eq!(t, -f32::MAX, "threshold_for_coverage({coverage})");
+            }
+        }
+    }
 }

@@ -1,0 +1,6 @@
+#![no_main]
+//! `cargo +nightly fuzz run distribution`: see `check_distribution` in fuzz/src/checks.rs for the invariants.
+
+use libfuzzer_sys::fuzz_target;
+
+fuzz_target!(|data: &[u8]| wavelet_noise_fuzz::check_distribution(data));
