@@ -1001,34 +1001,33 @@ fn check_one_fill<const D: usize, const G: usize>(
     }
 }
 
+/// Three fuzzed bands (weights, then `first_band` as a signed byte over `divisor`; a default
+/// set where `Bands::new` rightly refuses them), rotated when the tag's top bit is set.
+fn three_bands(input: &mut Bytes<'_>, tag: u8, divisor: i32) -> Bands<3> {
+    let weights = [input.f32_edgy(), input.f32_edgy(), input.f32_edgy()];
+    let first_band = i32::from(input.u8() as i8) / divisor;
+    let bands = fuzzed_bands(first_band, weights)
+        .unwrap_or_else(|| Bands::new(-2, [1.0, 0.5, 0.25]).expect("bands"));
+    if tag & 0x80 != 0 {
+        bands.with_decorrelation(Decorrelation::Rotations)
+    } else {
+        bands
+    }
+}
+
 /// Fuzz the batched fills (`Grid` rows, planes and volumes; plain, multiband, projected) with
 /// arbitrary origins, steps, shapes, band parameters and output lengths against fixed tiles.
 pub fn check_fills(data: &[u8]) {
     let mut input = Bytes::new(data);
     let tag = input.u8();
     let f = fixed();
-    let weights = [input.f32_edgy(), input.f32_edgy(), input.f32_edgy()];
-    let first_band = i32::from(input.u8() as i8) / 8;
-    let bands = fuzzed_bands(first_band, weights)
-        .unwrap_or_else(|| Bands::new(-2, [1.0, 0.5, 0.25]).expect("bands"));
-    let bands = if tag & 0x80 != 0 {
-        bands.with_decorrelation(Decorrelation::Rotations)
-    } else {
-        bands
-    };
+    let bands = three_bands(&mut input, tag, 8);
     let s = input.f32_edgy();
     let dims = [
         usize::from(input.u8() % 13),
         usize::from(input.u8() % 7),
         usize::from(input.u8() % 4),
     ];
-    let coordinate = |input: &mut Bytes<'_>| {
-        if input.u8().is_multiple_of(4) {
-            input.f64_edgy()
-        } else {
-            f64::from(input.u8() as i8) / 8.0
-        }
-    };
     let origin: [f64; 3] = core::array::from_fn(|_| coordinate(&mut input));
     let steps: [[f64; 3]; 3] =
         core::array::from_fn(|_| core::array::from_fn(|_| coordinate(&mut input)));
@@ -1234,15 +1233,7 @@ pub fn check_footprint(data: &[u8]) {
     let mut input = Bytes::new(data);
     let tag = input.u8();
     let f = fixed();
-    let weights = [input.f32_edgy(), input.f32_edgy(), input.f32_edgy()];
-    let first_band = i32::from(input.u8() as i8) / 2;
-    let bands = fuzzed_bands(first_band, weights)
-        .unwrap_or_else(|| Bands::new(-2, [1.0, 0.5, 0.25]).expect("bands"));
-    let bands = if tag & 0x80 != 0 {
-        bands.with_decorrelation(Decorrelation::Rotations)
-    } else {
-        bands
-    };
+    let bands = three_bands(&mut input, tag, 2);
     let window = fuzzed_window(&mut input);
     let fb = FootprintBands::with_window(bands, window);
     let paper = FootprintBands::with_window(bands, FadeWindow::PAPER);
