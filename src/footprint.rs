@@ -232,7 +232,10 @@ impl FadeWindow {
 
     /// The weight a band keeps at `j`: 0 for `j >= end`, else 1 for `j <= start`, linear
     /// between (so a hard cut keeps a band while `j < end`, as the paper's integer rule does).
-    /// A NaN `j` keeps the whole band, as [`Bands::fade`] does for a NaN `s`.
+    /// A NaN `j` keeps the whole band, as [`Bands::fade`] does for a NaN `s`. Inside the ramp
+    /// the weight is never 0: where `(end - j) / (end - start)` is below the smallest `f32`
+    /// (ramps wider than about 2^100) it is that smallest positive value, so that "`j < end`"
+    /// and "a non-zero weight" stay the same thing.
     #[inline]
     pub fn fade(&self, j: f64) -> f32 {
         let (start, end) = (f64::from(self.start), f64::from(self.end));
@@ -243,7 +246,7 @@ impl FadeWindow {
         } else if j <= start {
             1.0
         } else {
-            ((end - j) / (end - start)) as f32
+            (((end - j) / (end - start)) as f32).max(f32::from_bits(1))
         }
     }
 }
@@ -315,15 +318,28 @@ impl<const K: usize> FootprintBands<K> {
         if s.is_nan() {
             return 0..K;
         }
-        // b < end - s - first_band; every term is exact in f64, so this agrees with `fade`.
-        let limit = f64::from(self.window.end) - f64::from(s) - f64::from(self.bands.first_band());
-        let count = if limit <= 0.0 {
+        // Band b shows while its j = (s + first_band) + b, computed as `fade` computes it, is
+        // below `end`. j grows with b (rounding is monotone), so the bands that show are a
+        // prefix; `b < end - s - first_band` finds its length up to the rounding of the two
+        // sums (s + first_band is inexact for an s far below one ulp of first_band), which the
+        // loops settle with `fade`'s own j.
+        let base = f64::from(s) + f64::from(self.bands.first_band());
+        let end = f64::from(self.window.end);
+        let shows = |b: usize| (base + b as f64) < end;
+        let limit = end - base;
+        let mut count = if limit <= 0.0 {
             0
         } else if limit >= K as f64 {
             K
         } else {
             libm::ceil(limit) as usize
         };
+        while count > 0 && !shows(count - 1) {
+            count -= 1;
+        }
+        while count < K && shows(count) {
+            count += 1;
+        }
         0..count
     }
 }

@@ -17,6 +17,11 @@ fn some_windows() -> Vec<FadeWindow> {
         FadeWindow::new(-1.0, 1.0).unwrap(),
         FadeWindow::new(0.25, 0.25).unwrap(),
         FadeWindow::new(-2.5, -0.75).unwrap(),
+        // Found by the footprint fuzz target: for s far below one ulp of first_band,
+        // s + first_band rounds, and visible() once disagreed with fade() about the last band.
+        FadeWindow::new(0.0, 3.205_324_2e-23).unwrap(),
+        // A ramp so wide that a weight inside it is below the smallest f32.
+        FadeWindow::new(-f32::MAX, 2.0f32.powi(-140)).unwrap(),
     ]
 }
 
@@ -30,6 +35,9 @@ fn some_s() -> Vec<f32> {
         0.499_999_97,
         0.500_000_06,
         -3.000_000_2,
+        3.202_489e-23,
+        -3.202_489e-23,
+        f32::from_bits(1),
         1e30,
         -1e30,
         f32::INFINITY,
