@@ -547,8 +547,13 @@ fn node_probability(i: usize, nodes: usize) -> f64 {
 }
 
 /// `lo + t·(hi - lo)` in `f64` for `t` in `[0, 1]`, clamped to `[lo, hi]` so that rounding
-/// can never leave the interval (which keeps tables and their interpolation monotone).
+/// can never leave the interval (which keeps tables and their interpolation monotone), and
+/// exactly `hi` at `t = 1`: `hi - lo` is not exact in `f64` when the two are far apart in
+/// magnitude (`-3e38` and `1`), and `lo + (hi - lo)` would then miss `hi`.
 fn lerp(lo: f32, hi: f32, t: f64) -> f32 {
+    if t >= 1.0 {
+        return hi;
+    }
     let (a, b) = (f64::from(lo), f64::from(hi));
     ((a + t * (b - a)) as f32).clamp(lo, hi)
 }

@@ -562,6 +562,30 @@ fn quantile_apply_interpolates() {
     assert_eq!(q.remap(f32::NAN), 4.0);
 }
 
+/// Found by the distribution fuzz target: nodes far apart in magnitude make `hi - lo` inexact
+/// in f64, and the end of the table was missed (`apply(1)` gave 0 for the nodes -3e38 and 1).
+#[test]
+fn quantile_ends_are_exact_for_nodes_far_apart() {
+    for (lo, hi) in [
+        (-3.0e38f32, 1.0f32),
+        (-f32::MAX, f32::MIN_POSITIVE),
+        (-1.0, f32::MAX),
+    ] {
+        let q = Quantiles::from_values([lo, hi]).unwrap();
+        assert_eq!(q.apply(1.0), hi, "{lo}..{hi}");
+        assert_eq!(q.apply(0.0), lo, "{lo}..{hi}");
+        let h = Quantiles::<3>::from_histogram(&[lo, hi], &[1.0]).unwrap();
+        assert_eq!(h.values()[2], hi, "histogram {lo}..{hi}");
+        let mut samples = [hi, lo, hi];
+        let s = Quantiles::<5>::from_samples(&mut samples).unwrap();
+        assert_eq!(
+            (s.values()[0], s.values()[4]),
+            (lo, hi),
+            "samples {lo}..{hi}"
+        );
+    }
+}
+
 #[test]
 fn quantile_constructors_reject_bad_input() {
     assert_eq!(

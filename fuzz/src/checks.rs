@@ -1390,8 +1390,19 @@ fn check_table<const K: usize>(q: &Quantiles<K>, input: &mut Bytes<'_>) {
         q.apply(0.5).to_bits(),
         "apply(NaN)"
     );
-    assert_eq!(q.apply(0.0).to_bits(), v[0].to_bits(), "apply(0)");
-    assert_eq!(q.apply(1.0).to_bits(), v[K - 1].to_bits(), "apply(1)");
+    // As values: interpolation can turn a -0.0 node into 0.0.
+    assert!(
+        same_value(q.apply(0.0), v[0]),
+        "apply(0) = {} vs {}",
+        q.apply(0.0),
+        v[0]
+    );
+    assert!(
+        same_value(q.apply(1.0), v[K - 1]),
+        "apply(1) = {} vs {}",
+        q.apply(1.0),
+        v[K - 1]
+    );
     let noise = input.f32_edgy();
     assert_eq!(
         q.remap(noise).to_bits(),
@@ -1445,15 +1456,29 @@ fn check_quantiles_k<const K: usize>(input: &mut Bytes<'_>, which: u8) {
                 (Ok(q), None) => {
                     let v = q.values();
                     let last = samples.len() - 1;
-                    assert_eq!(v[0].to_bits(), samples[0].to_bits(), "first node");
-                    assert_eq!(v[K - 1].to_bits(), samples[last].to_bits(), "last node");
+                    assert!(
+                        same_value(v[0], samples[0]),
+                        "first node {} vs {}",
+                        v[0],
+                        samples[0]
+                    );
+                    assert!(
+                        same_value(v[K - 1], samples[last]),
+                        "last node {} vs {}",
+                        v[K - 1],
+                        samples[last]
+                    );
                     for (i, &x) in v.iter().enumerate() {
                         // Node i lies between the order statistics around i·last/(K-1).
                         let lo = i * last / (K - 1);
                         let hi = (lo + 1).min(last);
                         let exact = (i * last) % (K - 1) == 0;
                         if exact {
-                            assert_eq!(x.to_bits(), samples[lo].to_bits(), "node {i}");
+                            assert!(
+                                same_value(x, samples[lo]),
+                                "node {i}: {x} vs {}",
+                                samples[lo]
+                            );
                         } else {
                             assert!(
                                 (samples[lo]..=samples[hi]).contains(&x),
@@ -1544,8 +1569,18 @@ fn check_quantiles_k<const K: usize>(input: &mut Bytes<'_>, which: u8) {
                     let first = weights.iter().position(|&w| w > 0.0).expect("some mass");
                     let last = weights.iter().rposition(|&w| w > 0.0).expect("some mass");
                     let v = q.values();
-                    assert_eq!(v[0].to_bits(), edges[first].to_bits(), "first node");
-                    assert_eq!(v[K - 1].to_bits(), edges[last + 1].to_bits(), "last node");
+                    assert!(
+                        same_value(v[0], edges[first]),
+                        "first node {} vs {}",
+                        v[0],
+                        edges[first]
+                    );
+                    assert!(
+                        same_value(v[K - 1], edges[last + 1]),
+                        "last node {} vs {}",
+                        v[K - 1],
+                        edges[last + 1]
+                    );
                     check_table(&q, input);
                 }
                 (Err(e), Some(w)) => assert_eq!(e, w, "from_histogram({edges:?}, {weights:?})"),
