@@ -1472,7 +1472,7 @@ fn check_quantiles_k<const K: usize>(input: &mut Bytes<'_>, which: u8) {
                         // Node i lies between the order statistics around i·last/(K-1).
                         let lo = i * last / (K - 1);
                         let hi = (lo + 1).min(last);
-                        let exact = (i * last) % (K - 1) == 0;
+                        let exact = (i * last).is_multiple_of(K - 1);
                         if exact {
                             assert!(
                                 same_value(x, samples[lo]),
@@ -1533,7 +1533,7 @@ fn check_quantiles_k<const K: usize>(input: &mut Bytes<'_>, which: u8) {
             };
             let mut edges: Vec<f32> = fuzzed_samples(input);
             edges.resize(edge_count, 1.0);
-            if input.u8() % 4 != 0 {
+            if !input.u8().is_multiple_of(4) {
                 edges.sort_by(f32::total_cmp);
             }
             let weights: Vec<f32> = (0..bins)
