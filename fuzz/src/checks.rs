@@ -1198,8 +1198,7 @@ fn coordinate(input: &mut Bytes<'_>) -> f64 {
     }
 }
 
-/// The checks every footprint-driven value shares: finite, 0 for a non-finite point, and
-/// equal to the f64 point's value for the same point in f32 when it is exact.
+/// The checks every footprint-driven value shares: finite, and 0 for a non-finite point.
 fn check_footprint_value(v: f32, finite_point: bool, what: &str) {
     assert!(v.is_finite(), "{what}: {v}");
     if !finite_point {
@@ -1269,9 +1268,7 @@ pub fn check_footprint(data: &[u8]) {
             let fp = fuzzed_footprint::<3>(&mut input);
             let normal = [input.f32_edgy(), input.f32_edgy(), input.f32_edgy()];
             let q = [p[0], p[1], p[2]];
-            let flat = fp.in_plane(normal);
-            let _ = flat.log2_width();
-            check_visible(&fb, flat.log2_width());
+            check_visible(&fb, fp.in_plane(normal).log2_width());
             let v = f.d3.sample_footprint_on_surface(q, &fp, normal, &fb);
             check_footprint_value(v, finite(&q), "sample_footprint_on_surface");
             if !has_direction(normal) {
