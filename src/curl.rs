@@ -180,10 +180,9 @@ mod tests {
     use super::*;
     use crate::bands::{Bands, Decorrelation};
     use crate::footprint::faded_sum;
-    use std::vec;
-    use std::vec::Vec;
 
-    type T3 = Tile<Vec<f32>, 16, 3>;
+    // On the stack: the unit tests also run without the `std` feature.
+    type T3 = Tile<[f32; 4096], 16, 3>;
 
     /// Component `c` of the potential of `curl_footprint` at `p`, from values alone: the faded
     /// multiband sum at the band points (offset, or rotated and offset) plus `curl_offset`.
@@ -245,11 +244,12 @@ mod tests {
 
     #[test]
     fn rotated_bands_give_the_curl_of_the_rotated_potential() {
-        let t = T3::generate(vec![0.0f32; 4096], 31).unwrap();
+        let t = T3::generate([0.0f32; 4096], 31).unwrap();
         let bands = Bands::new(-3, [1.0, 0.5, 0.25]).unwrap();
         for decorrelation in [Decorrelation::Offsets, Decorrelation::Rotations] {
             let fb = FootprintBands::new(bands.with_decorrelation(decorrelation));
             let (err, norm) = curl_against_differences(&t, &fb, decorrelation);
+            #[cfg(feature = "std")]
             std::println!(
                 "{decorrelation:?}: |curl - differences| / |curl| = {:.2e}",
                 err / norm
@@ -259,6 +259,7 @@ mod tests {
         // The control: the rotated field is not the curl of the unrotated potential.
         let rotated = FootprintBands::new(bands.with_decorrelation(Decorrelation::Rotations));
         let (err, norm) = curl_against_differences(&t, &rotated, Decorrelation::Offsets);
+        #[cfg(feature = "std")]
         std::println!(
             "rotated field against the unrotated potential: {:.2e}",
             err / norm
