@@ -8,12 +8,12 @@
 //! construction, not by correction. Each band is band-limited (a derivative keeps a band in
 //! its octave), so the field culls by footprint exactly as the scalar noise does.
 
-use crate::bands::{band_rotation, BandRotation};
+use crate::bands::{band_rotation, BandRotation, Decorrelation};
 use crate::bspline;
 use crate::coord::{reduce, Coord};
 use crate::footprint::{Footprint, FootprintBands};
 use crate::sample::{weighted_sum, Stencil};
-use crate::tile::Tile;
+use crate::tile::{rotated_band_point, Tile};
 
 /// The offsets, in tile units, of the three components of the vector potential of a tile of
 /// size `n`: component `c` of the potential is the noise at `p + curl_offset(n, c)`.
@@ -154,11 +154,15 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
             let exponent = bands.bands().exponent(b);
             // d/dp of noise(p · 2^e) is 2^e times the gradient in band coordinates.
             let scale = libm::ldexp(f64::from(weight), exponent);
-            let decorrelation = bands.bands().decorrelation();
-            let r = Self::band_point(p, exponent, decorrelation);
-            let v = match band_rotation(decorrelation, exponent, 3) {
-                Some(rotation) => rotated_curl_at(c, N, r, &rotation),
-                None => curl_at(c, N, r).map(f64::from),
+            let v = match band_rotation(bands.bands().decorrelation(), exponent, 3) {
+                Some(rotation) => {
+                    let r = rotated_band_point::<N, 3>(p, exponent, &rotation);
+                    rotated_curl_at(c, N, r, &rotation)
+                }
+                None => {
+                    let r = Self::band_point(p, exponent, Decorrelation::Offsets);
+                    curl_at(c, N, r).map(f64::from)
+                }
             };
             for (acc, &vk) in sum.iter_mut().zip(&v) {
                 *acc += scale * vk;
@@ -178,7 +182,7 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::bands::{Bands, Decorrelation};
+    use crate::bands::Bands;
     use crate::footprint::faded_sum;
 
     // On the stack: the unit tests also run without the `std` feature.

@@ -4,7 +4,7 @@
 use rand_core::Rng;
 use rand_pcg::Pcg32;
 
-use crate::bands::{band_offset, band_rotation, Bands, Decorrelation};
+use crate::bands::{band_offset, band_rotation, BandRotation, Bands, Decorrelation};
 use crate::coord::{reduce, reduce_scaled, Coord};
 use crate::filter::{downsample_lanes, upsample_lanes, LANES};
 use crate::gaussian::{Gaussians, SEED_STREAM};
@@ -484,18 +484,25 @@ fn band_point<const N: usize, const D: usize>(
     exponent: i32,
     decorrelation: Decorrelation,
 ) -> [f64; D] {
-    let mut r = [0.0f64; D];
-    if let Some(rotation) = band_rotation(decorrelation, exponent, D) {
-        let period = rotation.denominator() * N as f64;
-        let scaled = p.map(|x| reduce_scaled(x, exponent, period));
-        r = rotation.rotate(scaled).map(|x| reduce(x, N as f64));
-        for (axis, x) in r.iter_mut().enumerate() {
-            *x = reduce(*x + band_offset(exponent, axis, N), N as f64);
-        }
-    } else {
-        for axis in 0..D {
-            r[axis] = band_coordinate::<N>(p[axis], exponent, axis);
-        }
+    match band_rotation(decorrelation, exponent, D) {
+        Some(rotation) => rotated_band_point::<N, D>(p, exponent, &rotation),
+        None => core::array::from_fn(|axis| band_coordinate::<N>(p[axis], exponent, axis)),
+    }
+}
+
+/// [`band_point`] for a band whose rotation the caller already has (curl noise needs it again
+/// to turn its gradients back).
+#[inline]
+pub(crate) fn rotated_band_point<const N: usize, const D: usize>(
+    p: [f64; D],
+    exponent: i32,
+    rotation: &BandRotation,
+) -> [f64; D] {
+    let period = rotation.denominator() * N as f64;
+    let scaled = p.map(|x| reduce_scaled(x, exponent, period));
+    let mut r = rotation.rotate(scaled).map(|x| reduce(x, N as f64));
+    for (axis, x) in r.iter_mut().enumerate() {
+        *x = reduce(*x + band_offset(exponent, axis, N), N as f64);
     }
     r
 }
