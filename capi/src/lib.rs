@@ -502,6 +502,39 @@ pub unsafe extern "C" fn wn_multiband_projected(
 // A fill evaluates one `WnEval` at a grid of points: each row is the core's batched fill of a
 // `Grid::row` (monomorphised per tile size), which reproduces the per-point values bit for bit.
 
+/// What both fills check first, in their documented order (`tile`, `eval`'s alignment, each
+/// point pointer, `out`, `dims`, then `eval` itself), and the points they copy.
+///
+/// # Safety
+/// `tile` must be a live tile, `eval` NULL or a readable `WnEval`, and each of `points` valid
+/// for reading `dims` doubles.
+unsafe fn fill_inputs<'a, const P: usize>(
+    tile: *const WnTile,
+    eval: *const WnEval,
+    points: [*const f64; P],
+    dims: usize,
+    out: *mut f32,
+) -> Result<(&'a WnTile, Eval, [[f64; 4]; P]), WnStatus> {
+    // SAFETY: forwarded: the caller guarantees a live tile.
+    let tile = unsafe { ptr::reference(tile) }?;
+    if !eval.is_null() {
+        ptr::check(eval)?;
+    }
+    for &p in &points {
+        ptr::check(p)?;
+    }
+    ptr::check(out.cast_const())?;
+    tile.check_dims(dims)?;
+    // SAFETY: forwarded: the caller guarantees `eval` is NULL or a readable `WnEval`.
+    let eval = unsafe { Eval::from_ffi(eval, tile.d as usize) }?;
+    let mut read = [[0.0f64; 4]; P];
+    for (slot, &p) in read.iter_mut().zip(&points) {
+        // SAFETY: forwarded: the caller guarantees `dims` readable doubles at `p`.
+        *slot = unsafe { ptr::read_point(p, dims) }?;
+    }
+    Ok((tile, eval, read))
+}
+
 /// Fill `out[0..count]` with `eval` (NULL: plain noise) at the points
 /// `p_i[a] = origin[a] + (double)i * step[a]`, `a < dims` (one product and one sum per
 /// coordinate, in double: no error accumulates along the row). The values equal those of the
@@ -528,21 +561,10 @@ pub unsafe extern "C" fn wn_fill_row(
     out: *mut f32,
 ) -> WnStatus {
     guard(|| {
-        // SAFETY: the caller guarantees a live tile.
-        let tile = unsafe { ptr::reference(tile) }?;
-        if !eval.is_null() {
-            ptr::check(eval)?;
-        }
-        ptr::check(origin)?;
-        ptr::check(step)?;
-        ptr::check(out.cast_const())?;
-        tile.check_dims(dims)?;
-        // SAFETY: the caller guarantees `eval` is NULL or a readable `WnEval`.
-        let eval = unsafe { Eval::from_ffi(eval, tile.d as usize) }?;
-        // SAFETY: the caller guarantees `dims` readable doubles at `origin` and `step`; they
-        // are copied before `out` is borrowed.
-        let (origin, step) =
-            unsafe { (ptr::read_point(origin, dims)?, ptr::read_point(step, dims)?) };
+        // SAFETY: the caller guarantees a live tile, `eval` NULL or readable, and `dims`
+        // readable doubles at `origin` and `step`; they are copied before `out` is borrowed.
+        let (tile, eval, [origin, step]) =
+            unsafe { fill_inputs(tile, eval, [origin, step], dims, out) }?;
         // SAFETY: the caller guarantees `count` writable floats at `out`, overlapping no input.
         let out = unsafe { ptr::slice_mut(out, count) }?;
         tile.kernel.fill_row(&eval, &origin, &step, out);
@@ -576,18 +598,11 @@ pub unsafe extern "C" fn wn_fill_plane(
     row_stride: usize,
 ) -> WnStatus {
     guard(|| {
-        // SAFETY: the caller guarantees a live tile.
-        let tile = unsafe { ptr::reference(tile) }?;
-        if !eval.is_null() {
-            ptr::check(eval)?;
-        }
-        ptr::check(origin)?;
-        ptr::check(step_u)?;
-        ptr::check(step_v)?;
-        ptr::check(out.cast_const())?;
-        tile.check_dims(dims)?;
-        // SAFETY: the caller guarantees `eval` is NULL or a readable `WnEval`.
-        let eval = unsafe { Eval::from_ffi(eval, tile.d as usize) }?;
+        // SAFETY: the caller guarantees a live tile, `eval` NULL or readable, and `dims`
+        // readable doubles at each point pointer; they are copied before any output row is
+        // borrowed.
+        let (tile, eval, [origin, step_u, step_v]) =
+            unsafe { fill_inputs(tile, eval, [origin, step_u, step_v], dims, out) }?;
         if row_stride < width {
             return Err(WnStatus::WnErrSize);
         }
@@ -602,15 +617,6 @@ pub unsafe extern "C" fn wn_fill_plane(
         if extent > isize::MAX as usize / core::mem::size_of::<f32>() {
             return Err(WnStatus::WnErrSize);
         }
-        // SAFETY: the caller guarantees `dims` readable doubles at each of these; they are
-        // copied before any output row is borrowed.
-        let (origin, step_u, step_v) = unsafe {
-            (
-                ptr::read_point(origin, dims)?,
-                ptr::read_point(step_u, dims)?,
-                ptr::read_point(step_v, dims)?,
-            )
-        };
         for j in 0..height {
             let t = j as f64;
             let row_origin: [f64; 4] = core::array::from_fn(|a| origin[a] + t * step_v[a]);
