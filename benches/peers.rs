@@ -114,7 +114,10 @@ fn fills(c: &mut Criterion) {
     let mut g = c.benchmark_group("fill_row_4096");
     g.throughput(Throughput::Elements(4096));
     g.bench_function("wavelet_noise fill", |b| {
-        b.iter(|| tile.fill(&row, &mut out[..4096]).unwrap())
+        b.iter(|| {
+            tile.fill(&row, &wavelet_noise::Eval::plain(), &mut out[..4096])
+                .unwrap()
+        })
     });
     g.bench_function("wavelet_noise per-point sample", |b| {
         b.iter(|| per_point_row(&row, |p| tile.sample(p), &mut out[..4096]))
@@ -124,7 +127,10 @@ fn fills(c: &mut Criterion) {
     let mut g = c.benchmark_group("fill_plane_256x256");
     g.throughput(Throughput::Elements(65536));
     g.bench_function("wavelet_noise fill", |b| {
-        b.iter(|| tile.fill(&plane, &mut out[..65536]).unwrap())
+        b.iter(|| {
+            tile.fill(&plane, &wavelet_noise::Eval::plain(), &mut out[..65536])
+                .unwrap()
+        })
     });
     g.bench_function("wavelet_noise per-point sample", |b| {
         b.iter(|| per_point_plane(&plane, |p| tile.sample(p), &mut out[..65536]))
@@ -135,7 +141,10 @@ fn fills(c: &mut Criterion) {
     g.throughput(Throughput::Elements((SIDE * SIDE * SIDE) as u64));
     g.sample_size(20);
     g.bench_function("wavelet_noise fill", |b| {
-        b.iter(|| tile.fill(&volume, &mut out).unwrap())
+        b.iter(|| {
+            tile.fill(&volume, &wavelet_noise::Eval::plain(), &mut out)
+                .unwrap()
+        })
     });
     g.bench_function("wavelet_noise per-point sample", |b| {
         b.iter(|| per_point_volume(&volume, |p| tile.sample(p), &mut out))
@@ -145,8 +154,12 @@ fn fills(c: &mut Criterion) {
     });
     g.bench_function("wavelet_noise fill_multiband, 8 bands", |b| {
         b.iter(|| {
-            tile.fill_multiband(&volume, &bands, GRID_FOOTPRINT, &mut out)
-                .unwrap()
+            tile.fill(
+                &volume,
+                &wavelet_noise::Eval::multiband(&bands, GRID_FOOTPRINT),
+                &mut out,
+            )
+            .unwrap()
         })
     });
     g.bench_function("simdnoise fbm 3D, 8 octaves (AVX2)", |b| {
@@ -154,7 +167,10 @@ fn fills(c: &mut Criterion) {
     });
     #[cfg(feature = "rayon")]
     g.bench_function("wavelet_noise par_fill", |b| {
-        b.iter(|| tile.par_fill(&volume, &mut out).unwrap())
+        b.iter(|| {
+            tile.par_fill(&volume, &wavelet_noise::Eval::plain(), &mut out)
+                .unwrap()
+        })
     });
     g.finish();
 }
@@ -173,7 +189,12 @@ fn generate(c: &mut Criterion) {
     #[cfg(feature = "rayon")]
     g.bench_function("wavelet_noise par_generate", |b| {
         b.iter(|| {
-            let t = Tile3::par_generate(std::mem::take(&mut buffer), 2005).unwrap();
+            let t = Tile3::par_generate(
+                std::mem::take(&mut buffer),
+                2005,
+                &wavelet_noise::GenerateOptions::new(),
+            )
+            .unwrap();
             buffer = t.into_inner();
         })
     });

@@ -29,7 +29,7 @@ fn main() -> Result<(), wavelet_noise::Error> {
 
 #[cfg(feature = "rayon")]
 fn par_generate(buffer: Vec<f32>) -> Result<Tile<Vec<f32>, N, 3>, wavelet_noise::Error> {
-    Tile::par_generate(buffer, 2005)
+    Tile::par_generate(buffer, 2005, &wavelet_noise::GenerateOptions::new())
 }
 
 #[cfg(not(feature = "rayon"))]

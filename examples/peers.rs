@@ -135,7 +135,8 @@ fn main() {
             points.iter().take(sub).map(|&p| f(black_box(p))).sum()
         }),
         case("fill, row of 4096", 4096, rounds, || {
-            tile.fill(&row, &mut b1[..4096]).unwrap();
+            tile.fill(&row, &wavelet_noise::Eval::plain(), &mut b1[..4096])
+                .unwrap();
             b1[1]
         }),
         case("per-point sample, same row", 4096, rounds, || {
@@ -143,7 +144,8 @@ fn main() {
             b2[1]
         }),
         case("fill, plane 256 x 256", 65536, rounds, || {
-            tile.fill(&plane, &mut b3[..65536]).unwrap();
+            tile.fill(&plane, &wavelet_noise::Eval::plain(), &mut b3[..65536])
+                .unwrap();
             b3[1]
         }),
         case("per-point sample, same plane", 65536, rounds, || {
@@ -151,7 +153,8 @@ fn main() {
             b4[1]
         }),
         case("fill, volume 64^3", volume_len, rounds, || {
-            tile.fill(&volume, b5).unwrap();
+            tile.fill(&volume, &wavelet_noise::Eval::plain(), b5)
+                .unwrap();
             b5[1]
         }),
         case("per-point sample, same volume", volume_len, rounds, || {
@@ -169,8 +172,12 @@ fn main() {
             volume_len,
             rounds,
             || {
-                tile.fill_multiband(&volume, &bands, GRID_FOOTPRINT, b7)
-                    .unwrap();
+                tile.fill(
+                    &volume,
+                    &wavelet_noise::Eval::multiband(&bands, GRID_FOOTPRINT),
+                    b7,
+                )
+                .unwrap();
                 b7[1]
             },
         ),
@@ -185,8 +192,12 @@ fn main() {
             65536,
             rounds.min(3),
             || {
-                tile.fill_projected(&plane, [0.0, 0.0, 1.0], &mut b8[..65536])
-                    .unwrap();
+                tile.fill(
+                    &plane,
+                    &wavelet_noise::Eval::projected([0.0, 0.0, 1.0]),
+                    &mut b8[..65536],
+                )
+                .unwrap();
                 b8[1]
             },
         ),
@@ -210,14 +221,20 @@ fn main() {
             n3,
             rounds.min(5),
             || {
-                let t = Tile3::par_generate(par_gen_buffer.take().unwrap(), 2005).unwrap();
+                let t = Tile3::par_generate(
+                    par_gen_buffer.take().unwrap(),
+                    2005,
+                    &wavelet_noise::GenerateOptions::new(),
+                )
+                .unwrap();
                 let v = t.variance();
                 par_gen_buffer = Some(t.into_inner());
                 v
             },
         ));
         cases.push(case("par_fill, volume 64^3", volume_len, rounds, || {
-            tile.par_fill(&volume, b9).unwrap();
+            tile.par_fill(&volume, &wavelet_noise::Eval::plain(), b9)
+                .unwrap();
             b9[1]
         }));
         cases.push(case(
@@ -225,8 +242,12 @@ fn main() {
             volume_len,
             rounds,
             || {
-                tile.par_fill_multiband(&volume, &bands, GRID_FOOTPRINT, b10)
-                    .unwrap();
+                tile.par_fill(
+                    &volume,
+                    &wavelet_noise::Eval::multiband(&bands, GRID_FOOTPRINT),
+                    b10,
+                )
+                .unwrap();
                 b10[1]
             },
         ));

@@ -316,18 +316,25 @@ fn opt_in_costs(
         (
             "projected 3D (`sample_footprint_on_surface`)",
             time(&mut |p| {
-                f64::from(tex.sphere.sample_footprint_on_surface(
+                f64::from(tex.sphere.multiband_projected(
                     [p[0], p[1], p[2]],
-                    &fp,
                     normal,
                     &fb,
+                    fp.in_plane(normal).log2_width(),
                 ))
             }),
         ),
         (
             "time-varying 4D (`sample_footprint_at_time`, N=16)",
             time(&mut |p| {
-                f64::from(tile4.sample_footprint_at_time([p[0], p[1], p[2]], p[3], &fp, &fb))
+                f64::from(tile4.multiband(
+                    {
+                        let q = [p[0], p[1], p[2]];
+                        [q[0], q[1], q[2], p[3]]
+                    },
+                    &fb,
+                    fp.log2_width(),
+                ))
             }),
         ),
         (

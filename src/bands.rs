@@ -1,7 +1,16 @@
 //! Multiband noise: Cook & DeRose 2005, section 3.4 (`WMultibandNoise`), with a continuous
 //! fade instead of integer band culling and with per-band decorrelating offsets.
+//!
+//! Everything that sums bands goes through [`FootprintBands::shown`] (which bands a footprint
+//! `2^s` shows, and their faded weights) and the band geometry here ([`band_point`], the
+//! offsets and rotations); [`band_sum`] is the scalar sum on top of them, in band order.
 
+use core::ops::Range;
+
+use crate::coord::{reduce, reduce_scaled};
 use crate::Error;
+#[cfg(doc)]
+use crate::Tile;
 
 /// The smallest band frequency exponent `first_band + b + 1` a [`Bands`] may use.
 pub const MIN_BAND: i32 = -1000;
@@ -160,18 +169,350 @@ impl<const K: usize> Bands<K> {
         e.clamp(i64::from(i32::MIN), i64::from(i32::MAX)) as i32
     }
 
-    /// How much of band `b` a pixel of footprint `2^s` keeps: `clamp(-(s + first_band + b), 0,
-    /// 1)`. Equal to the paper's culling rule at integer `s` and continuous in between, so a
-    /// band fades out instead of popping. `s = -inf` keeps every band, `s = +inf` none; a NaN
-    /// `s` is treated as `-inf` (nothing culled), the footprint of an unfiltered lookup.
+    /// How much of band `b` a pixel of footprint `2^s` keeps: [`FadeWindow::PAPER`] at
+    /// `j = s + first_band + b`, `clamp(-j, 0, 1)`. Equal to the paper's culling rule at
+    /// integer `s` and continuous in between, so a band fades out instead of popping.
+    /// `s = -inf` keeps every band, `s = +inf` none; a NaN `s` is treated as `-inf` (nothing
+    /// culled), the footprint of an unfiltered lookup.
     #[inline]
     pub fn fade(&self, b: usize, s: f32) -> f32 {
-        if s.is_nan() {
-            return 1.0;
-        }
-        let j = f64::from(s) + f64::from(self.first_band) + b as f64;
-        (-j).clamp(0.0, 1.0) as f32
+        FootprintBands::with_window(*self, FadeWindow::PAPER).fade(b, s)
     }
+}
+
+/// A set of bands with the window that fades them: [`Bands`] (the paper's window) or
+/// [`FootprintBands`] (its own). The multiband entry points take either.
+pub trait BandSet<const K: usize>: sealed::Sealed {
+    /// The bands with their window.
+    fn footprint_bands(&self) -> FootprintBands<K>;
+}
+
+mod sealed {
+    pub trait Sealed {}
+    impl<const K: usize> Sealed for super::Bands<K> {}
+    impl<const K: usize> Sealed for super::FootprintBands<K> {}
+}
+
+impl<const K: usize> BandSet<K> for Bands<K> {
+    #[inline]
+    fn footprint_bands(&self) -> FootprintBands<K> {
+        FootprintBands::with_window(*self, FadeWindow::PAPER)
+    }
+}
+
+impl<const K: usize> BandSet<K> for FootprintBands<K> {
+    #[inline]
+    fn footprint_bands(&self) -> FootprintBands<K> {
+        *self
+    }
+}
+
+/// Where the last visible band fades out, in terms of `j = s + first_band + b` (the paper's
+/// culling variable): band `b` keeps none of its weight for `j >= end`, all of it for
+/// `j <= start`, and a linear ramp in between (`start == end` is a hard cut, the integer
+/// culling that makes bands pop).
+///
+/// At a given `j` the band's energy lies between `2^(j-1)` and `2^j` cycles per pixel: at
+/// `j = -1` its upper edge is the Nyquist frequency of one sample per pixel, at `j = 0` its
+/// lower edge is. The cost of a window depends only on `end`: bands with `j < end` are
+/// evaluated.
+///
+/// # Examples
+/// ```
+/// use wavelet_noise::FadeWindow;
+/// let w = FadeWindow::new(-0.5, 0.5)?;
+/// assert_eq!(w.fade(0.0), 0.5);
+/// assert_eq!(FadeWindow::PAPER.fade(-0.25), 0.25);
+/// # Ok::<(), wavelet_noise::Error>(())
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FadeWindow {
+    start: f32,
+    end: f32,
+}
+
+impl FadeWindow {
+    /// The paper's rule, `fade = clamp(-j, 0, 1)`: what [`Bands`] are faded by (in
+    /// [`Tile::multiband`] and [`Bands::fade`]).
+    pub const PAPER: FadeWindow = FadeWindow {
+        start: -1.0,
+        end: 0.0,
+    };
+
+    /// The paper's window moved up by half a band, `-0.5..0.5` (the alternative the issue
+    /// tracker proposed): a band is at half weight where its upper edge is the pixel's
+    /// sampling frequency.
+    pub const CENTRED: FadeWindow = FadeWindow {
+        start: -0.5,
+        end: 0.5,
+    };
+
+    /// `-1..1`, the default of [`FootprintBands`]: a band fades from whole, where its upper
+    /// edge is the pixel's Nyquist frequency (`j = -1`), to nothing, where its lower edge is
+    /// the pixel's sampling frequency (`j = 1`), at which a one-pixel box filter has its first
+    /// zero. Against a box-filtered truth it has the lowest RMS error of the windows measured
+    /// on the scene of `examples/scene.rs` that cost the same (the cost depends only on `end`:
+    /// this one evaluates one band more than the paper's where a band is fading): 24% below
+    /// the paper's window there, while ending later buys only 3% more for 15% more
+    /// evaluations (docs/scene.md).
+    ///
+    /// It keeps up to half of a band that lies above the Nyquist frequency, which a box
+    /// filter passes too; for animation, where such energy shimmers, [`PAPER`](Self::PAPER)
+    /// is the conservative choice.
+    pub const WIDE: FadeWindow = FadeWindow {
+        start: -1.0,
+        end: 1.0,
+    };
+
+    /// A window from `start` to `end`.
+    ///
+    /// # Errors
+    /// [`Error::InvalidFadeWindow`] unless both are finite and `start <= end`.
+    pub fn new(start: f32, end: f32) -> Result<Self, Error> {
+        if start.is_finite() && end.is_finite() && start <= end {
+            Ok(FadeWindow { start, end })
+        } else {
+            Err(Error::InvalidFadeWindow)
+        }
+    }
+
+    /// Where the fade begins (weight 1 up to here).
+    pub fn start(&self) -> f32 {
+        self.start
+    }
+
+    /// Where the fade ends (weight 0 from here on).
+    pub fn end(&self) -> f32 {
+        self.end
+    }
+
+    /// The weight a band keeps at `j`: 0 for `j >= end`, else 1 for `j <= start`, linear
+    /// between (so a hard cut keeps a band while `j < end`, as the paper's integer rule does).
+    /// A NaN `j` keeps the whole band (a NaN `s` culls nothing). Inside the ramp
+    /// the weight is never 0: where `(end - j) / (end - start)` is below the smallest `f32`
+    /// (ramps wider than about 2^100) it is that smallest positive value, so that "`j < end`"
+    /// and "a non-zero weight" stay the same thing.
+    #[inline]
+    pub fn fade(&self, j: f64) -> f32 {
+        let (start, end) = (f64::from(self.start), f64::from(self.end));
+        if j.is_nan() {
+            1.0
+        } else if j >= end {
+            0.0
+        } else if j <= start {
+            1.0
+        } else {
+            (((end - j) / (end - start)) as f32).max(f32::from_bits(1))
+        }
+    }
+}
+
+impl Default for FadeWindow {
+    /// [`FadeWindow::WIDE`].
+    fn default() -> Self {
+        FadeWindow::WIDE
+    }
+}
+
+/// A set of [`Bands`] with the [`FadeWindow`] that culls them by footprint: what the
+/// footprint-driven entry points ([`Tile::sample_footprint`], [`Tile::multiband`] and the
+/// footprint [`Eval`](crate::Eval)) take.
+///
+/// # Examples
+/// ```
+/// use wavelet_noise::{Bands, FadeWindow, FootprintBands};
+/// let bands = FootprintBands::new(Bands::new(-2, [1.0; 8])?);
+/// assert_eq!(bands.window(), FadeWindow::WIDE);
+/// // At s = 0 bands b with j = s - 2 + b < 1 are visible: 0, 1 and 2.
+/// assert_eq!(bands.visible(0.0), 0..3);
+/// assert_eq!(bands.visible(f32::NEG_INFINITY), 0..8);
+/// assert_eq!(bands.visible(9.0), 0..0);
+/// # Ok::<(), wavelet_noise::Error>(())
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FootprintBands<const K: usize> {
+    bands: Bands<K>,
+    window: FadeWindow,
+}
+
+impl<const K: usize> FootprintBands<K> {
+    /// `bands` with the default window, [`FadeWindow::WIDE`].
+    pub fn new(bands: Bands<K>) -> Self {
+        Self::with_window(bands, FadeWindow::default())
+    }
+
+    /// `bands` with `window`; [`FadeWindow::PAPER`] fades as the [`Bands`] alone do.
+    pub fn with_window(bands: Bands<K>, window: FadeWindow) -> Self {
+        FootprintBands { bands, window }
+    }
+
+    /// The bands.
+    pub fn bands(&self) -> &Bands<K> {
+        &self.bands
+    }
+
+    /// The fade window.
+    pub fn window(&self) -> FadeWindow {
+        self.window
+    }
+
+    /// How much of band `b` a pixel of footprint `2^s` keeps: the window's fade at
+    /// `j = s + first_band + b`.
+    #[inline]
+    pub fn fade(&self, b: usize, s: f32) -> f32 {
+        let j = f64::from(s) + f64::from(self.bands.first_band()) + b as f64;
+        self.window.fade(j)
+    }
+
+    /// The bands a pixel of footprint `2^s` can show, `0..k`: exactly those with a non-zero
+    /// [`fade`](Self::fade) (`j < end`). Lower bands are never culled, so the visible set is
+    /// always a prefix. A NaN `s` shows every band.
+    ///
+    /// This range is what the footprint-driven evaluations iterate over, so their cost is its
+    /// length times the cost of one band.
+    #[inline]
+    pub fn visible(&self, s: f32) -> Range<usize> {
+        if s.is_nan() {
+            return 0..K;
+        }
+        // Band b shows while its j = (s + first_band) + b, computed as `fade` computes it, is
+        // below `end`. j grows with b (rounding is monotone), so the bands that show are a
+        // prefix; `b < end - s - first_band` finds its length up to the rounding of the two
+        // sums (s + first_band is inexact for an s far below one ulp of first_band), which the
+        // loops settle with `fade`'s own j.
+        let base = f64::from(s) + f64::from(self.bands.first_band());
+        let end = f64::from(self.window.end);
+        let shows = |b: usize| (base + b as f64) < end;
+        let limit = end - base;
+        let mut count = if limit <= 0.0 {
+            0
+        } else if limit >= K as f64 {
+            K
+        } else {
+            libm::ceil(limit) as usize
+        };
+        while count > 0 && !shows(count - 1) {
+            count -= 1;
+        }
+        while count < K && shows(count) {
+            count += 1;
+        }
+        0..count
+    }
+}
+
+/// One band that a footprint shows: which it is and how much of it is kept.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Band {
+    /// The band's index `b` in its set.
+    pub(crate) index: usize,
+    /// Its frequency exponent `first_band + b + 1`.
+    pub(crate) exponent: i32,
+    /// Its unit weight times its fade; never zero.
+    pub(crate) weight: f32,
+    /// Its fade alone.
+    pub(crate) fade: f32,
+}
+
+impl<const K: usize> FootprintBands<K> {
+    /// The bands a footprint `2^s` shows, in band order, with their faded weights: every band
+    /// of [`visible`](Self::visible) whose weight times fade is not zero. This is the one band
+    /// loop: the per-point sums, the fills, curl and the retained standard deviation all walk
+    /// it.
+    #[inline]
+    pub(crate) fn shown(&self, s: f32) -> impl Iterator<Item = Band> + '_ {
+        let weights = self.bands.unit_weights();
+        self.visible(s).filter_map(move |b| {
+            let fade = self.fade(b, s);
+            let weight = weights[b] * fade;
+            (weight != 0.0).then(|| Band {
+                index: b,
+                exponent: self.bands.exponent(b),
+                weight,
+                fade,
+            })
+        })
+    }
+}
+
+/// A shown band at a point: the reduced point at which it is evaluated, and its rotation
+/// (with [`Decorrelation::Rotations`] in 2D and 3D).
+pub(crate) struct BandAt<const D: usize> {
+    pub(crate) point: [f64; D],
+    pub(crate) rotation: Option<BandRotation>,
+}
+
+/// `Σ weight_b · value(band b at p)` over the bands `bands` shows at `s`, in band order, in
+/// `f64`: the sum of every scalar multiband evaluation.
+#[inline]
+pub(crate) fn band_sum<const N: usize, const D: usize, const K: usize>(
+    p: [f64; D],
+    s: f32,
+    bands: &FootprintBands<K>,
+    mut value: impl FnMut(&BandAt<D>) -> f32,
+) -> f64 {
+    let decorrelation = bands.bands().decorrelation();
+    let mut sum = 0.0f64;
+    for band in bands.shown(s) {
+        let at = band_at::<N, D>(p, band, decorrelation);
+        sum += f64::from(band.weight) * f64::from(value(&at));
+    }
+    sum
+}
+
+/// `band` at the (finite) point `p`: the reduced point at which it is evaluated,
+/// `p · 2^exponent`, reduced, plus the band's offset, reduced again. The sum rounds at most once, at the ulp of `2N` (below
+/// 1e-12 for every supported N), far under what the `f32` weights resolve.
+///
+/// With a band rotation `A / m` the scaled point is reduced modulo `m N` (exactly), rotated
+/// and reduced modulo `N`: the rotation maps `(m N)Z^D` into `N Z^D`, so this is the rotated
+/// point modulo `N`, without seams.
+#[inline]
+pub(crate) fn band_at<const N: usize, const D: usize>(
+    p: [f64; D],
+    band: Band,
+    decorrelation: Decorrelation,
+) -> BandAt<D> {
+    let rotation = band_rotation(decorrelation, band.exponent, D);
+    let point = match &rotation {
+        Some(rotation) => rotated_band_point::<N, D>(p, band.exponent, rotation),
+        None => core::array::from_fn(|axis| band_coordinate::<N>(p[axis], band.exponent, axis)),
+    };
+    BandAt { point, rotation }
+}
+
+/// The point of a rotated band (see [`band_at`]).
+#[inline]
+pub(crate) fn rotated_band_point<const N: usize, const D: usize>(
+    p: [f64; D],
+    exponent: i32,
+    rotation: &BandRotation,
+) -> [f64; D] {
+    let period = rotation.denominator() * N as f64;
+    let scaled = p.map(|x| reduce_scaled(x, exponent, period));
+    let mut r = rotation.rotate(scaled).map(|x| reduce(x, N as f64));
+    for (axis, x) in r.iter_mut().enumerate() {
+        *x = reduce(*x + band_offset(exponent, axis, N), N as f64);
+    }
+    r
+}
+
+/// The normal of a projected band: `normal` turned by the band's rotation, if any.
+#[inline]
+pub(crate) fn band_normal(normal: [f32; 3], rotation: Option<&BandRotation>) -> [f32; 3] {
+    match rotation {
+        Some(rotation) => rotation.rotate(normal.map(f64::from)).map(|x| x as f32),
+        None => normal,
+    }
+}
+
+/// One coordinate of a band point without a rotation (see [`band_at`]): each axis is reduced on its own,
+/// which is what lets a batched fill share the work of an axis between the points that have
+/// the same coordinate.
+#[inline]
+pub(crate) fn band_coordinate<const N: usize>(x: f64, exponent: i32, axis: usize) -> f64 {
+    let x = reduce_scaled(x, exponent, N as f64);
+    reduce(x + band_offset(exponent, axis, N), N as f64)
 }
 
 /// The decorrelating offset of the band with frequency exponent `exponent` along `axis`, in

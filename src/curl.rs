@@ -8,12 +8,12 @@
 //! construction, not by correction. Each band is band-limited (a derivative keeps a band in
 //! its octave), so the field culls by footprint exactly as the scalar noise does.
 
-use crate::bands::{band_rotation, BandRotation, Decorrelation};
+use crate::bands::{band_at, BandRotation, FootprintBands};
 use crate::bspline;
 use crate::coord::{reduce, Coord};
-use crate::footprint::{Footprint, FootprintBands};
+use crate::footprint::Footprint;
 use crate::sample::{weighted_sum, Stencil};
-use crate::tile::{rotated_band_point, Tile};
+use crate::tile::{finite, Tile};
 
 /// The offsets, in tile units, of the three components of the vector potential of a tile of
 /// size `n`: component `c` of the potential is the noise at `p + curl_offset(n, c)`.
@@ -98,10 +98,7 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
     /// # Ok::<(), wavelet_noise::Error>(())
     /// ```
     pub fn curl<T: Coord>(&self, p: [T; 3]) -> [f32; 3] {
-        let p = p.map(Coord::to_f64);
-        if p.iter().any(|x| !x.is_finite()) {
-            return [0.0; 3];
-        }
+        let Some(p) = finite(p) else { return [0.0; 3] };
         curl_at(self.coefficients(), N, p.map(|x| reduce(x, N as f64)))
     }
 
@@ -138,31 +135,18 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
         footprint: &Footprint<3>,
         bands: &FootprintBands<K>,
     ) -> [f32; 3] {
-        let p = p.map(Coord::to_f64);
-        if p.iter().any(|x| !x.is_finite()) {
-            return [0.0; 3];
-        }
+        let Some(p) = finite(p) else { return [0.0; 3] };
         let c = self.coefficients();
         let s = footprint.log2_width();
-        let weights = bands.bands().unit_weights();
+        let decorrelation = bands.bands().decorrelation();
         let mut sum = [0.0f64; 3];
-        for b in bands.visible(s) {
-            let weight = weights[b] * bands.fade(b, s);
-            if weight == 0.0 {
-                continue;
-            }
-            let exponent = bands.bands().exponent(b);
+        for band in bands.shown(s) {
             // d/dp of noise(p · 2^e) is 2^e times the gradient in band coordinates.
-            let scale = libm::ldexp(f64::from(weight), exponent);
-            let v = match band_rotation(bands.bands().decorrelation(), exponent, 3) {
-                Some(rotation) => {
-                    let r = rotated_band_point::<N, 3>(p, exponent, &rotation);
-                    rotated_curl_at(c, N, r, &rotation)
-                }
-                None => {
-                    let r = Self::band_point(p, exponent, Decorrelation::Offsets);
-                    curl_at(c, N, r).map(f64::from)
-                }
+            let scale = libm::ldexp(f64::from(band.weight), band.exponent);
+            let at = band_at::<N, 3>(p, band, decorrelation);
+            let v = match &at.rotation {
+                Some(rotation) => rotated_curl_at(c, N, at.point, rotation),
+                None => curl_at(c, N, at.point).map(f64::from),
             };
             for (acc, &vk) in sum.iter_mut().zip(&v) {
                 *acc += scale * vk;
@@ -182,8 +166,7 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::bands::Bands;
-    use crate::footprint::faded_sum;
+    use crate::bands::{band_sum, Bands, Decorrelation};
 
     // On the stack: the unit tests also run without the `std` feature.
     type T3 = Tile<[f32; 4096], 16, 3>;
@@ -200,8 +183,8 @@ mod tests {
     ) -> f64 {
         let as_if = FootprintBands::new(bands.bands().with_decorrelation(as_if));
         let o = curl_offset(16, c);
-        let sum = faded_sum::<16, 3, 3>(p, s, &as_if, |_, r| {
-            let q = [0, 1, 2].map(|i| reduce(r[i] + o[i], 16.0));
+        let sum = band_sum::<16, 3, 3>(p, s, &as_if, |band| {
+            let q = [0, 1, 2].map(|i| reduce(band.point[i] + o[i], 16.0));
             Stencil::at(q, 16).value(t.coefficients())
         });
         sum * t.inv_std()

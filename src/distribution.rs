@@ -25,7 +25,9 @@
 //! A flat, axis-aligned plane therefore gets slightly more contrast than average; if that
 //! matters, measure the variance along your normal and divide by its square root.
 
-use crate::{Bands, Error};
+#[cfg(doc)]
+use crate::Bands;
+use crate::{BandSet, Error};
 
 /// The standard normal CDF `Φ(x) = P(Z <= x)` in `f64`, through `libm::erfc`.
 ///
@@ -242,7 +244,9 @@ pub fn threshold_for_coverage(c: f32) -> f32 {
 }
 
 /// The standard deviation of multiband noise at footprint `2^s`: `sqrt(Σ_b (w_b·fade_b(s))²)`
-/// with the unit weights of `bands` and [`Bands::fade`].
+/// with the unit weights of `bands` and their fade: the paper's window for [`Bands`]
+/// ([`Tile::multiband`](crate::Tile::multiband)), the set's own window for a
+/// [`FootprintBands`](crate::FootprintBands) ([`Tile::sample_footprint`](crate::Tile::sample_footprint)).
 ///
 /// It is 1 with nothing culled and falls towards 0 as bands are culled (exactly 0 once all
 /// are). Bands are nearly orthogonal, so the variance of the weighted sum is the sum of the
@@ -264,10 +268,12 @@ pub fn threshold_for_coverage(c: f32) -> f32 {
 /// assert!(t < threshold_for_coverage(0.1));
 /// # Ok::<(), wavelet_noise::Error>(())
 /// ```
-pub fn retained_std_dev<const K: usize>(bands: &Bands<K>, s: f32) -> f32 {
+pub fn retained_std_dev<const K: usize>(bands: &impl BandSet<K>, s: f32) -> f32 {
+    let bands = bands.footprint_bands();
+    let weights = bands.bands().unit_weights();
     let mut sum = 0.0f64;
-    for (b, &w) in bands.unit_weights().iter().enumerate() {
-        let kept = f64::from(w) * f64::from(bands.fade(b, s));
+    for band in bands.shown(s) {
+        let kept = f64::from(weights[band.index]) * f64::from(band.fade);
         sum += kept * kept;
     }
     libm::sqrt(sum) as f32

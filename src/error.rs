@@ -132,12 +132,25 @@ pub enum Error {
         /// Position of the first offending tap.
         index: usize,
     },
-    /// The output buffer of a batched fill does not hold exactly one value per grid point.
+    /// The output buffer of a batched fill does not hold exactly one value per point.
     FillLength {
-        /// The number of grid points.
+        /// The number of points.
         expected: usize,
         /// The length of the buffer that was passed.
         actual: usize,
+    },
+    /// Per-point normals or footprints of an [`Eval`](crate::Eval) do not hold exactly one
+    /// value per point of the batch.
+    PerPointLength {
+        /// The number of points.
+        expected: usize,
+        /// The number of per-point values that was passed.
+        actual: usize,
+    },
+    /// A projected evaluation asked of a tile that is not three-dimensional.
+    NotThreeDimensional {
+        /// The tile's dimension.
+        dimensions: usize,
     },
 }
 
@@ -232,7 +245,15 @@ impl fmt::Display for Error {
             }
             Error::FillLength { expected, actual } => write!(
                 f,
-                "fill buffer has {actual} values, the grid has {expected} points"
+                "fill buffer has {actual} values, the batch has {expected} points"
+            ),
+            Error::PerPointLength { expected, actual } => write!(
+                f,
+                "{actual} per-point values given for a batch of {expected} points"
+            ),
+            Error::NotThreeDimensional { dimensions } => write!(
+                f,
+                "projected noise needs a 3D tile, this one has {dimensions} dimensions"
             ),
         }
     }

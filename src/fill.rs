@@ -9,12 +9,13 @@
 //! are computed once per coefficient row and reused by every output row that needs that
 //! coefficient row, which leaves about three taps per point instead of 27 in 3D.
 
-use crate::bands::{Bands, Decorrelation};
+use crate::bands::{band_coordinate, Decorrelation, FootprintBands};
 use crate::bspline;
 use crate::coord::{lattice, reduce, Coord};
+use crate::eval::{Eval, PerPoint};
 use crate::projected::{unit_normal, Projection};
 use crate::sample::{weighted_sum, wrapped_neighbours};
-use crate::tile::{band_coordinate, Tile};
+use crate::tile::{reduced, Tile};
 use crate::Error;
 
 /// A regular grid of `G` dimensions (1: row, 2: plane, 3: volume) of points in `D`
@@ -31,7 +32,7 @@ use crate::Error;
 /// // A 4 x 3 plane of points half a lattice unit apart.
 /// let grid = Grid::plane([0.25f32, 1.0], [[0.5, 0.0], [0.0, 0.5]], 4, 3);
 /// let mut out = [0.0f32; 12];
-/// tile.fill(&grid, &mut out)?;
+/// tile.fill(&grid, &wavelet_noise::Eval::plain(), &mut out)?;
 /// assert_eq!(out[4 * 2 + 1], tile.sample(grid.point([1, 2])));
 /// # Ok::<(), wavelet_noise::Error>(())
 /// ```
@@ -134,16 +135,17 @@ impl<const D: usize, const G: usize> Grid<D, G> {
 
     /// `f` at every point of the output rows `rows`, in order; `out` holds exactly those rows.
     /// The fallback of every fill whose points share nothing that could be reused.
+    /// `f` gets each point and its index in the grid's output order.
     fn per_point_rows(
         &self,
         rows: core::ops::Range<usize>,
         out: &mut [f32],
-        mut f: impl FnMut([f64; D]) -> f32,
+        mut f: impl FnMut([f64; D], usize) -> f32,
     ) {
         let (width, _) = self.shape();
         for (r, out_row) in rows.zip(out.chunks_exact_mut(width.max(1))) {
             for (i0, v) in out_row.iter_mut().enumerate() {
-                *v = f(self.point(self.index(i0, r)));
+                *v = f(self.point(self.index(i0, r)), r * width + i0);
             }
         }
     }
@@ -158,18 +160,6 @@ impl<const D: usize, const G: usize> Grid<D, G> {
     /// coordinates (again up to the sign of a zero).
     fn shared_axis_0(&self) -> bool {
         self.steps[1..].iter().all(|s| s[0] == 0.0)
-    }
-
-    /// Check `out` against the grid's size.
-    pub(crate) fn check(&self, out: &[f32]) -> Result<(), Error> {
-        let expected = self.len().ok_or(Error::Overflow)?;
-        if out.len() != expected {
-            return Err(Error::FillLength {
-                expected,
-                actual: out.len(),
-            });
-        }
-        Ok(())
     }
 }
 
@@ -479,65 +469,175 @@ impl RowKernel {
     }
 }
 
+mod sealed {
+    pub trait Sealed {}
+    impl<const D: usize, const G: usize> Sealed for super::Grid<D, G> {}
+    impl<T: super::Coord, const D: usize> Sealed for [[T; D]] {}
+}
+
+/// A batch of points that [`Tile::fill`] evaluates: a [`Grid`] (rows, planes, volumes of
+/// regularly spaced points) or a slice of arbitrary points `[[T; D]]` (particles, deferred
+/// shading), written in order into the output.
+pub trait Batch<const D: usize>: sealed::Sealed {
+    /// The number of points, or `None` if it overflows `usize`.
+    fn point_count(&self) -> Option<usize>;
+
+    /// The batch as `(points per part, parts)`: the units a parallel fill hands out.
+    #[doc(hidden)]
+    fn parts(&self) -> (usize, usize);
+
+    /// Evaluate the parts `parts` into `out` (exactly their points), for a checked `eval`.
+    #[doc(hidden)]
+    fn fill_parts<S: AsRef<[f32]>, const N: usize, const K: usize>(
+        &self,
+        tile: &Tile<S, N, D>,
+        eval: &Eval<'_, D, K>,
+        parts: core::ops::Range<usize>,
+        out: &mut [f32],
+    );
+}
+
+impl<const D: usize, const G: usize> Batch<D> for Grid<D, G> {
+    fn point_count(&self) -> Option<usize> {
+        self.len()
+    }
+
+    fn parts(&self) -> (usize, usize) {
+        self.shape()
+    }
+
+    fn fill_parts<S: AsRef<[f32]>, const N: usize, const K: usize>(
+        &self,
+        tile: &Tile<S, N, D>,
+        eval: &Eval<'_, D, K>,
+        rows: core::ops::Range<usize>,
+        out: &mut [f32],
+    ) {
+        if self.shape().0 == 0 {
+            return;
+        }
+        match eval {
+            Eval::Plain => return tile.fill_rows(self, rows, out),
+            Eval::Multiband { bands, s } => {
+                return tile.fill_multiband_rows(self, bands, *s, rows, out)
+            }
+            Eval::Footprint {
+                footprint: PerPoint::All(footprint),
+                bands,
+                normal: None,
+            } => return tile.fill_multiband_rows(self, bands, footprint.log2_width(), rows, out),
+            Eval::Projected {
+                normal: PerPoint::All(normal),
+            } => return tile.fill_projected_rows(self, unit_normal(*normal), rows, out),
+            Eval::MultibandProjected {
+                normal: PerPoint::All(normal),
+                bands,
+                s,
+            } if bands.bands().decorrelation() == Decorrelation::Offsets => {
+                return tile.fill_multiband_projected_rows(
+                    self,
+                    unit_normal(*normal),
+                    bands,
+                    *s,
+                    rows,
+                    out,
+                )
+            }
+            _ => {}
+        }
+        self.per_point_rows(rows, out, |p, i| eval.value(tile, p, i));
+    }
+}
+
+impl<T: Coord, const D: usize> Batch<D> for [[T; D]] {
+    fn point_count(&self) -> Option<usize> {
+        Some(self.len())
+    }
+
+    fn parts(&self) -> (usize, usize) {
+        (1, self.len())
+    }
+
+    fn fill_parts<S: AsRef<[f32]>, const N: usize, const K: usize>(
+        &self,
+        tile: &Tile<S, N, D>,
+        eval: &Eval<'_, D, K>,
+        parts: core::ops::Range<usize>,
+        out: &mut [f32],
+    ) {
+        let first = parts.start;
+        for (k, (p, v)) in self[parts].iter().zip(out.iter_mut()).enumerate() {
+            *v = eval.value(tile, p.map(Coord::to_f64), first + k);
+        }
+    }
+}
+
 impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
-    /// Fill `out` with [`sample`](Self::sample) at every point of `grid`, bit for bit.
+    /// Evaluate `eval` at every point of `batch` (a [`Grid`] or a slice of points) into
+    /// `out`, in the batch's order, with the bits of the per-point calls.
     ///
     /// Grids whose first step runs along axis 0 share the axis-0 work of each point between
     /// all the output rows (and, when no other step moves along axis 0, between all of them):
-    /// in 3D about three taps per point instead of 27.
+    /// in 3D about three taps per point instead of 27, for plain and multiband noise; projected
+    /// noise shares its per-normal constants when the normal is the same for every point.
     ///
     /// # Errors
-    /// [`Error::FillLength`] unless `out.len()` is the number of grid points,
-    /// [`Error::Overflow`] if that number overflows `usize`. Nothing is written then.
+    /// Nothing is written on an error:
+    /// - [`Error::FillLength`] unless `out.len()` is the number of points, [`Error::Overflow`]
+    ///   if that number overflows `usize`;
+    /// - [`Error::NotThreeDimensional`] for a projected mode on a tile that is not 3D;
+    /// - [`Error::PerPointLength`] for per-point normals or footprints whose count is not the
+    ///   number of points.
     ///
     /// # Examples
     /// ```
-    /// use wavelet_noise::{Grid, Tile};
+    /// use wavelet_noise::{Eval, Grid, Tile};
     /// let tile = Tile::<_, 16, 3>::generate(vec![0.0f32; 4096], 3)?;
     /// let grid = Grid::row([0.5f64, 2.0, 3.0], [0.25, 0.0, 0.0], 100);
     /// let mut out = vec![0.0f32; 100];
-    /// tile.fill(&grid, &mut out)?;
+    /// tile.fill(&grid, &Eval::plain(), &mut out)?;
     /// assert!((0..100).all(|i| out[i] == tile.sample(grid.point([i]))));
-    /// assert!(tile.fill(&grid, &mut out[..99]).is_err());
+    /// assert!(tile.fill(&grid, &Eval::plain(), &mut out[..99]).is_err());
+    ///
+    /// // Arbitrary points, each with its own normal.
+    /// let points = [[0.5f32, 1.0, 2.0], [7.25, -3.0, 0.5]];
+    /// let normals = [[0.0f32, 0.0, 1.0], [0.6, 0.8, 0.0]];
+    /// let mut values = [0.0f32; 2];
+    /// tile.fill(&points[..], &Eval::projected(&normals[..]), &mut values)?;
+    /// assert_eq!(values[1], tile.sample_projected(points[1], normals[1]));
     /// # Ok::<(), wavelet_noise::Error>(())
     /// ```
-    pub fn fill<const G: usize>(&self, grid: &Grid<D, G>, out: &mut [f32]) -> Result<(), Error> {
-        grid.check(out)?;
-        let (_, rows) = grid.shape();
-        self.fill_rows(grid, 0..rows, out);
-        Ok(())
-    }
-
-    /// Fill `out` with [`multiband`](Self::multiband) at every point of `grid`, bit for bit.
-    ///
-    /// # Errors
-    /// As [`fill`](Self::fill).
-    ///
-    /// # Examples
-    /// ```
-    /// use wavelet_noise::{Bands, Grid, Tile};
-    /// let tile = Tile::<_, 16, 2>::generate(vec![0.0f32; 256], 3)?;
-    /// let bands = Bands::new(-4, [1.0, 0.5, 0.25])?;
-    /// let grid = Grid::plane([0.0f32, 0.0], [[0.125, 0.0], [0.0, 0.125]], 32, 32);
-    /// let mut out = vec![0.0f32; 32 * 32];
-    /// tile.fill_multiband(&grid, &bands, -3.0, &mut out)?;
-    /// assert_eq!(out[33], tile.multiband(grid.point([1, 1]), &bands, -3.0));
-    /// # Ok::<(), wavelet_noise::Error>(())
-    /// ```
-    pub fn fill_multiband<const G: usize, const K: usize>(
+    pub fn fill<B: Batch<D> + ?Sized, const K: usize>(
         &self,
-        grid: &Grid<D, G>,
-        bands: &Bands<K>,
-        s: f32,
+        batch: &B,
+        eval: &Eval<'_, D, K>,
         out: &mut [f32],
     ) -> Result<(), Error> {
-        grid.check(out)?;
-        let (_, rows) = grid.shape();
-        self.fill_multiband_rows(grid, bands, s, 0..rows, out);
+        let (_, parts) = self.check_batch(batch, eval, out)?;
+        batch.fill_parts(self, eval, 0..parts, out);
         Ok(())
     }
 
-    /// `fill` for the output rows `rows` only; `out` holds exactly those rows.
+    /// The checks of [`fill`](Self::fill): the batch's `(points per part, parts)` if `out`
+    /// and `eval` fit it.
+    pub(crate) fn check_batch<B: Batch<D> + ?Sized, const K: usize>(
+        &self,
+        batch: &B,
+        eval: &Eval<'_, D, K>,
+        out: &[f32],
+    ) -> Result<(usize, usize), Error> {
+        let expected = batch.point_count().ok_or(Error::Overflow)?;
+        if out.len() != expected {
+            return Err(Error::FillLength {
+                expected,
+                actual: out.len(),
+            });
+        }
+        eval.check(expected)?;
+        Ok(batch.parts())
+    }
+
+    /// Plain noise over the output rows `rows` only; `out` holds exactly those rows.
     pub(crate) fn fill_rows<const G: usize>(
         &self,
         grid: &Grid<D, G>,
@@ -549,7 +649,7 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
             return;
         }
         if D > 3 || !grid.rows_along_axis_0() {
-            grid.per_point_rows(rows, out, |p| self.sample(p));
+            grid.per_point_rows(rows, out, |p, _| self.sample(p));
             return;
         }
         let c = self.coefficients_exact();
@@ -572,11 +672,11 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
         }
     }
 
-    /// `fill_multiband` for the output rows `rows` only.
+    /// Multiband noise over the output rows `rows` only.
     pub(crate) fn fill_multiband_rows<const G: usize, const K: usize>(
         &self,
         grid: &Grid<D, G>,
-        bands: &Bands<K>,
+        bands: &FootprintBands<K>,
         s: f32,
         rows: core::ops::Range<usize>,
         out: &mut [f32],
@@ -586,9 +686,9 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
             return;
         }
         // Rotated bands mix the axes, so no axis can be shared between points: per point.
-        let rotated = bands.decorrelation() != Decorrelation::Offsets;
+        let rotated = bands.bands().decorrelation() != Decorrelation::Offsets;
         if D > 3 || !grid.rows_along_axis_0() || rotated {
-            grid.per_point_rows(rows, out, |p| self.multiband(p, bands, s));
+            grid.per_point_rows(rows, out, |p, _| self.multiband(p, bands, s));
             return;
         }
         let c = self.coefficients_exact();
@@ -608,12 +708,9 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
                     let p = grid.point(grid.index(start, block + b));
                     finite[b] = p[1..].iter().all(|x| x.is_finite());
                 }
-                for (b, &w) in bands.unit_weights().iter().enumerate() {
-                    let weight = w * bands.fade(b, s);
-                    if weight == 0.0 {
-                        continue;
-                    }
-                    let t = Transform::Band(bands.exponent(b));
+                for band in bands.shown(s) {
+                    let weight = band.weight;
+                    let t = Transform::Band(band.exponent);
                     for (k, row_acc) in acc.iter_mut().enumerate().take(block_rows) {
                         kernel.chunk::<N, D, G>(
                             c,
@@ -645,114 +742,52 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
             }
         }
     }
-}
 
-impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
-    /// Fill `out` with [`sample_projected`](Self::sample_projected) at every point of `grid`,
-    /// bit for bit. The normal is normalised once for the whole grid.
-    ///
-    /// # Errors
-    /// As [`fill`](Self::fill).
-    ///
-    /// # Examples
-    /// ```
-    /// use wavelet_noise::{Grid, Tile};
-    /// let tile = Tile::<_, 16, 3>::generate(vec![0.0f32; 4096], 3)?;
-    /// let grid = Grid::plane([0.0f32, 0.0, 2.5], [[0.5, 0.0, 0.0], [0.0, 0.5, 0.0]], 8, 8);
-    /// let mut out = [0.0f32; 64];
-    /// tile.fill_projected(&grid, [0.0, 0.0, 1.0], &mut out)?;
-    /// assert_eq!(out[9], tile.sample_projected(grid.point([1, 1]), [0.0, 0.0, 1.0]));
-    /// # Ok::<(), wavelet_noise::Error>(())
-    /// ```
-    pub fn fill_projected<const G: usize>(
+    /// Projected noise with one unit normal (`None`: no direction, 0) over the output rows
+    /// `rows` (3D tiles: [`Eval::check`] ensures it).
+    fn fill_projected_rows<const G: usize>(
         &self,
-        grid: &Grid<3, G>,
-        normal: [f32; 3],
-        out: &mut [f32],
-    ) -> Result<(), Error> {
-        grid.check(out)?;
-        let (_, rows) = grid.shape();
-        self.fill_projected_rows(grid, normal, 0..rows, out);
-        Ok(())
-    }
-
-    /// Fill `out` with [`multiband_projected`](Self::multiband_projected) at every point of
-    /// `grid`, bit for bit.
-    ///
-    /// # Errors
-    /// As [`fill`](Self::fill).
-    pub fn fill_multiband_projected<const G: usize, const K: usize>(
-        &self,
-        grid: &Grid<3, G>,
-        normal: [f32; 3],
-        bands: &Bands<K>,
-        s: f32,
-        out: &mut [f32],
-    ) -> Result<(), Error> {
-        grid.check(out)?;
-        let (_, rows) = grid.shape();
-        self.fill_multiband_projected_rows(grid, normal, bands, s, 0..rows, out);
-        Ok(())
-    }
-
-    /// `fill_projected` for the output rows `rows` only.
-    pub(crate) fn fill_projected_rows<const G: usize>(
-        &self,
-        grid: &Grid<3, G>,
-        normal: [f32; 3],
+        grid: &Grid<D, G>,
+        normal: Option<[f32; 3]>,
         rows: core::ops::Range<usize>,
         out: &mut [f32],
     ) {
-        let Some(projection) = unit_normal(normal).map(Projection::new) else {
+        let Some(projection) = normal.map(Projection::new) else {
             out.fill(0.0);
             return;
         };
         let c = self.coefficients();
-        grid.per_point_rows(rows, out, |p| {
-            if p.iter().all(|x| x.is_finite()) {
-                projection.value(c, N, p.map(|x| reduce(x, N as f64)))
-            } else {
-                0.0
-            }
+        grid.per_point_rows(rows, out, |p, _| match reduced::<f64, N, D>(p) {
+            Some(r) => projection.value(c, N, core::array::from_fn(|a| r[a])),
+            None => 0.0,
         });
     }
 
-    /// `fill_multiband_projected` for the output rows `rows` only.
-    pub(crate) fn fill_multiband_projected_rows<const G: usize, const K: usize>(
+    /// Multiband projected noise with one unit normal and bands decorrelated by offsets over
+    /// the output rows `rows` (3D tiles): the per-normal constants are computed once.
+    fn fill_multiband_projected_rows<const G: usize, const K: usize>(
         &self,
-        grid: &Grid<3, G>,
-        normal: [f32; 3],
-        bands: &Bands<K>,
+        grid: &Grid<D, G>,
+        normal: Option<[f32; 3]>,
+        bands: &FootprintBands<K>,
         s: f32,
         rows: core::ops::Range<usize>,
         out: &mut [f32],
     ) {
-        // Rotated bands mix the axes: evaluate point by point.
-        if bands.decorrelation() != Decorrelation::Offsets {
-            grid.per_point_rows(rows, out, |p| self.multiband_projected(p, normal, bands, s));
-            return;
-        }
-        let Some(projection) = unit_normal(normal).map(Projection::new) else {
+        let Some(projection) = normal.map(Projection::new) else {
             out.fill(0.0);
             return;
         };
         let c = self.coefficients();
-        let mut weights = [0.0f32; K];
-        for (b, w) in weights.iter_mut().enumerate() {
-            *w = bands.unit_weights()[b] * bands.fade(b, s);
-        }
-        grid.per_point_rows(rows, out, |p| {
+        grid.per_point_rows(rows, out, |p, _| {
             if !p.iter().all(|x| x.is_finite()) {
                 return 0.0;
             }
             let mut sum = 0.0f64;
-            for (b, &weight) in weights.iter().enumerate() {
-                if weight == 0.0 {
-                    continue;
-                }
-                let e = bands.exponent(b);
-                let q = [0, 1, 2].map(|a| band_coordinate::<N>(p[a], e, a));
-                sum += f64::from(weight) * f64::from(projection.value(c, N, q));
+            for band in bands.shown(s) {
+                let e = band.exponent;
+                let q = core::array::from_fn(|a| band_coordinate::<N>(p[a], e, a));
+                sum += f64::from(band.weight) * f64::from(projection.value(c, N, q));
             }
             (sum * self.inv_std_projected()) as f32
         });

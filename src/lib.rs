@@ -8,9 +8,10 @@
 //! and project 3D noise onto surfaces ([`Tile::sample_projected`]) so that 2D views of it stay
 //! band-limited.
 //!
-//! Whole rows, planes and volumes of regularly spaced points ([`Grid`]) fill a caller's buffer
-//! in one call ([`Tile::fill`] and its multiband and projected twins), with the bits of the
-//! per-point calls and several times their speed.
+//! Batches of points, whole rows, planes and volumes of regularly spaced points ([`Grid`]) or
+//! slices of arbitrary points, fill a caller's buffer in one call ([`Tile::fill`], told what to
+//! evaluate by an [`Eval`]), with the bits of the per-point calls and several times their
+//! speed.
 //!
 //! # Example
 //! ```
@@ -38,8 +39,8 @@
 //! # Features
 //! - `std` (default): nothing in the kernel needs it; it only lets `std` users depend on the
 //!   crate without thinking about `no_std`. The core never uses `alloc`.
-//! - `rayon` (implies `std`): `Tile::par_generate` and the `par_fill*` family run on the
-//!   rayon thread pool and give the bits of their serial twins.
+//! - `rayon` (implies `std`): `Tile::par_generate` and `Tile::par_fill` run on the rayon
+//!   thread pool and give the bits of their serial twins.
 #![no_std]
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
@@ -53,12 +54,13 @@ mod coord;
 mod curl;
 pub mod distribution;
 mod error;
+mod eval;
 pub mod export;
 mod fill;
 pub mod filter;
 mod footprint;
 mod gaussian;
-mod options;
+mod generate;
 #[cfg(feature = "rayon")]
 mod parallel;
 mod projected;
@@ -66,13 +68,14 @@ mod sample;
 mod tile;
 mod variance;
 
-pub use bands::{Bands, Decorrelation, MAX_BAND, MIN_BAND};
+pub use bands::{BandSet, Bands, Decorrelation, FadeWindow, FootprintBands, MAX_BAND, MIN_BAND};
 pub use coord::Coord;
 pub use curl::curl_offset;
 pub use distribution::{inverse_normal_cdf, threshold_for_coverage, to_uniform, Quantiles};
 pub use error::Error;
-pub use fill::Grid;
-pub use footprint::{FadeWindow, Footprint, FootprintBands};
+pub use eval::{Eval, PerPoint};
+pub use fill::{Batch, Grid};
+pub use footprint::Footprint;
 pub use gaussian::SEED_STREAM;
-pub use options::GenerateOptions;
+pub use generate::{GenerateOptions, RandomSource};
 pub use tile::{tile_len, Tile, MAX_COEFFICIENT, MAX_N};

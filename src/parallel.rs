@@ -13,12 +13,13 @@ use std::vec::Vec;
 use rand_pcg::Pcg32;
 use rayon::prelude::*;
 
-use crate::bands::Bands;
-use crate::fill::Grid;
-use crate::filter::{ANALYSIS_COEFFS, LANES};
+use crate::eval::Eval;
+use crate::fill::Batch;
+use crate::filter::LANES;
 use crate::gaussian::{Gaussians, SEED_STREAM};
-use crate::tile::{add_odd_offset_copy, coarse_part_of_lanes, project_to_coarse_along, Tile};
-use crate::{variance, Error};
+use crate::generate::{self, coarse_part_of_lanes, project_to_coarse_along, Steps};
+use crate::tile::Tile;
+use crate::{variance, Error, GenerateOptions};
 
 /// Values of the Gaussian stream per parallel task (even: a task starts on a fresh pair).
 const GAUSSIAN_BLOCK: usize = 1 << 14;
@@ -41,7 +42,11 @@ fn par_gaussians(coeffs: &mut [f32], seed: u64, f: impl Fn(f32, f32) -> f32 + Sy
 }
 
 /// [`project_to_coarse_along`] with its independent rows spread over the pool.
-fn par_project_to_coarse_along<const N: usize, const D: usize>(coeffs: &mut [f32], axis: usize) {
+fn par_project_to_coarse_along<const N: usize, const D: usize>(
+    coeffs: &mut [f32],
+    axis: usize,
+    taps: &[f32],
+) {
     let stride = N.pow(axis as u32);
     if axis + 1 < D {
         // Rows along this axis never leave a slab of N^(axis+1) values.
@@ -49,7 +54,7 @@ fn par_project_to_coarse_along<const N: usize, const D: usize>(coeffs: &mut [f32
         let slabs = (coeffs.len() / span / (4 * rayon::current_num_threads())).max(1);
         coeffs
             .par_chunks_mut(span * slabs)
-            .for_each(|slab| project_to_coarse_along::<N>(slab, axis, &ANALYSIS_COEFFS));
+            .for_each(|slab| project_to_coarse_along::<N>(slab, axis, taps));
         return;
     }
     // The outermost axis: every row spans the tile. Cut each of the N planes into the same
@@ -76,7 +81,7 @@ fn par_project_to_coarse_along<const N: usize, const D: usize>(coeffs: &mut [f32
             for (j, lane_values) in rows.iter_mut().enumerate() {
                 lane_values[..lanes].copy_from_slice(&planes[j][inner..inner + lanes]);
             }
-            coarse_part_of_lanes::<N>(&mut rows, &mut half, &ANALYSIS_COEFFS);
+            coarse_part_of_lanes::<N>(&mut rows, &mut half, taps);
             for (j, lane_values) in rows.iter().enumerate() {
                 planes[j][inner..inner + lanes].copy_from_slice(&lane_values[..lanes]);
             }
@@ -84,52 +89,76 @@ fn par_project_to_coarse_along<const N: usize, const D: usize>(coeffs: &mut [f32
     });
 }
 
-/// Output rows per parallel fill task: about 16 tasks per thread.
-fn rows_per_task(rows: usize) -> usize {
-    (rows / (16 * rayon::current_num_threads())).max(1)
+/// Parts (output rows, points) per parallel fill task: about 16 tasks per thread.
+fn parts_per_task(parts: usize) -> usize {
+    (parts / (16 * rayon::current_num_threads())).max(1)
+}
+
+/// The steps of [`generate::run`] on the pool.
+struct Parallel {
+    seed: u64,
+}
+
+impl Steps for Parallel {
+    fn gaussians(&mut self, coeffs: &mut [f32], f: impl Fn(f32, f32) -> f32 + Sync) {
+        par_gaussians(coeffs, self.seed, f);
+    }
+
+    fn coarse_along<const N: usize, const D: usize>(
+        &mut self,
+        coeffs: &mut [f32],
+        axis: usize,
+        taps: &[f32],
+    ) {
+        par_project_to_coarse_along::<N, D>(coeffs, axis, taps);
+    }
+
+    fn variances<const N: usize, const D: usize>(
+        &mut self,
+        coeffs: &[f32],
+        projected: bool,
+    ) -> (f64, f64) {
+        par_variances::<N, D>(coeffs, projected)
+    }
 }
 
 impl<S: AsRef<[f32]> + AsMut<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
-    /// [`generate`](Self::generate) on the rayon thread pool: the same tile, bit for bit.
+    /// [`generate_with`](Self::generate_with) for a seed on the rayon thread pool: the same
+    /// tile, bit for bit, for any `options`.
     ///
     /// The Gaussian stream is produced in blocks (PCG32 jumps to each block's start) and the
     /// coarse projection filters rows in parallel; the odd-offset copy, the projected variance
-    /// and the ordered sums of the variances stay serial. Uses the default
-    /// [`GenerateOptions`](crate::GenerateOptions). Needs a little heap for the task lists (the tile still lives in
-    /// `buffer` alone).
+    /// and the ordered sums of the variances stay serial. Needs a little heap for the task
+    /// lists (the tile still lives in `buffer` alone).
     ///
     /// # Errors
     /// [`Error::BufferLength`] unless `buffer` holds exactly `N^D` values.
     ///
     /// # Examples
     /// ```
-    /// use wavelet_noise::Tile;
+    /// use wavelet_noise::{GenerateOptions, Tile};
+    /// let options = GenerateOptions::new();
     /// let serial = Tile::<_, 16, 3>::generate(vec![0.0f32; 4096], 9)?;
-    /// let parallel = Tile::<_, 16, 3>::par_generate(vec![0.0f32; 4096], 9)?;
+    /// let parallel = Tile::<_, 16, 3>::par_generate(vec![0.0f32; 4096], 9, &options)?;
     /// assert_eq!(serial.coefficients(), parallel.coefficients());
     /// assert_eq!(serial.variance().to_bits(), parallel.variance().to_bits());
     /// # Ok::<(), wavelet_noise::Error>(())
     /// ```
-    pub fn par_generate(mut buffer: S, seed: u64) -> Result<Self, Error> {
+    pub fn par_generate(
+        mut buffer: S,
+        seed: u64,
+        options: &GenerateOptions,
+    ) -> Result<Self, Error> {
         let () = Self::HAS_BAND;
         Self::check_len(buffer.as_ref().len())?;
-        let coeffs = buffer.as_mut();
-        // Step 1: the random values.
-        par_gaussians(coeffs, seed, |_, g| g);
-        // Steps 2 and 3: the coarse part, in place, axis by axis.
-        for axis in 0..D {
-            par_project_to_coarse_along::<N, D>(coeffs, axis);
-        }
-        // Step 4: noise = R - coarse, with R replayed.
-        par_gaussians(coeffs, seed, |coarse, g| g - coarse);
-        add_odd_offset_copy::<N, D>(coeffs);
-        let (plain, projected) = par_variances::<N, D>(buffer.as_ref());
+        let (plain, projected) =
+            generate::run::<_, N, D>(&mut Parallel { seed }, buffer.as_mut(), options);
         Ok(Self::with_variances(buffer, plain, projected))
     }
 }
 
 /// The two single-band variances of a tile, as `Tile::from_coefficients` computes them.
-fn par_variances<const N: usize, const D: usize>(coeffs: &[f32]) -> (f64, f64) {
+fn par_variances<const N: usize, const D: usize>(coeffs: &[f32], projected: bool) -> (f64, f64) {
     let plain = if variance::uses_rows::<N, D>() {
         // The stencil values of a few planes at a time in parallel (one buffer per thread,
         // N^2 values each), their squares added in point order.
@@ -156,7 +185,7 @@ fn par_variances<const N: usize, const D: usize>(coeffs: &[f32]) -> (f64, f64) {
     } else {
         variance::plain_variance::<N, D>(coeffs)
     };
-    let projected = if D == 3 {
+    let projected = if D == 3 && projected {
         variance::projected_variance(coeffs, N, plain)
     } else {
         0.0
@@ -165,100 +194,40 @@ fn par_variances<const N: usize, const D: usize>(coeffs: &[f32]) -> (f64, f64) {
 }
 
 impl<S: AsRef<[f32]> + Sync, const N: usize, const D: usize> Tile<S, N, D> {
-    /// [`fill`](Self::fill) with the output rows spread over the rayon thread pool.
+    /// [`fill`](Self::fill) with the batch's parts (a grid's output rows, a slice's points)
+    /// spread over the rayon thread pool: the same values, bit for bit.
     ///
     /// # Errors
     /// As [`fill`](Self::fill).
     ///
     /// # Examples
     /// ```
-    /// use wavelet_noise::{Grid, Tile};
+    /// use wavelet_noise::{Eval, Grid, Tile};
     /// let tile = Tile::<_, 16, 3>::generate(vec![0.0f32; 4096], 9)?;
     /// let grid = Grid::volume([0.1f32; 3], [[0.5, 0.0, 0.0], [0.0, 0.5, 0.0], [0.0, 0.0, 0.5]], [32, 32, 8]);
     /// let (mut a, mut b) = (vec![0.0f32; 8192], vec![0.0f32; 8192]);
-    /// tile.fill(&grid, &mut a)?;
-    /// tile.par_fill(&grid, &mut b)?;
+    /// tile.fill(&grid, &Eval::plain(), &mut a)?;
+    /// tile.par_fill(&grid, &Eval::plain(), &mut b)?;
     /// assert_eq!(a, b);
     /// # Ok::<(), wavelet_noise::Error>(())
     /// ```
-    pub fn par_fill<const G: usize>(
+    pub fn par_fill<B: Batch<D> + Sync + ?Sized, const K: usize>(
         &self,
-        grid: &Grid<D, G>,
+        batch: &B,
+        eval: &Eval<'_, D, K>,
         out: &mut [f32],
     ) -> Result<(), Error> {
-        self.par_rows(grid, out, |rows, part| self.fill_rows(grid, rows, part))
-    }
-
-    /// [`fill_multiband`](Self::fill_multiband) with the output rows spread over the pool.
-    ///
-    /// # Errors
-    /// As [`fill`](Self::fill).
-    pub fn par_fill_multiband<const G: usize, const K: usize>(
-        &self,
-        grid: &Grid<D, G>,
-        bands: &Bands<K>,
-        s: f32,
-        out: &mut [f32],
-    ) -> Result<(), Error> {
-        self.par_rows(grid, out, |rows, part| {
-            self.fill_multiband_rows(grid, bands, s, rows, part)
-        })
-    }
-
-    /// Check `out`, then run `fill(rows, part)` over blocks of output rows in parallel.
-    fn par_rows<const G: usize>(
-        &self,
-        grid: &Grid<D, G>,
-        out: &mut [f32],
-        fill: impl Fn(core::ops::Range<usize>, &mut [f32]) + Sync,
-    ) -> Result<(), Error> {
-        grid.check(out)?;
-        let (width, rows) = grid.shape();
-        if width == 0 || rows == 0 {
+        let (width, parts) = self.check_batch(batch, eval, out)?;
+        if width == 0 || parts == 0 {
             return Ok(());
         }
-        let per_task = rows_per_task(rows);
+        let per_task = parts_per_task(parts);
         out.par_chunks_mut(width * per_task)
             .enumerate()
             .for_each(|(task, part)| {
                 let first = task * per_task;
-                fill(first..first + part.len() / width, part);
+                batch.fill_parts(self, eval, first..first + part.len() / width, part);
             });
         Ok(())
-    }
-}
-
-impl<S: AsRef<[f32]> + Sync, const N: usize> Tile<S, N, 3> {
-    /// [`fill_projected`](Self::fill_projected) with the output rows spread over the pool.
-    ///
-    /// # Errors
-    /// As [`fill`](Self::fill).
-    pub fn par_fill_projected<const G: usize>(
-        &self,
-        grid: &Grid<3, G>,
-        normal: [f32; 3],
-        out: &mut [f32],
-    ) -> Result<(), Error> {
-        self.par_rows(grid, out, |rows, part| {
-            self.fill_projected_rows(grid, normal, rows, part)
-        })
-    }
-
-    /// [`fill_multiband_projected`](Self::fill_multiband_projected) with the output rows
-    /// spread over the pool.
-    ///
-    /// # Errors
-    /// As [`fill`](Self::fill).
-    pub fn par_fill_multiband_projected<const G: usize, const K: usize>(
-        &self,
-        grid: &Grid<3, G>,
-        normal: [f32; 3],
-        bands: &Bands<K>,
-        s: f32,
-        out: &mut [f32],
-    ) -> Result<(), Error> {
-        self.par_rows(grid, out, |rows, part| {
-            self.fill_multiband_projected_rows(grid, normal, bands, s, rows, part)
-        })
     }
 }

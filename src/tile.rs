@@ -1,16 +1,13 @@
-//! The noise tile: Cook & DeRose 2005, section 3.2 and appendix 1 (`GenerateNoiseTile`),
-//! built in the caller's buffer with O(N) stack and nothing else.
+//! The noise tile: its storage and statistics, and the per-point evaluations (Cook & DeRose
+//! 2005, appendix 1: `WNoise`, `WProjectedNoise`, `WMultibandNoise`). Generation is in
+//! `generate.rs`, batches in `fill.rs`.
 
-use rand_core::Rng;
-use rand_pcg::Pcg32;
-
-use crate::bands::{band_offset, band_rotation, BandRotation, Bands, Decorrelation};
-use crate::coord::{reduce, reduce_scaled, Coord};
-use crate::filter::{downsample_lanes, upsample_lanes, LANES};
-use crate::gaussian::{Gaussians, SEED_STREAM};
+use crate::bands::{band_normal, band_sum, BandSet};
+use crate::coord::{reduce, Coord};
+use crate::footprint::Footprint;
 use crate::projected::{projected_value, unit_normal};
 use crate::sample::Stencil;
-use crate::{variance, Error, GenerateOptions};
+use crate::{generate, Error, FootprintBands};
 
 /// The largest tile size supported (rows of `N` values live on the stack during generation).
 pub const MAX_N: usize = 4096;
@@ -55,7 +52,7 @@ pub const fn tile_len(n: usize, d: usize) -> Option<usize> {
 /// assert_eq!(v, tile.sample([3.25f32 + 16.0, 9.5 - 32.0]));
 /// # Ok::<(), wavelet_noise::Error>(())
 /// ```
-#[derive(Clone, Debug)]
+#[derive(Clone)]
 pub struct Tile<S, const N: usize, const D: usize> {
     storage: S,
     variance: f32,
@@ -100,108 +97,6 @@ impl<S, const N: usize, const D: usize> Tile<S, N, D> {
     }
 }
 
-impl<S: AsRef<[f32]> + AsMut<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
-    /// Fill `buffer` with the tile for `seed`.
-    ///
-    /// The tile is the paper's: `N^D` standard normal values `R`, minus what the
-    /// half-resolution grid represents of them (downsample and upsample along every axis), plus
-    /// a copy of itself shifted by an odd offset on every axis: `N/2 + 1` if `N/2` is even (the
-    /// paper's rule), `N/2 + 2` if `N/2` is odd and `N > 2` (a shift by exactly half the period
-    /// would make the tile invariant under it). The same
-    /// `(N, D, seed)` gives the same bits on every platform and build, whatever `buffer` held.
-    ///
-    /// The random stream is PCG32 with state `seed` and stream [`SEED_STREAM`]; this is
-    /// [`generate_with_rng`](Self::generate_with_rng) with that generator.
-    ///
-    /// # Errors
-    /// [`Error::BufferLength`] unless `buffer` holds exactly `N^D` values.
-    ///
-    /// `N = 2` in 1D does not compile (there is no band to build):
-    /// ```compile_fail
-    /// let tile = wavelet_noise::Tile::<_, 2, 1>::generate([0.0f32; 2], 1);
-    /// ```
-    ///
-    /// # Examples
-    /// ```
-    /// use wavelet_noise::Tile;
-    /// let mut storage = vec![0.0f32; 32 * 32 * 32];
-    /// let tile = Tile::<_, 32, 3>::generate(&mut storage[..], 1)?;
-    /// assert!((tile.variance() - 0.19).abs() < 0.02);
-    /// # Ok::<(), wavelet_noise::Error>(())
-    /// ```
-    pub fn generate(buffer: S, seed: u64) -> Result<Self, Error> {
-        Self::generate_with_rng(buffer, &mut Pcg32::new(seed, SEED_STREAM))
-    }
-
-    /// Fill `buffer` with a tile whose Gaussian values come from `rng`.
-    ///
-    /// The generator is cloned once: the copy replays the same values after the coarse part
-    /// has been computed in place, which is what lets the tile be built in the caller's buffer
-    /// alone (the published code needs three buffers). `rng` advances past the `N^D` normal
-    /// values it supplied (`N^D` 64-bit words).
-    ///
-    /// # Errors
-    /// [`Error::BufferLength`] unless `buffer` holds exactly `N^D` values; `rng` is untouched
-    /// then.
-    pub fn generate_with_rng<R: Rng + Clone>(buffer: S, rng: &mut R) -> Result<Self, Error> {
-        Self::generate_with_rng_options(buffer, rng, &GenerateOptions::new())
-    }
-
-    /// [`generate`](Self::generate) with the construction `options` asks for (the analysis
-    /// filter). The default options give the same bits as `generate`.
-    ///
-    /// # Errors
-    /// [`Error::BufferLength`] unless `buffer` holds exactly `N^D` values.
-    ///
-    /// # Examples
-    /// ```
-    /// use wavelet_noise::filter::{AnalysisFilter, Truncation};
-    /// use wavelet_noise::{GenerateOptions, Tile};
-    /// let a = Tile::<_, 16, 2>::generate_with([0.0f32; 256], 9, &GenerateOptions::new())?;
-    /// let b = Tile::<_, 16, 2>::generate([0.0f32; 256], 9)?;
-    /// assert_eq!(a.coefficients(), b.coefficients());
-    /// let short = GenerateOptions::new().with_filter(AnalysisFilter::exact(8, Truncation::Rescale)?);
-    /// let c = Tile::<_, 16, 2>::generate_with([0.0f32; 256], 9, &short)?;
-    /// assert_ne!(a.coefficients(), c.coefficients());
-    /// # Ok::<(), wavelet_noise::Error>(())
-    /// ```
-    pub fn generate_with(buffer: S, seed: u64, options: &GenerateOptions) -> Result<Self, Error> {
-        Self::generate_with_rng_options(buffer, &mut Pcg32::new(seed, SEED_STREAM), options)
-    }
-
-    /// [`generate_with_rng`](Self::generate_with_rng) with the construction `options` asks for.
-    ///
-    /// # Errors
-    /// [`Error::BufferLength`] unless `buffer` holds exactly `N^D` values; `rng` is untouched
-    /// then.
-    pub fn generate_with_rng_options<R: Rng + Clone>(
-        mut buffer: S,
-        rng: &mut R,
-        options: &GenerateOptions,
-    ) -> Result<Self, Error> {
-        let () = Self::HAS_BAND;
-        Self::check_len(buffer.as_ref().len())?;
-        let coeffs = buffer.as_mut();
-        let mut replay = rng.clone();
-        // Step 1: the random values.
-        let mut gauss = Gaussians::new(rng);
-        for c in coeffs.iter_mut() {
-            *c = gauss.next_value();
-        }
-        // Steps 2 and 3: the coarse part, in place, axis by axis.
-        for axis in 0..D {
-            project_to_coarse_along::<N>(coeffs, axis, options.filter.taps());
-        }
-        // Step 4: noise = R - coarse, with R replayed from the cloned generator.
-        let mut gauss = Gaussians::new(&mut replay);
-        for c in coeffs.iter_mut() {
-            *c = gauss.next_value() - *c;
-        }
-        add_odd_offset_copy::<N, D>(coeffs);
-        Ok(Self::with_statistics(buffer, options.projected_variance))
-    }
-}
-
 impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
     /// Wrap existing coefficients (a tile loaded from disk or flash) as a tile.
     ///
@@ -233,13 +128,7 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
     }
 
     fn with_statistics(storage: S, with_projected: bool) -> Self {
-        let coeffs = storage.as_ref();
-        let plain = variance::plain_variance::<N, D>(coeffs);
-        let projected = if D == 3 && with_projected {
-            variance::projected_variance(coeffs, N, plain)
-        } else {
-            0.0
-        };
+        let (plain, projected) = generate::variances::<N, D>(storage.as_ref(), with_projected);
         Self::with_variances(storage, plain, projected)
     }
 
@@ -358,11 +247,13 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
     /// Multiband noise: `Σ_b w_b · fade_b(s) · noise(p · 2^(first_band + b + 1) + o_b)`,
     /// divided by the tile's single-band standard deviation.
     ///
-    /// `s` is log2 of the pixel's footprint in units of `p`: band `b` keeps the fraction
-    /// [`Bands::fade`] of its weight, and bands that are culled completely are not evaluated.
-    /// `s = f32::NEG_INFINITY` keeps every band; a NaN `s` does too. With nothing culled the
-    /// output has variance 1; culled bands still count in the normalisation, so distant
-    /// surfaces fade towards the mean as a filtered texture would. `o_b` is a fixed
+    /// `s` is log2 of the pixel's footprint in units of `p`. `bands` is a [`Bands`] (faded by
+    /// the paper's window, [`FadeWindow::PAPER`](crate::FadeWindow::PAPER)) or a
+    /// [`FootprintBands`] (faded by its own window): band `b` keeps the fraction
+    /// [`FootprintBands::fade`] of its weight, and bands that are culled completely are not
+    /// evaluated. `s = f32::NEG_INFINITY` keeps every band; a NaN `s` does too. With nothing
+    /// culled the output has variance 1; culled bands still count in the normalisation, so
+    /// distant surfaces fade towards the mean as a filtered texture would. `o_b` is a fixed
     /// pseudo-random offset per band that keeps the bands off each other's lattice; with
     /// [`Decorrelation::Rotations`](crate::Decorrelation) each band's point is also rotated.
     ///
@@ -379,22 +270,58 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
     /// assert!(all != 0.0);
     /// # Ok::<(), wavelet_noise::Error>(())
     /// ```
-    pub fn multiband<T: Coord, const K: usize>(&self, p: [T; D], bands: &Bands<K>, s: f32) -> f32 {
-        let p = p.map(Coord::to_f64);
-        if p.iter().any(|x| !x.is_finite()) {
-            return 0.0;
-        }
+    ///
+    /// Time-varying noise is a 4D tile with time as the last coordinate: every band scales
+    /// time as it scales space, so finer bands change faster, as small eddies do. A pixel's
+    /// footprint says nothing about time, so `s` comes from the spatial footprint:
+    /// ```
+    /// use wavelet_noise::{Bands, Footprint, FootprintBands, Tile};
+    /// let tile = Tile::<_, 8, 4>::generate(vec![0.0f32; 4096], 5)?;
+    /// let bands = FootprintBands::new(Bands::new(-2, [1.0, 0.5, 0.25])?);
+    /// let s = Footprint::<3>::Width(0.05).log2_width();
+    /// let now = tile.multiband([1.2f32, 3.4, 5.6, 0.0], &bands, s);
+    /// let later = tile.multiband([1.2f32, 3.4, 5.6, 0.5], &bands, s);
+    /// assert!(now != later);
+    /// # Ok::<(), wavelet_noise::Error>(())
+    /// ```
+    pub fn multiband<T: Coord, B: BandSet<K>, const K: usize>(
+        &self,
+        p: [T; D],
+        bands: &B,
+        s: f32,
+    ) -> f32 {
+        let Some(p) = finite(p) else { return 0.0 };
         let c = self.coefficients_exact();
-        let mut sum = 0.0f64;
-        for (b, &w) in bands.unit_weights().iter().enumerate() {
-            let weight = w * bands.fade(b, s);
-            if weight == 0.0 {
-                continue;
-            }
-            let r = band_point::<N, D>(p, bands.exponent(b), bands.decorrelation());
-            sum += f64::from(weight) * f64::from(Stencil::at(r, N).value(c));
-        }
+        let sum = band_sum::<N, D, K>(p, s, &bands.footprint_bands(), |band| {
+            Stencil::at(band.point, N).value(c)
+        });
         (sum * self.inv_std) as f32
+    }
+
+    /// Multiband noise filtered by a pixel's footprint: [`multiband`](Self::multiband) with
+    /// `s` taken from `footprint` ([`Footprint::log2_width`]) and the bands faded by `bands`'
+    /// window. Only the [`visible`](FootprintBands::visible) bands are evaluated.
+    ///
+    /// A NaN or infinite coordinate gives `0.0`.
+    ///
+    /// # Examples
+    /// ```
+    /// use wavelet_noise::{Bands, Footprint, FootprintBands, Tile};
+    /// let tile = Tile::<_, 16, 2>::generate(vec![0.0f32; 256], 11)?;
+    /// let bands = FootprintBands::new(Bands::new(-2, [1.0, 0.7, 0.5, 0.35])?);
+    /// let near = tile.sample_footprint([10.3f32, -4.2], &Footprint::Width(0.01), &bands);
+    /// let far = tile.sample_footprint([10.3f32, -4.2], &Footprint::Width(100.0), &bands);
+    /// assert!(near != 0.0);
+    /// assert_eq!(far, 0.0);
+    /// # Ok::<(), wavelet_noise::Error>(())
+    /// ```
+    pub fn sample_footprint<T: Coord, const K: usize>(
+        &self,
+        p: [T; D],
+        footprint: &Footprint<D>,
+        bands: &FootprintBands<K>,
+    ) -> f32 {
+        self.multiband(p, bands, footprint.log2_width())
     }
 }
 
@@ -425,38 +352,62 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
     }
 
     /// Multiband projected noise: [`multiband`](Self::multiband) with each band evaluated by
-    /// [`sample_projected`](Self::sample_projected), normalised by the projected variance.
-    pub fn multiband_projected<T: Coord, const K: usize>(
+    /// [`sample_projected`](Self::sample_projected) (its normal turned with a rotated band),
+    /// normalised by the projected variance. `bands` is a [`Bands`] or a [`FootprintBands`],
+    /// as for `multiband`.
+    ///
+    /// On a surface seen through a pixel, take `s` from the footprint as it lies in the
+    /// surface's plane, [`Footprint::in_plane`]:
+    /// ```
+    /// use wavelet_noise::{Bands, Footprint, FootprintBands, Tile};
+    /// let tile = Tile::<_, 8, 3>::generate(vec![0.0f32; 512], 5)?;
+    /// let bands = FootprintBands::new(Bands::new(-2, [1.0, 0.5, 0.25])?);
+    /// let pixel = Footprint::Differentials { dx: [0.01f32, 0.0, 0.0], dy: [0.0, 0.02, 0.0] };
+    /// let normal = [0.0, 0.0, 1.0];
+    /// let s = pixel.in_plane(normal).log2_width();
+    /// let v = tile.multiband_projected([1.2f32, 3.4, 5.6], normal, &bands, s);
+    /// assert!(v.is_finite() && v != 0.0);
+    /// # Ok::<(), wavelet_noise::Error>(())
+    /// ```
+    pub fn multiband_projected<T: Coord, B: BandSet<K>, const K: usize>(
         &self,
         p: [T; 3],
         normal: [f32; 3],
-        bands: &Bands<K>,
+        bands: &B,
         s: f32,
     ) -> f32 {
-        let p = p.map(Coord::to_f64);
-        let normal = match unit_normal(normal) {
-            Some(n) if p.iter().all(|x| x.is_finite()) => n,
-            _ => return 0.0,
+        let (Some(p), Some(normal)) = (finite(p), unit_normal(normal)) else {
+            return 0.0;
         };
         let c = self.coefficients();
-        let mut sum = 0.0f64;
-        for (b, &w) in bands.unit_weights().iter().enumerate() {
-            let weight = w * bands.fade(b, s);
-            if weight == 0.0 {
-                continue;
-            }
-            let (exponent, decorrelation) = (bands.exponent(b), bands.decorrelation());
-            let r = band_point::<N, 3>(p, exponent, decorrelation);
-            let n = band_normal(normal, exponent, decorrelation);
-            sum += f64::from(weight) * f64::from(projected_value(c, N, r, n));
-        }
+        let sum = band_sum::<N, 3, K>(p, s, &bands.footprint_bands(), |band| {
+            projected_value(
+                c,
+                N,
+                band.point,
+                band_normal(normal, band.rotation.as_ref()),
+            )
+        });
         (sum * self.inv_std_projected) as f32
     }
 }
 
-/// `p` reduced into `[0, N)^D`, or `None` if a coordinate is not finite.
+impl<S: AsRef<[f32]>, const N: usize, const D: usize> core::fmt::Debug for Tile<S, N, D> {
+    /// The size and the statistics; not the `N^D` coefficients.
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("Tile")
+            .field("n", &N)
+            .field("d", &D)
+            .field("variance", &self.variance)
+            .field("projected_variance", &self.projected_variance)
+            .finish_non_exhaustive()
+    }
+}
+
+/// `p` in `f64`, or `None` if a coordinate is not finite (every evaluation gives the mean, 0,
+/// there).
 #[inline]
-fn reduced<T: Coord, const N: usize, const D: usize>(p: [T; D]) -> Option<[f64; D]> {
+pub(crate) fn finite<T: Coord, const D: usize>(p: [T; D]) -> Option<[f64; D]> {
     // Loops rather than `array::map`, which the compiler leaves out of line here.
     let mut r = [0.0f64; D];
     for (r, x) in r.iter_mut().zip(p) {
@@ -465,210 +416,15 @@ fn reduced<T: Coord, const N: usize, const D: usize>(p: [T; D]) -> Option<[f64; 
             return None;
         }
     }
+    Some(r)
+}
+
+/// `p` reduced into `[0, N)^D`, or `None` if a coordinate is not finite.
+#[inline]
+pub(crate) fn reduced<T: Coord, const N: usize, const D: usize>(p: [T; D]) -> Option<[f64; D]> {
+    let mut r = finite(p)?;
     for r in r.iter_mut() {
         *r = reduce(*r, N as f64);
     }
     Some(r)
-}
-
-/// The reduced point at which band `exponent` is evaluated: `p · 2^exponent`, reduced, plus
-/// the band's offset, reduced again. The sum rounds at most once, at the ulp of `2N` (below
-/// 1e-12 for every supported N), far under what the `f32` weights resolve.
-///
-/// With a band rotation `A / m` the scaled point is reduced modulo `m N` (exactly), rotated
-/// and reduced modulo `N`: the rotation maps `(m N)Z^D` into `N Z^D`, so this is the rotated
-/// point modulo `N`, without seams.
-#[inline]
-fn band_point<const N: usize, const D: usize>(
-    p: [f64; D],
-    exponent: i32,
-    decorrelation: Decorrelation,
-) -> [f64; D] {
-    match band_rotation(decorrelation, exponent, D) {
-        Some(rotation) => rotated_band_point::<N, D>(p, exponent, &rotation),
-        None => core::array::from_fn(|axis| band_coordinate::<N>(p[axis], exponent, axis)),
-    }
-}
-
-/// [`band_point`] for a band whose rotation the caller already has (curl noise needs it again
-/// to turn its gradients back).
-#[inline]
-pub(crate) fn rotated_band_point<const N: usize, const D: usize>(
-    p: [f64; D],
-    exponent: i32,
-    rotation: &BandRotation,
-) -> [f64; D] {
-    let period = rotation.denominator() * N as f64;
-    let scaled = p.map(|x| reduce_scaled(x, exponent, period));
-    let mut r = rotation.rotate(scaled).map(|x| reduce(x, N as f64));
-    for (axis, x) in r.iter_mut().enumerate() {
-        *x = reduce(*x + band_offset(exponent, axis, N), N as f64);
-    }
-    r
-}
-
-/// The normal of projected band `exponent`: `normal` turned by the band's rotation, if any.
-#[inline]
-pub(crate) fn band_normal(
-    normal: [f32; 3],
-    exponent: i32,
-    decorrelation: Decorrelation,
-) -> [f32; 3] {
-    match band_rotation(decorrelation, exponent, 3) {
-        Some(rotation) => rotation.rotate(normal.map(f64::from)).map(|x| x as f32),
-        None => normal,
-    }
-}
-
-/// One coordinate of [`band_point`]: each axis is reduced on its own, which is what lets a
-/// batched fill share the work of an axis between the points that have the same coordinate.
-#[inline]
-pub(crate) fn band_coordinate<const N: usize>(x: f64, exponent: i32, axis: usize) -> f64 {
-    let x = reduce_scaled(x, exponent, N as f64);
-    reduce(x + band_offset(exponent, axis, N), N as f64)
-}
-
-/// Replace every row along `axis` by its coarse part, `upsample(downsample(row))`.
-///
-/// Rows are independent, so [`LANES`] of them are filtered side by side: along axis 0 that
-/// many consecutive rows (gathered across), along the strided axes that many neighbouring
-/// columns, which turns the cache-hostile stride-`N^axis` walk into reads of whole lines.
-/// Every row gets exactly the arithmetic of the one-row filters (`64 N` bytes of stack).
-pub(crate) fn project_to_coarse_along<const N: usize>(
-    coeffs: &mut [f32],
-    axis: usize,
-    taps: &[f32],
-) {
-    let stride = N.pow(axis as u32);
-    let span = stride * N;
-    let mut rows = [[0.0f32; LANES]; N];
-    let mut half = [[0.0f32; LANES]; N];
-    let mut filter =
-        |rows: &mut [[f32; LANES]; N]| coarse_part_of_lanes::<N>(rows, &mut half, taps);
-    if axis == 0 {
-        for first in (0..coeffs.len()).step_by(N * LANES) {
-            let lanes = LANES.min((coeffs.len() - first) / N);
-            for (j, lane_values) in rows.iter_mut().enumerate() {
-                for (l, v) in lane_values.iter_mut().enumerate().take(lanes) {
-                    *v = coeffs[first + l * N + j];
-                }
-            }
-            filter(&mut rows);
-            for (j, lane_values) in rows.iter().enumerate() {
-                for (l, v) in lane_values.iter().enumerate().take(lanes) {
-                    coeffs[first + l * N + j] = *v;
-                }
-            }
-        }
-        return;
-    }
-    for outer in (0..coeffs.len()).step_by(span) {
-        for inner in (0..stride).step_by(LANES) {
-            let lanes = LANES.min(stride - inner);
-            let start = outer + inner;
-            for (j, lane_values) in rows.iter_mut().enumerate() {
-                let at = start + j * stride;
-                lane_values[..lanes].copy_from_slice(&coeffs[at..at + lanes]);
-            }
-            filter(&mut rows);
-            for (j, lane_values) in rows.iter().enumerate() {
-                let at = start + j * stride;
-                coeffs[at..at + lanes].copy_from_slice(&lane_values[..lanes]);
-            }
-        }
-    }
-}
-
-/// `upsample(downsample(row))` of the [`LANES`] rows held lane-wise in `rows`, in place.
-#[inline]
-pub(crate) fn coarse_part_of_lanes<const N: usize>(
-    rows: &mut [[f32; LANES]; N],
-    half: &mut [[f32; LANES]; N],
-    taps: &[f32],
-) {
-    downsample_lanes(taps, &rows[..], &mut half[..N / 2]);
-    upsample_lanes(&half[..N / 2], &mut rows[..]);
-}
-
-/// The odd offset: `N/2 + 1` if `N/2` is even (the paper's rule), `N/2 + 2` if it is odd.
-///
-/// The paper keeps an odd `N/2` as it is, but a copy shifted by exactly half the period makes
-/// the sum invariant under that shift (`x` and `x + N/2` get the same two terms), so a tile of
-/// size `N = 2 (mod 4)` would repeat itself along the diagonal. `N = 2` has no other odd
-/// offset.
-pub(crate) const fn odd_offset(n: usize) -> usize {
-    let o = n / 2;
-    if o.is_multiple_of(2) {
-        o + 1
-    } else if n > 2 {
-        o + 2
-    } else {
-        o
-    }
-}
-
-const fn gcd(mut a: usize, mut b: usize) -> usize {
-    while b != 0 {
-        let t = a % b;
-        a = b;
-        b = t;
-    }
-    a
-}
-
-/// `noise[x] += noise[(x + o) mod N]` on every axis at once, in place.
-///
-/// Adding a copy shifted by an odd amount evens out the variance difference between even and
-/// odd coefficient positions that the downsample/upsample pair leaves. The shift permutes the
-/// rows along axis 0 (each row moves by `o` on axes 1.. and rotates by `o` within itself), so
-/// the add walks the cycles of that permutation and keeps one row of the cycle on the stack:
-/// no second buffer is needed.
-pub(crate) fn add_odd_offset_copy<const N: usize, const D: usize>(coeffs: &mut [f32]) {
-    let o = odd_offset(N);
-    let rows = coeffs.len() / N;
-    // Every cycle of the row shift passes exactly once through a row whose axis-1 coordinate
-    // is below gcd(o, N) (for D = 1 the single row is its own cycle).
-    let cycle_starts = if D == 1 { 1 } else { gcd(o, N) };
-    let shift_row = |r: usize| -> usize {
-        let (mut r, mut out, mut stride) = (r, 0, 1);
-        for _ in 1..D {
-            out += ((r % N + o) % N) * stride;
-            r /= N;
-            stride *= N;
-        }
-        out
-    };
-    let mut first = [0.0f32; N];
-    for start in 0..rows {
-        if D > 1 && start % N >= cycle_starts {
-            continue;
-        }
-        first.copy_from_slice(&coeffs[start * N..start * N + N]);
-        let mut cur = start;
-        loop {
-            let next = shift_row(cur);
-            for x in 0..N {
-                let src = if next == start {
-                    first[(x + o) % N]
-                } else {
-                    coeffs[next * N + (x + o) % N]
-                };
-                coeffs[cur * N + x] += src;
-            }
-            if next == start {
-                break;
-            }
-            cur = next;
-        }
-    }
-}
-
-// Crate-internal access for the footprint-driven kernels (src/footprint.rs, src/curl.rs), which
-// evaluate bands one by one as `multiband` does.
-impl<S, const N: usize, const D: usize> Tile<S, N, D> {
-    /// The reduced point at which band `exponent` is evaluated, as in `multiband`.
-    #[inline]
-    pub(crate) fn band_point(p: [f64; D], exponent: i32, decorrelation: Decorrelation) -> [f64; D] {
-        band_point::<N, D>(p, exponent, decorrelation)
-    }
 }

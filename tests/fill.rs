@@ -89,7 +89,8 @@ fn check_plain<const N: usize, const D: usize>(cases: usize) {
 
         let row = Grid::row(o, s[0], width);
         let mut out = vec![f32::NAN; width];
-        tile.fill(&row, &mut out).unwrap();
+        tile.fill(&row, &wavelet_noise::Eval::plain(), &mut out)
+            .unwrap();
         for (i, &v) in out.iter().enumerate() {
             let want = tile.sample(row.point([i]));
             assert_eq!(
@@ -98,7 +99,12 @@ fn check_plain<const N: usize, const D: usize>(cases: usize) {
                 "row N={N} D={D} {o:?} {s:?} i={i}"
             );
         }
-        tile.fill_multiband(&row, &bands, fade, &mut out).unwrap();
+        tile.fill(
+            &row,
+            &wavelet_noise::Eval::multiband(&bands, fade),
+            &mut out,
+        )
+        .unwrap();
         for (i, &v) in out.iter().enumerate() {
             let want = tile.multiband(row.point([i]), &bands, fade);
             assert_eq!(
@@ -111,7 +117,8 @@ fn check_plain<const N: usize, const D: usize>(cases: usize) {
         let (w, h) = (width.min(70), 1 + case % 19);
         let plane = Grid::plane(o, [s[0], s[1]], w, h);
         let mut out = vec![f32::NAN; w * h];
-        tile.fill(&plane, &mut out).unwrap();
+        tile.fill(&plane, &wavelet_noise::Eval::plain(), &mut out)
+            .unwrap();
         for j in 0..h {
             for i in 0..w {
                 let want = tile.sample(plane.point([i, j]));
@@ -122,7 +129,12 @@ fn check_plain<const N: usize, const D: usize>(cases: usize) {
                 );
             }
         }
-        tile.fill_multiband(&plane, &bands, fade, &mut out).unwrap();
+        tile.fill(
+            &plane,
+            &wavelet_noise::Eval::multiband(&bands, fade),
+            &mut out,
+        )
+        .unwrap();
         for j in 0..h {
             for i in 0..w {
                 let want = tile.multiband(plane.point([i, j]), &bands, fade);
@@ -137,10 +149,15 @@ fn check_plain<const N: usize, const D: usize>(cases: usize) {
         let dims = [w.min(67), 1 + case % 6, 1 + case % 4];
         let volume = Grid::volume(o, s, dims);
         let mut out = vec![f32::NAN; dims.iter().product()];
-        tile.fill(&volume, &mut out).unwrap();
-        tile_matches(&out, dims, |idx| tile.sample(volume.point(idx)));
-        tile.fill_multiband(&volume, &bands, fade, &mut out)
+        tile.fill(&volume, &wavelet_noise::Eval::plain(), &mut out)
             .unwrap();
+        tile_matches(&out, dims, |idx| tile.sample(volume.point(idx)));
+        tile.fill(
+            &volume,
+            &wavelet_noise::Eval::multiband(&bands, fade),
+            &mut out,
+        )
+        .unwrap();
         tile_matches(&out, dims, |idx| {
             tile.multiband(volume.point(idx), &bands, fade)
         });
@@ -195,18 +212,24 @@ fn projected_fills_have_the_bits_of_per_point_calls() {
         let fade = [f32::NEG_INFINITY, -1.5][case % 2];
         let volume = Grid::volume(o, s, dims);
         let mut out = vec![f32::NAN; dims.iter().product()];
-        tile.fill_projected(&volume, normal, &mut out).unwrap();
+        tile.fill(&volume, &wavelet_noise::Eval::projected(normal), &mut out)
+            .unwrap();
         tile_matches(&out, dims, |idx| {
             tile.sample_projected(volume.point(idx), normal)
         });
-        tile.fill_multiband_projected(&volume, normal, &bands, fade, &mut out)
-            .unwrap();
+        tile.fill(
+            &volume,
+            &wavelet_noise::Eval::multiband_projected(normal, &bands, fade),
+            &mut out,
+        )
+        .unwrap();
         tile_matches(&out, dims, |idx| {
             tile.multiband_projected(volume.point(idx), normal, &bands, fade)
         });
         let row = Grid::row(o, s[0], 40);
         let mut out = vec![f32::NAN; 40];
-        tile.fill_projected(&row, normal, &mut out).unwrap();
+        tile.fill(&row, &wavelet_noise::Eval::projected(normal), &mut out)
+            .unwrap();
         for (i, &v) in out.iter().enumerate() {
             let want = tile.sample_projected(row.point([i]), normal);
             assert_eq!(v.to_bits(), want.to_bits());
@@ -224,16 +247,30 @@ fn a_volume_fill_is_a_stack_of_row_fills() {
     );
     let dims = [100, 7, 5];
     let mut volume = vec![0.0f32; 3500];
-    tile.fill(&Grid::volume(o, s, dims), &mut volume).unwrap();
+    tile.fill(
+        &Grid::volume(o, s, dims),
+        &wavelet_noise::Eval::plain(),
+        &mut volume,
+    )
+    .unwrap();
     for k in 0..5 {
         let mut plane = vec![0.0f32; 700];
         let po = Grid::volume(o, s, dims).point([0, 0, k]);
-        tile.fill(&Grid::plane(po, [s[0], s[1]], 100, 7), &mut plane)
-            .unwrap();
+        tile.fill(
+            &Grid::plane(po, [s[0], s[1]], 100, 7),
+            &wavelet_noise::Eval::plain(),
+            &mut plane,
+        )
+        .unwrap();
         for j in 0..7 {
             let ro = Grid::volume(o, s, dims).point([0, j, k]);
             let mut row = vec![0.0f32; 100];
-            tile.fill(&Grid::row(ro, s[0], 100), &mut row).unwrap();
+            tile.fill(
+                &Grid::row(ro, s[0], 100),
+                &wavelet_noise::Eval::plain(),
+                &mut row,
+            )
+            .unwrap();
             // The origins are exact here (multiples of powers of two), so the points agree.
             assert_eq!(&row[..], &volume[100 * (j + 7 * k)..100 * (j + 7 * k + 1)]);
             assert_eq!(&row[..], &plane[100 * j..100 * (j + 1)]);
@@ -246,7 +283,9 @@ fn wrong_buffer_sizes_are_errors_and_leave_the_buffer_alone() {
     let tile = random_tile::<8, 3>(1);
     let grid = Grid::plane([0.0f32; 3], [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]], 5, 4);
     let mut short = vec![7.0f32; 19];
-    let err = tile.fill(&grid, &mut short).unwrap_err();
+    let err = tile
+        .fill(&grid, &wavelet_noise::Eval::plain(), &mut short)
+        .unwrap_err();
     assert_eq!(
         err,
         Error::FillLength {
@@ -259,23 +298,41 @@ fn wrong_buffer_sizes_are_errors_and_leave_the_buffer_alone() {
     assert!(short.iter().all(|&v| v == 7.0));
     let mut long = vec![7.0f32; 21];
     assert!(tile
-        .fill_projected(&grid, [0.0, 0.0, 1.0], &mut long)
+        .fill(
+            &grid,
+            &wavelet_noise::Eval::projected([0.0, 0.0, 1.0]),
+            &mut long
+        )
         .is_err());
     assert!(tile
-        .fill_multiband(&grid, &bands(), 0.0, &mut long)
+        .fill(
+            &grid,
+            &wavelet_noise::Eval::multiband(&bands(), 0.0),
+            &mut long
+        )
         .is_err());
     assert!(tile
-        .fill_multiband_projected(&grid, [1.0, 0.0, 0.0], &bands(), 0.0, &mut long)
+        .fill(
+            &grid,
+            &wavelet_noise::Eval::multiband_projected([1.0, 0.0, 0.0], &bands(), 0.0),
+            &mut long
+        )
         .is_err());
     assert!(long.iter().all(|&v| v == 7.0));
 
     let huge = Grid::volume([0.0f32; 3], [[1.0, 0.0, 0.0]; 3], [usize::MAX, 2, 1]);
     assert_eq!(huge.len(), None);
-    assert_eq!(tile.fill(&huge, &mut long), Err(Error::Overflow));
+    assert_eq!(
+        tile.fill(&huge, &wavelet_noise::Eval::plain(), &mut long),
+        Err(Error::Overflow)
+    );
 
     let empty = Grid::volume([0.0f32; 3], [[1.0, 0.0, 0.0]; 3], [4, 0, 3]);
     assert!(empty.is_empty());
-    assert_eq!(tile.fill(&empty, &mut []), Ok(()));
+    assert_eq!(
+        tile.fill(&empty, &wavelet_noise::Eval::plain(), &mut []),
+        Ok(())
+    );
 }
 
 #[test]
@@ -283,10 +340,12 @@ fn non_finite_points_give_zero_in_fills_too() {
     let tile = random_tile::<8, 2>(2);
     let grid = Grid::row([0.5f64, f64::NAN], [0.5, 0.0], 10);
     let mut out = vec![1.0f32; 10];
-    tile.fill(&grid, &mut out).unwrap();
+    tile.fill(&grid, &wavelet_noise::Eval::plain(), &mut out)
+        .unwrap();
     assert!(out.iter().all(|&v| v.to_bits() == 0.0f32.to_bits()));
     let grid = Grid::row([f64::MAX, 0.0], [f64::MAX, 0.0], 3);
-    tile.fill(&grid, &mut out[..3]).unwrap();
+    tile.fill(&grid, &wavelet_noise::Eval::plain(), &mut out[..3])
+        .unwrap();
     assert_eq!(out[0], tile.sample([f64::MAX, 0.0]));
     assert_eq!(out[1].to_bits(), 0.0f32.to_bits()); // MAX + MAX = inf
 }
@@ -305,10 +364,19 @@ fn rotated_bands_fill_like_per_point_calls() {
         7,
     );
     let mut out = [0.0f32; 63];
-    tile.fill_multiband(&grid, &bands, -1.25, &mut out).unwrap();
+    tile.fill(
+        &grid,
+        &wavelet_noise::Eval::multiband(&bands, -1.25),
+        &mut out,
+    )
+    .unwrap();
     let mut projected = [0.0f32; 63];
-    tile.fill_multiband_projected(&grid, [0.2, 0.3, 0.9], &bands, -1.25, &mut projected)
-        .unwrap();
+    tile.fill(
+        &grid,
+        &wavelet_noise::Eval::multiband_projected([0.2, 0.3, 0.9], &bands, -1.25),
+        &mut projected,
+    )
+    .unwrap();
     for j in 0..7 {
         for i in 0..9 {
             let p = grid.point([i, j]);

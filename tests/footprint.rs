@@ -314,7 +314,7 @@ fn paper_window_reproduces_multiband_bit_for_bit() {
         );
         let n = [0.2f32, -0.5, 0.8];
         assert_eq!(
-            t3.sample_footprint_on_surface(p3, &Footprint::Width(w), n, &fb)
+            t3.multiband_projected(p3, n, &fb, (Footprint::Width(w)).in_plane(n).log2_width())
                 .to_bits(),
             t3.multiband_projected(p3, n, &bands, s).to_bits()
         );
@@ -332,7 +332,8 @@ fn paper_window_reproduces_multiband_bit_for_bit() {
             dy: [0.0, 0.7 * w, 0.0, 0.0],
         };
         assert_eq!(
-            t4.sample_footprint_at_time(p3, p[3], &d3, &fb).to_bits(),
+            t4.multiband([p3[0], p3[1], p3[2], p[3]], &fb, d3.log2_width())
+                .to_bits(),
             t4.sample_footprint(p, &d4, &fb).to_bits()
         );
     }
@@ -353,13 +354,19 @@ fn on_a_surface_the_footprint_is_measured_in_its_plane() {
         dx: [0.01f32, 0.0, 0.0],
         dy: [0.0f32, 0.01, 0.0],
     };
-    let a = t3.sample_footprint_on_surface(p, &along_normal, n, &fb);
-    assert_eq!(a, t3.sample_footprint_on_surface(p, &flat, n, &fb));
+    let a = t3.multiband_projected(p, n, &fb, along_normal.in_plane(n).log2_width());
+    assert_eq!(
+        a,
+        t3.multiband_projected(p, n, &fb, flat.in_plane(n).log2_width())
+    );
     assert!(a != 0.0);
     // Degenerate inputs give the documented zero.
-    assert_eq!(t3.sample_footprint_on_surface(p, &flat, [0.0; 3], &fb), 0.0);
     assert_eq!(
-        t3.sample_footprint_on_surface([f64::NAN, 0.0, 0.0], &flat, n, &fb),
+        t3.multiband_projected(p, [0.0; 3], &fb, flat.in_plane([0.0; 3]).log2_width()),
+        0.0
+    );
+    assert_eq!(
+        t3.multiband_projected([f64::NAN, 0.0, 0.0], n, &fb, flat.in_plane(n).log2_width()),
         0.0
     );
     assert_eq!(
@@ -387,16 +394,16 @@ fn footprints_beyond_every_band_give_the_mean_and_cost_nothing() {
 fn time_varying_noise_changes_smoothly_with_time() {
     let t4 = Tile::<_, 8, 4>::generate(vec![0.0f32; 4096], 21).unwrap();
     let fb = FootprintBands::new(Bands::new(-2, [1.0, 0.6, 0.35]).unwrap());
-    let fp = Footprint::Width(0.01f32);
+    let fp = Footprint::<3>::Width(0.01f32);
     let mut pts = Points(11);
     let (mut small, mut large, mut var) = (0.0f64, 0.0f64, 0.0f64);
     let count = 4000;
     for _ in 0..count {
         let p = [pts.unit() * 40.0, pts.unit() * 40.0, pts.unit() * 40.0];
         let t = pts.unit() * 40.0;
-        let v = f64::from(t4.sample_footprint_at_time(p, t, &fp, &fb));
-        let dt_small = f64::from(t4.sample_footprint_at_time(p, t + 1e-3, &fp, &fb));
-        let dt_large = f64::from(t4.sample_footprint_at_time(p, t + 5.25, &fp, &fb));
+        let v = f64::from(t4.multiband([p[0], p[1], p[2], t], &fb, fp.log2_width()));
+        let dt_small = f64::from(t4.multiband([p[0], p[1], p[2], t + 1e-3], &fb, fp.log2_width()));
+        let dt_large = f64::from(t4.multiband([p[0], p[1], p[2], t + 5.25], &fb, fp.log2_width()));
         small += (v - dt_small).powi(2);
         large += (v - dt_large).powi(2);
         var += v * v;

@@ -6,7 +6,12 @@ use wavelet_noise::{Bands, Grid, Tile};
 fn same_tile<const N: usize, const D: usize>(seed: u64) {
     let len = N.pow(D as u32);
     let serial = Tile::<_, N, D>::generate(vec![0.0f32; len], seed).unwrap();
-    let parallel = Tile::<_, N, D>::par_generate(vec![1.0f32; len], seed).unwrap();
+    let parallel = Tile::<_, N, D>::par_generate(
+        vec![1.0f32; len],
+        seed,
+        &wavelet_noise::GenerateOptions::new(),
+    )
+    .unwrap();
     let bits = |t: &Tile<Vec<f32>, N, D>| {
         t.coefficients()
             .iter()
@@ -19,7 +24,12 @@ fn same_tile<const N: usize, const D: usize>(seed: u64) {
         serial.projected_variance().to_bits(),
         parallel.projected_variance().to_bits()
     );
-    assert!(Tile::<_, N, D>::par_generate(vec![0.0f32; len + 1], seed).is_err());
+    assert!(Tile::<_, N, D>::par_generate(
+        vec![0.0f32; len + 1],
+        seed,
+        &wavelet_noise::GenerateOptions::new()
+    )
+    .is_err());
 }
 
 #[test]
@@ -43,11 +53,14 @@ fn par_fills_give_the_serial_values() {
     let grid = Grid::volume([1.3f64, -2.0, 5.5], steps, [70, 33, 9]);
     let len = 70 * 33 * 9;
     let (mut a, mut b) = (vec![0.0f32; len], vec![1.0f32; len]);
-    tile.fill(&grid, &mut a).unwrap();
-    tile.par_fill(&grid, &mut b).unwrap();
+    tile.fill(&grid, &wavelet_noise::Eval::plain(), &mut a)
+        .unwrap();
+    tile.par_fill(&grid, &wavelet_noise::Eval::plain(), &mut b)
+        .unwrap();
     assert_eq!(a, b);
-    tile.fill_multiband(&grid, &bands, -2.0, &mut a).unwrap();
-    tile.par_fill_multiband(&grid, &bands, -2.0, &mut b)
+    tile.fill(&grid, &wavelet_noise::Eval::multiband(&bands, -2.0), &mut a)
+        .unwrap();
+    tile.par_fill(&grid, &wavelet_noise::Eval::multiband(&bands, -2.0), &mut b)
         .unwrap();
     assert_eq!(a, b);
     let plane = Grid::plane(
@@ -57,15 +70,33 @@ fn par_fills_give_the_serial_values() {
         30,
     );
     let (mut a, mut b) = (vec![0.0f32; 1200], vec![1.0f32; 1200]);
-    tile.fill_projected(&plane, [0.2, 0.3, 0.9], &mut a)
-        .unwrap();
-    tile.par_fill_projected(&plane, [0.2, 0.3, 0.9], &mut b)
-        .unwrap();
+    tile.fill(
+        &plane,
+        &wavelet_noise::Eval::projected([0.2, 0.3, 0.9]),
+        &mut a,
+    )
+    .unwrap();
+    tile.par_fill(
+        &plane,
+        &wavelet_noise::Eval::projected([0.2, 0.3, 0.9]),
+        &mut b,
+    )
+    .unwrap();
     assert_eq!(a, b);
-    tile.fill_multiband_projected(&plane, [0.2, 0.3, 0.9], &bands, -2.0, &mut a)
-        .unwrap();
-    tile.par_fill_multiband_projected(&plane, [0.2, 0.3, 0.9], &bands, -2.0, &mut b)
-        .unwrap();
+    tile.fill(
+        &plane,
+        &wavelet_noise::Eval::multiband_projected([0.2, 0.3, 0.9], &bands, -2.0),
+        &mut a,
+    )
+    .unwrap();
+    tile.par_fill(
+        &plane,
+        &wavelet_noise::Eval::multiband_projected([0.2, 0.3, 0.9], &bands, -2.0),
+        &mut b,
+    )
+    .unwrap();
     assert_eq!(a, b);
-    assert!(tile.par_fill(&plane, &mut b[..1199]).is_err());
+    assert!(tile
+        .par_fill(&plane, &wavelet_noise::Eval::plain(), &mut b[..1199])
+        .is_err());
 }

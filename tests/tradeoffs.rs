@@ -58,7 +58,7 @@ fn default_options_give_the_golden_bits() {
         );
     }
     let mut rng = Pcg32::new(5, SEED_STREAM);
-    let a = Tile::<_, 8, 2>::generate_with_rng_options(vec![0.0f32; 64], &mut rng, &all[0]);
+    let a = Tile::<_, 8, 2>::generate_with(vec![0.0f32; 64], &mut rng, &all[0]);
     assert_eq!(
         a.unwrap().coefficients(),
         Tile::<_, 8, 2>::generate(vec![0.0f32; 64], 5)

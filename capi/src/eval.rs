@@ -5,7 +5,7 @@
 //! missing weights zero, which gives the same bits as `Bands<count>` (see [`padded_bands`]), so
 //! one instantiation per tile size serves every count.
 
-use wavelet_noise::{Bands, MAX_BAND, MIN_BAND};
+use wavelet_noise::{Bands, PerPoint, MAX_BAND, MIN_BAND};
 
 use crate::ptr;
 use crate::status::WnStatus;
@@ -101,6 +101,22 @@ impl Eval {
                 s,
             }),
             _ => Err(WnStatus::WnErrUnsupported),
+        }
+    }
+
+    /// The core's evaluation mode for a tile of `D` dimensions (projected modes are only ever
+    /// built for `D = 3`: [`from_ffi`](Self::from_ffi) and the projected entry points check it,
+    /// and the core answers `Error::NotThreeDimensional` otherwise).
+    pub fn to_core<const D: usize>(&self) -> wavelet_noise::Eval<'static, D, WN_MAX_BANDS> {
+        match *self {
+            Eval::Plain => wavelet_noise::Eval::Plain,
+            Eval::Projected { normal } => wavelet_noise::Eval::Projected {
+                normal: PerPoint::All(normal),
+            },
+            Eval::Multiband { bands, s } => wavelet_noise::Eval::multiband(&bands, s),
+            Eval::MultibandProjected { normal, bands, s } => {
+                wavelet_noise::Eval::multiband_projected(normal, &bands, s)
+            }
         }
     }
 

@@ -2,15 +2,17 @@
 //!
 //! `Tile<S, N, D>` fixes `N` and `D` at compile time; C chooses them at run time. Each
 //! supported `(N, D)` is one instantiation of the same kernel, reached through a `match`
-//! ([`with_tile_size!`]) and, for handles, through the object-safe [`Kernel`] trait.
+//! ([`with_tile_size!`]) and, for handles, through the object-safe [`Kernel`] trait, whose
+//! evaluations all go through the core's one batched entry point, `Tile::fill`, told what to
+//! evaluate by the core's `Eval`.
 //!
 //! Supported: `N` a power of two from 4 up to `WN_MAX_N_1D` (4096), `WN_MAX_N_2D` (1024),
 //! `WN_MAX_N_3D` (128) or `WN_MAX_N_4D` (32) for `D` = 1, 2, 3, 4; the largest tiles are
 //! 16 KiB, 4 MiB, 8 MiB and 4 MiB of coefficients.
 
-use wavelet_noise::{Bands, Grid, Tile};
+use wavelet_noise::{Grid, Tile};
 
-use crate::eval::{Eval, WN_MAX_BANDS};
+use crate::eval::Eval;
 use crate::status::WnStatus;
 
 /// The largest supported `n` of a 1D tile.
@@ -52,7 +54,8 @@ macro_rules! with_tile_size {
 }
 
 /// `true` if `(n, d)` is a supported tile size.
-pub fn is_supported(n: u32, d: u32) -> bool {
+#[cfg(test)]
+fn is_supported(n: u32, d: u32) -> bool {
     with_tile_size!(n as usize, d as usize, |N, D| true, false)
 }
 
@@ -107,117 +110,22 @@ pub trait Kernel: Send + Sync {
     /// `Tile::variance` and `Tile::projected_variance`.
     fn variances(&self) -> (f32, f32);
     /// The value of `eval` at the point whose first `D` coordinates are `p`.
-    fn value(&self, eval: &Eval, p: &[f64; 4]) -> f32;
+    fn value(&self, eval: &Eval, p: &[f64; 4]) -> Result<f32, WnStatus>;
     /// `Tile::sample_with_gradient` at `p`: the value, and the gradient in `grad[..D]`.
     fn gradient(&self, p: &[f64; 4], grad: &mut [f32; 4]) -> f32;
     /// `out[i]` = the value of `eval` at `origin + i * step` (per coordinate, in `f64`): the
     /// core's batched fill of a [`Grid::row`], which computes its points the same way and
     /// reproduces the single-point values bit for bit.
-    fn fill_row(&self, eval: &Eval, origin: &[f64; 4], step: &[f64; 4], out: &mut [f32]);
-}
-
-/// Projected evaluation, which the core offers for `D = 3` only: the other dimensions get an
-/// implementation that is never called ([`Eval::from_ffi`] and the `wn_*_projected` entry
-/// points reject projected requests for them) and answers the mean, 0.
-pub trait Projection<const D: usize> {
-    /// `Tile::sample_projected`.
-    fn projected(&self, p: [f64; D], normal: [f32; 3]) -> f32;
-    /// `Tile::multiband_projected`.
-    fn multiband_projected(
+    fn fill_row(
         &self,
-        p: [f64; D],
-        normal: [f32; 3],
-        bands: &Bands<WN_MAX_BANDS>,
-        s: f32,
-    ) -> f32;
-    /// `Tile::fill_projected` over a row.
-    fn fill_projected(&self, grid: &Grid<D, 1>, normal: [f32; 3], out: &mut [f32]);
-    /// `Tile::fill_multiband_projected` over a row.
-    fn fill_multiband_projected(
-        &self,
-        grid: &Grid<D, 1>,
-        normal: [f32; 3],
-        bands: &Bands<WN_MAX_BANDS>,
-        s: f32,
+        eval: &Eval,
+        origin: &[f64; 4],
+        step: &[f64; 4],
         out: &mut [f32],
-    );
+    ) -> Result<(), WnStatus>;
 }
 
-impl<const N: usize> Projection<3> for Tile<Box<[f32]>, N, 3> {
-    #[inline]
-    fn projected(&self, p: [f64; 3], normal: [f32; 3]) -> f32 {
-        self.sample_projected(p, normal)
-    }
-
-    #[inline]
-    fn multiband_projected(
-        &self,
-        p: [f64; 3],
-        normal: [f32; 3],
-        bands: &Bands<WN_MAX_BANDS>,
-        s: f32,
-    ) -> f32 {
-        Tile::multiband_projected(self, p, normal, bands, s)
-    }
-
-    fn fill_projected(&self, grid: &Grid<3, 1>, normal: [f32; 3], out: &mut [f32]) {
-        let done = Tile::fill_projected(self, grid, normal, out);
-        debug_assert!(done.is_ok(), "the row has out.len() points");
-    }
-
-    fn fill_multiband_projected(
-        &self,
-        grid: &Grid<3, 1>,
-        normal: [f32; 3],
-        bands: &Bands<WN_MAX_BANDS>,
-        s: f32,
-        out: &mut [f32],
-    ) {
-        let done = Tile::fill_multiband_projected(self, grid, normal, bands, s, out);
-        debug_assert!(done.is_ok(), "the row has out.len() points");
-    }
-}
-
-macro_rules! no_projection {
-    ($($d:literal)*) => {$(
-        impl<const N: usize> Projection<$d> for Tile<Box<[f32]>, N, $d> {
-            fn projected(&self, _: [f64; $d], _: [f32; 3]) -> f32 {
-                0.0
-            }
-
-            fn multiband_projected(
-                &self,
-                _: [f64; $d],
-                _: [f32; 3],
-                _: &Bands<WN_MAX_BANDS>,
-                _: f32,
-            ) -> f32 {
-                0.0
-            }
-
-            fn fill_projected(&self, _: &Grid<$d, 1>, _: [f32; 3], out: &mut [f32]) {
-                out.fill(0.0);
-            }
-
-            fn fill_multiband_projected(
-                &self,
-                _: &Grid<$d, 1>,
-                _: [f32; 3],
-                _: &Bands<WN_MAX_BANDS>,
-                _: f32,
-                out: &mut [f32],
-            ) {
-                out.fill(0.0);
-            }
-        }
-    )*};
-}
-no_projection!(1 2 4);
-
-impl<const N: usize, const D: usize> Kernel for Tile<Box<[f32]>, N, D>
-where
-    Tile<Box<[f32]>, N, D>: Projection<D>,
-{
+impl<const N: usize, const D: usize> Kernel for Tile<Box<[f32]>, N, D> {
     fn coefficients(&self) -> &[f32] {
         Tile::coefficients(self)
     }
@@ -226,16 +134,11 @@ where
         (self.variance(), self.projected_variance())
     }
 
-    fn value(&self, eval: &Eval, p: &[f64; 4]) -> f32 {
+    fn value(&self, eval: &Eval, p: &[f64; 4]) -> Result<f32, WnStatus> {
         let p: [f64; D] = core::array::from_fn(|a| p[a]);
-        match eval {
-            Eval::Plain => self.sample(p),
-            Eval::Projected { normal } => self.projected(p, *normal),
-            Eval::Multiband { bands, s } => self.multiband(p, bands, *s),
-            Eval::MultibandProjected { normal, bands, s } => {
-                Projection::multiband_projected(self, p, *normal, bands, *s)
-            }
-        }
+        let mut out = [0.0f32];
+        self.fill(&[p][..], &eval.to_core::<D>(), &mut out)?;
+        Ok(out[0])
     }
 
     fn gradient(&self, p: &[f64; 4], grad: &mut [f32; 4]) -> f32 {
@@ -245,26 +148,20 @@ where
         value
     }
 
-    fn fill_row(&self, eval: &Eval, origin: &[f64; 4], step: &[f64; 4], out: &mut [f32]) {
+    fn fill_row(
+        &self,
+        eval: &Eval,
+        origin: &[f64; 4],
+        step: &[f64; 4],
+        out: &mut [f32],
+    ) -> Result<(), WnStatus> {
         // Point i of the row is origin[a] + (i as f64) * step[a], one product and one sum per
         // coordinate, exactly as `Grid::point` computes it.
         let origin: [f64; D] = core::array::from_fn(|a| origin[a]);
         let step: [f64; D] = core::array::from_fn(|a| step[a]);
         let grid = Grid::row(origin, step, out.len());
-        match eval {
-            Eval::Plain => {
-                let done = self.fill(&grid, out);
-                debug_assert!(done.is_ok(), "the row has out.len() points");
-            }
-            Eval::Multiband { bands, s } => {
-                let done = self.fill_multiband(&grid, bands, *s, out);
-                debug_assert!(done.is_ok(), "the row has out.len() points");
-            }
-            Eval::Projected { normal } => Projection::fill_projected(self, &grid, *normal, out),
-            Eval::MultibandProjected { normal, bands, s } => {
-                Projection::fill_multiband_projected(self, &grid, *normal, bands, *s, out)
-            }
-        }
+        self.fill(&grid, &eval.to_core::<D>(), out)?;
+        Ok(())
     }
 }
 

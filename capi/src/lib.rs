@@ -22,19 +22,22 @@
 
 #[macro_use]
 mod kernel;
-pub mod eval;
-pub mod ptr;
-pub mod status;
+mod eval;
+mod ptr;
+mod status;
 
 use core::ffi::c_char;
 use core::ptr::null_mut;
 
 pub use eval::{
-    footprint_log2, padded_bands, Eval, WnEval, WN_EVAL_MULTIBAND, WN_EVAL_MULTIBAND_PROJECTED,
-    WN_EVAL_PLAIN, WN_EVAL_PROJECTED, WN_MAX_BANDS,
+    WnEval, WN_EVAL_MULTIBAND, WN_EVAL_MULTIBAND_PROJECTED, WN_EVAL_PLAIN, WN_EVAL_PROJECTED,
+    WN_MAX_BANDS,
 };
-pub use kernel::{is_supported, WN_MAX_N_1D, WN_MAX_N_2D, WN_MAX_N_3D, WN_MAX_N_4D, WN_MIN_N};
-pub use status::{guard, WnStatus};
+pub use kernel::{WN_MAX_N_1D, WN_MAX_N_2D, WN_MAX_N_3D, WN_MAX_N_4D, WN_MIN_N};
+pub use status::WnStatus;
+
+use eval::Eval;
+use status::guard;
 
 use kernel::Kernel;
 use ptr::{Out, OutArray};
@@ -332,7 +335,7 @@ pub unsafe extern "C" fn wn_sample(
         tile.check_dims(dims)?;
         // SAFETY: the caller guarantees `dims` readable doubles at `p`.
         let p = unsafe { ptr::read_point(p, dims) }?;
-        out.write(tile.kernel.value(&Eval::Plain, &p));
+        out.write(tile.kernel.value(&Eval::Plain, &p)?);
         Ok(())
     })
 }
@@ -398,7 +401,7 @@ pub unsafe extern "C" fn wn_sample_projected(
         tile.check_3d()?;
         // SAFETY: the caller guarantees 3 readable doubles at `p` and 3 floats at `normal`.
         let (p, normal) = unsafe { (ptr::read_point(p, 3)?, ptr::read_array(normal)?) };
-        out.write(tile.kernel.value(&Eval::Projected { normal }, &p));
+        out.write(tile.kernel.value(&Eval::Projected { normal }, &p)?);
         Ok(())
     })
 }
@@ -448,7 +451,7 @@ pub unsafe extern "C" fn wn_multiband(
         let (bands, s) = unsafe { Eval::bands(first_band, weights, count, footprint) }?;
         // SAFETY: the caller guarantees `dims` readable doubles at `p`.
         let p = unsafe { ptr::read_point(p, dims) }?;
-        out.write(tile.kernel.value(&Eval::Multiband { bands, s }, &p));
+        out.write(tile.kernel.value(&Eval::Multiband { bands, s }, &p)?);
         Ok(())
     })
 }
@@ -490,7 +493,7 @@ pub unsafe extern "C" fn wn_multiband_projected(
         let (p, normal) = unsafe { (ptr::read_point(p, 3)?, ptr::read_array(normal)?) };
         out.write(
             tile.kernel
-                .value(&Eval::MultibandProjected { normal, bands, s }, &p),
+                .value(&Eval::MultibandProjected { normal, bands, s }, &p)?,
         );
         Ok(())
     })
@@ -567,7 +570,7 @@ pub unsafe extern "C" fn wn_fill_row(
             unsafe { fill_inputs(tile, eval, [origin, step], dims, out) }?;
         // SAFETY: the caller guarantees `count` writable floats at `out`, overlapping no input.
         let out = unsafe { ptr::slice_mut(out, count) }?;
-        tile.kernel.fill_row(&eval, &origin, &step, out);
+        tile.kernel.fill_row(&eval, &origin, &step, out)?;
         Ok(())
     })
 }
@@ -624,7 +627,7 @@ pub unsafe extern "C" fn wn_fill_plane(
             // the caller guarantees the `width` floats of row `j` are writable and overlap no
             // input; rows do not overlap each other because `row_stride >= width`.
             let row = unsafe { ptr::slice_mut(out.add(j * row_stride), width) }?;
-            tile.kernel.fill_row(&eval, &row_origin, &step_u, row);
+            tile.kernel.fill_row(&eval, &row_origin, &step_u, row)?;
         }
         Ok(())
     })

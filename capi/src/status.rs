@@ -96,6 +96,8 @@ impl From<Error> for WnStatus {
             Error::InvalidCoefficient { .. } => WnStatus::WnErrCoefficient,
             Error::NonFiniteWeight { .. } => WnStatus::WnErrWeight,
             Error::BandOutOfRange { .. } => WnStatus::WnErrBandRange,
+            Error::NotThreeDimensional { .. } => WnStatus::WnErrDimension,
+            Error::FillLength { .. } | Error::PerPointLength { .. } => WnStatus::WnErrSize,
             _ => WnStatus::WnErrInternal,
         }
     }

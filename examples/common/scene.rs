@@ -333,9 +333,12 @@ impl Scene {
     pub fn shade(&self, tex: &Textures, bands: &Bands<BANDS>, hit: &Hit, lookup: Lookup) -> f32 {
         match self.lookup(bands, hit, lookup) {
             (fb, LookupFootprint::Plane(p, fp)) => tex.plane.sample_footprint(p, &fp, &fb),
-            (fb, LookupFootprint::Sphere(p, fp)) => tex
-                .sphere
-                .sample_footprint_on_surface(p, &fp, hit.normal, &fb),
+            (fb, LookupFootprint::Sphere(p, fp)) => tex.sphere.multiband_projected(
+                p,
+                hit.normal,
+                &fb,
+                fp.in_plane(hit.normal).log2_width(),
+            ),
         }
     }
 

@@ -1045,13 +1045,13 @@ pub fn check_fills(data: &[u8]) {
             check_one_fill(
                 &grid,
                 len_for(dims[0]),
-                |o| t.fill(&grid, o),
+                |o| t.fill(&grid, &wavelet_noise::Eval::plain(), o),
                 |p| t.sample(p),
             );
             check_one_fill(
                 &grid,
                 len_for(dims[0]),
-                |o| t.fill_multiband(&grid, &bands, s, o),
+                |o| t.fill(&grid, &wavelet_noise::Eval::multiband(&bands, s), o),
                 |p| t.multiband(p, &bands, s),
             );
         }
@@ -1061,11 +1061,16 @@ pub fn check_fills(data: &[u8]) {
             let grid = Grid::plane(o2, st, dims[0], dims[1]);
             let n = dims[0] * dims[1];
             let t = &f.d2;
-            check_one_fill(&grid, len_for(n), |o| t.fill(&grid, o), |p| t.sample(p));
             check_one_fill(
                 &grid,
                 len_for(n),
-                |o| t.fill_multiband(&grid, &bands, s, o),
+                |o| t.fill(&grid, &wavelet_noise::Eval::plain(), o),
+                |p| t.sample(p),
+            );
+            check_one_fill(
+                &grid,
+                len_for(n),
+                |o| t.fill(&grid, &wavelet_noise::Eval::multiband(&bands, s), o),
                 |p| t.multiband(p, &bands, s),
             );
         }
@@ -1079,11 +1084,16 @@ pub fn check_fills(data: &[u8]) {
             let grid = Grid::volume(o4, st, [dims[0], dims[1], dims[2]]);
             let len = len_for(dims[0] * dims[1] * dims[2]);
             let t = &f.d4;
-            check_one_fill(&grid, len, |o| t.fill(&grid, o), |p| t.sample(p));
             check_one_fill(
                 &grid,
                 len,
-                |o| t.fill_multiband(&grid, &bands, s, o),
+                |o| t.fill(&grid, &wavelet_noise::Eval::plain(), o),
+                |p| t.sample(p),
+            );
+            check_one_fill(
+                &grid,
+                len,
+                |o| t.fill(&grid, &wavelet_noise::Eval::multiband(&bands, s), o),
                 |p| t.multiband(p, &bands, s),
             );
         }
@@ -1108,23 +1118,34 @@ fn check_volume_fills<const N: usize, const K: usize>(
     bands: &Bands<K>,
     s: f32,
 ) {
-    check_one_fill(grid, len, |o| t.fill(grid, o), |p| t.sample(p));
     check_one_fill(
         grid,
         len,
-        |o| t.fill_multiband(grid, bands, s, o),
+        |o| t.fill(grid, &wavelet_noise::Eval::plain(), o),
+        |p| t.sample(p),
+    );
+    check_one_fill(
+        grid,
+        len,
+        |o| t.fill(grid, &wavelet_noise::Eval::multiband(bands, s), o),
         |p| t.multiband(p, bands, s),
     );
     check_one_fill(
         grid,
         len,
-        |o| t.fill_projected(grid, normal, o),
+        |o| t.fill(grid, &wavelet_noise::Eval::projected(normal), o),
         |p| t.sample_projected(p, normal),
     );
     check_one_fill(
         grid,
         len,
-        |o| t.fill_multiband_projected(grid, normal, bands, s, o),
+        |o| {
+            t.fill(
+                grid,
+                &wavelet_noise::Eval::multiband_projected(normal, bands, s),
+                o,
+            )
+        },
         |p| t.multiband_projected(p, normal, bands, s),
     );
 }
@@ -1269,14 +1290,16 @@ pub fn check_footprint(data: &[u8]) {
             let normal = [input.f32_edgy(), input.f32_edgy(), input.f32_edgy()];
             let q = [p[0], p[1], p[2]];
             check_visible(&fb, fp.in_plane(normal).log2_width());
-            let v = f.d3.sample_footprint_on_surface(q, &fp, normal, &fb);
+            let v =
+                f.d3.multiband_projected(q, normal, &fb, fp.in_plane(normal).log2_width());
             check_footprint_value(v, finite(&q), "sample_footprint_on_surface");
             if !has_direction(normal) {
                 assert_eq!(v, 0.0, "no normal gave {v}");
             }
             if let Footprint::Width(_) = fp {
                 // A width lies in every plane: the same s as the plain footprint.
-                let v = f.d3.sample_footprint_on_surface(q, &fp, normal, &paper);
+                let v =
+                    f.d3.multiband_projected(q, normal, &paper, fp.in_plane(normal).log2_width());
                 let want = f.d3.multiband_projected(q, normal, &bands, fp.log2_width());
                 assert!(
                     same_value(v, want),
@@ -1311,15 +1334,18 @@ pub fn check_footprint(data: &[u8]) {
                     "transfer {moved:?}"
                 );
             }
-            let v = f.d3.sample_footprint_on_surface(q, &moved, normal, &fb);
+            let v =
+                f.d3.multiband_projected(q, normal, &fb, moved.in_plane(normal).log2_width());
             check_footprint_value(v, finite(&q), "sample_footprint_on_surface, transferred");
         }
         2 => {
             let fp = fuzzed_footprint::<3>(&mut input);
             let q = [p[0], p[1], p[2]];
-            let v = f.d4.sample_footprint_at_time(q, p[3], &fp, &fb);
+            let v =
+                f.d4.multiband([q[0], q[1], q[2], p[3]], &fb, fp.log2_width());
             check_footprint_value(v, finite(&p), "sample_footprint_at_time");
-            let v = f.d4.sample_footprint_at_time(q, p[3], &fp, &paper);
+            let v =
+                f.d4.multiband([q[0], q[1], q[2], p[3]], &paper, fp.log2_width());
             let want = f.d4.multiband(p, &bands, fp.log2_width());
             assert!(
                 same_value(v, want),

@@ -1,0 +1,337 @@
+//! What to evaluate, said once: the evaluation mode that batches of points (grids and point
+//! lists, [`Tile::fill`]), the parallel fills and the C ABI take, instead of one method per
+//! mode and batch shape.
+//!
+//! Every mode's value at a point is the per-point method's value there, bit for bit: a batch
+//! may share work between its points, never change what a point gets.
+
+use crate::bands::{band_normal, band_sum, BandSet, FootprintBands};
+use crate::coord::Coord;
+use crate::footprint::Footprint;
+use crate::projected::{projected_value, unit_normal};
+use crate::tile::{finite, reduced, Tile};
+use crate::Error;
+
+/// A value shared by every point of a batch, or one per point (in the batch's output order).
+///
+/// # Examples
+/// ```
+/// use wavelet_noise::PerPoint;
+/// let up: PerPoint<'_, [f32; 3]> = [0.0, 0.0, 1.0].into();
+/// let each = [[0.0f32, 0.0, 1.0], [1.0, 0.0, 0.0]];
+/// let per_point: PerPoint<'_, [f32; 3]> = each[..].into();
+/// assert_eq!(up.get(5), Some(&[0.0, 0.0, 1.0]));
+/// assert_eq!(per_point.get(1), Some(&[1.0, 0.0, 0.0]));
+/// assert_eq!(per_point.get(2), None);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum PerPoint<'a, T> {
+    /// One value for every point.
+    All(T),
+    /// `values[i]` for point `i`; a batch checks that there is exactly one per point.
+    Each(&'a [T]),
+}
+
+impl<T> PerPoint<'_, T> {
+    /// The value of point `i` (`None` past the end of an `Each`).
+    #[inline]
+    pub fn get(&self, i: usize) -> Option<&T> {
+        match self {
+            PerPoint::All(v) => Some(v),
+            PerPoint::Each(values) => values.get(i),
+        }
+    }
+
+    /// [`Error::PerPointLength`] unless this holds a value for each of `points` points.
+    fn check(&self, points: usize) -> Result<(), Error> {
+        match self {
+            PerPoint::Each(values) if values.len() != points => Err(Error::PerPointLength {
+                expected: points,
+                actual: values.len(),
+            }),
+            _ => Ok(()),
+        }
+    }
+}
+
+impl<T> From<T> for PerPoint<'_, T> {
+    fn from(value: T) -> Self {
+        PerPoint::All(value)
+    }
+}
+
+impl<'a, T> From<&'a [T]> for PerPoint<'a, T> {
+    fn from(values: &'a [T]) -> Self {
+        PerPoint::Each(values)
+    }
+}
+
+/// What a batch evaluates at each of its points, for a tile of `D` dimensions and `K` bands.
+///
+/// Each mode is a per-point method of [`Tile`]; a batch writes exactly that method's value
+/// at every point:
+///
+/// | mode | per point |
+/// |---|---|
+/// | [`Eval::plain`] | [`Tile::sample`] |
+/// | [`Eval::projected`] | [`Tile::sample_projected`] (3D) |
+/// | [`Eval::multiband`] | [`Tile::multiband`] |
+/// | [`Eval::multiband_projected`] | [`Tile::multiband_projected`] (3D) |
+/// | [`Eval::footprint`] | [`Tile::sample_footprint`] |
+/// | [`Eval::footprint_on_surface`] | [`Tile::multiband_projected`] at the footprint's `s` in the surface's plane (3D) |
+///
+/// Normals and footprints are [`PerPoint`]: one for the whole batch, or one per point (a
+/// G-buffer, particles).
+///
+/// # Examples
+/// ```
+/// use wavelet_noise::{Bands, Eval, Grid, Tile};
+/// let tile = Tile::<_, 16, 3>::generate(vec![0.0f32; 4096], 3)?;
+/// let bands = Bands::new(-3, [1.0, 0.5, 0.25])?;
+/// let grid = Grid::plane([0.0f32, 0.0, 2.5], [[0.5, 0.0, 0.0], [0.0, 0.5, 0.0]], 8, 8);
+/// let mut out = [0.0f32; 64];
+/// tile.fill(&grid, &Eval::multiband(&bands, -2.0), &mut out)?;
+/// assert_eq!(out[9], tile.multiband(grid.point([1, 1]), &bands, -2.0));
+/// // Projected modes need a 3D tile.
+/// let flat = Tile::<_, 16, 2>::generate(vec![0.0f32; 256], 3)?;
+/// let row = Grid::row([0.0f32, 0.0], [0.5, 0.0], 4);
+/// assert!(flat.fill(&row, &Eval::projected([0.0, 0.0, 1.0]), &mut [0.0; 4]).is_err());
+/// # Ok::<(), wavelet_noise::Error>(())
+/// ```
+#[derive(Clone, Copy, Debug)]
+#[non_exhaustive]
+pub enum Eval<'a, const D: usize, const K: usize = 0> {
+    /// Plain single-band noise.
+    Plain,
+    /// Projected single-band noise with the surface's normals (3D tiles).
+    Projected {
+        /// The normals (any length; see [`Tile::sample_projected`]).
+        normal: PerPoint<'a, [f32; 3]>,
+    },
+    /// Multiband noise culled at `s`.
+    Multiband {
+        /// The bands and their fade window.
+        bands: FootprintBands<K>,
+        /// log2 of the footprint.
+        s: f32,
+    },
+    /// Multiband projected noise culled at `s` (3D tiles).
+    MultibandProjected {
+        /// The normals.
+        normal: PerPoint<'a, [f32; 3]>,
+        /// The bands and their fade window.
+        bands: FootprintBands<K>,
+        /// log2 of the footprint.
+        s: f32,
+    },
+    /// Multiband noise culled by each point's footprint; with normals, projected noise culled
+    /// by the footprint as it lies in the surface's plane (3D tiles).
+    Footprint {
+        /// The footprints.
+        footprint: PerPoint<'a, Footprint<D>>,
+        /// The bands and their fade window.
+        bands: FootprintBands<K>,
+        /// The surface's normals, for noise on a surface.
+        normal: Option<PerPoint<'a, [f32; 3]>>,
+    },
+}
+
+impl<const D: usize> Eval<'_, D, 0> {
+    /// [`Tile::sample`] at every point.
+    pub const fn plain() -> Self {
+        Eval::Plain
+    }
+}
+
+impl<'a, const D: usize> Eval<'a, D, 0> {
+    /// [`Tile::sample_projected`] at every point, with one normal or one per point.
+    pub fn projected(normal: impl Into<PerPoint<'a, [f32; 3]>>) -> Self {
+        Eval::Projected {
+            normal: normal.into(),
+        }
+    }
+}
+
+impl<'a, const D: usize, const K: usize> Eval<'a, D, K> {
+    /// [`Tile::multiband`] with `bands` ([`Bands`](crate::Bands) or [`FootprintBands`]) at
+    /// `s` at every point.
+    pub fn multiband(bands: &impl BandSet<K>, s: f32) -> Self {
+        Eval::Multiband {
+            bands: bands.footprint_bands(),
+            s,
+        }
+    }
+
+    /// [`Tile::multiband_projected`] at every point, with one normal or one per point.
+    pub fn multiband_projected(
+        normal: impl Into<PerPoint<'a, [f32; 3]>>,
+        bands: &impl BandSet<K>,
+        s: f32,
+    ) -> Self {
+        Eval::MultibandProjected {
+            normal: normal.into(),
+            bands: bands.footprint_bands(),
+            s,
+        }
+    }
+
+    /// [`Tile::sample_footprint`] at every point, with one footprint or one per point.
+    pub fn footprint(
+        footprint: impl Into<PerPoint<'a, Footprint<D>>>,
+        bands: &FootprintBands<K>,
+    ) -> Self {
+        Eval::Footprint {
+            footprint: footprint.into(),
+            bands: *bands,
+            normal: None,
+        }
+    }
+
+    /// Footprint-filtered noise on a surface: [`Tile::multiband_projected`] with `s` from the
+    /// footprint as it lies in the surface's plane, `footprint.in_plane(normal).log2_width()`
+    /// ([`Footprint::in_plane`]), the bands faded by `bands`' window (3D tiles).
+    pub fn footprint_on_surface(
+        footprint: impl Into<PerPoint<'a, Footprint<D>>>,
+        normal: impl Into<PerPoint<'a, [f32; 3]>>,
+        bands: &FootprintBands<K>,
+    ) -> Self {
+        Eval::Footprint {
+            footprint: footprint.into(),
+            bands: *bands,
+            normal: Some(normal.into()),
+        }
+    }
+
+    /// Whether the mode evaluates projected noise.
+    fn is_projected(&self) -> bool {
+        matches!(
+            self,
+            Eval::Projected { .. }
+                | Eval::MultibandProjected { .. }
+                | Eval::Footprint {
+                    normal: Some(_),
+                    ..
+                }
+        )
+    }
+
+    /// Check the mode for a batch of `points` points: projected modes need `D = 3`, and every
+    /// per-point value must have one entry per point.
+    pub(crate) fn check(&self, points: usize) -> Result<(), Error> {
+        if self.is_projected() && D != 3 {
+            return Err(Error::NotThreeDimensional { dimensions: D });
+        }
+        match self {
+            Eval::Plain | Eval::Multiband { .. } => Ok(()),
+            Eval::Projected { normal } | Eval::MultibandProjected { normal, .. } => {
+                normal.check(points)
+            }
+            Eval::Footprint {
+                footprint, normal, ..
+            } => {
+                footprint.check(points)?;
+                normal.as_ref().map_or(Ok(()), |n| n.check(points))
+            }
+        }
+    }
+
+    /// The value of point `i`, `p`, of a batch that [`check`](Self::check) accepted: the
+    /// per-point method's value, bit for bit.
+    #[inline]
+    pub(crate) fn value<S: AsRef<[f32]>, const N: usize>(
+        &self,
+        tile: &Tile<S, N, D>,
+        p: [f64; D],
+        i: usize,
+    ) -> f32 {
+        let c = tile.coefficients();
+        match self {
+            Eval::Plain => tile.sample(p),
+            Eval::Projected { normal } => match (reduced::<f64, N, D>(p), unit(normal, i)) {
+                (Some(r), Some(n)) => projected_value(c, N, as_3d(r), n),
+                _ => 0.0,
+            },
+            Eval::Multiband { bands, s } => tile.multiband(p, bands, *s),
+            Eval::MultibandProjected { normal, bands, s } => match unit(normal, i) {
+                Some(n) => multiband_projected_unit(tile, p, n, bands, *s),
+                None => 0.0,
+            },
+            Eval::Footprint {
+                footprint,
+                bands,
+                normal: None,
+            } => match footprint.get(i) {
+                Some(f) => tile.multiband(p, bands, f.log2_width()),
+                None => 0.0,
+            },
+            Eval::Footprint {
+                footprint,
+                bands,
+                normal: Some(normal),
+            } => match (footprint.get(i), normal.get(i)) {
+                (Some(f), Some(&n)) => match unit_normal(n) {
+                    Some(unit) => {
+                        let s = footprint_3d(f).in_plane(n).log2_width();
+                        multiband_projected_unit(tile, p, unit, bands, s)
+                    }
+                    None => 0.0,
+                },
+                _ => 0.0,
+            },
+        }
+    }
+}
+
+/// The unit normal of point `i`, or `None` for a normal without direction.
+#[inline]
+fn unit(normal: &PerPoint<'_, [f32; 3]>, i: usize) -> Option<[f32; 3]> {
+    normal.get(i).copied().and_then(unit_normal)
+}
+
+/// The first three coordinates (the projected modes run on 3D tiles only, which
+/// [`Eval::check`] ensures).
+#[inline]
+fn as_3d<const D: usize>(p: [f64; D]) -> [f64; 3] {
+    core::array::from_fn(|a| if a < D { p[a] } else { 0.0 })
+}
+
+/// A footprint of a 3D tile (see [`as_3d`]).
+#[inline]
+fn footprint_3d<const D: usize>(f: &Footprint<D>) -> Footprint<3> {
+    let pad = |v: &[f32; D]| core::array::from_fn(|a| if a < D { v[a] } else { 0.0 });
+    match f {
+        Footprint::Width(w) => Footprint::Width(*w),
+        Footprint::Differentials { dx, dy } => Footprint::Differentials {
+            dx: pad(dx),
+            dy: pad(dy),
+        },
+    }
+}
+
+/// [`Tile::multiband_projected`] for a normal that is already of unit length.
+#[inline]
+pub(crate) fn multiband_projected_unit<
+    S: AsRef<[f32]>,
+    T: Coord,
+    const N: usize,
+    const D: usize,
+    const K: usize,
+>(
+    tile: &Tile<S, N, D>,
+    p: [T; D],
+    unit_normal: [f32; 3],
+    bands: &FootprintBands<K>,
+    s: f32,
+) -> f32 {
+    let Some(p) = finite(p) else { return 0.0 };
+    let c = tile.coefficients();
+    let sum = band_sum::<N, 3, K>(as_3d(p), s, bands, |band| {
+        projected_value(
+            c,
+            N,
+            band.point,
+            band_normal(unit_normal, band.rotation.as_ref()),
+        )
+    });
+    (sum * tile.inv_std_projected()) as f32
+}
