@@ -258,78 +258,39 @@ fn generate_with_rng_uses_the_given_generator() {
     );
 }
 
-/// Pinned tile hashes: a change here changes every user's tiles and is a breaking change.
+/// Pinned tile hashes (`common/golden.rs`): a change here changes every user's tiles and is a
+/// breaking change.
 #[test]
 fn golden_tile_hashes() {
-    let cases: [(u64, u64); 4] = [
-        (
-            fnv1a(
-                Tile::<_, 16, 3>::generate(vec![0.0; 4096], 0)
-                    .unwrap()
-                    .coefficients(),
-            ),
-            0x6760_337c_c2a2_e6d5,
-        ),
-        (
-            fnv1a(
-                Tile::<_, 8, 2>::generate(vec![0.0; 64], 42)
-                    .unwrap()
-                    .coefficients(),
-            ),
-            0xcdbd_9292_3a63_2c27,
-        ),
-        (
-            fnv1a(
-                Tile::<_, 32, 1>::generate(vec![0.0; 32], 7)
-                    .unwrap()
-                    .coefficients(),
-            ),
-            0xabfd_214b_4fb5_7065,
-        ),
-        (
-            fnv1a(
-                Tile::<_, 4, 4>::generate(vec![0.0; 256], 1)
-                    .unwrap()
-                    .coefficients(),
-            ),
-            0xc68a_8ce2_20ef_c338,
-        ),
-    ];
-    for (i, (got, _)) in cases.iter().enumerate() {
-        println!("golden hash {i}: {got:#018x}");
+    let got = golden_tiles(None);
+    for (i, g) in got.iter().enumerate() {
+        println!("golden hash {i}: {:#018x}", g.hash);
     }
-    for (i, (got, want)) in cases.iter().enumerate() {
-        assert_eq!(got, want, "golden hash {i}: got {got:#018x}");
+    for (i, (got, want)) in got.iter().zip(&golden::TILE_HASHES).enumerate() {
+        assert_eq!(got, want, "golden hash {i}: got {:#018x}", got.hash);
     }
 }
 
-/// Pinned evaluated values (bit patterns) of every evaluation mode.
+/// Pinned evaluated values (bit patterns) of every evaluation mode (`common/golden.rs`).
 #[test]
 fn golden_sampled_values() {
-    let tile = Tile::<_, 16, 3>::generate(vec![0.0; 4096], 0).unwrap();
-    let bands = Bands::new(-3, [1.0, 0.5, 0.25, 0.125]).unwrap();
-    let p = [1.25f64, -7.5, 1000.0625];
+    let g = golden::SAMPLED;
+    assert_eq!((g.tile.n, g.tile.d), (16, 3));
+    let tile = Tile::<_, 16, 3>::generate(vec![0.0; 4096], g.tile.seed).unwrap();
+    let bands = Bands::new(g.first_band, g.weights).unwrap();
+    let p = g.point;
     let got = [
         tile.sample(p),
         tile.sample_with_gradient(p).1[2],
-        tile.sample_projected(p, [0.3, -0.4, 0.5]),
-        tile.multiband(p, &bands, -1.5),
-        tile.multiband_projected(p, [0.3, -0.4, 0.5], &bands, -1.5),
+        tile.sample_projected(p, g.normal),
+        tile.multiband(p, &bands, g.s),
+        tile.multiband_projected(p, g.normal, &bands, g.s),
         tile.variance(),
         tile.projected_variance(),
     ]
     .map(f32::to_bits);
     println!("golden values: {:#010x?}", got);
-    let want: [u32; 7] = [
-        0x3e46_e4b8,
-        0x3e8e_4168,
-        0xbeb2_6b93,
-        0x3f53_da99,
-        0xbe47_e289,
-        0x3e46_8e59,
-        0x3e97_299d,
-    ];
-    assert_eq!(got, want);
+    assert_eq!(got, g.bits);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -1,5 +1,5 @@
 //! The accuracy knobs: analysis filters, generation options, band rotations. Each test checks a
-//! property that the documentation (DESIGN.md, docs/tradeoffs.md) claims for a knob.
+//! property that the documentation (the API docs, docs/tradeoffs.md) claims for a knob.
 
 mod common;
 
@@ -23,39 +23,9 @@ fn default_options_give_the_golden_bits() {
         GenerateOptions::new().with_filter(AnalysisFilter::PUBLISHED),
         GenerateOptions::new().with_filter(published_16),
     ];
-    // The golden hashes of tests/core.rs.
+    // The golden hashes (`common/golden.rs`), also pinned for `Tile::generate` in tests/core.rs.
     for options in &all {
-        let hashes = [
-            fnv1a(
-                Tile::<_, 16, 3>::generate_with(vec![0.0; 4096], 0, options)
-                    .unwrap()
-                    .coefficients(),
-            ),
-            fnv1a(
-                Tile::<_, 8, 2>::generate_with(vec![0.0; 64], 42, options)
-                    .unwrap()
-                    .coefficients(),
-            ),
-            fnv1a(
-                Tile::<_, 32, 1>::generate_with(vec![0.0; 32], 7, options)
-                    .unwrap()
-                    .coefficients(),
-            ),
-            fnv1a(
-                Tile::<_, 4, 4>::generate_with(vec![0.0; 256], 1, options)
-                    .unwrap()
-                    .coefficients(),
-            ),
-        ];
-        assert_eq!(
-            hashes,
-            [
-                0x6760_337c_c2a2_e6d5,
-                0xcdbd_9292_3a63_2c27,
-                0xabfd_214b_4fb5_7065,
-                0xc68a_8ce2_20ef_c338
-            ]
-        );
+        assert_eq!(golden_tiles(Some(options)), golden::TILE_HASHES);
     }
     let mut rng = Pcg32::new(5, SEED_STREAM);
     let a = Tile::<_, 8, 2>::generate_with_rng_options(vec![0.0f32; 64], &mut rng, &all[0]);
@@ -293,7 +263,8 @@ fn shorter_filters_leave_more_energy_below_the_band() {
         "below band: r2 {r2:.4} (rescaled {r2_rescaled:.4}), r4 {r4:.4} (rescaled \
          {r4_rescaled:.4}), r8 {r8:.4}, r16 {r16:.4}, exact {exact:.4}"
     );
-    // DESIGN.md: about 11%, 4.7%, 2.3%, 2.1% and 2.07% (white noise: 25%).
+    // Measured: about 11% (r = 2), 4.7% (4), 2.3% (8), 2.1% (16, the published filter) and
+    // 2.07% (exact); white noise has 25% of its energy there (every |k_i| < n/4 in 2D).
     assert!((0.09..0.13).contains(&r2), "{r2}");
     assert!((0.04..0.055).contains(&r4), "{r4}");
     assert!((0.02..0.026).contains(&r8), "{r8}");
@@ -417,7 +388,9 @@ fn a_single_band_varies_over_its_cell_and_rotations_turn_the_pattern_off_the_gri
         "cell contrast (max/min): single band 2D {single2:.3} 3D {single3:.3}; four bands \
          2D offsets {off2:.3} rotations {rot2:.3}, 3D offsets {off3:.3} rotations {rot3:.3}"
     );
-    // DESIGN.md: 0.37 / 0.18 in 2D (N = 64), 0.28 / 0.12 in 3D (N = 32).
+    // A single band's variance depends on where in its cell the point falls: about 0.37 at the
+    // most and 0.18 at the least in 2D (N = 64), 0.28 and 0.12 in 3D (N = 32), contrasts of
+    // about 2.1 and 2.3.
     assert!((1.7..2.5).contains(&single2), "{single2}");
     assert!((2.0..2.8).contains(&single3), "{single3}");
     // Offsets leave the finest band's pattern in place; rotations remove at least half of the

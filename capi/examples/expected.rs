@@ -2,23 +2,19 @@
 //! computed here by the core (`wavelet_noise::Tile`, `Bands<K>` of the exact band count)
 //! directly, never through the C API, so the C test compares the FFI path against Rust.
 //!
+//! The header also carries the pinned golden values (`tests/common/golden.rs`, the table the
+//! Rust tests check) so that the C test checks the same pins without a copy of its own.
+//!
 //! `cargo run --release --example expected -- OUT.h` (run-c-test.sh does this).
 
 use std::fmt::Write as _;
 
 use wavelet_noise::{Bands, Tile};
 
-/// FNV-1a over the bit patterns, as in tests/core.rs.
-fn fnv1a(values: &[f32]) -> u64 {
-    let mut h = 0xcbf2_9ce4_8422_2325u64;
-    for v in values {
-        for b in v.to_bits().to_le_bytes() {
-            h ^= u64::from(b);
-            h = h.wrapping_mul(0x0100_0000_01b3);
-        }
-    }
-    h
-}
+#[path = "../../tests/common/golden.rs"]
+mod golden;
+
+use golden::fnv1a;
 
 /// The documented footprint conversion: `s = (float)log2(width)` for `width > 0`, else `-inf`.
 fn s_of(width: f64) -> f32 {
@@ -459,6 +455,46 @@ fn main() {
         writeln!(h, "    {{{n}u, {d}u, {seed}ull, 0x{hash:016x}ull}},").unwrap();
     }
     writeln!(h, "}};").unwrap();
+
+    writeln!(
+        h,
+        "\n/* Pinned in tests/common/golden.rs, not computed: the table the Rust tests check. */"
+    )
+    .unwrap();
+    writeln!(h, "static const WnExpectTile WN_GOLDEN_TILES[] = {{").unwrap();
+    for g in &golden::TILE_HASHES {
+        writeln!(
+            h,
+            "    {{{}u, {}u, {}ull, 0x{:016x}ull}},",
+            g.n, g.d, g.seed, g.hash
+        )
+        .unwrap();
+    }
+    writeln!(h, "}};").unwrap();
+    let g = &golden::SAMPLED;
+    let names: Vec<String> = golden::SAMPLED_NAMES
+        .iter()
+        .map(|name| format!("uint32_t {name};"))
+        .collect();
+    writeln!(h, "typedef struct {{\n    uint32_t n, d; uint64_t seed; uint64_t p[3]; uint32_t normal[3];\n    int32_t first_band; uint32_t weights[4]; uint32_t s;\n    {}\n}} WnGoldenValues;", names.join(" ")).unwrap();
+    writeln!(
+        h,
+        "static const WnGoldenValues WN_GOLDEN_VALUES = {{\n    {}u, {}u, {}ull, {{{}}}, {{{}}},\n    {}, {{{}}}, {},\n    {}\n}};",
+        g.tile.n,
+        g.tile.d,
+        g.tile.seed,
+        hex_doubles(&g.point),
+        hex_floats(&g.normal),
+        g.first_band,
+        hex_floats(&g.weights),
+        hex_floats(&[g.s]),
+        g.bits
+            .iter()
+            .map(|b| format!("0x{b:08x}u"))
+            .collect::<Vec<_>>()
+            .join(", "),
+    )
+    .unwrap();
 
     writeln!(h, "\ntypedef struct {{ int32_t first_band; uint32_t count; uint32_t weights[16]; uint64_t footprint; }} WnExpectBands;").unwrap();
     writeln!(h, "typedef struct {{\n    uint32_t n, d; uint64_t seed;\n    uint64_t p[4]; uint32_t normal[3]; WnExpectBands bands;\n    uint32_t sample, gradient[4], projected, multiband, multiband_projected;\n}} WnExpectPoint;").unwrap();

@@ -7,6 +7,11 @@ use std::ptr::{null, null_mut};
 use wavelet_noise::{Bands, Tile};
 use wavelet_noise_capi::*;
 
+#[path = "../../tests/common/golden.rs"]
+mod golden;
+
+use golden::fnv1a;
+
 const OK: WnStatus = WnStatus::WnOk;
 const SENTINEL: f32 = -12345.0;
 
@@ -48,17 +53,6 @@ fn multiband(t: &Handle, p: &[f64], first: i32, w: &[f32], footprint: f64) -> (W
         )
     };
     (s, v)
-}
-
-fn fnv1a(values: &[f32]) -> u64 {
-    let mut h = 0xcbf2_9ce4_8422_2325u64;
-    for v in values {
-        for b in v.to_bits().to_le_bytes() {
-            h ^= u64::from(b);
-            h = h.wrapping_mul(0x0100_0000_01b3);
-        }
-    }
-    h
 }
 
 /// A pointer one byte past an aligned one: misaligned for every type wider than a byte.
@@ -121,15 +115,11 @@ fn tile_len_and_generate_errors() {
     assert_eq!(&buf[..64], direct.coefficients());
 }
 
-/// The FNV-1a hashes pinned in tests/core.rs (`golden_tile_hashes`), through the C entry point.
+/// The pinned tile hashes (tests/common/golden.rs, `TILE_HASHES`), through the C entry point.
 #[test]
 fn golden_hashes_through_the_c_entry_point() {
-    for (n, d, seed, want) in [
-        (16u32, 3u32, 0u64, 0x6760_337c_c2a2_e6d5u64),
-        (8, 2, 42, 0xcdbd_9292_3a63_2c27),
-        (32, 1, 7, 0xabfd_214b_4fb5_7065),
-        (4, 4, 1, 0xc68a_8ce2_20ef_c338),
-    ] {
+    for g in &golden::TILE_HASHES {
+        let (n, d, seed, want) = (g.n as u32, g.d as u32, g.seed, g.hash);
         let len = (n as usize).pow(d);
         let mut buf = vec![f32::NAN; len];
         assert_eq!(
@@ -399,10 +389,12 @@ fn multiband_equals_bands_of_every_count() {
 
 #[test]
 fn every_mode_equals_the_core() {
-    let tile = Tile::<_, 16, 3>::generate(vec![0.0f32; 4096], 0).unwrap();
-    let t = Handle::generated(16, 3, 0);
-    let p = [1.25f64, -7.5, 1000.0625];
-    let normal = [0.3f32, -0.4, 0.5];
+    let golden = golden::SAMPLED;
+    assert_eq!((golden.tile.n, golden.tile.d), (16, 3));
+    let tile = Tile::<_, 16, 3>::generate(vec![0.0f32; 4096], golden.tile.seed).unwrap();
+    let t = Handle::generated(16, 3, golden.tile.seed);
+    let p = golden.point;
+    let normal = golden.normal;
     assert_eq!(sample(&t, &p).to_bits(), tile.sample(p).to_bits());
     let (mut v, mut g) = (SENTINEL, [SENTINEL; 3]);
     assert_eq!(
@@ -416,10 +408,11 @@ fn every_mode_equals_the_core() {
         OK
     );
     assert_eq!(pr.to_bits(), tile.sample_projected(p, normal).to_bits());
-    // The golden values of tests/core.rs (`golden_sampled_values`), through the C entry points.
-    let bands = [1.0f32, 0.5, 0.25, 0.125];
-    let width = libm::exp2(-1.5);
-    let (status, mb) = multiband(&t, &p, -3, &bands, width);
+    // The pinned values (tests/common/golden.rs, `SAMPLED`), through the C entry points.
+    let bands = golden.weights;
+    let first = golden.first_band;
+    let width = libm::exp2(f64::from(golden.s));
+    let (status, mb) = multiband(&t, &p, first, &bands, width);
     assert_eq!(status, OK);
     let mut mbp = SENTINEL;
     assert_eq!(
@@ -428,9 +421,9 @@ fn every_mode_equals_the_core() {
                 t.0,
                 p.as_ptr(),
                 normal.as_ptr(),
-                -3,
+                first,
                 bands.as_ptr(),
-                4,
+                bands.len(),
                 width,
                 &mut mbp,
             )
@@ -440,18 +433,7 @@ fn every_mode_equals_the_core() {
     let (mut var, mut pvar) = (0.0f32, 0.0f32);
     assert_eq!(unsafe { wn_tile_variance(t.0, &mut var, &mut pvar) }, OK);
     let got = [sample(&t, &p), g[2], pr, mb, mbp, var, pvar].map(f32::to_bits);
-    assert_eq!(
-        got,
-        [
-            0x3e46_e4b8,
-            0x3e8e_4168,
-            0xbeb2_6b93,
-            0x3f53_da99,
-            0xbe47_e289,
-            0x3e46_8e59,
-            0x3e97_299d
-        ]
-    );
+    assert_eq!(got, golden.bits);
 }
 
 #[test]

@@ -1,10 +1,17 @@
 //! Helpers shared by the integration tests: naive transcriptions of the paper's formulas, a
-//! DFT, hashing. Each test binary uses a subset.
+//! DFT, the golden values and their hash. Each test binary uses a subset.
 #![allow(dead_code)]
+
+pub mod golden;
+
+pub use golden::{fnv1a, GoldenTile};
+use wavelet_noise::{GenerateOptions, Tile};
 
 pub const A: [f32; 32] = wavelet_noise::filter::ANALYSIS_COEFFS;
 
-/// Naive transcription of the downsample formula (DESIGN.md): k ascending over [2i-16, 2i+16).
+/// Naive transcription of the paper's downsample formula, `to[i] = Σ_k a[k - 2i] from[k]` with
+/// `k` ascending over `[2i-16, 2i+16)` (the half-open range: the published `<=` would read a
+/// 33rd tap).
 pub fn naive_downsample(from: &[f32], to: &mut [f32], n: usize, stride: usize) {
     for i in 0..n / 2 {
         let mut acc = 0.0f32;
@@ -28,16 +35,34 @@ pub fn naive_upsample(from: &[f32], to: &mut [f32], n: usize, stride: usize) {
     }
 }
 
-/// FNV-1a over the bit patterns of a slice of f32.
-pub fn fnv1a(values: &[f32]) -> u64 {
-    let mut h = 0xcbf2_9ce4_8422_2325u64;
-    for v in values {
-        for b in v.to_bits().to_le_bytes() {
-            h ^= u64::from(b);
-            h = h.wrapping_mul(0x0100_0000_01b3);
-        }
+/// [`golden::TILE_HASHES`] recomputed: each entry's `(n, d, seed)` generated (with `options`,
+/// or by `Tile::generate` for `None`) and hashed. The sizes come from the type parameters here,
+/// so an entry whose `n` or `d` disagrees with them fails the comparison too.
+pub fn golden_tiles(options: Option<&GenerateOptions>) -> [GoldenTile; 4] {
+    let t = &golden::TILE_HASHES;
+    [
+        golden_tile::<16, 3>(t[0].seed, options),
+        golden_tile::<8, 2>(t[1].seed, options),
+        golden_tile::<32, 1>(t[2].seed, options),
+        golden_tile::<4, 4>(t[3].seed, options),
+    ]
+}
+
+fn golden_tile<const N: usize, const D: usize>(
+    seed: u64,
+    options: Option<&GenerateOptions>,
+) -> GoldenTile {
+    let buffer = vec![0.0f32; wavelet_noise::tile_len(N, D).expect("supported size")];
+    let tile = match options {
+        Some(options) => Tile::<_, N, D>::generate_with(buffer, seed, options),
+        None => Tile::<_, N, D>::generate(buffer, seed),
+    };
+    GoldenTile {
+        n: N,
+        d: D,
+        seed,
+        hash: fnv1a(tile.expect("tile").coefficients()),
     }
-    h
 }
 
 /// Fraction of the energy of a periodic D-dimensional grid (side n, axis 0 fastest) at

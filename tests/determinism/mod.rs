@@ -1,30 +1,14 @@
-//! The determinism fingerprint shared by `tests/stability.rs` (which pins it) and
-//! `examples/determinism.rs` (which `.ci/determinism.sh` runs in debug, release and release with
-//! `-C target-cpu=native`): FNV-1a over the `f32` bit patterns of tiles and of values sampled
-//! from them at hard points.
+//! The determinism fingerprint shared by `tests/stability/` (which pins it against
+//! `golden::FINGERPRINTS`) and `examples/determinism.rs` (which `.ci/determinism.sh` runs in
+//! debug, release and release with `-C target-cpu=native`): FNV-1a over the `f32` bit patterns
+//! of tiles and of values sampled from them at hard points.
 
 use wavelet_noise::{Bands, Tile};
 
-/// 64-bit FNV-1a over the little-endian bytes of each value's bit pattern.
-#[derive(Clone, Copy)]
-pub struct Fnv(u64);
+#[path = "../common/golden.rs"]
+pub mod golden;
 
-impl Fnv {
-    pub fn new() -> Self {
-        Fnv(0xcbf2_9ce4_8422_2325)
-    }
-
-    pub fn write_f32(&mut self, v: f32) {
-        for byte in v.to_bits().to_le_bytes() {
-            self.0 ^= u64::from(byte);
-            self.0 = self.0.wrapping_mul(0x0000_0100_0000_01b3);
-        }
-    }
-
-    pub fn finish(self) -> u64 {
-        self.0
-    }
-}
+use golden::Fnv;
 
 /// Points that exercise every path of the evaluation: lattice points, cell boundaries, seams,
 /// huge `f64`, an `f32` beyond 2^24, subnormals, negatives.
@@ -80,7 +64,7 @@ pub fn tile_hash<const N: usize, const D: usize>(seed: u64) -> u64 {
 /// [`tile_hash`] plus projected and multiband projected values (3D only).
 pub fn tile_hash_3d<const N: usize>(seed: u64) -> u64 {
     let tile = Tile::<_, N, 3>::generate(vec![0.0f32; N * N * N], seed).expect("tile");
-    let mut h = Fnv(tile_hash::<N, 3>(seed));
+    let mut h = Fnv::resume(tile_hash::<N, 3>(seed));
     let bands = Bands::new(-2, [1.0, 0.5, 0.25]).expect("bands");
     for p in &POINTS {
         let p = point::<3>(p);

@@ -1,7 +1,9 @@
 /* The C API seen from C: built with the system cc against the static library by
  * capi/run-c-test.sh. Values are compared bit for bit with
- *   - golden values pinned in tests/core.rs (written out below), and
- *   - wn_expected.h, written by capi/examples/expected.rs from the Rust core directly.
+ *   - the golden values pinned in tests/common/golden.rs (the table the Rust tests check),
+ *     which capi/examples/expected.rs copies into wn_expected.h as WN_GOLDEN_*, and
+ *   - the rest of wn_expected.h, written by capi/examples/expected.rs from the Rust core
+ *     directly.
  * Ends with "N passed, N failed"; exit status 0 only if nothing failed. */
 #define _POSIX_C_SOURCE 200809L
 
@@ -51,7 +53,7 @@ static double bits_double(uint64_t u) {
     return f;
 }
 
-/* FNV-1a over the little-endian bytes of each value's bit pattern, as tests/core.rs. */
+/* FNV-1a over the little-endian bytes of each value's bit pattern, as tests/common/golden.rs. */
 static uint64_t fnv1a(const float *v, size_t len) {
     uint64_t h = 0xcbf29ce484222325ull;
     for (size_t i = 0; i < len; i++) {
@@ -101,15 +103,11 @@ static void test_abi(void) {
     CHECK(strcmp(wn_status_message(WN_OK), "ok") == 0, "WN_OK message");
 }
 
-/* The hashes pinned in tests/core.rs (golden_tile_hashes). */
+/* The pinned tile hashes (tests/common/golden.rs, TILE_HASHES). */
 static void test_golden_hashes(void) {
-    static const struct { uint32_t n, d; uint64_t seed, hash; } golden[] = {
-        {16, 3, 0, 0x6760337cc2a2e6d5ull},
-        {8, 2, 42, 0xcdbd92923a632c27ull},
-        {32, 1, 7, 0xabfd214b4fb57065ull},
-        {4, 4, 1, 0xc68a8ce220efc338ull},
-    };
-    for (size_t i = 0; i < COUNT(golden); i++) {
+    const WnExpectTile *golden = WN_GOLDEN_TILES;
+    CHECK(COUNT(WN_GOLDEN_TILES) == 4, "%zu golden tiles", COUNT(WN_GOLDEN_TILES));
+    for (size_t i = 0; i < COUNT(WN_GOLDEN_TILES); i++) {
         size_t len = 0;
         CHECK(wn_tile_len(golden[i].n, golden[i].d, &len) == WN_OK, "wn_tile_len");
         float *buf = malloc(len * sizeof *buf);
@@ -158,38 +156,44 @@ static void test_every_size(void) {
     }
 }
 
-/* The values pinned in tests/core.rs (golden_sampled_values): tile 16^3 seed 0, point
+/* The pinned values (tests/common/golden.rs, SAMPLED): tile 16^3 seed 0, point
  * (1.25, -7.5, 1000.0625), normal (0.3, -0.4, 0.5), bands -3 with weights 1, 1/2, 1/4, 1/8
  * at s = -1.5 (a footprint of 2^-1.5). */
 static void test_golden_values(void) {
-    WnTile *t = generated(16, 3, 0);
-    const double p[3] = {1.25, -7.5, 1000.0625};
-    const float normal[3] = {0.3f, -0.4f, 0.5f};
-    const float w[4] = {1.0f, 0.5f, 0.25f, 0.125f};
-    const double footprint = pow(2.0, -1.5);
+    const WnGoldenValues *e = &WN_GOLDEN_VALUES;
+    CHECK(e->n == 16 && e->d == 3, "golden values tile %u^%u", e->n, e->d);
+    WnTile *t = generated(e->n, e->d, e->seed);
+    double p[3];
+    float normal[3], w[4];
+    for (int a = 0; a < 3; a++) p[a] = bits_double(e->p[a]);
+    for (int a = 0; a < 3; a++) normal[a] = bits_float(e->normal[a]);
+    for (int a = 0; a < 4; a++) w[a] = bits_float(e->weights[a]);
+    const double footprint = pow(2.0, bits_float(e->s));
     float v = 0, g[3] = {0}, gv = 0, pr = 0, mb = 0, mbp = 0, var = 0, pvar = 0;
     CHECK(wn_sample(t, p, 3, &v) == WN_OK, "wn_sample");
     CHECK(wn_sample_gradient(t, p, 3, &gv, g) == WN_OK, "wn_sample_gradient");
     CHECK(wn_sample_projected(t, p, normal, &pr) == WN_OK, "wn_sample_projected");
-    CHECK(wn_multiband(t, p, 3, -3, w, 4, footprint, &mb) == WN_OK, "wn_multiband");
-    CHECK(wn_multiband_projected(t, p, normal, -3, w, 4, footprint, &mbp) == WN_OK,
+    CHECK(wn_multiband(t, p, 3, e->first_band, w, 4, footprint, &mb) == WN_OK, "wn_multiband");
+    CHECK(wn_multiband_projected(t, p, normal, e->first_band, w, 4, footprint, &mbp) == WN_OK,
           "wn_multiband_projected");
     CHECK(wn_tile_variance(t, &var, &pvar) == WN_OK, "wn_tile_variance");
-    CHECK(float_bits(v) == 0x3e46e4b8u, "sample 0x%08x", float_bits(v));
+    CHECK(float_bits(v) == e->sample, "sample 0x%08x", float_bits(v));
     CHECK(float_bits(gv) == float_bits(v), "gradient call's value");
-    CHECK(float_bits(g[2]) == 0x3e8e4168u, "gradient z 0x%08x", float_bits(g[2]));
-    CHECK(float_bits(pr) == 0xbeb26b93u, "projected 0x%08x", float_bits(pr));
-    CHECK(float_bits(mb) == 0x3f53da99u, "multiband 0x%08x", float_bits(mb));
-    CHECK(float_bits(mbp) == 0xbe47e289u, "multiband projected 0x%08x", float_bits(mbp));
-    CHECK(float_bits(var) == 0x3e468e59u, "variance 0x%08x", float_bits(var));
-    CHECK(float_bits(pvar) == 0x3e97299du, "projected variance 0x%08x", float_bits(pvar));
+    CHECK(float_bits(g[2]) == e->gradient_z, "gradient z 0x%08x", float_bits(g[2]));
+    CHECK(float_bits(pr) == e->projected, "projected 0x%08x", float_bits(pr));
+    CHECK(float_bits(mb) == e->multiband, "multiband 0x%08x", float_bits(mb));
+    CHECK(float_bits(mbp) == e->multiband_projected, "multiband projected 0x%08x",
+          float_bits(mbp));
+    CHECK(float_bits(var) == e->variance, "variance 0x%08x", float_bits(var));
+    CHECK(float_bits(pvar) == e->projected_variance, "projected variance 0x%08x",
+          float_bits(pvar));
     /* float coordinates widen exactly: a float point gives the float point's value. */
-    const float pf[3] = {1.25f, -7.5f, 1000.0625f};
+    const float pf[3] = {(float)p[0], (float)p[1], (float)p[2]};
     const double pd[3] = {pf[0], pf[1], pf[2]};
     float vf = 0;
     CHECK(wn_sample(t, pd, 3, &vf) == WN_OK && float_bits(vf) == float_bits(v), "float point");
     /* Periodic with period n on every axis, exactly, even far away. */
-    const double far[3] = {1.25 + 16.0 * 1e9, -7.5 - 16.0 * 3.0, 1000.0625};
+    const double far[3] = {p[0] + 16.0 * 1e9, p[1] - 16.0 * 3.0, p[2]};
     CHECK(wn_sample(t, far, 3, &vf) == WN_OK && float_bits(vf) == float_bits(v), "periodicity");
     wn_tile_free(t);
 }

@@ -1,15 +1,19 @@
 //! Builds a 16^3 tile in a stack buffer without std or alloc, samples it, and checks the
-//! tile's bits against the hash pinned in tests/core.rs (`golden_tile_hashes`, case 0).
+//! tile's bits against the hash pinned for the std build (`golden::TILE_HASHES[0]`, the table
+//! in tests/common/golden.rs that tests/core.rs checks).
 //! Exit status 0 and a `no_std tile hash ...` line mean the no_std build gives the same bits
 //! as the std build.
 #![no_std]
 #![no_main]
 
+#[path = "../../common/golden.rs"]
+mod golden;
+
 use wavelet_noise::filter::{AnalysisFilter, Truncation};
 use wavelet_noise::{Bands, Decorrelation, GenerateOptions, Tile};
 
-/// FNV-1a of tile (N = 16, D = 3, seed 0), the same value tests/core.rs pins for the std build.
-const GOLDEN: u64 = 0x6760_337c_c2a2_e6d5;
+/// The pinned tile this check rebuilds: `16^3`, seed 0.
+const GOLDEN: golden::GoldenTile = golden::TILE_HASHES[0];
 
 #[panic_handler]
 fn panic(_: &core::panic::PanicInfo) -> ! {
@@ -42,17 +46,14 @@ fn hex(mut v: u64, out: &mut [u8; 16]) {
 
 #[no_mangle]
 extern "C" fn main(_argc: i32, _argv: *const *const u8) -> i32 {
-    let tile = match Tile::<_, 16, 3>::generate([0.0f32; 4096], 0) {
+    if (GOLDEN.n, GOLDEN.d) != (16, 3) {
+        return 2;
+    }
+    let tile = match Tile::<_, 16, 3>::generate([0.0f32; 4096], GOLDEN.seed) {
         Ok(t) => t,
         Err(_) => return 2,
     };
-    let mut h = 0xcbf2_9ce4_8422_2325u64;
-    for v in tile.coefficients() {
-        for b in v.to_bits().to_le_bytes() {
-            h ^= u64::from(b);
-            h = h.wrapping_mul(0x0100_0000_01b3);
-        }
-    }
+    let h = golden::fnv1a(tile.coefficients());
     let bands = match Bands::new(-3, [1.0, 0.5, 0.25, 0.125]) {
         Ok(b) => b,
         Err(_) => return 2,
@@ -76,8 +77,12 @@ extern "C" fn main(_argc: i32, _argv: *const *const u8) -> i32 {
     hex(h, &mut digits);
     print(b"no_std tile hash 0x");
     print(&digits);
-    print(if h == GOLDEN { b" (matches std)\n" } else { b" (DIFFERS from std)\n" });
-    if h == GOLDEN && v.is_finite() {
+    print(if h == GOLDEN.hash {
+        b" (matches std)\n"
+    } else {
+        b" (DIFFERS from std)\n"
+    });
+    if h == GOLDEN.hash && v.is_finite() {
         0
     } else {
         1
