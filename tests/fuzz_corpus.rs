@@ -1,10 +1,17 @@
 //! The fuzz targets' invariants on stable: every file of `fuzz/corpus/<target>/` goes through
-//! the same `check_*` function the libFuzzer target calls (`fuzz/src/checks.rs`, included
-//! here), so `cargo test` keeps the committed corpora, crash reproducers included, passing
+//! the same `check_*` function the libFuzzer target calls (`fuzz/src/checks.rs` and its
+//! submodules in `fuzz/src/checks/`, included here), so `cargo test` keeps the committed corpora, crash reproducers included, passing
 //! without nightly.
 
-#[path = "../fuzz/src/checks.rs"]
-mod checks;
+// A `#[path]` on an inline module, not on `checks` itself: a file included by `#[path]` looks
+// for its submodules beside it, and `checks.rs` keeps them in `checks/` as the fuzz crate
+// expects.
+#[path = "../fuzz/src"]
+mod fuzz_src {
+    pub mod checks;
+}
+
+use fuzz_src::checks;
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::PathBuf;

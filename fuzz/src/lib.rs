@@ -1,5 +1,6 @@
-//! The fuzz targets' checks. They live in `checks.rs` so that `tests/fuzz_corpus.rs` of the
-//! main crate can include the same file on stable and replay the corpora through it.
+//! The fuzz targets' checks. They live in `checks.rs` and `checks/` so that
+//! `tests/fuzz_corpus.rs` of the main crate can include the same module on stable and replay
+//! the corpora through it.
 
 mod checks;
 

@@ -1,0 +1,178 @@
+//! Batched fills: every fill against the per-point calls it batches.
+
+use super::evaluate::{fixed, fuzzed_bands};
+use super::footprint::coordinate;
+use super::*;
+
+/// One fill against the per-point calls: a wrong buffer length is `Err(FillLength)` and leaves
+/// the buffer as it was; otherwise the fill writes every point, each value equal to `single`
+/// at that point.
+fn check_one_fill<const D: usize, const G: usize>(
+    grid: &Grid<D, G>,
+    len: usize,
+    fill: impl Fn(&mut [f32]) -> Result<(), Error>,
+    single: impl Fn([f64; D]) -> f32,
+) {
+    let expected = grid.len().expect("small grid");
+    let sentinel = -1234.5f32;
+    let mut out = vec![sentinel; len];
+    match fill(&mut out) {
+        Err(Error::FillLength {
+            expected: e,
+            actual,
+        }) => {
+            assert_eq!((e, actual), (expected, len), "FillLength fields");
+            assert_ne!(len, expected, "Err for the right length");
+            assert!(
+                out.iter().all(|&v| v.to_bits() == sentinel.to_bits()),
+                "buffer changed on Err"
+            );
+        }
+        Err(other) => panic!("unexpected error {other:?}"),
+        Ok(()) => {
+            assert_eq!(len, expected, "Ok for a wrong length");
+            let dims = grid.dims();
+            for (i, &v) in out.iter().enumerate() {
+                let mut rest = i;
+                let index: [usize; G] = core::array::from_fn(|a| {
+                    let k = rest % dims[a].max(1);
+                    rest /= dims[a].max(1);
+                    k
+                });
+                let want = single(grid.point(index));
+                assert!(
+                    same_value(v, want),
+                    "point {index:?}: fill {v} vs per point {want}"
+                );
+            }
+        }
+    }
+}
+
+/// Three fuzzed bands (weights, then `first_band` as a signed byte over `divisor`; a default
+/// set where `Bands::new` rightly refuses them), rotated when the tag's top bit is set.
+pub(super) fn three_bands(input: &mut Bytes<'_>, tag: u8, divisor: i32) -> Bands<3> {
+    let weights = [input.f32_edgy(), input.f32_edgy(), input.f32_edgy()];
+    let first_band = i32::from(input.u8() as i8) / divisor;
+    let bands = fuzzed_bands(first_band, weights)
+        .unwrap_or_else(|| Bands::new(-2, [1.0, 0.5, 0.25]).expect("bands"));
+    if tag & 0x80 != 0 {
+        bands.with_decorrelation(Decorrelation::Rotations)
+    } else {
+        bands
+    }
+}
+
+/// Fuzz the batched fills (`Grid` rows, planes and volumes; plain, multiband, projected) with
+/// arbitrary origins, steps, shapes, band parameters and output lengths against fixed tiles.
+pub fn check_fills(data: &[u8]) {
+    let mut input = Bytes::new(data);
+    let tag = input.u8();
+    let f = fixed();
+    let bands = three_bands(&mut input, tag, 8);
+    let s = input.f32_edgy();
+    let dims = [
+        usize::from(input.u8() % 13),
+        usize::from(input.u8() % 7),
+        usize::from(input.u8() % 4),
+    ];
+    let origin: [f64; 3] = core::array::from_fn(|_| coordinate(&mut input));
+    let steps: [[f64; 3]; 3] =
+        core::array::from_fn(|_| core::array::from_fn(|_| coordinate(&mut input)));
+    let normal = [input.f32_edgy(), input.f32_edgy(), input.f32_edgy()];
+    let delta = input.u8();
+    let len_for = |n: usize| match delta % 8 {
+        0 => n + 1,
+        1 => n.saturating_sub(1),
+        _ => n,
+    };
+    match tag % 5 {
+        0 => {
+            let grid = Grid::row([origin[0]], [steps[0][0]], dims[0]);
+            let t = &f.d1;
+            check_one_fill(
+                &grid,
+                len_for(dims[0]),
+                |o| t.fill(&grid, o),
+                |p| t.sample(p),
+            );
+            check_one_fill(
+                &grid,
+                len_for(dims[0]),
+                |o| t.fill_multiband(&grid, &bands, s, o),
+                |p| t.multiband(p, &bands, s),
+            );
+        }
+        1 => {
+            let o2 = [origin[0], origin[1]];
+            let st = [[steps[0][0], steps[0][1]], [steps[1][0], steps[1][1]]];
+            let grid = Grid::plane(o2, st, dims[0], dims[1]);
+            let n = dims[0] * dims[1];
+            let t = &f.d2;
+            check_one_fill(&grid, len_for(n), |o| t.fill(&grid, o), |p| t.sample(p));
+            check_one_fill(
+                &grid,
+                len_for(n),
+                |o| t.fill_multiband(&grid, &bands, s, o),
+                |p| t.multiband(p, &bands, s),
+            );
+        }
+        4 => {
+            // 4D: no fast path, so every fill takes the per-point fallback.
+            let w = coordinate(&mut input);
+            let dw: [f64; 3] = core::array::from_fn(|_| coordinate(&mut input));
+            let o4 = [origin[0], origin[1], origin[2], w];
+            let st: [[f64; 4]; 3] =
+                core::array::from_fn(|g| [steps[g][0], steps[g][1], steps[g][2], dw[g]]);
+            let grid = Grid::volume(o4, st, [dims[0], dims[1], dims[2]]);
+            let len = len_for(dims[0] * dims[1] * dims[2]);
+            let t = &f.d4;
+            check_one_fill(&grid, len, |o| t.fill(&grid, o), |p| t.sample(p));
+            check_one_fill(
+                &grid,
+                len,
+                |o| t.fill_multiband(&grid, &bands, s, o),
+                |p| t.multiband(p, &bands, s),
+            );
+        }
+        _ => {
+            let grid = Grid::volume(origin, steps, [dims[0], dims[1], dims[2]]);
+            let len = len_for(dims[0] * dims[1] * dims[2]);
+            if tag % 5 == 2 {
+                check_volume_fills(&f.d3, &grid, len, normal, &bands, s);
+            } else {
+                check_volume_fills(&f.d3_small, &grid, len, normal, &bands, s);
+            }
+        }
+    }
+}
+
+/// The four fills of a 3D tile over a volume grid.
+fn check_volume_fills<const N: usize, const K: usize>(
+    t: &Tile<Vec<f32>, N, 3>,
+    grid: &Grid<3, 3>,
+    len: usize,
+    normal: [f32; 3],
+    bands: &Bands<K>,
+    s: f32,
+) {
+    check_one_fill(grid, len, |o| t.fill(grid, o), |p| t.sample(p));
+    check_one_fill(
+        grid,
+        len,
+        |o| t.fill_multiband(grid, bands, s, o),
+        |p| t.multiband(p, bands, s),
+    );
+    check_one_fill(
+        grid,
+        len,
+        |o| t.fill_projected(grid, normal, o),
+        |p| t.sample_projected(p, normal),
+    );
+    check_one_fill(
+        grid,
+        len,
+        |o| t.fill_multiband_projected(grid, normal, bands, s, o),
+        |p| t.multiband_projected(p, normal, bands, s),
+    );
+}
