@@ -3,12 +3,20 @@
 //! baseline of the peer comparison: `int` indices through `mod()` with a run-time `n`, three
 //! tile-sized buffers, the weight product formed per coefficient.
 //!
-//! Three deliberate departures, all the fixes DESIGN.md lists, none of which changes the cost:
-//! the downsample loop is half-open (`k < 2i + ARAD`; the published `<=` reads past the
-//! coefficient array), the projected support uses a float absolute value, and the odd-offset
-//! copy indexes the tile the same way on both sides (the published loop transposes it). The
-//! Gaussian values come from the crate's documented stream (PCG32, Box–Muller through libm),
-//! so the transcription's tile has exactly the crate's bits and only the algorithm is compared.
+//! Three deliberate departures, the crate's own fixes of the published code (docs/design.md lists
+//! every departure), none of which changes the cost: the downsample loop is half-open
+//! (`k < 2i + ARAD`; the published `<=` reads one tap past the coefficient array), the
+//! projected support uses a float absolute value (the published integer `abs` truncates the
+//! normal's component), and the odd-offset copy indexes the tile the same way on both sides.
+//! The published copy fills `temp1[i++]` with `ix` outermost, so the value it adds at
+//! `(x, y, z)` is the one at `(z + o, y + o, x + o)`: the tile is added to a shifted *and
+//! transposed* copy of itself. [`OddOffsetCopy::Published`] keeps that loop as printed, and
+//! tests/published.rs shows both that the aligned copy gives the crate's tiles bit for bit and
+//! that the published one differs from them by exactly the transposition. The Gaussian values
+//! come from the crate's documented stream (PCG32, Box–Muller through libm), so for the sizes
+//! the benches use (`N = 0 mod 4`) the transcription's tile has exactly the crate's bits and
+//! only the algorithm is compared. (For `N = 2 mod 4` the offsets differ: the paper keeps an
+//! odd `N/2`, half the period, where the crate shifts by `N/2 + 2`.)
 #![allow(dead_code)]
 
 use rand_core::Rng;
@@ -78,8 +86,26 @@ pub struct PublishedTile {
     pub n: i32,
 }
 
-/// `GenerateNoiseTile(n, olap)` for a 3D tile.
+/// How [`generate_noise_tile_with`] ends: the odd-offset copy that evens out the variance of
+/// even and odd coefficients.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum OddOffsetCopy {
+    /// The crate's copy: `(x, y, z)` gets the value at `(x + o, y + o, z + o)`.
+    Aligned,
+    /// The paper's loop as printed (`ix` outermost filling `temp1[i++]`): `(x, y, z)` gets the
+    /// value at `(z + o, y + o, x + o)`.
+    Published,
+    /// No copy: the tile right after step 4, the values both copies read.
+    Skipped,
+}
+
+/// `GenerateNoiseTile(n, olap)` for a 3D tile, with the crate's odd-offset copy.
 pub fn generate_noise_tile(n: i32, seed: u64) -> PublishedTile {
+    generate_noise_tile_with(n, seed, OddOffsetCopy::Aligned)
+}
+
+/// `GenerateNoiseTile(n, olap)` for a 3D tile, ending with the odd-offset copy `copy`.
+pub fn generate_noise_tile_with(n: i32, seed: u64, copy: OddOffsetCopy) -> PublishedTile {
     let mut n = n;
     if n % 2 != 0 {
         n += 1; // tile size must be even
@@ -131,15 +157,34 @@ pub fn generate_noise_tile(n: i32, seed: u64) -> PublishedTile {
         offset += 1;
     }
     let mut i = 0;
-    for iz in 0..n {
-        for iy in 0..n {
-            for ix in 0..n {
-                temp1[i] = noise[(modulo(ix + offset, n)
-                    + modulo(iy + offset, n) * n
-                    + modulo(iz + offset, n) * n * n) as usize];
-                i += 1;
+    match copy {
+        OddOffsetCopy::Aligned => {
+            for iz in 0..n {
+                for iy in 0..n {
+                    for ix in 0..n {
+                        temp1[i] = noise[(modulo(ix + offset, n)
+                            + modulo(iy + offset, n) * n
+                            + modulo(iz + offset, n) * n * n)
+                            as usize];
+                        i += 1;
+                    }
+                }
             }
         }
+        OddOffsetCopy::Published => {
+            for ix in 0..n {
+                for iy in 0..n {
+                    for iz in 0..n {
+                        temp1[i] = noise[(modulo(ix + offset, n)
+                            + modulo(iy + offset, n) * n
+                            + modulo(iz + offset, n) * n * n)
+                            as usize];
+                        i += 1;
+                    }
+                }
+            }
+        }
+        OddOffsetCopy::Skipped => return PublishedTile { data: noise, n },
     }
     for i in 0..sz {
         noise[i] += temp1[i];
