@@ -20,7 +20,7 @@ fn crate_tile<const N: usize>(seed: u64) -> Vec<f32> {
 /// The paper's odd offset: `n / 2`, made odd.
 fn published_offset(n: usize) -> usize {
     let o = n / 2;
-    if o % 2 == 0 {
+    if o.is_multiple_of(2) {
         o + 1
     } else {
         o
