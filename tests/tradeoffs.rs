@@ -39,17 +39,26 @@ fn default_options_give_the_golden_bits() {
 
 #[test]
 fn default_decorrelation_gives_the_golden_multiband_bits() {
-    let tile = Tile::<_, 16, 3>::generate(vec![0.0; 4096], 0).unwrap();
-    let bands = Bands::new(-3, [1.0, 0.5, 0.25, 0.125]).unwrap();
+    // The golden values (`common/golden.rs`), also pinned for the default bands in tests/core.rs.
+    let g = golden::SAMPLED;
+    assert_eq!((g.tile.n, g.tile.d), (16, 3));
+    let tile = Tile::<_, 16, 3>::generate(vec![0.0; 4096], g.tile.seed).unwrap();
+    let bands = Bands::new(g.first_band, g.weights).unwrap();
     assert_eq!(bands.decorrelation(), Decorrelation::Offsets);
     let explicit = bands.with_decorrelation(Decorrelation::Offsets);
-    let p = [1.25f64, -7.5, 1000.0625];
-    // The golden values of tests/core.rs.
-    assert_eq!(tile.multiband(p, &explicit, -1.5).to_bits(), 0x3f53_da99);
+    let p = g.point;
+    let multiband = golden::SAMPLED_NAMES.iter().position(|&n| n == "multiband");
+    let projected = golden::SAMPLED_NAMES
+        .iter()
+        .position(|&n| n == "multiband_projected");
     assert_eq!(
-        tile.multiband_projected(p, [0.3, -0.4, 0.5], &explicit, -1.5)
+        tile.multiband(p, &explicit, g.s).to_bits(),
+        g.bits[multiband.unwrap()]
+    );
+    assert_eq!(
+        tile.multiband_projected(p, g.normal, &explicit, g.s)
             .to_bits(),
-        0xbe47_e289
+        g.bits[projected.unwrap()]
     );
 }
 
