@@ -76,3 +76,8 @@ pub use footprint::{FadeWindow, Footprint, FootprintBands};
 pub use gaussian::SEED_STREAM;
 pub use options::GenerateOptions;
 pub use tile::{tile_len, Tile, MAX_COEFFICIENT, MAX_N};
+
+// The README's Rust snippets run as doctests, so that the front page cannot drift from the API.
+#[doc = include_str!("../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;
