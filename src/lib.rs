@@ -79,3 +79,8 @@ pub use footprint::Footprint;
 pub use gaussian::SEED_STREAM;
 pub use generate::{GenerateOptions, RandomSource};
 pub use tile::{tile_len, Tile, MAX_COEFFICIENT, MAX_N};
+
+// The README's Rust snippets run as doctests, so that the front page cannot drift from the API.
+#[doc = include_str!("../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;
