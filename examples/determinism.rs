@@ -1,7 +1,7 @@
 //! Prints the determinism fingerprints (FNV-1a over the `f32` bits of tiles and of values sampled
 //! from them), one `label: hash` line each. `.ci/determinism.sh` runs it in debug, release and
 //! release with `-C target-cpu=native` and fails unless all three print the same lines;
-//! `tests/stability.rs` pins the same hashes.
+//! `tests/stability/` pins the same hashes.
 //!
 //! ```text
 //! cargo run --release --example determinism

@@ -187,7 +187,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             FadeWindow::new(0.0, 0.0)?,
         ),
         ("hard cut at -0.5", FadeWindow::new(-0.5, -0.5)?),
-        ("-0.5..0.5 (the issue's proposal)", FadeWindow::CENTRED),
+        ("-0.5..0.5 (centred)", FadeWindow::CENTRED),
         ("-1..0.5", FadeWindow::new(-1.0, 0.5)?),
         ("-0.75..0.75", FadeWindow::new(-0.75, 0.75)?),
         ("-1..1 (default)", FadeWindow::WIDE),
@@ -314,7 +314,7 @@ fn opt_in_costs(
             time(&mut |p| f64::from(tex.sphere.sample_footprint([p[0], p[1], p[2]], &fp, &fb))),
         ),
         (
-            "projected 3D (`sample_footprint_on_surface`)",
+            "projected 3D (`multiband_projected`, s in the plane)",
             time(&mut |p| {
                 f64::from(tex.sphere.multiband_projected(
                     [p[0], p[1], p[2]],
@@ -325,7 +325,7 @@ fn opt_in_costs(
             }),
         ),
         (
-            "time-varying 4D (`sample_footprint_at_time`, N=16)",
+            "time-varying 4D (`multiband` at (p, t), N=16)",
             time(&mut |p| {
                 f64::from(tile4.multiband(
                     {

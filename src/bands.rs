@@ -239,9 +239,8 @@ impl FadeWindow {
         end: 0.0,
     };
 
-    /// The paper's window moved up by half a band, `-0.5..0.5` (the alternative the issue
-    /// tracker proposed): a band is at half weight where its upper edge is the pixel's
-    /// sampling frequency.
+    /// The paper's window moved up by half a band, `-0.5..0.5`: a band is at half weight
+    /// where its upper edge is the pixel's sampling frequency.
     pub const CENTRED: FadeWindow = FadeWindow {
         start: -0.5,
         end: 0.5,

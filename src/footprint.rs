@@ -7,7 +7,7 @@
 
 use crate::projected::unit_normal;
 #[cfg(doc)]
-use crate::{FadeWindow, FootprintBands};
+use crate::{Bands, FadeWindow, FootprintBands};
 
 /// How large a pixel is where it meets the noise, in units of the noise's input `p`.
 ///

@@ -8,6 +8,8 @@ use crate::footprint::Footprint;
 use crate::projected::{projected_value, unit_normal};
 use crate::sample::Stencil;
 use crate::{generate, Error, FootprintBands};
+#[cfg(doc)]
+use crate::{Bands, GenerateOptions};
 
 /// The largest tile size supported (rows of `N` values live on the stack during generation).
 pub const MAX_N: usize = 4096;

@@ -100,3 +100,22 @@ fn par_fills_give_the_serial_values() {
         .par_fill(&plane, &wavelet_noise::Eval::plain(), &mut b[..1199])
         .is_err());
 }
+
+#[test]
+fn par_fill_of_a_point_slice_gives_the_serial_values() {
+    let tile = Tile::<_, 16, 3>::generate(vec![0.0f32; 4096], 12).unwrap();
+    let bands = Bands::new(-3, [1.0, 0.5, 0.25]).unwrap();
+    let points: Vec<[f32; 3]> = (0..5000)
+        .map(|i| {
+            let t = i as f32;
+            [t * 0.37, (t * 0.011).sin() * 40.0, -t * 0.05]
+        })
+        .collect();
+    let normals: Vec<[f32; 3]> = points.iter().map(|p| [p[1], 1.0, 0.25]).collect();
+    let eval = wavelet_noise::Eval::multiband_projected(&normals[..], &bands, -1.5);
+    let (mut a, mut b) = (vec![0.0f32; 5000], vec![1.0f32; 5000]);
+    tile.fill(&points[..], &eval, &mut a).unwrap();
+    tile.par_fill(&points[..], &eval, &mut b).unwrap();
+    assert_eq!(a, b);
+    assert!(tile.par_fill(&points[..], &eval, &mut b[..4999]).is_err());
+}

@@ -1,5 +1,5 @@
 #![no_main]
-//! `cargo +nightly fuzz run fills`: see `check_fills` in fuzz/src/checks.rs for the invariants.
+//! `cargo +nightly fuzz run fills`: see `check_fills` in fuzz/src/checks/ for the invariants.
 
 use libfuzzer_sys::fuzz_target;
 

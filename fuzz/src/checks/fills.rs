@@ -150,8 +150,10 @@ pub fn check_fills(data: &[u8]) {
             let len = len_for(dims[0] * dims[1] * dims[2]);
             if tag % 5 == 2 {
                 check_volume_fills(&f.d3, &grid, len, normal, &bands, s);
+                check_point_fills(&f.d3, &grid, &mut input, &bands, s);
             } else {
                 check_volume_fills(&f.d3_small, &grid, len, normal, &bands, s);
+                check_point_fills(&f.d3_small, &grid, &mut input, &bands, s);
             }
         }
     }
@@ -196,4 +198,102 @@ fn check_volume_fills<const N: usize, const K: usize>(
         },
         |p| t.multiband_projected(p, normal, bands, s),
     );
+}
+
+/// The grid's points as a slice of arbitrary points, each with a fuzzed normal and footprint:
+/// every mode with per-point values equals the per-point call bit for bit, and per-point
+/// values of the wrong count are `PerPointLength` with the buffer untouched.
+fn check_point_fills<const N: usize, const K: usize>(
+    t: &Tile<Vec<f32>, N, 3>,
+    grid: &Grid<3, 3>,
+    input: &mut Bytes<'_>,
+    bands: &Bands<K>,
+    s: f32,
+) {
+    use wavelet_noise::{Eval, Footprint, FootprintBands};
+    let dims = grid.dims();
+    let points: Vec<[f64; 3]> = (0..grid.len().expect("small grid"))
+        .map(|i| grid.point([i % dims[0], i / dims[0] % dims[1], i / (dims[0] * dims[1])]))
+        .collect();
+    let normals: Vec<[f32; 3]> = points
+        .iter()
+        .map(|_| [input.f32_edgy(), input.f32_edgy(), input.f32_edgy()])
+        .collect();
+    let footprints: Vec<Footprint<3>> = points
+        .iter()
+        .map(|_| match input.u8() % 2 {
+            0 => Footprint::Width(input.f32_edgy()),
+            _ => Footprint::Differentials {
+                dx: [input.f32_edgy(), input.f32_edgy(), input.f32_edgy()],
+                dy: [input.f32_edgy(), input.f32_edgy(), input.f32_edgy()],
+            },
+        })
+        .collect();
+    let fb = FootprintBands::new(*bands);
+    let n = points.len();
+    let run = |eval: &Eval<'_, 3, K>, want: &dyn Fn(usize) -> f32, what: &str| {
+        let mut out = vec![0.0f32; n];
+        t.fill(&points[..], eval, &mut out)
+            .expect("checked lengths");
+        for (i, &v) in out.iter().enumerate() {
+            assert!(
+                same_value(v, want(i)),
+                "{what} at point {i}: {v} vs {}",
+                want(i)
+            );
+        }
+    };
+    run(
+        &Eval::multiband(bands, s),
+        &|i| t.multiband(points[i], bands, s),
+        "multiband",
+    );
+    run(
+        &Eval::multiband_projected(&normals[..], bands, s),
+        &|i| t.multiband_projected(points[i], normals[i], bands, s),
+        "multiband projected, per-point normals",
+    );
+    run(
+        &Eval::footprint(&footprints[..], &fb),
+        &|i| t.sample_footprint(points[i], &footprints[i], &fb),
+        "footprint, per-point footprints",
+    );
+    run(
+        &Eval::footprint_on_surface(&footprints[..], &normals[..], &fb),
+        &|i| {
+            let s = footprints[i].in_plane(normals[i]).log2_width();
+            t.multiband_projected(points[i], normals[i], &fb, s)
+        },
+        "footprint on a surface, per-point footprints and normals",
+    );
+    let mut plain = vec![0.0f32; n];
+    t.fill(&points[..], &Eval::plain(), &mut plain)
+        .expect("checked lengths");
+    let mut projected = vec![0.0f32; n];
+    t.fill(&points[..], &Eval::projected(&normals[..]), &mut projected)
+        .expect("checked lengths");
+    for i in 0..n {
+        assert!(
+            same_value(plain[i], t.sample(points[i])),
+            "plain at point {i}"
+        );
+        let want = t.sample_projected(points[i], normals[i]);
+        assert!(same_value(projected[i], want), "projected at point {i}");
+    }
+    if n > 0 {
+        let sentinel = -1234.5f32;
+        let mut out = vec![sentinel; n];
+        let short = Eval::projected(&normals[..n - 1]);
+        assert_eq!(
+            t.fill(&points[..], &short, &mut out),
+            Err(Error::PerPointLength {
+                expected: n,
+                actual: n - 1
+            })
+        );
+        assert!(
+            out.iter().all(|v| v.to_bits() == sentinel.to_bits()),
+            "written on Err"
+        );
+    }
 }

@@ -97,7 +97,8 @@ fn check_curl_footprint<const N: usize>(
 }
 
 /// Fuzz the footprint-driven entry points (`sample_footprint` in 2D and 3D,
-/// `sample_footprint_on_surface`, `sample_footprint_at_time`, `curl_footprint`) and the
+/// `multiband_projected` at the footprint's `s` in the surface's plane, `multiband` at a 4D
+/// point with time, `curl_footprint`) and the
 /// footprint arithmetic (`log2_width`, `in_plane`, `transfer`, `FadeWindow`, `visible`)
 /// against fixed tiles. Besides no panic and finite output: `visible` is exactly the bands
 /// with a non-zero fade, and with the paper's window every footprint-driven value equals the
@@ -145,7 +146,7 @@ pub fn check_footprint(data: &[u8]) {
             check_visible(&fb, fp.in_plane(normal).log2_width());
             let v =
                 f.d3.multiband_projected(q, normal, &fb, fp.in_plane(normal).log2_width());
-            check_footprint_value(v, finite(&q), "sample_footprint_on_surface");
+            check_footprint_value(v, finite(&q), "footprint on a surface");
             if !has_direction(normal) {
                 assert_eq!(v, 0.0, "no normal gave {v}");
             }
@@ -189,14 +190,14 @@ pub fn check_footprint(data: &[u8]) {
             }
             let v =
                 f.d3.multiband_projected(q, normal, &fb, moved.in_plane(normal).log2_width());
-            check_footprint_value(v, finite(&q), "sample_footprint_on_surface, transferred");
+            check_footprint_value(v, finite(&q), "footprint on a surface, transferred");
         }
         2 => {
             let fp = fuzzed_footprint::<3>(&mut input);
             let q = [p[0], p[1], p[2]];
             let v =
                 f.d4.multiband([q[0], q[1], q[2], p[3]], &fb, fp.log2_width());
-            check_footprint_value(v, finite(&p), "sample_footprint_at_time");
+            check_footprint_value(v, finite(&p), "footprint at a time");
             let v =
                 f.d4.multiband([q[0], q[1], q[2], p[3]], &paper, fp.log2_width());
             let want = f.d4.multiband(p, &bands, fp.log2_width());
