@@ -82,6 +82,16 @@ impl<const D: usize> Grid<D, 3> {
 }
 
 impl<const D: usize, const G: usize> Grid<D, G> {
+    /// The grid of `G` dimensions with these parts (the constructors above, for any `G`).
+    #[cfg(feature = "arbitrary")]
+    pub(crate) fn from_parts(origin: [f64; D], steps: [[f64; D]; G], dims: [usize; G]) -> Self {
+        Grid {
+            origin,
+            steps,
+            dims,
+        }
+    }
+
     /// The number of points, or `None` if it overflows `usize`.
     pub fn len(&self) -> Option<usize> {
         self.dims.iter().try_fold(1usize, |n, &d| n.checked_mul(d))

@@ -41,6 +41,9 @@
 //!   crate without thinking about `no_std`. The core never uses `alloc`.
 //! - `rayon` (implies `std`): `Tile::par_generate` and `Tile::par_fill` run on the rayon
 //!   thread pool and give the bits of their serial twins.
+//! - `arbitrary` (implies `std`): `arbitrary::Arbitrary` for [`Bands`], [`FadeWindow`],
+//!   [`Footprint`], [`FootprintBands`], [`Grid`] (at most `MAX_ARBITRARY_POINTS` points) and
+//!   [`GenerateOptions`], yielding valid values only, for fuzzing harnesses built on the crate.
 #![no_std]
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
@@ -48,6 +51,8 @@
 #[cfg(feature = "std")]
 extern crate std;
 
+#[cfg(feature = "arbitrary")]
+mod arbitrary;
 mod bands;
 pub mod bspline;
 mod coord;
@@ -68,6 +73,8 @@ mod sample;
 mod tile;
 mod variance;
 
+#[cfg(feature = "arbitrary")]
+pub use arbitrary::MAX_ARBITRARY_POINTS;
 pub use bands::{BandSet, Bands, Decorrelation, FadeWindow, FootprintBands, MAX_BAND, MIN_BAND};
 pub use coord::Coord;
 pub use curl::curl_offset;

@@ -1,0 +1,187 @@
+//! `arbitrary::Arbitrary` for the crate's parameter types (feature `arbitrary`), so that a
+//! fuzzing harness built on this crate gets structured inputs. Every value is a valid one: it
+//! is built through the public constructors, which accept it, so a harness spends its
+//! executions inside the kernel rather than on inputs the constructors refuse.
+//!
+//! Sizes are kept small where a value sets the amount of work: a [`Grid`] has at most
+//! [`MAX_ARBITRARY_POINTS`] points, so a harness can allocate its output without a second
+//! thought.
+
+use arbitrary::{Arbitrary, Result, Unstructured};
+
+use crate::filter::{AnalysisFilter, Truncation, MAX_ANALYSIS_RADIUS};
+use crate::{
+    Bands, Decorrelation, FadeWindow, Footprint, FootprintBands, GenerateOptions, Grid,
+    MAX_BAND, MIN_BAND,
+};
+
+/// The most points an arbitrary [`Grid`] has.
+pub const MAX_ARBITRARY_POINTS: usize = 4096;
+
+/// A finite `f32`: any bit pattern, with NaN and the infinities replaced by 0.
+fn finite_f32(u: &mut Unstructured<'_>) -> Result<f32> {
+    let v = f32::from_bits(u.arbitrary()?);
+    Ok(if v.is_finite() { v } else { 0.0 })
+}
+
+/// A finite `f64`: any bit pattern, with NaN and the infinities replaced by 0.
+fn finite_f64(u: &mut Unstructured<'_>) -> Result<f64> {
+    let v = f64::from_bits(u.arbitrary()?);
+    Ok(if v.is_finite() { v } else { 0.0 })
+}
+
+impl<'a> Arbitrary<'a> for Decorrelation {
+    fn arbitrary(u: &mut Unstructured<'a>) -> Result<Self> {
+        Ok(if u.arbitrary()? {
+            Decorrelation::Rotations
+        } else {
+            Decorrelation::Offsets
+        })
+    }
+}
+
+impl<'a, const K: usize> Arbitrary<'a> for Bands<K> {
+    /// Finite weights and a first band whose `K` exponents lie in `MIN_BAND..=MAX_BAND`.
+    fn arbitrary(u: &mut Unstructured<'a>) -> Result<Self> {
+        let mut weights = [0.0f32; K];
+        for w in &mut weights {
+            *w = finite_f32(u)?;
+        }
+        // Exponents first_band + 1 ..= first_band + K must stay in range.
+        let k = i32::try_from(K).unwrap_or(i32::MAX);
+        let lowest = MIN_BAND - 1;
+        let highest = MAX_BAND.saturating_sub(k).max(lowest);
+        let first_band = u.int_in_range(lowest..=highest)?;
+        let decorrelation = u.arbitrary()?;
+        let bands = Bands::new(first_band, weights).or_else(|_| Bands::new(-1, weights));
+        match bands {
+            Ok(bands) => Ok(bands.with_decorrelation(decorrelation)),
+            // Only more bands than the exponent range holds (K > 2001) get here.
+            Err(_) => Err(arbitrary::Error::IncorrectFormat),
+        }
+    }
+}
+
+impl<'a> Arbitrary<'a> for FadeWindow {
+    /// Finite ends in order (a hard cut where they meet), mostly near the useful range.
+    fn arbitrary(u: &mut Unstructured<'a>) -> Result<Self> {
+        let (a, b) = if u.ratio(3, 4)? {
+            // Steps of 1/16 in -4..=4: the windows a renderer would choose.
+            let a = f32::from(u.int_in_range(-64i16..=64)?) / 16.0;
+            let b = f32::from(u.int_in_range(-64i16..=64)?) / 16.0;
+            (a, b)
+        } else {
+            (finite_f32(u)?, finite_f32(u)?)
+        };
+        let (start, end) = if a <= b { (a, b) } else { (b, a) };
+        FadeWindow::new(start, end).map_err(|_| arbitrary::Error::IncorrectFormat)
+    }
+}
+
+impl<'a, const K: usize> Arbitrary<'a> for FootprintBands<K> {
+    fn arbitrary(u: &mut Unstructured<'a>) -> Result<Self> {
+        Ok(FootprintBands::with_window(u.arbitrary()?, u.arbitrary()?))
+    }
+}
+
+impl<'a, const D: usize> Arbitrary<'a> for Footprint<D> {
+    /// A finite width or finite differentials.
+    fn arbitrary(u: &mut Unstructured<'a>) -> Result<Self> {
+        if u.arbitrary()? {
+            return Ok(Footprint::Width(finite_f32(u)?));
+        }
+        let mut dx = [0.0f32; D];
+        let mut dy = [0.0f32; D];
+        for v in dx.iter_mut().chain(dy.iter_mut()) {
+            *v = finite_f32(u)?;
+        }
+        Ok(Footprint::Differentials { dx, dy })
+    }
+}
+
+impl<'a, const D: usize, const G: usize> Arbitrary<'a> for Grid<D, G> {
+    /// Finite origin and steps, and at most [`MAX_ARBITRARY_POINTS`] points.
+    fn arbitrary(u: &mut Unstructured<'a>) -> Result<Self> {
+        let mut origin = [0.0f64; D];
+        for v in &mut origin {
+            *v = finite_f64(u)?;
+        }
+        let mut steps = [[0.0f64; D]; G];
+        for v in steps.iter_mut().flatten() {
+            *v = finite_f64(u)?;
+        }
+        let mut dims = [0usize; G];
+        let mut room = MAX_ARBITRARY_POINTS;
+        for d in &mut dims {
+            *d = u.int_in_range(0..=room.min(64))?;
+            room /= (*d).max(1);
+        }
+        Ok(Grid::from_parts(origin, steps, dims))
+    }
+}
+
+impl<'a> Arbitrary<'a> for Truncation {
+    fn arbitrary(u: &mut Unstructured<'a>) -> Result<Self> {
+        Ok(*u.choose(&[Truncation::Drop, Truncation::Rescale, Truncation::FoldIntoEnds])?)
+    }
+}
+
+impl<'a> Arbitrary<'a> for AnalysisFilter {
+    /// The published filter, or the published or exact taps cut to a valid radius.
+    fn arbitrary(u: &mut Unstructured<'a>) -> Result<Self> {
+        let filter = match u.int_in_range(0u8..=2)? {
+            0 => Ok(AnalysisFilter::PUBLISHED),
+            1 => AnalysisFilter::published(u.int_in_range(1..=16)?, u.arbitrary()?),
+            _ => AnalysisFilter::exact(u.int_in_range(1..=MAX_ANALYSIS_RADIUS)?, u.arbitrary()?),
+        };
+        filter.map_err(|_| arbitrary::Error::IncorrectFormat)
+    }
+}
+
+impl<'a> Arbitrary<'a> for GenerateOptions {
+    fn arbitrary(u: &mut Unstructured<'a>) -> Result<Self> {
+        Ok(GenerateOptions::new()
+            .with_filter(u.arbitrary()?)
+            .with_projected_variance(u.arbitrary()?))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every value built from every one of a few thousand byte strings is accepted by the
+    /// constructors it came through (they are re-run here) and bounded as documented.
+    #[test]
+    fn arbitrary_values_are_valid() {
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        let mut bytes = [0u8; 256];
+        for round in 0..3000 {
+            for b in &mut bytes {
+                state = state
+                    .wrapping_mul(6_364_136_223_846_793_005)
+                    .wrapping_add(1_442_695_040_888_963_407);
+                *b = (state >> 56) as u8;
+            }
+            let len = round % bytes.len();
+            let mut u = Unstructured::new(&bytes[..len]);
+            let bands: Bands<5> = u.arbitrary().unwrap();
+            assert!(Bands::new(bands.first_band(), *bands.unit_weights()).is_ok());
+            let window: FadeWindow = u.arbitrary().unwrap();
+            assert!(FadeWindow::new(window.start(), window.end()).is_ok());
+            let footprint: Footprint<3> = u.arbitrary().unwrap();
+            match footprint {
+                Footprint::Width(w) => assert!(w.is_finite()),
+                Footprint::Differentials { dx, dy } => {
+                    assert!(dx.iter().chain(&dy).all(|c| c.is_finite()))
+                }
+            }
+            let grid: Grid<3, 3> = u.arbitrary().unwrap();
+            assert!(grid.len().unwrap() <= MAX_ARBITRARY_POINTS);
+            assert!(grid.point([0, 0, 0]).iter().all(|c| c.is_finite()));
+            let options: GenerateOptions = u.arbitrary().unwrap();
+            let radius = options.filter.radius();
+            assert!((1..=MAX_ANALYSIS_RADIUS).contains(&radius));
+        }
+    }
+}
