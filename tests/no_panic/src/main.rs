@@ -1,0 +1,141 @@
+//! Links only if none of the wrapped entry points can panic (see Cargo.toml). Run with
+//! `cargo build --release` from this directory; the binary evaluates each wrapper once on
+//! ordinary inputs and prints how many it ran.
+
+use core::hint::black_box;
+
+use no_panic::no_panic;
+use wavelet_noise::distribution::{inverse_normal_cdf, normal_cdf, retained_std_dev};
+use wavelet_noise::{
+    threshold_for_coverage, to_uniform, Bands, Error, Eval, FadeWindow, Footprint,
+    FootprintBands, Grid, Quantiles, Tile,
+};
+
+type T1 = Tile<[f32; 64], 64, 1>;
+type T2 = Tile<[f32; 256], 16, 2>;
+type T3 = Tile<[f32; 4096], 16, 3>;
+type T4 = Tile<[f32; 4096], 8, 4>;
+type B = Bands<6>;
+type FB = FootprintBands<6>;
+
+macro_rules! checked {
+    ($($name:ident($($arg:ident: $ty:ty),*) -> $ret:ty $body:block)*) => {
+        $(
+            #[cfg_attr(not(feature = "probe"), no_panic)]
+            #[inline(never)]
+            fn $name($($arg: $ty),*) -> $ret $body
+        )*
+        /// The number of wrappers.
+        const WRAPPERS: &[&str] = &[$(stringify!($name)),*];
+    };
+}
+
+checked! {
+    generate_1d(seed: u64) -> Result<T1, Error> { T1::generate([0.0; 64], seed) }
+    generate_2d(seed: u64) -> Result<T2, Error> { T2::generate([0.0; 256], seed) }
+    generate_3d(seed: u64) -> Result<T3, Error> { T3::generate([0.0; 4096], seed) }
+    generate_4d(seed: u64) -> Result<T4, Error> { T4::generate([0.0; 4096], seed) }
+    from_coefficients_3d(c: [f32; 4096]) -> Result<T3, Error> { T3::from_coefficients(c) }
+    bands_new(first: i32, w: [f32; 6]) -> Result<B, Error> { Bands::new(first, w) }
+    fade_window_new(a: f32, b: f32) -> Result<FadeWindow, Error> { FadeWindow::new(a, b) }
+    sample_1d_f32(t: &T1, p: [f32; 1]) -> f32 { t.sample(p) }
+    sample_1d_f64(t: &T1, p: [f64; 1]) -> f32 { t.sample(p) }
+    sample_2d_f32(t: &T2, p: [f32; 2]) -> f32 { t.sample(p) }
+    sample_2d_f64(t: &T2, p: [f64; 2]) -> f32 { t.sample(p) }
+    sample_3d_f32(t: &T3, p: [f32; 3]) -> f32 { t.sample(p) }
+    sample_3d_f64(t: &T3, p: [f64; 3]) -> f32 { t.sample(p) }
+    sample_4d_f32(t: &T4, p: [f32; 4]) -> f32 { t.sample(p) }
+    sample_4d_f64(t: &T4, p: [f64; 4]) -> f32 { t.sample(p) }
+    gradient_2d(t: &T2, p: [f32; 2]) -> (f32, [f32; 2]) { t.sample_with_gradient(p) }
+    gradient_3d(t: &T3, p: [f64; 3]) -> (f32, [f32; 3]) { t.sample_with_gradient(p) }
+    projected_3d(t: &T3, p: [f32; 3], n: [f32; 3]) -> f32 { t.sample_projected(p, n) }
+    multiband_2d(t: &T2, p: [f32; 2], b: &B, s: f32) -> f32 { t.multiband(p, b, s) }
+    multiband_3d(t: &T3, p: [f64; 3], b: &B, s: f32) -> f32 { t.multiband(p, b, s) }
+    multiband_4d(t: &T4, p: [f32; 4], b: &FB, s: f32) -> f32 { t.multiband(p, b, s) }
+    multiband_projected_3d(t: &T3, p: [f32; 3], n: [f32; 3], b: &B, s: f32) -> f32 {
+        t.multiband_projected(p, n, b, s)
+    }
+    footprint_2d(t: &T2, p: [f32; 2], f: &Footprint<2>, b: &FB) -> f32 {
+        t.sample_footprint(p, f, b)
+    }
+    footprint_3d(t: &T3, p: [f64; 3], f: &Footprint<3>, b: &FB) -> f32 {
+        t.sample_footprint(p, f, b)
+    }
+    curl_3d(t: &T3, p: [f32; 3]) -> [f32; 3] { t.curl(p) }
+    curl_footprint_3d(t: &T3, p: [f32; 3], f: &Footprint<3>, b: &FB) -> [f32; 3] {
+        t.curl_footprint(p, f, b)
+    }
+    fill_grid_plain_3d(t: &T3, g: &Grid<3, 2>, out: &mut [f32]) -> Result<(), Error> {
+        t.fill(g, &Eval::plain(), out)
+    }
+    fill_grid_multiband_3d(t: &T3, g: &Grid<3, 3>, b: &B, out: &mut [f32]) -> Result<(), Error> {
+        t.fill(g, &Eval::multiband(b, -2.0), out)
+    }
+    fill_grid_projected_3d(t: &T3, g: &Grid<3, 2>, out: &mut [f32]) -> Result<(), Error> {
+        t.fill(g, &Eval::projected([0.0, 0.0, 1.0]), out)
+    }
+    fill_points_plain_2d(t: &T2, p: &[[f32; 2]], out: &mut [f32]) -> Result<(), Error> {
+        t.fill(p, &Eval::plain(), out)
+    }
+    fill_points_footprint_3d(
+        t: &T3,
+        p: &[[f32; 3]],
+        f: &[Footprint<3>],
+        n: &[[f32; 3]],
+        b: &FB,
+        out: &mut [f32]
+    ) -> Result<(), Error> {
+        t.fill(p, &Eval::footprint_on_surface(f, n, b), out)
+    }
+    to_uniform_f(x: f32) -> f32 { to_uniform(x) }
+    threshold(c: f32) -> f32 { threshold_for_coverage(c) }
+    cdf(x: f64) -> f64 { normal_cdf(x) }
+    inverse_cdf(p: f64) -> f64 { inverse_normal_cdf(p) }
+    retained(b: &FB, s: f32) -> f32 { retained_std_dev(b, s) }
+    quantiles_apply(q: &Quantiles<17>, u: f32) -> f32 { q.apply(u) }
+}
+
+fn main() {
+    let t1 = generate_1d(black_box(1)).expect("tile");
+    let t2 = generate_2d(black_box(2)).expect("tile");
+    let t3 = generate_3d(black_box(3)).expect("tile");
+    let t4 = generate_4d(black_box(4)).expect("tile");
+    let b = bands_new(-3, [1.0, 0.5, 0.25, 0.125, 0.06, 0.03]).expect("bands");
+    let fb = FootprintBands::with_window(b, fade_window_new(-1.0, 1.0).expect("window"));
+    let f3 = Footprint::Differentials {
+        dx: [0.01, 0.0, 0.0],
+        dy: [0.0, 0.03, 0.0],
+    };
+    let mut sum = 0.0f32;
+    sum += sample_1d_f32(&t1, [1.5]) + sample_1d_f64(&t1, [-2.5]);
+    sum += sample_2d_f32(&t2, [1.5, 2.0]) + sample_2d_f64(&t2, [-2.5, 9.0]);
+    sum += sample_3d_f32(&t3, [1.5, 2.0, 3.0]) + sample_3d_f64(&t3, [-2.5, 9.0, 1e9]);
+    sum += sample_4d_f32(&t4, [1.5, 2.0, 3.0, 4.0]) + sample_4d_f64(&t4, [-2.5, 9.0, 1.0, 0.0]);
+    sum += gradient_2d(&t2, [0.3, 0.4]).0 + gradient_3d(&t3, [0.3, 0.4, 0.5]).1[2];
+    sum += projected_3d(&t3, [0.3, 0.4, 0.5], [0.2, 0.3, 0.9]);
+    sum += multiband_2d(&t2, [0.3, 0.4], &b, -1.0) + multiband_3d(&t3, [0.3, 0.4, 0.5], &b, -1.0);
+    sum += multiband_4d(&t4, [0.3, 0.4, 0.5, 0.6], &fb, -1.0);
+    sum += multiband_projected_3d(&t3, [0.3, 0.4, 0.5], [0.2, 0.3, 0.9], &b, -1.0);
+    sum += footprint_2d(&t2, [0.3, 0.4], &Footprint::Width(0.1), &fb);
+    sum += footprint_3d(&t3, [0.3, 0.4, 0.5], &f3, &fb);
+    sum += curl_3d(&t3, [0.3, 0.4, 0.5])[1] + curl_footprint_3d(&t3, [0.3, 0.4, 0.5], &f3, &fb)[0];
+    let plane = Grid::plane([0.1f32, 0.2, 0.3], [[0.5, 0.0, 0.0], [0.0, 0.5, 0.0]], 8, 8);
+    let volume = Grid::volume([0.1f32; 3], [[0.5, 0.0, 0.0], [0.0, 0.5, 0.0], [0.0, 0.0, 0.5]], [4, 4, 4]);
+    let mut out = [0.0f32; 64];
+    fill_grid_plain_3d(&t3, &plane, &mut out).expect("fill");
+    fill_grid_multiband_3d(&t3, &volume, &b, &mut out).expect("fill");
+    fill_grid_projected_3d(&t3, &plane, &mut out).expect("fill");
+    let p2 = [[0.5f32, 1.0]; 64];
+    fill_points_plain_2d(&t2, &p2, &mut out).expect("fill");
+    let p3 = [[0.5f32, 1.0, 2.0]; 64];
+    let fps = [f3; 64];
+    let normals = [[0.0f32, 0.0, 1.0]; 64];
+    fill_points_footprint_3d(&t3, &p3, &fps, &normals, &fb, &mut out).expect("fill");
+    sum += out.iter().sum::<f32>();
+    let _ = from_coefficients_3d(*t3.coefficients().first_chunk::<4096>().expect("len"));
+    sum += to_uniform_f(0.3) + threshold(0.2) + retained(&fb, 0.5);
+    let _ = (cdf(0.5), inverse_cdf(0.25));
+    let q = Quantiles::<17>::from_values(core::array::from_fn(|i| i as f32)).expect("table");
+    sum += quantiles_apply(&q, 0.4);
+    println!("no-panic check: {} entry points linked without a panic path ({sum})", WRAPPERS.len());
+}

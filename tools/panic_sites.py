@@ -1,0 +1,36 @@
+#!/usr/bin/env python3
+# Usage: (cd tests/no_panic && cargo build --release --features probe) and then
+#   objdump -d -l -C --no-show-raw-insn $CARGO_TARGET_DIR/release/wavelet-noise-no-panic-check > np.asm
+#   python3 tools/panic_sites.py np.asm
+"""Where can each no-panic wrapper panic? Reads `objdump -dlC` of the probe build and prints,
+per wrapper, the panic calls reachable from it with the source line of each call site."""
+import re, sys, collections
+asm = open(sys.argv[1]).read().split('\n')
+calls = collections.defaultdict(set)   # func -> callees
+sites = collections.defaultdict(set)   # func -> (loc, panic callee)
+func = None; loc = '?'
+PANIC = re.compile(r'core::panicking|panic_bounds_check|slice_(start|end)_index|slice_index_order_fail|slice_.*_fail|unwrap_failed|expect_failed|core::option::expect|panic_fmt|panic_const|assert_failed|core::result::unwrap')
+for l in asm:
+    m = re.match(r'^[0-9a-f]+ <(.*)>:$', l)
+    if m: func = m.group(1); continue
+    if l.startswith('/') and re.search(r':\d+', l): loc = l.strip().split(' ')[0]; continue
+    m = re.search(r'\b(?:call|jmp)\s+[0-9a-f]+ <(.*)>', l) or re.search(r'\b(?:call|jmp)\s+\*.*# [0-9a-f]+ <(.*)>', l) or re.search(r'\bj[a-z]+\s+[0-9a-f]+ <(.*)>', l)
+    if m and func:
+        callee = re.sub(r'\+0x[0-9a-f]+$', '', m.group(1))
+        if PANIC.search(callee):
+            sites[func].add((loc.replace('/work/main/', ''), callee.split('::')[-1][:40]))
+        elif callee != func:
+            calls[func].add(callee)
+wrappers = [f for f in list(calls) + list(sites) if f.startswith('wavelet_noise_no_panic_check::') and 'main' not in f]
+for w in sorted(set(wrappers)):
+    seen = {w}; todo = [w]; found = set()
+    while todo:
+        f = todo.pop()
+        found |= {(f.split('::')[-1][:30],) + s for s in sites.get(f, ())}
+        for c in calls.get(f, ()):
+            if c not in seen and not c.startswith('std::') and 'alloc::' not in c: seen.add(c); todo.append(c)
+    if found:
+        print(w.split('::')[1])
+        for f, loc, callee in sorted(found):
+            if 'no_panic' in loc and 'tests/no_panic' in loc: continue
+            print('   ', loc, callee, 'in', f)
