@@ -423,7 +423,8 @@ impl<const K: usize> FootprintBands<K> {
         let weights = self.bands.unit_weights();
         self.visible(s).filter_map(move |b| {
             let fade = self.fade(b, s);
-            let weight = weights[b] * fade;
+            // `visible` never passes K; `get` says so without a panic path.
+            let weight = weights.get(b)? * fade;
             (weight != 0.0).then(|| Band {
                 index: b,
                 exponent: self.bands.exponent(b),
