@@ -58,6 +58,7 @@ mod fill;
 pub mod filter;
 mod footprint;
 mod gaussian;
+mod lanes;
 mod options;
 #[cfg(feature = "rayon")]
 mod parallel;

@@ -6,7 +6,7 @@
 //! what every fast path must reproduce bit for bit).
 
 use crate::bspline;
-use crate::coord::lattice;
+use crate::coord::{lattice, split_floor, wrap_mid, Coord};
 
 /// The per-axis part of a plain evaluation: for each axis the three coefficient offsets
 /// (already multiplied by that axis's stride `N^axis`) and their weights.
@@ -125,5 +125,208 @@ pub(crate) fn weighted_sum<const D: usize>(
         2 => plane(c, 0, n, offsets, w),
         3 => volume(c, 0, n, offsets, w),
         _ => hypervolume(c, n, offsets, w),
+    }
+}
+
+// The per-point kernel with the tile size known at compile time. It computes what
+// `Stencil::at` and `weighted_sum` compute, operation for operation, but splits each
+// coordinate without a division or a data-dependent branch and checks the whole stencil
+// against the `N^D` coefficients once.
+
+/// Where a point falls on the lattice, per axis: the middle coefficient index in `0..N` and
+/// `t = mid - (x - 1/2)` of [`lattice`].
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Split<const D: usize> {
+    pub(crate) mid: [usize; D],
+    pub(crate) t: [f32; D],
+}
+
+impl<const D: usize> Split<D> {
+    /// The split of `p`, or `None` if a coordinate is NaN or infinite.
+    #[inline(always)]
+    pub(crate) fn of_point<T: Coord, const N: usize>(p: [T; D]) -> Option<Self> {
+        let mut split = Split {
+            mid: [0; D],
+            t: [0.0; D],
+        };
+        for (axis, &x) in p.iter().enumerate() {
+            if !x.finite() {
+                return None;
+            }
+            (split.mid[axis], split.t[axis]) = x.split::<N>();
+        }
+        Some(split)
+    }
+
+    /// The split of a point already reduced into `[0, N)^D` (what `band_point` returns).
+    #[allow(dead_code)] // Through `value_reduced`.
+    #[inline(always)]
+    pub(crate) fn of_reduced<const N: usize>(r: [f64; D]) -> Self {
+        // On [0, N) `floor` and the fraction are those `lattice` takes from the remainder.
+        let mut split = Split {
+            mid: [0; D],
+            t: [0.0; D],
+        };
+        for (axis, &x) in r.iter().enumerate() {
+            (split.mid[axis], split.t[axis]) = split_floor::<N>(x);
+        }
+        split
+    }
+
+    /// The stencil of the split: the neighbours' offsets (times the axis strides) and weights,
+    /// as [`Stencil::at`] builds them.
+    #[inline(always)]
+    pub(crate) fn stencil<const N: usize>(&self) -> Stencil<D> {
+        let mut offsets = [[0usize; 3]; D];
+        let mut weights = [[0.0f32; 3]; D];
+        let mut stride = 1usize;
+        for axis in 0..D {
+            let m = self.mid[axis];
+            // `m` is below N; the mask (or clamp) tells the compiler so, which is what lets it
+            // drop the bounds checks of the taps.
+            let below = |i: usize| {
+                if N.is_power_of_two() {
+                    i & (N - 1)
+                } else {
+                    i.min(N - 1)
+                }
+            };
+            let m = below(m);
+            let lo = below(wrap_mid::<N>(m + N - 1));
+            let hi = below(wrap_mid::<N>(m + 1));
+            offsets[axis] = [lo * stride, m * stride, hi * stride];
+            weights[axis] = bspline::weights(self.t[axis]);
+            stride *= N;
+        }
+        Stencil {
+            offsets,
+            weights,
+            t: self.t,
+            n: N,
+        }
+    }
+}
+
+impl<const D: usize> Stencil<D> {
+    /// [`value`](Self::value) for a stencil of an `N`-tile built by [`Split::stencil`], over
+    /// exactly `N^D` coefficients.
+    #[inline(always)]
+    pub(crate) fn value_exact<const N: usize>(&self, coeffs: &[f32]) -> f32 {
+        tile_sum::<N, D>(coeffs, &self.offsets, &self.weights)
+    }
+
+    /// [`gradient`](Self::gradient) for a stencil built by [`Split::stencil`].
+    #[inline(always)]
+    pub(crate) fn gradient_exact<const N: usize>(&self, coeffs: &[f32]) -> [f32; D] {
+        let mut grad = [0.0f32; D];
+        for (axis, g) in grad.iter_mut().enumerate() {
+            let mut w = self.weights;
+            w[axis] = bspline::derivative_weights(self.t[axis]);
+            *g = tile_sum::<N, D>(coeffs, &self.offsets, &w);
+        }
+        grad
+    }
+}
+
+/// `Tile::sample`: the value at `p` over the tile's `N^D` coefficients, `0.0` if a coordinate
+/// is not finite.
+#[inline(always)]
+pub(crate) fn sample_point<T: Coord, const N: usize, const D: usize>(
+    coeffs: &[f32],
+    p: [T; D],
+) -> f32 {
+    match Split::<D>::of_point::<T, N>(p) {
+        Some(split) => split.stencil::<N>().value_exact::<N>(coeffs),
+        None => 0.0,
+    }
+}
+
+/// `Tile::sample_with_gradient`: the value and the gradient at `p`, zero if a coordinate is
+/// not finite.
+#[inline(always)]
+pub(crate) fn sample_point_with_gradient<T: Coord, const N: usize, const D: usize>(
+    coeffs: &[f32],
+    p: [T; D],
+) -> (f32, [f32; D]) {
+    match Split::<D>::of_point::<T, N>(p) {
+        Some(split) => {
+            let stencil = split.stencil::<N>();
+            (
+                stencil.value_exact::<N>(coeffs),
+                stencil.gradient_exact::<N>(coeffs),
+            )
+        }
+        None => (0.0, [0.0; D]),
+    }
+}
+
+/// The value at a point already reduced into `[0, N)^D` (a band's point, from `band_point`),
+/// bit for bit `Stencil::at(r, N).value(coeffs)`.
+#[allow(dead_code)] // The kernel of the per-band sums; the unit tests pin its bits.
+#[inline(always)]
+pub(crate) fn value_reduced<const N: usize, const D: usize>(coeffs: &[f32], r: [f64; D]) -> f32 {
+    Split::<D>::of_reduced::<N>(r)
+        .stencil::<N>()
+        .value_exact::<N>(coeffs)
+}
+
+/// The value and gradient at a point already reduced into `[0, N)^D`, bit for bit
+/// `Stencil::at(r, N)`'s `value` and `gradient` (curl noise needs the gradient of every band).
+#[allow(dead_code)] // The kernel of the per-band curl sums; the unit tests pin its bits.
+#[inline(always)]
+pub(crate) fn value_and_gradient_reduced<const N: usize, const D: usize>(
+    coeffs: &[f32],
+    r: [f64; D],
+) -> (f32, [f32; D]) {
+    let stencil = Split::<D>::of_reduced::<N>(r).stencil::<N>();
+    (
+        stencil.value_exact::<N>(coeffs),
+        stencil.gradient_exact::<N>(coeffs),
+    )
+}
+
+/// One coefficient of the `N^D` of `c`, at an index the caller keeps below `N^D`: the mask (a
+/// power-of-two `N`) or the clamp is a no-op that lets the compiler see the index in range.
+#[inline(always)]
+fn tap<const N: usize, const D: usize>(c: &[f32], i: usize) -> f32 {
+    let last = c.len() - 1;
+    if N.is_power_of_two() {
+        c[i & last]
+    } else {
+        c[i.min(last)]
+    }
+}
+
+/// [`weighted_sum`] over exactly `N^D` coefficients (`c` is cut to that length once, so one
+/// check covers all the taps), in the same order with the same roundings.
+#[inline(always)]
+fn tile_sum<const N: usize, const D: usize>(
+    c: &[f32],
+    off: &[[usize; 3]; D],
+    w: &[[f32; 3]; D],
+) -> f32 {
+    let c = &c[..N.pow(D as u32)];
+    let row = |base: usize| {
+        let (o, wa) = (&off[0], &w[0]);
+        wa[0] * tap::<N, D>(c, base + o[0])
+            + wa[1] * tap::<N, D>(c, base + o[1])
+            + wa[2] * tap::<N, D>(c, base + o[2])
+    };
+    let plane = |base: usize| {
+        let (o, wa) = (&off[1], &w[1]);
+        wa[0] * row(base + o[0]) + wa[1] * row(base + o[1]) + wa[2] * row(base + o[2])
+    };
+    let volume = |base: usize| {
+        let (o, wa) = (&off[2], &w[2]);
+        wa[0] * plane(base + o[0]) + wa[1] * plane(base + o[1]) + wa[2] * plane(base + o[2])
+    };
+    match D {
+        1 => row(0),
+        2 => plane(0),
+        3 => volume(0),
+        _ => {
+            let (o, wa) = (&off[3], &w[3]);
+            wa[0] * volume(o[0]) + wa[1] * volume(o[1]) + wa[2] * volume(o[2])
+        }
     }
 }

@@ -322,10 +322,7 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
     /// ```
     #[inline]
     pub fn sample<T: Coord>(&self, p: [T; D]) -> f32 {
-        match reduced::<T, N, D>(p) {
-            Some(r) => Stencil::at(r, N).value(self.coefficients()),
-            None => 0.0,
-        }
+        crate::sample::sample_point::<T, N, D>(self.coefficients_exact(), p)
     }
 
     /// The noise at `p` and its analytic gradient (per unit of `p`).
@@ -345,14 +342,7 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
     /// ```
     #[inline]
     pub fn sample_with_gradient<T: Coord>(&self, p: [T; D]) -> (f32, [f32; D]) {
-        match reduced::<T, N, D>(p) {
-            Some(r) => {
-                let stencil = Stencil::at(r, N);
-                let c = self.coefficients();
-                (stencil.value(c), stencil.gradient(c))
-            }
-            None => (0.0, [0.0; D]),
-        }
+        crate::sample::sample_point_with_gradient::<T, N, D>(self.coefficients_exact(), p)
     }
 
     /// Multiband noise: `Σ_b w_b · fade_b(s) · noise(p · 2^(first_band + b + 1) + o_b)`,

@@ -1,0 +1,135 @@
+//! `Tile::sample_points` (the batched kernel) against `Tile::sample`, bit for bit, for f32 and
+//! f64 points of every kind, D = 1..4, power-of-two and other tile sizes, and batch lengths
+//! that are not multiples of the lane count.
+
+use wavelet_noise::{Error, Tile};
+
+/// xorshift64*, uniform in [0, 1).
+struct Uniform(u64);
+
+impl Uniform {
+    fn unit(&mut self) -> f64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    fn below(&mut self, n: usize) -> usize {
+        (self.unit() * n as f64) as usize
+    }
+}
+
+/// A coordinate of one of several kinds: ordinary, negative, near lattice and half-lattice
+/// points, tiny (including negative ones within N * 2^-29 of zero), huge, zero, non-finite.
+fn coordinate(u: &mut Uniform, n: usize) -> f64 {
+    let v = u.unit() * 2.0 - 1.0;
+    let n = n as f64;
+    match u.below(12) {
+        0 | 1 | 2 => v * 3.0 * n,
+        3 => v * 1e4,
+        4 => (u.below(8 * n as usize) as f64 - 4.0 * n) * 0.5 + (u.unit() - 0.5) * 1e-9,
+        5 => v * n * 2f64.powi(-29) * 4.0,
+        6 => v * 2f64.powi(-(u.below(140) as i32)),
+        7 => v * 2f64.powi(u.below(1000) as i32),
+        8 => [0.0, -0.0, f64::MAX, -f64::MAX, f64::MIN_POSITIVE][u.below(5)],
+        9 => [f64::NAN, f64::INFINITY, f64::NEG_INFINITY][u.below(3)],
+        10 => v * 1e12,
+        _ => -v.abs() * n * 0.5,
+    }
+}
+
+fn random_tile<const N: usize, const D: usize>(seed: u64) -> Tile<Vec<f32>, N, D> {
+    let mut u = Uniform(seed | 1);
+    let len = N.pow(D as u32);
+    Tile::from_coefficients((0..len).map(|_| (u.unit() * 2.0 - 1.0) as f32).collect()).unwrap()
+}
+
+fn check<const N: usize, const D: usize>(count: usize) {
+    let tile = random_tile::<N, D>(N as u64 * 7 + D as u64);
+    let mut u = Uniform(0x5eed + N as u64 * 131 + D as u64);
+    let points: Vec<[f64; D]> = (0..count)
+        .map(|_| core::array::from_fn(|_| coordinate(&mut u, N)))
+        .collect();
+    // f32 coordinates of the same kinds; the narrowing keeps tiny, huge and non-finite values
+    // tiny, huge (or infinite) and non-finite.
+    let points32: Vec<[f32; D]> = points.iter().map(|p| p.map(|x| x as f32)).collect();
+    let mut non_finite = 0;
+    // Every batch length up to three lane widths and one more, then the whole set.
+    let lengths = (0..=25).chain([count]);
+    for len in lengths {
+        let mut out = vec![f32::NAN; len];
+        tile.sample_points(&points[..len], &mut out).unwrap();
+        for (p, v) in points[..len].iter().zip(&out) {
+            assert_eq!(v.to_bits(), tile.sample(*p).to_bits(), "N={N} D={D} p={p:?}");
+        }
+        let mut out32 = vec![f32::NAN; len];
+        tile.sample_points(&points32[..len], &mut out32).unwrap();
+        for (p, v) in points32[..len].iter().zip(&out32) {
+            assert_eq!(v.to_bits(), tile.sample(*p).to_bits(), "N={N} D={D} p={p:?}");
+            if p.iter().any(|x| !x.is_finite()) {
+                assert_eq!(v.to_bits(), 0.0f32.to_bits(), "p={p:?}");
+                non_finite += 1;
+            }
+        }
+    }
+    // The sample must have exercised the non-finite lanes and nonzero values.
+    assert!(non_finite > 0);
+    let mut out = vec![0.0f32; count];
+    tile.sample_points(&points32, &mut out).unwrap();
+    assert!(out.iter().filter(|v| **v != 0.0).count() > count / 4);
+}
+
+#[test]
+fn batched_values_have_the_bits_of_sample() {
+    check::<8, 1>(3000);
+    check::<6, 1>(3000);
+    check::<4096, 1>(3000);
+    check::<2, 2>(3000);
+    check::<10, 2>(3000);
+    check::<64, 2>(3000);
+    check::<2, 3>(3000);
+    check::<6, 3>(3000);
+    check::<16, 3>(3000);
+    check::<24, 3>(3000);
+    check::<32, 3>(3000);
+    check::<4, 4>(2000);
+    check::<6, 4>(2000);
+    check::<8, 4>(2000);
+}
+
+#[test]
+fn lanes_with_non_finite_coordinates_give_zero_and_leave_their_neighbours_alone() {
+    let tile = random_tile::<16, 3>(3);
+    let mut points = [[1.25f32, 2.5, 3.75]; 11];
+    points[2][1] = f32::NAN;
+    points[5][0] = f32::INFINITY;
+    points[9][2] = f32::NEG_INFINITY;
+    let mut out = [1.0f32; 11];
+    tile.sample_points(&points, &mut out).unwrap();
+    let finite = tile.sample([1.25f32, 2.5, 3.75]);
+    assert_ne!(finite, 0.0);
+    for (i, v) in out.iter().enumerate() {
+        let want = if [2, 5, 9].contains(&i) { 0.0 } else { finite };
+        assert_eq!(v.to_bits(), want.to_bits(), "point {i}");
+    }
+}
+
+#[test]
+fn a_length_mismatch_is_an_error_and_leaves_out_untouched() {
+    let tile = random_tile::<8, 2>(5);
+    let points = [[0.5f64, 1.5]; 9];
+    for len in [0, 8, 10] {
+        let mut out = vec![7.0f32; len];
+        assert_eq!(
+            tile.sample_points(&points, &mut out),
+            Err(Error::FillLength {
+                expected: 9,
+                actual: len
+            })
+        );
+        assert!(out.iter().all(|v| *v == 7.0));
+    }
+    let mut empty: [f32; 0] = [];
+    assert_eq!(tile.sample_points::<f64>(&[], &mut empty), Ok(()));
+}
