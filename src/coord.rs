@@ -30,7 +30,7 @@ mod sealed {
             // The exact f64 remainder of an f32 never rounds except for a negative x within
             // N * 2^-29 of zero; the split of x itself never rounds before t, so it is the
             // remainder's split everywhere else and the correctly rounded t there.
-            super::split_floor::<N>(f64::from(self))
+            super::split_f32::<N>(self)
         }
         #[inline(always)]
         fn finite(self) -> bool {
@@ -104,7 +104,7 @@ const EXACT_QUOTIENT: f64 = 1_099_511_627_776.0;
 /// points in most of `(-period / 2, 0)`). The `t` that [`lattice`] derives from such a
 /// remainder is then rounded twice and can be one `f32` ulp off the correctly rounded value
 /// (the plain evaluation of an `f32` point splits the point itself instead, see
-/// [`split_floor`], and gets the correctly rounded `t`; `f64` points and the band and projected
+/// [`split_point`], and gets the correctly rounded `t`; `f64` points and the band and projected
 /// paths keep this remainder). A remainder that rounds up to `period` is returned as `0.0`, its
 /// periodic twin.
 #[inline]
@@ -194,7 +194,7 @@ pub(crate) fn lattice(r: f64) -> (usize, f32) {
 /// is one) and leaves that integer, plus the constant, in the low bits of the sum's pattern.
 const ROUNDING_BIAS: f64 = 6_755_399_441_055_744.0;
 
-/// Below this magnitude [`split_floor`] finds `floor(x)` with [`ROUNDING_BIAS`].
+/// Below this magnitude [`split_point`] finds the nearest integer with [`ROUNDING_BIAS`].
 const SPLIT_LIMIT: f64 = 2_251_799_813_685_248.0; // 2^51
 
 /// `mid` wrapped into `0..n`, for `mid` in `0..=n`.
@@ -209,42 +209,86 @@ pub(crate) fn wrap_mid<const N: usize>(mid: usize) -> usize {
     }
 }
 
-/// The lattice split of a finite `x` from `floor(x)` and the fraction `x - floor(x)`, with the
-/// cell reduced modulo `N` as an integer: no division, and no rounding before `t` except in
-/// the fraction of a negative `x` above `-2^-30` (where `t` rounds to 1/2 whatever the
-/// fraction's last bits are).
+/// The lattice split of a finite `x` from the integer `k` nearest to it and the offset
+/// `d = x - k` in `[-1/2, 1/2]` (exact), with the cell reduced modulo `N` as an integer: no
+/// division and no data-dependent branch.
 ///
-/// Equal to `lattice(reduce(x, N))` (middle index wrapped) wherever that remainder is exact,
-/// that is for every `x` except a negative one in `(-N/2, 0)` with bits below the `f64` grid
-/// at `N`; there it gives the correctly rounded `t` (see [`reduce`]).
+/// `mid = ceil(x - 1/2)` is `k`, or `k - 1` when `d = -1/2`, and `t = mid + 1/2 - x` is
+/// `1/2 - d` (`1/2 - (d + 1)`, that is 0, in the second case): the operation `lattice` rounds,
+/// on the same operand, wherever `lattice(reduce(x, N))` has an exact remainder, that is for
+/// every `x` except a negative one in `(-N/2, 0)` with bits below the `f64` grid at `N`; there
+/// this `t` is the correctly rounded one (see [`reduce`]).
 #[inline(always)]
-pub(crate) fn split_floor<const N: usize>(x: f64) -> (usize, f32) {
+pub(crate) fn split_point<const N: usize>(x: f64) -> (usize, f32) {
     if !(x.abs() < SPLIT_LIMIT) {
-        // An integer: every bit of the exact remainder is in the cell.
-        let (mid, t) = lattice(reduce(x, N as f64));
-        return (wrap_mid::<N>(mid), t);
+        return split_large::<N>(x);
     }
     let biased = x + ROUNDING_BIAS;
     let nearest = biased - ROUNDING_BIAS;
+    let d = x - nearest;
+    // All ones when d = -1/2 (a tie rounded up, to even). A mask rather than a bool: the
+    // compiler keeps masks in registers instead of turning the choice into a branch.
+    let down = u64::from(d == -0.5).wrapping_neg();
+    let t = 0.5 - (d + f64::from_bits(1.0f64.to_bits() & down));
     // The pattern of `biased` is that of the bias plus `nearest` as a two's complement integer
-    // (the bias's low 51 bits are zero, so it is a multiple of every supported N).
-    let below = nearest > x;
-    let cell = (biased.to_bits() as i64).wrapping_sub(below as i64);
-    let floor = nearest - f64::from(u8::from(below));
-    let frac = x - floor;
-    let up = frac > 0.5;
-    let cell = if N.is_power_of_two() {
-        (cell as usize) & (N - 1)
+    // (the bias's pattern is a multiple of 2^51, and so of every supported N).
+    let mid = biased.to_bits().wrapping_add(down);
+    let mid = if N.is_power_of_two() {
+        (mid as usize) & (N - 1)
     } else {
-        (cell - ROUNDING_BIAS.to_bits() as i64).rem_euclid(N as i64) as usize
+        (mid.wrapping_sub(ROUNDING_BIAS.to_bits()) as i64).rem_euclid(N as i64) as usize
     };
-    // `0.5 - frac` or `1.5 - frac`, the operation `lattice` rounds.
-    let t = (0.5 + f64::from(u8::from(up))) - frac;
-    (wrap_mid::<N>(cell + usize::from(up)), t as f32)
+    (mid, t as f32)
+}
+
+/// [`split_point`] of an integer-valued `x` too large for the rounding bias: every bit of
+/// its exact remainder is in the cell. Out of line, so that the common path stays small
+/// enough for the compiler to unroll the axes.
+#[cold]
+#[inline(never)]
+fn split_large<const N: usize>(x: f64) -> (usize, f32) {
+    let (mid, t) = lattice(reduce(x, N as f64));
+    (wrap_mid::<N>(mid), t)
+}
+
+/// `1.5 * 2^23`, the [`ROUNDING_BIAS`] of `f32`.
+const ROUNDING_BIAS_F32: f32 = 12_582_912.0;
+
+/// [`split_point`] of an `f32` `x` (widened exactly), computed in `f32`.
+///
+/// For `|x| < 2^22` the nearest integer `k` comes from [`ROUNDING_BIAS_F32`], `d = x - k` is
+/// exact and `t = 1/2 - d` is rounded once, to nearest, as the `f64` route rounds it: there
+/// `1/2 - d` is exact in `f64` unless `|x| < 2^-29`, where both round to 1/2. Larger `x` (a
+/// multiple of 1/2) take the `f64` route.
+#[inline(always)]
+pub(crate) fn split_f32<const N: usize>(x: f32) -> (usize, f32) {
+    if !(x.abs() < 4_194_304.0) {
+        return split_f32_large::<N>(x);
+    }
+    let biased = x + ROUNDING_BIAS_F32;
+    let nearest = biased - ROUNDING_BIAS_F32;
+    let d = x - nearest;
+    let down = u32::from(d == -0.5).wrapping_neg();
+    let t = 0.5 - (d + f32::from_bits(1.0f32.to_bits() & down));
+    // The bias's pattern is a multiple of 2^22, and so of every supported N.
+    let mid = biased.to_bits().wrapping_add(down);
+    let mid = if N.is_power_of_two() {
+        (mid as usize) & (N - 1)
+    } else {
+        (mid.wrapping_sub(ROUNDING_BIAS_F32.to_bits()) as i32).rem_euclid(N as i32) as usize
+    };
+    (mid, t)
+}
+
+/// [`split_f32`] beyond `2^22`, out of line.
+#[cold]
+#[inline(never)]
+fn split_f32_large<const N: usize>(x: f32) -> (usize, f32) {
+    split_point::<N>(f64::from(x))
 }
 
 /// The lattice split of a finite `x`, bit for bit `lattice(reduce(x, N))` with the middle index
-/// wrapped into `0..N`: [`split_floor`] of `x`, or of the remainder `x + N` rounded as
+/// wrapped into `0..N`: [`split_point`] of `x`, or of the remainder `x + N` rounded as
 /// [`reduce`] rounds it for a negative `x` in `(-N/2, 0)`.
 #[inline(always)]
 pub(crate) fn split_remainder<const N: usize>(x: f64) -> (usize, f32) {
@@ -252,5 +296,70 @@ pub(crate) fn split_remainder<const N: usize>(x: f64) -> (usize, f32) {
     // A remainder `x + N` that rounds up to N is the cell N, which wraps to 0 as `reduce`'s
     // 0.0 does.
     let x = if x < 0.0 && x > -0.5 * n { x + n } else { x };
-    split_floor::<N>(x)
+    split_point::<N>(x)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn check_f32<const N: usize>(x: f32) {
+        // The f32 route, the f64 route of the same point, and (where the remainder is exact)
+        // the remainder's lattice split.
+        let direct = split_f32::<N>(x);
+        let wide = split_point::<N>(f64::from(x));
+        assert_eq!((direct.0, direct.1.to_bits()), (wide.0, wide.1.to_bits()), "x = {x:e}");
+        let rounds = x < 0.0 && f64::from(x) > -(N as f64) * 0.5;
+        if !rounds || f64::from(x) + N as f64 - N as f64 == f64::from(x) {
+            let (mid, t) = lattice(reduce(f64::from(x), N as f64));
+            assert_eq!((direct.0, direct.1.to_bits()), (wrap_mid::<N>(mid), t.to_bits()), "x = {x:e}");
+        }
+    }
+
+    #[test]
+    fn the_f32_split_has_the_bits_of_the_f64_split() {
+        // Every 97th finite f32 bit pattern of either sign, and every pattern near the piece
+        // boundaries of the split (ties, the f32 bias range, 2^51 in f64).
+        for bits in (0..0x7f80_0000u32).step_by(97) {
+            for x in [f32::from_bits(bits), -f32::from_bits(bits)] {
+                check_f32::<32>(x);
+                check_f32::<6>(x);
+            }
+        }
+        for centre in [0.5f32, 1.5, 2.5, 31.5, 4_194_304.0, 8_388_608.0, 16_777_216.0] {
+            let c = centre.to_bits();
+            for bits in c - 3000..c + 3000 {
+                for x in [f32::from_bits(bits), -f32::from_bits(bits)] {
+                    check_f32::<32>(x);
+                    check_f32::<4096>(x);
+                    check_f32::<10>(x);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_f64_split_has_the_bits_of_the_remainder_split() {
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        for i in 0..2_000_000u64 {
+            state ^= state >> 12;
+            state ^= state << 25;
+            state ^= state >> 27;
+            let r = state.wrapping_mul(0x2545_f491_4f6c_dd1d);
+            // Random patterns of magnitude 2^-60 to 2^61, and half-integers and their neighbours.
+            let x = if i % 2 == 0 {
+                let exponent = 963 + (r >> 52) % 121; // 2^-60 ..= 2^60
+                f64::from_bits((r & 0x800f_ffff_ffff_ffff) | exponent << 52)
+            } else {
+                let h = ((r >> 20) % 4096) as f64 * 0.5 - 1024.0;
+                f64::from_bits((h.to_bits() as i64 + (r % 5) as i64 - 2) as u64)
+            };
+            let (m, t) = lattice(reduce(x, 32.0));
+            let got = split_remainder::<32>(x);
+            assert_eq!((got.0, got.1.to_bits()), (wrap_mid::<32>(m), t.to_bits()), "x = {x:e}");
+            let (m, t) = lattice(reduce(x, 6.0));
+            let got = split_remainder::<6>(x);
+            assert_eq!((got.0, got.1.to_bits()), (wrap_mid::<6>(m), t.to_bits()), "x = {x:e}");
+        }
+    }
 }

@@ -7,8 +7,8 @@
 //! which the compiler turns into vector arithmetic. Each lane does exactly the operations of
 //! [`sample_point`] in the same order, so every value has the bits of `sample`.
 
-use crate::coord::Coord;
-use crate::sample::sample_point;
+use crate::coord::{wrap_mid, Coord};
+use crate::sample::{sample_point, tap};
 use crate::{bspline, Error, Tile};
 
 /// Points evaluated side by side.
@@ -41,46 +41,52 @@ pub(crate) fn sample_points<T: Coord, const N: usize, const D: usize>(
     }
 }
 
+/// One axis of [`LANES`] stencils: the three neighbour indices (in `0..N`, not yet times the
+/// axis stride) and their weights, per lane.
+struct AxisLanes {
+    index: [Lanes<usize>; 3],
+    weight: [Lanes<f32>; 3],
+}
+
 /// The values of [`LANES`] points.
 #[inline(always)]
 fn lane_values<T: Coord, const N: usize, const D: usize>(
     c: &[f32],
     p: &[[T; D]; LANES],
 ) -> Lanes<f32> {
-    let mut finite = [true; LANES];
-    // offsets[axis][j][lane] and weights[axis][j][lane], as `Split::stencil` builds them.
-    let mut offsets = [[[0usize; LANES]; 3]; D];
-    let mut weights = [[[0.0f32; LANES]; 3]; D];
-    let mut stride = 1usize;
-    for axis in 0..D {
-        let mut mid = [0usize; LANES];
-        let mut t = [0.0f32; LANES];
-        for l in 0..LANES {
-            let x = p[l][axis];
-            finite[l] &= x.finite();
-            // A non-finite lane is split at 0 and its value dropped below.
-            (mid[l], t[l]) = x.or_zero().split::<N>();
-        }
-        for l in 0..LANES {
-            let [lo, m, hi] = neighbours::<N>(mid[l]);
-            offsets[axis][0][l] = lo * stride;
-            offsets[axis][1][l] = m * stride;
-            offsets[axis][2][l] = hi * stride;
-        }
-        for l in 0..LANES {
-            let w = bspline::weights(t[l]);
-            for j in 0..3 {
-                weights[axis][j][l] = w[j];
-            }
-        }
-        stride *= N;
-    }
-    let sum = lane_sum::<N, D>(c, &offsets, &weights);
+    let axes: [AxisLanes; D] = core::array::from_fn(|axis| axis_lanes::<T, N, D>(p, axis));
+    let sum = lane_sum::<N, D>(c, &axes);
     let mut out = [0.0f32; LANES];
     for l in 0..LANES {
-        out[l] = if finite[l] { sum[l] } else { 0.0 };
+        // A non-finite lane was split at 0 and gives the 0.0 of `sample` instead.
+        let finite = p[l].iter().all(|x| x.finite());
+        out[l] = if finite { sum[l] } else { 0.0 };
     }
     out
+}
+
+/// The stencils of `axis` of the [`LANES`] points, as `Split::stencil` builds them.
+#[inline(always)]
+fn axis_lanes<T: Coord, const N: usize, const D: usize>(
+    p: &[[T; D]; LANES],
+    axis: usize,
+) -> AxisLanes {
+    let mut mid = [0usize; LANES];
+    let mut t = [0.0f32; LANES];
+    for l in 0..LANES {
+        (mid[l], t[l]) = p[l][axis].or_zero().split::<N>();
+    }
+    let mut index = [[0usize; LANES]; 3];
+    let mut weight = [[0.0f32; LANES]; 3];
+    for l in 0..LANES {
+        let n = neighbours::<N>(mid[l]);
+        let w = bspline::weights(t[l]);
+        for j in 0..3 {
+            index[j][l] = n[j];
+            weight[j][l] = w[j];
+        }
+    }
+    AxisLanes { index, weight }
 }
 
 /// `mid - 1`, `mid`, `mid + 1` modulo `N` for `mid` in `0..N`, each visibly below `N`.
@@ -94,70 +100,75 @@ fn neighbours<const N: usize>(mid: usize) -> [usize; 3] {
         }
     };
     let m = below(mid);
-    let lo = if m == 0 { N - 1 } else { m - 1 };
-    let hi = if m + 1 == N { 0 } else { m + 1 };
-    [below(lo), m, below(hi)]
+    [below(wrap_mid::<N>(m + N - 1)), m, below(wrap_mid::<N>(m + 1))]
 }
 
-/// `a * x + b * y + c * z` lane by lane, as `((a x + b y) + c z)`.
+/// `w0 * v0 + w1 * v1 + w2 * v2` lane by lane, as `((w0 v0 + w1 v1) + w2 v2)`.
 #[inline(always)]
-fn combine(w: &[Lanes<f32>; 3], v: [Lanes<f32>; 3]) -> Lanes<f32> {
+fn combine(w: &[Lanes<f32>; 3], v0: &Lanes<f32>, v1: &Lanes<f32>, v2: &Lanes<f32>) -> Lanes<f32> {
     let mut out = [0.0f32; LANES];
     for l in 0..LANES {
-        out[l] = w[0][l] * v[0][l] + w[1][l] * v[1][l] + w[2][l] * v[2][l];
+        out[l] = w[0][l] * v0[l] + w[1][l] * v1[l] + w[2][l] * v2[l];
     }
     out
 }
 
-/// The canonical 3^D sum (axis 0 innermost) of every lane; the coefficients of a row are
-/// loaded for all lanes before they are combined.
+/// `base + index * stride`, lane by lane.
 #[inline(always)]
-fn lane_sum<const N: usize, const D: usize>(
-    c: &[f32],
-    off: &[[Lanes<usize>; 3]; D],
-    w: &[[Lanes<f32>; 3]; D],
-) -> Lanes<f32> {
-    let last = c.len() - 1;
-    let load = |i: usize| {
-        // The index is below N^D by construction; the mask or clamp lets the compiler see it.
-        if N.is_power_of_two() {
-            c[i & last]
-        } else {
-            c[i.min(last)]
-        }
-    };
-    let row = |base: &Lanes<usize>| {
-        let mut v = [[0.0f32; LANES]; 3];
-        for (j, vj) in v.iter_mut().enumerate() {
-            for l in 0..LANES {
-                vj[l] = load(base[l] + off[0][j][l]);
-            }
-        }
-        combine(&w[0], v)
-    };
-    let shifted = |base: &Lanes<usize>, o: &Lanes<usize>| {
-        let mut s = [0usize; LANES];
+fn shifted(base: &Lanes<usize>, index: &Lanes<usize>, stride: usize) -> Lanes<usize> {
+    let mut out = [0usize; LANES];
+    for l in 0..LANES {
+        out[l] = base[l] + index[l] * stride;
+    }
+    out
+}
+
+/// The three taps of the rows at `base` (one per lane), all loaded before they are combined.
+#[inline(always)]
+fn lane_row<const N: usize>(c: &[f32], base: &Lanes<usize>, a: &AxisLanes) -> Lanes<f32> {
+    let mut v = [[0.0f32; LANES]; 3];
+    for (vj, index) in v.iter_mut().zip(&a.index) {
         for l in 0..LANES {
-            s[l] = base[l] + o[l];
+            vj[l] = tap::<N>(c, base[l] + index[l]);
         }
-        s
-    };
-    let plane = |base: &Lanes<usize>| {
-        let v = [0, 1, 2].map(|j| row(&shifted(base, &off[1][j])));
-        combine(&w[1], v)
-    };
-    let volume = |base: &Lanes<usize>| {
-        let v = [0, 1, 2].map(|j| plane(&shifted(base, &off[2][j])));
-        combine(&w[2], v)
-    };
+    }
+    combine(&a.weight, &v[0], &v[1], &v[2])
+}
+
+#[inline(always)]
+fn lane_plane<const N: usize>(c: &[f32], base: &Lanes<usize>, axes: &[AxisLanes]) -> Lanes<f32> {
+    let a = &axes[1];
+    let r0 = lane_row::<N>(c, &shifted(base, &a.index[0], N), &axes[0]);
+    let r1 = lane_row::<N>(c, &shifted(base, &a.index[1], N), &axes[0]);
+    let r2 = lane_row::<N>(c, &shifted(base, &a.index[2], N), &axes[0]);
+    combine(&a.weight, &r0, &r1, &r2)
+}
+
+#[inline(always)]
+fn lane_volume<const N: usize>(c: &[f32], base: &Lanes<usize>, axes: &[AxisLanes]) -> Lanes<f32> {
+    let a = &axes[2];
+    let s = N * N;
+    let p0 = lane_plane::<N>(c, &shifted(base, &a.index[0], s), axes);
+    let p1 = lane_plane::<N>(c, &shifted(base, &a.index[1], s), axes);
+    let p2 = lane_plane::<N>(c, &shifted(base, &a.index[2], s), axes);
+    combine(&a.weight, &p0, &p1, &p2)
+}
+
+/// The canonical 3^D sum (axis 0 innermost) of every lane.
+#[inline(always)]
+fn lane_sum<const N: usize, const D: usize>(c: &[f32], axes: &[AxisLanes; D]) -> Lanes<f32> {
     let zero = [0usize; LANES];
     match D {
-        1 => row(&zero),
-        2 => plane(&zero),
-        3 => volume(&zero),
+        1 => lane_row::<N>(c, &zero, &axes[0]),
+        2 => lane_plane::<N>(c, &zero, axes),
+        3 => lane_volume::<N>(c, &zero, axes),
         _ => {
-            let v = [0, 1, 2].map(|j| volume(&off[3][j]));
-            combine(&w[3], v)
+            let a = &axes[3];
+            let s = N * N * N;
+            let v0 = lane_volume::<N>(c, &shifted(&zero, &a.index[0], s), axes);
+            let v1 = lane_volume::<N>(c, &shifted(&zero, &a.index[1], s), axes);
+            let v2 = lane_volume::<N>(c, &shifted(&zero, &a.index[2], s), axes);
+            combine(&a.weight, &v0, &v1, &v2)
         }
     }
 }

@@ -6,7 +6,7 @@
 //! what every fast path must reproduce bit for bit).
 
 use crate::bspline;
-use crate::coord::{lattice, split_floor, wrap_mid, Coord};
+use crate::coord::{lattice, split_point, wrap_mid, Coord};
 
 /// The per-axis part of a plain evaluation: for each axis the three coefficient offsets
 /// (already multiplied by that axis's stride `N^axis`) and their weights.
@@ -168,7 +168,7 @@ impl<const D: usize> Split<D> {
             t: [0.0; D],
         };
         for (axis, &x) in r.iter().enumerate() {
-            (split.mid[axis], split.t[axis]) = split_floor::<N>(x);
+            (split.mid[axis], split.t[axis]) = split_point::<N>(x);
         }
         split
     }
@@ -288,13 +288,34 @@ pub(crate) fn value_and_gradient_reduced<const N: usize, const D: usize>(
 /// One coefficient of the `N^D` of `c`, at an index the caller keeps below `N^D`: the mask (a
 /// power-of-two `N`) or the clamp is a no-op that lets the compiler see the index in range.
 #[inline(always)]
-fn tap<const N: usize, const D: usize>(c: &[f32], i: usize) -> f32 {
+pub(crate) fn tap<const N: usize>(c: &[f32], i: usize) -> f32 {
     let last = c.len() - 1;
     if N.is_power_of_two() {
         c[i & last]
     } else {
         c[i.min(last)]
     }
+}
+
+#[inline(always)]
+fn tile_row<const N: usize>(c: &[f32], base: usize, o: &[usize; 3], w: &[f32; 3]) -> f32 {
+    w[0] * tap::<N>(c, base + o[0]) + w[1] * tap::<N>(c, base + o[1]) + w[2] * tap::<N>(c, base + o[2])
+}
+
+#[inline(always)]
+fn tile_plane<const N: usize>(c: &[f32], base: usize, off: &[[usize; 3]], w: &[[f32; 3]]) -> f32 {
+    let (o, wa) = (&off[1], &w[1]);
+    wa[0] * tile_row::<N>(c, base + o[0], &off[0], &w[0])
+        + wa[1] * tile_row::<N>(c, base + o[1], &off[0], &w[0])
+        + wa[2] * tile_row::<N>(c, base + o[2], &off[0], &w[0])
+}
+
+#[inline(always)]
+fn tile_volume<const N: usize>(c: &[f32], base: usize, off: &[[usize; 3]], w: &[[f32; 3]]) -> f32 {
+    let (o, wa) = (&off[2], &w[2]);
+    wa[0] * tile_plane::<N>(c, base + o[0], off, w)
+        + wa[1] * tile_plane::<N>(c, base + o[1], off, w)
+        + wa[2] * tile_plane::<N>(c, base + o[2], off, w)
 }
 
 /// [`weighted_sum`] over exactly `N^D` coefficients (`c` is cut to that length once, so one
@@ -306,27 +327,105 @@ fn tile_sum<const N: usize, const D: usize>(
     w: &[[f32; 3]; D],
 ) -> f32 {
     let c = &c[..N.pow(D as u32)];
-    let row = |base: usize| {
-        let (o, wa) = (&off[0], &w[0]);
-        wa[0] * tap::<N, D>(c, base + o[0])
-            + wa[1] * tap::<N, D>(c, base + o[1])
-            + wa[2] * tap::<N, D>(c, base + o[2])
-    };
-    let plane = |base: usize| {
-        let (o, wa) = (&off[1], &w[1]);
-        wa[0] * row(base + o[0]) + wa[1] * row(base + o[1]) + wa[2] * row(base + o[2])
-    };
-    let volume = |base: usize| {
-        let (o, wa) = (&off[2], &w[2]);
-        wa[0] * plane(base + o[0]) + wa[1] * plane(base + o[1]) + wa[2] * plane(base + o[2])
-    };
     match D {
-        1 => row(0),
-        2 => plane(0),
-        3 => volume(0),
+        1 => tile_row::<N>(c, 0, &off[0], &w[0]),
+        2 => tile_plane::<N>(c, 0, off, w),
+        3 => tile_volume::<N>(c, 0, off, w),
         _ => {
             let (o, wa) = (&off[3], &w[3]);
-            wa[0] * volume(o[0]) + wa[1] * volume(o[1]) + wa[2] * volume(o[2])
+            wa[0] * tile_volume::<N>(c, o[0], off, w)
+                + wa[1] * tile_volume::<N>(c, o[1], off, w)
+                + wa[2] * tile_volume::<N>(c, o[2], off, w)
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::coord::reduce;
+
+    /// xorshift64*, uniform in [0, 1).
+    struct Uniform(u64);
+
+    impl Uniform {
+        fn unit(&mut self) -> f64 {
+            self.0 ^= self.0 >> 12;
+            self.0 ^= self.0 << 25;
+            self.0 ^= self.0 >> 27;
+            (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
+        }
+    }
+
+    /// Reduced points: uniform in [0, N), lattice and half-lattice points and their
+    /// neighbouring floats, the ends of the range, and remainders of tiny negative values.
+    fn reduced_coordinate(u: &mut Uniform, n: usize) -> f64 {
+        let nf = n as f64;
+        match (u.unit() * 6.0) as u32 {
+            0 | 1 => u.unit() * nf,
+            2 => {
+                let x = ((u.unit() * 2.0 * nf) as u64 as f64 * 0.5).min(nf - 0.5);
+                let steps = (u.unit() * 7.0) as i64 - 3;
+                let y = f64::from_bits((x.to_bits() as i64 + steps).max(0) as u64);
+                if y < nf {
+                    y
+                } else {
+                    0.0
+                }
+            }
+            3 => [0.0, -0.0, nf - nf * f64::EPSILON / 2.0, 0.5, f64::MIN_POSITIVE][(u.unit() * 5.0) as usize],
+            4 => reduce(-u.unit() * 2f64.powi(-(u.unit() * 60.0) as i32), nf),
+            _ => reduce(u.unit() * 1e9, nf),
+        }
+    }
+
+    fn check<const N: usize, const D: usize>(count: usize) {
+        let mut u = Uniform(0x1234_5678 + N as u64 * 11 + D as u64);
+        let coeffs: alloc_free::Coeffs = alloc_free::Coeffs::new(N.pow(D as u32), &mut u);
+        let c = coeffs.as_slice();
+        for _ in 0..count {
+            let r: [f64; D] = core::array::from_fn(|_| reduced_coordinate(&mut u, N));
+            let stencil = Stencil::at(r, N);
+            let (v, g) = value_and_gradient_reduced::<N, D>(c, r);
+            assert_eq!(value_reduced::<N, D>(c, r).to_bits(), stencil.value(c).to_bits(), "r = {r:?}");
+            assert_eq!(v.to_bits(), stencil.value(c).to_bits(), "r = {r:?}");
+            assert_eq!(g.map(f32::to_bits), stencil.gradient(c).map(f32::to_bits), "r = {r:?}");
+        }
+    }
+
+    /// A fixed-size coefficient store (the unit tests build without `std`).
+    mod alloc_free {
+        use super::Uniform;
+
+        pub struct Coeffs {
+            values: [f32; 4096],
+            len: usize,
+        }
+
+        impl Coeffs {
+            pub fn new(len: usize, u: &mut Uniform) -> Self {
+                let mut values = [0.0f32; 4096];
+                for v in values.iter_mut().take(len) {
+                    *v = (u.unit() * 2.0 - 1.0) as f32;
+                }
+                Coeffs { values, len }
+            }
+
+            pub fn as_slice(&self) -> &[f32] {
+                &self.values[..self.len]
+            }
+        }
+    }
+
+    #[test]
+    fn the_band_kernel_has_the_bits_of_the_stencil() {
+        check::<4096, 1>(20_000);
+        check::<6, 1>(20_000);
+        check::<64, 2>(20_000);
+        check::<10, 2>(20_000);
+        check::<16, 3>(20_000);
+        check::<6, 3>(20_000);
+        check::<8, 4>(20_000);
+        check::<6, 4>(20_000);
     }
 }
