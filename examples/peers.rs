@@ -86,6 +86,7 @@ fn main() {
     #[cfg(feature = "rayon")]
     let mut par_gen_buffer = Some(vec![0.0f32; n3]);
     let sub = POINTS / 16;
+    let (mut batch, mut small_batch) = (vec![0.0f32; POINTS], vec![0.0f32; POINTS]);
 
     let mut cases = vec![
         case("sample", POINTS, rounds, || {
@@ -108,6 +109,21 @@ fn main() {
         case("sample, N = 32 tile (fits L2)", POINTS, rounds, || {
             points.iter().map(|&p| small.sample(black_box(p))).sum()
         }),
+        case("sample_points (batched)", POINTS, rounds, || {
+            tile.sample_points(black_box(&points), &mut batch).unwrap();
+            batch[1]
+        }),
+        case(
+            "sample_points, N = 32 tile (fits L2)",
+            POINTS,
+            rounds,
+            || {
+                small
+                    .sample_points(black_box(&points), &mut small_batch)
+                    .unwrap();
+                small_batch[1]
+            },
+        ),
         case("sample_projected", sub, rounds, || {
             let pn = points.iter().zip(&normals).take(sub);
             pn.map(|(&p, &n)| tile.sample_projected(black_box(p), n))
@@ -261,8 +277,19 @@ fn main() {
         (
             "sample, N = 32 tile (fits L2)",
             "fastnoise-lite Perlin 3D",
-            None,
+            Some(1.0),
         ),
+        (
+            "sample_points (batched)",
+            "fastnoise-lite Perlin 3D",
+            Some(0.5),
+        ),
+        (
+            "sample_points, N = 32 tile (fits L2)",
+            "fastnoise-lite Perlin 3D",
+            Some(0.5),
+        ),
+        ("sample_points (batched)", "sample", None),
         (
             "fill, row of 4096",
             "per-point sample, same row",

@@ -17,11 +17,15 @@ mod sealed {
         /// [`super::lattice`] of its remainder modulo `n` says, with the middle index wrapped
         /// into `0..n`.
         fn split<const N: usize>(self) -> (usize, f32);
+        /// [`Sealed::split`] of any coordinate: `None` if it is NaN or infinite.
+        fn split_checked<const N: usize>(self) -> Option<(usize, f32)>;
         /// Whether the coordinate is neither NaN nor infinite.
         fn finite(self) -> bool;
-        /// The coordinate if it is finite, `0.0` otherwise (so that lane-wise code can split
-        /// every lane and drop the non-finite ones at the end).
-        fn or_zero(self) -> Self;
+        /// Whether [`Sealed::split_near`] applies: the coordinate is finite and small enough
+        /// for the rounding bias.
+        fn near(self) -> bool;
+        /// [`Sealed::split`] of a coordinate that is [`Sealed::near`], without a branch.
+        fn split_near<const N: usize>(self) -> (usize, f32);
     }
 
     impl Sealed for f32 {
@@ -33,16 +37,20 @@ mod sealed {
             super::split_f32::<N>(self)
         }
         #[inline(always)]
+        fn split_checked<const N: usize>(self) -> Option<(usize, f32)> {
+            super::split_f32_checked::<N>(self)
+        }
+        #[inline(always)]
         fn finite(self) -> bool {
             self.is_finite()
         }
         #[inline(always)]
-        fn or_zero(self) -> Self {
-            if self.is_finite() {
-                self
-            } else {
-                0.0
-            }
+        fn near(self) -> bool {
+            self.abs() < super::F32_SPLIT_LIMIT
+        }
+        #[inline(always)]
+        fn split_near<const N: usize>(self) -> (usize, f32) {
+            super::split_f32_near::<N>(self)
         }
     }
 
@@ -52,16 +60,21 @@ mod sealed {
             super::split_remainder::<N>(self)
         }
         #[inline(always)]
+        fn split_checked<const N: usize>(self) -> Option<(usize, f32)> {
+            super::split_remainder_checked::<N>(self)
+        }
+        #[inline(always)]
         fn finite(self) -> bool {
             self.is_finite()
         }
         #[inline(always)]
-        fn or_zero(self) -> Self {
-            if self.is_finite() {
-                self
-            } else {
-                0.0
-            }
+        fn near(self) -> bool {
+            // Below 2^51 the remainder x + N of split_remainder is below it too.
+            self.abs() < super::SPLIT_LIMIT
+        }
+        #[inline(always)]
+        fn split_near<const N: usize>(self) -> (usize, f32) {
+            super::split_near::<N>(super::remainder_operand::<N>(self))
         }
     }
 }
@@ -220,25 +233,54 @@ pub(crate) fn wrap_mid<const N: usize>(mid: usize) -> usize {
 /// this `t` is the correctly rounded one (see [`reduce`]).
 #[inline(always)]
 pub(crate) fn split_point<const N: usize>(x: f64) -> (usize, f32) {
-    if !(x.abs() < SPLIT_LIMIT) {
-        return split_large::<N>(x);
+    if x.abs() < SPLIT_LIMIT {
+        split_near::<N>(x)
+    } else {
+        split_large::<N>(x)
     }
+}
+
+/// [`split_point`] of any `x`: `None` if it is NaN or infinite.
+#[inline(always)]
+pub(crate) fn split_point_checked<const N: usize>(x: f64) -> Option<(usize, f32)> {
+    if x.abs() < SPLIT_LIMIT {
+        Some(split_near::<N>(x))
+    } else {
+        split_large_checked::<N>(x)
+    }
+}
+
+/// [`split_point`] for `|x| < 2^51`.
+#[inline(always)]
+pub(crate) fn split_near<const N: usize>(x: f64) -> (usize, f32) {
     let biased = x + ROUNDING_BIAS;
     let nearest = biased - ROUNDING_BIAS;
     let d = x - nearest;
-    // All ones when d = -1/2 (a tie rounded up, to even). A mask rather than a bool: the
-    // compiler keeps masks in registers instead of turning the choice into a branch.
-    let down = u64::from(d == -0.5).wrapping_neg();
-    let t = 0.5 - (d + f64::from_bits(1.0f64.to_bits() & down));
+    // d = -1/2 (a tie rounded up, to even) is the one case where mid is k - 1 and t is +0
+    // rather than 1. Integer masks on the bit patterns rather than a choice between two
+    // floats, which the compiler would turn into a branch.
+    let down = u64::from(d.to_bits() == (-0.5f64).to_bits());
+    let t = ((0.5 - d) as f32).to_bits() & (down as u32).wrapping_sub(1);
     // The pattern of `biased` is that of the bias plus `nearest` as a two's complement integer
     // (the bias's pattern is a multiple of 2^51, and so of every supported N).
-    let mid = biased.to_bits().wrapping_add(down);
+    let mid = biased.to_bits().wrapping_sub(down);
     let mid = if N.is_power_of_two() {
         (mid as usize) & (N - 1)
     } else {
         (mid.wrapping_sub(ROUNDING_BIAS.to_bits()) as i64).rem_euclid(N as i64) as usize
     };
-    (mid, t as f32)
+    (mid, f32::from_bits(t))
+}
+
+/// [`split_large`], or `None` for a NaN or infinite `x`.
+#[cold]
+#[inline(never)]
+fn split_large_checked<const N: usize>(x: f64) -> Option<(usize, f32)> {
+    if x.is_finite() {
+        Some(split_large::<N>(x))
+    } else {
+        None
+    }
 }
 
 /// [`split_point`] of an integer-valued `x` too large for the rounding bias: every bit of
@@ -262,29 +304,49 @@ const ROUNDING_BIAS_F32: f32 = 12_582_912.0;
 /// multiple of 1/2) take the `f64` route.
 #[inline(always)]
 pub(crate) fn split_f32<const N: usize>(x: f32) -> (usize, f32) {
-    if !(x.abs() < 4_194_304.0) {
-        return split_f32_large::<N>(x);
+    if x.abs() < F32_SPLIT_LIMIT {
+        split_f32_near::<N>(x)
+    } else {
+        split_f32_large::<N>(x)
     }
+}
+
+/// [`split_f32`] of any `x`: `None` if it is NaN or infinite.
+#[inline(always)]
+pub(crate) fn split_f32_checked<const N: usize>(x: f32) -> Option<(usize, f32)> {
+    if x.abs() < F32_SPLIT_LIMIT {
+        Some(split_f32_near::<N>(x))
+    } else {
+        split_large_checked::<N>(f64::from(x))
+    }
+}
+
+/// `2^22`: below it [`ROUNDING_BIAS_F32`] rounds an `f32` to an integer.
+const F32_SPLIT_LIMIT: f32 = 4_194_304.0;
+
+/// [`split_f32`] for `|x| < 2^22` (see [`split_near`]).
+#[inline(always)]
+pub(crate) fn split_f32_near<const N: usize>(x: f32) -> (usize, f32) {
     let biased = x + ROUNDING_BIAS_F32;
     let nearest = biased - ROUNDING_BIAS_F32;
     let d = x - nearest;
-    let down = u32::from(d == -0.5).wrapping_neg();
-    let t = 0.5 - (d + f32::from_bits(1.0f32.to_bits() & down));
+    let down = u32::from(d.to_bits() == (-0.5f32).to_bits());
+    let t = (0.5 - d).to_bits() & down.wrapping_sub(1);
     // The bias's pattern is a multiple of 2^22, and so of every supported N.
-    let mid = biased.to_bits().wrapping_add(down);
+    let mid = biased.to_bits().wrapping_sub(down);
     let mid = if N.is_power_of_two() {
         (mid as usize) & (N - 1)
     } else {
         (mid.wrapping_sub(ROUNDING_BIAS_F32.to_bits()) as i32).rem_euclid(N as i32) as usize
     };
-    (mid, t)
+    (mid, f32::from_bits(t))
 }
 
 /// [`split_f32`] beyond `2^22`, out of line.
 #[cold]
 #[inline(never)]
 fn split_f32_large<const N: usize>(x: f32) -> (usize, f32) {
-    split_point::<N>(f64::from(x))
+    split_large::<N>(f64::from(x))
 }
 
 /// The lattice split of a finite `x`, bit for bit `lattice(reduce(x, N))` with the middle index
@@ -292,11 +354,26 @@ fn split_f32_large<const N: usize>(x: f32) -> (usize, f32) {
 /// [`reduce`] rounds it for a negative `x` in `(-N/2, 0)`.
 #[inline(always)]
 pub(crate) fn split_remainder<const N: usize>(x: f64) -> (usize, f32) {
+    split_point::<N>(remainder_operand::<N>(x))
+}
+
+/// [`split_remainder`] of any `x`: `None` if it is NaN or infinite.
+#[inline(always)]
+pub(crate) fn split_remainder_checked<const N: usize>(x: f64) -> Option<(usize, f32)> {
+    split_point_checked::<N>(remainder_operand::<N>(x))
+}
+
+/// What [`split_remainder`] splits: `x`, or for a negative `x` in `(-N/2, 0)` the remainder
+/// `x + N`, rounded as [`reduce`] rounds it. A remainder that rounds up to N is the cell N,
+/// which wraps to 0 as `reduce`'s 0.0 does.
+#[inline(always)]
+pub(crate) fn remainder_operand<const N: usize>(x: f64) -> f64 {
     let n = N as f64;
-    // A remainder `x + N` that rounds up to N is the cell N, which wraps to 0 as `reduce`'s
-    // 0.0 does.
-    let x = if x < 0.0 && x > -0.5 * n { x + n } else { x };
-    split_point::<N>(x)
+    if x < 0.0 && x > -0.5 * n {
+        x + n
+    } else {
+        x
+    }
 }
 
 #[cfg(test)]

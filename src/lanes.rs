@@ -1,15 +1,20 @@
 //! Batched evaluation of arbitrary points: `Tile::sample` for a slice of points, several at a
 //! time.
 //!
-//! Points are taken [`LANES`] at a time and every step of the per-point kernel is written over
-//! arrays with one entry per point: the lattice split, the weights, the 3^D coefficient loads
-//! (all issued before any is summed, so the cache misses of a large tile overlap) and the sums,
-//! which the compiler turns into vector arithmetic. Each lane does exactly the operations of
-//! [`sample_point`] in the same order, so every value has the bits of `sample`.
+//! Points are taken [`LANES`] at a time. The lattice split of all of them comes first, written
+//! over arrays with one entry per point so that it runs as vector arithmetic; then each point's
+//! stencil is summed by the per-point kernel. The points of a chunk are independent, so their
+//! coefficient loads overlap (which hides much of the memory latency of a tile larger than the
+//! caches). Every lane does exactly the operations of [`sample_point`] in the same order, so
+//! every value has the bits of `sample`.
+//!
+//! Gathering the 27 taps of the lanes into vectors and summing them lane-wise was measured
+//! too: on x86-64 without AVX2 gathers the packing costs more than the vector sums save
+//! (about twice the time of this layout for a 32^3 tile).
 
-use crate::coord::{wrap_mid, Coord};
-use crate::sample::{sample_point, tap};
-use crate::{bspline, Error, Tile};
+use crate::coord::Coord;
+use crate::sample::{sample_point, Split};
+use crate::{Error, Tile};
 
 /// Points evaluated side by side.
 const LANES: usize = 8;
@@ -41,136 +46,35 @@ pub(crate) fn sample_points<T: Coord, const N: usize, const D: usize>(
     }
 }
 
-/// One axis of [`LANES`] stencils: the three neighbour indices (in `0..N`, not yet times the
-/// axis stride) and their weights, per lane.
-struct AxisLanes {
-    index: [Lanes<usize>; 3],
-    weight: [Lanes<f32>; 3],
-}
-
 /// The values of [`LANES`] points.
 #[inline(always)]
 fn lane_values<T: Coord, const N: usize, const D: usize>(
     c: &[f32],
     p: &[[T; D]; LANES],
 ) -> Lanes<f32> {
-    let axes: [AxisLanes; D] = core::array::from_fn(|axis| axis_lanes::<T, N, D>(p, axis));
-    let sum = lane_sum::<N, D>(c, &axes);
-    let mut out = [0.0f32; LANES];
-    for l in 0..LANES {
-        // A non-finite lane was split at 0 and gives the 0.0 of `sample` instead.
-        let finite = p[l].iter().all(|x| x.finite());
-        out[l] = if finite { sum[l] } else { 0.0 };
+    if !p.iter().all(|q| q.iter().all(|x| x.near())) {
+        // Rare: a NaN, infinite or huge coordinate; `sample` gives the chunk its values.
+        return p.map(|q| sample_point::<T, N, D>(c, q));
     }
-    out
-}
-
-/// The stencils of `axis` of the [`LANES`] points, as `Split::stencil` builds them.
-#[inline(always)]
-fn axis_lanes<T: Coord, const N: usize, const D: usize>(
-    p: &[[T; D]; LANES],
-    axis: usize,
-) -> AxisLanes {
-    let mut mid = [0usize; LANES];
-    let mut t = [0.0f32; LANES];
-    for l in 0..LANES {
-        (mid[l], t[l]) = p[l][axis].or_zero().split::<N>();
-    }
-    let mut index = [[0usize; LANES]; 3];
-    let mut weight = [[0.0f32; LANES]; 3];
-    for l in 0..LANES {
-        let n = neighbours::<N>(mid[l]);
-        let w = bspline::weights(t[l]);
-        for j in 0..3 {
-            index[j][l] = n[j];
-            weight[j][l] = w[j];
-        }
-    }
-    AxisLanes { index, weight }
-}
-
-/// `mid - 1`, `mid`, `mid + 1` modulo `N` for `mid` in `0..N`, each visibly below `N`.
-#[inline(always)]
-fn neighbours<const N: usize>(mid: usize) -> [usize; 3] {
-    let below = |i: usize| {
-        if N.is_power_of_two() {
-            i & (N - 1)
-        } else {
-            i.min(N - 1)
-        }
-    };
-    let m = below(mid);
-    [below(wrap_mid::<N>(m + N - 1)), m, below(wrap_mid::<N>(m + 1))]
-}
-
-/// `w0 * v0 + w1 * v1 + w2 * v2` lane by lane, as `((w0 v0 + w1 v1) + w2 v2)`.
-#[inline(always)]
-fn combine(w: &[Lanes<f32>; 3], v0: &Lanes<f32>, v1: &Lanes<f32>, v2: &Lanes<f32>) -> Lanes<f32> {
-    let mut out = [0.0f32; LANES];
-    for l in 0..LANES {
-        out[l] = w[0][l] * v0[l] + w[1][l] * v1[l] + w[2][l] * v2[l];
-    }
-    out
-}
-
-/// `base + index * stride`, lane by lane.
-#[inline(always)]
-fn shifted(base: &Lanes<usize>, index: &Lanes<usize>, stride: usize) -> Lanes<usize> {
-    let mut out = [0usize; LANES];
-    for l in 0..LANES {
-        out[l] = base[l] + index[l] * stride;
-    }
-    out
-}
-
-/// The three taps of the rows at `base` (one per lane), all loaded before they are combined.
-#[inline(always)]
-fn lane_row<const N: usize>(c: &[f32], base: &Lanes<usize>, a: &AxisLanes) -> Lanes<f32> {
-    let mut v = [[0.0f32; LANES]; 3];
-    for (vj, index) in v.iter_mut().zip(&a.index) {
+    // The lattice split of every lane and axis first, branch-free and written lane-wise so
+    // that it runs as vector arithmetic; then the stencils, whose loads and sums of the lanes
+    // are independent and overlap.
+    let mut mid = [[0usize; LANES]; D];
+    let mut t = [[0.0f32; LANES]; D];
+    for axis in 0..D {
         for l in 0..LANES {
-            vj[l] = tap::<N>(c, base[l] + index[l]);
+            (mid[axis][l], t[axis][l]) = p[l][axis].split_near::<N>();
         }
     }
-    combine(&a.weight, &v[0], &v[1], &v[2])
-}
-
-#[inline(always)]
-fn lane_plane<const N: usize>(c: &[f32], base: &Lanes<usize>, axes: &[AxisLanes]) -> Lanes<f32> {
-    let a = &axes[1];
-    let r0 = lane_row::<N>(c, &shifted(base, &a.index[0], N), &axes[0]);
-    let r1 = lane_row::<N>(c, &shifted(base, &a.index[1], N), &axes[0]);
-    let r2 = lane_row::<N>(c, &shifted(base, &a.index[2], N), &axes[0]);
-    combine(&a.weight, &r0, &r1, &r2)
-}
-
-#[inline(always)]
-fn lane_volume<const N: usize>(c: &[f32], base: &Lanes<usize>, axes: &[AxisLanes]) -> Lanes<f32> {
-    let a = &axes[2];
-    let s = N * N;
-    let p0 = lane_plane::<N>(c, &shifted(base, &a.index[0], s), axes);
-    let p1 = lane_plane::<N>(c, &shifted(base, &a.index[1], s), axes);
-    let p2 = lane_plane::<N>(c, &shifted(base, &a.index[2], s), axes);
-    combine(&a.weight, &p0, &p1, &p2)
-}
-
-/// The canonical 3^D sum (axis 0 innermost) of every lane.
-#[inline(always)]
-fn lane_sum<const N: usize, const D: usize>(c: &[f32], axes: &[AxisLanes; D]) -> Lanes<f32> {
-    let zero = [0usize; LANES];
-    match D {
-        1 => lane_row::<N>(c, &zero, &axes[0]),
-        2 => lane_plane::<N>(c, &zero, axes),
-        3 => lane_volume::<N>(c, &zero, axes),
-        _ => {
-            let a = &axes[3];
-            let s = N * N * N;
-            let v0 = lane_volume::<N>(c, &shifted(&zero, &a.index[0], s), axes);
-            let v1 = lane_volume::<N>(c, &shifted(&zero, &a.index[1], s), axes);
-            let v2 = lane_volume::<N>(c, &shifted(&zero, &a.index[2], s), axes);
-            combine(&a.weight, &v0, &v1, &v2)
-        }
+    let mut out = [0.0f32; LANES];
+    for (l, v) in out.iter_mut().enumerate() {
+        let split = Split::<D> {
+            mid: core::array::from_fn(|axis| mid[axis][l]),
+            t: core::array::from_fn(|axis| t[axis][l]),
+        };
+        *v = split.stencil::<N>().value_exact::<N>(c);
     }
+    out
 }
 
 impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {

@@ -73,6 +73,29 @@ fn check<const N: usize, const D: usize>(count: usize) {
             }
         }
     }
+    // Batches of moderate coordinates only (most batches are like that) stay on the lane-wise
+    // path; the ones above mix in every kind of coordinate.
+    let finite: Vec<[f32; D]> = points32
+        .iter()
+        .filter(|p| p.iter().all(|x| x.abs() < 1e6))
+        .copied()
+        .collect();
+    let finite64: Vec<[f64; D]> = points
+        .iter()
+        .filter(|p| p.iter().all(|x| x.abs() < 1e6))
+        .copied()
+        .collect();
+    let mut out = vec![f32::NAN; finite.len()];
+    tile.sample_points(&finite, &mut out).unwrap();
+    for (p, v) in finite.iter().zip(&out) {
+        assert_eq!(v.to_bits(), tile.sample(*p).to_bits(), "N={N} D={D} p={p:?}");
+    }
+    let mut out = vec![f32::NAN; finite64.len()];
+    tile.sample_points(&finite64, &mut out).unwrap();
+    for (p, v) in finite64.iter().zip(&out) {
+        assert_eq!(v.to_bits(), tile.sample(*p).to_bits(), "N={N} D={D} p={p:?}");
+    }
+    assert!(finite.len() > count / 4 && finite64.len() > count / 4);
     // The sample must have exercised the non-finite lanes and nonzero values.
     assert!(non_finite > 0);
     let mut out = vec![0.0f32; count];
