@@ -299,72 +299,24 @@ fn tile_row<const N: usize>(c: &[f32], base: usize, o: &[usize; 3], w: &[f32; 3]
     w[0] * tap::<N>(c, base + o[0]) + w[1] * tap::<N>(c, base + o[1]) + w[2] * tap::<N>(c, base + o[2])
 }
 
-/// Four sums side by side (the fourth repeats the third): the compiler keeps them in one
-/// vector register.
-type Quad = [f32; 4];
-
-/// The three taps of the rows starting at `base[l]`, one row per lane.
 #[inline(always)]
-fn quad_row<const N: usize>(c: &[f32], base: &[usize; 4], o: &[usize; 3], w: &[f32; 3]) -> Quad {
-    let mut v = [[0.0f32; 4]; 3];
-    for (vj, oj) in v.iter_mut().zip(o) {
-        for l in 0..4 {
-            vj[l] = tap::<N>(c, base[l] + oj);
-        }
-    }
-    quad_combine(w, &v[0], &v[1], &v[2])
-}
-
-/// `((w0 a + w1 b) + w2 c)` lane by lane.
-#[inline(always)]
-fn quad_combine(w: &[f32; 3], a: &Quad, b: &Quad, c: &Quad) -> Quad {
-    let mut out = [0.0f32; 4];
-    for l in 0..4 {
-        out[l] = w[0] * a[l] + w[1] * b[l] + w[2] * c[l];
-    }
-    out
-}
-
-/// `base + o`, lane by lane.
-#[inline(always)]
-fn quad_shift(base: &[usize; 4], o: usize) -> [usize; 4] {
-    base.map(|b| b + o)
+fn tile_plane<const N: usize>(c: &[f32], base: usize, off: &[[usize; 3]], w: &[[f32; 3]]) -> f32 {
+    let (o, wa) = (&off[1], &w[1]);
+    wa[0] * tile_row::<N>(c, base + o[0], &off[0], &w[0])
+        + wa[1] * tile_row::<N>(c, base + o[1], &off[0], &w[0])
+        + wa[2] * tile_row::<N>(c, base + o[2], &off[0], &w[0])
 }
 
 #[inline(always)]
-fn quad_plane<const N: usize>(
-    c: &[f32],
-    base: &[usize; 4],
-    off: &[[usize; 3]],
-    w: &[[f32; 3]],
-) -> Quad {
-    let o = &off[1];
-    let r0 = quad_row::<N>(c, &quad_shift(base, o[0]), &off[0], &w[0]);
-    let r1 = quad_row::<N>(c, &quad_shift(base, o[1]), &off[0], &w[0]);
-    let r2 = quad_row::<N>(c, &quad_shift(base, o[2]), &off[0], &w[0]);
-    quad_combine(&w[1], &r0, &r1, &r2)
-}
-
-#[inline(always)]
-fn quad_volume<const N: usize>(
-    c: &[f32],
-    base: &[usize; 4],
-    off: &[[usize; 3]],
-    w: &[[f32; 3]],
-) -> Quad {
-    let o = &off[2];
-    let p0 = quad_plane::<N>(c, &quad_shift(base, o[0]), off, w);
-    let p1 = quad_plane::<N>(c, &quad_shift(base, o[1]), off, w);
-    let p2 = quad_plane::<N>(c, &quad_shift(base, o[2]), off, w);
-    quad_combine(&w[2], &p0, &p1, &p2)
+fn tile_volume<const N: usize>(c: &[f32], base: usize, off: &[[usize; 3]], w: &[[f32; 3]]) -> f32 {
+    let (o, wa) = (&off[2], &w[2]);
+    wa[0] * tile_plane::<N>(c, base + o[0], off, w)
+        + wa[1] * tile_plane::<N>(c, base + o[1], off, w)
+        + wa[2] * tile_plane::<N>(c, base + o[2], off, w)
 }
 
 /// [`weighted_sum`] over exactly `N^D` coefficients (`c` is cut to that length once, so one
 /// check covers all the taps), in the same order with the same roundings.
-///
-/// The three sub-sums of the outermost axis are computed side by side, one per vector lane
-/// (every lane runs the canonical nesting of the axes below), and combined at the end: the
-/// same operations on the same operands, a third of the instructions.
 #[inline(always)]
 fn tile_sum<const N: usize, const D: usize>(
     c: &[f32],
@@ -372,18 +324,17 @@ fn tile_sum<const N: usize, const D: usize>(
     w: &[[f32; 3]; D],
 ) -> f32 {
     let c = &c[..N.pow(D as u32)];
-    if D == 1 {
-        return tile_row::<N>(c, 0, &off[0], &w[0]);
+    match D {
+        1 => tile_row::<N>(c, 0, &off[0], &w[0]),
+        2 => tile_plane::<N>(c, 0, off, w),
+        3 => tile_volume::<N>(c, 0, off, w),
+        _ => {
+            let (o, wa) = (&off[3], &w[3]);
+            wa[0] * tile_volume::<N>(c, o[0], off, w)
+                + wa[1] * tile_volume::<N>(c, o[1], off, w)
+                + wa[2] * tile_volume::<N>(c, o[2], off, w)
+        }
     }
-    let o = &off[D - 1];
-    let lanes = [o[0], o[1], o[2], o[2]];
-    let v = match D {
-        2 => quad_row::<N>(c, &lanes, &off[0], &w[0]),
-        3 => quad_plane::<N>(c, &lanes, off, w),
-        _ => quad_volume::<N>(c, &lanes, off, w),
-    };
-    let wa = &w[D - 1];
-    wa[0] * v[0] + wa[1] * v[1] + wa[2] * v[2]
 }
 
 #[cfg(test)]
