@@ -13,7 +13,7 @@
 //! (about twice the time of this layout for a 32^3 tile).
 
 use crate::coord::Coord;
-use crate::sample::{sample_point, Split};
+use crate::sample::{sample_point, tap, Split, Stencil};
 use crate::{Error, Tile};
 
 /// Points evaluated side by side.
@@ -29,52 +29,118 @@ pub(crate) fn sample_points<T: Coord, const N: usize, const D: usize>(
     points: &[[T; D]],
     out: &mut [f32],
 ) {
-    let coeffs = &coeffs[..N.pow(D as u32)];
-    let mut points_chunks = points.chunks_exact(LANES);
-    let mut out_chunks = out.chunks_exact_mut(LANES);
-    for (p, o) in (&mut points_chunks).zip(&mut out_chunks) {
-        let p: &[[T; D]; LANES] = p.try_into().expect("chunks of LANES points");
-        let o: &mut [f32; LANES] = o.try_into().expect("chunks of LANES values");
-        *o = lane_values::<T, N, D>(coeffs, p);
+    let c = &coeffs[..N.pow(D as u32)];
+    let large = N.pow(D as u32) * 4 > LARGE_TILE_BYTES;
+    let chunks = points.len() / LANES;
+    let chunk = |i: usize| -> &[[T; D]; LANES] {
+        points[i * LANES..(i + 1) * LANES]
+            .try_into()
+            .expect("chunks of LANES points")
+    };
+    // The splits of the next chunk are ready (and, for a large tile, its rows requested)
+    // before the current chunk is summed, so the misses of one overlap the sums of the other.
+    let mut next = (chunks > 0).then(|| LaneSplits::<D>::of::<T, N>(chunk(0)));
+    for i in 0..chunks {
+        let current = next.take().expect("split ahead");
+        if i + 1 < chunks {
+            let following = LaneSplits::<D>::of::<T, N>(chunk(i + 1));
+            if let (true, Some(splits)) = (large, &following) {
+                splits.touch::<N>(c);
+            }
+            next = Some(following);
+        }
+        let o: &mut [f32; LANES] = (&mut out[i * LANES..(i + 1) * LANES])
+            .try_into()
+            .expect("chunks of LANES values");
+        *o = match current {
+            Some(splits) => splits.values::<N>(c),
+            None => chunk(i).map(|q| sample_point::<T, N, D>(c, q)),
+        };
     }
-    for (p, o) in points_chunks
-        .remainder()
-        .iter()
-        .zip(out_chunks.into_remainder())
-    {
-        *o = sample_point::<T, N, D>(coeffs, *p);
+    let done = chunks * LANES;
+    for (p, o) in points[done..].iter().zip(&mut out[done..]) {
+        *o = sample_point::<T, N, D>(c, *p);
     }
 }
 
-/// The values of [`LANES`] points.
-#[inline(always)]
-fn lane_values<T: Coord, const N: usize, const D: usize>(
-    c: &[f32],
-    p: &[[T; D]; LANES],
-) -> Lanes<f32> {
-    if !p.iter().all(|q| q.iter().all(|x| x.near())) {
-        // Rare: a NaN, infinite or huge coordinate; `sample` gives the chunk its values.
-        return p.map(|q| sample_point::<T, N, D>(c, q));
-    }
-    // The lattice split of every lane and axis first, branch-free and written lane-wise so
-    // that it runs as vector arithmetic; then the stencils, whose loads and sums of the lanes
-    // are independent and overlap.
-    let mut mid = [[0usize; LANES]; D];
-    let mut t = [[0.0f32; LANES]; D];
-    for axis in 0..D {
-        for l in 0..LANES {
-            (mid[axis][l], t[axis][l]) = p[l][axis].split_near::<N>();
+/// Tiles above this size (in bytes) miss the caches at random points.
+const LARGE_TILE_BYTES: usize = 1 << 20;
+
+/// The lattice split of [`LANES`] points, per axis and lane.
+struct LaneSplits<const D: usize> {
+    mid: [Lanes<usize>; D],
+    t: [Lanes<f32>; D],
+}
+
+impl<const D: usize> LaneSplits<D> {
+    /// The splits of `p`, branch-free and written lane-wise so that it runs as vector
+    /// arithmetic, or `None` if a coordinate is NaN, infinite or too large for the branch-free
+    /// split (rare: `sample` gives that chunk its values).
+    #[inline(always)]
+    fn of<T: Coord, const N: usize>(p: &[[T; D]; LANES]) -> Option<Self> {
+        if !p.iter().all(|q| q.iter().all(|x| x.near())) {
+            return None;
         }
+        let mut mid = [[0usize; LANES]; D];
+        let mut t = [[0.0f32; LANES]; D];
+        for axis in 0..D {
+            for l in 0..LANES {
+                (mid[axis][l], t[axis][l]) = p[l][axis].split_near::<N>();
+            }
+        }
+        Some(LaneSplits { mid, t })
     }
-    let mut out = [0.0f32; LANES];
-    for (l, v) in out.iter_mut().enumerate() {
+
+    /// The stencil of lane `l`.
+    #[inline(always)]
+    fn stencil<const N: usize>(&self, l: usize) -> Stencil<D> {
         let split = Split::<D> {
-            mid: core::array::from_fn(|axis| mid[axis][l]),
-            t: core::array::from_fn(|axis| t[axis][l]),
+            mid: core::array::from_fn(|axis| self.mid[axis][l]),
+            t: core::array::from_fn(|axis| self.t[axis][l]),
         };
-        *v = split.stencil::<N>().value_exact::<N>(c);
+        split.stencil::<N>()
     }
-    out
+
+    /// Request the rows of every lane's stencil from memory (see [`touch_rows`]).
+    #[inline(always)]
+    fn touch<const N: usize>(&self, c: &[f32]) {
+        let mut seen = 0u32;
+        for l in 0..LANES {
+            seen |= touch_rows::<N, D>(c, &self.stencil::<N>(l));
+        }
+        core::hint::black_box(seen);
+    }
+
+    /// The values of the lanes; their loads and sums are independent and overlap.
+    #[inline(always)]
+    fn values<const N: usize>(&self, c: &[f32]) -> Lanes<f32> {
+        let mut out = [0.0f32; LANES];
+        for (l, v) in out.iter_mut().enumerate() {
+            *v = self.stencil::<N>(l).value_exact::<N>(c);
+        }
+        out
+    }
+}
+
+/// Read both ends of every coefficient row a stencil uses (the OR of their bits, which the
+/// caller keeps): the reads are independent of each other and of any sum, so the cache misses
+/// of a whole chunk are in flight together while the previous chunk is summed (a sum waits
+/// for its loads and keeps the out-of-order window from reaching the next point's rows). The
+/// sums then find the rows in the cache. Only the time changes, not a value.
+#[inline(always)]
+fn touch_rows<const N: usize, const D: usize>(c: &[f32], s: &Stencil<D>) -> u32 {
+    let mut seen = 0u32;
+    for row in 0..3usize.pow(D as u32 - 1) {
+        let mut base = 0;
+        let mut digits = row;
+        for axis in 1..D {
+            base += s.offsets[axis][digits % 3];
+            digits /= 3;
+        }
+        seen |= tap::<N>(c, base + s.offsets[0][0]).to_bits();
+        seen |= tap::<N>(c, base + s.offsets[0][2]).to_bits();
+    }
+    seen
 }
 
 impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {

@@ -119,6 +119,9 @@ fn batched_values_have_the_bits_of_sample() {
     check::<4, 4>(2000);
     check::<6, 4>(2000);
     check::<8, 4>(2000);
+    // Tiles larger than the caches, where the batch requests a chunk's rows ahead of its sums.
+    check::<1024, 2>(3000);
+    check::<32, 4>(2000);
 }
 
 #[test]
