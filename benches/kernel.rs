@@ -134,6 +134,15 @@ fn evaluation(c: &mut Criterion) {
         group.bench_function(format!("D3_N32_f32/{layout}"), |b| {
             b.iter(|| f32_3.iter().map(|&p| tile3.sample(p)).sum::<f32>())
         });
+        let mut out = vec![0.0f32; POINTS];
+        group.bench_function(format!("D3_N32_f32_sample_points/{layout}"), |b| {
+            b.iter(|| {
+                tile3
+                    .sample_points(&f32_3, &mut out)
+                    .expect("one value per point");
+                out[1]
+            })
+        });
         group.bench_function(format!("D2_N64_f64/{layout}"), |b| {
             b.iter(|| pts2.iter().map(|&p| tile2.sample(p)).sum::<f32>())
         });

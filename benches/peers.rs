@@ -30,6 +30,13 @@ fn sample(c: &mut Criterion) {
                 .sum::<f32>()
         })
     });
+    let mut out = vec![0.0f32; POINTS];
+    g.bench_function("wavelet_noise sample_points", |b| {
+        b.iter(|| {
+            tile.sample_points(black_box(&points), &mut out).unwrap();
+            out[1]
+        })
+    });
     g.bench_function("published WNoise", |b| {
         b.iter(|| {
             points

@@ -385,11 +385,19 @@ mod tests {
         // the remainder's lattice split.
         let direct = split_f32::<N>(x);
         let wide = split_point::<N>(f64::from(x));
-        assert_eq!((direct.0, direct.1.to_bits()), (wide.0, wide.1.to_bits()), "x = {x:e}");
+        assert_eq!(
+            (direct.0, direct.1.to_bits()),
+            (wide.0, wide.1.to_bits()),
+            "x = {x:e}"
+        );
         let rounds = x < 0.0 && f64::from(x) > -(N as f64) * 0.5;
         if !rounds || f64::from(x) + N as f64 - N as f64 == f64::from(x) {
             let (mid, t) = lattice(reduce(f64::from(x), N as f64));
-            assert_eq!((direct.0, direct.1.to_bits()), (wrap_mid::<N>(mid), t.to_bits()), "x = {x:e}");
+            assert_eq!(
+                (direct.0, direct.1.to_bits()),
+                (wrap_mid::<N>(mid), t.to_bits()),
+                "x = {x:e}"
+            );
         }
     }
 
@@ -403,7 +411,15 @@ mod tests {
                 check_f32::<6>(x);
             }
         }
-        for centre in [0.5f32, 1.5, 2.5, 31.5, 4_194_304.0, 8_388_608.0, 16_777_216.0] {
+        for centre in [
+            0.5f32,
+            1.5,
+            2.5,
+            31.5,
+            4_194_304.0,
+            8_388_608.0,
+            16_777_216.0,
+        ] {
             let c = centre.to_bits();
             for bits in c - 3000..c + 3000 {
                 for x in [f32::from_bits(bits), -f32::from_bits(bits)] {
@@ -433,10 +449,18 @@ mod tests {
             };
             let (m, t) = lattice(reduce(x, 32.0));
             let got = split_remainder::<32>(x);
-            assert_eq!((got.0, got.1.to_bits()), (wrap_mid::<32>(m), t.to_bits()), "x = {x:e}");
+            assert_eq!(
+                (got.0, got.1.to_bits()),
+                (wrap_mid::<32>(m), t.to_bits()),
+                "x = {x:e}"
+            );
             let (m, t) = lattice(reduce(x, 6.0));
             let got = split_remainder::<6>(x);
-            assert_eq!((got.0, got.1.to_bits()), (wrap_mid::<6>(m), t.to_bits()), "x = {x:e}");
+            assert_eq!(
+                (got.0, got.1.to_bits()),
+                (wrap_mid::<6>(m), t.to_bits()),
+                "x = {x:e}"
+            );
         }
     }
 }

@@ -296,7 +296,9 @@ pub(crate) fn tap<const N: usize>(c: &[f32], i: usize) -> f32 {
 
 #[inline(always)]
 fn tile_row<const N: usize>(c: &[f32], base: usize, o: &[usize; 3], w: &[f32; 3]) -> f32 {
-    w[0] * tap::<N>(c, base + o[0]) + w[1] * tap::<N>(c, base + o[1]) + w[2] * tap::<N>(c, base + o[2])
+    w[0] * tap::<N>(c, base + o[0])
+        + w[1] * tap::<N>(c, base + o[1])
+        + w[2] * tap::<N>(c, base + o[2])
 }
 
 #[inline(always)]
@@ -370,7 +372,13 @@ mod tests {
                     0.0
                 }
             }
-            3 => [0.0, -0.0, nf - nf * f64::EPSILON / 2.0, 0.5, f64::MIN_POSITIVE][(u.unit() * 5.0) as usize],
+            3 => [
+                0.0,
+                -0.0,
+                nf - nf * f64::EPSILON / 2.0,
+                0.5,
+                f64::MIN_POSITIVE,
+            ][(u.unit() * 5.0) as usize],
             4 => reduce(-u.unit() * 2f64.powi(-(u.unit() * 60.0) as i32), nf),
             _ => reduce(u.unit() * 1e9, nf),
         }
@@ -384,9 +392,17 @@ mod tests {
             let r: [f64; D] = core::array::from_fn(|_| reduced_coordinate(&mut u, N));
             let stencil = Stencil::at(r, N);
             let (v, g) = value_and_gradient_reduced::<N, D>(c, r);
-            assert_eq!(value_reduced::<N, D>(c, r).to_bits(), stencil.value(c).to_bits(), "r = {r:?}");
+            assert_eq!(
+                value_reduced::<N, D>(c, r).to_bits(),
+                stencil.value(c).to_bits(),
+                "r = {r:?}"
+            );
             assert_eq!(v.to_bits(), stencil.value(c).to_bits(), "r = {r:?}");
-            assert_eq!(g.map(f32::to_bits), stencil.gradient(c).map(f32::to_bits), "r = {r:?}");
+            assert_eq!(
+                g.map(f32::to_bits),
+                stencil.gradient(c).map(f32::to_bits),
+                "r = {r:?}"
+            );
         }
     }
 

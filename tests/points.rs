@@ -26,7 +26,7 @@ fn coordinate(u: &mut Uniform, n: usize) -> f64 {
     let v = u.unit() * 2.0 - 1.0;
     let n = n as f64;
     match u.below(12) {
-        0 | 1 | 2 => v * 3.0 * n,
+        0..=2 => v * 3.0 * n,
         3 => v * 1e4,
         4 => (u.below(8 * n as usize) as f64 - 4.0 * n) * 0.5 + (u.unit() - 0.5) * 1e-9,
         5 => v * n * 2f64.powi(-29) * 4.0,
@@ -61,12 +61,20 @@ fn check<const N: usize, const D: usize>(count: usize) {
         let mut out = vec![f32::NAN; len];
         tile.sample_points(&points[..len], &mut out).unwrap();
         for (p, v) in points[..len].iter().zip(&out) {
-            assert_eq!(v.to_bits(), tile.sample(*p).to_bits(), "N={N} D={D} p={p:?}");
+            assert_eq!(
+                v.to_bits(),
+                tile.sample(*p).to_bits(),
+                "N={N} D={D} p={p:?}"
+            );
         }
         let mut out32 = vec![f32::NAN; len];
         tile.sample_points(&points32[..len], &mut out32).unwrap();
         for (p, v) in points32[..len].iter().zip(&out32) {
-            assert_eq!(v.to_bits(), tile.sample(*p).to_bits(), "N={N} D={D} p={p:?}");
+            assert_eq!(
+                v.to_bits(),
+                tile.sample(*p).to_bits(),
+                "N={N} D={D} p={p:?}"
+            );
             if p.iter().any(|x| !x.is_finite()) {
                 assert_eq!(v.to_bits(), 0.0f32.to_bits(), "p={p:?}");
                 non_finite += 1;
@@ -88,12 +96,20 @@ fn check<const N: usize, const D: usize>(count: usize) {
     let mut out = vec![f32::NAN; finite.len()];
     tile.sample_points(&finite, &mut out).unwrap();
     for (p, v) in finite.iter().zip(&out) {
-        assert_eq!(v.to_bits(), tile.sample(*p).to_bits(), "N={N} D={D} p={p:?}");
+        assert_eq!(
+            v.to_bits(),
+            tile.sample(*p).to_bits(),
+            "N={N} D={D} p={p:?}"
+        );
     }
     let mut out = vec![f32::NAN; finite64.len()];
     tile.sample_points(&finite64, &mut out).unwrap();
     for (p, v) in finite64.iter().zip(&out) {
-        assert_eq!(v.to_bits(), tile.sample(*p).to_bits(), "N={N} D={D} p={p:?}");
+        assert_eq!(
+            v.to_bits(),
+            tile.sample(*p).to_bits(),
+            "N={N} D={D} p={p:?}"
+        );
     }
     assert!(finite.len() > count / 4 && finite64.len() > count / 4);
     // The sample must have exercised the non-finite lanes and nonzero values.

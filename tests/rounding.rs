@@ -16,7 +16,10 @@ fn fixed(x: f32) -> i128 {
     assert!(exponent > 0, "normal numbers only");
     let significand = i128::from((bits & 0x7f_ffff) | 0x80_0000);
     let shift = exponent - 150 + SCALE as i32; // x = significand * 2^(exponent - 150)
-    assert!((0..=100).contains(&shift), "x = {x:e} out of the exact range");
+    assert!(
+        (0..=100).contains(&shift),
+        "x = {x:e} out of the exact range"
+    );
     let v = significand << shift;
     if x < 0.0 {
         -v
@@ -180,7 +183,11 @@ fn check_against_exact<const N: usize>(count: usize) -> usize {
     for (&x, b) in xs.iter().zip(&batched) {
         let (mid, tt) = exact_split(x, N);
         let want = value_at(c, mid, tt);
-        assert_eq!(t.sample([x]).to_bits(), want.to_bits(), "N = {N}, x = {x:e}");
+        assert_eq!(
+            t.sample([x]).to_bits(),
+            want.to_bits(),
+            "N = {N}, x = {x:e}"
+        );
         assert_eq!(b.to_bits(), want.to_bits(), "N = {N}, x = {x:e}");
         if t.sample([f64::from(x)]).to_bits() != want.to_bits() {
             // Only where the f64 remainder rounds.
