@@ -8,7 +8,8 @@
 //!
 //! A plain evaluation does not need the remainder itself, only the lattice cell modulo `N` and
 //! the fraction of the point within it: [`Coord`]'s sealed `split` finds both without a
-//! division, from `floor(x)` (exact) and the integer cell reduced in integer arithmetic.
+//! division, from the integer nearest to the point (a rounding bias: exact, and branch-free)
+//! with the cell reduced modulo `N` in integer arithmetic.
 
 mod sealed {
     /// The per-type part of [`super::Coord`]: the lattice split of a plain evaluation.
@@ -224,10 +225,11 @@ pub(crate) fn wrap_mid<const N: usize>(mid: usize) -> usize {
 
 /// The lattice split of a finite `x` from the integer `k` nearest to it and the offset
 /// `d = x - k` in `[-1/2, 1/2]` (exact), with the cell reduced modulo `N` as an integer: no
-/// division and no data-dependent branch.
+/// division, and no data-dependent branch besides the (predictable) magnitude check that
+/// sends integers beyond `2^51` to the exact remainder.
 ///
 /// `mid = ceil(x - 1/2)` is `k`, or `k - 1` when `d = -1/2`, and `t = mid + 1/2 - x` is
-/// `1/2 - d` (`1/2 - (d + 1)`, that is 0, in the second case): the operation `lattice` rounds,
+/// `1/2 - d` (`+0` in the second case): the operation `lattice` rounds,
 /// on the same operand, wherever `lattice(reduce(x, N))` has an exact remainder, that is for
 /// every `x` except a negative one in `(-N/2, 0)` with bits below the `f64` grid at `N`; there
 /// this `t` is the correctly rounded one (see [`reduce`]).
