@@ -11,8 +11,8 @@ use arbitrary::{Arbitrary, Result, Unstructured};
 
 use crate::filter::{AnalysisFilter, Truncation, MAX_ANALYSIS_RADIUS};
 use crate::{
-    Bands, Decorrelation, FadeWindow, Footprint, FootprintBands, GenerateOptions, Grid,
-    MAX_BAND, MIN_BAND,
+    Bands, Decorrelation, FadeWindow, Footprint, FootprintBands, GenerateOptions, Grid, MAX_BAND,
+    MIN_BAND,
 };
 
 /// The most points an arbitrary [`Grid`] has.
@@ -122,7 +122,11 @@ impl<'a, const D: usize, const G: usize> Arbitrary<'a> for Grid<D, G> {
 
 impl<'a> Arbitrary<'a> for Truncation {
     fn arbitrary(u: &mut Unstructured<'a>) -> Result<Self> {
-        Ok(*u.choose(&[Truncation::Drop, Truncation::Rescale, Truncation::FoldIntoEnds])?)
+        Ok(*u.choose(&[
+            Truncation::Drop,
+            Truncation::Rescale,
+            Truncation::FoldIntoEnds,
+        ])?)
     }
 }
 

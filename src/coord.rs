@@ -1,25 +1,97 @@
-//! Points in `f32` or `f64`, and their exact reduction modulo the tile period.
+//! Points in `f32` or `f64`, their exact reduction modulo the tile period, and where they fall
+//! on the B-spline lattice.
 //!
 //! Every evaluation reduces its point modulo `N` before anything else. The remainder of a
 //! floating-point division is exact, and so is scaling by a power of two, so a point far from
 //! the origin keeps every bit of fraction its own type carries (the published code computes
 //! `2 * p * pow(2, b)` in single precision and loses it).
+//!
+//! A plain evaluation does not need the remainder itself, only the lattice cell modulo `N` and
+//! the fraction of the point within it: [`Coord`]'s sealed `split` finds both without a
+//! division, from the integer nearest to the point (a rounding bias: exact, and branch-free)
+//! with the cell reduced modulo `N` in integer arithmetic.
 
 mod sealed {
-    pub trait Sealed {}
-    impl Sealed for f32 {}
-    impl Sealed for f64 {}
+    /// The per-type part of [`super::Coord`]: the lattice split of a plain evaluation.
+    pub trait Sealed: Copy {
+        /// Where the finite coordinate falls on the lattice of an `n`-periodic tile, as
+        /// [`super::lattice`] of its remainder modulo `n` says, with the middle index wrapped
+        /// into `0..n`.
+        fn split<const N: usize>(self) -> (usize, f32);
+        /// [`Sealed::split`] of any coordinate: `None` if it is NaN or infinite.
+        fn split_checked<const N: usize>(self) -> Option<(usize, f32)>;
+        /// Whether the coordinate is neither NaN nor infinite.
+        fn finite(self) -> bool;
+        /// Whether [`Sealed::split_near`] applies: the coordinate is finite and small enough
+        /// for the rounding bias.
+        fn near(self) -> bool;
+        /// [`Sealed::split`] of a coordinate that is [`Sealed::near`], without a branch.
+        fn split_near<const N: usize>(self) -> (usize, f32);
+    }
+
+    impl Sealed for f32 {
+        #[inline(always)]
+        fn split<const N: usize>(self) -> (usize, f32) {
+            // The exact f64 remainder of an f32 never rounds except for a negative x within
+            // N * 2^-29 of zero; the split of x itself never rounds before t, so it is the
+            // remainder's split everywhere else and the correctly rounded t there.
+            super::split_f32::<N>(self)
+        }
+        #[inline(always)]
+        fn split_checked<const N: usize>(self) -> Option<(usize, f32)> {
+            super::split_f32_checked::<N>(self)
+        }
+        #[inline(always)]
+        fn finite(self) -> bool {
+            self.is_finite()
+        }
+        #[inline(always)]
+        fn near(self) -> bool {
+            self.abs() < super::F32_SPLIT_LIMIT
+        }
+        #[inline(always)]
+        fn split_near<const N: usize>(self) -> (usize, f32) {
+            super::split_f32_near::<N>(self)
+        }
+    }
+
+    impl Sealed for f64 {
+        #[inline(always)]
+        fn split<const N: usize>(self) -> (usize, f32) {
+            super::split_remainder::<N>(self)
+        }
+        #[inline(always)]
+        fn split_checked<const N: usize>(self) -> Option<(usize, f32)> {
+            super::split_remainder_checked::<N>(self)
+        }
+        #[inline(always)]
+        fn finite(self) -> bool {
+            self.is_finite()
+        }
+        #[inline(always)]
+        fn near(self) -> bool {
+            // Below 2^51 the remainder x + N of split_remainder is below it too.
+            self.abs() < super::SPLIT_LIMIT
+        }
+        #[inline(always)]
+        fn split_near<const N: usize>(self) -> (usize, f32) {
+            super::split_near::<N>(super::remainder_operand::<N>(self))
+        }
+    }
 }
 
 /// A coordinate type accepted by the evaluation functions: `f32` or `f64`.
 ///
-/// `f32` points are widened to `f64` (exactly) and take the same path, so a point gives the
-/// same value whichever of the two types carries it.
+/// `f32` points are widened to `f64` (exactly), so a point gives the same value whichever of
+/// the two types carries it, with one exception in the plain evaluations (`sample`,
+/// `sample_with_gradient`, `sample_points`): for a negative coordinate within `N * 2^-29` of
+/// zero the `f64` remainder `x + N` rounds before the lattice split, and an `f32` point's
+/// `t = mid - (x - 1/2)` is the correctly rounded one while an `f64` point's is rounded twice
+/// (one `f32` ulp apart at most, and only for `N > 32`).
 pub trait Coord: Copy + sealed::Sealed {
     /// The coordinate as `f64` (exact for both implementations).
     fn to_f64(self) -> f64;
 }
-
 impl Coord for f32 {
     #[inline]
     fn to_f64(self) -> f64 {
@@ -44,8 +116,11 @@ const EXACT_QUOTIENT: f64 = 1_099_511_627_776.0;
 /// larger than `|x|`, and is rounded once to nearest if `x` has bits below the `f64` grid at
 /// `period` (for an `f32` point that happens only within `period * 2^-29` of zero; for `f64`
 /// points in most of `(-period / 2, 0)`). The `t` that [`lattice`] derives from such a
-/// remainder is then rounded twice and can be one `f32` ulp off the correctly rounded value.
-/// A remainder that rounds up to `period` is returned as `0.0`, its periodic twin.
+/// remainder is then rounded twice and can be one `f32` ulp off the correctly rounded value
+/// (the plain evaluation of an `f32` point splits the point itself instead, see
+/// [`split_point`], and gets the correctly rounded `t`; `f64` points and the band and projected
+/// paths keep this remainder). A remainder that rounds up to `period` is returned as `0.0`, its
+/// periodic twin.
 #[inline]
 pub(crate) fn reduce(x: f64, period: f64) -> f64 {
     if (0.0..period).contains(&x) {
@@ -126,5 +201,268 @@ pub(crate) fn lattice(r: f64) -> (usize, f32) {
         (cell + 1, (1.5 - frac) as f32)
     } else {
         (cell, (0.5 - frac) as f32)
+    }
+}
+
+/// `1.5 * 2^52`: adding it to an `x` with `|x| < 2^51` rounds `x` to an integer (the sum's ulp
+/// is one) and leaves that integer, plus the constant, in the low bits of the sum's pattern.
+const ROUNDING_BIAS: f64 = 6_755_399_441_055_744.0;
+
+/// Below this magnitude [`split_point`] finds the nearest integer with [`ROUNDING_BIAS`].
+const SPLIT_LIMIT: f64 = 2_251_799_813_685_248.0; // 2^51
+
+/// `mid` wrapped into `0..n`, for `mid` in `0..=n`.
+#[inline(always)]
+pub(crate) fn wrap_mid<const N: usize>(mid: usize) -> usize {
+    if N.is_power_of_two() {
+        mid & (N - 1)
+    } else if mid >= N {
+        mid - N
+    } else {
+        mid
+    }
+}
+
+/// The lattice split of a finite `x` from the integer `k` nearest to it and the offset
+/// `d = x - k` in `[-1/2, 1/2]` (exact), with the cell reduced modulo `N` as an integer: no
+/// division, and no data-dependent branch besides the (predictable) magnitude check that
+/// sends integers beyond `2^51` to the exact remainder.
+///
+/// `mid = ceil(x - 1/2)` is `k`, or `k - 1` when `d = -1/2`, and `t = mid + 1/2 - x` is
+/// `1/2 - d` (`+0` in the second case): the operation `lattice` rounds,
+/// on the same operand, wherever `lattice(reduce(x, N))` has an exact remainder, that is for
+/// every `x` except a negative one in `(-N/2, 0)` with bits below the `f64` grid at `N`; there
+/// this `t` is the correctly rounded one (see [`reduce`]).
+#[inline(always)]
+pub(crate) fn split_point<const N: usize>(x: f64) -> (usize, f32) {
+    if x.abs() < SPLIT_LIMIT {
+        split_near::<N>(x)
+    } else {
+        split_large::<N>(x)
+    }
+}
+
+/// [`split_point`] of any `x`: `None` if it is NaN or infinite.
+#[inline(always)]
+pub(crate) fn split_point_checked<const N: usize>(x: f64) -> Option<(usize, f32)> {
+    if x.abs() < SPLIT_LIMIT {
+        Some(split_near::<N>(x))
+    } else {
+        split_large_checked::<N>(x)
+    }
+}
+
+/// [`split_point`] for `|x| < 2^51`.
+#[inline(always)]
+pub(crate) fn split_near<const N: usize>(x: f64) -> (usize, f32) {
+    let biased = x + ROUNDING_BIAS;
+    let nearest = biased - ROUNDING_BIAS;
+    let d = x - nearest;
+    // d = -1/2 (a tie rounded up, to even) is the one case where mid is k - 1 and t is +0
+    // rather than 1. Integer masks on the bit patterns rather than a choice between two
+    // floats, which the compiler would turn into a branch.
+    let down = u64::from(d.to_bits() == (-0.5f64).to_bits());
+    let t = ((0.5 - d) as f32).to_bits() & (down as u32).wrapping_sub(1);
+    // The pattern of `biased` is that of the bias plus `nearest` as a two's complement integer
+    // (the bias's pattern is a multiple of 2^51, and so of every supported N).
+    let mid = biased.to_bits().wrapping_sub(down);
+    let mid = if N.is_power_of_two() {
+        (mid as usize) & (N - 1)
+    } else {
+        (mid.wrapping_sub(ROUNDING_BIAS.to_bits()) as i64).rem_euclid(N as i64) as usize
+    };
+    (mid, f32::from_bits(t))
+}
+
+/// [`split_large`], or `None` for a NaN or infinite `x`.
+#[cold]
+#[inline(never)]
+fn split_large_checked<const N: usize>(x: f64) -> Option<(usize, f32)> {
+    if x.is_finite() {
+        Some(split_large::<N>(x))
+    } else {
+        None
+    }
+}
+
+/// [`split_point`] of an integer-valued `x` too large for the rounding bias: every bit of
+/// its exact remainder is in the cell. Out of line, so that the common path stays small
+/// enough for the compiler to unroll the axes.
+#[cold]
+#[inline(never)]
+fn split_large<const N: usize>(x: f64) -> (usize, f32) {
+    let (mid, t) = lattice(reduce(x, N as f64));
+    (wrap_mid::<N>(mid), t)
+}
+
+/// `1.5 * 2^23`, the [`ROUNDING_BIAS`] of `f32`.
+const ROUNDING_BIAS_F32: f32 = 12_582_912.0;
+
+/// [`split_point`] of an `f32` `x` (widened exactly), computed in `f32`.
+///
+/// For `|x| < 2^22` the nearest integer `k` comes from [`ROUNDING_BIAS_F32`], `d = x - k` is
+/// exact and `t = 1/2 - d` is rounded once, to nearest, as the `f64` route rounds it: there
+/// `1/2 - d` is exact in `f64` unless `|x| < 2^-29`, where both round to 1/2. Larger `x` (a
+/// multiple of 1/2) take the `f64` route.
+#[inline(always)]
+pub(crate) fn split_f32<const N: usize>(x: f32) -> (usize, f32) {
+    if x.abs() < F32_SPLIT_LIMIT {
+        split_f32_near::<N>(x)
+    } else {
+        split_f32_large::<N>(x)
+    }
+}
+
+/// [`split_f32`] of any `x`: `None` if it is NaN or infinite.
+#[inline(always)]
+pub(crate) fn split_f32_checked<const N: usize>(x: f32) -> Option<(usize, f32)> {
+    if x.abs() < F32_SPLIT_LIMIT {
+        Some(split_f32_near::<N>(x))
+    } else {
+        split_large_checked::<N>(f64::from(x))
+    }
+}
+
+/// `2^22`: below it [`ROUNDING_BIAS_F32`] rounds an `f32` to an integer.
+const F32_SPLIT_LIMIT: f32 = 4_194_304.0;
+
+/// [`split_f32`] for `|x| < 2^22` (see [`split_near`]).
+#[inline(always)]
+pub(crate) fn split_f32_near<const N: usize>(x: f32) -> (usize, f32) {
+    let biased = x + ROUNDING_BIAS_F32;
+    let nearest = biased - ROUNDING_BIAS_F32;
+    let d = x - nearest;
+    let down = u32::from(d.to_bits() == (-0.5f32).to_bits());
+    let t = (0.5 - d).to_bits() & down.wrapping_sub(1);
+    // The bias's pattern is a multiple of 2^22, and so of every supported N.
+    let mid = biased.to_bits().wrapping_sub(down);
+    let mid = if N.is_power_of_two() {
+        (mid as usize) & (N - 1)
+    } else {
+        (mid.wrapping_sub(ROUNDING_BIAS_F32.to_bits()) as i32).rem_euclid(N as i32) as usize
+    };
+    (mid, f32::from_bits(t))
+}
+
+/// [`split_f32`] beyond `2^22`, out of line.
+#[cold]
+#[inline(never)]
+fn split_f32_large<const N: usize>(x: f32) -> (usize, f32) {
+    split_large::<N>(f64::from(x))
+}
+
+/// The lattice split of a finite `x`, bit for bit `lattice(reduce(x, N))` with the middle index
+/// wrapped into `0..N`: [`split_point`] of `x`, or of the remainder `x + N` rounded as
+/// [`reduce`] rounds it for a negative `x` in `(-N/2, 0)`.
+#[inline(always)]
+pub(crate) fn split_remainder<const N: usize>(x: f64) -> (usize, f32) {
+    split_point::<N>(remainder_operand::<N>(x))
+}
+
+/// [`split_remainder`] of any `x`: `None` if it is NaN or infinite.
+#[inline(always)]
+pub(crate) fn split_remainder_checked<const N: usize>(x: f64) -> Option<(usize, f32)> {
+    split_point_checked::<N>(remainder_operand::<N>(x))
+}
+
+/// What [`split_remainder`] splits: `x`, or for a negative `x` in `(-N/2, 0)` the remainder
+/// `x + N`, rounded as [`reduce`] rounds it. A remainder that rounds up to N is the cell N,
+/// which wraps to 0 as `reduce`'s 0.0 does.
+#[inline(always)]
+pub(crate) fn remainder_operand<const N: usize>(x: f64) -> f64 {
+    let n = N as f64;
+    if x < 0.0 && x > -0.5 * n {
+        x + n
+    } else {
+        x
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn check_f32<const N: usize>(x: f32) {
+        // The f32 route, the f64 route of the same point, and (where the remainder is exact)
+        // the remainder's lattice split.
+        let direct = split_f32::<N>(x);
+        let wide = split_point::<N>(f64::from(x));
+        assert_eq!(
+            (direct.0, direct.1.to_bits()),
+            (wide.0, wide.1.to_bits()),
+            "x = {x:e}"
+        );
+        let rounds = x < 0.0 && f64::from(x) > -(N as f64) * 0.5;
+        if !rounds || f64::from(x) + N as f64 - N as f64 == f64::from(x) {
+            let (mid, t) = lattice(reduce(f64::from(x), N as f64));
+            assert_eq!(
+                (direct.0, direct.1.to_bits()),
+                (wrap_mid::<N>(mid), t.to_bits()),
+                "x = {x:e}"
+            );
+        }
+    }
+
+    #[test]
+    fn the_f32_split_has_the_bits_of_the_f64_split() {
+        // Every 97th finite f32 bit pattern of either sign, and every pattern near the piece
+        // boundaries of the split (ties, the f32 bias range, 2^51 in f64).
+        for bits in (0..0x7f80_0000u32).step_by(97) {
+            for x in [f32::from_bits(bits), -f32::from_bits(bits)] {
+                check_f32::<32>(x);
+                check_f32::<6>(x);
+            }
+        }
+        for centre in [
+            0.5f32,
+            1.5,
+            2.5,
+            31.5,
+            4_194_304.0,
+            8_388_608.0,
+            16_777_216.0,
+        ] {
+            let c = centre.to_bits();
+            for bits in c - 3000..c + 3000 {
+                for x in [f32::from_bits(bits), -f32::from_bits(bits)] {
+                    check_f32::<32>(x);
+                    check_f32::<4096>(x);
+                    check_f32::<10>(x);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_f64_split_has_the_bits_of_the_remainder_split() {
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        for i in 0..2_000_000u64 {
+            state ^= state >> 12;
+            state ^= state << 25;
+            state ^= state >> 27;
+            let r = state.wrapping_mul(0x2545_f491_4f6c_dd1d);
+            // Random patterns of magnitude 2^-60 to 2^61, and half-integers and their neighbours.
+            let x = if i % 2 == 0 {
+                let exponent = 963 + (r >> 52) % 121; // 2^-60 ..= 2^60
+                f64::from_bits((r & 0x800f_ffff_ffff_ffff) | exponent << 52)
+            } else {
+                let h = ((r >> 20) % 4096) as f64 * 0.5 - 1024.0;
+                f64::from_bits((h.to_bits() as i64 + (r % 5) as i64 - 2) as u64)
+            };
+            let (m, t) = lattice(reduce(x, 32.0));
+            let got = split_remainder::<32>(x);
+            assert_eq!(
+                (got.0, got.1.to_bits()),
+                (wrap_mid::<32>(m), t.to_bits()),
+                "x = {x:e}"
+            );
+            let (m, t) = lattice(reduce(x, 6.0));
+            let got = split_remainder::<6>(x);
+            assert_eq!(
+                (got.0, got.1.to_bits()),
+                (wrap_mid::<6>(m), t.to_bits()),
+                "x = {x:e}"
+            );
+        }
     }
 }

@@ -13,6 +13,7 @@ use crate::bands::{band_coordinate, Decorrelation, FootprintBands};
 use crate::bspline;
 use crate::coord::{lattice, reduce, Coord};
 use crate::eval::{Eval, PerPoint};
+use crate::lanes;
 use crate::projected::{unit_normal, Projection};
 use crate::sample::{weighted_sum, wrapped_neighbours};
 use crate::tile::{reduced, Tile};
@@ -576,7 +577,13 @@ impl<T: Coord, const D: usize> Batch<D> for [[T; D]] {
         out: &mut [f32],
     ) {
         let first = parts.start;
-        for (k, (p, v)) in self[parts].iter().zip(out.iter_mut()).enumerate() {
+        let Some(points) = self.get(parts) else {
+            return;
+        };
+        if let Eval::Plain = eval {
+            return lanes::sample_points::<T, N, D>(tile.coefficients_exact(), points, out);
+        }
+        for (k, (p, v)) in points.iter().zip(out.iter_mut()).enumerate() {
             *v = eval.value(tile, p.map(Coord::to_f64), first + k);
         }
     }

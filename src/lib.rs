@@ -66,6 +66,7 @@ pub mod filter;
 mod footprint;
 mod gaussian;
 mod generate;
+mod lanes;
 #[cfg(feature = "rayon")]
 mod parallel;
 mod projected;

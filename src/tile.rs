@@ -6,7 +6,7 @@ use crate::bands::{band_normal, band_sum, BandSet};
 use crate::coord::{reduce, Coord};
 use crate::footprint::Footprint;
 use crate::projected::{projected_value, unit_normal};
-use crate::sample::Stencil;
+use crate::sample::value_reduced;
 use crate::{generate, Error, FootprintBands};
 #[cfg(doc)]
 use crate::{Bands, GenerateOptions};
@@ -213,10 +213,7 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
     /// ```
     #[inline]
     pub fn sample<T: Coord>(&self, p: [T; D]) -> f32 {
-        match reduced::<T, N, D>(p) {
-            Some(r) => Stencil::at(r, N).value(self.coefficients()),
-            None => 0.0,
-        }
+        crate::sample::sample_point::<T, N, D>(self.coefficients_exact(), p)
     }
 
     /// The noise at `p` and its analytic gradient (per unit of `p`).
@@ -236,14 +233,7 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
     /// ```
     #[inline]
     pub fn sample_with_gradient<T: Coord>(&self, p: [T; D]) -> (f32, [f32; D]) {
-        match reduced::<T, N, D>(p) {
-            Some(r) => {
-                let stencil = Stencil::at(r, N);
-                let c = self.coefficients();
-                (stencil.value(c), stencil.gradient(c))
-            }
-            None => (0.0, [0.0; D]),
-        }
+        crate::sample::sample_point_with_gradient::<T, N, D>(self.coefficients_exact(), p)
     }
 
     /// Multiband noise: `Σ_b w_b · fade_b(s) · noise(p · 2^(first_band + b + 1) + o_b)`,
@@ -295,7 +285,7 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
         let Some(p) = finite(p) else { return 0.0 };
         let c = self.coefficients_exact();
         let sum = band_sum::<N, D, K>(p, s, &bands.footprint_bands(), |band| {
-            Stencil::at(band.point, N).value(c)
+            value_reduced::<N, D>(c, band.point)
         });
         (sum * self.inv_std) as f32
     }

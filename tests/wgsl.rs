@@ -483,8 +483,9 @@ fn probe_coordinates(rng: &mut Pcg32, count: usize, n: u32) -> Vec<f32> {
 }
 
 /// Whether the crate's `f64` remainder of `x` may round: `x + N` for a negative `x` in
-/// `(-N * 2^-29, 0)` has bits below the `f64` grid at `N` (see docs/gpu.md). The shader's
-/// `t` is then the exact value rounded once, the crate's `t` is rounded twice.
+/// `(-N * 2^-29, 0)` has bits below the `f64` grid at `N` (see docs/gpu.md). The crate's plain
+/// evaluation of an `f32` point does not take that remainder (its `t` is rounded once, as the
+/// shader's), but its projected evaluation does, and rounds `t` twice.
 fn crate_remainder_rounds(x: f32, n: usize) -> bool {
     x < 0.0 && f64::from(x) > -(n as f64) * 2f64.powi(-29)
 }
@@ -598,10 +599,11 @@ fn plain_transcription_gives_the_crates_bits() {
 }
 
 #[test]
-fn tiny_negative_points_are_where_the_crate_rounds_twice() {
-    // p = -(2^-25 + 2^-48) on a 64-wide tile: the crate's remainder 64 + p rounds to the f64
-    // grid (2^-47) and t = 0.5 + 2^-25 + 2^-48 is then rounded a second time, to 0.5; the
-    // shader rounds the exact t once, to 0.5 + 2^-24.
+fn tiny_negative_f32_points_round_t_once_in_the_crate_and_the_shader() {
+    // p = -(2^-25 + 2^-48) on a 64-wide tile: t = 0.5 + 2^-25 + 2^-48 exactly, rounded once to
+    // 0.5 + 2^-24 by the shader and by the crate's f32 path. Carried by an f64 the point goes
+    // through the crate's f64 remainder 64 + p, which rounds to the f64 grid (2^-47), and t is
+    // then rounded a second time, to 0.5.
     let p = -f32::from_bits(2f32.powi(-25).to_bits() + 1);
     assert_eq!(f64::from(p), -(2f64.powi(-25) + 2f64.powi(-48)));
     assert!(crate_remainder_rounds(p, 64));
@@ -614,7 +616,8 @@ fn tiny_negative_points_are_where_the_crate_rounds_twice() {
         let w = wn_weights(t);
         w[0] * c[63] + w[1] * c[0] + w[2] * c[1]
     };
-    assert_eq!(tile.sample([p]), row(0.5));
+    assert_eq!(tile.sample([p]), row(exact_t as f32));
+    assert_eq!(tile.sample([f64::from(p)]), row(0.5));
     assert_ne!(row(0.5), row(exact_t as f32));
     assert!((row(0.5) - row(exact_t as f32)).abs() <= 1e-6);
 }
