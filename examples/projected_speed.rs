@@ -1,0 +1,100 @@
+//! Times `sample` and `sample_projected` on the same N = 32 tile side by side in one run and
+//! prints ns/sample and the ratio projected / plain (the target of the performance issue is 5).
+//!
+//! `cargo run --release --example projected_speed [rounds]`. Every case is timed once per
+//! round, the rounds interleave the cases (so a change of machine load hits all of them alike)
+//! and the table shows the median of the rounds.
+
+use std::hint::black_box;
+use std::time::Instant;
+
+use wavelet_noise::Tile;
+
+/// Points per case and round.
+const POINTS: usize = 1 << 16;
+
+/// xorshift64*, uniform in [0, 1): the generator of the peer comparison.
+struct Uniform(u64);
+
+impl Uniform {
+    fn next(&mut self) -> f64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+fn median(times: &mut [f64]) -> f64 {
+    times.sort_by(f64::total_cmp);
+    times[times.len() / 2]
+}
+
+fn main() {
+    let rounds: usize = std::env::args()
+        .nth(1)
+        .and_then(|a| a.parse().ok())
+        .unwrap_or(15);
+    let tile = Tile::<_, 32, 3>::generate(vec![0.0f32; 32 * 32 * 32], 2005).expect("buffer");
+    let mut u = Uniform(0x5eed_0001);
+    let points: Vec<[f32; 3]> = (0..POINTS)
+        .map(|_| [0, 1, 2].map(|_| (u.next() * 200.0) as f32))
+        .collect();
+    let mut u = Uniform(0x5eed_0002);
+    let normals: Vec<[f32; 3]> = (0..POINTS)
+        .map(|_| {
+            let z = 2.0 * u.next() - 1.0;
+            let rho = (1.0 - z * z).max(0.0).sqrt();
+            let a = std::f64::consts::TAU * u.next();
+            [(rho * a.cos()) as f32, (rho * a.sin()) as f32, z as f32]
+        })
+        .collect();
+    let fixed = [0.3f32, -0.4, 0.866];
+
+    type Run<'a> = Box<dyn Fn() -> f32 + 'a>;
+    let cases: Vec<(&str, Run)> = vec![
+        (
+            "sample",
+            Box::new(|| points.iter().map(|&p| tile.sample(black_box(p))).sum()),
+        ),
+        (
+            "sample_projected, random normals",
+            Box::new(|| {
+                let pn = points.iter().zip(&normals);
+                pn.map(|(&p, &n)| tile.sample_projected(black_box(p), n))
+                    .sum()
+            }),
+        ),
+        (
+            "sample_projected, fixed normal",
+            Box::new(|| {
+                let f = |p| tile.sample_projected(black_box(p), fixed);
+                points.iter().map(|&p| f(p)).sum()
+            }),
+        ),
+        (
+            "sample_projected, normal +z",
+            Box::new(|| {
+                let f = |p| tile.sample_projected(black_box(p), [0.0, 0.0, 1.0]);
+                points.iter().map(|&p| f(p)).sum()
+            }),
+        ),
+    ];
+
+    let mut times = vec![Vec::new(); cases.len()];
+    let mut keep = 0.0f32;
+    for _ in 0..rounds {
+        for (t, (_, run)) in times.iter_mut().zip(&cases) {
+            let start = Instant::now();
+            keep += run();
+            t.push(start.elapsed().as_secs_f64() * 1e9 / POINTS as f64);
+        }
+    }
+    black_box(keep);
+    let medians: Vec<f64> = times.iter_mut().map(|t| median(t)).collect();
+    println!("| case | ns/sample (median of {rounds}) | / sample |");
+    println!("|---|---:|---:|");
+    for ((name, _), m) in cases.iter().zip(&medians) {
+        println!("| {name} | {m:.1} | {:.2}x |", m / medians[0]);
+    }
+}
