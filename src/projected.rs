@@ -47,55 +47,61 @@ pub(crate) fn projected_value(coeffs: &[f32], n: usize, r: [f64; 3], normal: [f3
 /// How far, in units of `t`, the row windows reach beyond the support `0 < t < 3`.
 ///
 /// The `f32` arithmetic of a weight's `t` is within `3e-6` of the exact value for the same
-/// `f32` inputs (`|d_i| < 6`, a handful of roundings of numbers below 10), and the window
-/// bounds are computed in `f64` from those inputs, so a margin of `2^-10` keeps every
-/// coefficient whose computed weight is non-zero inside its window, with room to spare.
-const WINDOW_MARGIN: f64 = 1.0 / 1024.0;
+/// `f32` inputs (`|d_i| < 6`, a handful of roundings of numbers below 10). The windows are
+/// computed in `f32` too, from `c`, `A` and the bounds below: every rounding there is relative
+/// to a number below 20 in units of `t` (a bound in units of `k0` is such a number divided by
+/// the axis' slope, and the division's relative error scales with it), so the window's `t` is
+/// within `1e-5` of exact. A margin of `2^-10` therefore keeps every coefficient whose computed
+/// weight is non-zero inside its window, with room to spare.
+const WINDOW_MARGIN: f32 = 1.0 / 1024.0;
+
+/// Slopes `|A[i][0]|` below this are "flat": that `t_i` moves by less than `4 / 65536` over a
+/// row (`|k0| <= 4`), so it bounds whole rows instead of `k0` (and `1 / A[i][0]` stays far from
+/// overflowing `f32`).
+const FLAT_SLOPE: f32 = 1.0 / 65536.0;
+
+/// The margin of a flat axis' row test: [`WINDOW_MARGIN`] plus what the axis moves along a row.
+const FLAT_MARGIN: f32 = WINDOW_MARGIN + 1.0 / 4096.0;
 
 /// Axis entries of the per-point tables: the box spans at most `2 * 3.675 + 1 < 9` integers,
 /// so 8, and axis 0 is padded to 16 so that a row can always read 8 entries from its start.
 const BOX: usize = 8;
 const PADDED: usize = 16;
 
-/// Terms gathered before they are weighted and summed (a multiple of 8, the lane count).
+/// Lanes per row: a row window holds at most 7 coefficients (`t_0` moves by `A[0][0] >= 1/2`
+/// per step and its support is 3 long).
+const LANES: usize = 8;
+
+/// Terms gathered before they are weighted and summed.
 const BATCH: usize = 64;
+
+/// One value per lane: the lane loops over these vectorise.
+type Lanes = [f32; LANES];
 
 /// The part of projected evaluation that depends on the normal only.
 ///
 /// With `f` the point's offset in its cell, every weight's argument is affine in the
 /// coefficient position: `t = c + A k` with `A = I - n nᵀ / 2` and
 /// `c_i = 1.5 - f_i + n_i (n · f) / 2`. Along a row `(k1, k2)` the support `0 < t_i < 3` is
-/// therefore an interval of `k0` per axis, and their intersection (widened by
-/// [`WINDOW_MARGIN`]) is the only part of the row that can carry a non-zero weight: about 54
-/// of the ~250 coefficients of the box.
+/// therefore an interval of `k0` per axis (or, for a flat axis, all of the row or none of it),
+/// and their intersection (widened by [`WINDOW_MARGIN`]) is the only part of the row that can
+/// carry a non-zero weight: about 54 of the ~250 coefficients of the box. The windows of the
+/// eight rows of a plane are computed together, in lanes.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Projection {
     normal: [f32; 3],
     /// The paper's support radius per axis, `3|n_i| + 3 sqrt((1 - n_i²) / 2)`.
     support: [f32; 3],
-    /// `A`, in `f64` from the `f32` normal.
-    a: [[f64; 3]; 3],
-    /// `1 / A[i][0]`, or 0 where `A[i][0]` is 0 (that `t_i` is constant along a row: a
-    /// "flat" axis, which bounds `k1` and `k2` only).
-    inv_slope: [f64; 3],
+    /// `A[i][1]` and `A[i][2]`: how `t_i` moves per unit of `k1` and of `k2`.
+    a1: [f32; 3],
+    a2: [f32; 3],
+    /// `1 / A[i][0]`, or 0 for a flat axis (see [`FLAT_SLOPE`]); axis 0 is never flat.
+    inv_slope: [f32; 3],
     /// The `t` bounds that give the lower and the upper end of axis `i`'s `k0` interval
-    /// (`t_lo` and `t_hi` swap where the slope is negative).
-    t_first: [f64; 3],
-    t_last: [f64; 3],
-    /// How axis `i`'s `k0` interval moves per unit of `k1` and `k2`: `A[i][1] / A[i][0]` and
-    /// `A[i][2] / A[i][0]` (0 for flat axes).
-    mu: [f64; 3],
-    nu: [f64; 3],
-    /// The pairs `(p, q)` of axes with a slope: a row is non-empty only where `p`'s lower end
-    /// stays below `q`'s upper end, `(mu_q - mu_p) k1 <= upper_q - lower_p`; the last entry is
-    /// `1 / (mu_q - mu_p)` (0 when they are parallel).
-    pairs: [(usize, usize, f64); 6],
-    pair_count: usize,
+    /// (`-margin` and `3 + margin`, swapped where the slope is negative).
+    t_first: [f32; 3],
+    t_last: [f32; 3],
 }
-
-/// Slack, in units of `k1`, added to the row range of a plane: a row let in by it has an empty
-/// window (or only zero weights), so it costs time, never bits.
-const ROW_SLACK: f64 = 1.0 / 1024.0;
 
 impl Projection {
     /// The per-normal constants of a unit normal.
@@ -103,94 +109,31 @@ impl Projection {
     pub(crate) fn new(normal: [f32; 3]) -> Self {
         let support =
             normal.map(|ni| 3.0 * ni.abs() + 3.0 * libm::sqrtf((1.0 - ni * ni).max(0.0) * 0.5));
-        let nf = normal.map(f64::from);
-        let mut a = [[0.0f64; 3]; 3];
-        for (i, row) in a.iter_mut().enumerate() {
-            for (j, v) in row.iter_mut().enumerate() {
-                *v = if i == j { 1.0 } else { 0.0 } - nf[i] * nf[j] * 0.5;
+        let a = |i: usize, j: usize| {
+            let diagonal = if i == j { 1.0 } else { 0.0 };
+            diagonal - normal[i] * normal[j] * 0.5
+        };
+        let inv_slope = [0, 1, 2].map(|i| {
+            let s = a(i, 0);
+            if s.abs() >= FLAT_SLOPE {
+                1.0 / s
+            } else {
+                0.0
             }
-        }
-        let inv_slope = [0, 1, 2].map(|i| if a[i][0] != 0.0 { 1.0 / a[i][0] } else { 0.0 });
+        });
         let (t_lo, t_hi) = (-WINDOW_MARGIN, 3.0 + WINDOW_MARGIN);
-        let t_first = inv_slope.map(|s| if s < 0.0 { t_hi } else { t_lo });
-        let t_last = inv_slope.map(|s| if s < 0.0 { t_lo } else { t_hi });
-        let mu = [0, 1, 2].map(|i| a[i][1] * inv_slope[i]);
-        let nu = [0, 1, 2].map(|i| a[i][2] * inv_slope[i]);
-        let mut pairs = [(0, 0, 0.0); 6];
-        let mut pair_count = 0;
-        for p in 0..3 {
-            for q in 0..3 {
-                if p != q && inv_slope[p] != 0.0 && inv_slope[q] != 0.0 {
-                    let beta = mu[q] - mu[p];
-                    pairs[pair_count] = (p, q, if beta != 0.0 { 1.0 / beta } else { 0.0 });
-                    pair_count += 1;
-                }
-            }
-        }
         Projection {
             normal,
             support,
-            a,
+            a1: [0, 1, 2].map(|i| a(i, 1)),
+            a2: [0, 1, 2].map(|i| a(i, 2)),
             inv_slope,
-            t_first,
-            t_last,
-            mu,
-            nu,
-            pairs,
-            pair_count,
+            t_first: inv_slope.map(|s| if s < 0.0 { t_hi } else { t_lo }),
+            t_last: inv_slope.map(|s| if s < 0.0 { t_lo } else { t_hi }),
         }
-    }
-
-    /// The range of `k1` (as `f64` bounds, inclusive) in `lo..=hi` where the row `(k1, k2)`
-    /// can hold a non-zero weight, given each axis' `k0` interval ends at `k1 = 0` for this
-    /// `k2` (`lower`, `upper`) and `g_i = c_i + A[i][2] k2`: Fourier–Motzkin elimination of
-    /// `k0` from the support conditions, with [`ROW_SLACK`].
-    #[inline(always)]
-    #[allow(clippy::needless_range_loop)]
-    fn row_range(
-        &self,
-        lower: [f64; 3],
-        upper: [f64; 3],
-        g: [f64; 3],
-        lo: f64,
-        hi: f64,
-    ) -> (f64, f64) {
-        let (mut first, mut last) = (lo, hi);
-        for &(p, q, inv_beta) in &self.pairs[..self.pair_count] {
-            let rhs = upper[q] - lower[p];
-            let bound = rhs * inv_beta;
-            if inv_beta > 0.0 {
-                last = min(bound + ROW_SLACK, last);
-            } else if inv_beta < 0.0 {
-                first = max(bound - ROW_SLACK, first);
-            } else if rhs < 0.0 {
-                return (1.0, 0.0);
-            }
-        }
-        for i in 0..3 {
-            if self.inv_slope[i] != 0.0 {
-                continue;
-            }
-            // A flat axis: -margin < g_i + A[i][1] k1 < 3 + margin.
-            let a1 = self.a[i][1];
-            let (t_lo, t_hi) = (-WINDOW_MARGIN, 3.0 + WINDOW_MARGIN);
-            if a1 == 0.0 {
-                if !(g[i] > t_lo && g[i] < t_hi) {
-                    return (1.0, 0.0);
-                }
-                continue;
-            }
-            let (p, q) = ((t_lo - g[i]) / a1, (t_hi - g[i]) / a1);
-            let (from, to) = if p < q { (p, q) } else { (q, p) };
-            first = max(from - ROW_SLACK, first);
-            last = min(to + ROW_SLACK, last);
-        }
-        (first, last)
     }
 
     /// Projected noise at `r` in `[0, n)^3`: the canonical value of [`projected_value`].
-    // `!(a <= b)` is meant: it is also true when a bound is NaN.
-    #[allow(clippy::neg_cmp_op_on_partial_ord)]
     pub(crate) fn value(&self, coeffs: &[f32], n: usize, r: [f64; 3]) -> f32 {
         let normal = self.normal;
         // r < n <= MAX_N, so the 32-bit conversion is floor.
@@ -205,137 +148,219 @@ impl Projection {
             len[i] = (hi - lo[i] + 1).clamp(0, BOX as i32) as usize;
         }
 
-        // Per-axis tables over the box: n_i d_i, 1.5 - d_i and the wrapped coefficient offset.
-        let mut nd = [[0.0f32; PADDED]; 3];
-        let mut e = [[0.0f32; PADDED]; 3];
-        let mut offset = [[0usize; PADDED]; 3];
-        let mut stride = 1usize;
-        for i in 0..3 {
-            let entries = if i == 0 { PADDED } else { len[i] };
-            let mut wrapped = (cell[i] as i64 + i64::from(lo[i])).rem_euclid(n as i64) as usize;
-            for j in 0..entries {
-                let d = frac[i] - (lo[i] + j as i32) as f32;
-                nd[i][j] = normal[i] * d;
-                e[i][j] = 1.5 - d;
-                offset[i][j] = wrapped * stride;
-                wrapped += 1;
-                if wrapped == n {
-                    wrapped = 0;
-                }
-            }
-            stride *= n;
-        }
-        // Where a row's 16 padded entries do not wrap round the tile, its coefficients are
-        // contiguous.
-        let contiguous = offset[0][0] + PADDED <= n;
+        // Per-axis tables over the box: n_i d_i and 1.5 - d_i (d_i = f_i - k_i, exact as the
+        // canonical loop computes it), and the wrapped coefficient offsets.
+        let axis0 = AxisTable::<PADDED>::new(frac[0], lo[0], normal[0]);
+        let axis1 = AxisTable::<BOX>::new(frac[1], lo[1], normal[1]);
+        let axis2 = AxisTable::<BOX>::new(frac[2], lo[2], normal[2]);
+        let off0 = indices::<PADDED>(cell[0], lo[0], n);
+        let off1 = indices::<BOX>(cell[1], lo[1], n);
+        let off2 = indices::<BOX>(cell[2], lo[2], n);
+        // The first entry of axis 0 that wraps round the tile (16 or more: none). A row's
+        // coefficients are contiguous unless its window straddles it; in tiles below 16 the
+        // padded entries may wrap twice, and every row is gathered.
+        let wrap0 = n - off0[0] as usize;
 
-        // t = c + A k from the f32 inputs, in f64; along a row t_i = base_i + A[i][0] k0.
-        let f = frac.map(f64::from);
-        let nf = normal.map(f64::from);
-        let dot_f = nf[0] * f[0] + nf[1] * f[1] + nf[2] * f[2];
-        let c = [0, 1, 2].map(|i| 1.5 - f[i] + nf[i] * dot_f * 0.5);
-        let (lo0, hi0) = (f64::from(lo[0]), f64::from(lo[0] + len[0] as i32 - 1));
-
-        // Axis i's k0 interval on the row (k1, k2) is lower_i - mu_i k1 - nu_i k2 ..=
-        // upper_i - ..., with lower_i = (t_first_i - c_i) / A[i][0] (flat axes: unbounded).
-        let mut lower = [f64::NEG_INFINITY; 3];
-        let mut upper = [f64::INFINITY; 3];
-        for i in 0..3 {
-            if self.inv_slope[i] != 0.0 {
-                lower[i] = (self.t_first[i] - c[i]) * self.inv_slope[i];
-                upper[i] = (self.t_last[i] - c[i]) * self.inv_slope[i];
-            }
-        }
-        let (lo1, hi1) = (f64::from(lo[1]), f64::from(lo[1] + len[1] as i32 - 1));
-
+        let windows = RowWindows::new(self, frac, lo, len);
         let mut batch = Batch::new(normal);
         for j2 in 0..len[2] {
-            let k2 = f64::from(lo[2] + j2 as i32);
-            let lower2 = [0, 1, 2].map(|i| lower[i] - self.nu[i] * k2);
-            let upper2 = [0, 1, 2].map(|i| upper[i] - self.nu[i] * k2);
-            let g = [0, 1, 2].map(|i| c[i] + self.a[i][2] * k2);
-            let (from1, to1) = self.row_range(lower2, upper2, g, lo1, hi1);
-            if !(from1 <= to1) {
+            let (jf, count) = windows.plane(self, (lo[2] + j2 as i32) as f32);
+            // The non-empty rows of a plane are consecutive (the support is convex); a row
+            // inside that range with an empty window costs time, never bits.
+            let mut rows = 0u32;
+            for (j1, &c) in count.iter().enumerate() {
+                rows |= u32::from(c != 0) << j1;
+            }
+            if rows == 0 {
                 continue;
             }
-            // Within the box, so the conversions are exact.
-            let j1_first = (ceil_f64_to_i32(from1) - lo[1]) as usize;
-            let j1_last = (floor_f64_to_i32(to1) - lo[1]) as usize;
-            for j1 in j1_first..=j1_last {
-                let k1 = f64::from(lo[1] + j1 as i32);
-                let (mut first, mut last) = (lo0, hi0);
-                for i in 0..3 {
-                    let from = lower2[i] - self.mu[i] * k1;
-                    let to = upper2[i] - self.mu[i] * k1;
-                    first = max(from, first);
-                    last = min(to, last);
-                }
-                if !(first <= last) {
-                    continue;
-                }
-                let jf = ceil_f64_to_i32(first) - lo[0];
-                let jl = floor_f64_to_i32(last) - lo[0];
-                if jf > jl {
-                    continue;
-                }
-                let jf = jf as usize;
-                let row = offset[1][j1] + offset[2][j2];
-                let lanes = if contiguous {
-                    let start = row + offset[0][jf];
-                    batch.lanes(&coeffs[start..start + 8])
+            let (first_row, last_row) = (rows.trailing_zeros(), 31 - rows.leading_zeros());
+            let plane = (axis2.nd[j2], axis2.e[j2]);
+            let plane_start = off2[j2] as usize * (n * n);
+            for j1 in first_row as usize..=last_row as usize {
+                let (jf, count) = (jf[j1] as usize, count[j1] as usize);
+                let row = plane_start + off1[j1] as usize * n;
+                let start = row + off0[jf] as usize;
+                let coefficients: Lanes = if n >= PADDED
+                    && (jf >= wrap0 || jf + count <= wrap0)
+                    && start + LANES <= coeffs.len()
+                {
+                    lanes(&coeffs[start..start + LANES])
                 } else {
-                    let o = &offset[0][jf..jf + 8];
-                    batch.gathered_lanes(|q| coeffs[row + o[q]])
+                    let o = &off0[jf..jf + LANES];
+                    core::array::from_fn(|q| coeffs[row + o[q] as usize])
                 };
-                lanes.set(
-                    &nd[0][jf..jf + 8],
-                    &e[0][jf..jf + 8],
-                    (nd[1][j1], e[1][j1]),
-                    (nd[2][j2], e[2][j2]),
+                batch.push(
+                    lanes(&axis0.nd[jf..jf + LANES]),
+                    lanes(&axis0.e[jf..jf + LANES]),
+                    (axis1.nd[j1], axis1.e[j1]),
+                    plane,
+                    coefficients,
+                    count,
                 );
-                batch.advance((jl as usize + 1 - jf).min(8));
             }
         }
         batch.finish()
     }
 }
 
-/// Terms of the canonical sum in structure-of-arrays form: rows are appended in order, then
-/// weighted lane by lane (which vectorises) and added to the running sum in order.
+/// `n_i d_i` and `1.5 - d_i` for the entries `k_i = lo + j` of one axis, `d_i = f_i - k_i`.
+struct AxisTable<const E: usize> {
+    nd: [f32; E],
+    e: [f32; E],
+}
+
+impl<const E: usize> AxisTable<E> {
+    #[inline(always)]
+    fn new(frac: f32, lo: i32, normal: f32) -> Self {
+        let mut nd = [0.0f32; E];
+        let mut e = [0.0f32; E];
+        for j in 0..E {
+            let d = frac - (lo + j as i32) as f32;
+            nd[j] = normal * d;
+            e[j] = 1.5 - d;
+        }
+        AxisTable { nd, e }
+    }
+}
+
+/// The indices `cell + lo + j` modulo `n`, `j < E` (as `i32`, which the lane loop handles
+/// in one vector; `n <= MAX_N`).
+#[inline(always)]
+fn indices<const E: usize>(cell: usize, lo: i32, n: usize) -> [i32; E] {
+    let mut out = [0i32; E];
+    let n32 = n as i32;
+    if n >= E {
+        // cell < n and -4 <= lo <= 4: one correction brings cell + lo into the tile, one more
+        // each entry.
+        let b = cell as i32 + lo;
+        let b = if b < 0 { b + n32 } else { b };
+        let b = if b >= n32 { b - n32 } else { b };
+        for (j, o) in out.iter_mut().enumerate() {
+            let w = b + j as i32;
+            *o = if w >= n32 { w - n32 } else { w };
+        }
+    } else {
+        let mut w = (cell as i64 + i64::from(lo)).rem_euclid(n as i64) as i32;
+        for o in out.iter_mut() {
+            *o = w;
+            w += 1;
+            if w == n32 {
+                w = 0;
+            }
+        }
+    }
+    out
+}
+
+/// The `k0` windows of the rows `k1 = lo1 + q` (`q < 8`), as far as they depend on `k1` only:
+/// for a sloped axis the interval ends at `k2 = 0`, `(t_first - c - A[i][1] k1) / A[i][0]`
+/// and the same with `t_last`; for a flat axis `c + A[i][1] k1`.
+struct RowWindows {
+    lower: [Lanes; 3],
+    upper: [Lanes; 3],
+    /// Where the rows start before any axis bounds them: `lo0`, or past the box (`hi0 + 1`)
+    /// for rows outside it.
+    first: Lanes,
+    lo0: i32,
+    hi0: i32,
+}
+
+impl RowWindows {
+    #[inline(always)]
+    fn new(p: &Projection, frac: [f32; 3], lo: [i32; 3], len: [usize; 3]) -> Self {
+        let n = p.normal;
+        let dot = (n[0] * frac[0] + n[1] * frac[1]) + n[2] * frac[2];
+        let k1: Lanes = core::array::from_fn(|q| (lo[1] + q as i32) as f32);
+        let mut lower = [[0.0f32; LANES]; 3];
+        let mut upper = [[0.0f32; LANES]; 3];
+        for i in 0..3 {
+            let c = (1.5 - frac[i]) + n[i] * (dot * 0.5);
+            let (a1, inv) = (p.a1[i], p.inv_slope[i]);
+            let (t_first, t_last) = (p.t_first[i], p.t_last[i]);
+            for q in 0..LANES {
+                let base = c + a1 * k1[q];
+                if inv != 0.0 {
+                    lower[i][q] = (t_first - base) * inv;
+                    upper[i][q] = (t_last - base) * inv;
+                } else {
+                    lower[i][q] = base;
+                }
+            }
+        }
+        let (lo0, hi0) = (lo[0], lo[0] + len[0] as i32 - 1);
+        let first = core::array::from_fn(|q| {
+            if q < len[1] {
+                lo0 as f32
+            } else {
+                (hi0 + 1) as f32
+            }
+        });
+        RowWindows {
+            lower,
+            upper,
+            first,
+            lo0,
+            hi0,
+        }
+    }
+
+    /// The windows of plane `k2`: per row the first entry (relative to `lo0`) and the count.
+    #[inline(always)]
+    fn plane(&self, p: &Projection, k2: f32) -> ([u32; LANES], [u32; LANES]) {
+        let mut first = self.first;
+        let mut last = [self.hi0 as f32; LANES];
+        let empty = (self.hi0 + 1) as f32;
+        for i in 0..3 {
+            let inv = p.inv_slope[i];
+            if inv != 0.0 {
+                let shift = p.a2[i] * inv * k2;
+                for q in 0..LANES {
+                    first[q] = max(self.lower[i][q] - shift, first[q]);
+                    last[q] = min(self.upper[i][q] - shift, last[q]);
+                }
+            } else {
+                let shift = p.a2[i] * k2;
+                for q in 0..LANES {
+                    let g = self.lower[i][q] + shift;
+                    let inside = g > -FLAT_MARGIN && g < 3.0 + FLAT_MARGIN;
+                    first[q] = if inside { first[q] } else { empty };
+                }
+            }
+        }
+        let mut jf = [0u32; LANES];
+        let mut count = [0u32; LANES];
+        let (lo0, below) = (self.lo0 as f32, (self.lo0 - 1) as f32);
+        for q in 0..LANES {
+            // Within [lo0, hi0 + 1] and [lo0 - 1, hi0]: small integers, exact in f32.
+            let a = ceil_small(min(first[q], empty));
+            let b = floor_small(max(last[q], below));
+            jf[q] = small_to_u32(a - lo0);
+            count[q] = small_to_u32(max(b - a + 1.0, 0.0));
+        }
+        (jf, count)
+    }
+}
+
+/// Eight values from a slice of eight.
+#[inline(always)]
+fn lanes(s: &[f32]) -> Lanes {
+    let mut out = [0.0f32; LANES];
+    out.copy_from_slice(s);
+    out
+}
+
+/// Terms of the canonical sum: rows append the weight arguments `t` of their window (eight
+/// lanes written, `count` kept), and a full batch is weighted in lanes and added to the
+/// running sum in order.
 struct Batch {
     normal: [f32; 3],
     len: usize,
-    nd0: [f32; BATCH + 8],
-    e0: [f32; BATCH + 8],
-    nd1: [f32; BATCH + 8],
-    e1: [f32; BATCH + 8],
-    nd2: [f32; BATCH + 8],
-    e2: [f32; BATCH + 8],
-    /// The coefficients, replaced by the terms when the batch is weighted.
-    coeff: [f32; BATCH + 8],
+    t0: [f32; BATCH + LANES],
+    t1: [f32; BATCH + LANES],
+    t2: [f32; BATCH + LANES],
+    coeff: [f32; BATCH + LANES],
     sum: f32,
-}
-
-/// The eight lanes of a batch that a row writes (only the first `count` are kept).
-struct Lanes<'a> {
-    nd0: &'a mut [f32],
-    e0: &'a mut [f32],
-    nd1: &'a mut [f32],
-    e1: &'a mut [f32],
-    nd2: &'a mut [f32],
-    e2: &'a mut [f32],
-}
-
-impl Lanes<'_> {
-    #[inline(always)]
-    fn set(self, nd0: &[f32], e0: &[f32], (nd1, e1): (f32, f32), (nd2, e2): (f32, f32)) {
-        self.nd0.copy_from_slice(nd0);
-        self.e0.copy_from_slice(e0);
-        self.nd1.fill(nd1);
-        self.e1.fill(e1);
-        self.nd2.fill(nd2);
-        self.e2.fill(e2);
-    }
 }
 
 impl Batch {
@@ -344,82 +369,64 @@ impl Batch {
         Batch {
             normal,
             len: 0,
-            nd0: [0.0; BATCH + 8],
-            e0: [0.0; BATCH + 8],
-            nd1: [0.0; BATCH + 8],
-            e1: [0.0; BATCH + 8],
-            nd2: [0.0; BATCH + 8],
-            e2: [0.0; BATCH + 8],
-            coeff: [0.0; BATCH + 8],
+            t0: [0.0; BATCH + LANES],
+            t1: [0.0; BATCH + LANES],
+            t2: [0.0; BATCH + LANES],
+            coeff: [0.0; BATCH + LANES],
             sum: 0.0,
         }
     }
 
-    /// The next eight lanes, with `coeffs` (eight values) as their coefficients.
+    /// Append the first `count` lanes of a row: `n0 d0`, `1.5 - d0` and the coefficients per
+    /// lane, `(n1 d1, 1.5 - d1)` and `(n2 d2, 1.5 - d2)` for the whole row.
     #[inline(always)]
-    fn lanes(&mut self, coeffs: &[f32]) -> Lanes<'_> {
+    fn push(
+        &mut self,
+        nd0: Lanes,
+        e0: Lanes,
+        (nd1, e1): (f32, f32),
+        (nd2, e2): (f32, f32),
+        coefficients: Lanes,
+        count: usize,
+    ) {
+        let [n0, n1, n2] = self.normal;
         let at = self.len;
-        self.coeff[at..at + 8].copy_from_slice(coeffs);
-        self.lanes_at(at)
-    }
-
-    /// The next eight lanes, with coefficient `q` read through `coeff`.
-    #[inline(always)]
-    fn gathered_lanes(&mut self, coeff: impl Fn(usize) -> f32) -> Lanes<'_> {
-        let at = self.len;
-        for (q, v) in self.coeff[at..at + 8].iter_mut().enumerate() {
-            *v = coeff(q);
+        let t0 = &mut self.t0[at..at + LANES];
+        let t1 = &mut self.t1[at..at + LANES];
+        let t2 = &mut self.t2[at..at + LANES];
+        for q in 0..LANES {
+            let dot = (nd0[q] + nd1) + nd2;
+            let half = dot * 0.5;
+            t0[q] = e0[q] + n0 * half;
+            t1[q] = e1 + n1 * half;
+            t2[q] = e2 + n2 * half;
         }
-        self.lanes_at(at)
-    }
-
-    #[inline(always)]
-    fn lanes_at(&mut self, at: usize) -> Lanes<'_> {
-        Lanes {
-            nd0: &mut self.nd0[at..at + 8],
-            e0: &mut self.e0[at..at + 8],
-            nd1: &mut self.nd1[at..at + 8],
-            e1: &mut self.e1[at..at + 8],
-            nd2: &mut self.nd2[at..at + 8],
-            e2: &mut self.e2[at..at + 8],
-        }
-    }
-
-    /// Keep `count <= 8` of the lanes just written; weigh and sum once the batch is full.
-    #[inline(always)]
-    fn advance(&mut self, count: usize) {
+        self.coeff[at..at + LANES].copy_from_slice(&coefficients);
         self.len += count;
         if self.len >= BATCH {
             self.flush();
         }
     }
 
-    /// Weight the gathered terms and add them to the sum, in order.
+    /// Weight the gathered terms, eight at a time, and add them to the sum in order.
     #[inline(always)]
     fn flush(&mut self) {
-        let [n0, n1, n2] = self.normal;
-        let groups = self.len.div_ceil(8);
-        for g in 0..groups {
-            let lanes = g * 8..g * 8 + 8;
-            let (nd0, e0) = (&self.nd0[lanes.clone()], &self.e0[lanes.clone()]);
-            let (nd1, e1) = (&self.nd1[lanes.clone()], &self.e1[lanes.clone()]);
-            let (nd2, e2) = (&self.nd2[lanes.clone()], &self.e2[lanes.clone()]);
-            let coeff = &mut self.coeff[lanes];
-            for q in 0..8 {
-                let dot = nd0[q] + nd1[q] + nd2[q];
-                let half = dot * 0.5;
-                let w0 = basis_branch_free(e0[q] + n0 * half);
-                let w1 = basis_branch_free(e1[q] + n1 * half);
-                let w2 = basis_branch_free(e2[q] + n2 * half);
-                // Spelled out: ((w0 w1) w2) c is the canonical product.
-                #[allow(clippy::assign_op_pattern)]
-                {
-                    coeff[q] = w0 * w1 * w2 * coeff[q];
-                }
+        let len = self.len;
+        for g in 0..len.div_ceil(LANES) {
+            let at = g * LANES;
+            let (t0, t1) = (&self.t0[at..at + LANES], &self.t1[at..at + LANES]);
+            let (t2, coeff) = (&self.t2[at..at + LANES], &self.coeff[at..at + LANES]);
+            let mut terms = [0.0f32; LANES];
+            for q in 0..LANES {
+                let w0 = basis_branch_free(t0[q]);
+                let w1 = basis_branch_free(t1[q]);
+                let w2 = basis_branch_free(t2[q]);
+                // ((w0 w1) w2) c is the canonical product.
+                terms[q] = w0 * w1 * w2 * coeff[q];
             }
-        }
-        for &t in &self.coeff[..self.len] {
-            self.sum += t;
+            for &t in &terms[..(len - at).min(LANES)] {
+                self.sum += t;
+            }
         }
         self.len = 0;
     }
@@ -431,10 +438,10 @@ impl Batch {
     }
 }
 
-/// The larger of a candidate bound `a` and the current one `b` (a select; a NaN candidate
-/// would leave `b`, the wider window, though none arises).
+/// The larger of a candidate bound `a` and the current one `b` (a select, `maxps` on x86; a
+/// NaN candidate would leave `b`, though none arises).
 #[inline(always)]
-fn max(a: f64, b: f64) -> f64 {
+fn max(a: f32, b: f32) -> f32 {
     if a > b {
         a
     } else {
@@ -444,7 +451,7 @@ fn max(a: f64, b: f64) -> f64 {
 
 /// The smaller of a candidate bound `a` and the current one `b`.
 #[inline(always)]
-fn min(a: f64, b: f64) -> f64 {
+fn min(a: f32, b: f32) -> f32 {
     if a < b {
         a
     } else {
@@ -452,25 +459,35 @@ fn min(a: f64, b: f64) -> f64 {
     }
 }
 
-/// `ceil(x)` for `|x| < 2^31` (one conversion and a compare).
+/// Adding and subtracting it rounds an `f32` below `2^22` in magnitude to an integer.
+const ROUND: f32 = 12_582_912.0;
+
+/// A non-negative integer below `2^22` held in an `f32`, as `u32`: added to `2^23` it is the
+/// low bits of the mantissa, so a bit cast replaces the conversion (which does not vectorise).
 #[inline(always)]
-fn ceil_f64_to_i32(x: f64) -> i32 {
-    let t = x as i32;
-    if f64::from(t) < x {
-        t + 1
+fn small_to_u32(x: f32) -> u32 {
+    (x + 8_388_608.0).to_bits() - 0x4B00_0000
+}
+
+/// `ceil(x)` for `|x| < 2^22`, in lanes: round to an integer, step up if that fell below.
+#[inline(always)]
+fn ceil_small(x: f32) -> f32 {
+    let r = (x + ROUND) - ROUND;
+    if r < x {
+        r + 1.0
     } else {
-        t
+        r
     }
 }
 
-/// `floor(x)` for `|x| < 2^31`.
+/// `floor(x)` for `|x| < 2^22`, in lanes.
 #[inline(always)]
-fn floor_f64_to_i32(x: f64) -> i32 {
-    let t = x as i32;
-    if f64::from(t) > x {
-        t - 1
+fn floor_small(x: f32) -> f32 {
+    let r = (x + ROUND) - ROUND;
+    if r > x {
+        r - 1.0
     } else {
-        t
+        r
     }
 }
 
