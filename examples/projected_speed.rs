@@ -2,16 +2,20 @@
 //! prints ns/sample and the ratio projected / plain (the target of the performance issue is 5).
 //!
 //! `cargo run --release --example projected_speed [rounds]`. Every case is timed once per
-//! round, the rounds interleave the cases (so a change of machine load hits all of them alike)
-//! and the table shows the median of the rounds.
+//! round on its next slice of points, sized so that each takes about half a millisecond: the
+//! rounds interleave the cases finely (so a change of machine load hits all of them alike) and
+//! the table shows the median of the rounds.
 
 use std::hint::black_box;
 use std::time::Instant;
 
 use wavelet_noise::Tile;
 
-/// Points per case and round.
+/// Points in all.
 const POINTS: usize = 1 << 16;
+/// Points per round of `sample`, and of the projected cases.
+const PLAIN_CHUNK: usize = 8192;
+const PROJECTED_CHUNK: usize = 512;
 
 /// xorshift64*, uniform in [0, 1): the generator of the peer comparison.
 struct Uniform(u64);
@@ -34,7 +38,7 @@ fn main() {
     let rounds: usize = std::env::args()
         .nth(1)
         .and_then(|a| a.parse().ok())
-        .unwrap_or(15);
+        .unwrap_or(301);
     let tile = Tile::<_, 32, 3>::generate(vec![0.0f32; 32 * 32 * 32], 2005).expect("buffer");
     let mut u = Uniform(0x5eed_0001);
     let points: Vec<[f32; 3]> = (0..POINTS)
@@ -51,50 +55,62 @@ fn main() {
         .collect();
     let fixed = [0.3f32, -0.4, 0.866];
 
-    type Run<'a> = Box<dyn Fn() -> f32 + 'a>;
-    let cases: Vec<(&str, Run)> = vec![
+    type Run<'a> = Box<dyn Fn(usize) -> f32 + 'a>;
+    let chunk = |size: usize, round: usize| {
+        let at = round * size % POINTS;
+        at..at + size
+    };
+    let cases: Vec<(&str, usize, Run)> = vec![
         (
             "sample",
-            Box::new(|| points.iter().map(|&p| tile.sample(black_box(p))).sum()),
+            PLAIN_CHUNK,
+            Box::new(|r| {
+                let p = &points[chunk(PLAIN_CHUNK, r)];
+                p.iter().map(|&p| tile.sample(black_box(p))).sum()
+            }),
         ),
         (
             "sample_projected, random normals",
-            Box::new(|| {
-                let pn = points.iter().zip(&normals);
+            PROJECTED_CHUNK,
+            Box::new(|r| {
+                let range = chunk(PROJECTED_CHUNK, r);
+                let pn = points[range.clone()].iter().zip(&normals[range]);
                 pn.map(|(&p, &n)| tile.sample_projected(black_box(p), n))
                     .sum()
             }),
         ),
         (
             "sample_projected, fixed normal",
-            Box::new(|| {
+            PROJECTED_CHUNK,
+            Box::new(|r| {
                 let f = |p| tile.sample_projected(black_box(p), fixed);
-                points.iter().map(|&p| f(p)).sum()
+                points[chunk(PROJECTED_CHUNK, r)].iter().map(|&p| f(p)).sum()
             }),
         ),
         (
             "sample_projected, normal +z",
-            Box::new(|| {
+            PROJECTED_CHUNK,
+            Box::new(|r| {
                 let f = |p| tile.sample_projected(black_box(p), [0.0, 0.0, 1.0]);
-                points.iter().map(|&p| f(p)).sum()
+                points[chunk(PROJECTED_CHUNK, r)].iter().map(|&p| f(p)).sum()
             }),
         ),
     ];
 
     let mut times = vec![Vec::new(); cases.len()];
     let mut keep = 0.0f32;
-    for _ in 0..rounds {
-        for (t, (_, run)) in times.iter_mut().zip(&cases) {
+    for round in 0..rounds {
+        for (t, (_, size, run)) in times.iter_mut().zip(&cases) {
             let start = Instant::now();
-            keep += run();
-            t.push(start.elapsed().as_secs_f64() * 1e9 / POINTS as f64);
+            keep += run(round);
+            t.push(start.elapsed().as_secs_f64() * 1e9 / *size as f64);
         }
     }
     black_box(keep);
     let medians: Vec<f64> = times.iter_mut().map(|t| median(t)).collect();
     println!("| case | ns/sample (median of {rounds}) | / sample |");
     println!("|---|---:|---:|");
-    for ((name, _), m) in cases.iter().zip(&medians) {
+    for ((name, _, _), m) in cases.iter().zip(&medians) {
         println!("| {name} | {m:.1} | {:.2}x |", m / medians[0]);
     }
 }

@@ -149,17 +149,11 @@ impl Projection {
         }
 
         // Per-axis tables over the box: n_i d_i and 1.5 - d_i (d_i = f_i - k_i, exact as the
-        // canonical loop computes it), and the wrapped coefficient offsets.
+        // canonical loop computes it), and the first coefficient index of each axis.
         let axis0 = AxisTable::<PADDED>::new(frac[0], lo[0], normal[0]);
         let axis1 = AxisTable::<BOX>::new(frac[1], lo[1], normal[1]);
         let axis2 = AxisTable::<BOX>::new(frac[2], lo[2], normal[2]);
-        let off0 = indices::<PADDED>(cell[0], lo[0], n);
-        let off1 = indices::<BOX>(cell[1], lo[1], n);
-        let off2 = indices::<BOX>(cell[2], lo[2], n);
-        // The first entry of axis 0 that wraps round the tile (16 or more: none). A row's
-        // coefficients are contiguous unless its window straddles it; in tiles below 16 the
-        // padded entries may wrap twice, and every row is gathered.
-        let wrap0 = n - off0[0] as usize;
+        let first = [0, 1, 2].map(|i| wrapped(cell[i], lo[i], n));
 
         let windows = RowWindows::new(self, frac, lo, len);
         let mut batch = Batch::new(normal);
@@ -167,29 +161,25 @@ impl Projection {
             let (jf, count) = windows.plane(self, (lo[2] + j2 as i32) as f32);
             // The non-empty rows of a plane are consecutive (the support is convex); a row
             // inside that range with an empty window costs time, never bits.
-            let mut rows = 0u32;
-            for (j1, &c) in count.iter().enumerate() {
-                rows |= u32::from(c != 0) << j1;
-            }
+            let rows = u64::from_le_bytes(count.map(|c| c as u8));
             if rows == 0 {
                 continue;
             }
-            let (first_row, last_row) = (rows.trailing_zeros(), 31 - rows.leading_zeros());
+            let first_row = rows.trailing_zeros() as usize / 8;
+            let last_row = (63 - rows.leading_zeros()) as usize / 8;
             let plane = (axis2.nd[j2], axis2.e[j2]);
-            let plane_start = off2[j2] as usize * (n * n);
-            for j1 in first_row as usize..=last_row as usize {
+            let plane_start = step(first[2], j2, n) * (n * n);
+            for j1 in first_row..=last_row {
                 let (jf, count) = (jf[j1] as usize, count[j1] as usize);
-                let row = plane_start + off1[j1] as usize * n;
-                let start = row + off0[jf] as usize;
-                let coefficients: Lanes = if n >= PADDED
-                    && (jf >= wrap0 || jf + count <= wrap0)
-                    && start + LANES <= coeffs.len()
-                {
-                    lanes(&coeffs[start..start + LANES])
-                } else {
-                    let o = &off0[jf..jf + LANES];
-                    core::array::from_fn(|q| coeffs[row + o[q] as usize])
-                };
+                let row = plane_start + step(first[1], j1, n) * n;
+                let i0 = step(first[0], jf, n);
+                // Contiguous unless the window wraps round the tile.
+                let coefficients: Lanes =
+                    if i0 + count <= n && row + i0 + LANES <= coeffs.len() {
+                        lanes(&coeffs[row + i0..row + i0 + LANES])
+                    } else {
+                        core::array::from_fn(|q| coeffs[row + step(i0, q, n)])
+                    };
                 batch.push(
                     lanes(&axis0.nd[jf..jf + LANES]),
                     lanes(&axis0.e[jf..jf + LANES]),
@@ -224,33 +214,34 @@ impl<const E: usize> AxisTable<E> {
     }
 }
 
-/// The indices `cell + lo + j` modulo `n`, `j < E` (as `i32`, which the lane loop handles
-/// in one vector; `n <= MAX_N`).
+/// `(cell + lo) mod n` for `cell < n` and `|lo| <= 4`.
 #[inline(always)]
-fn indices<const E: usize>(cell: usize, lo: i32, n: usize) -> [i32; E] {
-    let mut out = [0i32; E];
-    let n32 = n as i32;
-    if n >= E {
-        // cell < n and -4 <= lo <= 4: one correction brings cell + lo into the tile, one more
-        // each entry.
-        let b = cell as i32 + lo;
-        let b = if b < 0 { b + n32 } else { b };
-        let b = if b >= n32 { b - n32 } else { b };
-        for (j, o) in out.iter_mut().enumerate() {
-            let w = b + j as i32;
-            *o = if w >= n32 { w - n32 } else { w };
+fn wrapped(cell: usize, lo: i32, n: usize) -> usize {
+    let w = cell as isize + lo as isize;
+    if n >= BOX {
+        let w = if w < 0 { w + n as isize } else { w } as usize;
+        if w >= n {
+            w - n
+        } else {
+            w
         }
     } else {
-        let mut w = (cell as i64 + i64::from(lo)).rem_euclid(n as i64) as i32;
-        for o in out.iter_mut() {
-            *o = w;
-            w += 1;
-            if w == n32 {
-                w = 0;
-            }
-        }
+        w.rem_euclid(n as isize) as usize
     }
-    out
+}
+
+/// `(i + j) mod n` for `i < n` and `j <= 8`: one subtraction at most, except in the smallest
+/// tiles.
+#[inline(always)]
+fn step(i: usize, j: usize, n: usize) -> usize {
+    let w = i + j;
+    if w < n {
+        w
+    } else if w - n < n {
+        w - n
+    } else {
+        w % n
+    }
 }
 
 /// The `k0` windows of the rows `k1 = lo1 + q` (`q < 8`), as far as they depend on `k1` only:
@@ -330,13 +321,16 @@ impl RowWindows {
         }
         let mut jf = [0u32; LANES];
         let mut count = [0u32; LANES];
-        let (lo0, below) = (self.lo0 as f32, (self.lo0 - 1) as f32);
+        let below = (self.lo0 - 1) as f32;
+        let origin = ROUND.to_bits().wrapping_add(self.lo0 as u32);
         for q in 0..LANES {
-            // Within [lo0, hi0 + 1] and [lo0 - 1, hi0]: small integers, exact in f32.
-            let a = ceil_small(min(first[q], empty));
-            let b = floor_small(max(last[q], below));
-            jf[q] = small_to_u32(a - lo0);
-            count[q] = small_to_u32(max(b - a + 1.0, 0.0));
+            // Both ends within [lo0 - 1, hi0 + 1], rounded outwards (see `SNAP`) to integers
+            // held in the low bits of `ROUND + x`.
+            let a = ((min(first[q], empty) + SNAP) + ROUND).to_bits();
+            let b = ((max(last[q], below) - SNAP) + ROUND).to_bits();
+            jf[q] = a.wrapping_sub(origin);
+            let c = b.wrapping_sub(a).wrapping_add(1) as i32;
+            count[q] = if c > 0 { c as u32 } else { 0 };
         }
         (jf, count)
     }
@@ -459,37 +453,15 @@ fn min(a: f32, b: f32) -> f32 {
     }
 }
 
-/// Adding and subtracting it rounds an `f32` below `2^22` in magnitude to an integer.
+/// Adding it to an `f32` below `2^22` in magnitude rounds it to an integer (to nearest), held
+/// in the low bits of the sum: `(ROUND + x).to_bits() = ROUND.to_bits() + round(x)`.
 const ROUND: f32 = 12_582_912.0;
 
-/// A non-negative integer below `2^22` held in an `f32`, as `u32`: added to `2^23` it is the
-/// low bits of the mantissa, so a bit cast replaces the conversion (which does not vectorise).
-#[inline(always)]
-fn small_to_u32(x: f32) -> u32 {
-    (x + 8_388_608.0).to_bits() - 0x4B00_0000
-}
-
-/// `ceil(x)` for `|x| < 2^22`, in lanes: round to an integer, step up if that fell below.
-#[inline(always)]
-fn ceil_small(x: f32) -> f32 {
-    let r = (x + ROUND) - ROUND;
-    if r < x {
-        r + 1.0
-    } else {
-        r
-    }
-}
-
-/// `floor(x)` for `|x| < 2^22`, in lanes.
-#[inline(always)]
-fn floor_small(x: f32) -> f32 {
-    let r = (x + ROUND) - ROUND;
-    if r > x {
-        r - 1.0
-    } else {
-        r
-    }
-}
+/// Window ends are rounded to integers as `round(first + SNAP)` and `round(last - SNAP)`:
+/// `ceil(first)` and `floor(last)`, or one further out when the end lies within `2^-10` of an
+/// integer (the additions round by less than `2^-20` for ends below 8), so a window can only
+/// grow, and never beyond the box when the ends are within it.
+const SNAP: f32 = 0.5 - 1.0 / 1024.0;
 
 /// `ceil(x)` for `|x| < 2^31`, as `libm::ceilf(x) as i32` (one conversion and a compare).
 #[inline(always)]
