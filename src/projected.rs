@@ -78,6 +78,9 @@ const BATCH: usize = 64;
 /// One value per lane: the lane loops over these vectorise.
 type Lanes = [f32; LANES];
 
+/// Lanes a row appends at a time (one SSE vector).
+const HALF: usize = LANES / 2;
+
 /// The part of projected evaluation that depends on the normal only.
 ///
 /// With `f` the point's offset in its cell, every weight's argument is affine in the
@@ -169,25 +172,33 @@ impl Projection {
             let last_row = (63 - rows.leading_zeros()) as usize / 8;
             let plane = (axis2.nd[j2], axis2.e[j2]);
             let plane_start = step(first[2], j2, n) * (n * n);
+            let mut i1 = step(first[1], first_row, n);
             for j1 in first_row..=last_row {
                 let (jf, count) = (jf[j1] as usize, count[j1] as usize);
-                let row = plane_start + step(first[1], j1, n) * n;
+                let row_start = plane_start + i1 * n;
+                i1 = if i1 + 1 == n { 0 } else { i1 + 1 };
                 let i0 = step(first[0], jf, n);
-                // Contiguous unless the window wraps round the tile.
-                let coefficients: Lanes =
-                    if i0 + count <= n && row + i0 + LANES <= coeffs.len() {
-                        lanes(&coeffs[row + i0..row + i0 + LANES])
-                    } else {
-                        core::array::from_fn(|q| coeffs[row + step(i0, q, n)])
-                    };
+                let row = (axis1.nd[j1], axis1.e[j1]);
+                // Most windows hold at most four coefficients: one vector of lanes, a second
+                // for the longer ones.
                 batch.push(
-                    lanes(&axis0.nd[jf..jf + LANES]),
-                    lanes(&axis0.e[jf..jf + LANES]),
-                    (axis1.nd[j1], axis1.e[j1]),
+                    window(&axis0.nd, jf),
+                    window(&axis0.e, jf),
+                    row,
                     plane,
-                    coefficients,
-                    count,
+                    fetch(coeffs, row_start, i0, count, n),
+                    count.min(HALF),
                 );
+                if count > HALF {
+                    batch.push(
+                        window(&axis0.nd, jf + HALF),
+                        window(&axis0.e, jf + HALF),
+                        row,
+                        plane,
+                        fetch(coeffs, row_start, step(i0, HALF, n), count - HALF, n),
+                        count - HALF,
+                    );
+                }
             }
         }
         batch.finish()
@@ -336,12 +347,20 @@ impl RowWindows {
     }
 }
 
-/// Eight values from a slice of eight.
+/// The four table entries from `j` on.
 #[inline(always)]
-fn lanes(s: &[f32]) -> Lanes {
-    let mut out = [0.0f32; LANES];
-    out.copy_from_slice(s);
-    out
+fn window(table: &[f32; PADDED], j: usize) -> &[f32; HALF] {
+    table[j..j + HALF].try_into().expect("j <= 12")
+}
+
+/// The four coefficients of a row from index `i` (of `n`) on, `count` of which are used:
+/// one load where those do not wrap round the tile.
+#[inline(always)]
+fn fetch(coeffs: &[f32], row: usize, i: usize, count: usize, n: usize) -> [f32; HALF] {
+    match coeffs.get(row + i..row + i + HALF) {
+        Some(c) if i + count <= n => c.try_into().expect("four values"),
+        _ => core::array::from_fn(|q| coeffs[row + step(i, q, n)]),
+    }
 }
 
 /// Terms of the canonical sum: rows append the weight arguments `t` of their window (eight
@@ -371,31 +390,31 @@ impl Batch {
         }
     }
 
-    /// Append the first `count` lanes of a row: `n0 d0`, `1.5 - d0` and the coefficients per
-    /// lane, `(n1 d1, 1.5 - d1)` and `(n2 d2, 1.5 - d2)` for the whole row.
+    /// Append the first `count` of four lanes of a row: `n0 d0`, `1.5 - d0` and the
+    /// coefficients per lane, `(n1 d1, 1.5 - d1)` and `(n2 d2, 1.5 - d2)` for the whole row.
     #[inline(always)]
     fn push(
         &mut self,
-        nd0: Lanes,
-        e0: Lanes,
+        nd0: &[f32; HALF],
+        e0: &[f32; HALF],
         (nd1, e1): (f32, f32),
         (nd2, e2): (f32, f32),
-        coefficients: Lanes,
+        coefficients: [f32; HALF],
         count: usize,
     ) {
         let [n0, n1, n2] = self.normal;
         let at = self.len;
-        let t0 = &mut self.t0[at..at + LANES];
-        let t1 = &mut self.t1[at..at + LANES];
-        let t2 = &mut self.t2[at..at + LANES];
-        for q in 0..LANES {
+        let t0 = &mut self.t0[at..at + HALF];
+        let t1 = &mut self.t1[at..at + HALF];
+        let t2 = &mut self.t2[at..at + HALF];
+        for q in 0..HALF {
             let dot = (nd0[q] + nd1) + nd2;
             let half = dot * 0.5;
             t0[q] = e0[q] + n0 * half;
             t1[q] = e1 + n1 * half;
             t2[q] = e2 + n2 * half;
         }
-        self.coeff[at..at + LANES].copy_from_slice(&coefficients);
+        self.coeff[at..at + HALF].copy_from_slice(&coefficients);
         self.len += count;
         if self.len >= BATCH {
             self.flush();
