@@ -246,10 +246,9 @@ fn wrapped(cell: usize, lo: i32, n: usize) -> usize {
 #[inline(always)]
 fn step(i: usize, j: usize, n: usize) -> usize {
     let w = i + j;
+    let w = if w >= n { w - n } else { w };
     if w < n {
         w
-    } else if w - n < n {
-        w - n
     } else {
         w % n
     }
@@ -325,7 +324,7 @@ impl RowWindows {
                 let shift = p.a2[i] * k2;
                 for q in 0..LANES {
                     let g = self.lower[i][q] + shift;
-                    let inside = g > -FLAT_MARGIN && g < 3.0 + FLAT_MARGIN;
+                    let inside = (g > -FLAT_MARGIN) & (g < 3.0 + FLAT_MARGIN);
                     first[q] = if inside { first[q] } else { empty };
                 }
             }
@@ -425,23 +424,36 @@ impl Batch {
     #[inline(always)]
     fn flush(&mut self) {
         let len = self.len;
-        for g in 0..len.div_ceil(LANES) {
-            let at = g * LANES;
-            let (t0, t1) = (&self.t0[at..at + LANES], &self.t1[at..at + LANES]);
-            let (t2, coeff) = (&self.t2[at..at + LANES], &self.coeff[at..at + LANES]);
-            let mut terms = [0.0f32; LANES];
-            for q in 0..LANES {
-                let w0 = basis_branch_free(t0[q]);
-                let w1 = basis_branch_free(t1[q]);
-                let w2 = basis_branch_free(t2[q]);
-                // ((w0 w1) w2) c is the canonical product.
-                terms[q] = w0 * w1 * w2 * coeff[q];
+        let full = len / LANES;
+        for g in 0..full {
+            for t in self.terms(g * LANES) {
+                self.sum += t;
             }
-            for &t in &terms[..(len - at).min(LANES)] {
+        }
+        let rest = len % LANES;
+        if rest != 0 {
+            let terms = self.terms(full * LANES);
+            for &t in &terms[..rest] {
                 self.sum += t;
             }
         }
         self.len = 0;
+    }
+
+    /// The eight terms from `at` on.
+    #[inline(always)]
+    fn terms(&self, at: usize) -> Lanes {
+        let (t0, t1) = (&self.t0[at..at + LANES], &self.t1[at..at + LANES]);
+        let (t2, coeff) = (&self.t2[at..at + LANES], &self.coeff[at..at + LANES]);
+        let mut terms = [0.0f32; LANES];
+        for q in 0..LANES {
+            let w0 = basis_branch_free(t0[q]);
+            let w1 = basis_branch_free(t1[q]);
+            let w2 = basis_branch_free(t2[q]);
+            // ((w0 w1) w2) c is the canonical product.
+            terms[q] = w0 * w1 * w2 * coeff[q];
+        }
+        terms
     }
 
     #[inline(always)]
