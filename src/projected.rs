@@ -156,7 +156,10 @@ impl Projection {
         let axis0 = AxisTable::<PADDED>::new(frac[0], lo[0], normal[0]);
         let axis1 = AxisTable::<BOX>::new(frac[1], lo[1], normal[1]);
         let axis2 = AxisTable::<BOX>::new(frac[2], lo[2], normal[2]);
-        let first = [0, 1, 2].map(|i| wrapped(cell[i], lo[i], n));
+        let index0 = indices::<PADDED>(cell[0], lo[0], n);
+        let index1 = indices::<BOX>(cell[1], lo[1], n);
+        let index2 = indices::<BOX>(cell[2], lo[2], n);
+        let row_offset: [u32; BOX] = index1.map(|i| i * n as u32);
 
         let windows = RowWindows::new(self, frac, lo, len);
         let mut batch = Batch::new(normal);
@@ -171,13 +174,10 @@ impl Projection {
             let first_row = rows.trailing_zeros() as usize / 8;
             let last_row = (63 - rows.leading_zeros()) as usize / 8;
             let plane = (axis2.nd[j2], axis2.e[j2]);
-            let plane_start = step(first[2], j2, n) * (n * n);
-            let mut i1 = step(first[1], first_row, n);
+            let plane_start = index2[j2] as usize * (n * n);
             for j1 in first_row..=last_row {
                 let (jf, count) = (jf[j1] as usize, count[j1] as usize);
-                let row_start = plane_start + i1 * n;
-                i1 = if i1 + 1 == n { 0 } else { i1 + 1 };
-                let i0 = step(first[0], jf, n);
+                let row_start = plane_start + row_offset[j1] as usize;
                 let row = (axis1.nd[j1], axis1.e[j1]);
                 // Most windows hold at most four coefficients: one vector of lanes, a second
                 // for the longer ones.
@@ -186,7 +186,7 @@ impl Projection {
                     window(&axis0.e, jf),
                     row,
                     plane,
-                    fetch(coeffs, row_start, i0, count, n),
+                    fetch(coeffs, row_start, &index0, jf, n),
                     count.min(HALF),
                 );
                 if count > HALF {
@@ -195,7 +195,7 @@ impl Projection {
                         window(&axis0.e, jf + HALF),
                         row,
                         plane,
-                        fetch(coeffs, row_start, step(i0, HALF, n), count - HALF, n),
+                        fetch(coeffs, row_start, &index0, jf + HALF, n),
                         count - HALF,
                     );
                 }
@@ -225,33 +225,29 @@ impl<const E: usize> AxisTable<E> {
     }
 }
 
-/// `(cell + lo) mod n` for `cell < n` and `|lo| <= 4`.
+/// The indices `cell + lo + j` modulo `n`, `j < E` (in `u32` lanes; `n <= MAX_N`).
 #[inline(always)]
-fn wrapped(cell: usize, lo: i32, n: usize) -> usize {
+fn indices<const E: usize>(cell: usize, lo: i32, n: usize) -> [u32; E] {
+    let mut out = [0u32; E];
     let w = cell as isize + lo as isize;
-    if n >= BOX {
+    if n >= E {
+        // cell < n and |lo| <= 4 < n: one correction brings cell + lo into the tile, one
+        // more each entry.
         let w = if w < 0 { w + n as isize } else { w } as usize;
-        if w >= n {
-            w - n
-        } else {
-            w
+        let b = if w >= n { w - n } else { w } as i32;
+        let n = n as i32;
+        for (j, o) in out.iter_mut().enumerate() {
+            let w = b + j as i32;
+            *o = if w >= n { w - n } else { w } as u32;
         }
     } else {
-        w.rem_euclid(n as isize) as usize
+        let mut w = w.rem_euclid(n as isize) as usize;
+        for o in out.iter_mut() {
+            *o = w as u32;
+            w = if w + 1 == n { 0 } else { w + 1 };
+        }
     }
-}
-
-/// `(i + j) mod n` for `i < n` and `j <= 8`: one subtraction at most, except in the smallest
-/// tiles.
-#[inline(always)]
-fn step(i: usize, j: usize, n: usize) -> usize {
-    let w = i + j;
-    let w = if w >= n { w - n } else { w };
-    if w < n {
-        w
-    } else {
-        w % n
-    }
+    out
 }
 
 /// The `k0` windows of the rows `k1 = lo1 + q` (`q < 8`), as far as they depend on `k1` only:
@@ -352,14 +348,24 @@ fn window(table: &[f32; PADDED], j: usize) -> &[f32; HALF] {
     table[j..j + HALF].try_into().expect("j <= 12")
 }
 
-/// The four coefficients of a row from index `i` (of `n`) on, `count` of which are used:
-/// one load where those do not wrap round the tile.
+/// The four coefficients of a row from its entry `j` on: one load where they do not wrap
+/// round the tile.
 #[inline(always)]
-fn fetch(coeffs: &[f32], row: usize, i: usize, count: usize, n: usize) -> [f32; HALF] {
-    match coeffs.get(row + i..row + i + HALF) {
-        Some(c) if i + count <= n => c.try_into().expect("four values"),
-        _ => core::array::from_fn(|q| coeffs[row + step(i, q, n)]),
+fn fetch(coeffs: &[f32], row: usize, index: &[u32; PADDED], j: usize, n: usize) -> [f32; HALF] {
+    let i = index[j] as usize;
+    if i + HALF <= n {
+        if let Some(c) = coeffs.get(row + i..row + i + HALF) {
+            return c.try_into().expect("four values");
+        }
     }
+    let index = window_u32(index, j);
+    core::array::from_fn(|q| coeffs[row + index[q] as usize])
+}
+
+/// The four indices from `j` on.
+#[inline(always)]
+fn window_u32(table: &[u32; PADDED], j: usize) -> &[u32; HALF] {
+    table[j..j + HALF].try_into().expect("j <= 12")
 }
 
 /// Terms of the canonical sum: rows append the weight arguments `t` of their window (eight
