@@ -167,7 +167,11 @@ impl Projection {
             let (jf, count) = windows.plane(self, (lo[2] + j2 as i32) as f32);
             // The non-empty rows of a plane are consecutive (the support is convex); a row
             // inside that range with an empty window costs time, never bits.
-            let rows = u64::from_le_bytes(count.map(|c| c as u8));
+            let mut bytes = [0u8; LANES];
+            for (b, &c) in bytes.iter_mut().zip(&count) {
+                *b = c as u8;
+            }
+            let rows = u64::from_le_bytes(bytes);
             if rows == 0 {
                 continue;
             }
@@ -408,7 +412,8 @@ impl Batch {
         count: usize,
     ) {
         let [n0, n1, n2] = self.normal;
-        let at = self.len;
+        // len < BATCH, a power of two: the mask only spares the bounds checks.
+        let at = self.len & (BATCH - 1);
         let t0 = &mut self.t0[at..at + HALF];
         let t1 = &mut self.t1[at..at + HALF];
         let t2 = &mut self.t2[at..at + HALF];
