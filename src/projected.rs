@@ -526,3 +526,171 @@ fn floor_to_i32(x: f32) -> i32 {
         t
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::bspline::basis;
+
+    /// The canonical loop, transcribed without any of the fast path's devices: every
+    /// coefficient of the box in `k2`, `k1`, `k0` order, the `f32` weight as documented,
+    /// terms of zero weight skipped.
+    fn canonical(c: &[f32], n: usize, r: [f64; 3], nrm: [f32; 3]) -> f32 {
+        let cell = r.map(libm::floor);
+        let frac = [0, 1, 2].map(|i| (r[i] - cell[i]) as f32);
+        let mut lo = [0i64; 3];
+        let mut hi = [0i64; 3];
+        for i in 0..3 {
+            let ni = nrm[i];
+            let support = 3.0 * ni.abs() + 3.0 * libm::sqrtf((1.0 - ni * ni).max(0.0) * 0.5);
+            lo[i] = libm::ceilf(frac[i] - support) as i64;
+            hi[i] = libm::floorf(frac[i] + support) as i64;
+        }
+        let wrap = |i: usize, k: i64| (cell[i] as i64 + k).rem_euclid(n as i64) as usize;
+        let mut sum = 0.0f32;
+        for k2 in lo[2]..=hi[2] {
+            for k1 in lo[1]..=hi[1] {
+                for k0 in lo[0]..=hi[0] {
+                    let d = [
+                        frac[0] - k0 as f32,
+                        frac[1] - k1 as f32,
+                        frac[2] - k2 as f32,
+                    ];
+                    let dot = nrm[0] * d[0] + nrm[1] * d[1] + nrm[2] * d[2];
+                    let half = dot * 0.5;
+                    let w = [0, 1, 2].map(|i| basis(1.5 - d[i] + nrm[i] * half));
+                    if w.iter().all(|&x| x != 0.0) {
+                        let idx = wrap(0, k0) + n * (wrap(1, k1) + n * wrap(2, k2));
+                        sum += w[0] * w[1] * w[2] * c[idx];
+                    }
+                }
+            }
+        }
+        sum
+    }
+
+    /// xorshift64*, uniform in [0, 1).
+    struct Uniform(u64);
+
+    impl Uniform {
+        fn next(&mut self) -> f64 {
+            self.0 ^= self.0 >> 12;
+            self.0 ^= self.0 << 25;
+            self.0 ^= self.0 >> 27;
+            (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
+        }
+
+        fn signed(&mut self) -> f32 {
+            (self.next() * 2.0 - 1.0) as f32
+        }
+    }
+
+    /// Normals of every kind the windows treat differently, before `unit_normal`.
+    fn normal(u: &mut Uniform) -> [f32; 3] {
+        let axis = (u.next() * 3.0) as usize;
+        let sign = if u.next() < 0.5 { -1.0 } else { 1.0 };
+        let mut v = [u.signed(), u.signed(), u.signed()];
+        match (u.next() * 12.0) as u32 {
+            // Along an axis: two flat axes (or axis 0's slope only).
+            0 => {
+                v = [0.0; 3];
+                v[axis] = sign;
+            }
+            // Diagonals.
+            1 => v = v.map(|c| if c < 0.0 { -1.0 } else { 1.0 }),
+            // In a coordinate plane: one flat axis where n0 or n_i vanishes.
+            2 => v[axis] = 0.0,
+            // Nearly along an axis: slopes just above, at and below FLAT_SLOPE.
+            3 => {
+                let tiny = [1e-3, 2.0 * FLAT_SLOPE, FLAT_SLOPE, 0.5 * FLAT_SLOPE, 1e-20];
+                let t = tiny[(u.next() * tiny.len() as f64) as usize];
+                v = v.map(|c| c * t);
+                v[axis] = sign;
+            }
+            // Tiny and huge vectors, and an infinite component.
+            4 => v = v.map(|c| c * 1e-30),
+            5 => v = v.map(|c| c * 1e30),
+            6 => v[axis] = sign * f32::INFINITY,
+            _ => {}
+        }
+        v
+    }
+
+    /// Reduced coordinates: uniform, and at or just off lattice and half-lattice points,
+    /// where windows end on integers.
+    fn coordinate(u: &mut Uniform, n: usize) -> f64 {
+        let x = u.next() * n as f64;
+        let k = libm::floor(x);
+        let r = match (u.next() * 5.0) as u32 {
+            0 => k,
+            1 => k + 0.5,
+            2 => k + 0.5 + (u.next() - 0.5) * 1e-6,
+            3 => k + (u.next() - 0.5) * 1e-6,
+            _ => x,
+        };
+        if r < 0.0 {
+            r + n as f64
+        } else if r >= n as f64 {
+            r - n as f64
+        } else {
+            r
+        }
+    }
+
+    fn check<const N3: usize>(n: usize, count: usize) {
+        let mut u = Uniform(0x9e37_79b9 + n as u64);
+        let mut c = [0.0f32; N3];
+        for v in c.iter_mut() {
+            *v = u.signed();
+        }
+        for _ in 0..count {
+            let r = [0, 1, 2].map(|_| coordinate(&mut u, n));
+            let Some(nrm) = unit_normal(normal(&mut u)) else {
+                continue;
+            };
+            let got = Projection::new(nrm).value(&c, n, r);
+            let want = canonical(&c, n, r, nrm);
+            assert_eq!(
+                got.to_bits(),
+                want.to_bits(),
+                "n={n} r={r:?} normal={nrm:?}: {got} vs {want}"
+            );
+        }
+    }
+
+    /// The lane windows, the outward rounding of their ends, the flat-axis row test, the
+    /// four-lane rows with their second half, the gathered rows that wrap round the tile (and
+    /// tiles below 16 entries, where every index comes from the generic table) and the batch
+    /// flushes all give the canonical bits.
+    #[test]
+    fn lanes_give_the_bits_of_the_canonical_loop() {
+        check::<8>(2, 3000);
+        check::<64>(4, 5000);
+        check::<216>(6, 5000);
+        check::<512>(8, 5000);
+        check::<1000>(10, 5000);
+        check::<4096>(16, 20000);
+        check::<5832>(18, 10000);
+        check::<32768>(32, 20000);
+    }
+
+    #[test]
+    fn outward_rounding_never_narrows_a_window() {
+        // Ends on and next to integers in [-4, 6]: round(x + SNAP) is ceil(x) or one less,
+        // round(x - SNAP) is floor(x) or one more.
+        let mut x = -4.0f32;
+        while x <= 6.0 {
+            for y in [x, f32::from_bits(x.to_bits() + 1), x + 1e-3, x + 0.5, x - 1e-3] {
+                let a = ((y + SNAP) + ROUND).to_bits() as i32 - ROUND.to_bits() as i32;
+                let b = ((y - SNAP) + ROUND).to_bits() as i32 - ROUND.to_bits() as i32;
+                let (c, f) = (libm::ceilf(y) as i32, libm::floorf(y) as i32);
+                assert!(a == c || a == c - 1, "ceil {y}: {a} vs {c}");
+                assert!(b == f || b == f + 1, "floor {y}: {b} vs {f}");
+                if y - f as f32 > 2.0 / 1024.0 && c as f32 - y > 2.0 / 1024.0 {
+                    assert_eq!((a, b), (c, f), "{y}");
+                }
+            }
+            x += 0.25;
+        }
+    }
+}
