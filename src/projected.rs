@@ -110,30 +110,34 @@ impl Projection {
     /// The per-normal constants of a unit normal.
     #[inline]
     pub(crate) fn new(normal: [f32; 3]) -> Self {
-        let support =
-            normal.map(|ni| 3.0 * ni.abs() + 3.0 * libm::sqrtf((1.0 - ni * ni).max(0.0) * 0.5));
-        let a = |i: usize, j: usize| {
-            let diagonal = if i == j { 1.0 } else { 0.0 };
-            diagonal - normal[i] * normal[j] * 0.5
-        };
-        let inv_slope = [0, 1, 2].map(|i| {
-            let s = a(i, 0);
-            if s.abs() >= FLAT_SLOPE {
-                1.0 / s
-            } else {
-                0.0
-            }
-        });
+        // Loops over the axes rather than `array::map`, which the compiler leaves out of line.
         let (t_lo, t_hi) = (-WINDOW_MARGIN, 3.0 + WINDOW_MARGIN);
-        Projection {
+        let mut p = Projection {
             normal,
-            support,
-            a1: [0, 1, 2].map(|i| a(i, 1)),
-            a2: [0, 1, 2].map(|i| a(i, 2)),
-            inv_slope,
-            t_first: inv_slope.map(|s| if s < 0.0 { t_hi } else { t_lo }),
-            t_last: inv_slope.map(|s| if s < 0.0 { t_lo } else { t_hi }),
+            support: [0.0; 3],
+            a1: [0.0; 3],
+            a2: [0.0; 3],
+            inv_slope: [0.0; 3],
+            t_first: [t_lo; 3],
+            t_last: [t_hi; 3],
+        };
+        for i in 0..3 {
+            let ni = normal[i];
+            p.support[i] = 3.0 * ni.abs() + 3.0 * libm::sqrtf((1.0 - ni * ni).max(0.0) * 0.5);
+            let a = |j: usize| {
+                let diagonal = if i == j { 1.0 } else { 0.0 };
+                diagonal - ni * normal[j] * 0.5
+            };
+            (p.a1[i], p.a2[i]) = (a(1), a(2));
+            let slope = a(0);
+            if slope.abs() >= FLAT_SLOPE {
+                p.inv_slope[i] = 1.0 / slope;
+                if slope < 0.0 {
+                    (p.t_first[i], p.t_last[i]) = (t_hi, t_lo);
+                }
+            }
         }
+        p
     }
 
     /// Projected noise at `r` in `[0, n)^3`: the canonical value of [`projected_value`].
@@ -242,7 +246,7 @@ fn indices<const E: usize>(cell: usize, lo: i32, n: usize) -> [u32; E] {
         let n = n as i32;
         for (j, o) in out.iter_mut().enumerate() {
             let w = b + j as i32;
-            *o = if w >= n { w - n } else { w } as u32;
+            *o = (w - (n & -i32::from(w >= n))) as u32;
         }
     } else {
         let mut w = w.rem_euclid(n as isize) as usize;
