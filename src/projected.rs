@@ -165,17 +165,25 @@ impl Projection {
         let index2 = indices::<BOX>(cell[2], lo[2], n);
         let row_offset: [u32; BOX] = index1.map(|i| i * n as u32);
 
+        // All the windows first: their arithmetic then overlaps, and no row waits for it.
         let windows = RowWindows::new(self, frac, lo, len);
-        let mut batch = Batch::new(normal);
+        let mut jf = [[0u32; LANES]; BOX];
+        let mut count = [[0u32; LANES]; BOX];
+        let mut rows = [0u64; BOX];
         for j2 in 0..len[2] {
-            let (jf, count) = windows.plane(self, (lo[2] + j2 as i32) as f32);
-            // The non-empty rows of a plane are consecutive (the support is convex); a row
-            // inside that range with an empty window costs time, never bits.
+            (jf[j2], count[j2]) = windows.plane(self, (lo[2] + j2 as i32) as f32);
             let mut bytes = [0u8; LANES];
-            for (b, &c) in bytes.iter_mut().zip(&count) {
+            for (b, &c) in bytes.iter_mut().zip(&count[j2]) {
                 *b = c as u8;
             }
-            let rows = u64::from_le_bytes(bytes);
+            rows[j2] = u64::from_le_bytes(bytes);
+        }
+
+        let mut batch = Batch::new(normal);
+        for j2 in 0..len[2] {
+            // The non-empty rows of a plane are consecutive (the support is convex); a row
+            // inside that range with an empty window costs time, never bits.
+            let (jf, count, rows) = (&jf[j2], &count[j2], rows[j2]);
             if rows == 0 {
                 continue;
             }
