@@ -124,6 +124,12 @@ fn evaluation(c: &mut Criterion) {
     let (random3, row3) = points::<3>();
     let (random2, row2) = points::<2>();
     let normal = [0.3f32, -0.4, 0.866];
+    // Normals from the points themselves, pointing every way (`sample_projected` scales them
+    // to unit length).
+    let normals: Vec<[f32; 3]> = random3
+        .iter()
+        .map(|p| p.map(|x| (x / 500.0 - 1.0) as f32))
+        .collect();
 
     let mut group = eval_group(c, "sample");
     for (layout, pts3, pts2) in [("random", &random3, &random2), ("row", &row3, &row2)] {
@@ -151,6 +157,16 @@ fn evaluation(c: &mut Criterion) {
             b.iter(|| {
                 pts3.iter()
                     .map(|&p| tile3.sample_projected(p, normal))
+                    .sum::<f32>()
+            })
+        });
+        // A normal per point, as on a curved surface: the per-normal constants are recomputed
+        // every time.
+        group.bench_function(format!("D3_N32_projected_normals/{layout}"), |b| {
+            b.iter(|| {
+                pts3.iter()
+                    .zip(&normals)
+                    .map(|(&p, &n)| tile3.sample_projected(p, n))
                     .sum::<f32>()
             })
         });

@@ -84,7 +84,10 @@ fn main() {
             PROJECTED_CHUNK,
             Box::new(|r| {
                 let f = |p| tile.sample_projected(black_box(p), fixed);
-                points[chunk(PROJECTED_CHUNK, r)].iter().map(|&p| f(p)).sum()
+                points[chunk(PROJECTED_CHUNK, r)]
+                    .iter()
+                    .map(|&p| f(p))
+                    .sum()
             }),
         ),
         (
@@ -92,7 +95,10 @@ fn main() {
             PROJECTED_CHUNK,
             Box::new(|r| {
                 let f = |p| tile.sample_projected(black_box(p), [0.0, 0.0, 1.0]);
-                points[chunk(PROJECTED_CHUNK, r)].iter().map(|&p| f(p)).sum()
+                points[chunk(PROJECTED_CHUNK, r)]
+                    .iter()
+                    .map(|&p| f(p))
+                    .sum()
             }),
         ),
     ];

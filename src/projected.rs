@@ -48,11 +48,12 @@ pub(crate) fn projected_value(coeffs: &[f32], n: usize, r: [f64; 3], normal: [f3
 ///
 /// The `f32` arithmetic of a weight's `t` is within `3e-6` of the exact value for the same
 /// `f32` inputs (`|d_i| < 6`, a handful of roundings of numbers below 10). The windows are
-/// computed in `f32` too, from `c`, `A` and the bounds below: every rounding there is relative
-/// to a number below 20 in units of `t` (a bound in units of `k0` is such a number divided by
-/// the axis' slope, and the division's relative error scales with it), so the window's `t` is
-/// within `1e-5` of exact. A margin of `2^-10` therefore keeps every coefficient whose computed
-/// weight is non-zero inside its window, with room to spare.
+/// computed in `f32` too, from `c`, `A` and the bounds of [`RowWindows`]: a dozen roundings,
+/// each relative to a number below 20 in units of `t` (a bound in units of `k0` is such a
+/// number divided by the axis' slope, and the division's relative error scales with it), so a
+/// window end is within `2e-5` (in units of `t`) of exact. A margin of `2^-10` therefore keeps
+/// every coefficient whose computed weight is non-zero inside its window, with room to spare;
+/// the unit tests check the bits against the full box at points and normals of every kind.
 const WINDOW_MARGIN: f32 = 1.0 / 1024.0;
 
 /// Slopes `|A[i][0]|` below this are "flat": that `t_i` moves by less than `4 / 65536` over a
@@ -64,12 +65,13 @@ const FLAT_SLOPE: f32 = 1.0 / 65536.0;
 const FLAT_MARGIN: f32 = WINDOW_MARGIN + 1.0 / 4096.0;
 
 /// Axis entries of the per-point tables: the box spans at most `2 * 3.675 + 1 < 9` integers,
-/// so 8, and axis 0 is padded to 16 so that a row can always read 8 entries from its start.
+/// so 8, and axis 0 is padded to 16 so that a row can always read two vectors of four from
+/// its first entry (at most 8).
 const BOX: usize = 8;
 const PADDED: usize = 16;
 
-/// Lanes per row: a row window holds at most 7 coefficients (`t_0` moves by `A[0][0] >= 1/2`
-/// per step and its support is 3 long).
+/// Lanes of the window pass (the eight rows of a plane) and of the weight pass (eight terms):
+/// two SSE vectors.
 const LANES: usize = 8;
 
 /// Terms gathered before they are weighted and summed.
@@ -78,7 +80,8 @@ const BATCH: usize = 64;
 /// One value per lane: the lane loops over these vectorise.
 type Lanes = [f32; LANES];
 
-/// Lanes a row appends at a time (one SSE vector).
+/// Lanes a row appends at a time (one SSE vector): a window holds about three coefficients
+/// and at most the eight of the box, so one append, or two.
 const HALF: usize = LANES / 2;
 
 /// The part of projected evaluation that depends on the normal only.
@@ -88,8 +91,11 @@ const HALF: usize = LANES / 2;
 /// `c_i = 1.5 - f_i + n_i (n · f) / 2`. Along a row `(k1, k2)` the support `0 < t_i < 3` is
 /// therefore an interval of `k0` per axis (or, for a flat axis, all of the row or none of it),
 /// and their intersection (widened by [`WINDOW_MARGIN`]) is the only part of the row that can
-/// carry a non-zero weight: about 54 of the ~250 coefficients of the box. The windows of the
-/// eight rows of a plane are computed together, in lanes.
+/// carry a non-zero weight: about 54 of the ~250 coefficients of the box, in some 18 rows.
+/// The windows of the eight rows of a plane are computed together, in lanes, and every plane's
+/// before any row is visited; each row then appends the weight arguments of its window to a
+/// [`Batch`], which weighs them in lanes and adds them to the running sum in the canonical
+/// order.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Projection {
     normal: [f32; 3],
@@ -180,6 +186,7 @@ impl Projection {
         }
 
         let mut batch = Batch::new(normal);
+        let mut gathered = [0.0f32; HALF];
         for j2 in 0..len[2] {
             // The non-empty rows of a plane are consecutive (the support is convex); a row
             // inside that range with an empty window costs time, never bits.
@@ -202,7 +209,7 @@ impl Projection {
                     window(&axis0.e, jf),
                     row,
                     plane,
-                    fetch(coeffs, row_start, &index0, jf, n),
+                    fetch(coeffs, row_start, &index0, jf, n, &mut gathered),
                     count.min(HALF),
                 );
                 if count > HALF {
@@ -211,7 +218,7 @@ impl Projection {
                         window(&axis0.e, jf + HALF),
                         row,
                         plane,
-                        fetch(coeffs, row_start, &index0, jf + HALF, n),
+                        fetch(coeffs, row_start, &index0, jf + HALF, n, &mut gathered),
                         count - HALF,
                     );
                 }
@@ -334,10 +341,10 @@ impl RowWindows {
                 }
             } else {
                 let shift = p.a2[i] * k2;
-                for q in 0..LANES {
-                    let g = self.lower[i][q] + shift;
+                for (f, &base) in first.iter_mut().zip(&self.lower[i]) {
+                    let g = base + shift;
                     let inside = (g > -FLAT_MARGIN) & (g < 3.0 + FLAT_MARGIN);
-                    first[q] = if inside { first[q] } else { empty };
+                    *f = if inside { *f } else { empty };
                 }
             }
         }
@@ -364,10 +371,17 @@ fn window(table: &[f32; PADDED], j: usize) -> &[f32; HALF] {
     table[j..j + HALF].try_into().expect("j <= 12")
 }
 
-/// The four coefficients of a row from its entry `j` on: one load where they do not wrap
-/// round the tile.
+/// The four coefficients of a row from its entry `j` on: in place where they do not wrap
+/// round the tile, else gathered into `gathered`.
 #[inline(always)]
-fn fetch(coeffs: &[f32], row: usize, index: &[u32; PADDED], j: usize, n: usize) -> [f32; HALF] {
+fn fetch<'a>(
+    coeffs: &'a [f32],
+    row: usize,
+    index: &[u32; PADDED],
+    j: usize,
+    n: usize,
+    gathered: &'a mut [f32; HALF],
+) -> &'a [f32; HALF] {
     let i = index[j] as usize;
     if i + HALF <= n {
         if let Some(c) = coeffs.get(row + i..row + i + HALF) {
@@ -375,7 +389,8 @@ fn fetch(coeffs: &[f32], row: usize, index: &[u32; PADDED], j: usize, n: usize) 
         }
     }
     let index = window_u32(index, j);
-    core::array::from_fn(|q| coeffs[row + index[q] as usize])
+    *gathered = core::array::from_fn(|q| coeffs[row + index[q] as usize]);
+    gathered
 }
 
 /// The four indices from `j` on.
@@ -384,7 +399,7 @@ fn window_u32(table: &[u32; PADDED], j: usize) -> &[u32; HALF] {
     table[j..j + HALF].try_into().expect("j <= 12")
 }
 
-/// Terms of the canonical sum: rows append the weight arguments `t` of their window (eight
+/// Terms of the canonical sum: rows append the weight arguments `t` of their window (four
 /// lanes written, `count` kept), and a full batch is weighted in lanes and added to the
 /// running sum in order.
 struct Batch {
@@ -420,7 +435,7 @@ impl Batch {
         e0: &[f32; HALF],
         (nd1, e1): (f32, f32),
         (nd2, e2): (f32, f32),
-        coefficients: [f32; HALF],
+        coefficients: &[f32; HALF],
         count: usize,
     ) {
         let [n0, n1, n2] = self.normal;
@@ -436,7 +451,7 @@ impl Batch {
             t1[q] = e1 + n1 * half;
             t2[q] = e2 + n2 * half;
         }
-        self.coeff[at..at + HALF].copy_from_slice(&coefficients);
+        self.coeff[at..at + HALF].copy_from_slice(coefficients);
         self.len += count;
         if self.len >= BATCH {
             self.flush();
@@ -692,7 +707,13 @@ mod tests {
         // round(x - SNAP) is floor(x) or one more.
         let mut x = -4.0f32;
         while x <= 6.0 {
-            for y in [x, f32::from_bits(x.to_bits() + 1), x + 1e-3, x + 0.5, x - 1e-3] {
+            for y in [
+                x,
+                f32::from_bits(x.to_bits() + 1),
+                x + 1e-3,
+                x + 0.5,
+                x - 1e-3,
+            ] {
                 let a = ((y + SNAP) + ROUND).to_bits() as i32 - ROUND.to_bits() as i32;
                 let b = ((y - SNAP) + ROUND).to_bits() as i32 - ROUND.to_bits() as i32;
                 let (c, f) = (libm::ceilf(y) as i32, libm::floorf(y) as i32);
