@@ -4,7 +4,8 @@
 #   python3 tools/panic_sites.py np.asm
 """Where can each no-panic wrapper panic? Reads `objdump -dlC` of the probe build and prints,
 per wrapper, the panic calls reachable from it with the source line of each call site."""
-import re, sys, collections
+import collections, os, re, sys
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__))) + '/'
 asm = open(sys.argv[1]).read().split('\n')
 calls = collections.defaultdict(set)   # func -> callees
 sites = collections.defaultdict(set)   # func -> (loc, panic callee)
@@ -18,7 +19,7 @@ for l in asm:
     if m and func:
         callee = re.sub(r'\+0x[0-9a-f]+$', '', m.group(1))
         if PANIC.search(callee):
-            sites[func].add((loc.replace('/work/main/', ''), callee.split('::')[-1][:40]))
+            sites[func].add((loc.replace(ROOT, ''), callee.split('::')[-1][:40]))
         elif callee != func:
             calls[func].add(callee)
 wrappers = [f for f in list(calls) + list(sites) if f.startswith('wavelet_noise_no_panic_check::') and 'main' not in f]
