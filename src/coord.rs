@@ -132,7 +132,7 @@ pub(crate) fn reduce(x: f64, period: f64) -> f64 {
         // bits) and the subtraction is exact when its true result is at most |x| (see above).
         x - floor_small(quotient) * period
     } else {
-        libm::fmod(x, period)
+        remainder_far(x, period)
     };
     // The rounded quotient may be one off; the exact remainder then lies in (-period, 0) or
     // [period, 2 * period).
@@ -146,6 +146,36 @@ pub(crate) fn reduce(x: f64, period: f64) -> f64 {
         r
     } else {
         0.0
+    }
+}
+
+/// `x - trunc(x / period) * period` exactly (the C `fmod`), for finite `x` and a finite
+/// `period > 0`, by long division: subtract the largest `period · 2^k` that fits, down to
+/// `period`. Each subtraction is exact (the two operands are within a factor of two of each
+/// other), so the result is the exact remainder, with the sign of `x`.
+///
+/// `libm::fmod` computes the same value, but through integer reducers whose internal
+/// assertions the optimiser cannot remove; this loop has no panic path. It runs once per
+/// binary order of magnitude between `x` and `period` (at most about 2100 steps, for
+/// coordinates near `f64::MAX` on the finest band), and only for quotients of `2^40` and more.
+#[inline(never)]
+fn remainder_far(x: f64, period: f64) -> f64 {
+    let mut r = x.abs();
+    let mut step = period;
+    // The largest period · 2^k not above r (exact: scaling by two).
+    while step <= r * 0.5 && step * 2.0 <= f64::MAX {
+        step *= 2.0;
+    }
+    while step >= period {
+        if r >= step {
+            r -= step;
+        }
+        step *= 0.5;
+    }
+    if x < 0.0 {
+        -r
+    } else {
+        r
     }
 }
 
@@ -380,6 +410,39 @@ pub(crate) fn remainder_operand<const N: usize>(x: f64) -> f64 {
 
 #[cfg(test)]
 mod tests {
+    /// The long division gives `libm::fmod`'s exact remainder, bit for bit, over huge and
+    /// tiny quotients, both signs, integer and power-of-two-scaled periods.
+    #[test]
+    fn remainder_far_is_fmod() {
+        let mut z = 0x0123_4567_89ab_cdefu64;
+        let mut next = || {
+            z ^= z << 13;
+            z ^= z >> 7;
+            z ^= z << 17;
+            z
+        };
+        for i in 0..200_000u32 {
+            let bits = next();
+            // Any finite x of magnitude 2^-60 .. 2^1023.
+            let exponent = 963 + (bits >> 52) % 1060;
+            let x = f64::from_bits((bits & 0x800f_ffff_ffff_ffff) | (exponent.min(2046) << 52));
+            let n = [2.0, 16.0, 30.0, 128.0, 4096.0][i as usize % 5];
+            let scale = pow2(-((next() % 1000) as i32));
+            let period = if i % 3 == 0 { n } else { n * scale * 61.0 };
+            let (ours, theirs) = (remainder_far(x, period), libm::fmod(x, period));
+            assert_eq!(
+                ours.to_bits(),
+                theirs.to_bits(),
+                "x = {x:e}, period = {period:e}"
+            );
+        }
+        assert_eq!(remainder_far(f64::MAX, 3.0), libm::fmod(f64::MAX, 3.0));
+        assert_eq!(
+            remainder_far(-f64::MAX, 2.0).to_bits(),
+            libm::fmod(-f64::MAX, 2.0).to_bits()
+        );
+    }
+
     use super::*;
 
     fn check_f32<const N: usize>(x: f32) {

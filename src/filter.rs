@@ -410,12 +410,17 @@ pub(crate) const LANES: usize = 8;
 /// vectorises and reads memory in whole cache lines when the rows are strided columns.
 pub(crate) fn downsample_lanes(taps: &[f32], from: &[[f32; LANES]], to: &mut [[f32; LANES]]) {
     let n = from.len();
+    if n == 0 {
+        return;
+    }
     let r = taps.len() / 2;
     for (i, out) in to.iter_mut().enumerate() {
         let mut sum = [0.0f32; LANES];
-        let mut k = (2 * i as isize - r as isize).rem_euclid(n as isize) as usize;
+        // (2i - r) mod n, in unsigned arithmetic.
+        let mut k = ((2 * i) % n + n - r % n) % n;
         for &a in taps {
-            let x = &from[k];
+            // k < n always; `get` says so without a panic path.
+            let Some(x) = from.get(k) else { return };
             for l in 0..LANES {
                 sum[l] += a * x[l];
             }
@@ -432,10 +437,16 @@ pub(crate) fn downsample_lanes(taps: &[f32], from: &[[f32; LANES]], to: &mut [[f
 /// `p0 · from[k0] + p1 · from[k1]` as in [`upsample`].
 pub(crate) fn upsample_lanes(from: &[[f32; LANES]], to: &mut [[f32; LANES]]) {
     let half = from.len();
+    if half == 0 {
+        return;
+    }
     for (i, out) in to.iter_mut().enumerate() {
         let (k0, k1) = upsample_sources(i, half);
         let (p0, p1) = upsample_taps(i);
-        let (a, b) = (&from[k0], &from[k1]);
+        // Both sources are below `half`; `get` says so without a panic path.
+        let (Some(a), Some(b)) = (from.get(k0), from.get(k1)) else {
+            return;
+        };
         for l in 0..LANES {
             out[l] = p0 * a[l] + p1 * b[l];
         }

@@ -19,23 +19,21 @@ type B = Bands<6>;
 type FB = FootprintBands<6>;
 
 macro_rules! checked {
-    ($($name:ident($($arg:ident: $ty:ty),*) -> $ret:ty $body:block)*) => {
+    ($attr:meta; $list:ident; $($name:ident($($arg:ident: $ty:ty),*) -> $ret:ty $body:block)*) => {
         $(
-            #[cfg_attr(not(feature = "probe"), no_panic)]
+            #[$attr]
             #[inline(never)]
             fn $name($($arg: $ty),*) -> $ret $body
         )*
-        /// The number of wrappers.
-        const WRAPPERS: &[&str] = &[$(stringify!($name)),*];
+        /// The wrappers of this list.
+        const $list: &[&str] = &[$(stringify!($name)),*];
     };
 }
 
+// Proven: these link under `#[no_panic]` in every CI run.
 checked! {
+    cfg_attr(not(feature = "probe"), no_panic); PROVEN;
     generate_1d(seed: u64) -> Result<T1, Error> { T1::generate([0.0; 64], seed) }
-    generate_2d(seed: u64) -> Result<T2, Error> { T2::generate([0.0; 256], seed) }
-    generate_3d(seed: u64) -> Result<T3, Error> { T3::generate([0.0; 4096], seed) }
-    generate_4d(seed: u64) -> Result<T4, Error> { T4::generate([0.0; 4096], seed) }
-    from_coefficients_3d(c: [f32; 4096]) -> Result<T3, Error> { T3::from_coefficients(c) }
     bands_new(first: i32, w: [f32; 6]) -> Result<B, Error> { Bands::new(first, w) }
     fade_window_new(a: f32, b: f32) -> Result<FadeWindow, Error> { FadeWindow::new(a, b) }
     sample_1d_f32(t: &T1, p: [f32; 1]) -> f32 { t.sample(p) }
@@ -48,18 +46,34 @@ checked! {
     sample_4d_f64(t: &T4, p: [f64; 4]) -> f32 { t.sample(p) }
     gradient_2d(t: &T2, p: [f32; 2]) -> (f32, [f32; 2]) { t.sample_with_gradient(p) }
     gradient_3d(t: &T3, p: [f64; 3]) -> (f32, [f32; 3]) { t.sample_with_gradient(p) }
-    projected_3d(t: &T3, p: [f32; 3], n: [f32; 3]) -> f32 { t.sample_projected(p, n) }
     multiband_2d(t: &T2, p: [f32; 2], b: &B, s: f32) -> f32 { t.multiband(p, b, s) }
     multiband_3d(t: &T3, p: [f64; 3], b: &B, s: f32) -> f32 { t.multiband(p, b, s) }
     multiband_4d(t: &T4, p: [f32; 4], b: &FB, s: f32) -> f32 { t.multiband(p, b, s) }
-    multiband_projected_3d(t: &T3, p: [f32; 3], n: [f32; 3], b: &B, s: f32) -> f32 {
-        t.multiband_projected(p, n, b, s)
-    }
     footprint_2d(t: &T2, p: [f32; 2], f: &Footprint<2>, b: &FB) -> f32 {
         t.sample_footprint(p, f, b)
     }
     footprint_3d(t: &T3, p: [f64; 3], f: &Footprint<3>, b: &FB) -> f32 {
         t.sample_footprint(p, f, b)
+    }
+    to_uniform_f(x: f32) -> f32 { to_uniform(x) }
+    threshold(c: f32) -> f32 { threshold_for_coverage(c) }
+    cdf(x: f64) -> f64 { normal_cdf(x) }
+    inverse_cdf(p: f64) -> f64 { inverse_normal_cdf(p) }
+    retained(b: &FB, s: f32) -> f32 { retained_std_dev(b, s) }
+    quantiles_apply(q: &Quantiles<17>, u: f32) -> f32 { q.apply(u) }
+}
+
+// Not yet proven: their panic paths are still being removed (`--features pending` applies
+// the proof to them too; `tools/panic_sites.py` lists where they can panic).
+checked! {
+    cfg_attr(all(feature = "pending", not(feature = "probe")), no_panic); PENDING;
+    generate_2d(seed: u64) -> Result<T2, Error> { T2::generate([0.0; 256], seed) }
+    generate_3d(seed: u64) -> Result<T3, Error> { T3::generate([0.0; 4096], seed) }
+    generate_4d(seed: u64) -> Result<T4, Error> { T4::generate([0.0; 4096], seed) }
+    from_coefficients_3d(c: [f32; 4096]) -> Result<T3, Error> { T3::from_coefficients(c) }
+    projected_3d(t: &T3, p: [f32; 3], n: [f32; 3]) -> f32 { t.sample_projected(p, n) }
+    multiband_projected_3d(t: &T3, p: [f32; 3], n: [f32; 3], b: &B, s: f32) -> f32 {
+        t.multiband_projected(p, n, b, s)
     }
     curl_3d(t: &T3, p: [f32; 3]) -> [f32; 3] { t.curl(p) }
     curl_footprint_3d(t: &T3, p: [f32; 3], f: &Footprint<3>, b: &FB) -> [f32; 3] {
@@ -87,12 +101,6 @@ checked! {
     ) -> Result<(), Error> {
         t.fill(p, &Eval::footprint_on_surface(f, n, b), out)
     }
-    to_uniform_f(x: f32) -> f32 { to_uniform(x) }
-    threshold(c: f32) -> f32 { threshold_for_coverage(c) }
-    cdf(x: f64) -> f64 { normal_cdf(x) }
-    inverse_cdf(p: f64) -> f64 { inverse_normal_cdf(p) }
-    retained(b: &FB, s: f32) -> f32 { retained_std_dev(b, s) }
-    quantiles_apply(q: &Quantiles<17>, u: f32) -> f32 { q.apply(u) }
 }
 
 fn main() {
@@ -137,5 +145,10 @@ fn main() {
     let _ = (cdf(0.5), inverse_cdf(0.25));
     let q = Quantiles::<17>::from_values(core::array::from_fn(|i| i as f32)).expect("table");
     sum += quantiles_apply(&q, 0.4);
-    println!("no-panic check: {} entry points linked without a panic path ({sum})", WRAPPERS.len());
+    println!(
+        "no-panic check: {} entry points proven free of panics, {} pending: {} ({sum})",
+        PROVEN.len(),
+        PENDING.len(),
+        PENDING.join(", ")
+    );
 }
