@@ -7,8 +7,8 @@ use core::hint::black_box;
 use no_panic::no_panic;
 use wavelet_noise::distribution::{inverse_normal_cdf, normal_cdf, retained_std_dev};
 use wavelet_noise::{
-    threshold_for_coverage, to_uniform, Bands, Error, Eval, FadeWindow, Footprint,
-    FootprintBands, Grid, Quantiles, Tile,
+    threshold_for_coverage, to_uniform, Bands, Error, Eval, FadeWindow, Footprint, FootprintBands,
+    Grid, Quantiles, Tile,
 };
 
 type T1 = Tile<[f32; 64], 64, 1>;
@@ -128,7 +128,11 @@ fn main() {
     sum += footprint_3d(&t3, [0.3, 0.4, 0.5], &f3, &fb);
     sum += curl_3d(&t3, [0.3, 0.4, 0.5])[1] + curl_footprint_3d(&t3, [0.3, 0.4, 0.5], &f3, &fb)[0];
     let plane = Grid::plane([0.1f32, 0.2, 0.3], [[0.5, 0.0, 0.0], [0.0, 0.5, 0.0]], 8, 8);
-    let volume = Grid::volume([0.1f32; 3], [[0.5, 0.0, 0.0], [0.0, 0.5, 0.0], [0.0, 0.0, 0.5]], [4, 4, 4]);
+    let volume = Grid::volume(
+        [0.1f32; 3],
+        [[0.5, 0.0, 0.0], [0.0, 0.5, 0.0], [0.0, 0.0, 0.5]],
+        [4, 4, 4],
+    );
     let mut out = [0.0f32; 64];
     fill_grid_plain_3d(&t3, &plane, &mut out).expect("fill");
     fill_grid_multiband_3d(&t3, &volume, &b, &mut out).expect("fill");
