@@ -1,17 +1,20 @@
 //! The paper's classic test, rendered: a noise-textured infinite plane receding to the horizon
 //! under a perspective camera, and a noise-textured sphere, with each pixel's footprint taken
-//! from the camera (ray differentials). Writes four renderings as PNGs and prints, as markdown,
-//! their RMS error against the truth (overall and per unit of `s`), the render times, the
-//! fade-window and anisotropy measurements.
+//! from the camera (ray differentials). Writes five renderings as PNGs and prints, as markdown,
+//! their RMS error against the truth (overall, per unit of `s` and per anisotropy class), the
+//! band evaluations and render times, the fade-window and anisotropy measurements.
 //!
 //! 1. truth: full-band noise box-filtered by 16x16 jittered samples per pixel;
 //! 2. full band, one sample per pixel;
 //! 3. ours: footprint-culled (`Tile::sample_footprint*`), one sample per pixel;
 //! 4. the same culling over white-coefficient tiles (no downsample/upsample step), against the
-//!    truth of those tiles.
+//!    truth of those tiles;
+//! 5. ours with anisotropic footprints: (3) with up to `FootprintBands::MAX_ANISOTROPY` probes
+//!    along a pixel's longer axis (`FootprintBands::with_max_anisotropy`).
 //!
 //! `cargo run --release --example scene [output-dir] [size] [truth-samples-per-axis]`
-//! (defaults `out/`, 512, 16). `docs/scene-strip.png` gets crops of (2) and (3) side by side.
+//! (defaults `out/`, 512, 16). `docs/scene-strip.png` gets crops of (2) and (3) side by side,
+//! `docs/scene-anisotropic.png` crops of (1), (3) and (5) below the horizon.
 
 mod common;
 #[path = "common/scene.rs"]
@@ -49,12 +52,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     // row of (3), ...), five frames each: whatever else runs on the machine slows both alike,
     // so the ratio of the sums is the ratio of their costs.
     let ours = Lookup::Culled(FadeWindow::default());
+    let probed = Lookup::Probed(FadeWindow::default(), scene::PROBES);
     let frames = 5;
-    let (mut full_time, mut ours_time) = (Duration::ZERO, Duration::ZERO);
-    let (mut full_rows, mut ours_rows) = (Vec::new(), Vec::new());
+    let (mut full_time, mut ours_time, mut probed_time) =
+        (Duration::ZERO, Duration::ZERO, Duration::ZERO);
+    let (mut full_rows, mut ours_rows, mut probed_rows) = (Vec::new(), Vec::new(), Vec::new());
     for _ in 0..frames {
         full_rows.clear();
         ours_rows.clear();
+        probed_rows.clear();
         for y in 0..size {
             let t = Instant::now();
             full_rows.push(scene::render_row(
@@ -68,15 +74,23 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             let t = Instant::now();
             ours_rows.push(scene::render_row(&view, &wavelet, &bands, ours, y));
             ours_time += t.elapsed();
+            let t = Instant::now();
+            probed_rows.push(scene::render_row(&view, &wavelet, &bands, probed, y));
+            probed_time += t.elapsed();
         }
     }
-    let (full_time, ours_time) = (full_time / frames, ours_time / frames);
+    let (full_time, ours_time, probed_time) =
+        (full_time / frames, ours_time / frames, probed_time / frames);
     let full = Render {
         values: full_rows.concat(),
     };
     let culled = Render {
         values: ours_rows.concat(),
     };
+    let anisotropic = Render {
+        values: probed_rows.concat(),
+    };
+    let probed_evals = scene::evaluations(&view, &bands, probed);
     let full_evals = scene::evaluations(&view, &bands, Lookup::FullBand);
     let ours_evals = scene::evaluations(&view, &bands, ours);
     let white_culled = scene::render(&view, &white, &bands, ours, threads);
@@ -86,6 +100,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let surface_count = info.iter().filter(|p| p.surface.is_some()).count();
     let (e_full, n) = scene::rms(&full.values, &truth.values, interior);
     let (e_ours, _) = scene::rms(&culled.values, &truth.values, interior);
+    let (e_probed, _) = scene::rms(&anisotropic.values, &truth.values, interior);
     let (e_white, _) = scene::rms(&white_culled.values, &white_truth.values, interior);
     let (e_white_full, _) = scene::rms(&white_full.values, &white_truth.values, interior);
 
@@ -116,6 +131,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         full_evals.total() as f64 / ours_evals.total() as f64,
         ms(ours_time),
         full_time.as_secs_f64() / ours_time.as_secs_f64()
+    );
+    println!(
+        "| (5) ours, anisotropic: up to {} probes | {e_probed:.4} | {:.2} | {} ({:.2}x (3)) | {:.1} ({:.2}x (3)) |",
+        scene::PROBES,
+        e_probed / e_full,
+        probed_evals.total(),
+        probed_evals.total() as f64 / ours_evals.total() as f64,
+        ms(probed_time),
+        probed_time.as_secs_f64() / ours_time.as_secs_f64()
     );
     println!(
         "| (4) white-coefficient bands, culled, 1 spp (vs its own truth) | {e_white:.4} | {:.2} | {} (as (3)) | |",
@@ -174,6 +198,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         );
     }
     println!();
+
+    anisotropy_tables(&view, &bands, &info, &truth, &culled, &anisotropic, [ours_time, probed_time]);
 
     // Fade windows, with the crate's anisotropy rule.
     println!("### Fade window (j = s + first_band + b; a band fades from 1 at start to 0 at end)");
@@ -252,6 +278,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         ("scene-full-band.png", &full.values),
         ("scene-culled.png", &culled.values),
         ("scene-white-culled.png", &white_culled.values),
+        ("scene-anisotropic.png", &anisotropic.values),
     ];
     for (name, values) in images {
         write_image(&dir.join(name), values, &info, size)?;
@@ -263,16 +290,23 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     if size == 512 {
         write_strip(
             Path::new("docs/scene-strip.png"),
-            &full,
-            &culled,
+            &[&full.values, &culled.values],
             &info,
             size,
+            (64, 228, 256, 160),
+        )?;
+        write_strip(
+            Path::new("docs/scene-anisotropic.png"),
+            &[&truth.values, &culled.values, &anisotropic.values],
+            &info,
+            size,
+            (176, 286, 224, 96),
         )?;
     }
     println!(
-        "Images: {}/scene-{{truth,full-band,culled,white-culled}}.png{}; sphere pixels {sphere_pixels}; total {:.1} s",
+        "Images: {}/scene-{{truth,full-band,culled,white-culled,anisotropic}}.png{}; sphere pixels {sphere_pixels}; total {:.1} s",
         dir.display(),
-        if size == 512 { ", docs/scene-strip.png" } else { "" },
+        if size == 512 { ", docs/scene-strip.png, docs/scene-anisotropic.png" } else { "" },
         total.elapsed().as_secs_f64()
     );
     Ok(())
@@ -384,20 +418,20 @@ fn write_image(
     common::write_png(path, &px, size, size, png::ColorType::Rgb)
 }
 
-/// Crops of (2) and (3) around the horizon and the sphere (256x160 pixels of the 512x512
-/// images), side by side with a white gap.
+/// Crops `(x0, y0, w, h)` of renderings side by side with a white gap (of the 512x512
+/// images: (2) and (3) around the horizon and the sphere for `docs/scene-strip.png`; (1), (3)
+/// and (5) in the rows below the horizon for `docs/scene-anisotropic.png`).
 fn write_strip(
     path: &Path,
-    full: &Render,
-    culled: &Render,
+    images: &[&Vec<f32>],
     info: &[PixelInfo],
     size: usize,
+    (x0, y0, w, h): (usize, usize, usize, usize),
 ) -> std::io::Result<()> {
-    let (x0, y0, w, h) = (64, 228, 256, 160);
     let gap = 8;
-    let stride = 2 * w + gap;
+    let stride = images.len() * (w + gap) - gap;
     let mut px = vec![255u8; 3 * stride * h];
-    for (k, img) in [&full.values, &culled.values].into_iter().enumerate() {
+    for (k, img) in images.iter().enumerate() {
         for y in 0..h {
             for x in 0..w {
                 let i = (y0 + y) * size + x0 + x;
@@ -407,4 +441,87 @@ fn write_strip(
         }
     }
     common::write_png(path, &px, stride, h, png::ColorType::Rgb)
+}
+
+/// The error of (3) (one isotropic lookup, before) and (5) (anisotropic probes, after) per
+/// distance band and per anisotropy class, with their band evaluations.
+fn anisotropy_tables(
+    view: &Scene,
+    bands: &Bands<{ scene::BANDS }>,
+    info: &[PixelInfo],
+    truth: &scene::Truth,
+    before: &Render,
+    after: &Render,
+    [before_time, after_time]: [Duration; 2],
+) {
+    let ours = Lookup::Culled(FadeWindow::default());
+    let probed = Lookup::Probed(FadeWindow::default(), scene::PROBES);
+    // Band evaluations per pixel of each rendering (0 for the sky).
+    let per_pixel = |lookup: Lookup| -> Vec<u64> {
+        (0..view.height)
+            .flat_map(|y| (0..view.width).map(move |x| (x, y)))
+            .map(|(x, y)| {
+                view.hit_pixel(x, y)
+                    .map_or(0, |hit| view.bands_evaluated(bands, &hit, lookup) as u64)
+            })
+            .collect()
+    };
+    let (evals_before, evals_after) = (per_pixel(ours), per_pixel(probed));
+    let interior = |i: usize| truth.interior[i];
+    let row = |label: String, mask: &dyn Fn(usize) -> bool| {
+        let (a, count) = scene::rms(&before.values, &truth.values, mask);
+        if count == 0 {
+            return;
+        }
+        let (b, _) = scene::rms(&after.values, &truth.values, mask);
+        let sum = |e: &[u64]| (0..e.len()).filter(|&i| mask(i)).map(|i| e[i]).sum::<u64>();
+        let (ea, eb) = (sum(&evals_before), sum(&evals_after));
+        println!(
+            "| {label} | {count} | {a:.4} | {b:.4} | {:.2} | {:.2} | {:.2} | {:.2}x |",
+            b / a,
+            ea as f64 / count as f64,
+            eb as f64 / count as f64,
+            eb as f64 / ea.max(1) as f64
+        );
+    };
+    let header = |what: &str| {
+        println!("| {what} | pixels | RMS before (3) | RMS after (5) | after / before | band evaluations per pixel, before | after | after / before |");
+        println!("|---|---|---|---|---|---|---|---|");
+    };
+    println!(
+        "### Anisotropic footprints: one lookup (3) against up to {} probes (5)",
+        scene::PROBES
+    );
+    println!();
+    println!(
+        "Anisotropy = the footprint's longer semi-axis over its shorter one. Time per frame, 1 thread, interleaved rows: (3) {:.1} ms, (5) {:.1} ms ({:.2}x).",
+        before_time.as_secs_f64() * 1e3,
+        after_time.as_secs_f64() * 1e3,
+        after_time.as_secs_f64() / before_time.as_secs_f64()
+    );
+    println!();
+    header("anisotropy");
+    row("all".into(), &interior);
+    for (class, label) in scene::ANISOTROPY_CLASSES.iter().enumerate() {
+        row(label.to_string(), &|i| {
+            interior(i) && scene::anisotropy_class(info[i].anisotropy) == class
+        });
+    }
+    row(">= 8".into(), &|i| interior(i) && info[i].anisotropy >= 8.0);
+    println!();
+    let (lo, hi) = (-9, 3);
+    header("s (distance)");
+    for bin in lo..=hi {
+        let label = if bin == lo {
+            format!("< {}", lo + 1)
+        } else if bin == hi {
+            format!(">= {hi}")
+        } else {
+            format!("{bin}..{}", bin + 1)
+        };
+        row(label, &|i| {
+            interior(i) && scene::distance_bin(info[i].s, lo, hi) == bin
+        });
+    }
+    println!();
 }

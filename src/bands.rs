@@ -8,6 +8,7 @@
 use core::ops::Range;
 
 use crate::coord::{reduce, reduce_scaled};
+use crate::footprint::{Footprint, Probes};
 use crate::Error;
 #[cfg(doc)]
 use crate::Tile;
@@ -332,6 +333,7 @@ impl Default for FadeWindow {
 pub struct FootprintBands<const K: usize> {
     bands: Bands<K>,
     window: FadeWindow,
+    max_anisotropy: u32,
 }
 
 impl<const K: usize> FootprintBands<K> {
@@ -342,7 +344,87 @@ impl<const K: usize> FootprintBands<K> {
 
     /// `bands` with `window`; [`FadeWindow::PAPER`] fades as the [`Bands`] alone do.
     pub fn with_window(bands: Bands<K>, window: FadeWindow) -> Self {
-        FootprintBands { bands, window }
+        FootprintBands {
+            bands,
+            window,
+            max_anisotropy: 1,
+        }
+    }
+
+    /// The largest number of probes [`with_max_anisotropy`](Self::with_max_anisotropy)
+    /// allows: a footprint 128 times longer than wide (a plane seen within a fraction of a
+    /// degree of grazing) still gets probes as wide as twice its shorter axis.
+    pub const MAX_ANISOTROPY: u32 = 64;
+
+    /// These bands with up to `probes` lookups per anisotropic footprint (1, the default, is
+    /// one isotropic lookup culled by the footprint's longer axis, bit for bit what the
+    /// footprint entry points evaluated before the setting existed; 0 acts as 1; values above
+    /// [`MAX_ANISOTROPY`](Self::MAX_ANISOTROPY) are capped).
+    ///
+    /// With more than one allowed, a [`Footprint::Differentials`] whose longer semi-axis is
+    /// more than twice its shorter one is evaluated by
+    /// `min(probes, ceil(longer / (2 · shorter)))` lookups spread evenly along the longer axis
+    /// of its ellipse over the pixel's extent, averaged with equal weights (the box filter of
+    /// the pixel along that axis), each culled by `max(2 · shorter, longer / count)`: the
+    /// detail across a grazing pixel that one lookup blurs away is kept without aliasing along
+    /// it. A near-isotropic pixel, a width and a zero or non-finite footprint cost one lookup
+    /// as before, and so does a pixel whose probes would show no band. Each probe evaluates
+    /// only the bands its own width shows; [`lookups`](Self::lookups) says how many probes a
+    /// footprint gets. The rule (probe width, spacing, weights) was chosen by measurement on
+    /// the scene of `examples/scene.rs` (docs/scene.md).
+    ///
+    /// The entry points that honour it: [`Tile::sample_footprint`] (on a 4D tile the probes
+    /// follow the footprint in all four coordinates, so differentials with zero time
+    /// components probe at the point's time), the footprint [`Eval`](crate::Eval)s (plain
+    /// and on a surface, where the probes run along the footprint in the surface's plane) and
+    /// [`Tile::curl_footprint`].
+    ///
+    /// # Examples
+    /// ```
+    /// use wavelet_noise::{Bands, Footprint, FootprintBands, Tile};
+    /// let tile = Tile::<_, 16, 2>::generate(vec![0.0f32; 256], 11)?;
+    /// let isotropic = FootprintBands::new(Bands::new(-2, [1.0, 0.7, 0.5, 0.35])?);
+    /// let anisotropic = isotropic.with_max_anisotropy(16);
+    /// // A grazing pixel: 1/64 unit across, 1 unit deep.
+    /// let grazing = Footprint::Differentials { dx: [0.015625f32, 0.0], dy: [0.0, 1.0] };
+    /// assert_eq!(isotropic.lookups(&grazing), (1, 0.0));
+    /// assert_eq!(anisotropic.lookups(&grazing), (16, -4.0));
+    /// let (one, many) = (tile.sample_footprint([3.5f32, 1.25], &grazing, &isotropic),
+    ///                    tile.sample_footprint([3.5f32, 1.25], &grazing, &anisotropic));
+    /// assert!(one != many);
+    /// // A square pixel costs one lookup either way, with the same bits.
+    /// let square = Footprint::Differentials { dx: [0.1f32, 0.0], dy: [0.0, 0.1] };
+    /// assert_eq!(anisotropic.lookups(&square).0, 1);
+    /// assert_eq!(tile.sample_footprint([3.5f32, 1.25], &square, &anisotropic),
+    ///            tile.sample_footprint([3.5f32, 1.25], &square, &isotropic));
+    /// # Ok::<(), wavelet_noise::Error>(())
+    /// ```
+    pub const fn with_max_anisotropy(mut self, probes: u32) -> Self {
+        self.max_anisotropy = if probes < 1 {
+            1
+        } else if probes > Self::MAX_ANISOTROPY {
+            Self::MAX_ANISOTROPY
+        } else {
+            probes
+        };
+        self
+    }
+
+    /// The most probes an anisotropic footprint gets (1 to
+    /// [`MAX_ANISOTROPY`](Self::MAX_ANISOTROPY); 1 by default).
+    pub fn max_anisotropy(&self) -> u32 {
+        self.max_anisotropy
+    }
+
+    /// How the footprint entry points evaluate `footprint`: `(probes, s)`, the number of
+    /// lookups and the culling variable of each. Their cost is `probes` times the length of
+    /// [`visible`](Self::visible)`(s)` band evaluations. One probe is the isotropic lookup,
+    /// `s = footprint.log2_width()`.
+    pub fn lookups<const D: usize>(&self, footprint: &Footprint<D>) -> (u32, f32) {
+        match Probes::of(footprint, self) {
+            Some(probes) => (probes.count, probes.s),
+            None => (1, footprint.log2_width()),
+        }
     }
 
     /// The bands.

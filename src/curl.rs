@@ -11,7 +11,7 @@
 use crate::bands::{band_at, BandRotation, FootprintBands};
 use crate::bspline;
 use crate::coord::{reduce, Coord};
-use crate::footprint::Footprint;
+use crate::footprint::{Footprint, Probes};
 use crate::sample::{weighted_sum, Stencil};
 use crate::tile::{finite, Tile};
 
@@ -105,7 +105,9 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
     /// Multiband curl noise filtered by a pixel's (or a grid cell's) footprint: the curl of the
     /// potential whose components are multiband noise, each band at its band point plus
     /// [`curl_offset`], culled and faded as [`sample_footprint`](Self::sample_footprint) culls
-    /// and fades (component 0 of the potential is exactly that scalar noise). Bands decorrelated
+    /// and fades (component 0 of the potential is exactly that scalar noise; with
+    /// [`FootprintBands::with_max_anisotropy`] above 1 an anisotropic footprint is the mean of
+    /// the curls at the same probes). Bands decorrelated
     /// by [`Decorrelation::Rotations`](crate::Decorrelation::Rotations) are rotated here too:
     /// their gradients are turned back to the axes of `p` before the curl is taken.
     ///
@@ -136,8 +138,35 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
         bands: &FootprintBands<K>,
     ) -> [f32; 3] {
         let Some(p) = finite(p) else { return [0.0; 3] };
+        let sum = match Probes::of(footprint, bands) {
+            None => self.curl_sum(p, footprint.log2_width(), bands),
+            Some(probes) => {
+                let mut sum = [0.0f64; 3];
+                for q in probes.points(p).flatten() {
+                    let v = self.curl_sum(q, probes.s, bands);
+                    for (acc, vk) in sum.iter_mut().zip(v) {
+                        *acc += vk;
+                    }
+                }
+                sum.map(|x| x / f64::from(probes.count))
+            }
+        };
+        sum.map(|x| {
+            let v = x * self.inv_std();
+            if v.is_nan() {
+                0.0
+            } else {
+                v.clamp(-f64::from(f32::MAX), f64::from(f32::MAX)) as f32
+            }
+        })
+    }
+}
+
+impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
+    /// The un-normalised curl of the bands `bands` shows at `s`, at the finite point `p`.
+    #[inline]
+    fn curl_sum<const K: usize>(&self, p: [f64; 3], s: f32, bands: &FootprintBands<K>) -> [f64; 3] {
         let c = self.coefficients();
-        let s = footprint.log2_width();
         let decorrelation = bands.bands().decorrelation();
         let mut sum = [0.0f64; 3];
         for band in bands.shown(s) {
@@ -152,14 +181,7 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
                 *acc += scale * vk;
             }
         }
-        sum.map(|x| {
-            let v = x * self.inv_std();
-            if v.is_nan() {
-                0.0
-            } else {
-                v.clamp(-f64::from(f32::MAX), f64::from(f32::MAX)) as f32
-            }
-        })
+        sum
     }
 }
 

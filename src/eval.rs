@@ -7,7 +7,7 @@
 
 use crate::bands::{band_normal, band_sum, BandSet, FootprintBands};
 use crate::coord::Coord;
-use crate::footprint::Footprint;
+use crate::footprint::{Footprint, Probes};
 use crate::projected::{projected_value, unit_normal};
 use crate::tile::{finite, reduced, Tile};
 use crate::Error;
@@ -189,7 +189,10 @@ impl<'a, const D: usize, const K: usize> Eval<'a, D, K> {
 
     /// Footprint-filtered noise on a surface: [`Tile::multiband_projected`] with `s` from the
     /// footprint as it lies in the surface's plane, `footprint.in_plane(normal).log2_width()`
-    /// ([`Footprint::in_plane`]), the bands faded by `bands`' window (3D tiles).
+    /// ([`Footprint::in_plane`]), the bands faded by `bands`' window (3D tiles). With
+    /// [`FootprintBands::with_max_anisotropy`] above 1 an anisotropic footprint is the mean of
+    /// that lookup at several probes along the longer axis of the in-plane footprint, each
+    /// culled by its shorter axis.
     pub fn footprint_on_surface(
         footprint: impl Into<PerPoint<'a, Footprint<D>>>,
         normal: impl Into<PerPoint<'a, [f32; 3]>>,
@@ -261,7 +264,7 @@ impl<'a, const D: usize, const K: usize> Eval<'a, D, K> {
                 bands,
                 normal: None,
             } => match footprint.get(i) {
-                Some(f) => tile.multiband(p, bands, f.log2_width()),
+                Some(f) => tile.sample_footprint(p, f, bands),
                 None => 0.0,
             },
             Eval::Footprint {
@@ -271,8 +274,7 @@ impl<'a, const D: usize, const K: usize> Eval<'a, D, K> {
             } => match (footprint.get(i), normal.get(i)) {
                 (Some(f), Some(&n)) => match unit_normal(n) {
                     Some(unit) => {
-                        let s = footprint_3d(f).in_plane(n).log2_width();
-                        multiband_projected_unit(tile, p, unit, bands, s)
+                        footprint_on_surface(tile, p, &footprint_3d(f).in_plane(n), unit, bands)
                     }
                     None => 0.0,
                 },
@@ -306,6 +308,35 @@ fn footprint_3d<const D: usize>(f: &Footprint<D>) -> Footprint<3> {
             dy: pad(dy),
         },
     }
+}
+
+/// Footprint-filtered projected noise at `p` on the surface with unit normal `unit_normal`,
+/// `footprint` lying in its plane: one lookup at the footprint's `s`, or the mean of the
+/// probes of an anisotropic footprint (which run along it, in the plane).
+#[inline]
+fn footprint_on_surface<S: AsRef<[f32]>, const N: usize, const D: usize, const K: usize>(
+    tile: &Tile<S, N, D>,
+    p: [f64; D],
+    footprint: &Footprint<3>,
+    unit_normal: [f32; 3],
+    bands: &FootprintBands<K>,
+) -> f32 {
+    let Some(probes) = Probes::of(footprint, bands) else {
+        return multiband_projected_unit(tile, p, unit_normal, bands, footprint.log2_width());
+    };
+    let Some(p) = finite(p) else { return 0.0 };
+    let c = tile.coefficients();
+    let mean = probes.mean(as_3d(p), |q, s| {
+        band_sum::<N, 3, K>(q, s, bands, |band| {
+            projected_value(
+                c,
+                N,
+                band.point,
+                band_normal(unit_normal, band.rotation.as_ref()),
+            )
+        })
+    });
+    (mean * tile.inv_std_projected()) as f32
 }
 
 /// [`Tile::multiband_projected`] for a normal that is already of unit length.

@@ -525,7 +525,9 @@ impl<const D: usize, const G: usize> Batch<D> for Grid<D, G> {
                 footprint: PerPoint::All(footprint),
                 bands,
                 normal: None,
-            } => return tile.fill_multiband_rows(self, bands, footprint.log2_width(), rows, out),
+            } if bands.lookups(footprint).0 == 1 => {
+                return tile.fill_multiband_rows(self, bands, footprint.log2_width(), rows, out)
+            }
             Eval::Projected {
                 normal: PerPoint::All(normal),
             } => return tile.fill_projected_rows(self, unit_normal(*normal), rows, out),

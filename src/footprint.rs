@@ -3,19 +3,24 @@
 //! show), with the footprint taken from ray differentials (Igehy 1999).
 //!
 //! A [`Footprint`] becomes `s = log2(width)`, the culling variable of the band sum
-//! (`bands.rs`), which then walks only the bands that `s` leaves visible.
+//! (`bands.rs`), which then walks only the bands that `s` leaves visible. An anisotropic
+//! footprint may instead become several probes along its longer axis, each culled by the
+//! shorter one ([`Probes`]), the footprint-assembly idea of anisotropic texture filtering
+//! (Schilling, Knittel and Strasser 1996) applied to the band sum.
 
 use crate::projected::unit_normal;
+use crate::FootprintBands;
 #[cfg(doc)]
-use crate::{Bands, FadeWindow, FootprintBands};
+use crate::{Bands, FadeWindow};
 
 /// How large a pixel is where it meets the noise, in units of the noise's input `p`.
 ///
 /// [`log2_width`](Self::log2_width) turns it into the `s` of [`Bands::fade`]. For
 /// differentials that is the footprint's longer axis: one sample per pixel must not alias in
 /// any direction, and the direction in which the pixel is longest has the lowest Nyquist
-/// frequency; the price is blur along the shorter axis, which only more samples
-/// (anisotropic filtering) would avoid.
+/// frequency; the price is blur along the shorter axis, which only more samples avoid:
+/// [`FootprintBands::with_max_anisotropy`] lets the footprint entry points take several
+/// probes along the longer axis, each culled by the shorter one.
 ///
 /// # Examples
 /// ```
@@ -70,6 +75,108 @@ impl<const D: usize> Footprint<D> {
                 (0.5 * libm::log2(largest)) as f32
             }
         }
+    }
+}
+
+/// How much wider the probes of an anisotropic footprint are than its shorter semi-axis (and
+/// so how far apart they are along the longer one): measured on `examples/scene.rs`
+/// (docs/scene.md), where probes as wide as the shorter axis cost twice as many band
+/// evaluations for a few percent less error, and three times as wide lose most of the gain.
+const PROBE_WIDTH: f64 = 2.0;
+
+/// The lookups an anisotropic footprint is evaluated by: `count` probes spaced evenly along
+/// the longer axis of the footprint's ellipse (the midpoints of `count` equal parts of the
+/// pixel's extent along it, `-major..major` halved), equal weights (the box filter of the
+/// pixel along that axis), each culled at `s`.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Probes<const D: usize> {
+    /// At least 2.
+    pub(crate) count: u32,
+    /// The culling variable of every probe.
+    pub(crate) s: f32,
+    /// The longer semi-axis of the footprint (a vector in `p`'s space).
+    major: [f64; D],
+}
+
+impl<const D: usize> Probes<D> {
+    /// The probes of `footprint` under `bands`, or `None` where one isotropic lookup at
+    /// [`Footprint::log2_width`] is what the footprint entry points evaluate: a width, a
+    /// zero or non-finite footprint, one probe allowed, a pixel whose axes differ by at most
+    /// [`PROBE_WIDTH`], and a pixel whose probes would show no band (the single lookup then
+    /// shows none either, and costs nothing).
+    pub(crate) fn of<const K: usize>(
+        footprint: &Footprint<D>,
+        bands: &FootprintBands<K>,
+    ) -> Option<Self> {
+        let max = bands.max_anisotropy();
+        let Footprint::Differentials { dx, dy } = *footprint else {
+            return None;
+        };
+        if max <= 1 || !dx.iter().chain(&dy).all(|c| c.is_finite()) {
+            return None;
+        }
+        let (mut a, mut b, mut c) = (0.0f64, 0.0f64, 0.0f64);
+        for i in 0..D {
+            let (x, y) = (f64::from(dx[i]), f64::from(dy[i]));
+            a += x * x;
+            b += y * y;
+            c += x * y;
+        }
+        let half_diff = 0.5 * (a - b);
+        let largest = 0.5 * (a + b) + libm::sqrt(half_diff * half_diff + c * c);
+        if largest <= 0.0 || !largest.is_finite() {
+            return None;
+        }
+        // The smaller eigenvalue from the determinant: the difference of the two halves
+        // cancels for thin footprints.
+        let smallest = ((a * b - c * c) / largest).max(0.0);
+        let (longer, shorter) = (libm::sqrt(largest), libm::sqrt(smallest));
+        let wanted = libm::ceil(longer / (PROBE_WIDTH * shorter));
+        if !(wanted > 1.0) {
+            return None;
+        }
+        let count = if wanted >= f64::from(max) {
+            max
+        } else {
+            wanted as u32
+        };
+        let width = (PROBE_WIDTH * shorter).max(longer / f64::from(count));
+        let s = libm::log2(width) as f32;
+        if bands.visible(s).is_empty() {
+            return None;
+        }
+        // The image direction the ellipse is longest in: an eigenvector of the Gram matrix
+        // for `largest`, the better conditioned of its two forms.
+        let (u, v) = if a >= b {
+            (largest - b, c)
+        } else {
+            (c, largest - a)
+        };
+        let norm = libm::sqrt(u * u + v * v);
+        let (u, v) = (u / norm, v / norm);
+        let major = core::array::from_fn(|i| f64::from(dx[i]) * u + f64::from(dy[i]) * v);
+        Some(Probes { count, s, major })
+    }
+
+    /// The probe points around `p`, in order; `None` for one that leaves the finite numbers
+    /// (it contributes the mean, 0).
+    pub(crate) fn points(&self, p: [f64; D]) -> impl Iterator<Item = Option<[f64; D]>> + '_ {
+        let count = f64::from(self.count);
+        (0..self.count).map(move |i| {
+            let t = (f64::from(i) + 0.5) / count - 0.5;
+            let q: [f64; D] = core::array::from_fn(|a| p[a] + t * self.major[a]);
+            q.iter().all(|x| x.is_finite()).then_some(q)
+        })
+    }
+
+    /// The mean of `value` over the probes around `p` (each probe's un-normalised band sum).
+    #[inline]
+    pub(crate) fn mean(&self, p: [f64; D], mut value: impl FnMut([f64; D], f32) -> f64) -> f64 {
+        let mut sum = 0.0f64;
+        for q in self.points(p).flatten() {
+            sum += value(q, self.s);
+        }
+        sum / f64::from(self.count)
     }
 }
 

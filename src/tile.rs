@@ -4,7 +4,7 @@
 
 use crate::bands::{band_normal, band_sum, BandSet};
 use crate::coord::{reduce, Coord};
-use crate::footprint::Footprint;
+use crate::footprint::{Footprint, Probes};
 use crate::projected::{projected_value, unit_normal};
 use crate::sample::Stencil;
 use crate::{generate, Error, FootprintBands};
@@ -304,6 +304,12 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
     /// `s` taken from `footprint` ([`Footprint::log2_width`]) and the bands faded by `bands`'
     /// window. Only the [`visible`](FootprintBands::visible) bands are evaluated.
     ///
+    /// With [`FootprintBands::with_max_anisotropy`] above 1, an anisotropic footprint is the
+    /// mean of several such lookups along its longer axis, each culled by the shorter one; a
+    /// probe that leaves the finite numbers (a point near `f64::MAX`) counts as the mean, 0.
+    /// A width, and zero or non-finite differentials, are one lookup as without the setting:
+    /// zero differentials show every band, infinite ones none, NaN ones every band.
+    ///
     /// A NaN or infinite coordinate gives `0.0`.
     ///
     /// # Examples
@@ -323,7 +329,17 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
         footprint: &Footprint<D>,
         bands: &FootprintBands<K>,
     ) -> f32 {
-        self.multiband(p, bands, footprint.log2_width())
+        match Probes::of(footprint, bands) {
+            None => self.multiband(p, bands, footprint.log2_width()),
+            Some(probes) => {
+                let Some(p) = finite(p) else { return 0.0 };
+                let c = self.coefficients_exact();
+                let mean = probes.mean(p, |q, s| {
+                    band_sum::<N, D, K>(q, s, bands, |band| Stencil::at(band.point, N).value(c))
+                });
+                (mean * self.inv_std) as f32
+            }
+        }
     }
 }
 

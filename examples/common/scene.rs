@@ -16,7 +16,7 @@ use std::sync::Mutex;
 
 use rand_core::Rng;
 use rand_pcg::Pcg32;
-use wavelet_noise::{Bands, FadeWindow, Footprint, FootprintBands, Tile};
+use wavelet_noise::{Bands, Eval, FadeWindow, Footprint, FootprintBands, Tile};
 
 /// The number of octaves of the texture.
 pub const BANDS: usize = 12;
@@ -110,7 +110,13 @@ pub enum Lookup {
     Culled(FadeWindow),
     /// Footprint-culled with `s` from another reading of the anisotropic footprint.
     CulledBy(FadeWindow, Anisotropy),
+    /// Footprint-culled with up to this many probes along an anisotropic footprint
+    /// (`FootprintBands::with_max_anisotropy`).
+    Probed(FadeWindow, u32),
 }
+
+/// The most probes the anisotropic rendering allows per pixel.
+pub const PROBES: u32 = FootprintBands::<BANDS>::MAX_ANISOTROPY;
 
 /// Ways to reduce an anisotropic footprint to one width (for the measurement that chose the
 /// crate's rule).
@@ -302,12 +308,13 @@ impl Scene {
         hit: &Hit,
         lookup: Lookup,
     ) -> (FootprintBands<BANDS>, LookupFootprint) {
-        let (window, rule) = match lookup {
-            Lookup::FullBand => (FadeWindow::PAPER, None),
-            Lookup::Culled(w) => (w, Some(Anisotropy::LongerAxis)),
-            Lookup::CulledBy(w, a) => (w, Some(a)),
+        let (window, rule, probes) = match lookup {
+            Lookup::FullBand => (FadeWindow::PAPER, None, 1),
+            Lookup::Culled(w) => (w, Some(Anisotropy::LongerAxis), 1),
+            Lookup::CulledBy(w, a) => (w, Some(a), 1),
+            Lookup::Probed(w, probes) => (w, Some(Anisotropy::LongerAxis), probes),
         };
-        let fb = FootprintBands::with_window(*bands, window);
+        let fb = FootprintBands::with_window(*bands, window).with_max_anisotropy(probes);
         // The full-band lookup needs no footprint (a zero width shows every band), so it does
         // not pay for the ray-differential transfer.
         let fp = match (hit.surface, rule) {
@@ -329,30 +336,61 @@ impl Scene {
         (fb, fp)
     }
 
-    /// The texture at a hit.
+    /// The texture at a hit (the sphere through a one-point batch; [`render_row`] fills a
+    /// row's sphere points in one batch, with the same bits).
     pub fn shade(&self, tex: &Textures, bands: &Bands<BANDS>, hit: &Hit, lookup: Lookup) -> f32 {
         match self.lookup(bands, hit, lookup) {
             (fb, LookupFootprint::Plane(p, fp)) => tex.plane.sample_footprint(p, &fp, &fb),
-            (fb, LookupFootprint::Sphere(p, fp)) => tex.sphere.multiband_projected(
-                p,
-                hit.normal,
-                &fb,
-                fp.in_plane(hit.normal).log2_width(),
-            ),
-        }
-    }
-
-    /// The number of bands [`shade`](Self::shade) evaluates for a hit: the length of the
-    /// visible range the crate's kernel iterates over (every weight of the texture is
-    /// non-zero, so none is skipped inside it), for the `s` the kernel derives.
-    pub fn bands_evaluated(&self, bands: &Bands<BANDS>, hit: &Hit, lookup: Lookup) -> usize {
-        match self.lookup(bands, hit, lookup) {
-            (fb, LookupFootprint::Plane(_, fp)) => fb.visible(fp.log2_width()).len(),
-            (fb, LookupFootprint::Sphere(_, fp)) => {
-                fb.visible(fp.in_plane(hit.normal).log2_width()).len()
+            (fb, LookupFootprint::Sphere(p, fp)) => {
+                let mut v = [0.0f32];
+                let eval = Eval::footprint_on_surface(fp, hit.normal, &fb);
+                tex.sphere
+                    .fill(&[p][..], &eval, &mut v)
+                    .expect("one point, one footprint, one normal");
+                v[0]
             }
         }
     }
+
+    /// The number of bands [`shade`](Self::shade) evaluates for a hit: the probes the crate
+    /// takes times the length of the visible range each iterates over (every weight of the
+    /// texture is non-zero, so none is skipped inside it), for the `s` the kernel derives.
+    pub fn bands_evaluated(&self, bands: &Bands<BANDS>, hit: &Hit, lookup: Lookup) -> usize {
+        let (fb, (probes, s)) = match self.lookup(bands, hit, lookup) {
+            (fb, LookupFootprint::Plane(_, fp)) => (fb, fb.lookups(&fp)),
+            (fb, LookupFootprint::Sphere(_, fp)) => (fb, fb.lookups(&fp.in_plane(hit.normal))),
+        };
+        probes as usize * fb.visible(s).len()
+    }
+
+    /// The anisotropy of a hit's footprint as the kernel sees it: the longer semi-axis of the
+    /// footprint's ellipse over the shorter one (in the surface's plane on the sphere).
+    pub fn anisotropy(&self, hit: &Hit) -> f32 {
+        let (dx, dy) = match hit.surface {
+            Surface::Plane => match Self::plane_lookup(hit).1 {
+                Footprint::Differentials { dx, dy } => (dx.to_vec(), dy.to_vec()),
+                Footprint::Width(_) => return 1.0,
+            },
+            Surface::Sphere => match self.sphere_lookup(hit).1.in_plane(hit.normal) {
+                Footprint::Differentials { dx, dy } => (dx.to_vec(), dy.to_vec()),
+                Footprint::Width(_) => return 1.0,
+            },
+        };
+        let (major, minor) = axes(&dx, &dy);
+        (major / minor) as f32
+    }
+}
+
+/// The semi-axes `(longer, shorter)` of the ellipse that the differentials `dx`, `dy` map a
+/// unit circle of the image to (the singular values of `[dx dy]`).
+pub fn axes(dx: &[f32], dy: &[f32]) -> (f64, f64) {
+    let (a, b, c) = dx.iter().zip(dy).fold((0.0f64, 0.0f64, 0.0f64), |(a, b, c), (&x, &y)| {
+        let (x, y) = (f64::from(x), f64::from(y));
+        (a + x * x, b + y * y, c + x * y)
+    });
+    let root = ((0.5 * (a - b)).powi(2) + c * c).sqrt();
+    let major = 0.5 * (a + b) + root;
+    (major.sqrt(), ((a * b - c * c) / major).max(0.0).sqrt())
 }
 
 /// A lookup's point and footprint in the texture's own dimension.
@@ -370,14 +408,10 @@ fn reduce_footprint<const D: usize>(fp: Footprint<D>, rule: Anisotropy) -> Footp
     if rule == Anisotropy::LongerAxis {
         return fp;
     }
-    let (a, b, c) = (0..D).fold((0.0f64, 0.0f64, 0.0f64), |(a, b, c), i| {
-        let (x, y) = (f64::from(dx[i]), f64::from(dy[i]));
-        (a + x * x, b + y * y, c + x * y)
-    });
-    let root = ((0.5 * (a - b)).powi(2) + c * c).sqrt();
-    let (major, minor) = (
-        (0.5 * (a + b) + root).sqrt(),
-        (0.5 * (a + b) - root).max(0.0).sqrt(),
+    let (major, minor) = axes(&dx, &dy);
+    let (a, b) = (
+        dx.iter().map(|&x| f64::from(x).powi(2)).sum::<f64>(),
+        dy.iter().map(|&y| f64::from(y).powi(2)).sum::<f64>(),
     );
     let width = match rule {
         Anisotropy::LongerAxis => unreachable!("returned above"),
@@ -411,6 +445,8 @@ impl Evaluations {
 pub struct PixelInfo {
     pub surface: Option<Surface>,
     pub s: f32,
+    /// The footprint's longer semi-axis over its shorter one.
+    pub anisotropy: f32,
 }
 
 /// Rows handed out to `threads` workers one at a time (near rows cost more than far ones).
@@ -451,12 +487,37 @@ pub fn render_row(
     lookup: Lookup,
     y: usize,
 ) -> Vec<f32> {
-    (0..scene.width)
-        .map(|x| match scene.hit_pixel(x, y) {
-            Some(hit) => scene.shade(tex, bands, &hit, lookup),
-            None => 0.0,
-        })
-        .collect()
+    let mut row = vec![0.0f32; scene.width];
+    // The sphere's points of the row go through one batch with per-point footprints and
+    // normals.
+    let (mut at, mut points, mut footprints, mut normals) = (vec![], vec![], vec![], vec![]);
+    let mut sphere_bands = None;
+    for (x, v) in row.iter_mut().enumerate() {
+        let Some(hit) = scene.hit_pixel(x, y) else {
+            continue;
+        };
+        match scene.lookup(bands, &hit, lookup) {
+            (fb, LookupFootprint::Plane(p, fp)) => *v = tex.plane.sample_footprint(p, &fp, &fb),
+            (fb, LookupFootprint::Sphere(p, fp)) => {
+                sphere_bands = Some(fb);
+                at.push(x);
+                points.push(p);
+                footprints.push(fp);
+                normals.push(hit.normal);
+            }
+        }
+    }
+    if let Some(fb) = sphere_bands {
+        let mut values = vec![0.0f32; points.len()];
+        let eval = Eval::footprint_on_surface(&footprints[..], &normals[..], &fb);
+        tex.sphere
+            .fill(&points[..], &eval, &mut values)
+            .expect("one footprint and one normal per point");
+        for (x, v) in at.into_iter().zip(values) {
+            row[x] = v;
+        }
+    }
+    row
 }
 
 /// One sample per pixel, at the pixel's centre.
@@ -554,10 +615,12 @@ pub fn pixel_info(scene: &Scene) -> Vec<PixelInfo> {
                 Some(hit) => PixelInfo {
                     surface: Some(hit.surface),
                     s: scene.log2_footprint(&hit),
+                    anisotropy: scene.anisotropy(&hit),
                 },
                 None => PixelInfo {
                     surface: None,
                     s: f32::INFINITY,
+                    anisotropy: 1.0,
                 },
             });
         }
@@ -598,6 +661,15 @@ pub fn rms(a: &[f32], truth: &[f32], mask: impl Fn(usize) -> bool) -> (f64, usiz
         ((sum / count as f64).sqrt(), count)
     }
 }
+
+/// The anisotropy classes of the error tables: `[1, 2)`, `[2, 4)`, `[4, 8)`, `[8, 16)`,
+/// `[16, 32)`, `>= 32`, as an index 0..6.
+pub fn anisotropy_class(anisotropy: f32) -> usize {
+    (anisotropy.max(1.0).log2().floor() as usize).min(5)
+}
+
+/// The labels of [`anisotropy_class`].
+pub const ANISOTROPY_CLASSES: [&str; 6] = ["1..2", "2..4", "4..8", "8..16", "16..32", ">= 32"];
 
 /// The distance bands of the error table: `floor(s)` from `lo` up, everything at or above
 /// `hi` in one bin.
