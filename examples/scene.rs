@@ -161,6 +161,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         ours_evals.sphere,
         full_evals.sphere as f64 / ours_evals.sphere as f64
     );
+    println!(
+        "With anisotropic probes (5): on the plane {} ({:.2}x (3)), on the sphere {} ({:.2}x (3)).",
+        probed_evals.plane,
+        probed_evals.plane as f64 / ours_evals.plane as f64,
+        probed_evals.sphere,
+        probed_evals.sphere as f64 / ours_evals.sphere as f64
+    );
     println!();
 
     // Per distance band: floor(s) of the pixel centre's footprint.
@@ -199,7 +206,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     println!();
 
-    anisotropy_tables(&view, &bands, &info, &truth, &culled, &anisotropic, [ours_time, probed_time]);
+    anisotropy_tables(
+        &view,
+        &bands,
+        &info,
+        &truth,
+        &culled,
+        &anisotropic,
+        [ours_time, probed_time],
+    );
 
     // Fade windows, with the crate's anisotropy rule.
     println!("### Fade window (j = s + first_band + b; a band fades from 1 at start to 0 at end)");
@@ -476,12 +491,16 @@ fn anisotropy_tables(
         let (b, _) = scene::rms(&after.values, &truth.values, mask);
         let sum = |e: &[u64]| (0..e.len()).filter(|&i| mask(i)).map(|i| e[i]).sum::<u64>();
         let (ea, eb) = (sum(&evals_before), sum(&evals_after));
+        let growth = if ea == 0 {
+            "(from 0)".to_string()
+        } else {
+            format!("{:.2}x", eb as f64 / ea as f64)
+        };
         println!(
-            "| {label} | {count} | {a:.4} | {b:.4} | {:.2} | {:.2} | {:.2} | {:.2}x |",
+            "| {label} | {count} | {a:.4} | {b:.4} | {:.2} | {:.2} | {:.2} | {growth} |",
             b / a,
             ea as f64 / count as f64,
             eb as f64 / count as f64,
-            eb as f64 / ea.max(1) as f64
         );
     };
     let header = |what: &str| {

@@ -384,10 +384,13 @@ impl Scene {
 /// The semi-axes `(longer, shorter)` of the ellipse that the differentials `dx`, `dy` map a
 /// unit circle of the image to (the singular values of `[dx dy]`).
 pub fn axes(dx: &[f32], dy: &[f32]) -> (f64, f64) {
-    let (a, b, c) = dx.iter().zip(dy).fold((0.0f64, 0.0f64, 0.0f64), |(a, b, c), (&x, &y)| {
-        let (x, y) = (f64::from(x), f64::from(y));
-        (a + x * x, b + y * y, c + x * y)
-    });
+    let (a, b, c) = dx
+        .iter()
+        .zip(dy)
+        .fold((0.0f64, 0.0f64, 0.0f64), |(a, b, c), (&x, &y)| {
+            let (x, y) = (f64::from(x), f64::from(y));
+            (a + x * x, b + y * y, c + x * y)
+        });
     let root = ((0.5 * (a - b)).powi(2) + c * c).sqrt();
     let major = 0.5 * (a + b) + root;
     (major.sqrt(), ((a * b - c * c) / major).max(0.0).sqrt())
