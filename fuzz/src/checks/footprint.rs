@@ -5,6 +5,7 @@ use super::evaluate::fixed;
 use super::fills::three_bands;
 use super::tiles::has_direction;
 use super::*;
+use wavelet_noise::Eval;
 
 /// A footprint: a width, or differentials, each component often special.
 fn fuzzed_footprint<const D: usize>(input: &mut Bytes<'_>) -> Footprint<D> {
@@ -80,7 +81,65 @@ fn check_footprint_value(v: f32, finite_point: bool, what: &str) {
     }
 }
 
+/// The anisotropy setting: a fuzzed probe count (0 and values past the cap too) is clamped to
+/// `1..=MAX_ANISOTROPY`, `lookups` gives one probe at `log2_width` wherever the footprint is
+/// a width, not finite, zero or only one probe is allowed, and at most the allowed count.
+fn probed<const K: usize, const D: usize>(
+    input: &mut Bytes<'_>,
+    fb: &FootprintBands<K>,
+    footprint: &Footprint<D>,
+) -> (FootprintBands<K>, u32) {
+    let asked = match input.u8() % 4 {
+        0 => u32::from(input.u8()),
+        1 => input.u32(),
+        _ => u32::from(input.u8() % 8),
+    };
+    let cap = FootprintBands::<K>::MAX_ANISOTROPY;
+    let many = fb.with_max_anisotropy(asked);
+    assert_eq!(many.max_anisotropy(), asked.clamp(1, cap), "asked {asked}");
+    let (count, s) = many.lookups(footprint);
+    assert!(
+        (1..=many.max_anisotropy()).contains(&count),
+        "{count} probes"
+    );
+    let plain = match footprint {
+        Footprint::Width(_) => true,
+        Footprint::Differentials { dx, dy } => {
+            let all = || dx.iter().chain(dy);
+            !all().all(|c| c.is_finite()) || all().all(|&c| c == 0.0)
+        }
+    };
+    if plain || many.max_anisotropy() == 1 {
+        assert_eq!(count, 1, "{footprint:?} took {count} probes");
+    }
+    if count == 1 {
+        assert!(
+            same_value(s, footprint.log2_width()),
+            "one probe at {s}, not at {}",
+            footprint.log2_width()
+        );
+    } else {
+        assert!(
+            !many.visible(s).is_empty(),
+            "{count} probes at {s} show nothing"
+        );
+    }
+    (many, count)
+}
+
+/// With probes: finite, 0 for a non-finite point, and one probe gives the isotropic bits.
+fn check_probed_value(v: f32, isotropic: f32, count: u32, finite_point: bool, what: &str) {
+    check_footprint_value(v, finite_point, what);
+    if count == 1 {
+        assert!(
+            same_value(v, isotropic),
+            "{what}: one probe gave {v}, the isotropic lookup {isotropic}"
+        );
+    }
+}
+
 fn check_curl_footprint<const N: usize>(
+    input: &mut Bytes<'_>,
     tile: &Tile<Vec<f32>, N, 3>,
     p: [f64; 3],
     footprint: &Footprint<3>,
@@ -94,6 +153,26 @@ fn check_curl_footprint<const N: usize>(
     }
     let single = tile.curl(p);
     assert!(single.iter().all(|c| c.is_finite()), "curl {single:?}");
+    let (many, count) = probed(input, bands, footprint);
+    let w = tile.curl_footprint(p, footprint, &many);
+    assert!(
+        w.iter().all(|c| c.is_finite()),
+        "curl_footprint, probed {w:?}"
+    );
+    if !p.iter().all(|x| x.is_finite()) {
+        assert_eq!(
+            w, [0.0; 3],
+            "curl_footprint, probed: non-finite point gave {w:?}"
+        );
+    }
+    if count == 1 {
+        for k in 0..3 {
+            assert!(
+                same_value(w[k], v[k]),
+                "curl: one probe {w:?}, isotropic {v:?}"
+            );
+        }
+    }
 }
 
 /// Fuzz the footprint-driven entry points (`sample_footprint` in 2D and 3D,
@@ -102,7 +181,10 @@ fn check_curl_footprint<const N: usize>(
 /// footprint arithmetic (`log2_width`, `in_plane`, `transfer`, `FadeWindow`, `visible`)
 /// against fixed tiles. Besides no panic and finite output: `visible` is exactly the bands
 /// with a non-zero fade, and with the paper's window every footprint-driven value equals the
-/// `multiband` call at the footprint's `s` bit for bit.
+/// `multiband` call at the footprint's `s` bit for bit. Each case also runs with a fuzzed
+/// `with_max_anisotropy` (the entry points above and the on-surface batch): the setting is
+/// clamped to `1..=MAX_ANISOTROPY`, `lookups` never exceeds it, and one probe (one allowed,
+/// a width, bad or zero differentials, a near-isotropic pixel) gives the isotropic bits.
 pub fn check_footprint(data: &[u8]) {
     let mut input = Bytes::new(data);
     let tag = input.u8();
@@ -138,6 +220,20 @@ pub fn check_footprint(data: &[u8]) {
                 same_value(v, want),
                 "2D paper window {v} vs multiband {want}"
             );
+            let isotropic = f.d2.sample_footprint(q, &fp, &fb);
+            let (many, count) = probed(&mut input, &fb, &fp);
+            let v = f.d2.sample_footprint(q, &fp, &many);
+            check_probed_value(
+                v,
+                isotropic,
+                count,
+                finite(&q),
+                "sample_footprint 2D, probed",
+            );
+            // One probe allowed is today's evaluation: multiband at the footprint's s.
+            let one = f.d2.sample_footprint(q, &fp, &fb.with_max_anisotropy(1));
+            let want = f.d2.multiband(q, &fb, s);
+            assert!(same_value(one, want), "one probe {one} vs multiband {want}");
         }
         1 => {
             let fp = fuzzed_footprint::<3>(&mut input);
@@ -191,6 +287,36 @@ pub fn check_footprint(data: &[u8]) {
             let v =
                 f.d3.multiband_projected(q, normal, &fb, moved.in_plane(normal).log2_width());
             check_footprint_value(v, finite(&q), "footprint on a surface, transferred");
+            // The batch on a surface, with probes along the footprint in the surface's plane.
+            let flat = moved.in_plane(normal);
+            let (many, count) = probed(&mut input, &fb, &flat);
+            let mut out = [0.0f32];
+            f.d3.fill(
+                &[q][..],
+                &Eval::footprint_on_surface(moved, normal, &many),
+                &mut out,
+            )
+            .expect("one point, one footprint, one normal");
+            check_probed_value(
+                out[0],
+                v,
+                count,
+                finite(&q),
+                "footprint on a surface, probed",
+            );
+            if !has_direction(normal) {
+                assert_eq!(out[0], 0.0, "no normal gave {}", out[0]);
+            }
+            let isotropic = f.d3.sample_footprint(q, &fp, &fb);
+            let (many, count) = probed(&mut input, &fb, &fp);
+            let v = f.d3.sample_footprint(q, &fp, &many);
+            check_probed_value(
+                v,
+                isotropic,
+                count,
+                finite(&q),
+                "sample_footprint 3D, probed",
+            );
         }
         2 => {
             let fp = fuzzed_footprint::<3>(&mut input);
@@ -205,14 +331,32 @@ pub fn check_footprint(data: &[u8]) {
                 same_value(v, want),
                 "4D paper window {v} vs multiband {want}"
             );
+            // At a time: the spatial footprint with zero time components.
+            let fp4 = match fp {
+                Footprint::Width(w) => Footprint::Width(w),
+                Footprint::Differentials { dx, dy } => Footprint::Differentials {
+                    dx: [dx[0], dx[1], dx[2], 0.0],
+                    dy: [dy[0], dy[1], dy[2], 0.0],
+                },
+            };
+            let isotropic = f.d4.multiband(p, &fb, fp4.log2_width());
+            let (many, count) = probed(&mut input, &fb, &fp4);
+            let v = f.d4.sample_footprint(p, &fp4, &many);
+            check_probed_value(
+                v,
+                isotropic,
+                count,
+                finite(&p),
+                "footprint at a time, probed",
+            );
         }
         _ => {
             let fp = fuzzed_footprint::<3>(&mut input);
             let q = [p[0], p[1], p[2]];
             match input.u8() % 3 {
-                0 => check_curl_footprint(&f.d3, q, &fp, &fb),
-                1 => check_curl_footprint(&f.d3_huge, q, &fp, &fb),
-                _ => check_curl_footprint(&f.d3_tiny, q, &fp, &fb),
+                0 => check_curl_footprint(&mut input, &f.d3, q, &fp, &fb),
+                1 => check_curl_footprint(&mut input, &f.d3_huge, q, &fp, &fb),
+                _ => check_curl_footprint(&mut input, &f.d3_tiny, q, &fp, &fb),
             }
         }
     }
