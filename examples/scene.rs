@@ -286,6 +286,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     println!();
 
+    probe_rules(&view, &wavelet, &bands, &info, &truth, e_probed);
+
     opt_in_costs(&wavelet, &bands)?;
 
     let images = [
@@ -315,7 +317,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             &[&truth.values, &culled.values, &anisotropic.values],
             &info,
             size,
-            (176, 286, 224, 96),
+            (256, 282, 224, 100),
         )?;
     }
     println!(
@@ -325,6 +327,188 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         total.elapsed().as_secs_f64()
     );
     Ok(())
+}
+
+/// A rule for the probes of an anisotropic footprint, emulated through the public per-point
+/// calls (`multiband` and `multiband_projected` at each probe's point and `s`): up to `max`
+/// probes, each `width` times the shorter semi-axis wide, `spacing` times their width apart
+/// along the longer axis, equal weights or the pixel square's projection onto the axis.
+#[derive(Clone, Copy)]
+struct ProbeRule {
+    name: &'static str,
+    max: u32,
+    width: f64,
+    spacing: f64,
+    square_weights: bool,
+}
+
+/// The probes of `rule` for differentials `dx`, `dy`: `(offset along the longer axis, weight)`
+/// pairs, their `s`, and the unit vector of the axis; one probe at the footprint's own `s`
+/// where the rule takes one.
+fn rule_probes(dx: &[f32], dy: &[f32], rule: ProbeRule) -> (Vec<(f64, f64)>, f32, Vec<f64>) {
+    let (longer, shorter) = scene::axes(dx, dy);
+    let (a, b, c) = dx
+        .iter()
+        .zip(dy)
+        .fold((0.0, 0.0, 0.0), |(a, b, c), (&x, &y)| {
+            let (x, y) = (f64::from(x), f64::from(y));
+            (a + x * x, b + y * y, c + x * y)
+        });
+    let (u, v) = if a >= b {
+        (longer * longer - b, c)
+    } else {
+        (c, longer * longer - a)
+    };
+    let norm = (u * u + v * v).sqrt();
+    let (u, v) = (u / norm, v / norm);
+    let axis: Vec<f64> = (0..dx.len())
+        .map(|i| (f64::from(dx[i]) * u + f64::from(dy[i]) * v) / longer)
+        .collect();
+    let width = (rule.width * shorter).max(longer / (rule.spacing * f64::from(rule.max)));
+    let count = ((longer / (rule.spacing * width)).ceil().max(1.0) as u32).min(rule.max);
+    if count <= 1 || width >= longer {
+        return (vec![(0.0, 1.0)], (longer.log2()) as f32, axis);
+    }
+    // The pixel square projected onto the axis: boxes of half-widths hx and hy convolved.
+    let (hx, hy) = (0.5 * longer * u.abs(), 0.5 * longer * v.abs());
+    let extent = if rule.square_weights {
+        2.0 * (hx + hy)
+    } else {
+        longer
+    };
+    let mut probes: Vec<(f64, f64)> = (0..count)
+        .map(|i| {
+            let t = ((f64::from(i) + 0.5) / f64::from(count) - 0.5) * extent;
+            let (lo, hi) = (hx.min(hy), hx.max(hy));
+            let weight = if !rule.square_weights || t.abs() <= hi - lo {
+                1.0
+            } else {
+                (hi + lo - t.abs()) / (2.0 * lo)
+            };
+            (t, weight)
+        })
+        .collect();
+    let total: f64 = probes.iter().map(|p| p.1).sum();
+    probes.iter_mut().for_each(|p| p.1 /= total);
+    let width = width.max(rule.spacing.min(1.0) * extent / f64::from(count));
+    (probes, width.log2() as f32, axis)
+}
+
+/// The measurement that chose the crate's probe rule: error and band evaluations of several
+/// rules on the scene, the crate's among them (its RMS must be that of (5), which confirms
+/// the emulation).
+fn probe_rules(
+    view: &Scene,
+    tex: &Textures,
+    bands: &Bands<{ scene::BANDS }>,
+    info: &[PixelInfo],
+    truth: &scene::Truth,
+    crate_rms: f64,
+) {
+    let rule = |name, max, width, spacing, square_weights| ProbeRule {
+        name,
+        max,
+        width,
+        spacing,
+        square_weights,
+    };
+    let rules = [
+        rule("one lookup (3)", 1, 2.0, 1.0, false),
+        rule(
+            "the issue's prototype: width 1x shorter, at most 16",
+            16,
+            1.0,
+            1.0,
+            false,
+        ),
+        rule("width 1x shorter", 64, 1.0, 1.0, false),
+        rule("width 1.5x shorter", 64, 1.5, 1.0, false),
+        rule("width 2x shorter (the crate's)", 64, 2.0, 1.0, false),
+        rule("width 2x shorter, at most 16", 16, 2.0, 1.0, false),
+        rule(
+            "width 2x shorter, spaced 1.25x the width",
+            64,
+            2.0,
+            1.25,
+            false,
+        ),
+        rule("width 2x shorter, pixel-square weights", 64, 2.0, 1.0, true),
+        rule("width 2.5x shorter", 64, 2.5, 1.0, false),
+        rule("width 3x shorter", 64, 3.0, 1.0, false),
+    ];
+    let fb = FootprintBands::new(*bands);
+    let interior = |i: usize| truth.interior[i];
+    let thin = |i: usize| interior(i) && info[i].anisotropy >= 8.0;
+    println!("### Anisotropic probes: which rule (probes along the longer axis, equal weights unless said)");
+    println!();
+    println!("| rule | RMS | vs (3) | RMS, anisotropy >= 8 | vs (3) | band evaluations | vs (3) |");
+    println!("|---|---|---|---|---|---|---|");
+    let mut base = (0.0, 0.0, 0u64);
+    for r in rules {
+        let mut out = vec![0.0f32; view.width * view.height];
+        let mut evaluations = 0u64;
+        for y in 0..view.height {
+            for x in 0..view.width {
+                let Some(hit) = view.hit_pixel(x, y) else {
+                    continue;
+                };
+                let (dx, dy) = match (hit.surface, hit.footprint().in_plane(hit.normal)) {
+                    (Surface::Plane, _) => match Scene::plane_lookup(&hit).1 {
+                        Footprint::Differentials { dx, dy } => (dx.to_vec(), dy.to_vec()),
+                        Footprint::Width(_) => continue,
+                    },
+                    (Surface::Sphere, Footprint::Differentials { dx, dy }) => {
+                        (dx.to_vec(), dy.to_vec())
+                    }
+                    (Surface::Sphere, Footprint::Width(_)) => continue,
+                };
+                let (probes, s, axis) = rule_probes(&dx, &dy, r);
+                // One probe is the crate's own lookup, with its own s.
+                let s = if probes.len() == 1 {
+                    view.log2_footprint(&hit)
+                } else {
+                    s
+                };
+                evaluations += probes.len() as u64 * fb.visible(s).len() as u64;
+                let mut sum = 0.0f64;
+                for &(t, weight) in &probes {
+                    let v = match hit.surface {
+                        Surface::Plane => {
+                            let p = Scene::plane_lookup(&hit).0;
+                            tex.plane
+                                .multiband([p[0] + t * axis[0], p[1] + t * axis[1]], &fb, s)
+                        }
+                        Surface::Sphere => {
+                            let p = view.sphere_lookup(&hit).0;
+                            let q = [0, 1, 2].map(|a| p[a] + t * axis[a]);
+                            tex.sphere.multiband_projected(q, hit.normal, &fb, s)
+                        }
+                    };
+                    sum += weight * f64::from(v);
+                }
+                out[y * view.width + x] = sum as f32;
+            }
+        }
+        let (e, _) = scene::rms(&out, &truth.values, interior);
+        let (et, _) = scene::rms(&out, &truth.values, thin);
+        if r.max == 1 {
+            base = (e, et, evaluations);
+        }
+        println!(
+            "| {} | {e:.4} | {:.2} | {et:.4} | {:.2} | {evaluations} | {:.2}x |",
+            r.name,
+            e / base.0,
+            et / base.1,
+            evaluations as f64 / base.2 as f64
+        );
+        if r.name.ends_with("(the crate's)") {
+            assert!(
+                (e - crate_rms).abs() < 1e-3 * crate_rms,
+                "the emulation is not the crate's rule: {e} vs {crate_rms}"
+            );
+        }
+    }
+    println!();
 }
 
 /// What each opt-in effect costs per lookup, at a footprint that leaves 4 of the bands

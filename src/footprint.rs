@@ -79,15 +79,16 @@ impl<const D: usize> Footprint<D> {
 }
 
 /// How much wider the probes of an anisotropic footprint are than its shorter semi-axis (and
-/// so how far apart they are along the longer one): measured on `examples/scene.rs`
-/// (docs/scene.md), where probes as wide as the shorter axis cost twice as many band
-/// evaluations for a few percent less error, and three times as wide lose most of the gain.
+/// so how far apart they are along the longer one). Measured on `examples/scene.rs`
+/// (docs/scene.md): against one lookup, 2 gives 0.28 times the RMS error for 5.5 times the
+/// band evaluations; 1.5 has 22% less error than 2 for 48% more evaluations, 2.5 has 29% more
+/// error for 24% fewer, 1 (probes as wide as the shorter axis) 2.5 times the evaluations.
 const PROBE_WIDTH: f64 = 2.0;
 
 /// The lookups an anisotropic footprint is evaluated by: `count` probes spaced evenly along
 /// the longer axis of the footprint's ellipse (the midpoints of `count` equal parts of the
-/// pixel's extent along it, `-major..major` halved), equal weights (the box filter of the
-/// pixel along that axis), each culled at `s`.
+/// segment from `-major / 2` to `major / 2`, the pixel's extent along the axis), with equal
+/// weights (the box filter of the pixel along that axis), each culled at `s`.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Probes<const D: usize> {
     /// At least 2.
@@ -132,7 +133,7 @@ impl<const D: usize> Probes<D> {
         let smallest = ((a * b - c * c) / largest).max(0.0);
         let (longer, shorter) = (libm::sqrt(largest), libm::sqrt(smallest));
         let wanted = libm::ceil(longer / (PROBE_WIDTH * shorter));
-        if !(wanted > 1.0) {
+        if wanted <= 1.0 {
             return None;
         }
         let count = if wanted >= f64::from(max) {

@@ -274,7 +274,7 @@ impl Scene {
 
     /// The footprint of a hit in the texture's own units and dimension: `(p, footprint)` for
     /// the plane's 2D noise.
-    fn plane_lookup(hit: &Hit) -> ([f64; 2], Footprint<2>) {
+    pub fn plane_lookup(hit: &Hit) -> ([f64; 2], Footprint<2>) {
         let fp = match hit.footprint() {
             Footprint::Differentials { dx, dy } => Footprint::Differentials {
                 dx: [dx[0], dx[2]],
@@ -287,7 +287,7 @@ impl Scene {
 
     /// `(p, footprint)` for the sphere's projected 3D noise: world units, relative to the
     /// centre.
-    fn sphere_lookup(&self, hit: &Hit) -> ([f64; 3], Footprint<3>) {
+    pub fn sphere_lookup(&self, hit: &Hit) -> ([f64; 3], Footprint<3>) {
         (sub(hit.point, self.center), hit.footprint())
     }
 
