@@ -78,7 +78,7 @@ impl<'a, T> From<&'a [T]> for PerPoint<'a, T> {
 /// | [`Eval::multiband`] | [`Tile::multiband`] |
 /// | [`Eval::multiband_projected`] | [`Tile::multiband_projected`] (3D) |
 /// | [`Eval::footprint`] | [`Tile::sample_footprint`] |
-/// | [`Eval::footprint_on_surface`] | [`Tile::multiband_projected`] at the footprint's `s` in the surface's plane (3D) |
+/// | [`Eval::footprint_on_surface`] | [`Tile::multiband_projected`] at the footprint's `s` in the surface's plane (3D), or its mean over the probes of an anisotropic footprint ([`FootprintBands::with_max_anisotropy`]) |
 ///
 /// Normals and footprints are [`PerPoint`]: one for the whole batch, or one per point (a
 /// G-buffer, particles).
