@@ -79,8 +79,16 @@ impl<'a> Arbitrary<'a> for FadeWindow {
 }
 
 impl<'a, const K: usize> Arbitrary<'a> for FootprintBands<K> {
+    /// Bands, a window and a probe count in `1..=MAX_ANISOTROPY` (mostly 1, the isotropic
+    /// lookup, so that a harness is not dominated by the cost of many probes).
     fn arbitrary(u: &mut Unstructured<'a>) -> Result<Self> {
-        Ok(FootprintBands::with_window(u.arbitrary()?, u.arbitrary()?))
+        let bands = FootprintBands::with_window(u.arbitrary()?, u.arbitrary()?);
+        let probes = if u.ratio(1, 4)? {
+            u.int_in_range(1..=FootprintBands::<K>::MAX_ANISOTROPY)?
+        } else {
+            1
+        };
+        Ok(bands.with_max_anisotropy(probes))
     }
 }
 
@@ -183,6 +191,9 @@ mod tests {
             let grid: Grid<3, 3> = u.arbitrary().unwrap();
             assert!(grid.len().unwrap() <= MAX_ARBITRARY_POINTS);
             assert!(grid.point([0, 0, 0]).iter().all(|c| c.is_finite()));
+            let fb: FootprintBands<3> = u.arbitrary().unwrap();
+            let probes = fb.max_anisotropy();
+            assert!((1..=FootprintBands::<3>::MAX_ANISOTROPY).contains(&probes));
             let options: GenerateOptions = u.arbitrary().unwrap();
             let radius = options.filter.radius();
             assert!((1..=MAX_ANALYSIS_RADIUS).contains(&radius));

@@ -325,7 +325,7 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
                 let Some(p) = finite(p) else { return 0.0 };
                 let c = self.coefficients_exact();
                 let mean = probes.mean(p, |q, s| {
-                    band_sum::<N, D, K>(q, s, bands, |band| Stencil::at(band.point, N).value(c))
+                    band_sum::<N, D, K>(q, s, bands, |band| value_reduced::<N, D>(c, band.point))
                 });
                 (mean * self.inv_std) as f32
             }
