@@ -1,6 +1,8 @@
-// Wavelet noise (Cook & DeRose 2005, appendix 1: WNoise, WProjectedNoise) evaluated from a tile
-// texture: the same quadratic B-spline, periodic wrap and coefficient layout as the
-// `wavelet-noise` crate (`Tile::sample` for 2D and 3D tiles, `Tile::sample_projected`).
+// Wavelet noise (Cook & DeRose 2005, appendix 1: WNoise, WProjectedNoise, WMultibandNoise)
+// evaluated from a tile texture: the same quadratic B-spline, periodic wrap and coefficient
+// layout as the `wavelet-noise` crate (`Tile::sample`, `Tile::sample_with_gradient`,
+// `Tile::sample_projected`, `Tile::multiband`, `Tile::multiband_projected` for 2D and 3D tiles,
+// and `Footprint::Differentials { dx, dy }.log2_width()` for the footprint).
 //
 // Upload the tile's N^D coefficients (the body of the crate's raw export, little-endian f32) as
 // an `r32float` texture of N x N texels (2D tiles) or N x N x N texels (3D tiles): the
@@ -9,7 +11,7 @@
 // "unfilterable-float". N is read from `textureDimensions`.
 //
 // The arithmetic follows the crate step by step (src/coord.rs `reduce` and `lattice`,
-// src/bspline.rs `weights` and `basis`, src/sample.rs, src/projected.rs), in f32:
+// src/bspline.rs `weights` and `basis`, src/sample.rs, src/projected.rs, src/bands.rs), in f32:
 // - The crate reduces a point modulo N exactly and splits the remainder into a cell and a
 //   fraction. WGSL has no f64, and `p - floor(p / N) * N` rounds in f32, so this file splits
 //   the point itself into `floor(p)` and the fraction (both exact in f32) and reduces the
@@ -18,13 +20,20 @@
 //   (The crate's t is the same except for negative coordinates within N * 2^-29 of zero, where
 //   its f64 remainder rounds first: one f32 ulp of t at most.)
 // - The 3^D plain sum is nested with axis 0 innermost, `(w0*a + w1*b) + w2*c` at every level;
-//   the projected sum runs over the same box in the same order and skips the same zero terms.
+//   the gradient replaces one axis's weights by their derivatives in the same sum; the
+//   projected sum runs over the same box in the same order and skips the same zero terms.
+// - Multiband noise scales each band's point by 2^exponent exactly (`wn_scaled_split` works on
+//   the bits), adds the crate's per-band offset (splitmix64 of the exponent, in 32-bit halves:
+//   `wn_band_offset`) and fades the band with the crate's window; the bands are summed in f32
+//   where the crate sums in f64, and the fraction plus the offset rounds once in f32 (in f64 in
+//   the crate). `Decorrelation::Rotations` is not mirrored: these functions are the default
+//   `Decorrelation::Offsets`.
 // - A NaN or infinite coordinate gives 0.0, like the crate (tested through the bit pattern,
 //   since shader compilers may assume that NaN and infinity never occur).
 // What a GPU may still do differently: WGSL allows either neighbouring f32 for a rounded
-// result, flushing of subnormals, and backends may fuse a*b + c; `sqrt` in the projected
-// support and normal is not correctly rounded. The differences stay in the last bits (see
-// docs/gpu.md for the measured bounds).
+// result, flushing of subnormals, and backends may fuse a*b + c; `sqrt` and `log2` are not
+// correctly rounded. See docs/gpu.md for the bounds the GPU test asserts and the measured
+// differences.
 
 // One axis of a plain evaluation: the index of the middle coefficient in 0..N and
 // t = mid - (p - 0.5) in [0, 1].
@@ -100,6 +109,11 @@ fn wn_weights(t: f32) -> vec3<f32> {
     return vec3<f32>(w0, 1.0 - w0 - w2, w2);
 }
 
+// The derivatives of the weights with respect to the point (dt/dp = -1): -t, 2t - 1, 1 - t.
+fn wn_derivative_weights(t: f32) -> vec3<f32> {
+    return vec3<f32>(-t, 2.0 * t - 1.0, 1.0 - t);
+}
+
 // The quadratic B-spline B(t), support (0, 3).
 fn wn_basis(t: f32) -> f32 {
     if (t > 0.0 && t < 1.0) {
@@ -123,6 +137,19 @@ fn wn_row_2d(tile: texture_2d<f32>, x: vec3<u32>, y: u32, w: vec3<f32>) -> f32 {
         + w.z * textureLoad(tile, vec2<u32>(x.z, y), 0).r;
 }
 
+// The nested 3 x 3 sum of a 2D tile with weights `wx` along axis 0 and `wy` along axis 1.
+fn wn_sum_2d(
+    tile: texture_2d<f32>,
+    x: vec3<u32>,
+    y: vec3<u32>,
+    wx: vec3<f32>,
+    wy: vec3<f32>,
+) -> f32 {
+    return wy.x * wn_row_2d(tile, x, y.x, wx)
+        + wy.y * wn_row_2d(tile, x, y.y, wx)
+        + wy.z * wn_row_2d(tile, x, y.z, wx);
+}
+
 // Plain wavelet noise of a 2D tile (N x N r32float texture) at `p`: `Tile::<_, N, 2>::sample`.
 fn wavelet_noise_2d(tile: texture_2d<f32>, p: vec2<f32>) -> f32 {
     if (!(wn_is_finite(p.x) && wn_is_finite(p.y))) {
@@ -133,11 +160,28 @@ fn wavelet_noise_2d(tile: texture_2d<f32>, p: vec2<f32>) -> f32 {
     let ay = wn_lattice(p.y, n);
     let x = wn_neighbours(ax.mid, n);
     let y = wn_neighbours(ay.mid, n);
+    return wn_sum_2d(tile, x, y, wn_weights(ax.t), wn_weights(ay.t));
+}
+
+// Plain noise of a 2D tile and its analytic gradient (per unit of `p`) as
+// (value, d/dx, d/dy): `Tile::<_, N, 2>::sample_with_gradient`. A NaN or infinite coordinate
+// gives zero.
+fn wavelet_noise_gradient_2d(tile: texture_2d<f32>, p: vec2<f32>) -> vec3<f32> {
+    if (!(wn_is_finite(p.x) && wn_is_finite(p.y))) {
+        return vec3<f32>(0.0);
+    }
+    let n = textureDimensions(tile).x;
+    let ax = wn_lattice(p.x, n);
+    let ay = wn_lattice(p.y, n);
+    let x = wn_neighbours(ax.mid, n);
+    let y = wn_neighbours(ay.mid, n);
     let wx = wn_weights(ax.t);
     let wy = wn_weights(ay.t);
-    return wy.x * wn_row_2d(tile, x, y.x, wx)
-        + wy.y * wn_row_2d(tile, x, y.y, wx)
-        + wy.z * wn_row_2d(tile, x, y.z, wx);
+    return vec3<f32>(
+        wn_sum_2d(tile, x, y, wx, wy),
+        wn_sum_2d(tile, x, y, wn_derivative_weights(ax.t), wy),
+        wn_sum_2d(tile, x, y, wx, wn_derivative_weights(ay.t)),
+    );
 }
 
 fn wn_row_3d(tile: texture_3d<f32>, x: vec3<u32>, y: u32, z: u32, w: vec3<f32>) -> f32 {
@@ -159,6 +203,21 @@ fn wn_plane_3d(
         + wy.z * wn_row_3d(tile, x, y.z, z, wx);
 }
 
+// The nested 3 x 3 x 3 sum of a 3D tile with weights `wx`, `wy`, `wz` along axes 0, 1, 2.
+fn wn_sum_3d(
+    tile: texture_3d<f32>,
+    x: vec3<u32>,
+    y: vec3<u32>,
+    z: vec3<u32>,
+    wx: vec3<f32>,
+    wy: vec3<f32>,
+    wz: vec3<f32>,
+) -> f32 {
+    return wz.x * wn_plane_3d(tile, x, y, z.x, wx, wy)
+        + wz.y * wn_plane_3d(tile, x, y, z.y, wx, wy)
+        + wz.z * wn_plane_3d(tile, x, y, z.z, wx, wy);
+}
+
 // Plain wavelet noise of a 3D tile (N x N x N r32float texture) at `p`:
 // `Tile::<_, N, 3>::sample`.
 fn wavelet_noise_3d(tile: texture_3d<f32>, p: vec3<f32>) -> f32 {
@@ -172,12 +231,32 @@ fn wavelet_noise_3d(tile: texture_3d<f32>, p: vec3<f32>) -> f32 {
     let x = wn_neighbours(ax.mid, n);
     let y = wn_neighbours(ay.mid, n);
     let z = wn_neighbours(az.mid, n);
+    return wn_sum_3d(tile, x, y, z, wn_weights(ax.t), wn_weights(ay.t), wn_weights(az.t));
+}
+
+// Plain noise of a 3D tile and its analytic gradient (per unit of `p`) as
+// (value, d/dx, d/dy, d/dz): `Tile::<_, N, 3>::sample_with_gradient`. A NaN or infinite
+// coordinate gives zero.
+fn wavelet_noise_gradient_3d(tile: texture_3d<f32>, p: vec3<f32>) -> vec4<f32> {
+    if (!(wn_is_finite(p.x) && wn_is_finite(p.y) && wn_is_finite(p.z))) {
+        return vec4<f32>(0.0);
+    }
+    let n = textureDimensions(tile).x;
+    let ax = wn_lattice(p.x, n);
+    let ay = wn_lattice(p.y, n);
+    let az = wn_lattice(p.z, n);
+    let x = wn_neighbours(ax.mid, n);
+    let y = wn_neighbours(ay.mid, n);
+    let z = wn_neighbours(az.mid, n);
     let wx = wn_weights(ax.t);
     let wy = wn_weights(ay.t);
     let wz = wn_weights(az.t);
-    return wz.x * wn_plane_3d(tile, x, y, z.x, wx, wy)
-        + wz.y * wn_plane_3d(tile, x, y, z.y, wx, wy)
-        + wz.z * wn_plane_3d(tile, x, y, z.z, wx, wy);
+    return vec4<f32>(
+        wn_sum_3d(tile, x, y, z, wx, wy, wz),
+        wn_sum_3d(tile, x, y, z, wn_derivative_weights(ax.t), wy, wz),
+        wn_sum_3d(tile, x, y, z, wx, wn_derivative_weights(ay.t), wz),
+        wn_sum_3d(tile, x, y, z, wx, wy, wn_derivative_weights(az.t)),
+    );
 }
 
 // `normal` scaled to unit length after dividing by its largest component (so tiny and huge
@@ -201,20 +280,15 @@ fn wn_unit_normal(normal: vec3<f32>) -> vec3<f32> {
     return s / sqrt(s.x * s.x + s.y * s.y + s.z * s.z);
 }
 
-// Projected wavelet noise of a 3D tile at `p` on a surface with normal `normal` (any length):
-// `Tile::<_, N, 3>::sample_projected`. A zero or NaN normal gives 0.0.
-fn wavelet_noise_projected(tile: texture_3d<f32>, p: vec3<f32>, normal: vec3<f32>) -> f32 {
-    if (!(wn_is_finite(p.x) && wn_is_finite(p.y) && wn_is_finite(p.z))) {
-        return 0.0;
-    }
-    let nrm = wn_unit_normal(normal);
-    if (all(nrm == vec3<f32>(0.0))) {
-        return 0.0;
-    }
-    let n = textureDimensions(tile).x;
-    let c = floor(p);
-    let cell = vec3<u32>(wn_wrap(c.x, n), wn_wrap(c.y, n), wn_wrap(c.z, n));
-    let frac = p - c;
+// Projected noise at the point whose cell modulo n is `cell` and whose offset in the cell is
+// `frac` (in [0, 1]), for a unit normal `nrm`.
+fn wn_projected_at(
+    tile: texture_3d<f32>,
+    cell: vec3<u32>,
+    frac: vec3<f32>,
+    nrm: vec3<f32>,
+    n: u32,
+) -> f32 {
     // The support of the weight along each axis: 3|n_i| + 3 sqrt((1 - n_i^2) / 2).
     let support = 3.0 * abs(nrm) + 3.0 * sqrt(max(1.0 - nrm * nrm, vec3<f32>(0.0)) * 0.5);
     let lo = vec3<i32>(ceil(frac - support));
@@ -248,4 +322,341 @@ fn wavelet_noise_projected(tile: texture_3d<f32>, p: vec3<f32>, normal: vec3<f32
         }
     }
     return sum;
+}
+
+// Projected wavelet noise of a 3D tile at `p` on a surface with normal `normal` (any length):
+// `Tile::<_, N, 3>::sample_projected`. A zero or NaN normal gives 0.0.
+fn wavelet_noise_projected(tile: texture_3d<f32>, p: vec3<f32>, normal: vec3<f32>) -> f32 {
+    if (!(wn_is_finite(p.x) && wn_is_finite(p.y) && wn_is_finite(p.z))) {
+        return 0.0;
+    }
+    let nrm = wn_unit_normal(normal);
+    if (all(nrm == vec3<f32>(0.0))) {
+        return 0.0;
+    }
+    let n = textureDimensions(tile).x;
+    let c = floor(p);
+    let cell = vec3<u32>(wn_wrap(c.x, n), wn_wrap(c.y, n), wn_wrap(c.z, n));
+    return wn_projected_at(tile, cell, p - c, nrm, n);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Multiband noise
+
+// The bands of a multiband evaluation, laid out for a uniform buffer (96 bytes). Fill it from
+// the crate: `weights` are `Bands::unit_weights()` (four per vec4, zero past `count`),
+// `first_band` is `Bands::first_band()`, `fade_start` and `fade_end` are the window's
+// `FadeWindow::start()` and `end()` (`FadeWindow::PAPER`, -1 and 0, for a plain `Bands`), and
+// `scale` is `1 / sqrt(Tile::variance())` (`Tile::projected_variance()` for projected noise).
+struct WnBands {
+    weights: array<vec4<f32>, 4>,
+    first_band: i32,
+    count: u32,
+    fade_start: f32,
+    fade_end: f32,
+    scale: f32,
+}
+
+// A coordinate on the lattice: its cell modulo N and its offset in the cell, in [0, 1].
+struct WnSplit {
+    cell: u32,
+    frac: f32,
+}
+
+// Whether `x` is a NaN, from its bits.
+fn wn_is_nan(x: f32) -> bool {
+    return (bitcast<u32>(x) & 0x7fffffffu) > 0x7f800000u;
+}
+
+// `x * 2^e` split into its cell modulo n and its fraction, exactly, for every finite `x` and
+// every band exponent (the crate's `reduce_scaled`): |x| = m * 2^k with an integer m below
+// 2^24, so the integer part is m shifted and the fraction is the bits shifted out.
+fn wn_scaled_split(x: f32, e: i32, n: u32) -> WnSplit {
+    let bits = bitcast<u32>(x);
+    let biased = i32((bits >> 23u) & 0xffu);
+    var m = bits & 0x7fffffu;
+    var k = -149;
+    if (biased != 0) {
+        m = m | 0x800000u;
+        k = biased - 150;
+    }
+    let shift = k + e;
+    var whole = 0u;
+    var part = 0.0;
+    if (shift >= 0) {
+        // An integer: (m mod n) doubled `shift` times modulo n (zero soon for a power of two).
+        whole = m % n;
+        for (var i = 0; i < shift && whole != 0u; i = i + 1) {
+            whole = (whole * 2u) % n;
+        }
+    } else if (shift > -24) {
+        let s = u32(-shift);
+        whole = (m >> s) % n;
+        part = ldexp(f32(m & ((1u << s) - 1u)), shift);
+    } else {
+        part = ldexp(f32(m), shift);
+    }
+    if ((bits >> 31u) == 0u) {
+        return WnSplit(whole, part);
+    }
+    // -(whole + part): floor is -whole - 1 and the fraction 1 - part (rounded) when part > 0.
+    if (part > 0.0) {
+        return WnSplit(n - 1u - whole, 1.0 - part);
+    }
+    return WnSplit((n - whole) % n, 0.0);
+}
+
+// 64-bit integers as (low, high) 32-bit halves, for the band offsets' splitmix64.
+fn wn_add64(a: vec2<u32>, b: vec2<u32>) -> vec2<u32> {
+    let lo = a.x + b.x;
+    return vec2<u32>(lo, a.y + b.y + select(0u, 1u, lo < a.x));
+}
+
+// `a >> s` for 0 < s < 32.
+fn wn_shr64(a: vec2<u32>, s: u32) -> vec2<u32> {
+    return vec2<u32>((a.x >> s) | (a.y << (32u - s)), a.y >> s);
+}
+
+// The full 64-bit product of two 32-bit integers, from 16-bit halves.
+fn wn_mul32(a: u32, b: u32) -> vec2<u32> {
+    let a0 = a & 0xffffu;
+    let a1 = a >> 16u;
+    let b0 = b & 0xffffu;
+    let b1 = b >> 16u;
+    let p00 = a0 * b0;
+    let p01 = a0 * b1;
+    let p10 = a1 * b0;
+    let mid = (p00 >> 16u) + (p01 & 0xffffu) + (p10 & 0xffffu);
+    let hi = a1 * b1 + (p01 >> 16u) + (p10 >> 16u) + (mid >> 16u);
+    return vec2<u32>((p00 & 0xffffu) | (mid << 16u), hi);
+}
+
+// The low 64 bits of a 64-bit product.
+fn wn_mul64(a: vec2<u32>, b: vec2<u32>) -> vec2<u32> {
+    let p = wn_mul32(a.x, b.x);
+    return vec2<u32>(p.x, p.y + a.x * b.y + a.y * b.x);
+}
+
+// `a mod m` for m below 2^24, a byte at a time from the top.
+fn wn_mod64(a: vec2<u32>, m: u32) -> u32 {
+    var r = 0u;
+    for (var i = 0u; i < 8u; i = i + 1u) {
+        let word = select(a.x, a.y, i < 4u);
+        r = ((r << 8u) | ((word >> (24u - 8u * (i % 4u))) & 0xffu)) % m;
+    }
+    return r;
+}
+
+// The crate's `band_offset` in units of 1/256: splitmix64 of (exponent << 8 | axis), modulo
+// 256 n. It depends only on the exponent, so a band is the same in every set of bands.
+fn wn_band_offset(exponent: i32, axis: u32, n: u32) -> u32 {
+    let e = bitcast<u32>(exponent);
+    var z = vec2<u32>((e << 8u) | axis, e >> 24u);
+    z = wn_add64(z, vec2<u32>(0x7f4a7c15u, 0x9e3779b9u));
+    z = wn_mul64(z ^ wn_shr64(z, 30u), vec2<u32>(0x1ce4e5b9u, 0xbf58476du));
+    z = wn_mul64(z ^ wn_shr64(z, 27u), vec2<u32>(0x133111ebu, 0x94d049bbu));
+    z = z ^ wn_shr64(z, 31u);
+    return wn_mod64(z, n * 256u);
+}
+
+// One coordinate of band `exponent`'s point: `x * 2^exponent` plus the band's offset along
+// `axis`, modulo n (the crate's `band_coordinate`; here the fraction plus the offset's
+// fraction rounds once in f32).
+fn wn_band_split(x: f32, exponent: i32, axis: u32, n: u32) -> WnSplit {
+    let s = wn_scaled_split(x, exponent, n);
+    let o = wn_band_offset(exponent, axis, n);
+    var frac = s.frac + f32(o & 255u) * (1.0 / 256.0);
+    var cell = s.cell + (o >> 8u);
+    if (frac >= 1.0) {
+        frac = frac - 1.0;
+        cell = cell + 1u;
+    }
+    return WnSplit(cell % n, frac);
+}
+
+// The crate's `lattice` for a split coordinate.
+fn wn_lattice_split(a: WnSplit, n: u32) -> WnAxis {
+    if (a.frac > 0.5) {
+        return WnAxis((a.cell + 1u) % n, 1.5 - a.frac);
+    }
+    return WnAxis(a.cell, 0.5 - a.frac);
+}
+
+// How much of band `b` a footprint 2^s keeps (`FootprintBands::fade`): the window's fade at
+// j = s + first_band + b; a NaN s keeps every band.
+fn wn_band_fade(bands: WnBands, b: u32, s: f32) -> f32 {
+    if (wn_is_nan(s)) {
+        return 1.0;
+    }
+    let j = s + f32(bands.first_band + i32(b));
+    if (j >= bands.fade_end) {
+        return 0.0;
+    }
+    if (j <= bands.fade_start) {
+        return 1.0;
+    }
+    return (bands.fade_end - j) / (bands.fade_end - bands.fade_start);
+}
+
+// Multiband noise of a 2D tile at `p` with the footprint 2^s (s from
+// `wavelet_noise_footprint_2d`, or -inf for every band): `Tile::<_, N, 2>::multiband` with
+// `FootprintBands` (or `Bands`, with the paper's window). Bands that the footprint culls are not
+// evaluated.
+fn wavelet_noise_multiband_2d(
+    tile: texture_2d<f32>,
+    p: vec2<f32>,
+    bands: WnBands,
+    s: f32,
+) -> f32 {
+    if (!(wn_is_finite(p.x) && wn_is_finite(p.y))) {
+        return 0.0;
+    }
+    let n = textureDimensions(tile).x;
+    var weights = bands.weights;
+    var sum = 0.0;
+    for (var b = 0u; b < min(bands.count, 16u); b = b + 1u) {
+        let fade = wn_band_fade(bands, b, s);
+        if (fade == 0.0) {
+            break;
+        }
+        let weight = weights[b >> 2u][b & 3u] * fade;
+        if (weight == 0.0) {
+            continue;
+        }
+        let e = bands.first_band + i32(b) + 1;
+        let ax = wn_lattice_split(wn_band_split(p.x, e, 0u, n), n);
+        let ay = wn_lattice_split(wn_band_split(p.y, e, 1u, n), n);
+        let x = wn_neighbours(ax.mid, n);
+        let y = wn_neighbours(ay.mid, n);
+        sum = sum + weight * wn_sum_2d(tile, x, y, wn_weights(ax.t), wn_weights(ay.t));
+    }
+    return sum * bands.scale;
+}
+
+// Multiband noise of a 3D tile: `Tile::<_, N, 3>::multiband`, as `wavelet_noise_multiband_2d`.
+fn wavelet_noise_multiband_3d(
+    tile: texture_3d<f32>,
+    p: vec3<f32>,
+    bands: WnBands,
+    s: f32,
+) -> f32 {
+    if (!(wn_is_finite(p.x) && wn_is_finite(p.y) && wn_is_finite(p.z))) {
+        return 0.0;
+    }
+    let n = textureDimensions(tile).x;
+    var weights = bands.weights;
+    var sum = 0.0;
+    for (var b = 0u; b < min(bands.count, 16u); b = b + 1u) {
+        let fade = wn_band_fade(bands, b, s);
+        if (fade == 0.0) {
+            break;
+        }
+        let weight = weights[b >> 2u][b & 3u] * fade;
+        if (weight == 0.0) {
+            continue;
+        }
+        let e = bands.first_band + i32(b) + 1;
+        let ax = wn_lattice_split(wn_band_split(p.x, e, 0u, n), n);
+        let ay = wn_lattice_split(wn_band_split(p.y, e, 1u, n), n);
+        let az = wn_lattice_split(wn_band_split(p.z, e, 2u, n), n);
+        let x = wn_neighbours(ax.mid, n);
+        let y = wn_neighbours(ay.mid, n);
+        let z = wn_neighbours(az.mid, n);
+        let wx = wn_weights(ax.t);
+        let wy = wn_weights(ay.t);
+        let wz = wn_weights(az.t);
+        sum = sum + weight * wn_sum_3d(tile, x, y, z, wx, wy, wz);
+    }
+    return sum * bands.scale;
+}
+
+// Multiband projected noise of a 3D tile on a surface with normal `normal` (any length):
+// `Tile::<_, N, 3>::multiband_projected`, each band evaluated as `wavelet_noise_projected`;
+// `bands.scale` is `1 / sqrt(Tile::projected_variance())`. For a pixel, take s from the
+// footprint in the surface's plane (`wavelet_noise_footprint_3d` of a point on the surface).
+fn wavelet_noise_multiband_projected(
+    tile: texture_3d<f32>,
+    p: vec3<f32>,
+    normal: vec3<f32>,
+    bands: WnBands,
+    s: f32,
+) -> f32 {
+    if (!(wn_is_finite(p.x) && wn_is_finite(p.y) && wn_is_finite(p.z))) {
+        return 0.0;
+    }
+    let nrm = wn_unit_normal(normal);
+    if (all(nrm == vec3<f32>(0.0))) {
+        return 0.0;
+    }
+    let n = textureDimensions(tile).x;
+    var weights = bands.weights;
+    var sum = 0.0;
+    for (var b = 0u; b < min(bands.count, 16u); b = b + 1u) {
+        let fade = wn_band_fade(bands, b, s);
+        if (fade == 0.0) {
+            break;
+        }
+        let weight = weights[b >> 2u][b & 3u] * fade;
+        if (weight == 0.0) {
+            continue;
+        }
+        let e = bands.first_band + i32(b) + 1;
+        let ax = wn_band_split(p.x, e, 0u, n);
+        let ay = wn_band_split(p.y, e, 1u, n);
+        let az = wn_band_split(p.z, e, 2u, n);
+        let cell = vec3<u32>(ax.cell, ay.cell, az.cell);
+        let frac = vec3<f32>(ax.frac, ay.frac, az.frac);
+        sum = sum + weight * wn_projected_at(tile, cell, frac, nrm, n);
+    }
+    return sum * bands.scale;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Footprints
+
+// log2 of the footprint of a pixel whose noise coordinate moves by `dx` and `dy` per pixel
+// step along the image's axes: `Footprint::Differentials { dx, dy }.log2_width()`, the log2 of
+// the largest singular value of [dx dy] (scaled by the largest component first, so nothing
+// overflows in f32). Zero gives -inf (every band), an infinite component +inf (none), a NaN
+// component NaN (every band, as in the crate).
+fn wavelet_noise_log2_footprint(dx: vec3<f32>, dy: vec3<f32>) -> f32 {
+    let mx = bitcast<vec3<u32>>(dx) & vec3<u32>(0x7fffffffu);
+    let my = bitcast<vec3<u32>>(dy) & vec3<u32>(0x7fffffffu);
+    if (any(mx > vec3<u32>(0x7f800000u)) || any(my > vec3<u32>(0x7f800000u))) {
+        return bitcast<f32>(0x7fc00000u);
+    }
+    if (any(mx == vec3<u32>(0x7f800000u)) || any(my == vec3<u32>(0x7f800000u))) {
+        return bitcast<f32>(0x7f800000u);
+    }
+    let a = abs(dx);
+    let b = abs(dy);
+    let largest = max(max(a.x, max(a.y, a.z)), max(b.x, max(b.y, b.z)));
+    if (largest == 0.0) {
+        return bitcast<f32>(0xff800000u);
+    }
+    let u = dx / largest;
+    let v = dy / largest;
+    let uu = dot(u, u);
+    let vv = dot(v, v);
+    let uv = dot(u, v);
+    let half_diff = 0.5 * (uu - vv);
+    let sigma2 = 0.5 * (uu + vv) + sqrt(half_diff * half_diff + uv * uv);
+    return log2(largest) + 0.5 * log2(sigma2);
+}
+
+// `wavelet_noise_log2_footprint` of a 2D coordinate's differentials.
+fn wavelet_noise_log2_footprint_2d(dx: vec2<f32>, dy: vec2<f32>) -> f32 {
+    return wavelet_noise_log2_footprint(vec3<f32>(dx, 0.0), vec3<f32>(dy, 0.0));
+}
+
+// Fragment stage only: the log2 footprint of the pixel at the 2D noise coordinate `p`, from the
+// screen-space derivatives of `p` (pass the coordinate the noise is evaluated at, after any
+// scaling, so that s is in its units).
+fn wavelet_noise_footprint_2d(p: vec2<f32>) -> f32 {
+    return wavelet_noise_log2_footprint_2d(dpdx(p), dpdy(p));
+}
+
+// Fragment stage only: `wavelet_noise_footprint_2d` for a 3D noise coordinate.
+fn wavelet_noise_footprint_3d(p: vec3<f32>) -> f32 {
+    return wavelet_noise_log2_footprint(dpdx(p), dpdy(p));
 }

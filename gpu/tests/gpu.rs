@@ -1,0 +1,727 @@
+//! Every public function of wgsl/wavelet_noise.wgsl, run as a compute shader through wgpu on
+//! a real Vulkan implementation (Mesa's lavapipe in CI) at 100,000 points or more each, against
+//! the crate's CPU functions, with a bound per function from a rounding analysis (docs/gpu.md,
+//! "How exact it is").
+//!
+//! Without an adapter the test prints a line starting with `SKIP` and passes; .ci/gpu.sh fails
+//! on that line, so CI cannot skip it silently.
+
+use std::sync::mpsc;
+
+use wavelet_noise::{Bands, FadeWindow, Footprint, FootprintBands, Tile};
+use wavelet_noise_gpu::{bands_uniform, SHADER};
+use wgpu::util::DeviceExt as _;
+
+/// Points per function (per band set for the multiband functions).
+const POINTS: usize = 100_000;
+
+/// `f32` rounding as WGSL allows it: either neighbour of the exact result, one ulp of 1.
+const ULP: f64 = f32::EPSILON as f64;
+
+// ---------------------------------------------------------------------------------------------
+// The device
+
+struct Gpu {
+    device: wgpu::Device,
+    queue: wgpu::Queue,
+    layout: wgpu::BindGroupLayout,
+    module: wgpu::ShaderModule,
+    tile2: wgpu::TextureView,
+    tile3: wgpu::TextureView,
+}
+
+/// The compute entry points: one per shader function. `a` and `b` hold each point's inputs,
+/// `out` its results.
+const HARNESS: &str = r#"
+@group(0) @binding(0) var tile2: texture_2d<f32>;
+@group(0) @binding(1) var tile3: texture_3d<f32>;
+@group(0) @binding(2) var<uniform> bands: WnBands;
+@group(0) @binding(3) var<storage, read> a: array<vec4<f32>>;
+@group(0) @binding(4) var<storage, read> b: array<vec4<f32>>;
+@group(0) @binding(5) var<storage, read_write> out: array<vec4<f32>>;
+
+@compute @workgroup_size(64)
+fn plain_2d(@builtin(global_invocation_id) id: vec3<u32>) {
+    let i = id.x;
+    if (i >= arrayLength(&a)) { return; }
+    out[i] = vec4<f32>(wavelet_noise_2d(tile2, a[i].xy), 0.0, 0.0, 0.0);
+}
+
+@compute @workgroup_size(64)
+fn plain_3d(@builtin(global_invocation_id) id: vec3<u32>) {
+    let i = id.x;
+    if (i >= arrayLength(&a)) { return; }
+    out[i] = vec4<f32>(wavelet_noise_3d(tile3, a[i].xyz), 0.0, 0.0, 0.0);
+}
+
+@compute @workgroup_size(64)
+fn gradient_2d(@builtin(global_invocation_id) id: vec3<u32>) {
+    let i = id.x;
+    if (i >= arrayLength(&a)) { return; }
+    out[i] = vec4<f32>(wavelet_noise_gradient_2d(tile2, a[i].xy), 0.0);
+}
+
+@compute @workgroup_size(64)
+fn gradient_3d(@builtin(global_invocation_id) id: vec3<u32>) {
+    let i = id.x;
+    if (i >= arrayLength(&a)) { return; }
+    out[i] = wavelet_noise_gradient_3d(tile3, a[i].xyz);
+}
+
+@compute @workgroup_size(64)
+fn projected(@builtin(global_invocation_id) id: vec3<u32>) {
+    let i = id.x;
+    if (i >= arrayLength(&a)) { return; }
+    out[i] = vec4<f32>(wavelet_noise_projected(tile3, a[i].xyz, b[i].xyz), 0.0, 0.0, 0.0);
+}
+
+@compute @workgroup_size(64)
+fn multiband_2d(@builtin(global_invocation_id) id: vec3<u32>) {
+    let i = id.x;
+    if (i >= arrayLength(&a)) { return; }
+    out[i] = vec4<f32>(wavelet_noise_multiband_2d(tile2, a[i].xy, bands, a[i].w), 0.0, 0.0, 0.0);
+}
+
+@compute @workgroup_size(64)
+fn multiband_3d(@builtin(global_invocation_id) id: vec3<u32>) {
+    let i = id.x;
+    if (i >= arrayLength(&a)) { return; }
+    out[i] = vec4<f32>(wavelet_noise_multiband_3d(tile3, a[i].xyz, bands, a[i].w), 0.0, 0.0, 0.0);
+}
+
+@compute @workgroup_size(64)
+fn multiband_projected(@builtin(global_invocation_id) id: vec3<u32>) {
+    let i = id.x;
+    if (i >= arrayLength(&a)) { return; }
+    let v = wavelet_noise_multiband_projected(tile3, a[i].xyz, b[i].xyz, bands, a[i].w);
+    out[i] = vec4<f32>(v, 0.0, 0.0, 0.0);
+}
+
+@compute @workgroup_size(64)
+fn log2_footprint(@builtin(global_invocation_id) id: vec3<u32>) {
+    let i = id.x;
+    if (i >= arrayLength(&a)) { return; }
+    out[i] = vec4<f32>(wavelet_noise_log2_footprint(a[i].xyz, b[i].xyz), 0.0, 0.0, 0.0);
+}
+
+@compute @workgroup_size(64)
+fn log2_footprint_2d(@builtin(global_invocation_id) id: vec3<u32>) {
+    let i = id.x;
+    if (i >= arrayLength(&a)) { return; }
+    out[i] = vec4<f32>(wavelet_noise_log2_footprint_2d(a[i].xy, a[i].zw), 0.0, 0.0, 0.0);
+}
+"#;
+
+fn texture(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    coefficients: &[f32],
+    n: u32,
+    d: u32,
+) -> wgpu::TextureView {
+    let size = wgpu::Extent3d {
+        width: n,
+        height: n,
+        depth_or_array_layers: if d == 3 { n } else { 1 },
+    };
+    let texture = device.create_texture(&wgpu::TextureDescriptor {
+        label: Some("tile"),
+        size,
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: if d == 3 {
+            wgpu::TextureDimension::D3
+        } else {
+            wgpu::TextureDimension::D2
+        },
+        format: wgpu::TextureFormat::R32Float,
+        usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+        view_formats: &[],
+        texture_binding_view_dimension: None,
+    });
+    let bytes: Vec<u8> = coefficients.iter().flat_map(|c| c.to_le_bytes()).collect();
+    queue.write_texture(
+        wgpu::TexelCopyTextureInfo {
+            texture: &texture,
+            mip_level: 0,
+            origin: wgpu::Origin3d::ZERO,
+            aspect: wgpu::TextureAspect::All,
+        },
+        &bytes,
+        wgpu::TexelCopyBufferLayout {
+            offset: 0,
+            bytes_per_row: Some(4 * n),
+            rows_per_image: Some(n),
+        },
+        size,
+    );
+    texture.create_view(&wgpu::TextureViewDescriptor::default())
+}
+
+impl Gpu {
+    /// The first adapter wgpu finds (Vulkan only in this build), or why there is none.
+    fn new(tile2: &[f32], n2: u32, tile3: &[f32], n3: u32) -> Result<(Gpu, String), String> {
+        let instance = wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle());
+        let adapter = pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions {
+            power_preference: wgpu::PowerPreference::HighPerformance,
+            force_fallback_adapter: false,
+            compatible_surface: None,
+            apply_limit_buckets: false,
+        }))
+        .map_err(|e| e.to_string())?;
+        let info = adapter.get_info();
+        let name = format!("{} ({:?})", info.name, info.backend);
+        let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
+            label: Some("wavelet-noise test"),
+            required_limits: adapter.limits(),
+            ..Default::default()
+        }))
+        .map_err(|e| e.to_string())?;
+        let source = format!("{SHADER}\n{HARNESS}");
+        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("wavelet_noise.wgsl + harness"),
+            source: wgpu::ShaderSource::Wgsl(source.into()),
+        });
+        let texture_entry = |binding, view_dimension| wgpu::BindGroupLayoutEntry {
+            binding,
+            visibility: wgpu::ShaderStages::COMPUTE,
+            ty: wgpu::BindingType::Texture {
+                sample_type: wgpu::TextureSampleType::Float { filterable: false },
+                view_dimension,
+                multisampled: false,
+            },
+            count: None,
+        };
+        let buffer_entry = |binding, ty| wgpu::BindGroupLayoutEntry {
+            binding,
+            visibility: wgpu::ShaderStages::COMPUTE,
+            ty: wgpu::BindingType::Buffer {
+                ty,
+                has_dynamic_offset: false,
+                min_binding_size: None,
+            },
+            count: None,
+        };
+        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("tile, bands, points"),
+            entries: &[
+                texture_entry(0, wgpu::TextureViewDimension::D2),
+                texture_entry(1, wgpu::TextureViewDimension::D3),
+                buffer_entry(2, wgpu::BufferBindingType::Uniform),
+                buffer_entry(3, wgpu::BufferBindingType::Storage { read_only: true }),
+                buffer_entry(4, wgpu::BufferBindingType::Storage { read_only: true }),
+                buffer_entry(5, wgpu::BufferBindingType::Storage { read_only: false }),
+            ],
+        });
+        let tile2 = texture(&device, &queue, tile2, n2, 2);
+        let tile3 = texture(&device, &queue, tile3, n3, 3);
+        Ok((
+            Gpu {
+                device,
+                queue,
+                layout,
+                module,
+                tile2,
+                tile3,
+            },
+            name,
+        ))
+    }
+
+    /// Run entry point `entry` over the points `a` (and `b`, one per point) with the band
+    /// uniform `bands`, and read back one `vec4` per point.
+    fn run(&self, entry: &str, bands: &[u32; 24], a: &[[f32; 4]], b: &[[f32; 4]]) -> Vec<[f32; 4]> {
+        assert_eq!(a.len(), b.len());
+        let device = &self.device;
+        let words = |v: &[[f32; 4]]| -> Vec<u8> {
+            v.iter()
+                .flatten()
+                .flat_map(|x| x.to_le_bytes())
+                .collect()
+        };
+        let storage = |label, contents: &[u8]| {
+            device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some(label),
+                contents,
+                usage: wgpu::BufferUsages::STORAGE,
+            })
+        };
+        let a_buf = storage("a", &words(a));
+        let b_buf = storage("b", &words(b));
+        let uniform_bytes: Vec<u8> = bands.iter().flat_map(|w| w.to_le_bytes()).collect();
+        let bands_buf = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("bands"),
+            contents: &uniform_bytes,
+            usage: wgpu::BufferUsages::UNIFORM,
+        });
+        let size = (a.len() * 16) as u64;
+        let out = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("out"),
+            size,
+            usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
+            mapped_at_creation: false,
+        });
+        let readback = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("readback"),
+            size,
+            usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: None,
+            layout: &self.layout,
+            entries: &[
+                wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: wgpu::BindingResource::TextureView(&self.tile2),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: wgpu::BindingResource::TextureView(&self.tile3),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 2,
+                    resource: bands_buf.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 3,
+                    resource: a_buf.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 4,
+                    resource: b_buf.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 5,
+                    resource: out.as_entire_binding(),
+                },
+            ],
+        });
+        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: None,
+            bind_group_layouts: &[Some(&self.layout)],
+            immediate_size: 0,
+        });
+        let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+            label: Some(entry),
+            layout: Some(&pipeline_layout),
+            module: &self.module,
+            entry_point: Some(entry),
+            compilation_options: Default::default(),
+            cache: None,
+        });
+        let mut encoder = device.create_command_encoder(&Default::default());
+        {
+            let mut pass = encoder.begin_compute_pass(&Default::default());
+            pass.set_pipeline(&pipeline);
+            pass.set_bind_group(0, &bind_group, &[]);
+            pass.dispatch_workgroups(a.len().div_ceil(64) as u32, 1, 1);
+        }
+        encoder.copy_buffer_to_buffer(&out, 0, &readback, 0, size);
+        self.queue.submit([encoder.finish()]);
+        let (tx, rx) = mpsc::channel();
+        readback.map_async(wgpu::MapMode::Read, .., move |r| {
+            let _ = tx.send(r);
+        });
+        device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .expect("poll");
+        rx.recv().expect("map callback").expect("map the readback");
+        let view = readback.get_mapped_range(..).expect("mapped range");
+        view.chunks_exact(16)
+            .map(|c| core::array::from_fn(|k| f32::from_le_bytes(c[4 * k..4 * k + 4].try_into().unwrap())))
+            .collect()
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Points
+
+/// splitmix64: the points do not need a better generator than this.
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        z ^ (z >> 31)
+    }
+
+    /// Uniform in [0, 1).
+    fn unit(&mut self) -> f64 {
+        (self.next() >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    fn range(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.unit()
+    }
+
+    fn sign(&mut self) -> f64 {
+        if self.next() & 1 == 0 {
+            1.0
+        } else {
+            -1.0
+        }
+    }
+
+    /// A coordinate: mostly ordinary values across a few periods, and lattice and half-lattice
+    /// points with their neighbouring floats, and magnitudes from 2^-30 to 2^40.
+    fn coordinate(&mut self, n: f64) -> f32 {
+        match self.next() % 10 {
+            0 => {
+                let k = (self.range(-4.0 * n, 4.0 * n) * 2.0).round() as f32 / 2.0;
+                let bits = k.to_bits() as i64 + (self.next() % 5) as i64 - 2;
+                f32::from_bits(bits.max(0) as u32)
+            }
+            1 => (self.sign() * self.range(-30.0, 40.0).exp2()) as f32,
+            _ => self.range(-4.0 * n, 4.0 * n) as f32,
+        }
+    }
+
+    /// A normal of any length: random directions, axes, and tiny and huge scales.
+    fn normal(&mut self) -> [f32; 3] {
+        let v = [0; 3].map(|_| self.range(-1.0, 1.0) as f32);
+        match self.next() % 8 {
+            0 => {
+                let mut axis = [0.0f32; 3];
+                axis[(self.next() % 3) as usize] = self.sign() as f32;
+                axis
+            }
+            1 => v.map(|c| c * 1e-30),
+            2 => v.map(|c| c * 1e30),
+            _ => v,
+        }
+    }
+
+    /// A log2 footprint: mostly across the band range, some integers and the specials.
+    fn s(&mut self) -> f32 {
+        match self.next() % 40 {
+            0 => f32::NEG_INFINITY,
+            1 => f32::INFINITY,
+            2 => f32::NAN,
+            3..=6 => self.range(-10.0, 5.0).round() as f32,
+            _ => self.range(-10.0, 5.0) as f32,
+        }
+    }
+}
+
+/// Special points every function sees: non-finite coordinates, zero and signed zero.
+fn specials() -> Vec<[f32; 4]> {
+    let mut v = Vec::new();
+    for x in [f32::NAN, f32::INFINITY, f32::NEG_INFINITY] {
+        v.push([x, 1.5, 2.5, f32::NEG_INFINITY]);
+        v.push([0.5, x, 2.5, f32::NEG_INFINITY]);
+        v.push([0.5, 1.5, x, f32::NEG_INFINITY]);
+    }
+    v.push([0.0, -0.0, 0.0, f32::NEG_INFINITY]);
+    v
+}
+
+fn points(rng: &mut Rng, n: f64, count: usize, with_s: bool) -> Vec<[f32; 4]> {
+    let mut v = specials();
+    while v.len() < count {
+        let p = [0; 3].map(|_| rng.coordinate(n));
+        let s = if with_s { rng.s() } else { 0.0 };
+        v.push([p[0], p[1], p[2], s]);
+    }
+    v
+}
+
+fn normals(rng: &mut Rng, count: usize) -> Vec<[f32; 4]> {
+    (0..count)
+        .map(|i| {
+            let n = match i % 997 {
+                0 => [0.0; 3],
+                1 => [f32::NAN, 0.0, 1.0],
+                2 => [f32::INFINITY, 1.0, 0.0],
+                _ => rng.normal(),
+            };
+            [n[0], n[1], n[2], 0.0]
+        })
+        .collect()
+}
+
+// ---------------------------------------------------------------------------------------------
+// Comparison
+
+/// The worst difference of one function over its points.
+struct Agreement {
+    name: String,
+    points: usize,
+    worst: f64,
+    worst_bound: f64,
+    /// The largest difference relative to its point's bound.
+    worst_ratio: f64,
+    bit_equal: usize,
+}
+
+impl Agreement {
+    fn new(name: &str) -> Self {
+        Agreement {
+            name: name.to_string(),
+            points: 0,
+            worst: 0.0,
+            worst_bound: 0.0,
+            worst_ratio: 0.0,
+            bit_equal: 0,
+        }
+    }
+
+    /// Record `gpu` against `cpu` at point `i`, which must agree within `bound`; non-finite
+    /// values must agree exactly (as bit classes: both NaN, or equal).
+    fn check(&mut self, i: usize, input: &[f32; 4], gpu: f32, cpu: f32, bound: f64) {
+        self.points += 1;
+        if gpu.to_bits() == cpu.to_bits() || (gpu.is_nan() && cpu.is_nan()) {
+            self.bit_equal += 1;
+            return;
+        }
+        assert!(
+            gpu.is_finite() && cpu.is_finite(),
+            "{}: point {i} {input:?}: GPU {gpu} vs CPU {cpu}",
+            self.name
+        );
+        let d = (f64::from(gpu) - f64::from(cpu)).abs();
+        assert!(
+            d <= bound,
+            "{}: point {i} {input:?}: GPU {gpu:e} vs CPU {cpu:e}: |difference| {d:e} above the \
+             bound {bound:e}",
+            self.name
+        );
+        if d > self.worst {
+            self.worst = d;
+            self.worst_bound = bound;
+        }
+        self.worst_ratio = self.worst_ratio.max(d / bound);
+    }
+
+    fn report(&self) {
+        println!(
+            "gpu: {:<34} worst |GPU - CPU| = {:.3e} (bound there {:.3e}; at most {:.4} of a \
+             point's bound); {} values, {:.1}% bit-equal",
+            self.name,
+            self.worst,
+            self.worst_bound,
+            self.worst_ratio,
+            self.points,
+            100.0 * self.bit_equal as f64 / self.points as f64
+        );
+    }
+}
+
+/// The bound on a nested 3^D sum with non-negative weights summing to one, per unit of the
+/// largest coefficient magnitude: each of the two results (GPU, CPU) is within
+/// `(3D + 5)` roundings of the exact sum of the same inputs (three per nesting level: a product
+/// and two additions, and five in the weights), each rounding at most one ulp on the GPU.
+fn plain_bound(d: usize) -> f64 {
+    2.0 * (3 * d + 5) as f64 * ULP
+}
+
+/// The same for the projected sum: the unit normal is normalised in `f32` on the GPU and in
+/// `f64` on the CPU, and a GPU's `sqrt` and division are within 3 ulp, which moves every
+/// weight's argument `t = 1.5 - d + n (n·d) / 2` (`|d| < 5`) by up to `16 ulp`; the weights of
+/// the box, with derivatives at most 1 and products of three, then move by at most that times
+/// the number of terms of a row through the support (at most 4 along each axis): `3 · 16 · 4`
+/// ulp of the largest coefficient, plus the rounding of the `f32` sum of up to 250 terms.
+fn projected_bound() -> f64 {
+    (3.0 * 16.0 * 4.0 + 2.0 * 40.0) * ULP
+}
+
+/// The bound on multiband noise per unit of `scale · Σ_b |w_b| · max|c|` at footprint `s`:
+/// each band's value as `plain_bound` (or `projected_bound`), plus the band point, whose
+/// fraction plus offset rounds once in `f32` (moving the value by at most its gradient, 2 per
+/// axis and unit coefficient, times one ulp of 2), plus the `f32` sum of `K` bands and the
+/// scale, plus the fade: `j = s + first_band + b` rounds once in `f32` (absolute `ulp(|j|)`),
+/// which moves a fade by that over the window's width.
+fn multiband_bound(d: usize, k: usize, value: f64, s: f32, first_band: i32, width: f32) -> f64 {
+    let point = 2.0 * d as f64 * 2.0 * ULP;
+    let sum = (k + 4) as f64 * ULP;
+    let j = if s.is_finite() {
+        (f64::from(s.abs()) + f64::from(first_band.unsigned_abs()) + k as f64) * ULP
+    } else {
+        0.0
+    };
+    value + point + sum + j / f64::from(width.max(f32::MIN_POSITIVE))
+}
+
+fn largest(c: &[f32]) -> f64 {
+    c.iter().fold(0.0f64, |m, &x| m.max(f64::from(x.abs())))
+}
+
+#[test]
+fn every_shader_function_matches_the_crate_on_a_gpu() {
+    if std::env::var_os("XDG_RUNTIME_DIR").is_none() {
+        // Silences a harmless warning of the Vulkan loader.
+        std::env::set_var("XDG_RUNTIME_DIR", std::env::temp_dir());
+    }
+    const N2: usize = 64;
+    const N3: usize = 32;
+    let t2 = Tile::<_, N2, 2>::generate(vec![0.0f32; N2 * N2], 2005).unwrap();
+    let t3 = Tile::<_, N3, 3>::generate(vec![0.0f32; N3 * N3 * N3], 2005).unwrap();
+    let (gpu, adapter) = match Gpu::new(t2.coefficients(), N2 as u32, t3.coefficients(), N3 as u32)
+    {
+        Ok(g) => g,
+        Err(why) => {
+            println!("SKIP: no GPU adapter ({why}); the GPU functions were not run");
+            return;
+        }
+    };
+    println!("gpu: adapter {adapter}");
+    let (c2, c3) = (largest(t2.coefficients()), largest(t3.coefficients()));
+    let mut rng = Rng(0x5eed_0016);
+    let none = [0u32; 24];
+    let mut results = Vec::new();
+
+    // Plain noise and gradients.
+    let pts2 = points(&mut rng, N2 as f64, POINTS, false);
+    let pts3 = points(&mut rng, N3 as f64, POINTS, false);
+    let zeros = vec![[0.0f32; 4]; POINTS];
+    let mut plain2 = Agreement::new("wavelet_noise_2d");
+    for (i, (p, g)) in pts2.iter().zip(gpu.run("plain_2d", &none, &pts2, &zeros)).enumerate() {
+        plain2.check(i, p, g[0], t2.sample([p[0], p[1]]), plain_bound(2) * c2);
+    }
+    results.push(plain2);
+    let mut plain3 = Agreement::new("wavelet_noise_3d");
+    for (i, (p, g)) in pts3.iter().zip(gpu.run("plain_3d", &none, &pts3, &zeros)).enumerate() {
+        plain3.check(i, p, g[0], t3.sample([p[0], p[1], p[2]]), plain_bound(3) * c3);
+    }
+    results.push(plain3);
+    let mut grad2 = Agreement::new("wavelet_noise_gradient_2d");
+    for (i, (p, g)) in pts2.iter().zip(gpu.run("gradient_2d", &none, &pts2, &zeros)).enumerate() {
+        let (v, dv) = t2.sample_with_gradient([p[0], p[1]]);
+        grad2.check(i, p, g[0], v, plain_bound(2) * c2);
+        for a in 0..2 {
+            // Derivative weights sum to at most 2 in magnitude.
+            grad2.check(i, p, g[1 + a], dv[a], 2.0 * plain_bound(2) * c2);
+        }
+    }
+    results.push(grad2);
+    let mut grad3 = Agreement::new("wavelet_noise_gradient_3d");
+    for (i, (p, g)) in pts3.iter().zip(gpu.run("gradient_3d", &none, &pts3, &zeros)).enumerate() {
+        let (v, dv) = t3.sample_with_gradient([p[0], p[1], p[2]]);
+        grad3.check(i, p, g[0], v, plain_bound(3) * c3);
+        for a in 0..3 {
+            grad3.check(i, p, g[1 + a], dv[a], 2.0 * plain_bound(3) * c3);
+        }
+    }
+    results.push(grad3);
+
+    // Projected noise.
+    let nrm = normals(&mut rng, POINTS);
+    let mut proj = Agreement::new("wavelet_noise_projected");
+    for (i, ((p, n), g)) in pts3
+        .iter()
+        .zip(&nrm)
+        .zip(gpu.run("projected", &none, &pts3, &nrm))
+        .enumerate()
+    {
+        let cpu = t3.sample_projected([p[0], p[1], p[2]], [n[0], n[1], n[2]]);
+        proj.check(i, p, g[0], cpu, projected_bound() * c3);
+    }
+    results.push(proj);
+
+    // Multiband noise: the paper's window (`Bands`), the default `FootprintBands` window with
+    // all 16 weights, and a centred window.
+    let paper = Bands::new(-3, [1.0, 0.5, 0.25, 0.125, 0.0625]).unwrap();
+    let mut sixteen = [0.0f32; 16];
+    for (b, w) in sixteen.iter_mut().enumerate() {
+        *w = 0.8f32.powi(b as i32) * if b == 5 { 0.0 } else { 1.0 };
+    }
+    let wide = FootprintBands::new(Bands::new(-8, sixteen).unwrap());
+    let centred =
+        FootprintBands::with_window(Bands::new(-2, [1.0, -0.7, 0.4]).unwrap(), FadeWindow::CENTRED);
+    let sum_w = |w: &[f32]| w.iter().map(|x| f64::from(x.abs())).sum::<f64>();
+    let scale = |v: f32| 1.0 / f64::from(v).sqrt();
+
+    let mut mb2 = Agreement::new("wavelet_noise_multiband_2d");
+    let mut mb3 = Agreement::new("wavelet_noise_multiband_3d");
+    let mut mbp = Agreement::new("wavelet_noise_multiband_projected");
+    macro_rules! multiband_runs {
+        ($bands:expr, $k:expr) => {{
+            let fb = wavelet_noise::BandSet::<$k>::footprint_bands(&$bands);
+            let width = fb.window().end() - fb.window().start();
+            let first = fb.bands().first_band();
+            let w = sum_w(fb.bands().unit_weights());
+            let pts2 = points(&mut rng, N2 as f64, POINTS, true);
+            let pts3 = points(&mut rng, N3 as f64, POINTS, true);
+            let uniform2 = bands_uniform(&$bands, t2.variance());
+            for (i, (p, g)) in pts2.iter().zip(gpu.run("multiband_2d", &uniform2, &pts2, &zeros)).enumerate() {
+                let cpu = t2.multiband([p[0], p[1]], &$bands, p[3]);
+                let b = multiband_bound(2, $k, plain_bound(2), p[3], first, width);
+                mb2.check(i, p, g[0], cpu, b * scale(t2.variance()) * w * c2);
+            }
+            let uniform3 = bands_uniform(&$bands, t3.variance());
+            for (i, (p, g)) in pts3.iter().zip(gpu.run("multiband_3d", &uniform3, &pts3, &zeros)).enumerate() {
+                let cpu = t3.multiband([p[0], p[1], p[2]], &$bands, p[3]);
+                let b = multiband_bound(3, $k, plain_bound(3), p[3], first, width);
+                mb3.check(i, p, g[0], cpu, b * scale(t3.variance()) * w * c3);
+            }
+            let uniformp = bands_uniform(&$bands, t3.projected_variance());
+            let nrm = normals(&mut rng, POINTS);
+            for (i, ((p, n), g)) in pts3.iter().zip(&nrm).zip(gpu.run("multiband_projected", &uniformp, &pts3, &nrm)).enumerate() {
+                let cpu = t3.multiband_projected([p[0], p[1], p[2]], [n[0], n[1], n[2]], &$bands, p[3]);
+                let b = multiband_bound(3, $k, projected_bound(), p[3], first, width);
+                mbp.check(i, p, g[0], cpu, b * scale(t3.projected_variance()) * w * c3);
+            }
+        }};
+    }
+    multiband_runs!(paper, 5);
+    multiband_runs!(wide, 16);
+    multiband_runs!(centred, 3);
+    results.extend([mb2, mb3, mbp]);
+
+    // Footprints from differentials.
+    let component = |rng: &mut Rng| -> f32 {
+        match rng.next() % 10 {
+            0 => 0.0,
+            _ => (rng.sign() * rng.range(-20.0, 20.0).exp2()) as f32,
+        }
+    };
+    let mut dx: Vec<[f32; 4]> = (0..POINTS)
+        .map(|_| [0; 4].map(|_| component(&mut rng)))
+        .collect();
+    let dy: Vec<[f32; 4]> = (0..POINTS)
+        .map(|_| [0; 4].map(|_| component(&mut rng)))
+        .collect();
+    dx[0] = [0.0; 4];
+    dx[1] = [f32::NAN, 1.0, 0.0, 0.0];
+    dx[2] = [f32::INFINITY, 1.0, 0.0, 0.0];
+    // log2 on a GPU is within 3 ulp of the result outside [0.5, 2] and 2^-21 inside; the
+    // largest singular value squared, scaled into [1, 6], carries about 10 roundings.
+    let log2_bound = |s: f32| 2.0 * (2f64.powi(-21) + 3.0 * ULP * f64::from(s.abs())) + 8.0 * ULP;
+    let mut fp3 = Agreement::new("wavelet_noise_log2_footprint");
+    for (i, ((x, y), g)) in dx
+        .iter()
+        .zip(&dy)
+        .zip(gpu.run("log2_footprint", &none, &dx, &dy))
+        .enumerate()
+    {
+        let cpu = Footprint::Differentials {
+            dx: [x[0], x[1], x[2]],
+            dy: [y[0], y[1], y[2]],
+        }
+        .log2_width();
+        fp3.check(i, x, g[0], cpu, log2_bound(cpu));
+    }
+    results.push(fp3);
+    let mut fp2 = Agreement::new("wavelet_noise_log2_footprint_2d");
+    for (i, (x, g)) in dx
+        .iter()
+        .zip(gpu.run("log2_footprint_2d", &none, &dx, &dy))
+        .enumerate()
+    {
+        let cpu = Footprint::Differentials {
+            dx: [x[0], x[1]],
+            dy: [x[2], x[3]],
+        }
+        .log2_width();
+        fp2.check(i, x, g[0], cpu, log2_bound(cpu));
+    }
+    results.push(fp2);
+
+    for r in &results {
+        r.report();
+        assert!(r.points >= POINTS, "{}: only {} points", r.name, r.points);
+    }
+}
