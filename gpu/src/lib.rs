@@ -108,7 +108,8 @@ fn banner(comment: &str, what: &str) -> String {
         "wgsl/wavelet_noise.wgsl and the example fragment shader of gpu/src/lib.rs".to_string(),
         "(PORT_ENTRY_POINT); do not edit: regenerate with".to_string(),
         "  WN_BLESS_PORTS=1 cargo test --manifest-path gpu/Cargo.toml --test ports".to_string(),
-        "Bindings: set 0, binding 0 = the 2D tile, 1 = the 3D tile, 2 and 3 = the WnBands".to_string(),
+        "Bindings: set 0, binding 0 = the 2D tile, 1 = the 3D tile, 2 and 3 = the WnBands"
+            .to_string(),
         "uniforms (plain and projected). docs/gpu.md has the layout and the functions.".to_string(),
     ] {
         let _ = writeln!(s, "{comment} {line}");

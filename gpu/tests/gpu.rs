@@ -234,10 +234,7 @@ impl Gpu {
         assert_eq!(a.len(), b.len());
         let device = &self.device;
         let words = |v: &[[f32; 4]]| -> Vec<u8> {
-            v.iter()
-                .flatten()
-                .flat_map(|x| x.to_le_bytes())
-                .collect()
+            v.iter().flatten().flat_map(|x| x.to_le_bytes()).collect()
         };
         let storage = |label, contents: &[u8]| {
             device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
@@ -329,7 +326,11 @@ impl Gpu {
         rx.recv().expect("map callback").expect("map the readback");
         let view = readback.get_mapped_range(..).expect("mapped range");
         view.chunks_exact(16)
-            .map(|c| core::array::from_fn(|k| f32::from_le_bytes(c[4 * k..4 * k + 4].try_into().unwrap())))
+            .map(|c| {
+                core::array::from_fn(|k| {
+                    f32::from_le_bytes(c[4 * k..4 * k + 4].try_into().unwrap())
+                })
+            })
             .collect()
     }
 }
@@ -578,17 +579,35 @@ fn every_shader_function_matches_the_crate_on_a_gpu() {
     let pts3 = points(&mut rng, N3 as f64, POINTS, false);
     let zeros = vec![[0.0f32; 4]; POINTS];
     let mut plain2 = Agreement::new("wavelet_noise_2d");
-    for (i, (p, g)) in pts2.iter().zip(gpu.run("plain_2d", &none, &pts2, &zeros)).enumerate() {
+    for (i, (p, g)) in pts2
+        .iter()
+        .zip(gpu.run("plain_2d", &none, &pts2, &zeros))
+        .enumerate()
+    {
         plain2.check(i, p, g[0], t2.sample([p[0], p[1]]), plain_bound(2) * c2);
     }
     results.push(plain2);
     let mut plain3 = Agreement::new("wavelet_noise_3d");
-    for (i, (p, g)) in pts3.iter().zip(gpu.run("plain_3d", &none, &pts3, &zeros)).enumerate() {
-        plain3.check(i, p, g[0], t3.sample([p[0], p[1], p[2]]), plain_bound(3) * c3);
+    for (i, (p, g)) in pts3
+        .iter()
+        .zip(gpu.run("plain_3d", &none, &pts3, &zeros))
+        .enumerate()
+    {
+        plain3.check(
+            i,
+            p,
+            g[0],
+            t3.sample([p[0], p[1], p[2]]),
+            plain_bound(3) * c3,
+        );
     }
     results.push(plain3);
     let mut grad2 = Agreement::new("wavelet_noise_gradient_2d");
-    for (i, (p, g)) in pts2.iter().zip(gpu.run("gradient_2d", &none, &pts2, &zeros)).enumerate() {
+    for (i, (p, g)) in pts2
+        .iter()
+        .zip(gpu.run("gradient_2d", &none, &pts2, &zeros))
+        .enumerate()
+    {
         let (v, dv) = t2.sample_with_gradient([p[0], p[1]]);
         grad2.check(i, p, g[0], v, plain_bound(2) * c2);
         for a in 0..2 {
@@ -598,7 +617,11 @@ fn every_shader_function_matches_the_crate_on_a_gpu() {
     }
     results.push(grad2);
     let mut grad3 = Agreement::new("wavelet_noise_gradient_3d");
-    for (i, (p, g)) in pts3.iter().zip(gpu.run("gradient_3d", &none, &pts3, &zeros)).enumerate() {
+    for (i, (p, g)) in pts3
+        .iter()
+        .zip(gpu.run("gradient_3d", &none, &pts3, &zeros))
+        .enumerate()
+    {
         let (v, dv) = t3.sample_with_gradient([p[0], p[1], p[2]]);
         grad3.check(i, p, g[0], v, plain_bound(3) * c3);
         for a in 0..3 {
@@ -629,8 +652,10 @@ fn every_shader_function_matches_the_crate_on_a_gpu() {
         *w = 0.8f32.powi(b as i32) * if b == 5 { 0.0 } else { 1.0 };
     }
     let wide = FootprintBands::new(Bands::new(-8, sixteen).unwrap());
-    let centred =
-        FootprintBands::with_window(Bands::new(-2, [1.0, -0.7, 0.4]).unwrap(), FadeWindow::CENTRED);
+    let centred = FootprintBands::with_window(
+        Bands::new(-2, [1.0, -0.7, 0.4]).unwrap(),
+        FadeWindow::CENTRED,
+    );
     let sum_w = |w: &[f32]| w.iter().map(|x| f64::from(x.abs())).sum::<f64>();
     let scale = |v: f32| 1.0 / f64::from(v).sqrt();
 
@@ -646,21 +671,35 @@ fn every_shader_function_matches_the_crate_on_a_gpu() {
             let pts2 = points(&mut rng, N2 as f64, POINTS, true);
             let pts3 = points(&mut rng, N3 as f64, POINTS, true);
             let uniform2 = bands_uniform(&$bands, t2.variance());
-            for (i, (p, g)) in pts2.iter().zip(gpu.run("multiband_2d", &uniform2, &pts2, &zeros)).enumerate() {
+            for (i, (p, g)) in pts2
+                .iter()
+                .zip(gpu.run("multiband_2d", &uniform2, &pts2, &zeros))
+                .enumerate()
+            {
                 let cpu = t2.multiband([p[0], p[1]], &$bands, p[3]);
                 let b = multiband_bound(2, $k, plain_bound(2), p[3], first, width);
                 mb2.check(i, p, g[0], cpu, b * scale(t2.variance()) * w * c2);
             }
             let uniform3 = bands_uniform(&$bands, t3.variance());
-            for (i, (p, g)) in pts3.iter().zip(gpu.run("multiband_3d", &uniform3, &pts3, &zeros)).enumerate() {
+            for (i, (p, g)) in pts3
+                .iter()
+                .zip(gpu.run("multiband_3d", &uniform3, &pts3, &zeros))
+                .enumerate()
+            {
                 let cpu = t3.multiband([p[0], p[1], p[2]], &$bands, p[3]);
                 let b = multiband_bound(3, $k, plain_bound(3), p[3], first, width);
                 mb3.check(i, p, g[0], cpu, b * scale(t3.variance()) * w * c3);
             }
             let uniformp = bands_uniform(&$bands, t3.projected_variance());
             let nrm = normals(&mut rng, POINTS);
-            for (i, ((p, n), g)) in pts3.iter().zip(&nrm).zip(gpu.run("multiband_projected", &uniformp, &pts3, &nrm)).enumerate() {
-                let cpu = t3.multiband_projected([p[0], p[1], p[2]], [n[0], n[1], n[2]], &$bands, p[3]);
+            for (i, ((p, n), g)) in pts3
+                .iter()
+                .zip(&nrm)
+                .zip(gpu.run("multiband_projected", &uniformp, &pts3, &nrm))
+                .enumerate()
+            {
+                let cpu =
+                    t3.multiband_projected([p[0], p[1], p[2]], [n[0], n[1], n[2]], &$bands, p[3]);
                 let b = multiband_bound(3, $k, projected_bound(), p[3], first, width);
                 mbp.check(i, p, g[0], cpu, b * scale(t3.projected_variance()) * w * c3);
             }
