@@ -1,148 +1,16 @@
-//! The WGSL evaluator, wgsl/wavelet_noise.wgsl: naga parses and validates the committed file
-//! (alone, called from entry points with bound textures, and with every WGSL snippet of
-//! docs/gpu.md), and a line-by-line `f32` transcription of its arithmetic gives the crate's
-//! values.
+//! The WGSL evaluator, wgsl/wavelet_noise.wgsl, single-band functions: a line-by-line `f32`
+//! transcription of their arithmetic gives the crate's values, with every `a * b + c` rounded
+//! as written and fused.
 //!
-//! naga translates and validates shaders but cannot run them, and there is no GPU here, so the
-//! arithmetic is checked through the transcription below: each function mirrors the WGSL
-//! function of the same name, statement by statement, in `f32` and `u32` like WGSL (Rust never
-//! fuses a multiply and an add, and rounds to nearest, which is one of the roundings WGSL
-//! allows).
+//! Each function below mirrors the WGSL function of the same name, statement by statement, in
+//! `f32` and `u32` like WGSL (Rust never fuses a multiply and an add, and rounds to nearest,
+//! which is one of the roundings WGSL allows). This needs neither naga nor a GPU, so it runs
+//! with the crate's `cargo test`; the standalone `gpu/` crate validates the shader with naga and
+//! runs every function, the multiband ones included, on a Vulkan driver.
 
 use rand_core::Rng;
 use rand_pcg::Pcg32;
 use wavelet_noise::Tile;
-
-const SHADER: &str = include_str!("../wgsl/wavelet_noise.wgsl");
-const GUIDE: &str = include_str!("../docs/gpu.md");
-
-// ---------------------------------------------------------------------------------------------
-// Validation
-
-fn validate(source: &str) -> Result<naga::Module, String> {
-    let module = naga::front::wgsl::parse_str(source).map_err(|e| e.emit_to_string(source))?;
-    naga::valid::Validator::new(
-        naga::valid::ValidationFlags::all(),
-        naga::valid::Capabilities::empty(),
-    )
-    .validate(&module)
-    .map_err(|e| e.emit_to_string(source))?;
-    Ok(module)
-}
-
-/// `(name, argument count)` of every function the file defines.
-fn signatures(module: &naga::Module) -> Vec<(String, usize)> {
-    module
-        .functions
-        .iter()
-        .map(|(_, f)| (f.name.clone().unwrap_or_default(), f.arguments.len()))
-        .collect()
-}
-
-#[test]
-fn shader_validates_and_defines_the_documented_functions() {
-    let module = validate(SHADER).unwrap_or_else(|e| panic!("{e}"));
-    let sigs = signatures(&module);
-    for (name, args) in [
-        ("wavelet_noise_2d", 2),
-        ("wavelet_noise_3d", 2),
-        ("wavelet_noise_projected", 3),
-    ] {
-        assert!(
-            sigs.contains(&(name.to_string(), args)),
-            "{name} with {args} arguments missing from {sigs:?}"
-        );
-    }
-    // Every helper is prefixed, so the file can be pasted into any shader without clashes.
-    for (name, _) in &sigs {
-        assert!(
-            name.starts_with("wn_") || name.starts_with("wavelet_noise_"),
-            "{name}"
-        );
-    }
-    assert!(module.entry_points.is_empty());
-    // The public functions return f32.
-    for (_, f) in module.functions.iter() {
-        if f.name
-            .as_deref()
-            .is_some_and(|n| n.starts_with("wavelet_noise_"))
-        {
-            let ty = f.result.as_ref().expect("returns a value").ty;
-            assert!(matches!(
-                module.types[ty].inner,
-                naga::TypeInner::Scalar(naga::Scalar::F32)
-            ));
-        }
-    }
-}
-
-/// A compute shader that binds both texture kinds and calls every public function.
-const ENTRY_POINTS: &str = r#"
-@group(0) @binding(0) var tile2: texture_2d<f32>;
-@group(0) @binding(1) var tile3: texture_3d<f32>;
-@group(0) @binding(2) var<storage, read_write> out: array<f32>;
-
-@compute @workgroup_size(64)
-fn fill(@builtin(global_invocation_id) id: vec3<u32>) {
-    let p = vec3<f32>(f32(id.x) * 0.25, f32(id.y) * 0.5 - 3.0, 7.0);
-    out[id.x * 3u] = wavelet_noise_2d(tile2, p.xy);
-    out[id.x * 3u + 1u] = wavelet_noise_3d(tile3, p);
-    out[id.x * 3u + 2u] = wavelet_noise_projected(tile3, p, vec3<f32>(0.0, 0.6, 0.8));
-}
-"#;
-
-#[test]
-fn shader_validates_when_called_from_an_entry_point() {
-    let module = validate(&format!("{SHADER}\n{ENTRY_POINTS}")).unwrap_or_else(|e| panic!("{e}"));
-    assert_eq!(module.entry_points.len(), 1);
-}
-
-#[test]
-fn the_validator_rejects_misuse() {
-    // The checks above can fail: a 3D function called on a 2D texture, or a wrong type.
-    let wrong_texture = ENTRY_POINTS.replace("wavelet_noise_3d(tile3", "wavelet_noise_3d(tile2");
-    assert!(validate(&format!("{SHADER}\n{wrong_texture}")).is_err());
-    let wrong_type = ENTRY_POINTS.replace("p.xy)", "p)");
-    assert!(validate(&format!("{SHADER}\n{wrong_type}")).is_err());
-    assert!(
-        validate(&SHADER.replace("return 0.0;\n}\n\nfn wn_row_2d", "}\n\nfn wn_row_2d")).is_err()
-    );
-}
-
-/// The ```wgsl blocks of a Markdown text.
-fn wgsl_blocks(markdown: &str) -> Vec<String> {
-    let mut blocks = Vec::new();
-    let mut current: Option<String> = None;
-    for line in markdown.lines() {
-        match current.as_mut() {
-            None if line.trim_start().starts_with("```wgsl") => current = Some(String::new()),
-            Some(block) if line.trim_start().starts_with("```") => {
-                blocks.push(std::mem::take(block));
-                current = None;
-            }
-            Some(block) => {
-                block.push_str(line);
-                block.push('\n');
-            }
-            None => {}
-        }
-    }
-    blocks
-}
-
-#[test]
-fn the_guides_snippets_validate_with_the_shader() {
-    let blocks = wgsl_blocks(GUIDE);
-    assert!(!blocks.is_empty(), "docs/gpu.md has no ```wgsl block");
-    for block in blocks {
-        let module =
-            validate(&format!("{SHADER}\n{block}")).unwrap_or_else(|e| panic!("{e}\n{block}"));
-        assert!(
-            !module.entry_points.is_empty(),
-            "snippet without entry point:\n{block}"
-        );
-    }
-}
 
 // ---------------------------------------------------------------------------------------------
 // Transcription of the shader
