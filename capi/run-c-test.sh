@@ -3,7 +3,7 @@
 # equality with the core, the committed header equal to cbindgen's output), then builds the
 # static library in release, writes the expected values from the Rust core, compiles
 # tests/c/test_capi.c with the system cc against the library and runs it, then does the same
-# for the example in docs/capi.md and compiles the header as C++.
+# for the examples in docs/capi.md and compiles the header as C++.
 # Run from anywhere: `bash capi/run-c-test.sh`.
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -39,13 +39,17 @@ cc -std=c99 -Wall -Wextra -Werror -pedantic -Iinclude -I"$out" tests/c/test_capi
   -lm -lpthread -ldl -o "$out/test_capi"
 "$out/test_capi"
 
-step "the example in docs/capi.md"
-awk '/^```c$/ { inside = 1; next } /^```$/ { if (inside) exit } inside' ../docs/capi.md \
-  >"$out/docs_example.c"
-test -s "$out/docs_example.c"
-cc -std=c99 -Wall -Wextra -Werror -pedantic -Iinclude "$out/docs_example.c" "$lib" \
-  -lm -lpthread -ldl -o "$out/docs_example"
-"$out/docs_example"
+step "the examples in docs/capi.md"
+awk -v out="$out" '/^```c$/ { n++; file = out "/docs_example_" n ".c"; printf "" > file; next }
+  /^```$/ { file = ""; next } file != "" { print > file }' ../docs/capi.md
+examples=("$out"/docs_example_*.c)
+test "${#examples[@]}" -ge 2
+for example in "${examples[@]}"; do
+  test -s "$example"
+  cc -std=c99 -Wall -Wextra -Werror -pedantic -Iinclude "$example" "$lib" \
+    -lm -lpthread -ldl -o "${example%.c}"
+  "${example%.c}"
+done
 
 if command -v c++ >/dev/null 2>&1; then
   step "header compiles as C++ too"

@@ -9,7 +9,7 @@
 
 use std::fmt::Write as _;
 
-use wavelet_noise::{Bands, Tile};
+use wavelet_noise::{Bands, Footprint, FootprintBands, Tile};
 
 #[path = "../../tests/common/golden.rs"]
 mod golden;
@@ -128,6 +128,111 @@ impl<const N: usize> BandsFn<f32> for MultibandProjected<'_, N> {
     fn call<const K: usize>(self, bands: &Bands<K>) -> f32 {
         self.tile
             .multiband_projected(self.p, self.normal, bands, self.s)
+    }
+}
+
+/// The footprint of the curl and 4D time entry points: the width rounded to `f32`, a width
+/// `<= 0` or NaN as zero.
+fn footprint_of(width: f64) -> Footprint<3> {
+    Footprint::Width(if width > 0.0 { width as f32 } else { 0.0 })
+}
+
+struct CurlFootprint<'a, const N: usize> {
+    tile: &'a Tile<Vec<f32>, N, 3>,
+    p: [f64; 3],
+    footprint: Footprint<3>,
+}
+
+impl<const N: usize> BandsFn<[f32; 3]> for CurlFootprint<'_, N> {
+    fn call<const K: usize>(self, bands: &Bands<K>) -> [f32; 3] {
+        self.tile
+            .curl_footprint(self.p, &self.footprint, &FootprintBands::new(*bands))
+    }
+}
+
+struct Time<'a, const N: usize> {
+    tile: &'a Tile<Vec<f32>, N, 4>,
+    p: [f64; 4],
+    footprint: Footprint<3>,
+}
+
+impl<const N: usize> BandsFn<f32> for Time<'_, N> {
+    fn call<const K: usize>(self, bands: &Bands<K>) -> f32 {
+        self.tile.multiband(
+            self.p,
+            &FootprintBands::new(*bands),
+            self.footprint.log2_width(),
+        )
+    }
+}
+
+/// Curl (3D tiles) and 4D time values at every point, each with a band case.
+struct FlowCase {
+    n: usize,
+    d: usize,
+    seed: u64,
+    p: [f64; 4],
+    bands: BandCase,
+    /// `curl` and `curl_footprint` for 3D tiles, the time-varying multiband value in
+    /// `curl[0]` for 4D tiles.
+    curl: [f32; 3],
+    curl_footprint: [f32; 3],
+}
+
+fn curl_cases<const N: usize>(seed: u64, out: &mut Vec<FlowCase>) {
+    let tile =
+        Tile::<_, N, 3>::generate(vec![0.0f32; Tile::<Vec<f32>, N, 3>::LEN], seed).expect("tile");
+    let bands = band_cases();
+    for (i, p4) in POINTS.iter().enumerate() {
+        let p = [p4[0], p4[1], p4[2]];
+        // Every band case at every point: cheap, and it covers the padded and empty sets.
+        for band in bands.iter().skip(i % 2).step_by(2) {
+            let footprint = footprint_of(band.footprint);
+            out.push(FlowCase {
+                n: N,
+                d: 3,
+                seed,
+                p: *p4,
+                bands: band.clone(),
+                curl: tile.curl(p),
+                curl_footprint: with_bands(
+                    band,
+                    CurlFootprint {
+                        tile: &tile,
+                        p,
+                        footprint,
+                    },
+                ),
+            });
+        }
+    }
+}
+
+fn time_cases<const N: usize>(seed: u64, out: &mut Vec<FlowCase>) {
+    let tile =
+        Tile::<_, N, 4>::generate(vec![0.0f32; Tile::<Vec<f32>, N, 4>::LEN], seed).expect("tile");
+    let bands = band_cases();
+    for (i, p) in POINTS.iter().enumerate() {
+        for band in bands.iter().skip(i % 2).step_by(2) {
+            let footprint = footprint_of(band.footprint);
+            let v = with_bands(
+                band,
+                Time {
+                    tile: &tile,
+                    p: *p,
+                    footprint,
+                },
+            );
+            out.push(FlowCase {
+                n: N,
+                d: 4,
+                seed,
+                p: *p,
+                bands: band.clone(),
+                curl: [v, 0.0, 0.0],
+                curl_footprint: [0.0; 3],
+            });
+        }
     }
 }
 
@@ -525,6 +630,30 @@ fn main() {
     }
     writeln!(h, "}};").unwrap();
 
+    writeln!(h, "\n/* wn_curl and wn_curl_footprint (d = 3), wn_multiband_4d (d = 4: the value in curl[0], time = p[3]). */").unwrap();
+    writeln!(h, "typedef struct {{\n    uint32_t n, d; uint64_t seed; uint64_t p[4]; WnExpectBands bands;\n    uint32_t curl[3], curl_footprint[3];\n}} WnExpectFlow;").unwrap();
+    let mut flows = Vec::new();
+    curl_cases::<16>(0, &mut flows);
+    curl_cases::<128>(23, &mut flows);
+    time_cases::<8>(24, &mut flows);
+    time_cases::<32>(25, &mut flows);
+    writeln!(h, "static const WnExpectFlow WN_EXPECT_FLOWS[] = {{").unwrap();
+    for c in &flows {
+        writeln!(
+            h,
+            "    {{{}u, {}u, {}ull, {{{}}}, {{{}}}, {{{}}}, {{{}}}}},",
+            c.n,
+            c.d,
+            c.seed,
+            hex_doubles(&c.p),
+            bands_fields(&c.bands),
+            hex_floats(&c.curl),
+            hex_floats(&c.curl_footprint),
+        )
+        .unwrap();
+    }
+    writeln!(h, "}};").unwrap();
+
     writeln!(h, "\n#define WN_EXPECT_ROW {ROW}").unwrap();
     writeln!(h, "typedef struct {{\n    uint32_t n, d; uint64_t seed; uint32_t mode; uint32_t normal[3]; WnExpectBands bands;\n    uint64_t origin[4], step[4]; uint32_t values[WN_EXPECT_ROW];\n}} WnExpectRow;").unwrap();
     writeln!(h, "static const WnExpectRow WN_EXPECT_ROWS[] = {{").unwrap();
@@ -547,9 +676,10 @@ fn main() {
     writeln!(h, "}};").unwrap();
     std::fs::write(&path, h).expect("write the expected-values header");
     println!(
-        "expected values: {} tile sizes, {} points, {} rows -> {path}",
+        "expected values: {} tile sizes, {} points, {} curl and time cases, {} rows -> {path}",
         sizes.len(),
         points.len(),
+        flows.len(),
         6
     );
 }

@@ -375,6 +375,82 @@ enum WnStatus wn_multiband_projected(const struct WnTile *tile,
                                      float *out);
 
 /**
+ * Curl noise at `p` (3 doubles) into `out[0..3]`: the curl of the vector potential whose
+ * components are the noise at `p + curl_offset(n, c)` (`c` = 0, 1, 2), from analytic gradients,
+ * per unit of `p`. The field is divergence-free by construction; advect particles with it.
+ * A NaN or infinite coordinate gives zero. Equal to Rust's `Tile::curl(p)` bit for bit.
+ * 3D tiles only.
+ *
+ * Errors: `WN_ERR_NULL` / `WN_ERR_ALIGN` (`tile`, `p`, `out`), `WN_ERR_DIMENSION` (the tile
+ * is not 3D). Nothing is written on an error.
+ *
+ * # Safety
+ * `tile` must be a live tile, `p` valid for reading 3 doubles, `out` for writing 3 floats.
+ */
+enum WnStatus wn_curl(const struct WnTile *tile, const double *p, float *out);
+
+/**
+ * Multiband curl noise at `p` (3 doubles) into `out[0..3]`, filtered by a footprint: the curl
+ * of the potential whose components are multiband noise (`first_band`, the `count` weights,
+ * at most `WN_MAX_BANDS`), each band culled and faded by the footprint, only the visible bands
+ * evaluated. `footprint` is the width of a particle's cell (or a pixel) in units of `p`,
+ * rounded to `float` (the core's `Footprint::Width`); a width `<= 0` or NaN culls nothing, an
+ * infinite one culls everything (zero flow). Bands fade with the core's default window for
+ * footprints, `FadeWindow::WIDE` (`-1..1` in `s + first_band + b`; `wn_multiband` uses the
+ * paper's `-1..0`). Band `b` contributes in proportion to `w_b * 2^(first_band + b + 1)`: use
+ * weights falling faster than `2^-b` for a flow dominated by its large eddies. Always finite.
+ *
+ * Equal bit for bit to Rust's `Tile::curl_footprint(p, &Footprint::Width((float)footprint),
+ * &FootprintBands::new(Bands::<count>::new(first_band, weights)?))` (a width `<= 0` or NaN as
+ * `Footprint::Width(0.0)`).
+ *
+ * Errors, in the order checked: `WN_ERR_NULL` / `WN_ERR_ALIGN` (`tile`, `p`, `weights` unless
+ * `count` is 0, `out`), `WN_ERR_DIMENSION` (the tile is not 3D), `WN_ERR_SIZE`
+ * (`count > WN_MAX_BANDS`), `WN_ERR_WEIGHT`, `WN_ERR_BAND_RANGE` (as `wn_multiband`). Nothing
+ * is written on an error.
+ *
+ * # Safety
+ * `tile` must be a live tile, `p` valid for reading 3 doubles, `weights` for reading `count`
+ * floats (it may be NULL if `count` is 0), `out` for writing 3 floats.
+ */
+enum WnStatus wn_curl_footprint(const struct WnTile *tile,
+                                const double *p,
+                                int32_t first_band,
+                                const float *weights,
+                                size_t count,
+                                double footprint,
+                                float *out);
+
+/**
+ * Time-varying multiband noise for a 4D tile: the noise at the point `(p[0], p[1], p[2],
+ * time)`, culled by the spatial footprint. Every band scales time as it scales space, so fine
+ * bands change faster, as small eddies do. `first_band`, `weights`, `count` and `footprint` as
+ * `wn_curl_footprint` (the width rounded to `float`, the default window `FadeWindow::WIDE`):
+ * the footprint is spatial, since a pixel or particle cell says nothing about time.
+ *
+ * Equal bit for bit to Rust's `Tile::<_, n, 4>::multiband([p[0], p[1], p[2], time],
+ * &FootprintBands::new(Bands::<count>::new(first_band, weights)?),
+ * Footprint::<3>::Width((float)footprint).log2_width())`. A NaN or infinite coordinate or
+ * time gives 0.
+ *
+ * Errors, in the order checked: `WN_ERR_NULL` / `WN_ERR_ALIGN` (`tile`, `p`, `weights` unless
+ * `count` is 0, `out`), `WN_ERR_DIMENSION` (the tile is not 4D), then the band errors of
+ * `wn_curl_footprint`. Nothing is written on an error.
+ *
+ * # Safety
+ * `tile` must be a live tile, `p` valid for reading 3 doubles, `weights` for reading `count`
+ * floats (it may be NULL if `count` is 0), `out` for writing one float.
+ */
+enum WnStatus wn_multiband_4d(const struct WnTile *tile,
+                              const double *p,
+                              double time,
+                              int32_t first_band,
+                              const float *weights,
+                              size_t count,
+                              double footprint,
+                              float *out);
+
+/**
  * Fill `out[0..count]` with `eval` (NULL: plain noise) at the points
  * `p_i[a] = origin[a] + (double)i * step[a]`, `a < dims` (one product and one sum per
  * coordinate, in double: no error accumulates along the row). The values equal those of the

@@ -5,7 +5,7 @@
 //! missing weights zero, which gives the same bits as `Bands<count>` (see [`padded_bands`]), so
 //! one instantiation per tile size serves every count.
 
-use wavelet_noise::{Bands, PerPoint, MAX_BAND, MIN_BAND};
+use wavelet_noise::{Bands, Footprint, FootprintBands, PerPoint, MAX_BAND, MIN_BAND};
 
 use crate::ptr;
 use crate::status::WnStatus;
@@ -60,6 +60,14 @@ pub enum Eval {
         /// log2 of the footprint.
         s: f32,
     },
+    /// `Tile::multiband` with `FootprintBands` (the default window, `FadeWindow::WIDE`): the
+    /// 4D time entry point.
+    FootprintMultiband {
+        /// The bands, padded to `WN_MAX_BANDS`, with the default window.
+        bands: FootprintBands<WN_MAX_BANDS>,
+        /// log2 of the footprint.
+        s: f32,
+    },
     /// `Tile::multiband_projected` (3D tiles only).
     MultibandProjected {
         /// The normal as given.
@@ -107,13 +115,14 @@ impl Eval {
     /// The core's evaluation mode for a tile of `D` dimensions (projected modes are only ever
     /// built for `D = 3`: [`from_ffi`](Self::from_ffi) and the projected entry points check it,
     /// and the core answers `Error::NotThreeDimensional` otherwise).
-    pub fn to_core<const D: usize>(&self) -> wavelet_noise::Eval<'static, D, WN_MAX_BANDS> {
-        match *self {
+    pub fn to_core<const D: usize>(self) -> wavelet_noise::Eval<'static, D, WN_MAX_BANDS> {
+        match self {
             Eval::Plain => wavelet_noise::Eval::Plain,
             Eval::Projected { normal } => wavelet_noise::Eval::Projected {
                 normal: PerPoint::All(normal),
             },
             Eval::Multiband { bands, s } => wavelet_noise::Eval::multiband(&bands, s),
+            Eval::FootprintMultiband { bands, s } => wavelet_noise::Eval::multiband(&bands, s),
             Eval::MultibandProjected { normal, bands, s } => {
                 wavelet_noise::Eval::multiband_projected(normal, &bands, s)
             }
@@ -186,6 +195,34 @@ pub fn padded_bands(first_band: i32, weights: &[f32]) -> Result<Bands<WN_MAX_BAN
     Bands::new(first, padded).map_err(WnStatus::from)
 }
 
+/// The footprint of the entry points that take the core's `Footprint` (curl and 4D time): the
+/// width rounded to `float`, as `Footprint::Width` holds it, for a width `> 0`; a width `<= 0` or
+/// NaN is a zero footprint, which culls nothing. An infinite width (or one beyond `FLT_MAX`)
+/// culls every band.
+pub fn footprint_width(width: f64) -> Footprint<3> {
+    if width > 0.0 {
+        Footprint::Width(width as f32)
+    } else {
+        Footprint::Width(0.0)
+    }
+}
+
+/// Checked band parameters with the default fade window (`FootprintBands::new`), and the
+/// footprint of [`footprint_width`].
+///
+/// # Safety
+/// As [`Eval::bands`].
+pub unsafe fn footprint_bands(
+    first_band: i32,
+    weights: *const f32,
+    count: usize,
+    width: f64,
+) -> Result<(FootprintBands<WN_MAX_BANDS>, Footprint<3>), WnStatus> {
+    // SAFETY: forwarded: the caller guarantees `count` readable floats.
+    let (bands, _) = unsafe { Eval::bands(first_band, weights, count, width) }?;
+    Ok((FootprintBands::new(bands), footprint_width(width)))
+}
+
 /// `s = log2(width)` for an isotropic footprint `width > 0` (computed in `f64` through
 /// `libm`, then rounded to `f32`); a width `<= 0` or NaN gives `-inf`, which culls nothing.
 /// An infinite width gives `+inf`, which culls every band.
@@ -212,6 +249,20 @@ mod tests {
         assert_eq!(footprint_log2(f64::NAN), f32::NEG_INFINITY);
         assert_eq!(footprint_log2(f64::INFINITY), f32::INFINITY);
         assert_eq!(footprint_log2(f64::from_bits(1)), -1074.0);
+    }
+
+    #[test]
+    fn footprint_width_conversion() {
+        let s = |w: f64| footprint_width(w).log2_width();
+        assert_eq!(s(0.25), -2.0);
+        assert_eq!(s(0.0), f32::NEG_INFINITY);
+        assert_eq!(s(-3.0), f32::NEG_INFINITY);
+        assert_eq!(s(f64::NAN), f32::NEG_INFINITY);
+        assert_eq!(s(f64::INFINITY), f32::INFINITY);
+        assert_eq!(s(1e300), f32::INFINITY);
+        // Rounded to float first: a width between two floats takes the nearer one's log2.
+        let w = f64::from(0.1f32) * (1.0 + 1e-12);
+        assert_eq!(s(w), Footprint::<3>::Width(0.1f32).log2_width());
     }
 
     #[test]

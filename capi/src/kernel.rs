@@ -10,9 +10,9 @@
 //! `WN_MAX_N_3D` (128) or `WN_MAX_N_4D` (32) for `D` = 1, 2, 3, 4; the largest tiles are
 //! 16 KiB, 4 MiB, 8 MiB and 4 MiB of coefficients.
 
-use wavelet_noise::{Grid, Tile};
+use wavelet_noise::{Footprint, FootprintBands, Grid, Tile};
 
-use crate::eval::Eval;
+use crate::eval::{Eval, WN_MAX_BANDS};
 use crate::status::WnStatus;
 
 /// The largest supported `n` of a 1D tile.
@@ -113,6 +113,13 @@ pub trait Kernel: Send + Sync {
     fn value(&self, eval: &Eval, p: &[f64; 4]) -> Result<f32, WnStatus>;
     /// `Tile::sample_with_gradient` at `p`: the value, and the gradient in `grad[..D]`.
     fn gradient(&self, p: &[f64; 4], grad: &mut [f32; 4]) -> f32;
+    /// `Tile::curl` at `p` (`None`), or `Tile::curl_footprint` with the footprint and bands;
+    /// `WN_ERR_DIMENSION` unless the tile is 3D.
+    fn curl(
+        &self,
+        p: &[f64; 4],
+        footprint: Option<(&Footprint<3>, &FootprintBands<WN_MAX_BANDS>)>,
+    ) -> Result<[f32; 3], WnStatus>;
     /// `out[i]` = the value of `eval` at `origin + i * step` (per coordinate, in `f64`): the
     /// core's batched fill of a [`Grid::row`], which computes its points the same way and
     /// reproduces the single-point values bit for bit.
@@ -146,6 +153,22 @@ impl<const N: usize, const D: usize> Kernel for Tile<Box<[f32]>, N, D> {
         let (value, g) = self.sample_with_gradient(p);
         grad[..D].copy_from_slice(&g);
         value
+    }
+
+    fn curl(
+        &self,
+        p: &[f64; 4],
+        footprint: Option<(&Footprint<3>, &FootprintBands<WN_MAX_BANDS>)>,
+    ) -> Result<[f32; 3], WnStatus> {
+        // Curl is defined on 3D tiles only; this instantiation is one exactly when `D` is 3.
+        let tile = (self as &dyn core::any::Any)
+            .downcast_ref::<Tile<Box<[f32]>, N, 3>>()
+            .ok_or(WnStatus::WnErrDimension)?;
+        let p = [p[0], p[1], p[2]];
+        Ok(match footprint {
+            None => tile.curl(p),
+            Some((footprint, bands)) => tile.curl_footprint(p, footprint, bands),
+        })
     }
 
     fn fill_row(

@@ -500,6 +500,141 @@ pub unsafe extern "C" fn wn_multiband_projected(
 }
 
 // ---------------------------------------------------------------------------------------------
+// Curl and time: the particle-system calls
+
+/// Curl noise at `p` (3 doubles) into `out[0..3]`: the curl of the vector potential whose
+/// components are the noise at `p + curl_offset(n, c)` (`c` = 0, 1, 2), from analytic gradients,
+/// per unit of `p`. The field is divergence-free by construction; advect particles with it.
+/// A NaN or infinite coordinate gives zero. Equal to Rust's `Tile::curl(p)` bit for bit.
+/// 3D tiles only.
+///
+/// Errors: `WN_ERR_NULL` / `WN_ERR_ALIGN` (`tile`, `p`, `out`), `WN_ERR_DIMENSION` (the tile
+/// is not 3D). Nothing is written on an error.
+///
+/// # Safety
+/// `tile` must be a live tile, `p` valid for reading 3 doubles, `out` for writing 3 floats.
+#[no_mangle]
+pub unsafe extern "C" fn wn_curl(tile: *const WnTile, p: *const f64, out: *mut f32) -> WnStatus {
+    guard(|| {
+        // SAFETY: the caller guarantees a live tile.
+        let tile = unsafe { ptr::reference(tile) }?;
+        ptr::check(p)?;
+        // SAFETY: the caller guarantees 3 writable floats at `out`.
+        let out = unsafe { OutArray::new(out, 3) }?;
+        tile.check_3d()?;
+        // SAFETY: the caller guarantees 3 readable doubles at `p`.
+        let p = unsafe { ptr::read_point(p, 3) }?;
+        out.write(&tile.kernel.curl(&p, None)?);
+        Ok(())
+    })
+}
+
+/// Multiband curl noise at `p` (3 doubles) into `out[0..3]`, filtered by a footprint: the curl
+/// of the potential whose components are multiband noise (`first_band`, the `count` weights,
+/// at most `WN_MAX_BANDS`), each band culled and faded by the footprint, only the visible bands
+/// evaluated. `footprint` is the width of a particle's cell (or a pixel) in units of `p`,
+/// rounded to `float` (the core's `Footprint::Width`); a width `<= 0` or NaN culls nothing, an
+/// infinite one culls everything (zero flow). Bands fade with the core's default window for
+/// footprints, `FadeWindow::WIDE` (`-1..1` in `s + first_band + b`; `wn_multiband` uses the
+/// paper's `-1..0`). Band `b` contributes in proportion to `w_b * 2^(first_band + b + 1)`: use
+/// weights falling faster than `2^-b` for a flow dominated by its large eddies. Always finite.
+///
+/// Equal bit for bit to Rust's `Tile::curl_footprint(p, &Footprint::Width((float)footprint),
+/// &FootprintBands::new(Bands::<count>::new(first_band, weights)?))` (a width `<= 0` or NaN as
+/// `Footprint::Width(0.0)`).
+///
+/// Errors, in the order checked: `WN_ERR_NULL` / `WN_ERR_ALIGN` (`tile`, `p`, `weights` unless
+/// `count` is 0, `out`), `WN_ERR_DIMENSION` (the tile is not 3D), `WN_ERR_SIZE`
+/// (`count > WN_MAX_BANDS`), `WN_ERR_WEIGHT`, `WN_ERR_BAND_RANGE` (as `wn_multiband`). Nothing
+/// is written on an error.
+///
+/// # Safety
+/// `tile` must be a live tile, `p` valid for reading 3 doubles, `weights` for reading `count`
+/// floats (it may be NULL if `count` is 0), `out` for writing 3 floats.
+#[no_mangle]
+pub unsafe extern "C" fn wn_curl_footprint(
+    tile: *const WnTile,
+    p: *const f64,
+    first_band: i32,
+    weights: *const f32,
+    count: usize,
+    footprint: f64,
+    out: *mut f32,
+) -> WnStatus {
+    guard(|| {
+        // SAFETY: the caller guarantees a live tile.
+        let tile = unsafe { ptr::reference(tile) }?;
+        ptr::check(p)?;
+        if count > 0 {
+            ptr::check(weights)?;
+        }
+        // SAFETY: the caller guarantees 3 writable floats at `out`.
+        let out = unsafe { OutArray::new(out, 3) }?;
+        tile.check_3d()?;
+        // SAFETY: the caller guarantees `count` readable floats at `weights`.
+        let (bands, footprint) =
+            unsafe { eval::footprint_bands(first_band, weights, count, footprint) }?;
+        // SAFETY: the caller guarantees 3 readable doubles at `p`.
+        let p = unsafe { ptr::read_point(p, 3) }?;
+        out.write(&tile.kernel.curl(&p, Some((&footprint, &bands)))?);
+        Ok(())
+    })
+}
+
+/// Time-varying multiband noise for a 4D tile: the noise at the point `(p[0], p[1], p[2],
+/// time)`, culled by the spatial footprint. Every band scales time as it scales space, so fine
+/// bands change faster, as small eddies do. `first_band`, `weights`, `count` and `footprint` as
+/// `wn_curl_footprint` (the width rounded to `float`, the default window `FadeWindow::WIDE`):
+/// the footprint is spatial, since a pixel or particle cell says nothing about time.
+///
+/// Equal bit for bit to Rust's `Tile::<_, n, 4>::multiband([p[0], p[1], p[2], time],
+/// &FootprintBands::new(Bands::<count>::new(first_band, weights)?),
+/// Footprint::<3>::Width((float)footprint).log2_width())`. A NaN or infinite coordinate or
+/// time gives 0.
+///
+/// Errors, in the order checked: `WN_ERR_NULL` / `WN_ERR_ALIGN` (`tile`, `p`, `weights` unless
+/// `count` is 0, `out`), `WN_ERR_DIMENSION` (the tile is not 4D), then the band errors of
+/// `wn_curl_footprint`. Nothing is written on an error.
+///
+/// # Safety
+/// `tile` must be a live tile, `p` valid for reading 3 doubles, `weights` for reading `count`
+/// floats (it may be NULL if `count` is 0), `out` for writing one float.
+#[no_mangle]
+pub unsafe extern "C" fn wn_multiband_4d(
+    tile: *const WnTile,
+    p: *const f64,
+    time: f64,
+    first_band: i32,
+    weights: *const f32,
+    count: usize,
+    footprint: f64,
+    out: *mut f32,
+) -> WnStatus {
+    guard(|| {
+        // SAFETY: the caller guarantees a live tile.
+        let tile = unsafe { ptr::reference(tile) }?;
+        ptr::check(p)?;
+        if count > 0 {
+            ptr::check(weights)?;
+        }
+        // SAFETY: the caller guarantees a writable `out`.
+        let out = unsafe { Out::new(out) }?;
+        tile.check_dims(4)?;
+        // SAFETY: the caller guarantees `count` readable floats at `weights`.
+        let (bands, footprint) =
+            unsafe { eval::footprint_bands(first_band, weights, count, footprint) }?;
+        // SAFETY: the caller guarantees 3 readable doubles at `p`.
+        let [x, y, z, _] = unsafe { ptr::read_point(p, 3) }?;
+        let eval = Eval::FootprintMultiband {
+            bands,
+            s: footprint.log2_width(),
+        };
+        out.write(tile.kernel.value(&eval, &[x, y, z, time])?);
+        Ok(())
+    })
+}
+
+// ---------------------------------------------------------------------------------------------
 // Fills
 //
 // A fill evaluates one `WnEval` at a grid of points: each row is the core's batched fill of a

@@ -762,5 +762,235 @@ fn every_entry_point_is_guarded() {
         );
         count += 1;
     }
-    assert_eq!(count, 16, "entry points found");
+    assert_eq!(count, 19, "entry points found");
+}
+
+fn curl(t: &Handle, p: &[f64; 3]) -> (WnStatus, [f32; 3]) {
+    let mut v = [SENTINEL; 3];
+    let s = unsafe { wn_curl(t.0, p.as_ptr(), v.as_mut_ptr()) };
+    (s, v)
+}
+
+fn curl_footprint(
+    t: &Handle,
+    p: &[f64; 3],
+    first: i32,
+    w: &[f32],
+    footprint: f64,
+) -> (WnStatus, [f32; 3]) {
+    let mut v = [SENTINEL; 3];
+    let s = unsafe {
+        wn_curl_footprint(
+            t.0,
+            p.as_ptr(),
+            first,
+            w.as_ptr(),
+            w.len(),
+            footprint,
+            v.as_mut_ptr(),
+        )
+    };
+    (s, v)
+}
+
+fn multiband_4d(
+    t: &Handle,
+    p: &[f64; 3],
+    time: f64,
+    first: i32,
+    w: &[f32],
+    footprint: f64,
+) -> (WnStatus, f32) {
+    let mut v = SENTINEL;
+    let s = unsafe {
+        wn_multiband_4d(
+            t.0,
+            p.as_ptr(),
+            time,
+            first,
+            w.as_ptr(),
+            w.len(),
+            footprint,
+            &mut v,
+        )
+    };
+    (s, v)
+}
+
+#[test]
+fn curl_and_time_equal_the_core_for_every_band_count() {
+    use wavelet_noise::{Footprint, FootprintBands};
+    let tile3 = Tile::<_, 16, 3>::generate(vec![0.0f32; 4096], 9).unwrap();
+    let t3 = Handle::generated(16, 3, 9);
+    let tile4 = Tile::<_, 8, 4>::generate(vec![0.0f32; 4096], 5).unwrap();
+    let t4 = Handle::generated(8, 4, 5);
+    let weights: [f32; 16] =
+        core::array::from_fn(|i| (0.45f32).powi(i as i32) * if i % 3 == 2 { -1.0 } else { 1.0 });
+    let points = [
+        [2.3f64, 4.1, 7.7],
+        [-1234.5625, 0.001, 3.0e9 + 0.125],
+        [f64::NAN, 1.0, 2.0],
+        [0.0, f64::INFINITY, 0.0],
+    ];
+    let times = [0.0f64, 0.5, -17.25, 1.0e7 + 0.5, f64::NAN];
+    let widths = [
+        0.0,
+        -1.0,
+        f64::NAN,
+        0.01,
+        0.1 * (1.0 + 1e-12),
+        1.0,
+        64.0,
+        f64::INFINITY,
+    ];
+    let mut nonzero = 0;
+    for p in points {
+        let want = tile3.curl(p);
+        let (status, got) = curl(&t3, &p);
+        assert_eq!(status, OK);
+        assert_eq!(
+            got.map(f32::to_bits),
+            want.map(f32::to_bits),
+            "curl at {p:?}"
+        );
+    }
+    macro_rules! check_k {
+        ($($k:literal)*) => {$(
+            for first in [-6i32, -3, 0, 985, 1000 - $k, -1001] {
+                let w: [f32; $k] = core::array::from_fn(|i| weights[i]);
+                let Ok(bands) = Bands::<$k>::new(first, w) else {
+                    assert_eq!(curl_footprint(&t3, &points[0], first, &w, 1.0).0, WnStatus::WnErrBandRange);
+                    assert_eq!(multiband_4d(&t4, &points[0], 0.0, first, &w, 1.0).0, WnStatus::WnErrBandRange);
+                    continue;
+                };
+                let bands = FootprintBands::new(bands);
+                for p in points {
+                    for width in widths {
+                        let footprint = Footprint::Width(if width > 0.0 { width as f32 } else { 0.0 });
+                        let want = tile3.curl_footprint(p, &footprint, &bands);
+                        let (status, got) = curl_footprint(&t3, &p, first, &w, width);
+                        assert_eq!(status, OK);
+                        assert_eq!(got.map(f32::to_bits), want.map(f32::to_bits), "curl K = {}, first {first}, p {p:?}, width {width}", $k);
+                        nonzero += usize::from(got != [0.0; 3]);
+                        for time in times {
+                            let want = tile4.multiband([p[0], p[1], p[2], time], &bands, footprint.log2_width());
+                            let (status, got) = multiband_4d(&t4, &p, time, first, &w, width);
+                            assert_eq!(status, OK);
+                            assert_eq!(got.to_bits(), want.to_bits(), "4D K = {}, first {first}, p {p:?}, t {time}", $k);
+                        }
+                    }
+                }
+            }
+        )*};
+    }
+    check_k!(1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16);
+    // The comparison is not between zeros: most cases see flow.
+    assert!(nonzero > 200, "{nonzero}");
+    // Time changes the 4D noise; the footprint culls it.
+    let w = [1.0f32, 0.5, 0.25];
+    let at = |time, width| multiband_4d(&t4, &[1.2, 3.4, 5.6], time, -2, &w, width).1;
+    assert_ne!(at(0.0, 0.05), at(0.5, 0.05));
+    assert_eq!(at(0.0, 64.0), 0.0);
+}
+
+#[test]
+fn curl_and_time_errors_leave_outputs_alone() {
+    let t2 = Handle::generated(16, 2, 3);
+    let t3 = Handle::generated(8, 3, 3);
+    let t4 = Handle::generated(4, 4, 3);
+    let p = [0.5f64, 1.5, 2.5];
+    let w = [1.0f32, 0.5];
+    let mut out = [SENTINEL; 3];
+    let o = out.as_mut_ptr();
+
+    // wn_curl: tile, p, out, then the dimension.
+    let c = |t: *const WnTile, p: *const f64, out: *mut f32| unsafe { wn_curl(t, p, out) };
+    assert_eq!(c(null(), p.as_ptr(), o), WnStatus::WnErrNull);
+    assert_eq!(c(t3.0, null(), o), WnStatus::WnErrNull);
+    assert_eq!(c(t3.0, p.as_ptr(), null_mut()), WnStatus::WnErrNull);
+    assert_eq!(c(t3.0, misaligned(p.as_ptr()), o), WnStatus::WnErrAlign);
+    assert_eq!(c(t3.0, p.as_ptr(), misaligned_mut(o)), WnStatus::WnErrAlign);
+    assert_eq!(c(t2.0, p.as_ptr(), o), WnStatus::WnErrDimension);
+    assert_eq!(c(t4.0, p.as_ptr(), o), WnStatus::WnErrDimension);
+    // NULL before the dimension.
+    assert_eq!(c(t2.0, null(), o), WnStatus::WnErrNull);
+
+    // wn_curl_footprint: tile, p, weights, out, dimension, then the bands.
+    let cf = |t: *const WnTile, p: *const f64, first, w: *const f32, count, out: *mut f32| unsafe {
+        wn_curl_footprint(t, p, first, w, count, 0.1, out)
+    };
+    assert_eq!(
+        cf(null(), p.as_ptr(), -2, w.as_ptr(), 2, o),
+        WnStatus::WnErrNull
+    );
+    assert_eq!(cf(t3.0, null(), -2, w.as_ptr(), 2, o), WnStatus::WnErrNull);
+    assert_eq!(cf(t3.0, p.as_ptr(), -2, null(), 2, o), WnStatus::WnErrNull);
+    assert_eq!(
+        cf(t3.0, p.as_ptr(), -2, w.as_ptr(), 2, null_mut()),
+        WnStatus::WnErrNull
+    );
+    assert_eq!(
+        cf(t3.0, p.as_ptr(), -2, misaligned(w.as_ptr()), 2, o),
+        WnStatus::WnErrAlign
+    );
+    assert_eq!(
+        cf(t2.0, p.as_ptr(), -2, w.as_ptr(), 2, o),
+        WnStatus::WnErrDimension
+    );
+    assert_eq!(
+        cf(t3.0, p.as_ptr(), -2, w.as_ptr(), 17, o),
+        WnStatus::WnErrSize
+    );
+    let bad = [1.0f32, f32::NAN];
+    assert_eq!(
+        cf(t3.0, p.as_ptr(), -2, bad.as_ptr(), 2, o),
+        WnStatus::WnErrWeight
+    );
+    assert_eq!(
+        cf(t3.0, p.as_ptr(), 999, w.as_ptr(), 2, o),
+        WnStatus::WnErrBandRange
+    );
+    // The dimension before the bands; no weights needed for no bands.
+    assert_eq!(
+        cf(t2.0, p.as_ptr(), 999, w.as_ptr(), 17, o),
+        WnStatus::WnErrDimension
+    );
+    assert_eq!(out, [SENTINEL; 3]);
+    assert_eq!(cf(t3.0, p.as_ptr(), -2, null(), 0, o), OK);
+    assert_eq!(out, [0.0; 3]);
+
+    // wn_multiband_4d: the same order, for 4D tiles.
+    let mut v = SENTINEL;
+    let m = |t: *const WnTile, p: *const f64, w: *const f32, count, out: *mut f32| unsafe {
+        wn_multiband_4d(t, p, 0.25, -2, w, count, 0.1, out)
+    };
+    assert_eq!(
+        m(null(), p.as_ptr(), w.as_ptr(), 2, &mut v),
+        WnStatus::WnErrNull
+    );
+    assert_eq!(m(t4.0, null(), w.as_ptr(), 2, &mut v), WnStatus::WnErrNull);
+    assert_eq!(m(t4.0, p.as_ptr(), null(), 2, &mut v), WnStatus::WnErrNull);
+    assert_eq!(
+        m(t4.0, p.as_ptr(), w.as_ptr(), 2, null_mut()),
+        WnStatus::WnErrNull
+    );
+    assert_eq!(
+        m(t4.0, p.as_ptr(), w.as_ptr(), 2, misaligned_mut(&mut v)),
+        WnStatus::WnErrAlign
+    );
+    assert_eq!(
+        m(t3.0, p.as_ptr(), w.as_ptr(), 2, &mut v),
+        WnStatus::WnErrDimension
+    );
+    assert_eq!(
+        m(t4.0, p.as_ptr(), w.as_ptr(), 17, &mut v),
+        WnStatus::WnErrSize
+    );
+    assert_eq!(
+        m(t4.0, p.as_ptr(), bad.as_ptr(), 2, &mut v),
+        WnStatus::WnErrWeight
+    );
+    assert_eq!(v, SENTINEL);
+    assert_eq!(m(t4.0, p.as_ptr(), w.as_ptr(), 2, &mut v), OK);
+    assert!(v.is_finite() && v != SENTINEL);
 }

@@ -258,6 +258,65 @@ static void test_points(void) {
     wn_tile_free(t);
 }
 
+/* wn_curl, wn_curl_footprint (3D tiles) and wn_multiband_4d (4D tiles), against the Rust core,
+ * and each on a tile of the wrong dimension. */
+static void test_flows(void) {
+    WnTile *t = NULL;
+    uint32_t tn = 0, td = 0;
+    uint64_t tseed = 0;
+    size_t flowing = 0;
+    for (size_t i = 0; i < COUNT(WN_EXPECT_FLOWS); i++) {
+        const WnExpectFlow *e = &WN_EXPECT_FLOWS[i];
+        if (t == NULL || tn != e->n || td != e->d || tseed != e->seed) {
+            wn_tile_free(t);
+            t = generated(e->n, e->d, e->seed);
+            tn = e->n, td = e->d, tseed = e->seed;
+        }
+        double p[4];
+        float w[16];
+        for (int a = 0; a < 4; a++) p[a] = bits_double(e->p[a]);
+        bands_of(&e->bands, w);
+        double footprint = bits_double(e->bands.footprint);
+        if (e->d == 3) {
+            float c[3] = {SENTINEL, SENTINEL, SENTINEL}, cf[3] = {SENTINEL, SENTINEL, SENTINEL};
+            WnStatus s = wn_curl(t, p, c);
+            CHECK(s == WN_OK, "flow %zu: wn_curl: %s", i, wn_status_message(s));
+            s = wn_curl_footprint(t, p, e->bands.first_band, w, e->bands.count, footprint, cf);
+            CHECK(s == WN_OK, "flow %zu: wn_curl_footprint: %s", i, wn_status_message(s));
+            for (int a = 0; a < 3; a++) {
+                CHECK(float_bits(c[a]) == e->curl[a], "flow %zu: curl[%d] 0x%08x, want 0x%08x", i,
+                      a, float_bits(c[a]), e->curl[a]);
+                CHECK(float_bits(cf[a]) == e->curl_footprint[a],
+                      "flow %zu (%d, %u bands): curl_footprint[%d] 0x%08x, want 0x%08x", i,
+                      e->bands.first_band, e->bands.count, a, float_bits(cf[a]),
+                      e->curl_footprint[a]);
+            }
+            flowing += cf[0] != 0.0f;
+            float v = SENTINEL;
+            CHECK(wn_multiband_4d(t, p, 0.5, e->bands.first_band, w, e->bands.count, footprint,
+                                  &v) == WN_ERR_DIMENSION &&
+                      v == SENTINEL,
+                  "flow %zu: wn_multiband_4d on a 3D tile", i);
+        } else {
+            float v = SENTINEL;
+            WnStatus s = wn_multiband_4d(t, p, p[3], e->bands.first_band, w, e->bands.count,
+                                         footprint, &v);
+            CHECK(s == WN_OK && float_bits(v) == e->curl[0],
+                  "flow %zu (%u^4): multiband_4d 0x%08x, want 0x%08x: %s", i, e->n, float_bits(v),
+                  e->curl[0], wn_status_message(s));
+            float c[3] = {SENTINEL, SENTINEL, SENTINEL};
+            CHECK(wn_curl(t, p, c) == WN_ERR_DIMENSION && c[0] == SENTINEL,
+                  "flow %zu: wn_curl on a 4D tile", i);
+            CHECK(wn_curl_footprint(t, p, e->bands.first_band, w, e->bands.count, footprint, c) ==
+                          WN_ERR_DIMENSION &&
+                      c[0] == SENTINEL,
+                  "flow %zu: wn_curl_footprint on a 4D tile", i);
+        }
+    }
+    CHECK(flowing > 20, "only %zu curl cases see flow", flowing);
+    wn_tile_free(t);
+}
+
 /* wn_tile_new copies the coefficients; values match the generated tile's. */
 static void test_from_coefficients(void) {
     enum { N = 32, LEN = N * N * N };
@@ -509,6 +568,7 @@ int main(void) {
     test_every_size();
     test_golden_values();
     test_points();
+    test_flows();
     test_from_coefficients();
     test_fills();
     test_errors();
