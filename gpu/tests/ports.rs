@@ -60,12 +60,9 @@ fn glsl_port_is_up_to_date() {
 #[test]
 fn hlsl_port_is_up_to_date() {
     let hlsl = wavelet_noise_gpu::hlsl().unwrap_or_else(|e| panic!("{e}"));
-    for register in ["t0", "t1", "b2", "b3"] {
-        assert!(
-            hlsl.contains(&format!("register({register})")),
-            "{register}"
-        );
-    }
+    // A library: no resources and no entry point of its own.
+    assert!(!hlsl.contains("register("));
+    assert!(!hlsl.contains("SV_Target"));
     defines_every_function(&hlsl, "HLSL");
     check(&hlsl, "hlsl/wavelet_noise.hlsl");
 }
