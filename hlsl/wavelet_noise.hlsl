@@ -782,7 +782,6 @@ float wn_band_fade(WnBands bands, uint b_3, float s_1)
 float wavelet_noise_multiband_2d(Texture2D<float4> tile_11, float2 p_6, WnBands bands_1, float s_2)
 {
     bool local_13 = (bool)0;
-    float4 weights[4] = (float4[4])0;
     float sum_1 = 0.0;
     uint b_4 = 0u;
 
@@ -798,59 +797,56 @@ float wavelet_noise_multiband_2d(Texture2D<float4> tile_11, float2 p_6, WnBands 
         return 0.0;
     }
     uint n_14 = NagaDimensions2D(tile_11).x;
-    weights = bands_1.weights;
     uint2 loop_bound_6 = uint2(4294967295u, 4294967295u);
     bool loop_init_6 = true;
     while(true) {
         if (all(loop_bound_6 == uint2(0u, 0u))) { break; }
         loop_bound_6 -= uint2(loop_bound_6.y == 0u, 1u);
         if (!loop_init_6) {
-            uint _e69 = b_4;
-            b_4 = (_e69 + 1u);
+            uint _e67 = b_4;
+            b_4 = (_e67 + 1u);
         }
         loop_init_6 = false;
-        uint _e22 = b_4;
-        if ((_e22 < min(bands_1.count, 16u))) {
+        uint _e20 = b_4;
+        if ((_e20 < min(bands_1.count, 16u))) {
         } else {
             break;
         }
         {
-            uint _e27 = b_4;
-            const float _e28 = wn_band_fade(bands_1, _e27, s_2);
-            if ((_e28 == 0.0)) {
+            uint _e25 = b_4;
+            const float _e26 = wn_band_fade(bands_1, _e25, s_2);
+            if ((_e26 == 0.0)) {
                 break;
             }
-            uint _e31 = b_4;
-            uint _e35 = b_4;
-            float _e39 = weights[min(uint((_e31 >> 2u)), 3u)][min(uint((_e35 & 3u)), 3u)];
-            float weight = (_e39 * _e28);
+            uint _e30 = b_4;
+            uint _e34 = b_4;
+            float weight = (bands_1.weights[min(uint((_e30 >> 2u)), 3u)][min(uint((_e34 & 3u)), 3u)] * _e26);
             if ((weight == 0.0)) {
                 continue;
             }
-            uint _e44 = b_4;
-            int e_3 = asint(asuint(asint(asuint(bands_1.first_band) + asuint(int(_e44)))) + asuint(int(1)));
-            const WnSplit _e51 = wn_band_split(p_6.x, e_3, 0u, n_14);
-            const WnAxis _e52 = wn_lattice_split(_e51, n_14);
-            const WnSplit _e55 = wn_band_split(p_6.y, e_3, 1u, n_14);
-            const WnAxis _e56 = wn_lattice_split(_e55, n_14);
-            const uint3 _e58 = wn_neighbours(_e52.mid, n_14);
-            const uint3 _e60 = wn_neighbours(_e56.mid, n_14);
-            float _e61 = sum_1;
-            const float3 _e63 = wn_weights(_e52.t);
-            const float3 _e65 = wn_weights(_e56.t);
-            const float _e66 = wn_sum_2d(tile_11, _e58, _e60, _e63, _e65);
-            sum_1 = (_e61 + (weight * _e66));
+            uint _e42 = b_4;
+            int e_3 = asint(asuint(asint(asuint(bands_1.first_band) + asuint(int(_e42)))) + asuint(int(1)));
+            const WnSplit _e49 = wn_band_split(p_6.x, e_3, 0u, n_14);
+            const WnAxis _e50 = wn_lattice_split(_e49, n_14);
+            const WnSplit _e53 = wn_band_split(p_6.y, e_3, 1u, n_14);
+            const WnAxis _e54 = wn_lattice_split(_e53, n_14);
+            const uint3 _e56 = wn_neighbours(_e50.mid, n_14);
+            const uint3 _e58 = wn_neighbours(_e54.mid, n_14);
+            float _e59 = sum_1;
+            const float3 _e61 = wn_weights(_e50.t);
+            const float3 _e63 = wn_weights(_e54.t);
+            const float _e64 = wn_sum_2d(tile_11, _e56, _e58, _e61, _e63);
+            sum_1 = (_e59 + (weight * _e64));
         }
     }
-    float _e72 = sum_1;
-    return (_e72 * bands_1.scale);
+    float _e70 = sum_1;
+    return (_e70 * bands_1.scale);
 }
 
 float wavelet_noise_multiband_3d(Texture3D<float4> tile_12, float3 p_7, WnBands bands_2, float s_3)
 {
     bool local_14 = (bool)0;
     bool local_15 = (bool)0;
-    float4 weights_1[4] = (float4[4])0;
     float sum_2 = 0.0;
     uint b_5 = 0u;
 
@@ -873,63 +869,60 @@ float wavelet_noise_multiband_3d(Texture3D<float4> tile_12, float3 p_7, WnBands 
         return 0.0;
     }
     uint n_15 = NagaDimensions3D(tile_12).x;
-    weights_1 = bands_2.weights;
     uint2 loop_bound_7 = uint2(4294967295u, 4294967295u);
     bool loop_init_7 = true;
     while(true) {
         if (all(loop_bound_7 == uint2(0u, 0u))) { break; }
         loop_bound_7 -= uint2(loop_bound_7.y == 0u, 1u);
         if (!loop_init_7) {
-            uint _e83 = b_5;
-            b_5 = (_e83 + 1u);
+            uint _e81 = b_5;
+            b_5 = (_e81 + 1u);
         }
         loop_init_7 = false;
-        uint _e28 = b_5;
-        if ((_e28 < min(bands_2.count, 16u))) {
+        uint _e26 = b_5;
+        if ((_e26 < min(bands_2.count, 16u))) {
         } else {
             break;
         }
         {
-            uint _e33 = b_5;
-            const float _e34 = wn_band_fade(bands_2, _e33, s_3);
-            if ((_e34 == 0.0)) {
+            uint _e31 = b_5;
+            const float _e32 = wn_band_fade(bands_2, _e31, s_3);
+            if ((_e32 == 0.0)) {
                 break;
             }
-            uint _e37 = b_5;
-            uint _e41 = b_5;
-            float _e45 = weights_1[min(uint((_e37 >> 2u)), 3u)][min(uint((_e41 & 3u)), 3u)];
-            float weight_1 = (_e45 * _e34);
+            uint _e36 = b_5;
+            uint _e40 = b_5;
+            float weight_1 = (bands_2.weights[min(uint((_e36 >> 2u)), 3u)][min(uint((_e40 & 3u)), 3u)] * _e32);
             if ((weight_1 == 0.0)) {
                 continue;
             }
-            uint _e50 = b_5;
-            int e_4 = asint(asuint(asint(asuint(bands_2.first_band) + asuint(int(_e50)))) + asuint(int(1)));
-            const WnSplit _e57 = wn_band_split(p_7.x, e_4, 0u, n_15);
-            const WnAxis _e58 = wn_lattice_split(_e57, n_15);
-            const WnSplit _e61 = wn_band_split(p_7.y, e_4, 1u, n_15);
-            const WnAxis _e62 = wn_lattice_split(_e61, n_15);
-            const WnSplit _e65 = wn_band_split(p_7.z, e_4, 2u, n_15);
-            const WnAxis _e66 = wn_lattice_split(_e65, n_15);
-            const uint3 _e68 = wn_neighbours(_e58.mid, n_15);
-            const uint3 _e70 = wn_neighbours(_e62.mid, n_15);
-            const uint3 _e72 = wn_neighbours(_e66.mid, n_15);
-            const float3 _e74 = wn_weights(_e58.t);
-            const float3 _e76 = wn_weights(_e62.t);
-            const float3 _e78 = wn_weights(_e66.t);
-            float _e79 = sum_2;
-            const float _e80 = wn_sum_3d(tile_12, _e68, _e70, _e72, _e74, _e76, _e78);
-            sum_2 = (_e79 + (weight_1 * _e80));
+            uint _e48 = b_5;
+            int e_4 = asint(asuint(asint(asuint(bands_2.first_band) + asuint(int(_e48)))) + asuint(int(1)));
+            const WnSplit _e55 = wn_band_split(p_7.x, e_4, 0u, n_15);
+            const WnAxis _e56 = wn_lattice_split(_e55, n_15);
+            const WnSplit _e59 = wn_band_split(p_7.y, e_4, 1u, n_15);
+            const WnAxis _e60 = wn_lattice_split(_e59, n_15);
+            const WnSplit _e63 = wn_band_split(p_7.z, e_4, 2u, n_15);
+            const WnAxis _e64 = wn_lattice_split(_e63, n_15);
+            const uint3 _e66 = wn_neighbours(_e56.mid, n_15);
+            const uint3 _e68 = wn_neighbours(_e60.mid, n_15);
+            const uint3 _e70 = wn_neighbours(_e64.mid, n_15);
+            const float3 _e72 = wn_weights(_e56.t);
+            const float3 _e74 = wn_weights(_e60.t);
+            const float3 _e76 = wn_weights(_e64.t);
+            float _e77 = sum_2;
+            const float _e78 = wn_sum_3d(tile_12, _e66, _e68, _e70, _e72, _e74, _e76);
+            sum_2 = (_e77 + (weight_1 * _e78));
         }
     }
-    float _e86 = sum_2;
-    return (_e86 * bands_2.scale);
+    float _e84 = sum_2;
+    return (_e84 * bands_2.scale);
 }
 
 float wavelet_noise_multiband_projected(Texture3D<float4> tile_13, float3 p_8, float3 normal_2, WnBands bands_3, float s_4)
 {
     bool local_16 = (bool)0;
     bool local_17 = (bool)0;
-    float4 weights_2[4] = (float4[4])0;
     float sum_3 = 0.0;
     uint b_6 = 0u;
 
@@ -956,49 +949,47 @@ float wavelet_noise_multiband_projected(Texture3D<float4> tile_13, float3 p_8, f
         return 0.0;
     }
     uint n_16 = NagaDimensions3D(tile_13).x;
-    weights_2 = bands_3.weights;
     uint2 loop_bound_8 = uint2(4294967295u, 4294967295u);
     bool loop_init_8 = true;
     while(true) {
         if (all(loop_bound_8 == uint2(0u, 0u))) { break; }
         loop_bound_8 -= uint2(loop_bound_8.y == 0u, 1u);
         if (!loop_init_8) {
-            uint _e83 = b_6;
-            b_6 = (_e83 + 1u);
+            uint _e81 = b_6;
+            b_6 = (_e81 + 1u);
         }
         loop_init_8 = false;
-        uint _e35 = b_6;
-        if ((_e35 < min(bands_3.count, 16u))) {
+        uint _e33 = b_6;
+        if ((_e33 < min(bands_3.count, 16u))) {
         } else {
             break;
         }
         {
-            uint _e40 = b_6;
-            const float _e41 = wn_band_fade(bands_3, _e40, s_4);
-            if ((_e41 == 0.0)) {
+            uint _e38 = b_6;
+            const float _e39 = wn_band_fade(bands_3, _e38, s_4);
+            if ((_e39 == 0.0)) {
                 break;
             }
-            uint _e44 = b_6;
-            uint _e48 = b_6;
-            float _e52 = weights_2[min(uint((_e44 >> 2u)), 3u)][min(uint((_e48 & 3u)), 3u)];
-            float weight_2 = (_e52 * _e41);
+            uint _e43 = b_6;
+            uint _e47 = b_6;
+            float weight_2 = (bands_3.weights[min(uint((_e43 >> 2u)), 3u)][min(uint((_e47 & 3u)), 3u)] * _e39);
             if ((weight_2 == 0.0)) {
                 continue;
             }
-            uint _e57 = b_6;
-            int e_5 = asint(asuint(asint(asuint(bands_3.first_band) + asuint(int(_e57)))) + asuint(int(1)));
-            const WnSplit _e64 = wn_band_split(p_8.x, e_5, 0u, n_16);
-            const WnSplit _e67 = wn_band_split(p_8.y, e_5, 1u, n_16);
-            const WnSplit _e70 = wn_band_split(p_8.z, e_5, 2u, n_16);
-            uint3 cell_4 = uint3(_e64.cell, _e67.cell, _e70.cell);
-            float3 frac_2 = float3(_e64.frac_, _e67.frac_, _e70.frac_);
-            float _e79 = sum_3;
-            const float _e80 = wn_projected_at(tile_13, cell_4, frac_2, _e21, n_16);
-            sum_3 = (_e79 + (weight_2 * _e80));
+            uint _e55 = b_6;
+            int e_5 = asint(asuint(asint(asuint(bands_3.first_band) + asuint(int(_e55)))) + asuint(int(1)));
+            const WnSplit _e62 = wn_band_split(p_8.x, e_5, 0u, n_16);
+            const WnSplit _e65 = wn_band_split(p_8.y, e_5, 1u, n_16);
+            const WnSplit _e68 = wn_band_split(p_8.z, e_5, 2u, n_16);
+            uint3 cell_4 = uint3(_e62.cell, _e65.cell, _e68.cell);
+            float3 frac_2 = float3(_e62.frac_, _e65.frac_, _e68.frac_);
+            float _e77 = sum_3;
+            const float _e78 = wn_projected_at(tile_13, cell_4, frac_2, _e21, n_16);
+            sum_3 = (_e77 + (weight_2 * _e78));
         }
     }
-    float _e86 = sum_3;
-    return (_e86 * bands_3.scale);
+    float _e84 = sum_3;
+    return (_e84 * bands_3.scale);
 }
 
 float wavelet_noise_log2_footprint(float3 dx, float3 dy)

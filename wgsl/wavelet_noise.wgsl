@@ -512,14 +512,13 @@ fn wavelet_noise_multiband_2d(
         return 0.0;
     }
     let n = textureDimensions(tile).x;
-    var weights = bands.weights;
     var sum = 0.0;
     for (var b = 0u; b < min(bands.count, 16u); b = b + 1u) {
         let fade = wn_band_fade(bands, b, s);
         if (fade == 0.0) {
             break;
         }
-        let weight = weights[b >> 2u][b & 3u] * fade;
+        let weight = bands.weights[b >> 2u][b & 3u] * fade;
         if (weight == 0.0) {
             continue;
         }
@@ -544,14 +543,13 @@ fn wavelet_noise_multiband_3d(
         return 0.0;
     }
     let n = textureDimensions(tile).x;
-    var weights = bands.weights;
     var sum = 0.0;
     for (var b = 0u; b < min(bands.count, 16u); b = b + 1u) {
         let fade = wn_band_fade(bands, b, s);
         if (fade == 0.0) {
             break;
         }
-        let weight = weights[b >> 2u][b & 3u] * fade;
+        let weight = bands.weights[b >> 2u][b & 3u] * fade;
         if (weight == 0.0) {
             continue;
         }
@@ -589,14 +587,13 @@ fn wavelet_noise_multiband_projected(
         return 0.0;
     }
     let n = textureDimensions(tile).x;
-    var weights = bands.weights;
     var sum = 0.0;
     for (var b = 0u; b < min(bands.count, 16u); b = b + 1u) {
         let fade = wn_band_fade(bands, b, s);
         if (fade == 0.0) {
             break;
         }
-        let weight = weights[b >> 2u][b & 3u] * fade;
+        let weight = bands.weights[b >> 2u][b & 3u] * fade;
         if (weight == 0.0) {
             continue;
         }
