@@ -18,7 +18,7 @@
 
 use std::fmt::Write as _;
 
-use wavelet_noise::{BandSet, MAX_BAND};
+use wavelet_noise::BandSet;
 
 /// The WGSL evaluator: paste it in front of a shader (it declares no bindings).
 pub const SHADER: &str = include_str!("../../wgsl/wavelet_noise.wgsl");
@@ -32,17 +32,17 @@ pub const MAX_SHADER_BANDS: usize = 16;
 /// noise and `Tile::projected_variance()` for projected noise (0 gives a scale of 0, as the
 /// crate's flat tiles do).
 ///
-/// Only the first [`MAX_SHADER_BANDS`] bands are written; a `Bands` (rather than
-/// `FootprintBands`) has the paper's window.
+/// A `Bands` (rather than `FootprintBands`) has the paper's window. More than
+/// [`MAX_SHADER_BANDS`] bands do not fit the uniform: a compile-time error.
 pub fn bands_uniform<const K: usize>(bands: &impl BandSet<K>, variance: f32) -> [u32; 24] {
+    const { assert!(K <= MAX_SHADER_BANDS, "WnBands holds at most 16 bands") };
     let bands = bands.footprint_bands();
     let mut words = [0u32; 24];
-    let count = K.min(MAX_SHADER_BANDS);
-    for (word, w) in words.iter_mut().zip(&bands.bands().unit_weights()[..count]) {
+    for (word, w) in words.iter_mut().zip(bands.bands().unit_weights()) {
         *word = w.to_bits();
     }
     words[16] = bands.bands().first_band() as u32;
-    words[17] = count as u32;
+    words[17] = K as u32;
     words[18] = bands.window().start().to_bits();
     words[19] = bands.window().end().to_bits();
     let scale = if variance > 0.0 {
@@ -51,7 +51,6 @@ pub fn bands_uniform<const K: usize>(bands: &impl BandSet<K>, variance: f32) -> 
         0.0
     };
     words[20] = scale.to_bits();
-    debug_assert!(bands.bands().first_band() < MAX_BAND);
     words
 }
 
