@@ -6,11 +6,14 @@
 //! ```
 //! use wavelet_noise::{Bands, FootprintBands};
 //! let bands = FootprintBands::new(Bands::new(-3, [1.0, 0.5, 0.25])?);
-//! let uniform = wavelet_noise_gpu::bands_uniform(&bands, 0.19);
+//! let uniform = wavelet_noise_gpu::bands_uniform(&bands, 0.19).unwrap();
 //! // Four vec4 of weights, then first_band, count, the window and the scale.
 //! assert_eq!(uniform.len(), 24);
 //! assert_eq!(uniform[16], (-3i32) as u32);
 //! assert_eq!(uniform[17], 3);
+//! // The shaders decorrelate bands by offsets only.
+//! let rotated = bands.bands().with_decorrelation(wavelet_noise::Decorrelation::Rotations);
+//! assert!(wavelet_noise_gpu::bands_uniform(&rotated, 0.19).is_none());
 //! # Ok::<(), wavelet_noise::Error>(())
 //! ```
 #![forbid(unsafe_code)]
@@ -18,7 +21,7 @@
 
 use std::fmt::Write as _;
 
-use wavelet_noise::BandSet;
+use wavelet_noise::{BandSet, Decorrelation};
 
 /// The WGSL evaluator: paste it in front of a shader (it declares no bindings).
 pub const SHADER: &str = include_str!("../../wgsl/wavelet_noise.wgsl");
@@ -32,11 +35,16 @@ pub const MAX_SHADER_BANDS: usize = 16;
 /// noise and `Tile::projected_variance()` for projected noise (0 gives a scale of 0, as the
 /// crate's flat tiles do).
 ///
-/// A `Bands` (rather than `FootprintBands`) has the paper's window. More than
-/// [`MAX_SHADER_BANDS`] bands do not fit the uniform: a compile-time error.
-pub fn bands_uniform<const K: usize>(bands: &impl BandSet<K>, variance: f32) -> [u32; 24] {
+/// A `Bands` (rather than `FootprintBands`) has the paper's window. `None` for bands that the
+/// shaders do not reproduce: they mirror the default [`Decorrelation::Offsets`] only, not
+/// `Decorrelation::Rotations`. More than [`MAX_SHADER_BANDS`] bands do not fit the uniform: a
+/// compile-time error.
+pub fn bands_uniform<const K: usize>(bands: &impl BandSet<K>, variance: f32) -> Option<[u32; 24]> {
     const { assert!(K <= MAX_SHADER_BANDS, "WnBands holds at most 16 bands") };
     let bands = bands.footprint_bands();
+    if bands.bands().decorrelation() != Decorrelation::Offsets {
+        return None;
+    }
     let mut words = [0u32; 24];
     for (word, w) in words.iter_mut().zip(bands.bands().unit_weights()) {
         *word = w.to_bits();
@@ -51,7 +59,7 @@ pub fn bands_uniform<const K: usize>(bands: &impl BandSet<K>, variance: f32) -> 
         0.0
     };
     words[20] = scale.to_bits();
-    words
+    Some(words)
 }
 
 /// Parse and validate WGSL with every validation naga has.

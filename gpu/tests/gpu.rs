@@ -1,7 +1,7 @@
-//! Every public function of wgsl/wavelet_noise.wgsl, run as a compute shader through wgpu on
-//! a real Vulkan implementation (Mesa's lavapipe in CI) at 100,000 points or more each, against
-//! the crate's CPU functions, with a bound per function from a rounding analysis (docs/gpu.md,
-//! "How exact it is").
+//! Every public function of wgsl/wavelet_noise.wgsl, run through wgpu on a real Vulkan
+//! implementation (Mesa's lavapipe in CI) at 100,000 points or more each, against the crate's
+//! CPU functions, with a bound per function from a rounding analysis (docs/gpu.md, "How exact
+//! it is"): as compute shaders, and the two fragment-only footprint helpers in a render pass.
 //!
 //! Without an adapter the test prints a line starting with `SKIP` and passes; .ci/gpu.sh fails
 //! on that line, so CI cannot skip it silently.
@@ -316,23 +316,226 @@ impl Gpu {
         }
         encoder.copy_buffer_to_buffer(&out, 0, &readback, 0, size);
         self.queue.submit([encoder.finish()]);
-        let (tx, rx) = mpsc::channel();
-        readback.map_async(wgpu::MapMode::Read, .., move |r| {
-            let _ = tx.send(r);
-        });
-        device
-            .poll(wgpu::PollType::wait_indefinitely())
-            .expect("poll");
-        rx.recv().expect("map callback").expect("map the readback");
-        let view = readback.get_mapped_range(..).expect("mapped range");
-        view.chunks_exact(16)
-            .map(|c| {
-                core::array::from_fn(|k| {
-                    f32::from_le_bytes(c[4 * k..4 * k + 4].try_into().unwrap())
-                })
-            })
-            .collect()
+        read_back(device, &readback)
     }
+}
+
+/// Map `readback` once the submitted work is done and read it as `vec4<f32>`s.
+fn read_back(device: &wgpu::Device, readback: &wgpu::Buffer) -> Vec<[f32; 4]> {
+    let (tx, rx) = mpsc::channel();
+    readback.map_async(wgpu::MapMode::Read, .., move |r| {
+        let _ = tx.send(r);
+    });
+    device
+        .poll(wgpu::PollType::wait_indefinitely())
+        .expect("poll");
+    rx.recv().expect("map callback").expect("map the readback");
+    let view = readback.get_mapped_range(..).expect("mapped range");
+    view.chunks_exact(16)
+        .map(|c| {
+            core::array::from_fn(|k| f32::from_le_bytes(c[4 * k..4 * k + 4].try_into().unwrap()))
+        })
+        .collect()
+}
+
+// ---------------------------------------------------------------------------------------------
+// The fragment-stage helpers
+
+/// A triangle covering the target whose fragments call the fragment-only footprint helpers on a
+/// coordinate that is affine within each 16 x 16 block of pixels, `p = dx u + dy v` (`u`, `v`
+/// the pixel centre's offset in its block), with the block's `dx` and `dy` from `derivatives`.
+/// The entries are small integers times powers of two, so every `p` and every difference of
+/// neighbouring `p` is exact in `f32`: `dpdx(p)` and `dpdy(p)` are `dx` and `dy` exactly,
+/// whether the GPU takes coarse or fine derivatives. The pairs are in a uniform buffer: from a
+/// storage buffer, lavapipe's derivatives came out wrong along a diagonal of the target (where
+/// the rasteriser splits the clipped triangle, so that 2 x 2 quads hold helper invocations),
+/// as if helper invocations read storage as zero.
+const FRAGMENT_HARNESS: &str = r#"
+@group(0) @binding(0) var<uniform> derivatives: array<vec4<f32>, 1024>;
+
+const BLOCKS_PER_ROW: u32 = 32u;
+
+// One triangle covering the target.
+@vertex
+fn full_screen(@builtin(vertex_index) i: u32) -> @builtin(position) vec4<f32> {
+    let x = f32(i & 1u) * 4.0 - 1.0;
+    let y = f32(i >> 1u) * 4.0 - 1.0;
+    return vec4<f32>(x, y, 0.0, 1.0);
+}
+
+@fragment
+fn footprints(@builtin(position) position: vec4<f32>) -> @location(0) vec4<f32> {
+    let pixel = vec2<u32>(position.xy);
+    let block = pixel / 16u;
+    let k = block.y * BLOCKS_PER_ROW + block.x;
+    let uv = position.xy - vec2<f32>(block * 16u);
+    let p = derivatives[2u * k].xyz * uv.x + derivatives[2u * k + 1u].xyz * uv.y;
+    return vec4<f32>(wavelet_noise_footprint_3d(p), wavelet_noise_footprint_2d(p.xy), 0.0, 0.0);
+}
+"#;
+
+/// Blocks of the render target: 32 x 16 blocks of 16 x 16 pixels, 131,072 pixels.
+const BLOCKS: (u32, u32) = (32, 16);
+
+/// Render [`FRAGMENT_HARNESS`] with one `(dx, dy)` pair per block and read back each pixel's
+/// `(footprint_3d, footprint_2d)`.
+fn render_footprints(gpu: &Gpu, derivatives: &[[f32; 4]]) -> Vec<[f32; 4]> {
+    let device = &gpu.device;
+    let (width, height) = (BLOCKS.0 * 16, BLOCKS.1 * 16);
+    assert_eq!(derivatives.len(), 2 * (BLOCKS.0 * BLOCKS.1) as usize);
+    let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some("wavelet_noise.wgsl + fragment harness"),
+        source: wgpu::ShaderSource::Wgsl(format!("{SHADER}\n{FRAGMENT_HARNESS}").into()),
+    });
+    let bytes: Vec<u8> = derivatives
+        .iter()
+        .flatten()
+        .flat_map(|x| x.to_le_bytes())
+        .collect();
+    let buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+        label: Some("derivatives"),
+        contents: &bytes,
+        usage: wgpu::BufferUsages::UNIFORM,
+    });
+    let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+        label: None,
+        entries: &[wgpu::BindGroupLayoutEntry {
+            binding: 0,
+            visibility: wgpu::ShaderStages::FRAGMENT,
+            ty: wgpu::BindingType::Buffer {
+                ty: wgpu::BufferBindingType::Uniform,
+                has_dynamic_offset: false,
+                min_binding_size: None,
+            },
+            count: None,
+        }],
+    });
+    let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: None,
+        layout: &layout,
+        entries: &[wgpu::BindGroupEntry {
+            binding: 0,
+            resource: buffer.as_entire_binding(),
+        }],
+    });
+    let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+        label: None,
+        bind_group_layouts: &[Some(&layout)],
+        immediate_size: 0,
+    });
+    let format = wgpu::TextureFormat::Rgba32Float;
+    let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some("footprints"),
+        layout: Some(&pipeline_layout),
+        vertex: wgpu::VertexState {
+            module: &module,
+            entry_point: Some("full_screen"),
+            compilation_options: Default::default(),
+            buffers: &[],
+        },
+        primitive: wgpu::PrimitiveState::default(),
+        depth_stencil: None,
+        multisample: wgpu::MultisampleState::default(),
+        fragment: Some(wgpu::FragmentState {
+            module: &module,
+            entry_point: Some("footprints"),
+            compilation_options: Default::default(),
+            targets: &[Some(wgpu::ColorTargetState {
+                format,
+                blend: None,
+                write_mask: wgpu::ColorWrites::ALL,
+            })],
+        }),
+        multiview_mask: None,
+        cache: None,
+    });
+    let size = wgpu::Extent3d {
+        width,
+        height,
+        depth_or_array_layers: 1,
+    };
+    let target = device.create_texture(&wgpu::TextureDescriptor {
+        label: Some("footprints"),
+        size,
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format,
+        usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+        view_formats: &[],
+        texture_binding_view_dimension: None,
+    });
+    let view = target.create_view(&wgpu::TextureViewDescriptor::default());
+    let bytes_per_row = 16 * width;
+    let readback = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("readback"),
+        size: u64::from(bytes_per_row * height),
+        usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    });
+    let mut encoder = device.create_command_encoder(&Default::default());
+    {
+        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: None,
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view: &view,
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
+                    store: wgpu::StoreOp::Store,
+                },
+            })],
+            depth_stencil_attachment: None,
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        pass.set_pipeline(&pipeline);
+        pass.set_bind_group(0, &bind_group, &[]);
+        pass.draw(0..3, 0..1);
+    }
+    encoder.copy_texture_to_buffer(
+        wgpu::TexelCopyTextureInfo {
+            texture: &target,
+            mip_level: 0,
+            origin: wgpu::Origin3d::ZERO,
+            aspect: wgpu::TextureAspect::All,
+        },
+        wgpu::TexelCopyBufferInfo {
+            buffer: &readback,
+            layout: wgpu::TexelCopyBufferLayout {
+                offset: 0,
+                bytes_per_row: Some(bytes_per_row),
+                rows_per_image: Some(height),
+            },
+        },
+        size,
+    );
+    gpu.queue.submit([encoder.finish()]);
+    read_back(device, &readback)
+}
+
+/// Differentials whose entries are small integers times powers of two (see
+/// [`FRAGMENT_HARNESS`]), some with zero entries, one block all zero (footprint `-inf`).
+fn exact_derivatives(rng: &mut Rng) -> Vec<[f32; 4]> {
+    let blocks = (BLOCKS.0 * BLOCKS.1) as usize;
+    let mut v = Vec::with_capacity(2 * blocks);
+    for k in 0..blocks {
+        for _ in 0..2 {
+            let e = (rng.next() % 7) as i32;
+            let entry = |rng: &mut Rng| -> f32 {
+                let m = (rng.next() % 129) as i32 - 64;
+                if k == 0 || rng.next() % 6 == 0 {
+                    0.0
+                } else {
+                    m as f32 * 2f32.powi(-e)
+                }
+            };
+            v.push([entry(rng), entry(rng), entry(rng), 0.0]);
+        }
+    }
+    v
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -670,7 +873,7 @@ fn every_shader_function_matches_the_crate_on_a_gpu() {
             let w = sum_w(fb.bands().unit_weights());
             let pts2 = points(&mut rng, N2 as f64, POINTS, true);
             let pts3 = points(&mut rng, N3 as f64, POINTS, true);
-            let uniform2 = bands_uniform(&$bands, t2.variance());
+            let uniform2 = bands_uniform(&$bands, t2.variance()).expect("offsets");
             for (i, (p, g)) in pts2
                 .iter()
                 .zip(gpu.run("multiband_2d", &uniform2, &pts2, &zeros))
@@ -680,7 +883,7 @@ fn every_shader_function_matches_the_crate_on_a_gpu() {
                 let b = multiband_bound(2, $k, plain_bound(2), p[3], first, width);
                 mb2.check(i, p, g[0], cpu, b * scale(t2.variance()) * w * c2);
             }
-            let uniform3 = bands_uniform(&$bands, t3.variance());
+            let uniform3 = bands_uniform(&$bands, t3.variance()).expect("offsets");
             for (i, (p, g)) in pts3
                 .iter()
                 .zip(gpu.run("multiband_3d", &uniform3, &pts3, &zeros))
@@ -690,7 +893,7 @@ fn every_shader_function_matches_the_crate_on_a_gpu() {
                 let b = multiband_bound(3, $k, plain_bound(3), p[3], first, width);
                 mb3.check(i, p, g[0], cpu, b * scale(t3.variance()) * w * c3);
             }
-            let uniformp = bands_uniform(&$bands, t3.projected_variance());
+            let uniformp = bands_uniform(&$bands, t3.projected_variance()).expect("offsets");
             let nrm = normals(&mut rng, POINTS);
             for (i, ((p, n), g)) in pts3
                 .iter()
@@ -758,6 +961,31 @@ fn every_shader_function_matches_the_crate_on_a_gpu() {
         fp2.check(i, x, g[0], cpu, log2_bound(cpu));
     }
     results.push(fp2);
+
+    // The fragment-stage helpers, through screen-space derivatives on a render target.
+    let derivatives = exact_derivatives(&mut rng);
+    let pixels = render_footprints(&gpu, &derivatives);
+    let mut f3 = Agreement::new("wavelet_noise_footprint_3d");
+    let mut f2 = Agreement::new("wavelet_noise_footprint_2d");
+    let width = BLOCKS.0 * 16;
+    for (i, px) in pixels.iter().enumerate() {
+        let (x, y) = (i as u32 % width, i as u32 / width);
+        let k = ((y / 16) * BLOCKS.0 + x / 16) as usize;
+        let (dx, dy) = (derivatives[2 * k], derivatives[2 * k + 1]);
+        let cpu = Footprint::Differentials {
+            dx: [dx[0], dx[1], dx[2]],
+            dy: [dy[0], dy[1], dy[2]],
+        }
+        .log2_width();
+        f3.check(i, &dx, px[0], cpu, log2_bound(cpu));
+        let cpu = Footprint::Differentials {
+            dx: [dx[0], dx[1]],
+            dy: [dy[0], dy[1]],
+        }
+        .log2_width();
+        f2.check(i, &dy, px[1], cpu, log2_bound(cpu));
+    }
+    results.extend([f3, f2]);
 
     for r in &results {
         r.report();
