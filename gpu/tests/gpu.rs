@@ -526,7 +526,7 @@ fn exact_derivatives(rng: &mut Rng) -> Vec<[f32; 4]> {
             let e = (rng.next() % 7) as i32;
             let entry = |rng: &mut Rng| -> f32 {
                 let m = (rng.next() % 129) as i32 - 64;
-                if k == 0 || rng.next() % 6 == 0 {
+                if k == 0 || rng.next().is_multiple_of(6) {
                     0.0
                 } else {
                     m as f32 * 2f32.powi(-e)
