@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The GPU checks (issue 16), called by .ci/run: the WGSL evaluator run as compute shaders on a
+# The GPU checks, called by .ci/run: the WGSL evaluator run as compute shaders on a
 # Vulkan implementation through wgpu against the CPU (gpu/tests/gpu.rs), its naga validation,
 # the GLSL and HLSL ports up to date with it, and the GLSL compiled by glslangValidator for
 # OpenGL and for Vulkan (SPIR-V). Installs Mesa's software Vulkan driver (lavapipe) and
