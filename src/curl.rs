@@ -9,10 +9,9 @@
 //! its octave), so the field culls by footprint exactly as the scalar noise does.
 
 use crate::bands::{band_at, BandRotation, FootprintBands};
-use crate::bspline;
 use crate::coord::{reduce, Coord};
 use crate::footprint::{Footprint, Probes};
-use crate::sample::{weighted_sum, Stencil};
+use crate::sample::value_and_gradient_reduced;
 use crate::tile::{finite, Tile};
 
 /// The offsets, in tile units, of the three components of the vector potential of a tile of
@@ -37,28 +36,22 @@ pub fn curl_offset(n: usize, component: usize) -> [f64; 3] {
     [v; 3]
 }
 
-/// `∂/∂p_axis` of the stencil's value: the axis's weights replaced by their derivatives.
+/// The gradient of potential component `c` at the reduced point `r` (the noise at
+/// `r + curl_offset(N, c)`), per unit of the reduced coordinate: the per-band kernel's, whose
+/// bits are those of the canonical stencil.
 #[inline]
-fn partial(stencil: &Stencil<3>, coeffs: &[f32], axis: usize) -> f32 {
-    let mut w = stencil.weights;
-    w[axis] = bspline::derivative_weights(stencil.t[axis]);
-    weighted_sum(coeffs, stencil.n, &stencil.offsets, &w)
+fn component_gradient<const N: usize>(coeffs: &[f32], r: [f64; 3], c: usize) -> [f32; 3] {
+    let o = curl_offset(N, c);
+    value_and_gradient_reduced::<N, 3>(coeffs, [0, 1, 2].map(|i| reduce(r[i] + o[i], N as f64))).1
 }
 
-/// The curl of the potential whose components sit at `r + curl_offset(n, c)`, per unit of the
-/// reduced coordinate. Only the six partial derivatives a curl uses are computed.
+/// The curl of the potential whose components sit at `r + curl_offset(N, c)`, per unit of the
+/// reduced coordinate. Of the nine partial derivatives the six a curl uses are kept (the
+/// optimiser drops the other three).
 #[inline]
-fn curl_at(coeffs: &[f32], n: usize, r: [f64; 3]) -> [f32; 3] {
-    let at = |c: usize| {
-        let o = curl_offset(n, c);
-        Stencil::at([0, 1, 2].map(|i| reduce(r[i] + o[i], n as f64)), n)
-    };
-    let (s0, s1, s2) = (at(0), at(1), at(2));
-    [
-        partial(&s2, coeffs, 1) - partial(&s1, coeffs, 2),
-        partial(&s0, coeffs, 2) - partial(&s2, coeffs, 0),
-        partial(&s1, coeffs, 0) - partial(&s0, coeffs, 1),
-    ]
+fn curl_at<const N: usize>(coeffs: &[f32], r: [f64; 3]) -> [f32; 3] {
+    let g = [0, 1, 2].map(|c| component_gradient::<N>(coeffs, r, c));
+    [g[2][1] - g[1][2], g[0][2] - g[2][0], g[1][0] - g[0][1]]
 }
 
 /// [`curl_at`] for a rotated band: the potential's components are the noise at the rotated
@@ -67,14 +60,14 @@ fn curl_at(coeffs: &[f32], n: usize, r: [f64; 3]) -> [f32; 3] {
 /// (the chain rule through `r = R p`); the curl is then assembled from those. Nine derivative
 /// sums instead of six.
 #[inline]
-fn rotated_curl_at(coeffs: &[f32], n: usize, r: [f64; 3], rotation: &BandRotation) -> [f64; 3] {
-    let grad = |c: usize| {
-        let o = curl_offset(n, c);
-        let stencil = Stencil::at([0, 1, 2].map(|i| reduce(r[i] + o[i], n as f64)), n);
-        rotation.rotate_back(stencil.gradient(coeffs).map(f64::from))
-    };
-    let (g0, g1, g2) = (grad(0), grad(1), grad(2));
-    [g2[1] - g1[2], g0[2] - g2[0], g1[0] - g0[1]]
+fn rotated_curl_at<const N: usize>(
+    coeffs: &[f32],
+    r: [f64; 3],
+    rotation: &BandRotation,
+) -> [f64; 3] {
+    let g = [0, 1, 2]
+        .map(|c| rotation.rotate_back(component_gradient::<N>(coeffs, r, c).map(f64::from)));
+    [g[2][1] - g[1][2], g[0][2] - g[2][0], g[1][0] - g[0][1]]
 }
 
 impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
@@ -99,7 +92,7 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
     /// ```
     pub fn curl<T: Coord>(&self, p: [T; 3]) -> [f32; 3] {
         let Some(p) = finite(p) else { return [0.0; 3] };
-        curl_at(self.coefficients(), N, p.map(|x| reduce(x, N as f64)))
+        curl_at::<N>(self.coefficients(), p.map(|x| reduce(x, N as f64)))
     }
 
     /// Multiband curl noise filtered by a pixel's (or a grid cell's) footprint: the curl of the
@@ -174,8 +167,8 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
             let scale = libm::ldexp(f64::from(band.weight), band.exponent);
             let at = band_at::<N, 3>(p, band, decorrelation);
             let v = match &at.rotation {
-                Some(rotation) => rotated_curl_at(c, N, at.point, rotation),
-                None => curl_at(c, N, at.point).map(f64::from),
+                Some(rotation) => rotated_curl_at::<N>(c, at.point, rotation),
+                None => curl_at::<N>(c, at.point).map(f64::from),
             };
             for (acc, &vk) in sum.iter_mut().zip(&v) {
                 *acc += scale * vk;
@@ -189,6 +182,7 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
 mod tests {
     use super::*;
     use crate::bands::{band_sum, Bands, Decorrelation};
+    use crate::sample::Stencil;
 
     // On the stack: the unit tests also run without the `std` feature.
     type T3 = Tile<[f32; 4096], 16, 3>;

@@ -6,7 +6,7 @@
 //! what every fast path must reproduce bit for bit).
 
 use crate::bspline;
-use crate::coord::{lattice, split_point, wrap_mid, Coord};
+use crate::coord::{split_point, wrap_mid, Coord};
 
 /// The per-axis part of a plain evaluation: for each axis the three coefficient offsets
 /// (already multiplied by that axis's stride `N^axis`) and their weights.
@@ -16,12 +16,15 @@ pub(crate) struct Stencil<const D: usize> {
     pub(crate) weights: [[f32; 3]; D],
     /// The `t` of each axis, kept for gradients.
     pub(crate) t: [f32; D],
-    /// The tile size.
+    /// The tile size (read by the run-time-`n` definition the unit tests keep).
+    #[cfg_attr(not(test), allow(dead_code))]
     pub(crate) n: usize,
 }
 
 impl<const D: usize> Stencil<D> {
-    /// The stencil of a point already reduced into `[0, N)^D`.
+    /// The stencil of a point already reduced into `[0, N)^D`: the canonical definition, with
+    /// a run-time `n`, that the unit tests hold the const-`N` kernels (`Split::stencil`) to.
+    #[cfg(test)]
     #[inline]
     pub(crate) fn at(reduced: [f64; D], n: usize) -> Self {
         let mut offsets = [[0usize; 3]; D];
@@ -29,7 +32,7 @@ impl<const D: usize> Stencil<D> {
         let mut t = [0.0f32; D];
         let mut stride = 1usize;
         for axis in 0..D {
-            let (mid, ta) = lattice(reduced[axis]);
+            let (mid, ta) = crate::coord::lattice(reduced[axis]);
             offsets[axis] = wrapped_neighbours(mid, n).map(|i| i * stride);
             weights[axis] = bspline::weights(ta);
             t[axis] = ta;
@@ -52,6 +55,7 @@ impl<const D: usize> Stencil<D> {
     }
 
     /// The gradient: one sum per axis with that axis's weights replaced by their derivatives.
+    #[cfg(test)]
     #[inline]
     pub(crate) fn gradient(&self, coeffs: &[f32]) -> [f32; D] {
         let mut grad = [0.0f32; D];

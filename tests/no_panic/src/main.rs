@@ -61,6 +61,10 @@ checked! {
     inverse_cdf(p: f64) -> f64 { inverse_normal_cdf(p) }
     retained(b: &FB, s: f32) -> f32 { retained_std_dev(b, s) }
     quantiles_apply(q: &Quantiles<17>, u: f32) -> f32 { q.apply(u) }
+    curl_3d(t: &T3, p: [f32; 3]) -> [f32; 3] { t.curl(p) }
+    curl_footprint_3d(t: &T3, p: [f32; 3], f: &Footprint<3>, b: &FB) -> [f32; 3] {
+        t.curl_footprint(p, f, b)
+    }
 }
 
 // Not yet proven: their panic paths are still being removed (`--features pending` applies
@@ -74,10 +78,6 @@ checked! {
     projected_3d(t: &T3, p: [f32; 3], n: [f32; 3]) -> f32 { t.sample_projected(p, n) }
     multiband_projected_3d(t: &T3, p: [f32; 3], n: [f32; 3], b: &B, s: f32) -> f32 {
         t.multiband_projected(p, n, b, s)
-    }
-    curl_3d(t: &T3, p: [f32; 3]) -> [f32; 3] { t.curl(p) }
-    curl_footprint_3d(t: &T3, p: [f32; 3], f: &Footprint<3>, b: &FB) -> [f32; 3] {
-        t.curl_footprint(p, f, b)
     }
     fill_grid_plain_3d(t: &T3, g: &Grid<3, 2>, out: &mut [f32]) -> Result<(), Error> {
         t.fill(g, &Eval::plain(), out)
