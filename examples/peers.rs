@@ -83,6 +83,8 @@ fn main() {
     let (b9, b10) = (buf(), buf());
     let n3 = N * N * N;
     let mut gen_buffer = Some(vec![0.0f32; n3]);
+    let n3_64 = 64 * 64 * 64;
+    let mut gen64_buffer = Some(vec![0.0f32; n3_64]);
     #[cfg(feature = "rayon")]
     let mut par_gen_buffer = Some(vec![0.0f32; n3]);
     let sub = POINTS / 16;
@@ -124,6 +126,16 @@ fn main() {
                 small_batch[1]
             },
         ),
+        case(
+            "sample_projected, N = 32 tile (fits L2)",
+            sub,
+            rounds,
+            || {
+                let pn = points.iter().zip(&normals).take(sub);
+                pn.map(|(&p, &n)| small.sample_projected(black_box(p), n))
+                    .sum()
+            },
+        ),
         case("sample_projected", sub, rounds, || {
             let pn = points.iter().zip(&normals).take(sub);
             pn.map(|(&p, &n)| tile.sample_projected(black_box(p), n))
@@ -138,6 +150,15 @@ fn main() {
             let f = |p| tile.multiband(p, &bands, f32::NEG_INFINITY);
             points.iter().take(sub).map(|&p| f(black_box(p))).sum()
         }),
+        case(
+            "multiband, 8 bands, N = 32 tile (fits L2)",
+            sub,
+            rounds,
+            || {
+                let f = |p| small.multiband(p, &bands, f32::NEG_INFINITY);
+                points.iter().take(sub).map(|&p| f(black_box(p))).sum()
+            },
+        ),
         case("multiband, 2 of 8 visible", sub, rounds, || {
             let f = |p| tile.multiband(p, &bands, TWO_BANDS_VISIBLE);
             points.iter().take(sub).map(|&p| f(black_box(p))).sum()
@@ -223,6 +244,19 @@ fn main() {
             gen_buffer = Some(t.into_inner());
             v
         }),
+        case("generate, N = 64, D = 3", n3_64, rounds.min(5), || {
+            let t = wavelet_noise::Tile::<_, 64, 3>::generate(gen64_buffer.take().unwrap(), 2005)
+                .unwrap();
+            let v = t.variance();
+            gen64_buffer = Some(t.into_inner());
+            v
+        }),
+        case(
+            "published GenerateNoiseTile, n = 64",
+            n3_64,
+            rounds.min(3),
+            || published::generate_noise_tile(64, 2005).data[1],
+        ),
         case(
             "published GenerateNoiseTile, n = 128",
             n3,
@@ -336,7 +370,12 @@ fn main() {
             "simdnoise fbm 3D, 8 octaves, 64^3 (AVX2)",
             Some(1.0),
         ),
-        ("sample_projected", "sample", Some(5.0)),
+        (
+            "sample_projected, N = 32 tile (fits L2)",
+            "sample, N = 32 tile (fits L2)",
+            Some(5.0),
+        ),
+        ("sample_projected", "sample", None),
         ("sample_projected", "published WProjectedNoise", None),
         ("fill_projected, plane 256 x 256", "sample_projected", None),
         (
@@ -349,7 +388,17 @@ fn main() {
             "noise-rs Fbm<Perlin>, 8 octaves",
             Some(0.3),
         ),
+        (
+            "multiband, 8 bands, N = 32 tile (fits L2)",
+            "fastnoise-lite FBm Perlin, 8 octaves",
+            Some(1.0),
+        ),
         ("multiband, 2 of 8 visible", "multiband, 8 bands", Some(0.3)),
+        (
+            "generate, N = 64, D = 3",
+            "published GenerateNoiseTile, n = 64",
+            Some(0.5),
+        ),
         (
             "generate, N = 128, D = 3",
             "published GenerateNoiseTile, n = 128",

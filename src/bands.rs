@@ -7,7 +7,7 @@
 
 use core::ops::Range;
 
-use crate::coord::{reduce, reduce_scaled};
+use crate::coord::{exact_reciprocal, pow2, reduce, reduce_lane, reduce_scaled};
 use crate::Error;
 #[cfg(doc)]
 use crate::Tile;
@@ -452,12 +452,92 @@ pub(crate) fn band_sum<const N: usize, const D: usize, const K: usize>(
     mut value: impl FnMut(&BandAt<D>) -> f32,
 ) -> f64 {
     let decorrelation = bands.bands().decorrelation();
+    if let Some(shown) = ShownPoints::<D, K>::of::<N>(p, s, bands) {
+        let mut sum = 0.0f64;
+        for (l, &weight) in shown.weights.iter().enumerate().take(shown.count) {
+            let at = BandAt {
+                point: shown.point(l),
+                rotation: None,
+            };
+            sum += f64::from(weight) * f64::from(value(&at));
+        }
+        return sum;
+    }
     let mut sum = 0.0f64;
     for band in bands.shown(s) {
         let at = band_at::<N, D>(p, band, decorrelation);
         sum += f64::from(band.weight) * f64::from(value(&at));
     }
     sum
+}
+
+/// The bands a footprint shows at a point, with [`Decorrelation::Offsets`]: the first `count`
+/// lanes hold each shown band's weight and point, in band order.
+pub(crate) struct ShownPoints<const D: usize, const K: usize> {
+    pub(crate) count: usize,
+    pub(crate) weights: [f32; K],
+    /// `points[axis][l]`: the band point of lane `l`.
+    pub(crate) points: [[f64; K]; D],
+}
+
+impl<const D: usize, const K: usize> ShownPoints<D, K> {
+    /// The shown bands of `bands` at `s` and their points at `p` (what [`band_at`] gives
+    /// each), or `None` for [`Decorrelation::Rotations`] or a point beyond the range of the
+    /// lanes (see [`band_points`]), which the band loop takes one band at a time.
+    #[inline(always)]
+    pub(crate) fn of<const N: usize>(
+        p: [f64; D],
+        s: f32,
+        bands: &FootprintBands<K>,
+    ) -> Option<Self> {
+        if bands.bands().decorrelation() != Decorrelation::Offsets {
+            return None;
+        }
+        let mut exponents = [0i32; K];
+        let mut weights = [0.0f32; K];
+        let mut count = 0;
+        for (band, (e, w)) in bands.shown(s).zip(exponents.iter_mut().zip(&mut weights)) {
+            (*e, *w) = (band.exponent, band.weight);
+            count += 1;
+        }
+        let points = band_points::<N, D, K>(p, &exponents)?;
+        Some(ShownPoints {
+            count,
+            weights,
+            points,
+        })
+    }
+
+    /// The point of lane `l`.
+    #[inline(always)]
+    pub(crate) fn point(&self, l: usize) -> [f64; D] {
+        core::array::from_fn(|axis| self.points[axis][l])
+    }
+}
+
+/// [`band_coordinate`] of every axis of `p` for the bands with frequency exponents
+/// `exponents`, with the same bits, computed band-wise as lanes: per axis and band `l`,
+/// `points[axis][l]`. `None` if a quotient leaves the range of [`reduce_lane`] (a point or
+/// band scale beyond `2^40` tiles), where the scalar reduction takes over.
+///
+/// Band coordinates are what random points make expensive: each band's reduction takes a
+/// different branch of `reduce` at random, and the bands of a point are independent, so
+/// here they are reduced side by side without a branch on the point.
+#[inline(always)]
+fn band_points<const N: usize, const D: usize, const K: usize>(
+    p: [f64; D],
+    exponents: &[i32; K],
+) -> Option<[[f64; K]; D]> {
+    let mut points = [[0.0f64; K]; D];
+    let mut near = true;
+    for (axis, (&x, points)) in p.iter().zip(&mut points).enumerate() {
+        for (&e, point) in exponents.iter().zip(points.iter_mut()) {
+            let (w, w_near) = band_lane::<N>(x, e, axis);
+            near &= w_near;
+            *point = w;
+        }
+    }
+    near.then_some(points)
 }
 
 /// `band` at the (finite) point `p`: the reduced point at which it is evaluated,
@@ -467,7 +547,7 @@ pub(crate) fn band_sum<const N: usize, const D: usize, const K: usize>(
 /// With a band rotation `A / m` the scaled point is reduced modulo `m N` (exactly), rotated
 /// and reduced modulo `N`: the rotation maps `(m N)Z^D` into `N Z^D`, so this is the rotated
 /// point modulo `N`, without seams.
-#[inline]
+#[inline(always)]
 pub(crate) fn band_at<const N: usize, const D: usize>(
     p: [f64; D],
     band: Band,
@@ -476,7 +556,15 @@ pub(crate) fn band_at<const N: usize, const D: usize>(
     let rotation = band_rotation(decorrelation, band.exponent, D);
     let point = match &rotation {
         Some(rotation) => rotated_band_point::<N, D>(p, band.exponent, rotation),
-        None => core::array::from_fn(|axis| band_coordinate::<N>(p[axis], band.exponent, axis)),
+        None => {
+            // A loop rather than `array::from_fn`, whose closure the compiler leaves out of
+            // line (a call per axis and band).
+            let mut point = [0.0f64; D];
+            for (axis, (r, &x)) in point.iter_mut().zip(&p).enumerate() {
+                *r = band_coordinate::<N>(x, band.exponent, axis);
+            }
+            point
+        }
     };
     BandAt { point, rotation }
 }
@@ -509,10 +597,38 @@ pub(crate) fn band_normal(normal: [f32; 3], rotation: Option<&BandRotation>) -> 
 /// One coordinate of a band point without a rotation (see [`band_at`]): each axis is reduced on its own,
 /// which is what lets a batched fill share the work of an axis between the points that have
 /// the same coordinate.
-#[inline]
+#[inline(always)]
 pub(crate) fn band_coordinate<const N: usize>(x: f64, exponent: i32, axis: usize) -> f64 {
-    let x = reduce_scaled(x, exponent, N as f64);
-    reduce(x + band_offset(exponent, axis, N), N as f64)
+    match band_lane::<N>(x, exponent, axis) {
+        (w, true) => w,
+        _ => {
+            let x = reduce_scaled(x, exponent, N as f64);
+            reduce(x + band_offset(exponent, axis, N), N as f64)
+        }
+    }
+}
+
+/// [`band_coordinate`] without a branch on `x` (see [`reduce_lane`]), and whether it has its
+/// bits: `false` only beyond `2^40` tiles, where the quotients leave the range of the lanes.
+///
+/// For `exponent >= 0`, as in `reduce_scaled`, `x` is reduced modulo `N 2^-exponent` first, so
+/// that the scaling cannot overflow.
+#[inline(always)]
+fn band_lane<const N: usize>(x: f64, exponent: i32, axis: usize) -> (f64, bool) {
+    let n = N as f64;
+    // A branch on the band, not the point: the same way for every point in a band loop.
+    let (base, first_near) = if exponent >= 0 {
+        reduce_lane(x, n * pow2(-exponent), exact_reciprocal::<N>(exponent))
+    } else {
+        (x, true)
+    };
+    let (r, r_near) = reduce_lane(base * pow2(exponent), n, exact_reciprocal::<N>(0));
+    // reduce(r + offset, N) for r + offset in [0, 2N): its quotient is in [1, 2) or rounds up
+    // to 2, and either way it leaves the exact r + offset - N.
+    let z = r + band_offset(exponent, axis, N);
+    let w = if z < n { z } else { z - n };
+    let near = first_near & r_near & (w < n);
+    (w, near)
 }
 
 /// The decorrelating offset of the band with frequency exponent `exponent` along `axis`, in
@@ -521,7 +637,7 @@ pub(crate) fn band_coordinate<const N: usize>(x: f64, exponent: i32, axis: usize
 /// The offsets move each band off the lattice of the others (the paper's remedy for bands that
 /// share the tile's grid); they depend only on the exponent, so a band looks the same in every
 /// `Bands` that contains it.
-#[inline]
+#[inline(always)]
 pub(crate) fn band_offset(exponent: i32, axis: usize, n: usize) -> f64 {
     let mut z = (exponent as u32 as u64) << 8 | axis as u64;
     // splitmix64 finaliser
@@ -530,7 +646,8 @@ pub(crate) fn band_offset(exponent: i32, axis: usize, n: usize) -> f64 {
     z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
     z ^= z >> 31;
     let steps = (n as u64) * 256;
-    (z % steps) as f64 / 256.0
+    // Below 2^24, so the signed conversion (one instruction) is exact.
+    (z % steps) as i64 as f64 / 256.0
 }
 
 /// A rotation with rational entries, `matrix / denominator` (orthogonal: `AᵀA = m² I`).

@@ -12,7 +12,8 @@
 //! too: on x86-64 without AVX2 gathers the packing costs more than the vector sums save
 //! (about twice the time of this layout for a 32^3 tile).
 
-use crate::coord::Coord;
+use crate::bands::ShownPoints;
+use crate::coord::{split_near, Coord};
 use crate::sample::{sample_point, tap, Split, Stencil};
 use crate::{Error, Tile};
 
@@ -177,5 +178,164 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
         }
         sample_points::<T, N, D>(self.coefficients_exact(), points, out);
         Ok(())
+    }
+}
+
+impl<const D: usize, const K: usize> ShownPoints<D, K> {
+    /// `Σ weight_l · value_reduced(point_l)` over the lanes, in band order (the terms of
+    /// `band_sum` for plain multiband noise): the lattice splits of all the bands are taken
+    /// lane-wise first, then the stencils are summed, independent of each other.
+    #[inline(always)]
+    pub(crate) fn value_sum<const N: usize>(&self, c: &[f32]) -> f64 {
+        // A reduced point is in [0, N), below 2^51: split_point is split_near there.
+        let mut mid = [[0usize; K]; D];
+        let mut t = [[0.0f32; K]; D];
+        for axis in 0..D {
+            for l in 0..K {
+                (mid[axis][l], t[axis][l]) = split_near::<N>(self.points[axis][l]);
+            }
+        }
+        let mut sum = 0.0f64;
+        for (l, &weight) in self.weights.iter().enumerate().take(self.count) {
+            let split = Split::<D> {
+                mid: core::array::from_fn(|axis| mid[axis][l]),
+                t: core::array::from_fn(|axis| t[axis][l]),
+            };
+            let value = split.stencil::<N>().value_exact::<N>(c);
+            sum += f64::from(weight) * f64::from(value);
+        }
+        sum
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::bands::{band_coordinate, band_offset, Bands, FootprintBands, ShownPoints};
+    use crate::coord::{exact_reciprocal, pow2, reduce, reduce_lane, reduce_scaled};
+    use crate::sample::value_reduced;
+
+    /// xorshift64*.
+    struct Bits(u64);
+
+    impl Bits {
+        fn next(&mut self) -> u64 {
+            self.0 ^= self.0 >> 12;
+            self.0 ^= self.0 << 25;
+            self.0 ^= self.0 >> 27;
+            self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
+        }
+
+        /// Finite coordinates of every magnitude from 2^-1074 to 2^60 and either sign, and
+        /// multiples of 1/2 and 1/256 (lattice points, tile boundaries) and their neighbours.
+        fn coordinate(&mut self) -> f64 {
+            let r = self.next();
+            let sign = if r & 1 == 0 { 1.0 } else { -1.0 };
+            match (r >> 1) % 4 {
+                0 => {
+                    let exponent = (r >> 8) % 1084; // 2^-1074 ..= 2^9 as raw exponents
+                    sign * f64::from_bits(((r >> 20) & 0x000f_ffff_ffff_ffff) | exponent << 52)
+                }
+                1 => {
+                    sign * ((r >> 11) as f64 / (1u64 << 53) as f64)
+                        * 2f64.powi(((r >> 3) % 61) as i32)
+                }
+                2 => {
+                    let k = ((r >> 16) % 100_000) as f64 / 256.0;
+                    let steps = ((r >> 8) % 7) as i64 - 3;
+                    f64::from_bits(((sign * k).to_bits() as i64 + steps) as u64)
+                }
+                _ => sign * f32::from_bits((r >> 32) as u32 & 0x7f7f_ffff) as f64 % 1e6,
+            }
+        }
+    }
+
+    /// The band coordinate as the band loop defined it before the lanes.
+    fn canonical_band_coordinate<const N: usize>(x: f64, e: i32, axis: usize) -> f64 {
+        reduce(
+            reduce_scaled(x, e, N as f64) + band_offset(e, axis, N),
+            N as f64,
+        )
+    }
+
+    #[test]
+    fn the_lane_reduction_has_the_bits_of_reduce() {
+        let mut bits = Bits(0x9e37_79b9_7f4a_7c15);
+        for _ in 0..400_000 {
+            let x = bits.coordinate();
+            for e in [0, 1, 3, 17] {
+                for (period, reciprocal) in [
+                    (32.0 * pow2(-e), exact_reciprocal::<32>(e)),
+                    (32.0 * pow2(-e), None),
+                    (6.0 * pow2(-e), None),
+                    (4096.0, exact_reciprocal::<4096>(0)),
+                ] {
+                    let (r, near) = reduce_lane(x, period, reciprocal);
+                    if near {
+                        assert_eq!(
+                            r.to_bits(),
+                            reduce(x, period).to_bits(),
+                            "x = {x:e}, period = {period}"
+                        );
+                    } else {
+                        assert!((x / period).abs() >= 1_099_511_627_776.0, "x = {x:e}");
+                    }
+                }
+            }
+        }
+    }
+
+    fn check_band_coordinates<const N: usize>() {
+        let mut bits = Bits(0x1234_5678_9abc_def1 ^ N as u64);
+        for i in 0..200_000 {
+            let x = bits.coordinate();
+            let e = match i % 4 {
+                0 => (bits.next() % 2001) as i32 - 1000,
+                _ => (bits.next() % 24) as i32 - 16,
+            };
+            let axis = i % 4;
+            assert_eq!(
+                band_coordinate::<N>(x, e, axis).to_bits(),
+                canonical_band_coordinate::<N>(x, e, axis).to_bits(),
+                "x = {x:e}, e = {e}, axis = {axis}"
+            );
+        }
+    }
+
+    #[test]
+    fn band_coordinates_have_the_bits_of_the_scalar_reductions() {
+        check_band_coordinates::<32>();
+        check_band_coordinates::<6>();
+        check_band_coordinates::<4096>();
+    }
+
+    #[test]
+    fn the_band_lanes_have_the_bits_of_the_band_loop() {
+        const N: usize = 8;
+        let mut bits = Bits(0x0dd_ba11);
+        let coeffs: [f32; N * N * N] =
+            core::array::from_fn(|_| (bits.next() >> 40) as f32 / (1u64 << 24) as f32 - 0.5);
+        let weights = [1.0, -0.5, 0.25, 0.0, 0.0625, 3.0, 0.015625, 0.5];
+        for first_band in [-9, -4, -1, 3, -1000, 992] {
+            let bands = FootprintBands::new(Bands::new(first_band, weights).unwrap());
+            for i in 0..20_000 {
+                let p = [bits.coordinate(), bits.coordinate(), bits.coordinate()];
+                let s = [f32::NEG_INFINITY, -3.5, 0.25, 2.0, f32::NAN][i % 5];
+                let mut expected = 0.0f64;
+                for band in bands.shown(s) {
+                    let point = core::array::from_fn(|a| {
+                        canonical_band_coordinate::<N>(p[a], band.exponent, a)
+                    });
+                    expected +=
+                        f64::from(band.weight) * f64::from(value_reduced::<N, 3>(&coeffs, point));
+                }
+                if let Some(shown) = ShownPoints::<3, 8>::of::<N>(p, s, &bands) {
+                    assert_eq!(
+                        shown.value_sum::<N>(&coeffs).to_bits(),
+                        expected.to_bits(),
+                        "p = {p:?}, s = {s}, first band {first_band}"
+                    );
+                }
+            }
+        }
     }
 }

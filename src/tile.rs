@@ -2,7 +2,7 @@
 //! 2005, appendix 1: `WNoise`, `WProjectedNoise`, `WMultibandNoise`). Generation is in
 //! `generate.rs`, batches in `fill.rs`.
 
-use crate::bands::{band_normal, band_sum, BandSet};
+use crate::bands::{band_normal, band_sum, BandSet, ShownPoints};
 use crate::coord::{reduce, Coord};
 use crate::footprint::Footprint;
 use crate::projected::{projected_value, unit_normal};
@@ -284,9 +284,12 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
     ) -> f32 {
         let Some(p) = finite(p) else { return 0.0 };
         let c = self.coefficients_exact();
-        let sum = band_sum::<N, D, K>(p, s, &bands.footprint_bands(), |band| {
-            value_reduced::<N, D>(c, band.point)
-        });
+        let bands = bands.footprint_bands();
+        let sum = match ShownPoints::<D, K>::of::<N>(p, s, &bands) {
+            // band_sum's terms, with every band's point split lane-wise first.
+            Some(shown) => shown.value_sum::<N>(c),
+            None => band_sum::<N, D, K>(p, s, &bands, |band| value_reduced::<N, D>(c, band.point)),
+        };
         (sum * self.inv_std) as f32
     }
 
