@@ -500,7 +500,7 @@ impl<const D: usize, const K: usize> ShownPoints<D, K> {
             (*e, *w) = (band.exponent, band.weight);
             count += 1;
         }
-        let points = band_points::<N, D, K>(p, &exponents)?;
+        let points = band_points::<N, D, K>(p, &exponents, count)?;
         Some(ShownPoints {
             count,
             weights,
@@ -515,9 +515,9 @@ impl<const D: usize, const K: usize> ShownPoints<D, K> {
     }
 }
 
-/// [`band_coordinate`] of every axis of `p` for the bands with frequency exponents
-/// `exponents`, with the same bits, computed band-wise as lanes: per axis and band `l`,
-/// `points[axis][l]`. `None` if a quotient leaves the range of [`reduce_lane`] (a point or
+/// [`band_coordinate`] of every axis of `p` for the bands with the first `count` frequency
+/// exponents of `exponents`, with the same bits, computed band-wise as lanes: per axis and band
+/// `l`, `points[axis][l]`. `None` if a quotient leaves the range of [`reduce_lane`] (a point or
 /// band scale beyond `2^40` tiles), where the scalar reduction takes over.
 ///
 /// Band coordinates are what random points make expensive: each band's reduction takes a
@@ -527,11 +527,13 @@ impl<const D: usize, const K: usize> ShownPoints<D, K> {
 fn band_points<const N: usize, const D: usize, const K: usize>(
     p: [f64; D],
     exponents: &[i32; K],
+    count: usize,
 ) -> Option<[[f64; K]; D]> {
     let mut points = [[0.0f64; K]; D];
     let mut near = true;
     for (axis, (&x, points)) in p.iter().zip(&mut points).enumerate() {
-        for (&e, point) in exponents.iter().zip(points.iter_mut()) {
+        // The lanes of shown bands only: culled bands cost nothing.
+        for (&e, point) in exponents.iter().zip(points.iter_mut()).take(count) {
             let (w, w_near) = band_lane::<N>(x, e, axis);
             near &= w_near;
             *point = w;

@@ -179,7 +179,7 @@ const CHUNK: usize = 64;
 /// Cached three-tap rows: the 9 a 3D row needs at once, and room for the next ones.
 const SLOTS: usize = 12;
 /// Output rows whose multiband sums are accumulated together (in `f64`, `BLOCK × CHUNK`).
-const BLOCK: usize = 16;
+const BLOCK: usize = 32;
 
 /// How a grid coordinate becomes a reduced tile coordinate: the plain reduction, or the
 /// band transform of `multiband` (scale by `2^exponent`, reduce, add the band offset).

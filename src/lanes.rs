@@ -191,7 +191,7 @@ impl<const D: usize, const K: usize> ShownPoints<D, K> {
         let mut mid = [[0usize; K]; D];
         let mut t = [[0.0f32; K]; D];
         for axis in 0..D {
-            for l in 0..K {
+            for l in 0..self.count.min(K) {
                 (mid[axis][l], t[axis][l]) = split_near::<N>(self.points[axis][l]);
             }
         }
