@@ -201,29 +201,39 @@ pub(crate) fn projected_variance(coeffs: &[f32], n: usize, plain: f64) -> f64 {
         }
     }
     let (mut projected, mut flat) = (0.0f64, 0.0f64);
+    const LAGS: usize = 2 * LAG_RADIUS + 1;
     for dz in -r..=r {
         for dy in -r..=r {
-            for dx in -r..=r {
-                // R(δ) = R(-δ): visit one of each pair and count it twice.
+            // R(δ) = R(-δ): visit one of each pair and count it twice.
+            if (dz, dy) < (0, 0) {
+                continue;
+            }
+            // The nine sums of the axis-0 lags side by side: each is still added in its own
+            // (z, y, x) order, but nine independent sums run at the adder's throughput, where
+            // one waits for its previous addition at every term.
+            let mut sums = [0.0f64; LAGS];
+            for z in 0..span {
+                let z2 = shifted[(dz + r) as usize][z];
+                for y in 0..span {
+                    let y2 = shifted[(dy + r) as usize][y];
+                    let row = &coeffs[(z * n + y) * n..][..span];
+                    let row2 = &coeffs[(z2 * n + y2) * n..][..n];
+                    for (x, &c) in row.iter().enumerate() {
+                        // f64 products: squares of coefficients up to MAX_COEFFICIENT stay
+                        // finite.
+                        let c = f64::from(c);
+                        for (sum, xs) in sums.iter_mut().zip(&shifted) {
+                            *sum += c * f64::from(row2[xs[x]]);
+                        }
+                    }
+                }
+            }
+            for (dx, &sum) in (-r..=r).zip(&sums) {
                 let lag = (dz, dy, dx);
                 if lag < (0, 0, 0) {
                     continue;
                 }
                 let (ax, ay, az) = (dx.unsigned_abs(), dy.unsigned_abs(), dz.unsigned_abs());
-                let xs = &shifted[(dx + r) as usize];
-                let mut sum = 0.0f64;
-                for z in 0..span {
-                    let z2 = shifted[(dz + r) as usize][z];
-                    for y in 0..span {
-                        let y2 = shifted[(dy + r) as usize][y];
-                        let row = &coeffs[(z * n + y) * n..][..span];
-                        let row2 = &coeffs[(z2 * n + y2) * n..][..n];
-                        // f64 products: squares of coefficients up to MAX_COEFFICIENT stay finite.
-                        for (x, &c) in row.iter().enumerate() {
-                            sum += f64::from(c) * f64::from(row2[xs[x]]);
-                        }
-                    }
-                }
                 let pairs = if lag == (0, 0, 0) { 1.0 } else { 2.0 };
                 projected += pairs * kernel[class(ax, ay, az)] * sum;
                 if ax <= 2 && ay <= 2 && az <= 2 {
@@ -237,5 +247,80 @@ pub(crate) fn projected_variance(coeffs: &[f32], n: usize, plain: f64) -> f64 {
         plain * projected / flat
     } else {
         0.0
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The lag sums one lag at a time, in lag order: what [`projected_variance`] computed
+    /// before its axis-0 lags were summed side by side.
+    fn projected_variance_lag_by_lag(coeffs: &[f32], n: usize, plain: f64) -> f64 {
+        let mut kernel = [0.0f64; (LAG_RADIUS + 1) * (LAG_RADIUS + 1) * (LAG_RADIUS + 1)];
+        let class = |a: usize, b: usize, c: usize| {
+            let mut v = [a, b, c];
+            v.sort_unstable();
+            (v[0] * (LAG_RADIUS + 1) + v[1]) * (LAG_RADIUS + 1) + v[2]
+        };
+        for &(a, b, c, k) in &PROJECTED_AUTOCORRELATION {
+            kernel[class(a, b, c)] = k;
+        }
+        let span = n.min(AUTOCORRELATION_BOX);
+        let r = LAG_RADIUS as isize;
+        let wrap = |x: usize, d: isize| (x as isize + d).rem_euclid(n as isize) as usize;
+        let (mut projected, mut flat) = (0.0f64, 0.0f64);
+        for dz in -r..=r {
+            for dy in -r..=r {
+                for dx in -r..=r {
+                    let lag = (dz, dy, dx);
+                    if lag < (0, 0, 0) {
+                        continue;
+                    }
+                    let mut sum = 0.0f64;
+                    for z in 0..span {
+                        for y in 0..span {
+                            for x in 0..span {
+                                let a = coeffs[(z * n + y) * n + x];
+                                let b = coeffs[(wrap(z, dz) * n + wrap(y, dy)) * n + wrap(x, dx)];
+                                sum += f64::from(a) * f64::from(b);
+                            }
+                        }
+                    }
+                    let (ax, ay, az) = (dx.unsigned_abs(), dy.unsigned_abs(), dz.unsigned_abs());
+                    let pairs = if lag == (0, 0, 0) { 1.0 } else { 2.0 };
+                    projected += pairs * kernel[class(ax, ay, az)] * sum;
+                    if ax <= 2 && ay <= 2 && az <= 2 {
+                        let g = PLAIN_AUTOCORRELATION;
+                        flat += pairs * g[ax] * g[ay] * g[az] * sum;
+                    }
+                }
+            }
+        }
+        if flat > 0.0 {
+            plain * projected / flat
+        } else {
+            0.0
+        }
+    }
+
+    #[test]
+    fn projected_variance_has_the_bits_of_the_lag_by_lag_sums() {
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut values = [0.0f32; 40 * 40 * 40];
+        for v in values.iter_mut() {
+            state ^= state >> 12;
+            state ^= state << 25;
+            state ^= state >> 27;
+            *v = (state.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 40) as f32 / 8_388_608.0 - 1.0;
+        }
+        for n in [3, 8, 9, 32, 33, 40] {
+            let c = &values[..n * n * n];
+            assert_eq!(
+                projected_variance(c, n, 0.25).to_bits(),
+                projected_variance_lag_by_lag(c, n, 0.25).to_bits(),
+                "n = {n}"
+            );
+        }
     }
 }
