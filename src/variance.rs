@@ -143,12 +143,15 @@ pub(crate) fn stencil_values_by_rows<const N: usize, const D: usize>(
             }
             let [r01, r11, r21] = [0, 1, 2].map(|ky| slot(ky, 1));
             let [r02, r12, r22] = [0, 1, 2].map(|ky| slot(ky, 2));
-            for x in 0..N {
+            // The row's values first (vector arithmetic), then handed out in order.
+            let mut values = [0.0f32; N];
+            for (x, v) in values.iter_mut().enumerate() {
                 let p0 = h[0] * r00[x] + h[1] * r10[x] + h[2] * r20[x];
                 let p1 = h[0] * r01[x] + h[1] * r11[x] + h[2] * r21[x];
                 let p2 = h[0] * r02[x] + h[1] * r12[x] + h[2] * r22[x];
-                sink(h[0] * p0 + h[1] * p1 + h[2] * p2);
+                *v = h[0] * p0 + h[1] * p1 + h[2] * p2;
             }
+            values.iter().for_each(|&v| sink(v));
         }
     }
 }
@@ -202,6 +205,8 @@ pub(crate) fn projected_variance(coeffs: &[f32], n: usize, plain: f64) -> f64 {
     }
     let (mut projected, mut flat) = (0.0f64, 0.0f64);
     const LAGS: usize = 2 * LAG_RADIUS + 1;
+    // Where the lagged row starts: position -LAG_RADIUS, wrapped.
+    let first_lagged = shifted[0][0];
     for dz in -r..=r {
         for dy in -r..=r {
             // R(δ) = R(-δ): visit one of each pair and count it twice.
@@ -212,18 +217,33 @@ pub(crate) fn projected_variance(coeffs: &[f32], n: usize, plain: f64) -> f64 {
             // (z, y, x) order, but nine independent sums run at the adder's throughput, where
             // one waits for its previous addition at every term.
             let mut sums = [0.0f64; LAGS];
+            // The lagged row, widened and unwrapped: lag dx of position x is at x + dx + r, so
+            // the nine terms of a position are contiguous (vector loads).
+            let mut lagged = [0.0f64; AUTOCORRELATION_BOX + 2 * LAG_RADIUS];
             for z in 0..span {
                 let z2 = shifted[(dz + r) as usize][z];
                 for y in 0..span {
                     let y2 = shifted[(dy + r) as usize][y];
                     let row = &coeffs[(z * n + y) * n..][..span];
                     let row2 = &coeffs[(z2 * n + y2) * n..][..n];
+                    // In runs of contiguous coefficients (one wrap for a large tile).
+                    let (mut filled, mut at) = (0, first_lagged);
+                    while filled < span + 2 * LAG_RADIUS {
+                        let run = (n - at).min(span + 2 * LAG_RADIUS - filled);
+                        let slots = &mut lagged[filled..filled + run];
+                        for (slot, &v) in slots.iter_mut().zip(&row2[at..at + run]) {
+                            *slot = f64::from(v);
+                        }
+                        (filled, at) = (filled + run, 0);
+                    }
                     for (x, &c) in row.iter().enumerate() {
                         // f64 products: squares of coefficients up to MAX_COEFFICIENT stay
                         // finite.
                         let c = f64::from(c);
-                        for (sum, xs) in sums.iter_mut().zip(&shifted) {
-                            *sum += c * f64::from(row2[xs[x]]);
+                        let terms: &[f64; LAGS] =
+                            lagged[x..x + LAGS].try_into().expect("nine lags");
+                        for (sum, &b) in sums.iter_mut().zip(terms) {
+                            *sum += c * b;
                         }
                     }
                 }
