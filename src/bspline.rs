@@ -62,15 +62,17 @@ pub(crate) fn basis_branch_free(t: f32) -> f32 {
     // A select rather than `f32::min`: the same for every t, NaN included (both sides are NaN
     // then), and a single `minss` on x86.
     let u = if t < mirrored { t } else { mirrored };
+    // Outside the support (u <= 0 or NaN) the half becomes +0, whose outer piece is +0: the
+    // zero of `basis` without a last select (a `maxss` instead).
+    let u = if u > 0.0 { u } else { 0.0 };
     let outer = u * u * 0.5;
     let a = u - 1.0;
     let b = 2.0 - u;
     let middle = 1.0 - (a * a + b * b) * 0.5;
-    let v = if u < 1.0 { outer } else { middle };
-    if u > 0.0 {
-        v
+    if u < 1.0 {
+        outer
     } else {
-        0.0
+        middle
     }
 }
 
