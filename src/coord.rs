@@ -173,39 +173,36 @@ pub(crate) fn pow2(e: i32) -> f64 {
     f64::from_bits(((1023 + e) as u64) << 52)
 }
 
-/// [`reduce`]`(x, period)` for `|x / period| < 2^40`, with the same bits, written for lanes
-/// (several bands' coordinates at once, as vector arithmetic): no branch on `x`, the floor of
-/// the quotient from the rounding bias, and the quotient a product where `reciprocal` is the
-/// exact `1 / period` (a power-of-two period, where `x * reciprocal` is the correctly rounded
-/// `x / period`). The second value says whether the quotient was in that range; the first is
-/// meaningless (but finite or NaN, never a panic) where it was not.
+/// [`reduce`]`(x, period)` with the same bits where the second value is `true`, written for
+/// lanes (several bands' coordinates at once): no branch on `x`, the floor of the quotient
+/// from the rounding bias, and the quotient a product where `reciprocal` is the exact
+/// `1 / period` (a power-of-two period, where `x * reciprocal` is the correctly rounded
+/// `x / period`).
 ///
-/// `reduce` returns an `x` in `[0, period)` unchanged; here its quotient is below 1 (or rounds
-/// up to 1, and the fix-up adds the period back to the exact `x - period`), which gives `x`
-/// back too. Elsewhere the operations are `reduce`'s: the bias floor equals its
-/// `floor_small` below `2^51` (a `-0.0` quotient included: both give `+0.0`).
+/// `x - floor(x / period) * period` is `reduce`'s remainder before its fix-ups; where it already
+/// lies in `[0, period)` and the quotient is below `2^40` the fix-ups change nothing and this is
+/// the result (for an `x` in `[0, period)`, which `reduce` returns at once, the quotient is below
+/// 1 and the remainder is `x`). Elsewhere (a quotient beyond `2^40`, or a remainder that needs a
+/// fix-up: a rounded quotient next to an integer, a negative `x` whose `x + period` rounds up to
+/// the period) the second value is `false` and the caller takes `reduce`. With an exact
+/// quotient that happens only for such negative `x` within half an ulp of the period of zero.
+/// The bias floor equals `reduce`'s `floor_small` below `2^51` (a `-0.0` quotient included: both
+/// give `+0.0`).
 #[inline(always)]
 pub(crate) fn reduce_lane(x: f64, period: f64, reciprocal: Option<f64>) -> (f64, bool) {
     let quotient = match reciprocal {
         Some(r) => x * r,
         None => x / period,
     };
-    let near = quotient.abs() < EXACT_QUOTIENT;
     let nearest = (quotient + ROUNDING_BIAS) - ROUNDING_BIAS;
     let floor = if nearest > quotient {
         nearest - 1.0
     } else {
         nearest
     };
-    let mut r = x - floor * period;
-    if r < 0.0 {
-        r += period;
-    }
-    if r >= period {
-        r -= period;
-    }
-    let r = if (0.0..period).contains(&r) { r } else { 0.0 };
-    (r, near)
+    let r = x - floor * period;
+    let exact = (quotient.abs() < EXACT_QUOTIENT) & (r >= 0.0) & (r < period);
+    (r, exact)
 }
 
 /// `1 / (N * 2^-e)` for `e >= 0` if it is exact (a power-of-two `N`), for [`reduce_lane`]: a

@@ -260,6 +260,7 @@ mod tests {
     #[test]
     fn the_lane_reduction_has_the_bits_of_reduce() {
         let mut bits = Bits(0x9e37_79b9_7f4a_7c15);
+        let (mut taken, mut total) = (0u32, 0u32);
         for _ in 0..400_000 {
             let x = bits.coordinate();
             for e in [0, 1, 3, 17] {
@@ -270,18 +271,26 @@ mod tests {
                     (4096.0, exact_reciprocal::<4096>(0)),
                 ] {
                     let (r, near) = reduce_lane(x, period, reciprocal);
+                    if x >= 0.0 && (x / period).abs() < 1_099_511_627_776.0 {
+                        (taken, total) = (taken + u32::from(near), total + 1);
+                    }
                     if near {
                         assert_eq!(
                             r.to_bits(),
                             reduce(x, period).to_bits(),
                             "x = {x:e}, period = {period}"
                         );
-                    } else {
+                    } else if reciprocal.is_some() && x >= 0.0 {
+                        // The lanes fall back only beyond 2^40 periods for these.
                         assert!((x / period).abs() >= 1_099_511_627_776.0, "x = {x:e}");
                     }
                 }
             }
         }
+        // Below 2^40 periods the lanes are the path for x >= 0 (the misses: quotients rounded
+        // up to an integer by the division); negative x within an ulp of the period of zero
+        // need the fix-up.
+        assert!(taken > total / 100 * 99, "{taken} of {total}");
     }
 
     fn check_band_coordinates<const N: usize>() {
@@ -315,6 +324,7 @@ mod tests {
         let coeffs: [f32; N * N * N] =
             core::array::from_fn(|_| (bits.next() >> 40) as f32 / (1u64 << 24) as f32 - 0.5);
         let weights = [1.0, -0.5, 0.25, 0.0, 0.0625, 3.0, 0.015625, 0.5];
+        let (mut laned, mut tried) = (0u32, 0u32);
         for first_band in [-9, -4, -1, 3, -1000, 992] {
             let bands = FootprintBands::new(Bands::new(first_band, weights).unwrap());
             for i in 0..20_000 {
@@ -328,7 +338,9 @@ mod tests {
                     expected +=
                         f64::from(band.weight) * f64::from(value_reduced::<N, 3>(&coeffs, point));
                 }
+                tried += 1;
                 if let Some(shown) = ShownPoints::<3, 8>::of::<N>(p, s, &bands) {
+                    laned += 1;
                     assert_eq!(
                         shown.value_sum::<N>(&coeffs).to_bits(),
                         expected.to_bits(),
@@ -337,5 +349,6 @@ mod tests {
                 }
             }
         }
+        assert!(laned > tried / 4, "{laned} of {tried} on the lanes");
     }
 }
