@@ -517,8 +517,9 @@ impl<const D: usize, const K: usize> ShownPoints<D, K> {
 
 /// [`band_coordinate`] of every axis of `p` for the bands with the first `count` frequency
 /// exponents of `exponents`, with the same bits, computed band-wise as lanes: per axis and band
-/// `l`, `points[axis][l]`. `None` if a quotient leaves the range of [`reduce_lane`] (a point or
-/// band scale beyond `2^40` tiles), where the scalar reduction takes over.
+/// `l`, `points[axis][l]`. `None` where a lane cannot vouch for its bits (see [`band_lane`]: a
+/// point beyond `2^40` tiles, a remainder that needs `reduce`'s fix-ups), and the scalar
+/// reduction takes over.
 ///
 /// Band coordinates are what random points make expensive: each band's reduction takes a
 /// different branch of `reduce` at random, and the bands of a point are independent, so
@@ -611,7 +612,10 @@ pub(crate) fn band_coordinate<const N: usize>(x: f64, exponent: i32, axis: usize
 }
 
 /// [`band_coordinate`] without a branch on `x` (see [`reduce_lane`]), and whether it has its
-/// bits: `false` only beyond `2^40` tiles, where the quotients leave the range of the lanes.
+/// bits: `false` beyond `2^40` tiles, where the quotients leave the range of the lanes, and
+/// where a remainder needs one of `reduce`'s fix-ups (see [`reduce_lane`]; with the exact
+/// quotients of a power-of-two `N`, only a negative coordinate within an ulp of the period of
+/// zero).
 ///
 /// For `exponent >= 0`, as in `reduce_scaled`, `x` is reduced modulo `N 2^-exponent` first, so
 /// that the scaling cannot overflow.
