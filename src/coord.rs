@@ -203,6 +203,46 @@ pub(crate) fn pow2(e: i32) -> f64 {
     f64::from_bits(((1023 + e) as u64) << 52)
 }
 
+/// [`reduce`]`(x, period)` with the same bits where the second value is `true`, written for
+/// lanes (several bands' coordinates at once): no branch on `x`, the floor of the quotient
+/// from the rounding bias, and the quotient a product where `reciprocal` is the exact
+/// `1 / period` (a power-of-two period, where `x * reciprocal` is the correctly rounded
+/// `x / period`).
+///
+/// `x - floor(x / period) * period` is `reduce`'s remainder before its fix-ups; where it already
+/// lies in `[0, period)` and the quotient is below `2^40` the fix-ups change nothing and this is
+/// the result (for an `x` in `[0, period)`, which `reduce` returns at once, the quotient is below
+/// 1 and the remainder is `x`). Elsewhere (a quotient beyond `2^40`, or a remainder that needs a
+/// fix-up: a rounded quotient next to an integer, a negative `x` whose `x + period` rounds up to
+/// the period) the second value is `false` and the caller takes `reduce`. With an exact
+/// quotient that happens only for such negative `x` within half an ulp of the period of zero.
+/// The bias floor equals `reduce`'s `floor_small` below `2^51` (a `-0.0` quotient included: both
+/// give `+0.0`).
+#[inline(always)]
+pub(crate) fn reduce_lane(x: f64, period: f64, reciprocal: Option<f64>) -> (f64, bool) {
+    let quotient = match reciprocal {
+        Some(r) => x * r,
+        None => x / period,
+    };
+    let nearest = (quotient + ROUNDING_BIAS) - ROUNDING_BIAS;
+    let floor = if nearest > quotient {
+        nearest - 1.0
+    } else {
+        nearest
+    };
+    let r = x - floor * period;
+    let exact = (quotient.abs() < EXACT_QUOTIENT) & (r >= 0.0) & (r < period);
+    (r, exact)
+}
+
+/// `1 / (N * 2^-e)` for `e >= 0` if it is exact (a power-of-two `N`), for [`reduce_lane`]: a
+/// power of two in the normal range for every band exponent and supported `N`.
+#[inline(always)]
+pub(crate) fn exact_reciprocal<const N: usize>(e: i32) -> Option<f64> {
+    N.is_power_of_two()
+        .then(|| pow2(e) * pow2(-(N.trailing_zeros() as i32)))
+}
+
 /// `(x * 2^exponent) mod period`, exact, for finite `x`, an integer-valued `period > 0` and
 /// `exponent` in the band range: reduces before scaling so that nothing overflows.
 #[inline]
