@@ -310,34 +310,50 @@ pub(crate) fn project_to_coarse_along<const N: usize>(
     let mut filter =
         |rows: &mut [[f32; LANES]; N]| coarse_part_of_lanes::<N>(rows, &mut half, taps);
     if axis == 0 {
-        for first in (0..coeffs.len()).step_by(N * LANES) {
-            let lanes = LANES.min((coeffs.len() - first) / N);
-            for (j, lane_values) in rows.iter_mut().enumerate() {
-                for (l, v) in lane_values.iter_mut().enumerate().take(lanes) {
-                    *v = coeffs[first + l * N + j];
+        // Up to LANES consecutive rows at a time, gathered lane-wise (row l into lane l).
+        for block in coeffs.chunks_mut(N * LANES) {
+            for (l, row) in block.chunks_exact(N).enumerate() {
+                for (lane_values, &v) in rows.iter_mut().zip(row) {
+                    if let Some(slot) = lane_values.get_mut(l) {
+                        *slot = v;
+                    }
                 }
             }
             filter(&mut rows);
-            for (j, lane_values) in rows.iter().enumerate() {
-                for (l, v) in lane_values.iter().enumerate().take(lanes) {
-                    coeffs[first + l * N + j] = *v;
+            for (l, row) in block.chunks_exact_mut(N).enumerate() {
+                for (v, lane_values) in row.iter_mut().zip(rows.iter()) {
+                    if let Some(&x) = lane_values.get(l) {
+                        *v = x;
+                    }
                 }
             }
         }
         return;
     }
-    for outer in (0..coeffs.len()).step_by(span) {
+    if span == 0 {
+        return;
+    }
+    // Rows along a strided axis never leave a slab of `span` values; `get` keeps every access
+    // within it without a panic path (the ranges always fit).
+    for slab in coeffs.chunks_mut(span) {
         for inner in (0..stride).step_by(LANES) {
             let lanes = LANES.min(stride - inner);
-            let start = outer + inner;
             for (j, lane_values) in rows.iter_mut().enumerate() {
-                let at = start + j * stride;
-                lane_values[..lanes].copy_from_slice(&coeffs[at..at + lanes]);
+                let at = inner + j * stride;
+                if let (Some(dst), Some(src)) =
+                    (lane_values.get_mut(..lanes), slab.get(at..at + lanes))
+                {
+                    dst.copy_from_slice(src);
+                }
             }
             filter(&mut rows);
             for (j, lane_values) in rows.iter().enumerate() {
-                let at = start + j * stride;
-                coeffs[at..at + lanes].copy_from_slice(&lane_values[..lanes]);
+                let at = inner + j * stride;
+                if let (Some(dst), Some(src)) =
+                    (slab.get_mut(at..at + lanes), lane_values.get(..lanes))
+                {
+                    dst.copy_from_slice(src);
+                }
             }
         }
     }

@@ -65,13 +65,13 @@ checked! {
     curl_footprint_3d(t: &T3, p: [f32; 3], f: &Footprint<3>, b: &FB) -> [f32; 3] {
         t.curl_footprint(p, f, b)
     }
+    generate_2d(seed: u64) -> Result<T2, Error> { T2::generate([0.0; 256], seed) }
 }
 
 // Not yet proven: their panic paths are still being removed (`--features pending` applies
 // the proof to them too; `tools/panic_sites.py` lists where they can panic).
 checked! {
     cfg_attr(all(feature = "pending", not(feature = "probe")), no_panic); PENDING;
-    generate_2d(seed: u64) -> Result<T2, Error> { T2::generate([0.0; 256], seed) }
     generate_3d(seed: u64) -> Result<T3, Error> { T3::generate([0.0; 4096], seed) }
     generate_4d(seed: u64) -> Result<T4, Error> { T4::generate([0.0; 4096], seed) }
     from_coefficients_3d(c: [f32; 4096]) -> Result<T3, Error> { T3::from_coefficients(c) }
