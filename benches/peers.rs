@@ -159,7 +159,7 @@ fn fills(c: &mut Criterion) {
     g.bench_function("simdnoise simplex 3D (AVX2)", |b| {
         b.iter(simd_simplex_volume)
     });
-    g.bench_function("wavelet_noise fill_multiband, 8 bands", |b| {
+    g.bench_function("wavelet_noise fill multiband, 8 bands", |b| {
         b.iter(|| {
             tile.fill(
                 &volume,

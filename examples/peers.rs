@@ -205,7 +205,7 @@ fn main() {
             || simd_simplex_volume()[1],
         ),
         case(
-            "fill_multiband, 8 bands, volume 64^3",
+            "fill multiband, 8 bands, volume 64^3",
             volume_len,
             rounds,
             || {
@@ -225,7 +225,7 @@ fn main() {
             || simd_fbm_volume()[1],
         ),
         case(
-            "fill_projected, plane 256 x 256",
+            "fill projected, plane 256 x 256",
             65536,
             rounds.min(3),
             || {
@@ -288,7 +288,7 @@ fn main() {
             b9[1]
         }));
         cases.push(case(
-            "par_fill_multiband, 8 bands, volume 64^3",
+            "par_fill multiband, 8 bands, volume 64^3",
             volume_len,
             rounds,
             || {
@@ -366,7 +366,7 @@ fn main() {
             Some(1.0),
         ),
         (
-            "fill_multiband, 8 bands, volume 64^3",
+            "fill multiband, 8 bands, volume 64^3",
             "simdnoise fbm 3D, 8 octaves, 64^3 (AVX2)",
             Some(1.0),
         ),
@@ -377,7 +377,7 @@ fn main() {
         ),
         ("sample_projected", "sample", None),
         ("sample_projected", "published WProjectedNoise", None),
-        ("fill_projected, plane 256 x 256", "sample_projected", None),
+        ("fill projected, plane 256 x 256", "sample_projected", None),
         (
             "multiband, 8 bands",
             "fastnoise-lite FBm Perlin, 8 octaves",
@@ -414,8 +414,8 @@ fn main() {
         ));
         rows.push(("par_fill, volume 64^3", "fill, volume 64^3", speedup));
         rows.push((
-            "par_fill_multiband, 8 bands, volume 64^3",
-            "fill_multiband, 8 bands, volume 64^3",
+            "par_fill multiband, 8 bands, volume 64^3",
+            "fill multiband, 8 bands, volume 64^3",
             speedup,
         ));
     }
