@@ -582,8 +582,27 @@ impl<T: Coord, const D: usize> Batch<D> for [[T; D]] {
         let Some(points) = self.get(parts) else {
             return;
         };
-        if let Eval::Plain = eval {
-            return lanes::sample_points::<T, N, D>(tile.coefficients_exact(), points, out);
+        match eval {
+            Eval::Plain => {
+                return lanes::sample_points::<T, N, D>(tile.coefficients_exact(), points, out)
+            }
+            // One normal for every point: its constants once, as a grid fill has them.
+            Eval::Projected {
+                normal: PerPoint::All(normal),
+            } => {
+                let Some(projection) = unit_normal(*normal).map(Projection::new) else {
+                    return out.fill(0.0);
+                };
+                let c = tile.coefficients();
+                for (p, v) in points.iter().zip(out.iter_mut()) {
+                    *v = match reduced::<T, N, D>(*p) {
+                        Some(r) => projection.value(c, N, core::array::from_fn(|a| r[a])),
+                        None => 0.0,
+                    };
+                }
+                return;
+            }
+            _ => {}
         }
         for (k, (p, v)) in points.iter().zip(out.iter_mut()).enumerate() {
             *v = eval.value(tile, p.map(Coord::to_f64), first + k);

@@ -105,6 +105,13 @@ fn point_slices_give_the_per_point_bits_in_every_mode() {
     tile.fill(&p[..], &Eval::projected(&nrm[..]), &mut out)
         .unwrap();
     assert_bits(&out, |i| tile.sample_projected(p[i], nrm[i]), "projected");
+    tile.fill(&p[..], &Eval::projected(nrm[7]), &mut out)
+        .unwrap();
+    assert_bits(
+        &out,
+        |i| tile.sample_projected(p[i], nrm[7]),
+        "projected, one normal",
+    );
 }
 
 #[test]
