@@ -161,6 +161,30 @@ impl<const D: usize, const G: usize> Grid<D, G> {
         }
     }
 
+    /// The output rows `rows`, each once, in an order that keeps the coefficient rows they
+    /// share in the row cache: a volume's rows in blocks of `WAYS × WAYS` (axis 1 fastest,
+    /// then axis 2), so that a block needs each of its coefficient rows computed once when
+    /// its steps are at most about half a lattice unit; other grids' rows in order.
+    fn blocked_rows(&self, rows: core::ops::Range<usize>, mut f: impl FnMut(usize)) {
+        let plane = if G == 3 { self.dims[1] } else { 0 };
+        if plane <= WAYS || rows.is_empty() {
+            return rows.for_each(f);
+        }
+        let (first, last) = (rows.start / plane, (rows.end - 1) / plane);
+        for z0 in (first..=last).step_by(WAYS) {
+            for y0 in (0..plane).step_by(WAYS) {
+                for z in z0..(z0 + WAYS).min(last + 1) {
+                    for y in y0..(y0 + WAYS).min(plane) {
+                        let r = z * plane + y;
+                        if rows.contains(&r) {
+                            f(r);
+                        }
+                    }
+                }
+            }
+        }
+    }
+
     /// Step 0 moves along axis 0 only: along an output row every other coordinate keeps its
     /// value (up to the sign of a zero, which no evaluation distinguishes).
     fn rows_along_axis_0(&self) -> bool {
@@ -176,8 +200,10 @@ impl<const D: usize, const G: usize> Grid<D, G> {
 
 /// Points per chunk of an output row: the unit of reuse of the axis-0 work.
 const CHUNK: usize = 64;
-/// Cached three-tap rows: the 9 a 3D row needs at once, and room for the next ones.
-const SLOTS: usize = 12;
+/// Coefficient rows per axis that the row cache maps to distinct slots (see [`RowCache`]).
+const WAYS: usize = 8;
+/// Directly mapped slots of the row cache.
+const MAPPED: usize = WAYS * WAYS;
 /// Output rows whose multiband sums are accumulated together (in `f64`, `BLOCK × CHUNK`).
 const BLOCK: usize = 32;
 
@@ -291,68 +317,66 @@ impl<const D: usize> RowStencil<D> {
 /// Three-tap sums along axis 0 (`(w0·a + w1·b) + w2·c` over one coefficient row) for the
 /// points of an [`AxisStencils`], kept per coefficient row and reused until the stencils
 /// change.
+///
+/// Direct-mapped: the row at coefficient position `(y, z)` lives in slot
+/// `y mod WAYS + WAYS·(z mod WAYS)` (in 2D, `y mod WAYS²`), so a lookup is one comparison and
+/// a block of output rows spanning up to `WAYS` coefficient rows on each axis finds every row
+/// it needs computed once. Rows of one lookup that map to the same slot (a tile of fewer than
+/// three rows, or a wrap round a tile whose size is 2 modulo `WAYS`) go to spare slots.
 struct RowCache {
-    tags: [usize; SLOTS],
-    stamps: [u32; SLOTS],
-    clock: u32,
-    rows: [[f32; CHUNK]; SLOTS],
+    tags: [usize; MAPPED],
+    rows: [[f32; CHUNK]; MAPPED + 9],
 }
 
 impl RowCache {
     fn new() -> Self {
         RowCache {
-            tags: [usize::MAX; SLOTS],
-            stamps: [0; SLOTS],
-            clock: 0,
-            rows: [[0.0; CHUNK]; SLOTS],
+            tags: [usize::MAX; MAPPED],
+            rows: [[0.0; CHUNK]; MAPPED + 9],
         }
     }
 
     fn clear(&mut self) {
-        self.tags = [usize::MAX; SLOTS];
+        self.tags = [usize::MAX; MAPPED];
     }
 
-    /// The slots holding the rows that start at `bases[..count]`, computing the missing ones
-    /// into the least recently used slots that this call does not need.
+    /// The slots holding the rows that start at `bases[..count]`, computing the missing ones.
     #[inline]
-    fn fetch<const N: usize>(
+    fn fetch<const N: usize, const D: usize>(
         &mut self,
         coeffs: &[f32],
         bases: &[usize; 9],
         count: usize,
         axis: &AxisStencils,
     ) -> [usize; 9] {
-        self.clock = self.clock.wrapping_add(1);
-        let mut pinned = [false; SLOTS];
-        let mut slot_of = [usize::MAX; 9];
-        for k in 0..count {
-            if let Some(s) = self.tags.iter().position(|&t| t == bases[k]) {
-                slot_of[k] = s;
-                pinned[s] = true;
-                self.stamps[s] = self.clock;
-            }
-        }
-        for k in 0..count {
-            if slot_of[k] != usize::MAX {
+        let mut slot_of = [0usize; 9];
+        let mut spare = MAPPED;
+        for k in 0..count.min(9) {
+            let base = bases[k];
+            let row = base / N;
+            let slot = if D == 3 {
+                row % N % WAYS + WAYS * (row / N % WAYS)
+            } else {
+                row % MAPPED
+            };
+            if self.tags[slot] == base {
+                slot_of[k] = slot;
                 continue;
             }
-            // A base met twice in this call (a short tile wraps round) is computed once.
-            if let Some(s) = self.tags.iter().position(|&t| t == bases[k]) {
-                slot_of[k] = s;
+            // The slot may hold a row that an earlier lookup of this call returned.
+            let mapped = !slot_of[..k].contains(&slot);
+            let slot = if mapped { slot } else { spare };
+            let (Some(row), Some(out)) = (coeffs.get(base..base + N), self.rows.get_mut(slot))
+            else {
                 continue;
+            };
+            three_tap_sums::<N>(row, axis, out);
+            if mapped {
+                self.tags[slot] = base;
+            } else {
+                spare += 1;
             }
-            // The oldest stamp is the smallest `stamp - clock` (wrapping).
-            let age = |s: usize| self.stamps[s].wrapping_sub(self.clock);
-            let victim = (0..SLOTS)
-                .filter(|&s| !pinned[s])
-                .min_by_key(|&s| age(s))
-                .expect("at most 9 of the 12 slots are pinned");
-            let row = &coeffs[bases[k]..bases[k] + N];
-            three_tap_sums::<N>(row, axis, &mut self.rows[victim]);
-            self.tags[victim] = bases[k];
-            self.stamps[victim] = self.clock;
-            pinned[victim] = true;
-            slot_of[k] = victim;
+            slot_of[k] = slot;
         }
         slot_of
     }
@@ -405,7 +429,7 @@ fn combine<const D: usize>(
     }
 }
 
-/// The reusable state of the row kernel (about 8 KB, on the stack of the fill).
+/// The reusable state of the row kernel (about 21 KB, on the stack of the fill).
 struct RowKernel {
     axis: AxisStencils,
     cache: RowCache,
@@ -461,7 +485,7 @@ impl RowKernel {
                 }
                 Some(stencil) => {
                     let (bases, count) = stencil.row_bases();
-                    let slots = self.cache.fetch::<N>(coeffs, &bases, count, &self.axis);
+                    let slots = self.cache.fetch::<N, D>(coeffs, &bases, count, &self.axis);
                     combine(&self.cache, &slots, &stencil, len, out);
                 }
                 None => {
@@ -695,18 +719,20 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
         let mut kernel = RowKernel::new(shared && rows.len() > 1);
         for start in (0..width).step_by(CHUNK) {
             let len = CHUNK.min(width - start);
-            for (k, r) in rows.clone().enumerate() {
-                let at = k * width + start;
+            let mut fresh = true;
+            grid.blocked_rows(rows.clone(), |r| {
+                let at = (r - rows.start) * width + start;
                 kernel.chunk::<N, D, G>(
                     c,
                     grid,
                     Transform::Plain,
                     r,
                     (start, len),
-                    !shared || k == 0,
+                    !shared || fresh,
                     &mut out[at..at + len],
                 );
-            }
+                fresh = false;
+            });
         }
     }
 
@@ -738,23 +764,23 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
         let first_row = rows.start;
         for start in (0..width).step_by(CHUNK) {
             let len = CHUNK.min(width - start);
-            for block in rows.clone().step_by(BLOCK) {
-                let block_rows = BLOCK.min(rows.end - block);
-                for (b, row_acc) in acc.iter_mut().enumerate().take(block_rows) {
+            // The rows of one block, in the cache-friendly order of `blocked_rows`.
+            let mut flush = |block: &[usize]| {
+                for ((row_acc, ok), &r) in acc.iter_mut().zip(&mut finite).zip(block) {
                     row_acc.fill(0.0);
                     // The per-point call gives 0 for a point with any non-finite coordinate.
-                    let p = grid.point(grid.index(start, block + b));
-                    finite[b] = p[1..].iter().all(|x| x.is_finite());
+                    let p = grid.point(grid.index(start, r));
+                    *ok = p[1..].iter().all(|x| x.is_finite());
                 }
                 for band in bands.shown(s) {
                     let weight = band.weight;
                     let t = Transform::Band(band.exponent);
-                    for (k, row_acc) in acc.iter_mut().enumerate().take(block_rows) {
+                    for (k, (row_acc, &r)) in acc.iter_mut().zip(block).enumerate() {
                         kernel.chunk::<N, D, G>(
                             c,
                             grid,
                             t,
-                            block + k,
+                            r,
                             (start, len),
                             !shared || k == 0,
                             &mut values,
@@ -764,20 +790,33 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
                         }
                     }
                 }
-                for k in 0..block_rows {
-                    let at = (block + k - first_row) * width + start;
-                    let dst = &mut out[at..at + len];
-                    for (l, (v, &a)) in dst.iter_mut().zip(&acc[k][..len]).enumerate() {
-                        let x = grid.coordinate(grid.index(start + l, block + k), 0);
-                        let bad = !finite[k] || !x.is_finite();
-                        *v = if bad {
-                            0.0
-                        } else {
+                for ((row_acc, &ok), &r) in acc.iter().zip(&finite).zip(block) {
+                    let at = (r - first_row) * width + start;
+                    let Some(dst) = out.get_mut(at..at + len) else {
+                        continue;
+                    };
+                    let mut index = grid.index(start, r);
+                    for (l, (v, &a)) in dst.iter_mut().zip(&row_acc[..len]).enumerate() {
+                        index[0] = start + l;
+                        let x = grid.coordinate(index, 0);
+                        *v = if ok && x.is_finite() {
                             (a * self.inv_std()) as f32
+                        } else {
+                            0.0
                         };
                     }
                 }
-            }
+            };
+            let (mut block, mut count) = ([0usize; BLOCK], 0);
+            grid.blocked_rows(rows.clone(), |r| {
+                block[count] = r;
+                count += 1;
+                if count == BLOCK {
+                    flush(&block);
+                    count = 0;
+                }
+            });
+            flush(&block[..count]);
         }
     }
 

@@ -195,6 +195,43 @@ fn plain_and_multiband_fills_have_the_bits_of_per_point_calls() {
     check_plain::<4, 4>(10);
 }
 
+/// Volumes with more rows per plane and more planes than the row cache maps apart (its blocks
+/// are 8 × 8 output rows), on tiles whose size is 2 modulo 8 (where one lookup's rows can
+/// share a slot) and others.
+fn check_volume<const N: usize>(cases: usize) {
+    let tile = random_tile::<N, 3>(N as u64 + 77);
+    let mut points = Points(0xb10c + N as u64);
+    let bands = bands();
+    for case in 0..cases {
+        let o = origin::<3>(&mut points, N);
+        let s = steps::<3>(&mut points);
+        let dims = [[5, 9, 20], [3, 17, 11], [1, 24, 9]][case % 3];
+        let volume = Grid::volume(o, s, dims);
+        let mut out = vec![f32::NAN; dims.iter().product()];
+        tile.fill(&volume, &wavelet_noise::Eval::plain(), &mut out)
+            .unwrap();
+        tile_matches(&out, dims, |idx| tile.sample(volume.point(idx)));
+        tile.fill(
+            &volume,
+            &wavelet_noise::Eval::multiband(&bands, -1.0),
+            &mut out,
+        )
+        .unwrap();
+        tile_matches(&out, dims, |idx| {
+            tile.multiband(volume.point(idx), &bands, -1.0)
+        });
+    }
+}
+
+#[test]
+fn volume_fills_in_blocks_of_rows_have_the_bits_of_per_point_calls() {
+    check_volume::<2>(12);
+    check_volume::<18>(24);
+    check_volume::<10>(24);
+    check_volume::<16>(24);
+    check_volume::<32>(12);
+}
+
 #[test]
 fn projected_fills_have_the_bits_of_per_point_calls() {
     let tile = random_tile::<16, 3>(99);
