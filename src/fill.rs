@@ -521,6 +521,13 @@ pub trait Batch<const D: usize>: sealed::Sealed {
     #[doc(hidden)]
     fn parts(&self) -> (usize, usize);
 
+    /// Parts that share work when they are evaluated together (a volume's blocks of output
+    /// rows, see `Grid::blocked_rows`): a parallel fill hands out multiples of this.
+    #[doc(hidden)]
+    fn parts_per_block(&self) -> usize {
+        1
+    }
+
     /// Evaluate the parts `parts` into `out` (exactly their points), for a checked `eval`.
     #[doc(hidden)]
     fn fill_parts<S: AsRef<[f32]>, const N: usize, const K: usize>(
@@ -539,6 +546,14 @@ impl<const D: usize, const G: usize> Batch<D> for Grid<D, G> {
 
     fn parts(&self) -> (usize, usize) {
         self.shape()
+    }
+
+    fn parts_per_block(&self) -> usize {
+        if G == 3 {
+            self.dims[1].saturating_mul(WAYS)
+        } else {
+            1
+        }
     }
 
     fn fill_parts<S: AsRef<[f32]>, const N: usize, const K: usize>(

@@ -89,9 +89,17 @@ fn par_project_to_coarse_along<const N: usize, const D: usize>(
     });
 }
 
-/// Parts (output rows, points) per parallel fill task: about 16 tasks per thread.
-fn parts_per_task(parts: usize) -> usize {
-    (parts / (16 * rayon::current_num_threads())).max(1)
+/// Parts (output rows, points) per parallel fill task: about 16 tasks per thread, or whole
+/// blocks of `block` parts (work the serial fill shares within a block) when there are enough
+/// blocks for every thread to get a few.
+fn parts_per_task(parts: usize, block: usize) -> usize {
+    let threads = rayon::current_num_threads();
+    let even = (parts / (16 * threads)).max(1);
+    if block > 1 && parts / block >= 4 * threads {
+        even.div_ceil(block) * block
+    } else {
+        even
+    }
 }
 
 /// The steps of [`generate::run`] on the pool.
@@ -221,7 +229,7 @@ impl<S: AsRef<[f32]> + Sync, const N: usize, const D: usize> Tile<S, N, D> {
         if width == 0 || parts == 0 {
             return Ok(());
         }
-        let per_task = parts_per_task(parts);
+        let per_task = parts_per_task(parts, batch.parts_per_block());
         out.par_chunks_mut(width * per_task)
             .enumerate()
             .for_each(|(task, part)| {

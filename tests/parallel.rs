@@ -101,6 +101,31 @@ fn par_fills_give_the_serial_values() {
         .is_err());
 }
 
+/// A volume with enough blocks of 8 planes for tasks of whole blocks (on a pool of two threads,
+/// and on one of three, whose tasks do not start on a block).
+#[test]
+fn par_fills_of_volumes_in_blocks_give_the_serial_values() {
+    let tile = Tile::<_, 16, 3>::generate(vec![0.0f32; 4096], 4).unwrap();
+    let bands = Bands::new(-4, [1.0, 0.5, 0.25]).unwrap();
+    let steps = [[0.31, 0.0, 0.0], [0.0, 0.45, 0.0], [0.0, 0.0, 0.55]];
+    let grid = Grid::volume([0.3f64, 1.0, -7.5], steps, [12, 10, 80]);
+    let len = 12 * 10 * 80;
+    for threads in [2, 3] {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        let same = |eval: &wavelet_noise::Eval<'_, 3, 3>| {
+            let (mut a, mut b) = (vec![0.0f32; len], vec![1.0f32; len]);
+            tile.fill(&grid, eval, &mut a).unwrap();
+            pool.install(|| tile.par_fill(&grid, eval, &mut b)).unwrap();
+            assert_eq!(a, b, "{threads} threads");
+        };
+        same(&wavelet_noise::Eval::Plain);
+        same(&wavelet_noise::Eval::multiband(&bands, -1.5));
+    }
+}
+
 #[test]
 fn par_fill_of_a_point_slice_gives_the_serial_values() {
     let tile = Tile::<_, 16, 3>::generate(vec![0.0f32; 4096], 12).unwrap();
