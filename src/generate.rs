@@ -130,6 +130,11 @@ pub(crate) trait Steps {
         taps: &[f32],
     );
 
+    /// Add the copy shifted by the odd offset ([`add_odd_offset_copy`]).
+    fn odd_offset_copy<const N: usize, const D: usize>(&mut self, coeffs: &mut [f32]) {
+        add_odd_offset_copy::<N, D>(coeffs);
+    }
+
     /// The plain and (for `D = 3`, if asked) the projected single-band variance.
     fn variances<const N: usize, const D: usize>(
         &mut self,
@@ -153,7 +158,7 @@ pub(crate) fn run<P: Steps, const N: usize, const D: usize>(
     }
     // Step 4: noise = R - coarse, with R replayed.
     steps.gaussians(coeffs, |coarse, g| g - coarse);
-    add_odd_offset_copy::<N, D>(coeffs);
+    steps.odd_offset_copy::<N, D>(coeffs);
     steps.variances::<N, D>(coeffs, options.projected_variance)
 }
 
@@ -387,7 +392,7 @@ pub(crate) const fn odd_offset(n: usize) -> usize {
     }
 }
 
-const fn gcd(mut a: usize, mut b: usize) -> usize {
+pub(crate) const fn gcd(mut a: usize, mut b: usize) -> usize {
     while b != 0 {
         let t = a % b;
         a = b;

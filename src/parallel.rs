@@ -2,7 +2,8 @@
 //! the serial calls.
 //!
 //! Only work that is independent in the serial definition runs in parallel: blocks of the
-//! Gaussian stream (PCG32 jumps ahead exactly), rows of the coarse projection, rows of a fill.
+//! Gaussian stream (PCG32 jumps ahead exactly), rows of the coarse projection, slabs of the
+//! odd-offset copy, rows of a fill.
 //! The projected variance (a fixed-size autocorrelation sum) stays serial. Every sum keeps its
 //! serial order: where the
 //! serial code adds values one after the other (the variances), the values are computed in
@@ -17,7 +18,9 @@ use crate::eval::Eval;
 use crate::fill::Batch;
 use crate::filter::LANES;
 use crate::gaussian::{Gaussians, SEED_STREAM};
-use crate::generate::{self, coarse_part_of_lanes, project_to_coarse_along, Steps};
+use crate::generate::{
+    self, coarse_part_of_lanes, gcd, odd_offset, project_to_coarse_along, Steps,
+};
 use crate::tile::Tile;
 use crate::{variance, Error, GenerateOptions};
 
@@ -89,6 +92,70 @@ fn par_project_to_coarse_along<const N: usize, const D: usize>(
     });
 }
 
+/// [`add_odd_offset_copy`](generate::add_odd_offset_copy) with the slabs along the outermost
+/// axis spread over the pool.
+///
+/// The shift takes slab `z` (the values with outermost coordinate `z`) to slab `z - o`, so slab
+/// `z` gains the old values of slab `z + o`. The slabs are walked along the cycles
+/// `z, z + o, z + 2o, …` (modulo N): a task takes a stretch of a cycle in that order, reading
+/// each slab before its own turn comes, and the slab after its stretch, which another task
+/// changes, is copied beforehand. Every value gains the same old value as in the serial walk.
+fn par_add_odd_offset_copy<const N: usize, const D: usize>(coeffs: &mut [f32]) {
+    if D == 1 {
+        return generate::add_odd_offset_copy::<N, D>(coeffs);
+    }
+    let o = odd_offset(N);
+    let slab = N.pow(D as u32 - 1);
+    let cycles = gcd(o, N);
+    let length = N / cycles;
+    let tasks_per_cycle = (4 * rayon::current_num_threads())
+        .div_ceil(cycles)
+        .clamp(1, length);
+    let stretch = length.div_ceil(tasks_per_cycle);
+    // The stretches, each with a copy of the slab that follows it.
+    let mut stretches: Vec<(Vec<usize>, Vec<f32>)> = Vec::new();
+    for first in 0..cycles {
+        let order: Vec<usize> = (0..length).map(|k| (first + k * o) % N).collect();
+        for part in order.chunks(stretch) {
+            let after = part.last().map_or(0, |&z| (z + o) % N);
+            let copy = coeffs[after * slab..(after + 1) * slab].to_vec();
+            stretches.push((part.to_vec(), copy));
+        }
+    }
+    let mut slabs: Vec<Option<&mut [f32]>> = coeffs.chunks_mut(slab).map(Some).collect();
+    let mut tasks: Vec<(Vec<&mut [f32]>, Vec<f32>)> = stretches
+        .into_iter()
+        .map(|(part, copy)| {
+            let mine = part.iter().filter_map(|&z| slabs[z].take()).collect();
+            (mine, copy)
+        })
+        .collect();
+    tasks.par_iter_mut().for_each(|(mine, after)| {
+        for i in 0..mine.len() {
+            let (head, tail) = mine.split_at_mut(i + 1);
+            let src: &[f32] = tail.first().map_or(after.as_slice(), |s| &s[..]);
+            add_shifted_slab::<N>(&mut head[i], src, o);
+        }
+    });
+}
+
+/// `dst[x, y, …] += src[x + o, y + o, …]` (modulo N) over one slab of `N^(D-1)` values.
+fn add_shifted_slab<const N: usize>(dst: &mut [f32], src: &[f32], o: usize) {
+    let inner = dst.len() / N;
+    for (r, row) in dst.chunks_exact_mut(N).enumerate() {
+        let (mut rest, mut from, mut stride) = (r, 0, 1);
+        while stride < inner {
+            from += ((rest % N + o) % N) * stride;
+            rest /= N;
+            stride *= N;
+        }
+        let src = &src[from * N..from * N + N];
+        for (x, v) in row.iter_mut().enumerate() {
+            *v += src[(x + o) % N];
+        }
+    }
+}
+
 /// Parts (output rows, points) per parallel fill task: about 16 tasks per thread, or whole
 /// blocks of `block` parts (work the serial fill shares within a block) when there are enough
 /// blocks for every thread to get a few.
@@ -121,6 +188,10 @@ impl Steps for Parallel {
         par_project_to_coarse_along::<N, D>(coeffs, axis, taps);
     }
 
+    fn odd_offset_copy<const N: usize, const D: usize>(&mut self, coeffs: &mut [f32]) {
+        par_add_odd_offset_copy::<N, D>(coeffs);
+    }
+
     fn variances<const N: usize, const D: usize>(
         &mut self,
         coeffs: &[f32],
@@ -135,9 +206,9 @@ impl<S: AsRef<[f32]> + AsMut<[f32]>, const N: usize, const D: usize> Tile<S, N, 
     /// tile, bit for bit, for any `options`.
     ///
     /// The Gaussian stream is produced in blocks (PCG32 jumps to each block's start) and the
-    /// coarse projection filters rows in parallel; the odd-offset copy, the projected variance
-    /// and the ordered sums of the variances stay serial. Needs a little heap for the task
-    /// lists (the tile still lives in `buffer` alone).
+    /// coarse projection filters rows and the odd-offset copy adds slabs in parallel; the
+    /// projected variance and the ordered sums of the variances stay serial. Needs a little
+    /// heap for the task lists and a few copied slabs (the tile still lives in `buffer`).
     ///
     /// # Errors
     /// [`Error::BufferLength`] unless `buffer` holds exactly `N^D` values.
