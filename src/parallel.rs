@@ -134,7 +134,7 @@ fn par_add_odd_offset_copy<const N: usize, const D: usize>(coeffs: &mut [f32]) {
         for i in 0..mine.len() {
             let (head, tail) = mine.split_at_mut(i + 1);
             let src: &[f32] = tail.first().map_or(after.as_slice(), |s| &s[..]);
-            add_shifted_slab::<N>(&mut head[i], src, o);
+            add_shifted_slab::<N>(head[i], src, o);
         }
     });
 }
