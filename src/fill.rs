@@ -137,9 +137,10 @@ impl<const D: usize, const G: usize> Grid<D, G> {
         let mut index = [0usize; G];
         index[0] = i0;
         let mut rest = row;
-        for (g, slot) in index.iter_mut().enumerate().skip(1) {
-            *slot = rest % self.dims[g];
-            rest /= self.dims[g];
+        for (slot, &d) in index.iter_mut().zip(&self.dims).skip(1) {
+            // An empty grid has no rows to ask for; `checked_` keeps that out of the panics.
+            *slot = rest.checked_rem(d).unwrap_or(0);
+            rest = rest.checked_div(d).unwrap_or(0);
         }
         index
     }
@@ -254,16 +255,21 @@ impl AxisStencils {
     /// them (`wrapped_neighbours` and `bspline::weights` of the lattice position).
     #[inline]
     fn compute<const N: usize>(&mut self, len: usize, t: Transform, x: impl Fn(usize) -> f64) {
-        self.len = len;
+        self.len = len.min(CHUNK);
         self.any_invalid = false;
-        for l in 0..len {
+        let stencils = self.offsets.iter_mut().zip(&mut self.weights);
+        for (l, (invalid, (offsets, weights))) in self.invalid.iter_mut().zip(stencils).enumerate()
+        {
+            if l == self.len {
+                break;
+            }
             let x = x(l);
             let ok = x.is_finite();
-            self.invalid[l] = !ok;
+            *invalid = !ok;
             self.any_invalid |= !ok;
             let (mid, ta) = lattice(if ok { t.apply::<N>(x, 0) } else { 0.0 });
-            self.offsets[l] = wrapped_neighbours(mid, N);
-            self.weights[l] = bspline::weights(ta);
+            *offsets = wrapped_neighbours(mid, N);
+            *weights = bspline::weights(ta);
         }
     }
 }
@@ -359,23 +365,25 @@ impl RowCache {
             } else {
                 row % MAPPED
             };
-            if self.tags[slot] == base {
+            let Some(tag) = self.tags.get_mut(slot) else {
+                continue;
+            };
+            if *tag == base {
                 slot_of[k] = slot;
                 continue;
             }
             // The slot may hold a row that an earlier lookup of this call returned.
             let mapped = !slot_of[..k].contains(&slot);
+            if mapped {
+                *tag = base;
+            }
             let slot = if mapped { slot } else { spare };
-            let (Some(row), Some(out)) = (coeffs.get(base..base + N), self.rows.get_mut(slot))
-            else {
+            let row = coeffs.get(base..).and_then(<[f32]>::first_chunk::<N>);
+            let (Some(row), Some(out)) = (row, self.rows.get_mut(slot)) else {
                 continue;
             };
             three_tap_sums::<N>(row, axis, out);
-            if mapped {
-                self.tags[slot] = base;
-            } else {
-                spare += 1;
-            }
+            spare += usize::from(!mapped);
             slot_of[k] = slot;
         }
         slot_of
@@ -385,17 +393,18 @@ impl RowCache {
 /// `(w0·row[o0] + w1·row[o1]) + w2·row[o2]` for every point of `axis`: the innermost level of
 /// the canonical sum.
 #[inline]
-fn three_tap_sums<const N: usize>(row: &[f32], axis: &AxisStencils, out: &mut [f32; CHUNK]) {
+fn three_tap_sums<const N: usize>(row: &[f32; N], axis: &AxisStencils, out: &mut [f32; CHUNK]) {
     // Indices are below N already; the mask lets the compiler see it for powers of two.
     let mask = if N.is_power_of_two() {
         N - 1
     } else {
         usize::MAX
     };
-    let row = &row[..N];
+    // Offsets are below N (`wrapped_neighbours`): `get` only says so without a panic path.
+    let tap = |i: usize| row.get(i & mask).copied().unwrap_or(0.0);
     let points = axis.offsets.iter().zip(&axis.weights).take(axis.len);
     for (v, (o, w)) in out.iter_mut().zip(points) {
-        *v = w[0] * row[o[0] & mask] + w[1] * row[o[1] & mask] + w[2] * row[o[2] & mask];
+        *v = w[0] * tap(o[0]) + w[1] * tap(o[1]) + w[2] * tap(o[2]);
     }
 }
 
@@ -409,9 +418,12 @@ fn combine<const D: usize>(
     len: usize,
     out: &mut [f32],
 ) {
-    let r = |k: usize| &cache.rows[slots[k]];
+    // Every slot `fetch` returns is in range; a row of zeros says so without a panic path.
+    let r = |k: usize| cache.rows.get(slots[k]).unwrap_or(&[0.0; CHUNK]);
     let wy = stencil.weights[1];
-    let out = &mut out[..len];
+    let Some(out) = out.get_mut(..len.min(CHUNK)) else {
+        return;
+    };
     if D == 2 {
         let (r0, r1, r2) = (r(0), r(1), r(2));
         for (l, v) in out.iter_mut().enumerate() {
@@ -468,18 +480,24 @@ impl RowKernel {
                 .compute::<N>(len, t, |l| grid.coordinate(grid.index(start + l, row), 0));
             self.cache.clear();
         }
-        let out = &mut out[..len];
+        let Some(out) = out.get_mut(..len) else {
+            return;
+        };
         if D == 1 {
             let mut sums = [0.0f32; CHUNK];
-            three_tap_sums::<N>(coeffs, &self.axis, &mut sums);
-            out.copy_from_slice(&sums[..len]);
+            if let Some(row) = coeffs.first_chunk::<N>() {
+                three_tap_sums::<N>(row, &self.axis, &mut sums);
+            }
+            for (v, &sum) in out.iter_mut().zip(&sums) {
+                *v = sum;
+            }
         } else {
             match RowStencil::<D>::at::<N>(grid.point(grid.index(start, row)), t) {
                 Some(stencil) if !self.reuse => {
                     let (mut offsets, mut weights) = (stencil.offsets, stencil.weights);
-                    for (l, v) in out.iter_mut().enumerate() {
-                        offsets[0] = self.axis.offsets[l];
-                        weights[0] = self.axis.weights[l];
+                    let axis = self.axis.offsets.iter().zip(&self.axis.weights);
+                    for (v, (o, w)) in out.iter_mut().zip(axis) {
+                        (offsets[0], weights[0]) = (*o, *w);
                         *v = weighted_sum(coeffs, N, &offsets, &weights);
                     }
                 }
@@ -737,6 +755,10 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
             let mut fresh = true;
             grid.blocked_rows(rows.clone(), |r| {
                 let at = (r - rows.start) * width + start;
+                // `out` holds exactly the rows `rows` (the fills check it).
+                let Some(out) = out.get_mut(at..at + len) else {
+                    return;
+                };
                 kernel.chunk::<N, D, G>(
                     c,
                     grid,
@@ -744,7 +766,7 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
                     r,
                     (start, len),
                     !shared || fresh,
-                    &mut out[at..at + len],
+                    out,
                 );
                 fresh = false;
             });
@@ -800,7 +822,7 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
                             !shared || k == 0,
                             &mut values,
                         );
-                        for (a, &v) in row_acc[..len].iter_mut().zip(&values[..len]) {
+                        for (a, &v) in row_acc.iter_mut().zip(&values).take(len) {
                             *a += f64::from(weight) * f64::from(v);
                         }
                     }
@@ -811,7 +833,7 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
                         continue;
                     };
                     let mut index = grid.index(start, r);
-                    for (l, (v, &a)) in dst.iter_mut().zip(&row_acc[..len]).enumerate() {
+                    for (l, (v, &a)) in dst.iter_mut().zip(row_acc).enumerate() {
                         index[0] = start + l;
                         let x = grid.coordinate(index, 0);
                         *v = if ok && x.is_finite() {
@@ -824,14 +846,16 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
             };
             let (mut block, mut count) = ([0usize; BLOCK], 0);
             grid.blocked_rows(rows.clone(), |r| {
-                block[count] = r;
-                count += 1;
+                if let Some(slot) = block.get_mut(count) {
+                    *slot = r;
+                    count += 1;
+                }
                 if count == BLOCK {
                     flush(&block);
                     count = 0;
                 }
             });
-            flush(&block[..count]);
+            flush(block.get(..count).unwrap_or(&[]));
         }
     }
 
