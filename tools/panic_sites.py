@@ -1,7 +1,10 @@
 #!/usr/bin/env python3
 # Usage: (cd tests/no_panic && cargo build --release --features probe) and then
 #   objdump -d -l -C --no-show-raw-insn $CARGO_TARGET_DIR/release/wavelet-noise-no-panic-check > np.asm
-#   python3 tools/panic_sites.py np.asm
+#   python3 tools/panic_sites.py np.asm [$CARGO_TARGET_DIR/release/wavelet-noise-no-panic-check]
+# With the binary, each site is named by its innermost line in the crate's own sources and
+# the chain of inlined calls that leads there (`addr2line -i`), which is where a fix goes;
+# without it, by the last line objdump printed before the call (often a line of core).
 """Where can each no-panic wrapper panic? Reads `objdump -dlC` of the probe build and prints,
 per wrapper, the panic calls reachable from it with the source line of each call site."""
 import collections, os, re, sys
@@ -19,15 +22,32 @@ for l in asm:
     if m and func:
         callee = re.sub(r'\+0x[0-9a-f]+$', '', m.group(1))
         if PANIC.search(callee):
-            sites[func].add((loc.replace(ROOT, ''), callee.split('::')[-1][:40]))
+            addr = l.split(':')[0].strip()
+            sites[func].add((addr, loc.replace(ROOT, ''), callee.split('::')[-1][:40]))
         elif callee != func:
             calls[func].add(callee)
+# Inline chains of every site, from one addr2line run: innermost crate line <- callers.
+chains = {}
+if len(sys.argv) > 2:
+    import subprocess
+    addrs = sorted({a for v in sites.values() for a, _, _ in v})
+    out = subprocess.run(['addr2line', '-i', '-a', '-e', sys.argv[2]] + ['0x' + a for a in addrs],
+                         capture_output=True, text=True).stdout.split('\n')
+    cur = None
+    for line in out:
+        if line.startswith('0x'):
+            cur = line[2:].lstrip('0') or '0'; chains[cur] = []
+        elif cur is not None and line.startswith(ROOT) and 'tests/no_panic' not in line:
+            chains[cur].append(line.replace(ROOT, '').split(' ')[0])
+def site_name(addr, loc):
+    chain = chains.get(addr.lstrip('0') or '0')
+    return ' <- '.join(chain[:4]) if chain else loc
 wrappers = [f for f in list(calls) + list(sites) if f.startswith('wavelet_noise_no_panic_check::') and 'main' not in f]
 for w in sorted(set(wrappers)):
     seen = {w}; todo = [w]; found = set()
     while todo:
         f = todo.pop()
-        found |= {(f.split('::')[-1][:30],) + s for s in sites.get(f, ())}
+        found |= {(f.split('::')[-1][:30], site_name(a, loc), callee) for a, loc, callee in sites.get(f, ())}
         for c in calls.get(f, ()):
             if c not in seen and not c.startswith('std::') and 'alloc::' not in c: seen.add(c); todo.append(c)
     if found:
