@@ -147,21 +147,31 @@ fn check_plain<const N: usize, const D: usize>(cases: usize) {
         }
 
         let dims = [w.min(67), 1 + case % 6, 1 + case % 4];
-        let volume = Grid::volume(o, s, dims);
-        let mut out = vec![f32::NAN; dims.iter().product()];
-        tile.fill(&volume, &wavelet_noise::Eval::plain(), &mut out)
-            .unwrap();
-        tile_matches(&out, dims, |idx| tile.sample(volume.point(idx)));
-        tile.fill(
-            &volume,
-            &wavelet_noise::Eval::multiband(&bands, fade),
-            &mut out,
-        )
-        .unwrap();
-        tile_matches(&out, dims, |idx| {
-            tile.multiband(volume.point(idx), &bands, fade)
-        });
+        volume_matches(&tile, &Grid::volume(o, s, dims), &bands, fade);
     }
+}
+
+/// Plain and multiband fills of `volume` have the bits of the per-point calls.
+fn volume_matches<const N: usize, const D: usize>(
+    tile: &Tile<Vec<f32>, N, D>,
+    volume: &Grid<D, 3>,
+    bands: &Bands<5>,
+    fade: f32,
+) {
+    let dims = volume.dims();
+    let mut out = vec![f32::NAN; dims.iter().product()];
+    tile.fill(volume, &wavelet_noise::Eval::plain(), &mut out)
+        .unwrap();
+    tile_matches(&out, dims, |idx| tile.sample(volume.point(idx)));
+    tile.fill(
+        volume,
+        &wavelet_noise::Eval::multiband(bands, fade),
+        &mut out,
+    )
+    .unwrap();
+    tile_matches(&out, dims, |idx| {
+        tile.multiband(volume.point(idx), bands, fade)
+    });
 }
 
 fn tile_matches(out: &[f32], dims: [usize; 3], want: impl Fn([usize; 3]) -> f32) {
@@ -206,20 +216,7 @@ fn check_volume<const N: usize>(cases: usize) {
         let o = origin::<3>(&mut points, N);
         let s = steps::<3>(&mut points);
         let dims = [[5, 9, 20], [3, 17, 11], [1, 24, 9]][case % 3];
-        let volume = Grid::volume(o, s, dims);
-        let mut out = vec![f32::NAN; dims.iter().product()];
-        tile.fill(&volume, &wavelet_noise::Eval::plain(), &mut out)
-            .unwrap();
-        tile_matches(&out, dims, |idx| tile.sample(volume.point(idx)));
-        tile.fill(
-            &volume,
-            &wavelet_noise::Eval::multiband(&bands, -1.0),
-            &mut out,
-        )
-        .unwrap();
-        tile_matches(&out, dims, |idx| {
-            tile.multiband(volume.point(idx), &bands, -1.0)
-        });
+        volume_matches(&tile, &Grid::volume(o, s, dims), &bands, -1.0);
     }
 }
 
