@@ -4,6 +4,10 @@
 
 use core::hint::black_box;
 
+#[cfg(feature = "stack")]
+mod stack;
+
+#[cfg_attr(feature = "probe", allow(unused_imports))]
 use no_panic::no_panic;
 use wavelet_noise::distribution::{inverse_normal_cdf, normal_cdf, retained_std_dev};
 use wavelet_noise::{
@@ -104,6 +108,12 @@ checked! {
 }
 
 fn main() {
+    // `stack` (with the `stack` feature): the stack budgets instead (src/stack.rs); exit
+    // status 1 if one is exceeded.
+    #[cfg(feature = "stack")]
+    if std::env::args().nth(1).as_deref() == Some("stack") {
+        std::process::exit(if stack::check() { 0 } else { 1 });
+    }
     let t1 = generate_1d(black_box(1)).expect("tile");
     let t2 = generate_2d(black_box(2)).expect("tile");
     let t3 = generate_3d(black_box(3)).expect("tile");
