@@ -1,7 +1,9 @@
 //! The fuzz targets' invariants on stable: every file of `fuzz/corpus/<target>/` goes through
 //! the same `check_*` function the libFuzzer target calls (`fuzz/src/checks.rs` and its
-//! submodules in `fuzz/src/checks/`, included here), so `cargo test` keeps the committed corpora, crash reproducers included, passing
-//! without nightly.
+//! submodules in `fuzz/src/checks/`, included here), so the committed corpora, crash
+//! reproducers included, keep passing without nightly. The checks decode through the crate's
+//! `Arbitrary` impls, so this test needs the feature (`required-features` in Cargo.toml):
+//! `cargo test --features arbitrary --test fuzz_corpus`.
 
 // A `#[path]` on an inline module, not on `checks` itself: a file included by `#[path]` looks
 // for its submodules beside it, and `checks.rs` keeps them in `checks/` as the fuzz crate

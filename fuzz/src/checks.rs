@@ -4,10 +4,12 @@
 //! promise; the libFuzzer targets in `fuzz_targets/` are one-line wrappers, and
 //! `tests/fuzz_corpus.rs` includes this module (through a `#[path]` to `fuzz/src/`) to replay
 //! the committed corpora on stable. The checks therefore depend on nothing but `wavelet_noise`
-//! and `std`. This file holds the input decoding; each target's checks are a submodule named
+//! (with its `arbitrary` feature), `arbitrary` and `std`. This file holds the input decoding; each target's checks are a submodule named
 //! for what they exercise.
 
 use std::sync::OnceLock;
+
+use arbitrary::{Arbitrary, Unstructured};
 
 use wavelet_noise::distribution::normal_cdf;
 use wavelet_noise::filter::{downsample, upsample, ANALYSIS_COEFFS, REFINEMENT_COEFFS};
@@ -33,32 +35,44 @@ pub use tiles::{check_tiles, check_tiles3d};
 
 /// A reader over fuzz input that never fails: past the end every read gives zero, so every
 /// input, including the empty one, decodes to some case.
+///
+/// It reads through an [`Unstructured`], so that a check can also take one of the crate's
+/// parameter types whole, through its `Arbitrary` impl ([`structured`](Self::structured)):
+/// a valid value of any shape, where the raw decoders below aim at the edges and at invalid
+/// input. Both read the same bytes in turn; the raw reads are the little-endian,
+/// zero-padded integers `Unstructured` gives, so a raw-only input decodes as it always did.
 pub struct Bytes<'a> {
-    data: &'a [u8],
+    data: Unstructured<'a>,
 }
 
 impl<'a> Bytes<'a> {
     /// A reader over `data`.
     pub fn new(data: &'a [u8]) -> Self {
-        Bytes { data }
+        Bytes {
+            data: Unstructured::new(data),
+        }
+    }
+
+    /// A valid value of one of the crate's parameter types, from its `Arbitrary` impl.
+    ///
+    /// # Panics
+    /// If the impl fails: they promise a valid value for every input, the empty one too.
+    pub fn structured<T: Arbitrary<'a>>(&mut self) -> T {
+        match T::arbitrary(&mut self.data) {
+            Ok(value) => value,
+            Err(e) => panic!("Arbitrary for {} failed: {e}", std::any::type_name::<T>()),
+        }
     }
 
     /// The next byte, or 0.
     pub fn u8(&mut self) -> u8 {
-        match self.data.split_first() {
-            Some((&b, rest)) => {
-                self.data = rest;
-                b
-            }
-            None => 0,
-        }
+        self.array::<1>()[0]
     }
 
     fn array<const K: usize>(&mut self) -> [u8; K] {
         let mut out = [0u8; K];
-        for b in out.iter_mut() {
-            *b = self.u8();
-        }
+        // `fill_buffer` copies what is left and zeroes the rest; it never fails.
+        let _ = self.data.fill_buffer(&mut out);
         out
     }
 

@@ -201,9 +201,12 @@ fn check_point<const N: usize, const D: usize, const K: usize>(
         tile.multiband(p32.map(f64::from), bands, s).to_bits()
     );
     // Every band is periodic in p with period N * 2^-exponent, so the sum is periodic with
-    // the largest of them (N for bands at exponents >= 0).
+    // the largest of them (N for bands at exponents >= 0). Not so for rotated bands in 2D and
+    // 3D (only the structured bands rotate here): a rotation's lattice repeats only every
+    // m N 2^-exponent, with an m of up to 61 per band that the API does not expose.
     let lowest = bands.exponent(0).min(0);
-    if K > 0 && lowest > -40 {
+    let rotated = bands.decorrelation() == Decorrelation::Rotations && (D == 2 || D == 3);
+    if K > 0 && lowest > -40 && !rotated {
         let period = nf * (1u64 << -lowest) as f64;
         for axis in 0..D {
             if let Some(q) = exact_sum64(p64[axis], period) {
@@ -295,18 +298,26 @@ fn check_projected<const N: usize, const K: usize>(
     }
 }
 
-fn check_evaluate_k<const K: usize>(input: &mut Bytes<'_>, which: u8) {
+/// One evaluate case with `K` bands: raw band parameters (their refusal checked), or with
+/// `structured` a valid band set of any shape from the crate's `Arbitrary` impl (any first
+/// band in range, any finite weights, offsets or rotations).
+fn check_evaluate_k<const K: usize>(input: &mut Bytes<'_>, which: u8, structured: bool) {
     let f = fixed();
-    // Band parameters: first_band mostly small, sometimes at or beyond the range limits.
-    let first_band = match input.u8() {
-        0..=199 => i32::from(input.u8() as i8) / 4,
-        200..=219 => MAX_BAND - i32::from(input.u8() % 8),
-        220..=239 => MIN_BAND - 2 + i32::from(input.u8() % 8),
-        _ => input.u32() as i32,
+    let (bands, s) = if structured {
+        let bands: Bands<K> = input.structured();
+        (Some(bands), input.f32_edgy())
+    } else {
+        // Band parameters: first_band mostly small, sometimes at or beyond the range limits.
+        let first_band = match input.u8() {
+            0..=199 => i32::from(input.u8() as i8) / 4,
+            200..=219 => MAX_BAND - i32::from(input.u8() % 8),
+            220..=239 => MIN_BAND - 2 + i32::from(input.u8() % 8),
+            _ => input.u32() as i32,
+        };
+        let weights: [f32; K] = core::array::from_fn(|_| input.f32_edgy());
+        let s = input.f32_edgy();
+        (fuzzed_bands(first_band, weights), s)
     };
-    let weights: [f32; K] = core::array::from_fn(|_| input.f32_edgy());
-    let s = input.f32_edgy();
-    let bands = fuzzed_bands(first_band, weights);
     let bands = bands.as_ref();
 
     let mut p64 = [0.0f64; 4];
@@ -346,14 +357,17 @@ fn check_evaluate_k<const K: usize>(input: &mut Bytes<'_>, which: u8) {
     }
 }
 
-/// Fuzz evaluation of fixed tiles in D = 1..4 with arbitrary points, normals and bands.
+/// Fuzz evaluation of fixed tiles in D = 1..4 with arbitrary points, normals and bands. The
+/// first byte picks the tile (bits 0 to 2), the band count (bits 4 to 7) and, with bit 3, band
+/// sets decoded by the crate's `Arbitrary` impl instead of raw parameters.
 pub fn check_evaluate(data: &[u8]) {
     let mut input = Bytes::new(data);
     let tag = input.u8();
+    let structured = tag & 0x08 != 0;
     match tag >> 4 {
-        0 => check_evaluate_k::<0>(&mut input, tag),
-        1..=3 => check_evaluate_k::<1>(&mut input, tag),
-        4..=11 => check_evaluate_k::<3>(&mut input, tag),
-        _ => check_evaluate_k::<6>(&mut input, tag),
+        0 => check_evaluate_k::<0>(&mut input, tag, structured),
+        1..=3 => check_evaluate_k::<1>(&mut input, tag, structured),
+        4..=11 => check_evaluate_k::<3>(&mut input, tag, structured),
+        _ => check_evaluate_k::<6>(&mut input, tag, structured),
     }
 }

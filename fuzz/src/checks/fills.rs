@@ -63,74 +63,119 @@ pub(super) fn three_bands(input: &mut Bytes<'_>, tag: u8, divisor: i32) -> Bands
     }
 }
 
+/// The raw geometry of a fills case: grid sizes up to 12 x 6 x 3, and origins and steps that
+/// are usually small multiples of 1/8 and sometimes anything, non-finite included.
+struct RawGeometry {
+    dims: [usize; 3],
+    origin: [f64; 3],
+    steps: [[f64; 3]; 3],
+}
+
+impl RawGeometry {
+    fn read(input: &mut Bytes<'_>) -> Self {
+        let dims = [
+            usize::from(input.u8() % 13),
+            usize::from(input.u8() % 7),
+            usize::from(input.u8() % 4),
+        ];
+        let origin: [f64; 3] = core::array::from_fn(|_| coordinate(input));
+        let steps: [[f64; 3]; 3] =
+            core::array::from_fn(|_| core::array::from_fn(|_| coordinate(input)));
+        RawGeometry {
+            dims,
+            origin,
+            steps,
+        }
+    }
+}
+
 /// Fuzz the batched fills (`Grid` rows, planes and volumes; plain, multiband, projected) with
 /// arbitrary origins, steps, shapes, band parameters and output lengths against fixed tiles.
+/// The first byte picks the case (its value mod 5), rotated raw bands (bit 7) and, with bit 6,
+/// bands, grids and per-point footprints from the crate's `Arbitrary` impls: valid values of
+/// any shape (finite origins and steps of any size, up to `MAX_ARBITRARY_POINTS` points),
+/// where the raw decoding keeps to small grids and aims at the edges, non-finite included.
 pub fn check_fills(data: &[u8]) {
     let mut input = Bytes::new(data);
     let tag = input.u8();
+    let structured = tag & 0x40 != 0;
     let f = fixed();
-    let bands = three_bands(&mut input, tag, 8);
+    let bands = if structured {
+        input.structured()
+    } else {
+        three_bands(&mut input, tag, 8)
+    };
     let s = input.f32_edgy();
-    let dims = [
-        usize::from(input.u8() % 13),
-        usize::from(input.u8() % 7),
-        usize::from(input.u8() % 4),
-    ];
-    let origin: [f64; 3] = core::array::from_fn(|_| coordinate(&mut input));
-    let steps: [[f64; 3]; 3] =
-        core::array::from_fn(|_| core::array::from_fn(|_| coordinate(&mut input)));
+    let raw = (!structured).then(|| RawGeometry::read(&mut input));
     let normal = [input.f32_edgy(), input.f32_edgy(), input.f32_edgy()];
     let delta = input.u8();
-    let len_for = |n: usize| match delta % 8 {
-        0 => n + 1,
-        1 => n.saturating_sub(1),
-        _ => n,
+    let len_for = |grid_len: Option<usize>| {
+        let n = grid_len.expect("small grid");
+        match delta % 8 {
+            0 => n + 1,
+            1 => n.saturating_sub(1),
+            _ => n,
+        }
     };
     match tag % 5 {
         0 => {
-            let grid = Grid::row([origin[0]], [steps[0][0]], dims[0]);
+            let grid = match &raw {
+                Some(g) => Grid::row([g.origin[0]], [g.steps[0][0]], g.dims[0]),
+                None => input.structured(),
+            };
             let t = &f.d1;
             check_one_fill(
                 &grid,
-                len_for(dims[0]),
+                len_for(grid.len()),
                 |o| t.fill(&grid, &wavelet_noise::Eval::plain(), o),
                 |p| t.sample(p),
             );
             check_one_fill(
                 &grid,
-                len_for(dims[0]),
+                len_for(grid.len()),
                 |o| t.fill(&grid, &wavelet_noise::Eval::multiband(&bands, s), o),
                 |p| t.multiband(p, &bands, s),
             );
         }
         1 => {
-            let o2 = [origin[0], origin[1]];
-            let st = [[steps[0][0], steps[0][1]], [steps[1][0], steps[1][1]]];
-            let grid = Grid::plane(o2, st, dims[0], dims[1]);
-            let n = dims[0] * dims[1];
+            let grid = match &raw {
+                Some(g) => {
+                    let (origin, steps) = (g.origin, g.steps);
+                    let o2 = [origin[0], origin[1]];
+                    let st = [[steps[0][0], steps[0][1]], [steps[1][0], steps[1][1]]];
+                    Grid::plane(o2, st, g.dims[0], g.dims[1])
+                }
+                None => input.structured(),
+            };
             let t = &f.d2;
             check_one_fill(
                 &grid,
-                len_for(n),
+                len_for(grid.len()),
                 |o| t.fill(&grid, &wavelet_noise::Eval::plain(), o),
                 |p| t.sample(p),
             );
             check_one_fill(
                 &grid,
-                len_for(n),
+                len_for(grid.len()),
                 |o| t.fill(&grid, &wavelet_noise::Eval::multiband(&bands, s), o),
                 |p| t.multiband(p, &bands, s),
             );
         }
         4 => {
             // 4D: no fast path, so every fill takes the per-point fallback.
-            let w = coordinate(&mut input);
-            let dw: [f64; 3] = core::array::from_fn(|_| coordinate(&mut input));
-            let o4 = [origin[0], origin[1], origin[2], w];
-            let st: [[f64; 4]; 3] =
-                core::array::from_fn(|g| [steps[g][0], steps[g][1], steps[g][2], dw[g]]);
-            let grid = Grid::volume(o4, st, [dims[0], dims[1], dims[2]]);
-            let len = len_for(dims[0] * dims[1] * dims[2]);
+            let grid = match &raw {
+                Some(g) => {
+                    let (origin, steps) = (g.origin, g.steps);
+                    let w = coordinate(&mut input);
+                    let dw: [f64; 3] = core::array::from_fn(|_| coordinate(&mut input));
+                    let o4 = [origin[0], origin[1], origin[2], w];
+                    let st: [[f64; 4]; 3] =
+                        core::array::from_fn(|g| [steps[g][0], steps[g][1], steps[g][2], dw[g]]);
+                    Grid::volume(o4, st, g.dims)
+                }
+                None => input.structured(),
+            };
+            let len = len_for(grid.len());
             let t = &f.d4;
             check_one_fill(
                 &grid,
@@ -146,14 +191,17 @@ pub fn check_fills(data: &[u8]) {
             );
         }
         _ => {
-            let grid = Grid::volume(origin, steps, [dims[0], dims[1], dims[2]]);
-            let len = len_for(dims[0] * dims[1] * dims[2]);
+            let grid = match &raw {
+                Some(g) => Grid::volume(g.origin, g.steps, g.dims),
+                None => input.structured(),
+            };
+            let len = len_for(grid.len());
             if tag % 5 == 2 {
                 check_volume_fills(&f.d3, &grid, len, normal, &bands, s);
-                check_point_fills(&f.d3, &grid, &mut input, &bands, s);
+                check_point_fills(&f.d3, &grid, &mut input, structured, &bands, s);
             } else {
                 check_volume_fills(&f.d3_small, &grid, len, normal, &bands, s);
-                check_point_fills(&f.d3_small, &grid, &mut input, &bands, s);
+                check_point_fills(&f.d3_small, &grid, &mut input, structured, &bands, s);
             }
         }
     }
@@ -200,13 +248,15 @@ fn check_volume_fills<const N: usize, const K: usize>(
     );
 }
 
-/// The grid's points as a slice of arbitrary points, each with a fuzzed normal and footprint:
+/// The grid's points as a slice of arbitrary points, each with a fuzzed normal and footprint
+/// (with `structured`, a finite footprint from the crate's `Arbitrary` impl):
 /// every mode with per-point values equals the per-point call bit for bit, and per-point
 /// values of the wrong count are `PerPointLength` with the buffer untouched.
 fn check_point_fills<const N: usize, const K: usize>(
     t: &Tile<Vec<f32>, N, 3>,
     grid: &Grid<3, 3>,
     input: &mut Bytes<'_>,
+    structured: bool,
     bands: &Bands<K>,
     s: f32,
 ) {
@@ -221,12 +271,17 @@ fn check_point_fills<const N: usize, const K: usize>(
         .collect();
     let footprints: Vec<Footprint<3>> = points
         .iter()
-        .map(|_| match input.u8() % 2 {
-            0 => Footprint::Width(input.f32_edgy()),
-            _ => Footprint::Differentials {
-                dx: [input.f32_edgy(), input.f32_edgy(), input.f32_edgy()],
-                dy: [input.f32_edgy(), input.f32_edgy(), input.f32_edgy()],
-            },
+        .map(|_| {
+            if structured {
+                return input.structured();
+            }
+            match input.u8() % 2 {
+                0 => Footprint::Width(input.f32_edgy()),
+                _ => Footprint::Differentials {
+                    dx: [input.f32_edgy(), input.f32_edgy(), input.f32_edgy()],
+                    dy: [input.f32_edgy(), input.f32_edgy(), input.f32_edgy()],
+                },
+            }
         })
         .collect();
     let fb = FootprintBands::new(*bands);

@@ -7,9 +7,12 @@ use super::tiles::has_direction;
 use super::*;
 use wavelet_noise::Eval;
 
-/// A footprint: a width, or differentials, each component often special.
-fn fuzzed_footprint<const D: usize>(input: &mut Bytes<'_>) -> Footprint<D> {
-    if input.u8().is_multiple_of(2) {
+/// A footprint: a width, or differentials, each component often special; with `structured`,
+/// a finite one of any shape from the crate's `Arbitrary` impl.
+fn fuzzed_footprint<const D: usize>(input: &mut Bytes<'_>, structured: bool) -> Footprint<D> {
+    if structured {
+        input.structured()
+    } else if input.u8().is_multiple_of(2) {
         Footprint::Width(input.f32_edgy())
     } else {
         Footprint::Differentials {
@@ -185,12 +188,24 @@ fn check_curl_footprint<const N: usize>(
 /// `with_max_anisotropy` (the entry points above and the on-surface batch): the setting is
 /// clamped to `1..=MAX_ANISOTROPY`, `lookups` never exceeds it, and one probe (one allowed,
 /// a width, bad or zero differentials, a near-isotropic pixel) gives the isotropic bits.
+/// The first byte picks the case (bits 0 and 1), rotated raw bands (bit 7) and structured
+/// parameters (bit 6).
 pub fn check_footprint(data: &[u8]) {
     let mut input = Bytes::new(data);
     let tag = input.u8();
+    // Bit 6: the bands, the window and the footprints come from the crate's `Arbitrary`
+    // impls (valid values of any shape: any first band in range, any finite weights, any
+    // window including a hard cut, any finite footprint); raw parameters otherwise, aimed at
+    // the edges and at invalid input (whose refusal is checked).
+    let structured = tag & 0x40 != 0;
     let f = fixed();
-    let bands = three_bands(&mut input, tag, 2);
-    let window = fuzzed_window(&mut input);
+    let (bands, window) = if structured {
+        let bands: Bands<3> = input.structured();
+        (bands, input.structured())
+    } else {
+        let bands = three_bands(&mut input, tag, 2);
+        (bands, fuzzed_window(&mut input))
+    };
     let fb = FootprintBands::with_window(bands, window);
     let paper = FootprintBands::with_window(bands, FadeWindow::PAPER);
     let s = input.f32_edgy();
@@ -208,7 +223,7 @@ pub fn check_footprint(data: &[u8]) {
     let finite = |q: &[f64]| q.iter().all(|x| x.is_finite());
     match tag % 4 {
         0 => {
-            let fp = fuzzed_footprint::<2>(&mut input);
+            let fp = fuzzed_footprint::<2>(&mut input, structured);
             let s = fp.log2_width();
             check_visible(&fb, s);
             let q = [p[0], p[1]];
@@ -236,7 +251,7 @@ pub fn check_footprint(data: &[u8]) {
             assert!(same_value(one, want), "one probe {one} vs multiband {want}");
         }
         1 => {
-            let fp = fuzzed_footprint::<3>(&mut input);
+            let fp = fuzzed_footprint::<3>(&mut input, structured);
             let normal = [input.f32_edgy(), input.f32_edgy(), input.f32_edgy()];
             let q = [p[0], p[1], p[2]];
             check_visible(&fb, fp.in_plane(normal).log2_width());
@@ -319,7 +334,7 @@ pub fn check_footprint(data: &[u8]) {
             );
         }
         2 => {
-            let fp = fuzzed_footprint::<3>(&mut input);
+            let fp = fuzzed_footprint::<3>(&mut input, structured);
             let q = [p[0], p[1], p[2]];
             let v =
                 f.d4.multiband([q[0], q[1], q[2], p[3]], &fb, fp.log2_width());
@@ -351,7 +366,7 @@ pub fn check_footprint(data: &[u8]) {
             );
         }
         _ => {
-            let fp = fuzzed_footprint::<3>(&mut input);
+            let fp = fuzzed_footprint::<3>(&mut input, structured);
             let q = [p[0], p[1], p[2]];
             match input.u8() % 3 {
                 0 => check_curl_footprint(&mut input, &f.d3, q, &fp, &fb),
