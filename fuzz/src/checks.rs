@@ -15,8 +15,8 @@ use wavelet_noise::distribution::normal_cdf;
 use wavelet_noise::filter::{downsample, upsample, ANALYSIS_COEFFS, REFINEMENT_COEFFS};
 use wavelet_noise::{
     inverse_normal_cdf, threshold_for_coverage, to_uniform, Bands, Decorrelation, Error,
-    FadeWindow, Footprint, FootprintBands, Grid, Quantiles, Tile, MAX_BAND, MAX_COEFFICIENT,
-    MIN_BAND,
+    FadeWindow, Footprint, FootprintBands, GenerateOptions, Grid, Quantiles, Tile, MAX_BAND,
+    MAX_COEFFICIENT, MIN_BAND,
 };
 
 mod distribution;

@@ -121,8 +121,8 @@ impl Projection<3> for Dim<3> {
     }
 }
 
-/// One (N, D) case of the tile targets: a buffer of a fuzzed length, filled by `generate` or
-/// handed to `from_coefficients` with fuzzed contents.
+/// One (N, D) case of the tile targets: a buffer of a fuzzed length, filled by `generate` (or
+/// `generate_with` structured options) or handed to `from_coefficients` with fuzzed contents.
 ///
 /// With `build_3d == false` the 3D cases stop where the crate would accept the buffer, after
 /// checking that prediction is the only thing left; the `tiles3d` target runs them whole. The
@@ -140,14 +140,26 @@ where
 
     if mode & 1 == 0 {
         // generate: any length but N^D is refused and leaves the buffer alone; N^D gives a
-        // finite tile, the same bits whatever the buffer held before.
+        // finite tile, the same bits whatever the buffer held before. With bit 6 of the mode,
+        // `generate_with` and options from the crate's `Arbitrary` impl: any analysis filter
+        // (published or exact taps, any valid radius and truncation), the projected variance
+        // on or off.
+        let options: Option<GenerateOptions> = (mode & 0x40 != 0).then(|| input.structured());
         let seed = input.u64();
         let junk = input.f32_edgy();
         if skip_accepted && len == expected {
             return;
         }
+        let build = |buffer: &mut [f32]| match &options {
+            Some(o) => Tile::<_, N, D>::generate_with(buffer, seed, o).map(|t| t.variance()),
+            None => Tile::<_, N, D>::generate(buffer, seed).map(|t| t.variance()),
+        };
         let mut buffer = vec![junk; len];
-        let variance = match Tile::<_, N, D>::generate(&mut buffer[..], seed) {
+        let built = match &options {
+            Some(o) => Tile::<_, N, D>::generate_with(&mut buffer[..], seed, o),
+            None => Tile::<_, N, D>::generate(&mut buffer[..], seed),
+        };
+        let variance = match built {
             Err(e) => {
                 assert_ne!(len, expected, "generate refused a buffer of N^D: {e:?}");
                 assert_eq!(
@@ -163,6 +175,15 @@ where
             }
             Ok(tile) => {
                 assert_eq!(len, expected, "generate accepted a wrong length");
+                if let Some(o) = &options {
+                    if D == 3 && !o.projected_variance {
+                        assert_eq!(
+                            tile.projected_variance(),
+                            0.0,
+                            "projected variance computed although switched off"
+                        );
+                    }
+                }
                 let pts = points::<D>(input);
                 evaluate_tile(&tile, &pts, input);
                 tile.variance()
@@ -179,8 +200,20 @@ where
             "non-finite tile coefficient"
         );
         let mut clean = vec![0.0f32; expected];
-        let again = Tile::<_, N, D>::generate(&mut clean[..], seed).expect("N^D buffer");
-        assert_eq!(again.variance().to_bits(), variance.to_bits());
+        let again = build(&mut clean[..]).expect("N^D buffer");
+        assert_eq!(again.to_bits(), variance.to_bits());
+        if options == Some(GenerateOptions::new()) {
+            // The default options are the published construction: generate's bits.
+            let mut plain = vec![0.0f32; expected];
+            let _ = Tile::<_, N, D>::generate(&mut plain[..], seed).expect("N^D buffer");
+            assert!(
+                plain
+                    .iter()
+                    .zip(&clean)
+                    .all(|(a, b)| a.to_bits() == b.to_bits()),
+                "generate_with(GenerateOptions::new()) is not generate"
+            );
+        }
         let same = buffer
             .iter()
             .zip(&clean)
