@@ -801,23 +801,26 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
         let first_row = rows.start;
         for start in (0..width).step_by(CHUNK) {
             let len = CHUNK.min(width - start);
-            // The rows of one block, in the cache-friendly order of `blocked_rows`.
-            let mut flush = |block: &[usize]| {
-                for ((row_acc, ok), &r) in acc.iter_mut().zip(&mut finite).zip(block) {
+            for block in rows.clone().step_by(BLOCK) {
+                let block_rows = BLOCK.min(rows.end - block);
+                for (b, (row_acc, ok)) in acc.iter_mut().zip(&mut finite).enumerate() {
+                    if b == block_rows {
+                        break;
+                    }
                     row_acc.fill(0.0);
                     // The per-point call gives 0 for a point with any non-finite coordinate.
-                    let p = grid.point(grid.index(start, r));
+                    let p = grid.point(grid.index(start, block + b));
                     *ok = p[1..].iter().all(|x| x.is_finite());
                 }
                 for band in bands.shown(s) {
                     let weight = band.weight;
                     let t = Transform::Band(band.exponent);
-                    for (k, (row_acc, &r)) in acc.iter_mut().zip(block).enumerate() {
+                    for (k, row_acc) in acc.iter_mut().enumerate().take(block_rows) {
                         kernel.chunk::<N, D, G>(
                             c,
                             grid,
                             t,
-                            r,
+                            block + k,
                             (start, len),
                             !shared || k == 0,
                             &mut values,
@@ -827,7 +830,8 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
                         }
                     }
                 }
-                for ((row_acc, &ok), &r) in acc.iter().zip(&finite).zip(block) {
+                for (k, (row_acc, &ok)) in acc.iter().zip(&finite).enumerate().take(block_rows) {
+                    let r = block + k;
                     let at = (r - first_row) * width + start;
                     let Some(dst) = out.get_mut(at..at + len) else {
                         continue;
@@ -843,19 +847,7 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
                         };
                     }
                 }
-            };
-            let (mut block, mut count) = ([0usize; BLOCK], 0);
-            grid.blocked_rows(rows.clone(), |r| {
-                if let Some(slot) = block.get_mut(count) {
-                    *slot = r;
-                    count += 1;
-                }
-                if count == BLOCK {
-                    flush(&block);
-                    count = 0;
-                }
-            });
-            flush(block.get(..count).unwrap_or(&[]));
+            }
         }
     }
 
