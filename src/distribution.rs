@@ -561,7 +561,16 @@ fn lerp(lo: f32, hi: f32, t: f64) -> f32 {
         return hi;
     }
     let (a, b) = (f64::from(lo), f64::from(hi));
-    ((a + t * (b - a)) as f32).clamp(lo, hi)
+    let v = (a + t * (b - a)) as f32;
+    // `f32::clamp` without its assertion `lo <= hi` (a panic path the optimiser cannot remove
+    // for a table it cannot see is sorted): the same comparisons, the same value.
+    if v < lo {
+        lo
+    } else if v > hi {
+        hi
+    } else {
+        v
+    }
 }
 
 fn check_finite(which: &'static str, values: &[f32]) -> Result<(), Error> {
