@@ -163,19 +163,19 @@ impl<const D: usize, const G: usize> Grid<D, G> {
     }
 
     /// The output rows `rows`, each once, in an order that keeps the coefficient rows they
-    /// share in the row cache: a volume's rows in blocks of `WAYS × WAYS` (axis 1 fastest,
-    /// then axis 2), so that a block needs each of its coefficient rows computed once when
-    /// its steps are at most about half a lattice unit; other grids' rows in order.
+    /// share in the row cache: a volume's rows in blocks of `Y_WAYS × Z_WAYS` (axis 1
+    /// fastest, then axis 2), so that a block needs each of its coefficient rows computed
+    /// once when its steps are at most about half a lattice unit; other grids' rows in order.
     fn blocked_rows(&self, rows: core::ops::Range<usize>, mut f: impl FnMut(usize)) {
         let plane = if G == 3 { self.dims[1] } else { 0 };
-        if plane <= WAYS || rows.is_empty() {
+        if plane <= Y_WAYS || rows.is_empty() {
             return rows.for_each(f);
         }
         let (first, last) = (rows.start / plane, (rows.end - 1) / plane);
-        for z0 in (first..=last).step_by(WAYS) {
-            for y0 in (0..plane).step_by(WAYS) {
-                for z in z0..(z0 + WAYS).min(last + 1) {
-                    for y in y0..(y0 + WAYS).min(plane) {
+        for z0 in (first..=last).step_by(Z_WAYS) {
+            for y0 in (0..plane).step_by(Y_WAYS) {
+                for z in z0..(z0 + Z_WAYS).min(last + 1) {
+                    for y in y0..(y0 + Y_WAYS).min(plane) {
                         let r = z * plane + y;
                         if rows.contains(&r) {
                             f(r);
@@ -201,10 +201,14 @@ impl<const D: usize, const G: usize> Grid<D, G> {
 
 /// Points per chunk of an output row: the unit of reuse of the axis-0 work.
 const CHUNK: usize = 64;
-/// Coefficient rows per axis that the row cache maps to distinct slots (see [`RowCache`]).
-const WAYS: usize = 8;
+/// Coefficient rows along axes 1 and 2 that the row cache maps to distinct slots (see
+/// [`RowCache`]).
+const Y_WAYS: usize = 8;
+const Z_WAYS: usize = 4;
 /// Directly mapped slots of the row cache.
-const MAPPED: usize = WAYS * WAYS;
+const MAPPED: usize = Y_WAYS * Z_WAYS;
+/// All the slots: the mapped ones and one spare for each row of a lookup.
+const SLOTS: usize = MAPPED + 9;
 /// Output rows whose multiband sums are accumulated together (in `f64`, `BLOCK × CHUNK`).
 const BLOCK: usize = 32;
 
@@ -325,20 +329,24 @@ impl<const D: usize> RowStencil<D> {
 /// change.
 ///
 /// Direct-mapped: the row at coefficient position `(y, z)` lives in slot
-/// `y mod WAYS + WAYS·(z mod WAYS)` (in 2D, `y mod WAYS²`), so a lookup is one comparison and
-/// a block of output rows spanning up to `WAYS` coefficient rows on each axis finds every row
-/// it needs computed once. Rows of one lookup that map to the same slot (a tile of fewer than
-/// three rows, or a wrap round a tile whose size is 2 modulo `WAYS`) go to spare slots.
-struct RowCache {
+/// `y mod Y_WAYS + Y_WAYS·(z mod Z_WAYS)` (in 2D, `y mod MAPPED`), so a lookup is one
+/// comparison and a block of output rows spanning up to that many coefficient rows on each
+/// axis finds every row it needs computed once. Rows of one lookup that map to the same slot
+/// (a tile of fewer than three rows, or a wrap round a tile whose size is 2 modulo the ways)
+/// go to spare slots.
+///
+/// The rows live in the caller's array (a local of the fill): built inside the cache they
+/// would be built once more in a temporary and copied, doubling the fill's stack.
+struct RowCache<'a> {
     tags: [usize; MAPPED],
-    rows: [[f32; CHUNK]; MAPPED + 9],
+    rows: &'a mut [[f32; CHUNK]; SLOTS],
 }
 
-impl RowCache {
-    fn new() -> Self {
+impl<'a> RowCache<'a> {
+    fn new(rows: &'a mut [[f32; CHUNK]; SLOTS]) -> Self {
         RowCache {
             tags: [usize::MAX; MAPPED],
-            rows: [[0.0; CHUNK]; MAPPED + 9],
+            rows,
         }
     }
 
@@ -361,7 +369,7 @@ impl RowCache {
             let base = bases[k];
             let row = base / N;
             let slot = if D == 3 {
-                row % N % WAYS + WAYS * (row / N % WAYS)
+                row % N % Y_WAYS + Y_WAYS * (row / N % Z_WAYS)
             } else {
                 row % MAPPED
             };
@@ -441,21 +449,21 @@ fn combine<const D: usize>(
     }
 }
 
-/// The reusable state of the row kernel (about 21 KB, on the stack of the fill).
-struct RowKernel {
+/// The reusable state of the row kernel (about 13 KB with its rows, on the stack of the fill).
+struct RowKernel<'a> {
     axis: AxisStencils,
-    cache: RowCache,
+    cache: RowCache<'a>,
     /// Whether output rows share the axis-0 stencils, so that cached three-tap rows pay off;
     /// otherwise each point goes straight through the canonical sum with the row's shared
     /// axis 1.. stencil (no cache traffic).
     reuse: bool,
 }
 
-impl RowKernel {
-    fn new(reuse: bool) -> Self {
+impl<'a> RowKernel<'a> {
+    fn new(reuse: bool, rows: &'a mut [[f32; CHUNK]; SLOTS]) -> Self {
         RowKernel {
             axis: AxisStencils::new(),
-            cache: RowCache::new(),
+            cache: RowCache::new(rows),
             reuse,
         }
     }
@@ -568,7 +576,7 @@ impl<const D: usize, const G: usize> Batch<D> for Grid<D, G> {
 
     fn parts_per_block(&self) -> usize {
         if G == 3 {
-            self.dims[1].saturating_mul(WAYS)
+            self.dims[1].saturating_mul(Z_WAYS)
         } else {
             1
         }
@@ -733,6 +741,8 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
     }
 
     /// Plain noise over the output rows `rows` only; `out` holds exactly those rows.
+    // Out of line: each mode's row kernel keeps its stack to itself (see docs/checks.md).
+    #[inline(never)]
     pub(crate) fn fill_rows<const G: usize>(
         &self,
         grid: &Grid<D, G>,
@@ -749,7 +759,8 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
         }
         let c = self.coefficients_exact();
         let shared = grid.shared_axis_0();
-        let mut kernel = RowKernel::new(shared && rows.len() > 1);
+        let mut cached = [[0.0f32; CHUNK]; SLOTS];
+        let mut kernel = RowKernel::new(shared && rows.len() > 1, &mut cached);
         for start in (0..width).step_by(CHUNK) {
             let len = CHUNK.min(width - start);
             let mut fresh = true;
@@ -774,6 +785,8 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
     }
 
     /// Multiband noise over the output rows `rows` only.
+    // Out of line: each mode's row kernel keeps its stack to itself (see docs/checks.md).
+    #[inline(never)]
     pub(crate) fn fill_multiband_rows<const G: usize, const K: usize>(
         &self,
         grid: &Grid<D, G>,
@@ -794,7 +807,8 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
         }
         let c = self.coefficients_exact();
         let shared = grid.shared_axis_0();
-        let mut kernel = RowKernel::new(shared && rows.len() > 1);
+        let mut cached = [[0.0f32; CHUNK]; SLOTS];
+        let mut kernel = RowKernel::new(shared && rows.len() > 1, &mut cached);
         let mut acc = [[0.0f64; CHUNK]; BLOCK];
         let mut values = [0.0f32; CHUNK];
         let mut finite = [true; BLOCK];

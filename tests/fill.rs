@@ -206,7 +206,7 @@ fn plain_and_multiband_fills_have_the_bits_of_per_point_calls() {
 }
 
 /// Volumes with more rows per plane and more planes than the row cache maps apart (its blocks
-/// are 8 × 8 output rows), on tiles whose size is 2 modulo 8 (where one lookup's rows can
+/// are 8 × 4 output rows), on tiles whose size is 2 modulo 4 or 8 (where one lookup's rows can
 /// share a slot) and others.
 fn check_volume<const N: usize>(cases: usize) {
     let tile = random_tile::<N, 3>(N as u64 + 77);

@@ -101,7 +101,7 @@ fn par_fills_give_the_serial_values() {
         .is_err());
 }
 
-/// A volume with enough blocks of 8 planes for tasks of whole blocks (on a pool of two threads,
+/// A volume with enough blocks of 4 planes for tasks of whole blocks (on a pool of two threads,
 /// and on one of three, whose tasks do not start on a block).
 #[test]
 fn par_fills_of_volumes_in_blocks_give_the_serial_values() {
