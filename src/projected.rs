@@ -147,6 +147,8 @@ impl Projection {
     }
 
     /// Projected noise at `r` in `[0, n)^3`: the canonical value of [`projected_value`].
+    /// `coeffs` holds the tile's `n^3` coefficients (every index the box visits is below `n`;
+    /// a coefficient missing from a shorter slice would count as 0).
     pub(crate) fn value(&self, coeffs: &[f32], n: usize, r: [f64; 3]) -> f32 {
         let normal = self.normal;
         // r < n <= MAX_N, so the 32-bit conversion is floor.
@@ -176,28 +178,32 @@ impl Projection {
         let mut jf = [[0u32; LANES]; BOX];
         let mut count = [[0u32; LANES]; BOX];
         let mut rows = [0u64; BOX];
-        for j2 in 0..len[2] {
-            (jf[j2], count[j2]) = windows.plane(self, (lo[2] + j2 as i32) as f32);
+        let planes = jf.iter_mut().zip(&mut count).zip(&mut rows);
+        for (j2, ((jf, count), rows)) in planes.enumerate().take(len[2]) {
+            (*jf, *count) = windows.plane(self, (lo[2] + j2 as i32) as f32);
             let mut bytes = [0u8; LANES];
-            for (b, &c) in bytes.iter_mut().zip(&count[j2]) {
+            for (b, &c) in bytes.iter_mut().zip(&*count) {
                 *b = c as u8;
             }
-            rows[j2] = u64::from_le_bytes(bytes);
+            *rows = u64::from_le_bytes(bytes);
         }
 
         let mut batch = Batch::new(normal);
         let mut gathered = [0.0f32; HALF];
-        for j2 in 0..len[2] {
+        let planes = jf.iter().zip(&count).zip(&rows);
+        let plane_tables = axis2.nd.iter().zip(&axis2.e).zip(&index2);
+        for (((jf, count), &rows), ((&nd2, &e2), &index2)) in planes.zip(plane_tables).take(len[2])
+        {
             // The non-empty rows of a plane are consecutive (the support is convex); a row
             // inside that range with an empty window costs time, never bits.
-            let (jf, count, rows) = (&jf[j2], &count[j2], rows[j2]);
             if rows == 0 {
                 continue;
             }
-            let first_row = rows.trailing_zeros() as usize / 8;
-            let last_row = (63 - rows.leading_zeros()) as usize / 8;
-            let plane = (axis2.nd[j2], axis2.e[j2]);
-            let plane_start = index2[j2] as usize * (n * n);
+            // Bytes of a non-zero word: both below 8 (the masks only show the compiler so).
+            let first_row = (rows.trailing_zeros() as usize / 8) & (BOX - 1);
+            let last_row = ((63 - rows.leading_zeros()) as usize / 8) & (BOX - 1);
+            let plane = (nd2, e2);
+            let plane_start = index2 as usize * (n * n);
             for j1 in first_row..=last_row {
                 let (jf, count) = (jf[j1] as usize, count[j1] as usize);
                 let row_start = plane_start + row_offset[j1] as usize;
@@ -365,10 +371,17 @@ impl RowWindows {
     }
 }
 
-/// The four table entries from `j` on.
+/// The four table entries from `j` on. A window starts at most 8 entries into the box, and
+/// its second half (only for a window longer than 4) at most 7, so `j <= 12`: the clamp never
+/// moves it, and shows the compiler the four entries in the table, so that neither a bounds
+/// check nor the (dead) zeros remain.
 #[inline(always)]
 fn window(table: &[f32; PADDED], j: usize) -> &[f32; HALF] {
-    table[j..j + HALF].try_into().expect("j <= 12")
+    let j = j.min(PADDED - HALF);
+    table
+        .get(j..)
+        .and_then(<[f32]>::first_chunk)
+        .unwrap_or(&[0.0; HALF])
 }
 
 /// The four coefficients of a row from its entry `j` on: in place where they do not wrap
@@ -382,21 +395,27 @@ fn fetch<'a>(
     n: usize,
     gathered: &'a mut [f32; HALF],
 ) -> &'a [f32; HALF] {
-    let i = index[j] as usize;
+    let index = window_u32(index, j);
+    let i = index[0] as usize;
     if i + HALF <= n {
-        if let Some(c) = coeffs.get(row + i..row + i + HALF) {
-            return c.try_into().expect("four values");
+        if let Some(c) = coeffs.get(row + i..).and_then(<[f32]>::first_chunk) {
+            return c;
         }
     }
-    let index = window_u32(index, j);
-    *gathered = core::array::from_fn(|q| coeffs[row + index[q] as usize]);
+    // The indices are below `n` and the row's `n` coefficients are in the tile: the zero in
+    // place of a missing one is never used.
+    *gathered = index.map(|i| coeffs.get(row + i as usize).copied().unwrap_or(0.0));
     gathered
 }
 
-/// The four indices from `j` on.
+/// The four indices from `j` on (`j <= 12`, clamped as in [`window`]).
 #[inline(always)]
 fn window_u32(table: &[u32; PADDED], j: usize) -> &[u32; HALF] {
-    table[j..j + HALF].try_into().expect("j <= 12")
+    let j = j.min(PADDED - HALF);
+    table
+        .get(j..)
+        .and_then(<[u32]>::first_chunk)
+        .unwrap_or(&[0; HALF])
 }
 
 /// Terms of the canonical sum: rows append the weight arguments `t` of their window (four
@@ -461,16 +480,19 @@ impl Batch {
     /// Weight the gathered terms, eight at a time, and add them to the sum in order.
     #[inline(always)]
     fn flush(&mut self) {
+        // Whole groups of eight lanes (the arrays hold whole groups; `len` is below
+        // `BATCH + HALF`), then the part of the last one.
+        let mut groups = (self.t0.as_chunks().0.iter().zip(self.t1.as_chunks().0))
+            .zip(self.t2.as_chunks().0.iter().zip(self.coeff.as_chunks().0));
         let len = self.len;
-        let full = len / LANES;
-        for g in 0..full {
-            for t in self.terms(g * LANES) {
+        for ((t0, t1), (t2, coeff)) in groups.by_ref().take(len / LANES) {
+            for t in Self::terms(t0, t1, t2, coeff) {
                 self.sum += t;
             }
         }
         let rest = len % LANES;
-        if rest != 0 {
-            let terms = self.terms(full * LANES);
+        if let (true, Some(((t0, t1), (t2, coeff)))) = (rest != 0, groups.next()) {
+            let terms = Self::terms(t0, t1, t2, coeff);
             for &t in &terms[..rest] {
                 self.sum += t;
             }
@@ -478,11 +500,9 @@ impl Batch {
         self.len = 0;
     }
 
-    /// The eight terms from `at` on.
+    /// The eight terms of one group of lanes.
     #[inline(always)]
-    fn terms(&self, at: usize) -> Lanes {
-        let (t0, t1) = (&self.t0[at..at + LANES], &self.t1[at..at + LANES]);
-        let (t2, coeff) = (&self.t2[at..at + LANES], &self.coeff[at..at + LANES]);
+    fn terms(t0: &Lanes, t1: &Lanes, t2: &Lanes, coeff: &Lanes) -> Lanes {
         let mut terms = [0.0f32; LANES];
         for q in 0..LANES {
             let w0 = basis_branch_free(t0[q]);
