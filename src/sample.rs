@@ -324,7 +324,7 @@ fn tile_volume<const N: usize>(c: &[f32], base: usize, off: &[[usize; 3]], w: &[
 /// [`weighted_sum`] over exactly `N^D` coefficients (`c` is cut to that length once, so one
 /// check covers all the taps), in the same order with the same roundings.
 #[inline(always)]
-fn tile_sum<const N: usize, const D: usize>(
+pub(crate) fn tile_sum<const N: usize, const D: usize>(
     c: &[f32],
     off: &[[usize; 3]; D],
     w: &[[f32; 3]; D],

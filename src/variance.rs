@@ -2,7 +2,7 @@
 //! normalises multiband noise (the paper hard-codes 0.210 and 0.296, right only for its N = 128
 //! tiles).
 
-use crate::sample::{weighted_sum, wrapped_neighbours};
+use crate::sample::{tile_sum, wrapped_neighbours};
 
 /// A three-tap spectral factor `h` of the quadratic B-spline's autocorrelation
 /// `g = (1/120, 13/60, 11/20, 13/60, 1/120)`: `Σ_k h_k h_{k+d} = g_d`. It is the scaled
@@ -13,13 +13,17 @@ pub(crate) const AUTOCORRELATION_FACTOR: [f32; 3] = [0.670_138_96, 0.317_425_82,
 
 /// The mean over all positions of the squared plain noise, exactly: with `x` the coefficients
 /// and `G` the B-spline autocorrelation, the mean is `<x, G x> / N^D`, and `G = HᵀH` with the
-/// separable three-tap `H` above, so it is `|H x|² / N^D`.
+/// separable three-tap `H` above, so it is `|H x|² / N^D`. 0 for a slice of another length
+/// than `N^D` (not a tile's: the tile checks it).
 pub(crate) fn plain_variance<const N: usize, const D: usize>(coeffs: &[f32]) -> f64 {
+    if coeffs.len() != N.pow(D as u32) {
+        return 0.0;
+    }
     // Up to 36 N bytes of stack for the row ring.
     if uses_rows::<N, D>() {
         return plain_variance_by_rows::<N, D>(coeffs);
     }
-    plain_variance_by_points::<D>(coeffs, N)
+    plain_variance_by_points::<N, D>(coeffs)
 }
 
 /// Whether [`plain_variance`] goes through [`stencil_values_by_rows`].
@@ -27,8 +31,10 @@ pub(crate) const fn uses_rows<const N: usize, const D: usize>() -> bool {
     N <= 1024 && (D == 2 || D == 3)
 }
 
-/// [`plain_variance`] point by point, through the generic stencil.
-fn plain_variance_by_points<const D: usize>(coeffs: &[f32], n: usize) -> f64 {
+/// [`plain_variance`] point by point, through the const-`N` stencil sum (the canonical
+/// `weighted_sum` order, over exactly `N^D` coefficients).
+fn plain_variance_by_points<const N: usize, const D: usize>(coeffs: &[f32]) -> f64 {
+    let n = N;
     let weights = [AUTOCORRELATION_FACTOR; D];
     let mut sum = 0.0f64;
     let mut point = [0usize; D];
@@ -40,7 +46,7 @@ fn plain_variance_by_points<const D: usize>(coeffs: &[f32], n: usize) -> f64 {
             offsets[axis] = wrapped_neighbours(point[axis] + 1, n).map(|i| i * stride);
             stride *= n;
         }
-        let v = f64::from(weighted_sum(coeffs, n, &offsets, &weights));
+        let v = f64::from(tile_sum::<N, D>(coeffs, &offsets, &weights));
         sum += v * v;
         // Advance the odometer, axis 0 fastest.
         for p in point.iter_mut() {
@@ -97,6 +103,48 @@ const PROJECTED_AUTOCORRELATION: [(usize, usize, usize, f64); 35] = [
     (4, 4, 4, 8.685697724740824e-09),
 ];
 
+/// The axis-0 lags `-LAG_RADIUS..=LAG_RADIUS`, side by side.
+const LAGS: usize = 2 * LAG_RADIUS + 1;
+
+/// [`PROJECTED_AUTOCORRELATION`] at every lag of `[-4, 4]^3`, indexed `[dz + 4][dy + 4][dx + 4]`
+/// (built at compile time, so the loops over lags index nothing at run time).
+const PROJECTED_KERNEL: [[[f64; LAGS]; LAGS]; LAGS] = projected_kernel();
+
+const fn projected_kernel() -> [[[f64; LAGS]; LAGS]; LAGS] {
+    let mut kernel = [[[0.0f64; LAGS]; LAGS]; LAGS];
+    let mut i = 0;
+    while i < LAGS * LAGS * LAGS {
+        let (z, y, x) = (i / (LAGS * LAGS), i / LAGS % LAGS, i % LAGS);
+        // The lag class: the sorted absolute components.
+        let mut v = [
+            z.abs_diff(LAG_RADIUS),
+            y.abs_diff(LAG_RADIUS),
+            x.abs_diff(LAG_RADIUS),
+        ];
+        let mut pass = 0;
+        while pass < 3 {
+            let mut k = 0;
+            while k + 1 < 3 {
+                if v[k] > v[k + 1] {
+                    (v[k], v[k + 1]) = (v[k + 1], v[k]);
+                }
+                k += 1;
+            }
+            pass += 1;
+        }
+        let mut e = 0;
+        while e < PROJECTED_AUTOCORRELATION.len() {
+            let (a, b, c, k) = PROJECTED_AUTOCORRELATION[e];
+            if a == v[0] && b == v[1] && c == v[2] {
+                kernel[z][y][x] = k;
+            }
+            e += 1;
+        }
+        i += 1;
+    }
+    kernel
+}
+
 /// [`plain_variance`] for `D` = 2 or 3 with the same bits: the three-tap sums along axis 0
 /// (the innermost level of the stencil) of each coefficient row are computed once into a
 /// ring of rows and shared by the 3 (2D) or 9 (3D) output rows that use them; the squares
@@ -113,7 +161,8 @@ fn plain_variance_by_rows<const N: usize, const D: usize>(c: &[f32]) -> f64 {
 
 /// The spectral-factor stencil at every point of the planes `planes` (axis-2 coordinates;
 /// `0..1` in 2D), in point order, into `sink`. Planes are independent, which is what lets the
-/// `rayon` build compute them in parallel and still add the squares in order.
+/// `rayon` build compute them in parallel and still add the squares in order. `c` holds the
+/// `N^D` coefficients (the rows of a shorter slice are missing, and the values stop there).
 pub(crate) fn stencil_values_by_rows<const N: usize, const D: usize>(
     c: &[f32],
     planes: core::ops::Range<usize>,
@@ -122,6 +171,7 @@ pub(crate) fn stencil_values_by_rows<const N: usize, const D: usize>(
     let h = AUTOCORRELATION_FACTOR;
     // Row (y', z') of the unwrapped neighbour indices lives in slot y' % 3 + 3 (z' % 3).
     let mut ring = [[0.0f32; N]; 9];
+    let rows = c.as_chunks::<N>().0;
     let depth = if D == 3 { 3 } else { 1 };
     for z in planes {
         for y in 0..N {
@@ -129,8 +179,10 @@ pub(crate) fn stencil_values_by_rows<const N: usize, const D: usize>(
             for ky in first_new..3 {
                 for kz in 0..depth {
                     let (yy, zz) = (y + ky, z + kz);
-                    let start = (yy % N + N * (zz % N)) * N;
-                    three_tap_sums::<N>(&c[start..start + N], &mut ring[yy % 3 + 3 * (zz % 3)]);
+                    let Some(row) = rows.get(yy % N + N * (zz % N)) else {
+                        return;
+                    };
+                    three_tap_sums::<N>(row, &mut ring[yy % 3 + 3 * (zz % 3)]);
                 }
             }
             let slot = |ky: usize, kz: usize| &ring[(y + ky) % 3 + 3 * ((z + kz) % 3)];
@@ -158,9 +210,8 @@ pub(crate) fn stencil_values_by_rows<const N: usize, const D: usize>(
 
 /// `h0 row[x] + h1 row[x + 1] + h2 row[x + 2]` (indices mod N) for every `x`.
 #[inline]
-fn three_tap_sums<const N: usize>(row: &[f32], out: &mut [f32; N]) {
+fn three_tap_sums<const N: usize>(row: &[f32; N], out: &mut [f32; N]) {
     let h = AUTOCORRELATION_FACTOR;
-    let row = &row[..N];
     for x in 0..N {
         let (x1, x2) = ((x + 1) % N, (x + 2) % N);
         out[x] = h[0] * row[x] + h[1] * row[x1] + h[2] * row[x2];
@@ -183,32 +234,29 @@ const PLAIN_AUTOCORRELATION: [f64; 3] = [11.0 / 20.0, 13.0 / 60.0, 1.0 / 120.0];
 /// with lags wrapping round the whole tile, which bounds the cost at about 12 M multiply-adds.
 /// The box's local energy is then divided out with the plain kernel on the same box:
 /// `plain * Σ R K / Σ R G`, where `Σ R G` over the whole tile is `plain` exactly. For tiles up
-/// to `32^3` the result is exact up to the kernel's truncation.
+/// to `32^3` the result is exact up to the kernel's truncation. 0 if `coeffs` is not `n^3`
+/// values (not a tile's: the tile checks it).
 pub(crate) fn projected_variance(coeffs: &[f32], n: usize, plain: f64) -> f64 {
-    let mut kernel = [0.0f64; (LAG_RADIUS + 1) * (LAG_RADIUS + 1) * (LAG_RADIUS + 1)];
-    let class = |a: usize, b: usize, c: usize| {
-        let mut v = [a, b, c];
-        v.sort_unstable();
-        (v[0] * (LAG_RADIUS + 1) + v[1]) * (LAG_RADIUS + 1) + v[2]
-    };
-    for &(a, b, c, k) in &PROJECTED_AUTOCORRELATION {
-        kernel[class(a, b, c)] = k;
+    // Any other length is not a tile's (the tile checks it): 0, as for a flat tile.
+    if n == 0 || n.checked_pow(3) != Some(coeffs.len()) {
+        return 0.0;
     }
     let span = n.min(AUTOCORRELATION_BOX);
     let r = LAG_RADIUS as isize;
     // For each lag along an axis, where each box position lands (wrapped).
-    let mut shifted = [[0usize; AUTOCORRELATION_BOX]; 2 * LAG_RADIUS + 1];
+    let mut shifted = [[0usize; AUTOCORRELATION_BOX]; LAGS];
     for (j, row) in shifted.iter_mut().enumerate() {
         for (x, slot) in row.iter_mut().enumerate().take(span) {
             *slot = (x as isize + j as isize - r).rem_euclid(n as isize) as usize;
         }
     }
     let (mut projected, mut flat) = (0.0f64, 0.0f64);
-    const LAGS: usize = 2 * LAG_RADIUS + 1;
     // Where the lagged row starts: position -LAG_RADIUS, wrapped.
     let first_lagged = shifted[0][0];
-    for dz in -r..=r {
-        for dy in -r..=r {
+    // The lagged row's length: the box row and the lags on either side.
+    let lagged_len = span + 2 * LAG_RADIUS;
+    for ((dz, kernel_z), shift_z) in (-r..=r).zip(&PROJECTED_KERNEL).zip(&shifted) {
+        for ((dy, kernel_zy), shift_y) in (-r..=r).zip(kernel_z).zip(&shifted) {
             // R(δ) = R(-δ): visit one of each pair and count it twice.
             if (dz, dy) < (0, 0) {
                 continue;
@@ -220,42 +268,48 @@ pub(crate) fn projected_variance(coeffs: &[f32], n: usize, plain: f64) -> f64 {
             // The lagged row, widened and unwrapped: lag dx of position x is at x + dx + r, so
             // the nine terms of a position are contiguous (vector loads).
             let mut lagged = [0.0f64; AUTOCORRELATION_BOX + 2 * LAG_RADIUS];
-            for z in 0..span {
-                let z2 = shifted[(dz + r) as usize][z];
-                for y in 0..span {
-                    let y2 = shifted[(dy + r) as usize][y];
-                    let row = &coeffs[(z * n + y) * n..][..span];
-                    let row2 = &coeffs[(z2 * n + y2) * n..][..n];
+            for (z, &z2) in shift_z.iter().enumerate().take(span) {
+                for (y, &y2) in shift_y.iter().enumerate().take(span) {
+                    // Both rows are in the tile (positions and wrapped lags are below n).
+                    let row = coeffs.get((z * n + y) * n..).and_then(|c| c.get(..span));
+                    let row2 = coeffs.get((z2 * n + y2) * n..).and_then(|c| c.get(..n));
+                    let (Some(row), Some(row2)) = (row, row2) else {
+                        return 0.0;
+                    };
                     // In runs of contiguous coefficients (one wrap for a large tile).
                     let (mut filled, mut at) = (0, first_lagged);
-                    while filled < span + 2 * LAG_RADIUS {
-                        let run = (n - at).min(span + 2 * LAG_RADIUS - filled);
-                        let slots = &mut lagged[filled..filled + run];
-                        for (slot, &v) in slots.iter_mut().zip(&row2[at..at + run]) {
+                    while filled < lagged_len {
+                        let slots = lagged.get_mut(filled..lagged_len);
+                        let (Some(slots), Some(run)) = (slots, row2.get(at..)) else {
+                            return 0.0;
+                        };
+                        if run.is_empty() {
+                            return 0.0;
+                        }
+                        let copied = slots.len().min(run.len());
+                        for (slot, &v) in slots.iter_mut().zip(run) {
                             *slot = f64::from(v);
                         }
-                        (filled, at) = (filled + run, 0);
+                        (filled, at) = (filled + copied, 0);
                     }
-                    for (x, &c) in row.iter().enumerate() {
+                    for (&c, terms) in row.iter().zip(lagged.windows(LAGS)) {
                         // f64 products: squares of coefficients up to MAX_COEFFICIENT stay
                         // finite.
                         let c = f64::from(c);
-                        let terms: &[f64; LAGS] =
-                            lagged[x..x + LAGS].try_into().expect("nine lags");
                         for (sum, &b) in sums.iter_mut().zip(terms) {
                             *sum += c * b;
                         }
                     }
                 }
             }
-            for (dx, &sum) in (-r..=r).zip(&sums) {
+            for ((dx, &sum), &k) in (-r..=r).zip(&sums).zip(kernel_zy) {
                 let lag = (dz, dy, dx);
                 if lag < (0, 0, 0) {
                     continue;
                 }
                 let (ax, ay, az) = (dx.unsigned_abs(), dy.unsigned_abs(), dz.unsigned_abs());
                 let pairs = if lag == (0, 0, 0) { 1.0 } else { 2.0 };
-                projected += pairs * kernel[class(ax, ay, az)] * sum;
+                projected += pairs * k * sum;
                 if ax <= 2 && ay <= 2 && az <= 2 {
                     let g = PLAIN_AUTOCORRELATION;
                     flat += pairs * g[ax] * g[ay] * g[az] * sum;
