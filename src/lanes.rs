@@ -30,36 +30,31 @@ pub(crate) fn sample_points<T: Coord, const N: usize, const D: usize>(
     points: &[[T; D]],
     out: &mut [f32],
 ) {
-    let c = &coeffs[..N.pow(D as u32)];
-    let large = N.pow(D as u32) * 4 > LARGE_TILE_BYTES;
-    let chunks = points.len() / LANES;
-    let chunk = |i: usize| -> &[[T; D]; LANES] {
-        points[i * LANES..(i + 1) * LANES]
-            .try_into()
-            .expect("chunks of LANES points")
+    // A shorter slice is not a tile's coefficients (the tile checks them): nothing to write.
+    let Some(c) = coeffs.get(..N.pow(D as u32)) else {
+        return;
     };
+    let large = N.pow(D as u32) * 4 > LARGE_TILE_BYTES;
+    let (point_chunks, point_rest) = points.as_chunks::<LANES>();
+    let (out_chunks, out_rest) = out.as_chunks_mut::<LANES>();
+    let mut chunks = point_chunks
+        .iter()
+        .zip(out_chunks)
+        .map(|(p, o)| (p, o, LaneSplits::<D>::of::<T, N>(p)));
     // The splits of the next chunk are ready (and, for a large tile, its rows requested)
     // before the current chunk is summed, so the misses of one overlap the sums of the other.
-    let mut next = (chunks > 0).then(|| LaneSplits::<D>::of::<T, N>(chunk(0)));
-    for i in 0..chunks {
-        let current = next.take().expect("split ahead");
-        if i + 1 < chunks {
-            let following = LaneSplits::<D>::of::<T, N>(chunk(i + 1));
-            if let (true, Some(splits)) = (large, &following) {
-                splits.touch::<N>(c);
-            }
-            next = Some(following);
+    let mut next = chunks.next();
+    while let Some((p, o, current)) = next {
+        next = chunks.next();
+        if let (true, Some((_, _, Some(splits)))) = (large, &next) {
+            splits.touch::<N>(c);
         }
-        let o: &mut [f32; LANES] = (&mut out[i * LANES..(i + 1) * LANES])
-            .try_into()
-            .expect("chunks of LANES values");
         *o = match current {
             Some(splits) => splits.values::<N>(c),
-            None => chunk(i).map(|q| sample_point::<T, N, D>(c, q)),
+            None => p.map(|q| sample_point::<T, N, D>(c, q)),
         };
     }
-    let done = chunks * LANES;
-    for (p, o) in points[done..].iter().zip(&mut out[done..]) {
+    for (p, o) in point_rest.iter().zip(out_rest) {
         *o = sample_point::<T, N, D>(c, *p);
     }
 }
