@@ -66,27 +66,12 @@ checked! {
         t.curl_footprint(p, f, b)
     }
     generate_2d(seed: u64) -> Result<T2, Error> { T2::generate([0.0; 256], seed) }
-}
-
-// Not yet proven: their panic paths are still being removed (`--features pending` applies
-// the proof to them too; `tools/panic_sites.py` lists where they can panic).
-checked! {
-    cfg_attr(all(feature = "pending", not(feature = "probe")), no_panic); PENDING;
     generate_3d(seed: u64) -> Result<T3, Error> { T3::generate([0.0; 4096], seed) }
     generate_4d(seed: u64) -> Result<T4, Error> { T4::generate([0.0; 4096], seed) }
     from_coefficients_3d(c: [f32; 4096]) -> Result<T3, Error> { T3::from_coefficients(c) }
     projected_3d(t: &T3, p: [f32; 3], n: [f32; 3]) -> f32 { t.sample_projected(p, n) }
     multiband_projected_3d(t: &T3, p: [f32; 3], n: [f32; 3], b: &B, s: f32) -> f32 {
         t.multiband_projected(p, n, b, s)
-    }
-    fill_grid_plain_3d(t: &T3, g: &Grid<3, 2>, out: &mut [f32]) -> Result<(), Error> {
-        t.fill(g, &Eval::plain(), out)
-    }
-    fill_grid_multiband_3d(t: &T3, g: &Grid<3, 3>, b: &B, out: &mut [f32]) -> Result<(), Error> {
-        t.fill(g, &Eval::multiband(b, -2.0), out)
-    }
-    fill_grid_projected_3d(t: &T3, g: &Grid<3, 2>, out: &mut [f32]) -> Result<(), Error> {
-        t.fill(g, &Eval::projected([0.0, 0.0, 1.0]), out)
     }
     fill_points_plain_2d(t: &T2, p: &[[f32; 2]], out: &mut [f32]) -> Result<(), Error> {
         t.fill(p, &Eval::plain(), out)
@@ -100,6 +85,33 @@ checked! {
         out: &mut [f32]
     ) -> Result<(), Error> {
         t.fill(p, &Eval::footprint_on_surface(f, n, b), out)
+    }
+    fill_points_projected_3d(
+        t: &T3,
+        p: &[[f32; 3]],
+        n: [f32; 3],
+        out: &mut [f32]
+    ) -> Result<(), Error> {
+        t.fill(p, &Eval::projected(n), out)
+    }
+    sample_points_3d(t: &T3, p: &[[f32; 3]], out: &mut [f32]) -> Result<(), Error> {
+        t.sample_points(p, out)
+    }
+    from_coefficients_4d(c: [f32; 4096]) -> Result<T4, Error> { T4::from_coefficients(c) }
+}
+
+// Not yet proven: their panic paths are still being removed (`--features pending` applies
+// the proof to them too; `tools/panic_sites.py` lists where they can panic).
+checked! {
+    cfg_attr(all(feature = "pending", not(feature = "probe")), no_panic); PENDING;
+    fill_grid_plain_3d(t: &T3, g: &Grid<3, 2>, out: &mut [f32]) -> Result<(), Error> {
+        t.fill(g, &Eval::plain(), out)
+    }
+    fill_grid_multiband_3d(t: &T3, g: &Grid<3, 3>, b: &B, out: &mut [f32]) -> Result<(), Error> {
+        t.fill(g, &Eval::multiband(b, -2.0), out)
+    }
+    fill_grid_projected_3d(t: &T3, g: &Grid<3, 2>, out: &mut [f32]) -> Result<(), Error> {
+        t.fill(g, &Eval::projected([0.0, 0.0, 1.0]), out)
     }
 }
 
@@ -144,7 +156,12 @@ fn main() {
     let normals = [[0.0f32, 0.0, 1.0]; 64];
     fill_points_footprint_3d(&t3, &p3, &fps, &normals, &fb, &mut out).expect("fill");
     sum += out.iter().sum::<f32>();
+    fill_points_projected_3d(&t3, &p3, [0.2, 0.3, 0.9], &mut out).expect("fill");
+    sum += out.iter().sum::<f32>();
+    sample_points_3d(&t3, &p3, &mut out).expect("points");
+    sum += out.iter().sum::<f32>();
     let _ = from_coefficients_3d(*t3.coefficients().first_chunk::<4096>().expect("len"));
+    let _ = from_coefficients_4d(*t4.coefficients().first_chunk::<4096>().expect("len"));
     sum += to_uniform_f(0.3) + threshold(0.2) + retained(&fb, 0.5);
     let _ = (cdf(0.5), inverse_cdf(0.25));
     let q = Quantiles::<17>::from_values(core::array::from_fn(|i| i as f32)).expect("table");
