@@ -98,6 +98,29 @@ checked! {
         t.sample_points(p, out)
     }
     from_coefficients_4d(c: [f32; 4096]) -> Result<T4, Error> { T4::from_coefficients(c) }
+    fill_points_multiband_projected_3d(
+        t: &T3,
+        p: &[[f32; 3]],
+        n: &[[f32; 3]],
+        b: &B,
+        out: &mut [f32]
+    ) -> Result<(), Error> {
+        t.fill(p, &Eval::multiband_projected(n, b, -1.0), out)
+    }
+    fill_points_footprint_2d(
+        t: &T2,
+        p: &[[f32; 2]],
+        f: &[Footprint<2>],
+        b: &FB,
+        out: &mut [f32]
+    ) -> Result<(), Error> {
+        t.fill(p, &Eval::footprint(f, b), out)
+    }
+    log2_width_3d(f: &Footprint<3>) -> f32 { f.log2_width() }
+    footprint_in_plane(f: &Footprint<3>, n: [f32; 3]) -> Footprint<3> { f.in_plane(n) }
+    footprint_transfer(d: [f32; 3], dd: [[f32; 3]; 2], t: f32, n: [f32; 3]) -> Footprint<3> {
+        Footprint::transfer(d, dd, t, n)
+    }
 }
 
 // Not yet proven: their panic paths are still being removed (`--features pending` applies
@@ -159,6 +182,18 @@ fn main() {
     fill_points_projected_3d(&t3, &p3, [0.2, 0.3, 0.9], &mut out).expect("fill");
     sum += out.iter().sum::<f32>();
     sample_points_3d(&t3, &p3, &mut out).expect("points");
+    sum += out.iter().sum::<f32>();
+    fill_points_multiband_projected_3d(&t3, &p3, &normals, &b, &mut out).expect("fill");
+    sum += out.iter().sum::<f32>();
+    let f2 = [Footprint::Width(0.05); 64];
+    fill_points_footprint_2d(&t2, &p2, &f2, &fb, &mut out).expect("fill");
+    let moved = footprint_transfer(
+        [0.0, -1.0, 0.0],
+        [[0.01, 0.0, 0.0], [0.0, 0.0, 0.01]],
+        2.0,
+        [0.0, 1.0, 0.0],
+    );
+    sum += log2_width_3d(&footprint_in_plane(&moved, [0.0, 1.0, 0.0]));
     sum += out.iter().sum::<f32>();
     let _ = from_coefficients_3d(*t3.coefficients().first_chunk::<4096>().expect("len"));
     let _ = from_coefficients_4d(*t4.coefficients().first_chunk::<4096>().expect("len"));
