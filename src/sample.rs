@@ -78,18 +78,22 @@ pub(crate) fn wrapped_neighbours(mid: usize, n: usize) -> [usize; 3] {
 }
 
 /// The three taps of the coefficient row starting at `start`: the row is taken as one slice
-/// of `n` values, so a single bounds check covers it, and the axis-0 offsets (the same for
-/// all rows of a stencil, below `n`) are checked once, or seen in range when `n` is a power
-/// of two.
+/// of `n` values, so a single check covers it, and the axis-0 offsets (the same for all rows
+/// of a stencil, below `n`) are checked once, or seen in range when `n` is a power of two.
+/// The rows and taps of a stencil are in the tile; one that was not (a slice shorter than
+/// `n^D`) would count as zeros.
 #[inline(always)]
 fn row(c: &[f32], start: usize, n: usize, off: &[usize; 3], w: &[f32; 3]) -> f32 {
-    let r = &c[start..start + n];
+    let Some(r) = c.get(start..start + n) else {
+        return 0.0;
+    };
     let mask = if n.is_power_of_two() {
         n - 1
     } else {
         usize::MAX
     };
-    w[0] * r[off[0] & mask] + w[1] * r[off[1] & mask] + w[2] * r[off[2] & mask]
+    let tap = |i: usize| r.get(i & mask).copied().unwrap_or(0.0);
+    w[0] * tap(off[0]) + w[1] * tap(off[1]) + w[2] * tap(off[2])
 }
 
 #[inline(always)]
@@ -324,7 +328,7 @@ fn tile_volume<const N: usize>(c: &[f32], base: usize, off: &[[usize; 3]], w: &[
 /// [`weighted_sum`] over exactly `N^D` coefficients (`c` is cut to that length once, so one
 /// check covers all the taps), in the same order with the same roundings.
 #[inline(always)]
-pub(crate) fn tile_sum<const N: usize, const D: usize>(
+fn tile_sum<const N: usize, const D: usize>(
     c: &[f32],
     off: &[[usize; 3]; D],
     w: &[[f32; 3]; D],
