@@ -175,35 +175,34 @@ impl Projection {
 
         // All the windows first: their arithmetic then overlaps, and no row waits for it.
         let windows = RowWindows::new(self, frac, lo, len);
+        // At most BOX planes (len is clamped; the min shows the compiler the indices in range).
+        let planes = len[2].min(BOX);
         let mut jf = [[0u32; LANES]; BOX];
         let mut count = [[0u32; LANES]; BOX];
         let mut rows = [0u64; BOX];
-        let planes = jf.iter_mut().zip(&mut count).zip(&mut rows);
-        for (j2, ((jf, count), rows)) in planes.enumerate().take(len[2]) {
-            (*jf, *count) = windows.plane(self, (lo[2] + j2 as i32) as f32);
+        for j2 in 0..planes {
+            (jf[j2], count[j2]) = windows.plane(self, (lo[2] + j2 as i32) as f32);
             let mut bytes = [0u8; LANES];
-            for (b, &c) in bytes.iter_mut().zip(&*count) {
+            for (b, &c) in bytes.iter_mut().zip(&count[j2]) {
                 *b = c as u8;
             }
-            *rows = u64::from_le_bytes(bytes);
+            rows[j2] = u64::from_le_bytes(bytes);
         }
 
         let mut batch = Batch::new(normal);
         let mut gathered = [0.0f32; HALF];
-        let planes = jf.iter().zip(&count).zip(&rows);
-        let plane_tables = axis2.nd.iter().zip(&axis2.e).zip(&index2);
-        for (((jf, count), &rows), ((&nd2, &e2), &index2)) in planes.zip(plane_tables).take(len[2])
-        {
+        for j2 in 0..planes {
             // The non-empty rows of a plane are consecutive (the support is convex); a row
             // inside that range with an empty window costs time, never bits.
+            let (jf, count, rows) = (&jf[j2], &count[j2], rows[j2]);
             if rows == 0 {
                 continue;
             }
             // Bytes of a non-zero word: both below 8 (the masks only show the compiler so).
             let first_row = (rows.trailing_zeros() as usize / 8) & (BOX - 1);
             let last_row = ((63 - rows.leading_zeros()) as usize / 8) & (BOX - 1);
-            let plane = (nd2, e2);
-            let plane_start = index2 as usize * (n * n);
+            let plane = (axis2.nd[j2], axis2.e[j2]);
+            let plane_start = index2[j2] as usize * (n * n);
             for j1 in first_row..=last_row {
                 let (jf, count) = (jf[j1] as usize, count[j1] as usize);
                 let row_start = plane_start + row_offset[j1] as usize;
