@@ -9,17 +9,15 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 export CARGO_TARGET_DIR="${CARGO_TARGET_DIR:-$PWD/target}"
 
-# Bound on the `.text` of tests/no_std/src/bin/minimal.rs, in bytes: 25754 measured, +25 %,
+# Bound on the `.text` of tests/no_std/src/bin/minimal.rs, in bytes: 25754 measured (25290
+# since), +25 %,
 # rounded up to a KiB.
 text_bound=32768
 
 # Stack: every wrapper of tests/no_panic, on a painted thread stack, against the bounds in
-# tests/no_panic/src/stack.rs (the binary exits 1 when one is exceeded). Built with `probe`,
-# which leaves `#[no_panic]` off: the measuring calls pass every argument through `black_box`,
-# and for such arguments the proof of `quantiles_apply` does not hold yet (it leans on the
-# constants `main` passes). For a proven wrapper the attribute adds no code, so the figures
-# are those of the proven build.
-(cd tests/no_panic && cargo build --release --features stack,probe)
+# tests/no_panic/src/stack.rs (the binary exits 1 when one is exceeded). The proven build
+# itself, with the measuring calls added: every argument goes through `black_box`.
+(cd tests/no_panic && cargo build --release --features stack)
 "$CARGO_TARGET_DIR/release/wavelet-noise-no-panic-check" stack
 
 # .text: the whole `.text` section of the linked host executable, as `size -A` reports it:

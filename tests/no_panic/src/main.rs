@@ -1,6 +1,8 @@
 //! Links only if none of the wrapped entry points can panic (see Cargo.toml). Run with
 //! `cargo build --release` from this directory; the binary evaluates each wrapper once on
-//! ordinary inputs and prints how many it ran.
+//! ordinary inputs and prints how many it ran. Every argument of those calls goes through
+//! `black_box`: with constant arguments, fat LTO could specialise a wrapper for them and
+//! prove only that specialisation (as it did for `Quantiles::apply` on a sorted table).
 
 use core::hint::black_box;
 
@@ -125,12 +127,6 @@ checked! {
     footprint_transfer(d: [f32; 3], dd: [[f32; 3]; 2], t: f32, n: [f32; 3]) -> Footprint<3> {
         Footprint::transfer(d, dd, t, n)
     }
-}
-
-// Not yet proven: their panic paths are still being removed (`--features pending` applies
-// the proof to them too; `tools/panic_sites.py` lists where they can panic).
-checked! {
-    cfg_attr(all(feature = "pending", not(feature = "probe")), no_panic); PENDING;
     fill_grid_plain_3d(t: &T3, g: &Grid<3, 2>, out: &mut [f32]) -> Result<(), Error> {
         t.fill(g, &Eval::plain(), out)
     }
@@ -140,6 +136,13 @@ checked! {
     fill_grid_projected_3d(t: &T3, g: &Grid<3, 2>, out: &mut [f32]) -> Result<(), Error> {
         t.fill(g, &Eval::projected([0.0, 0.0, 1.0]), out)
     }
+}
+
+// Not yet proven (none at present): a new wrapper whose panic paths are still being removed
+// goes here first (`--features pending` applies the proof to them too;
+// `tools/panic_sites.py` lists where they can panic).
+checked! {
+    cfg_attr(all(feature = "pending", not(feature = "probe")), no_panic); PENDING;
 }
 
 fn main() {
@@ -153,25 +156,78 @@ fn main() {
     let t2 = generate_2d(black_box(2)).expect("tile");
     let t3 = generate_3d(black_box(3)).expect("tile");
     let t4 = generate_4d(black_box(4)).expect("tile");
-    let b = bands_new(-3, [1.0, 0.5, 0.25, 0.125, 0.06, 0.03]).expect("bands");
-    let fb = FootprintBands::with_window(b, fade_window_new(-1.0, 1.0).expect("window"));
+    let b = bands_new(
+        black_box(-3),
+        black_box([1.0, 0.5, 0.25, 0.125, 0.06, 0.03]),
+    )
+    .expect("bands");
+    let fb = FootprintBands::with_window(
+        b,
+        fade_window_new(black_box(-1.0), black_box(1.0)).expect("window"),
+    );
     let f3 = Footprint::Differentials {
         dx: [0.01, 0.0, 0.0],
         dy: [0.0, 0.03, 0.0],
     };
     let mut sum = 0.0f32;
-    sum += sample_1d_f32(&t1, [1.5]) + sample_1d_f64(&t1, [-2.5]);
-    sum += sample_2d_f32(&t2, [1.5, 2.0]) + sample_2d_f64(&t2, [-2.5, 9.0]);
-    sum += sample_3d_f32(&t3, [1.5, 2.0, 3.0]) + sample_3d_f64(&t3, [-2.5, 9.0, 1e9]);
-    sum += sample_4d_f32(&t4, [1.5, 2.0, 3.0, 4.0]) + sample_4d_f64(&t4, [-2.5, 9.0, 1.0, 0.0]);
-    sum += gradient_2d(&t2, [0.3, 0.4]).0 + gradient_3d(&t3, [0.3, 0.4, 0.5]).1[2];
-    sum += projected_3d(&t3, [0.3, 0.4, 0.5], [0.2, 0.3, 0.9]);
-    sum += multiband_2d(&t2, [0.3, 0.4], &b, -1.0) + multiband_3d(&t3, [0.3, 0.4, 0.5], &b, -1.0);
-    sum += multiband_4d(&t4, [0.3, 0.4, 0.5, 0.6], &fb, -1.0);
-    sum += multiband_projected_3d(&t3, [0.3, 0.4, 0.5], [0.2, 0.3, 0.9], &b, -1.0);
-    sum += footprint_2d(&t2, [0.3, 0.4], &Footprint::Width(0.1), &fb);
-    sum += footprint_3d(&t3, [0.3, 0.4, 0.5], &f3, &fb);
-    sum += curl_3d(&t3, [0.3, 0.4, 0.5])[1] + curl_footprint_3d(&t3, [0.3, 0.4, 0.5], &f3, &fb)[0];
+    sum += sample_1d_f32(black_box(&t1), black_box([1.5]))
+        + sample_1d_f64(black_box(&t1), black_box([-2.5]));
+    sum += sample_2d_f32(black_box(&t2), black_box([1.5, 2.0]))
+        + sample_2d_f64(black_box(&t2), black_box([-2.5, 9.0]));
+    sum += sample_3d_f32(black_box(&t3), black_box([1.5, 2.0, 3.0]))
+        + sample_3d_f64(black_box(&t3), black_box([-2.5, 9.0, 1e9]));
+    sum += sample_4d_f32(black_box(&t4), black_box([1.5, 2.0, 3.0, 4.0]))
+        + sample_4d_f64(black_box(&t4), black_box([-2.5, 9.0, 1.0, 0.0]));
+    sum += gradient_2d(black_box(&t2), black_box([0.3, 0.4])).0
+        + gradient_3d(black_box(&t3), black_box([0.3, 0.4, 0.5])).1[2];
+    sum += projected_3d(
+        black_box(&t3),
+        black_box([0.3, 0.4, 0.5]),
+        black_box([0.2, 0.3, 0.9]),
+    );
+    sum += multiband_2d(
+        black_box(&t2),
+        black_box([0.3, 0.4]),
+        black_box(&b),
+        black_box(-1.0),
+    ) + multiband_3d(
+        black_box(&t3),
+        black_box([0.3, 0.4, 0.5]),
+        black_box(&b),
+        black_box(-1.0),
+    );
+    sum += multiband_4d(
+        black_box(&t4),
+        black_box([0.3, 0.4, 0.5, 0.6]),
+        black_box(&fb),
+        black_box(-1.0),
+    );
+    sum += multiband_projected_3d(
+        black_box(&t3),
+        black_box([0.3, 0.4, 0.5]),
+        black_box([0.2, 0.3, 0.9]),
+        black_box(&b),
+        black_box(-1.0),
+    );
+    sum += footprint_2d(
+        black_box(&t2),
+        black_box([0.3, 0.4]),
+        black_box(&Footprint::Width(0.1)),
+        black_box(&fb),
+    );
+    sum += footprint_3d(
+        black_box(&t3),
+        black_box([0.3, 0.4, 0.5]),
+        black_box(&f3),
+        black_box(&fb),
+    );
+    sum += curl_3d(black_box(&t3), black_box([0.3, 0.4, 0.5]))[1]
+        + curl_footprint_3d(
+            black_box(&t3),
+            black_box([0.3, 0.4, 0.5]),
+            black_box(&f3),
+            black_box(&fb),
+        )[0];
     let plane = Grid::plane([0.1f32, 0.2, 0.3], [[0.5, 0.0, 0.0], [0.0, 0.5, 0.0]], 8, 8);
     let volume = Grid::volume(
         [0.1f32; 3],
@@ -179,38 +235,79 @@ fn main() {
         [4, 4, 4],
     );
     let mut out = [0.0f32; 64];
-    fill_grid_plain_3d(&t3, &plane, &mut out).expect("fill");
-    fill_grid_multiband_3d(&t3, &volume, &b, &mut out).expect("fill");
-    fill_grid_projected_3d(&t3, &plane, &mut out).expect("fill");
+    fill_grid_plain_3d(black_box(&t3), black_box(&plane), black_box(&mut out)).expect("fill");
+    fill_grid_multiband_3d(
+        black_box(&t3),
+        black_box(&volume),
+        black_box(&b),
+        black_box(&mut out),
+    )
+    .expect("fill");
+    fill_grid_projected_3d(black_box(&t3), black_box(&plane), black_box(&mut out)).expect("fill");
     let p2 = [[0.5f32, 1.0]; 64];
-    fill_points_plain_2d(&t2, &p2, &mut out).expect("fill");
+    fill_points_plain_2d(black_box(&t2), black_box(&p2), black_box(&mut out)).expect("fill");
     let p3 = [[0.5f32, 1.0, 2.0]; 64];
     let fps = [f3; 64];
     let normals = [[0.0f32, 0.0, 1.0]; 64];
-    fill_points_footprint_3d(&t3, &p3, &fps, &normals, &fb, &mut out).expect("fill");
+    fill_points_footprint_3d(
+        black_box(&t3),
+        black_box(&p3),
+        black_box(&fps),
+        black_box(&normals),
+        black_box(&fb),
+        black_box(&mut out),
+    )
+    .expect("fill");
     sum += out.iter().sum::<f32>();
-    fill_points_projected_3d(&t3, &p3, [0.2, 0.3, 0.9], &mut out).expect("fill");
+    fill_points_projected_3d(
+        black_box(&t3),
+        black_box(&p3),
+        black_box([0.2, 0.3, 0.9]),
+        black_box(&mut out),
+    )
+    .expect("fill");
     sum += out.iter().sum::<f32>();
-    sample_points_3d(&t3, &p3, &mut out).expect("points");
+    sample_points_3d(black_box(&t3), black_box(&p3), black_box(&mut out)).expect("points");
     sum += out.iter().sum::<f32>();
-    fill_points_multiband_projected_3d(&t3, &p3, &normals, &b, &mut out).expect("fill");
+    fill_points_multiband_projected_3d(
+        black_box(&t3),
+        black_box(&p3),
+        black_box(&normals),
+        black_box(&b),
+        black_box(&mut out),
+    )
+    .expect("fill");
     sum += out.iter().sum::<f32>();
     let f2 = [Footprint::Width(0.05); 64];
-    fill_points_footprint_2d(&t2, &p2, &f2, &fb, &mut out).expect("fill");
+    fill_points_footprint_2d(
+        black_box(&t2),
+        black_box(&p2),
+        black_box(&f2),
+        black_box(&fb),
+        black_box(&mut out),
+    )
+    .expect("fill");
     let moved = footprint_transfer(
-        [0.0, -1.0, 0.0],
-        [[0.01, 0.0, 0.0], [0.0, 0.0, 0.01]],
-        2.0,
-        [0.0, 1.0, 0.0],
+        black_box([0.0, -1.0, 0.0]),
+        black_box([[0.01, 0.0, 0.0], [0.0, 0.0, 0.01]]),
+        black_box(2.0),
+        black_box([0.0, 1.0, 0.0]),
     );
-    sum += log2_width_3d(&footprint_in_plane(&moved, [0.0, 1.0, 0.0]));
+    let in_plane = footprint_in_plane(black_box(&moved), black_box([0.0, 1.0, 0.0]));
+    sum += log2_width_3d(black_box(&in_plane));
     sum += out.iter().sum::<f32>();
-    let _ = from_coefficients_3d(*t3.coefficients().first_chunk::<4096>().expect("len"));
-    let _ = from_coefficients_4d(*t4.coefficients().first_chunk::<4096>().expect("len"));
-    sum += to_uniform_f(0.3) + threshold(0.2) + retained(&fb, 0.5);
-    let _ = (cdf(0.5), inverse_cdf(0.25));
+    let _ = from_coefficients_3d(black_box(
+        *t3.coefficients().first_chunk::<4096>().expect("len"),
+    ));
+    let _ = from_coefficients_4d(black_box(
+        *t4.coefficients().first_chunk::<4096>().expect("len"),
+    ));
+    sum += to_uniform_f(black_box(0.3))
+        + threshold(black_box(0.2))
+        + retained(black_box(&fb), black_box(0.5));
+    let _ = (cdf(black_box(0.5)), inverse_cdf(black_box(0.25)));
     let q = Quantiles::<17>::from_values(core::array::from_fn(|i| i as f32)).expect("table");
-    sum += quantiles_apply(&q, 0.4);
+    sum += quantiles_apply(black_box(&q), black_box(0.4));
     println!(
         "no-panic check: {} entry points proven free of panics, {} pending: {} ({sum})",
         PROVEN.len(),

@@ -49,8 +49,8 @@ const BOUNDS: &[(&str, usize)] = &[
     ("gradient_2d", 256),
     ("gradient_3d", 960),
     ("multiband_2d", 896),
-    ("multiband_3d", 1152),
-    ("multiband_4d", 1408),
+    ("multiband_3d", 1216),
+    ("multiband_4d", 1536),
     ("footprint_2d", 1152),
     ("footprint_3d", 1344),
     ("to_uniform_f", 192),
@@ -62,16 +62,24 @@ const BOUNDS: &[(&str, usize)] = &[
     ("curl_3d", 960),
     ("curl_footprint_3d", 1600),
     ("generate_2d", 5632),
-    ("generate_3d", 46464),
-    ("generate_4d", 43328),
-    ("from_coefficients_3d", 46080),
-    ("projected_3d", 3968),
-    ("multiband_projected_3d", 4416),
-    ("fill_grid_plain_3d", 12736),
-    ("fill_grid_multiband_3d", 30016),
-    ("fill_grid_projected_3d", 15616),
-    ("fill_points_plain_2d", 1088),
-    ("fill_points_footprint_3d", 5632),
+    ("generate_3d", 45376),
+    ("generate_4d", 43264),
+    ("from_coefficients_3d", 44992),
+    ("projected_3d", 3904),
+    ("multiband_projected_3d", 4544),
+    ("fill_grid_plain_3d", 19136),
+    ("fill_grid_multiband_3d", 39680),
+    ("fill_grid_projected_3d", 4608),
+    ("fill_points_plain_2d", 1152),
+    ("fill_points_footprint_3d", 5952),
+    ("fill_points_projected_3d", 3840),
+    ("sample_points_3d", 1536),
+    ("from_coefficients_4d", 61760),
+    ("fill_points_multiband_projected_3d", 5952),
+    ("fill_points_footprint_2d", 1408),
+    ("log2_width_3d", 256),
+    ("footprint_in_plane", 320),
+    ("footprint_transfer", 256),
 ];
 
 /// The bound the rule of [`BOUNDS`] gives for a measurement.
@@ -95,6 +103,7 @@ struct Inputs {
     p3: Vec<[f32; 3]>,
     fps: Vec<Footprint<3>>,
     normals: Vec<[f32; 3]>,
+    f2: Vec<Footprint<2>>,
     q: Quantiles<17>,
 }
 
@@ -126,6 +135,7 @@ impl Inputs {
             p3: vec![[0.5, 1.0, 2.0]; OUT],
             fps: vec![f3; OUT],
             normals: vec![[0.0, 0.0, 1.0]; OUT],
+            f2: vec![Footprint::Width(0.05); OUT],
             q: Quantiles::from_values(core::array::from_fn(|i| i as f32)).expect("table"),
         }
     }
@@ -157,6 +167,7 @@ macro_rules! cases {
 fn cases(i: &Inputs) -> Vec<Case<'_>> {
     let w = [1.0, 0.5, 0.25, 0.125, 0.06, 0.03];
     let t3_coefficients = || *i.t3.coefficients().first_chunk::<4096>().expect("len");
+    let t4_coefficients = || *i.t4.coefficients().first_chunk::<4096>().expect("len");
     cases! { out;
         generate_1d(1);
         bands_new(-3, w);
@@ -195,6 +206,14 @@ fn cases(i: &Inputs) -> Vec<Case<'_>> {
         fill_grid_projected_3d(&i.t3, &i.plane, out);
         fill_points_plain_2d(&i.t2, &i.p2, out);
         fill_points_footprint_3d(&i.t3, &i.p3, &i.fps, &i.normals, &i.fb, out);
+        fill_points_projected_3d(&i.t3, &i.p3, [0.2, 0.3, 0.9], out);
+        sample_points_3d(&i.t3, &i.p3, out);
+        from_coefficients_4d(t4_coefficients());
+        fill_points_multiband_projected_3d(&i.t3, &i.p3, &i.normals, &i.b, out);
+        fill_points_footprint_2d(&i.t2, &i.p2, &i.f2, &i.fb, out);
+        log2_width_3d(&i.f3);
+        footprint_in_plane(&i.f3, [0.0, 1.0, 0.0]);
+        footprint_transfer([0.0, -1.0, 0.0], [[0.01, 0.0, 0.0], [0.0, 0.0, 0.01]], 2.0, [0.0, 1.0, 0.0]);
     }
 }
 
