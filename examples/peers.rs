@@ -80,7 +80,7 @@ fn main() {
     let mut buf = move || bufs.next().unwrap();
     let (b1, b2, b3, b4, b5, b6, b7, b8) = (buf(), buf(), buf(), buf(), buf(), buf(), buf(), buf());
     #[cfg(feature = "rayon")]
-    let (b9, b10) = (buf(), buf());
+    let (b9, b10, b11, b12) = (buf(), buf(), buf(), buf());
     let n3 = N * N * N;
     let mut gen_buffer = Some(vec![0.0f32; n3]);
     let n3_64 = 64 * 64 * 64;
@@ -287,6 +287,33 @@ fn main() {
                 .unwrap();
             b9[1]
         }));
+        // The same fills, eight calls in a row: a caller filling volume after volume keeps
+        // the pool's threads awake, where a single call between other work pays for waking
+        // them (on this VM, up to about 0.2 ms a call).
+        cases.push(case(
+            "fill, volume 64^3, 8 calls in a row",
+            8 * volume_len,
+            rounds,
+            || {
+                for _ in 0..8 {
+                    tile.fill(&volume, &wavelet_noise::Eval::plain(), b11)
+                        .unwrap();
+                }
+                b11[1]
+            },
+        ));
+        cases.push(case(
+            "par_fill, volume 64^3, 8 calls in a row",
+            8 * volume_len,
+            rounds,
+            || {
+                for _ in 0..8 {
+                    tile.par_fill(&volume, &wavelet_noise::Eval::plain(), b12)
+                        .unwrap();
+                }
+                b12[1]
+            },
+        ));
         cases.push(case(
             "par_fill multiband, 8 bands, volume 64^3",
             volume_len,
@@ -413,6 +440,11 @@ fn main() {
             speedup,
         ));
         rows.push(("par_fill, volume 64^3", "fill, volume 64^3", speedup));
+        rows.push((
+            "par_fill, volume 64^3, 8 calls in a row",
+            "fill, volume 64^3, 8 calls in a row",
+            speedup,
+        ));
         rows.push((
             "par_fill multiband, 8 bands, volume 64^3",
             "fill multiband, 8 bands, volume 64^3",
