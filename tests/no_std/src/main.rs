@@ -6,6 +6,8 @@
 #![no_std]
 #![no_main]
 
+mod scaffold;
+
 #[path = "../../common/golden.rs"]
 mod golden;
 
@@ -14,15 +16,6 @@ use wavelet_noise::{Bands, Decorrelation, GenerateOptions, Tile};
 
 /// The pinned tile this check rebuilds: `16^3`, seed 0.
 const GOLDEN: golden::GoldenTile = golden::TILE_HASHES[0];
-
-#[panic_handler]
-fn panic(_: &core::panic::PanicInfo) -> ! {
-    loop {}
-}
-
-// core ships with unwind tables that name this symbol; nothing unwinds under panic = "abort".
-#[no_mangle]
-extern "C" fn rust_eh_personality() {}
 
 #[link(name = "c")]
 extern "C" {

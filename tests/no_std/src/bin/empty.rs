@@ -4,17 +4,8 @@
 #![no_std]
 #![no_main]
 
-#[panic_handler]
-fn panic(_: &core::panic::PanicInfo) -> ! {
-    loop {}
-}
-
-#[no_mangle]
-extern "C" fn rust_eh_personality() {}
-
-// The C runtime's start-up code (`_start` calls `__libc_start_main`, which calls `main`).
-#[link(name = "c")]
-extern "C" {}
+#[path = "../scaffold.rs"]
+mod scaffold;
 
 #[no_mangle]
 extern "C" fn main(_argc: i32, _argv: *const *const u8) -> i32 {

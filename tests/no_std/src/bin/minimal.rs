@@ -4,20 +4,10 @@
 #![no_std]
 #![no_main]
 
+#[path = "../scaffold.rs"]
+mod scaffold;
+
 use wavelet_noise::Tile;
-
-#[panic_handler]
-fn panic(_: &core::panic::PanicInfo) -> ! {
-    loop {}
-}
-
-// core ships with unwind tables that name this symbol; nothing unwinds under panic = "abort".
-#[no_mangle]
-extern "C" fn rust_eh_personality() {}
-
-// The C runtime's start-up code (`_start` calls `__libc_start_main`, which calls `main`).
-#[link(name = "c")]
-extern "C" {}
 
 #[no_mangle]
 extern "C" fn main(argc: i32, _argv: *const *const u8) -> i32 {
