@@ -412,21 +412,25 @@ pub(crate) const fn gcd(mut a: usize, mut b: usize) -> usize {
 /// The coordinates are shifted in the same order on both sides: the point `(x, y, z)` gets
 /// `(x + o, y + o, z + o)`. The published loop fills its copy with the first axis outermost
 /// and so adds the transposed point `(z + o, y + o, x + o)` (docs/design.md).
+/// The index of the row that row `r` (of rows along axis 0, over `axes` further axes) moves to
+/// when each of those axes' coordinates gains `o` modulo N.
+pub(crate) fn shifted_row<const N: usize>(r: usize, axes: usize, o: usize) -> usize {
+    let (mut r, mut out, mut stride) = (r, 0, 1);
+    for _ in 0..axes {
+        out += ((r % N + o) % N) * stride;
+        r /= N;
+        stride *= N;
+    }
+    out
+}
+
 pub(crate) fn add_odd_offset_copy<const N: usize, const D: usize>(coeffs: &mut [f32]) {
     let o = odd_offset(N);
     let rows = coeffs.len() / N;
     // Every cycle of the row shift passes exactly once through a row whose axis-1 coordinate
     // is below gcd(o, N) (for D = 1 the single row is its own cycle).
     let cycle_starts = if D == 1 { 1 } else { gcd(o, N) };
-    let shift_row = |r: usize| -> usize {
-        let (mut r, mut out, mut stride) = (r, 0, 1);
-        for _ in 1..D {
-            out += ((r % N + o) % N) * stride;
-            r /= N;
-            stride *= N;
-        }
-        out
-    };
+    let shift_row = |r: usize| shifted_row::<N>(r, D - 1, o);
     let mut first = [0.0f32; N];
     for start in 0..rows {
         if D > 1 && start % N >= cycle_starts {

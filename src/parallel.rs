@@ -19,7 +19,7 @@ use crate::fill::Batch;
 use crate::filter::LANES;
 use crate::gaussian::{Gaussians, SEED_STREAM};
 use crate::generate::{
-    self, coarse_part_of_lanes, gcd, odd_offset, project_to_coarse_along, Steps,
+    self, coarse_part_of_lanes, gcd, odd_offset, project_to_coarse_along, shifted_row, Steps,
 };
 use crate::tile::Tile;
 use crate::{variance, Error, GenerateOptions};
@@ -134,21 +134,15 @@ fn par_add_odd_offset_copy<const N: usize, const D: usize>(coeffs: &mut [f32]) {
         for i in 0..mine.len() {
             let (head, tail) = mine.split_at_mut(i + 1);
             let src: &[f32] = tail.first().map_or(after.as_slice(), |s| &s[..]);
-            add_shifted_slab::<N>(head[i], src, o);
+            add_shifted_slab::<N, D>(head[i], src, o);
         }
     });
 }
 
 /// `dst[x, y, …] += src[x + o, y + o, …]` (modulo N) over one slab of `N^(D-1)` values.
-fn add_shifted_slab<const N: usize>(dst: &mut [f32], src: &[f32], o: usize) {
-    let inner = dst.len() / N;
+fn add_shifted_slab<const N: usize, const D: usize>(dst: &mut [f32], src: &[f32], o: usize) {
     for (r, row) in dst.chunks_exact_mut(N).enumerate() {
-        let (mut rest, mut from, mut stride) = (r, 0, 1);
-        while stride < inner {
-            from += ((rest % N + o) % N) * stride;
-            rest /= N;
-            stride *= N;
-        }
+        let from = shifted_row::<N>(r, D - 2, o);
         let src = &src[from * N..from * N + N];
         for (x, v) in row.iter_mut().enumerate() {
             *v += src[(x + o) % N];
