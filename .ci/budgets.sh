@@ -9,25 +9,25 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 export CARGO_TARGET_DIR="${CARGO_TARGET_DIR:-$PWD/target}"
 
-# Bound on the `.text` of tests/no_std/src/bin/minimal.rs, in bytes: 25754 measured (25290
+# Bound on the `.text` of checks/no_std/src/bin/minimal.rs, in bytes: 25754 measured (25290
 # since), +25 %,
 # rounded up to a KiB.
 text_bound=32768
 
-# Stack: every wrapper of tests/no_panic, on a painted thread stack, against the bounds in
-# tests/no_panic/src/stack.rs (the binary exits 1 when one is exceeded). The proven build
+# Stack: every wrapper of checks/no_panic, on a painted thread stack, against the bounds in
+# checks/no_panic/src/stack.rs (the binary exits 1 when one is exceeded). The proven build
 # itself, with the measuring calls added: every argument goes through `black_box`.
-(cd tests/no_panic && cargo build --release --features stack)
-"$CARGO_TARGET_DIR/release/wavelet-noise-no-panic-check" stack
+cargo build -p wavelet-noise-no-panic-check --profile no-panic --features stack
+"$CARGO_TARGET_DIR/no-panic/wavelet-noise-no-panic-check" stack
 
 # .text: the whole `.text` section of the linked host executable, as `size -A` reports it:
 # the crate's code reachable from `main` (tile generation, sampling, the variance), the parts
 # of core, libm and compiler_builtins it calls (including the formatting behind the panic
 # messages of any panic path left), and the C runtime's start-up code, whose share is the
 # `.text` of the same program without the crate (bin `empty`). `.rodata` is not counted.
-(cd tests/no_std && cargo build --release)
-minimal="$CARGO_TARGET_DIR/release/wavelet-noise-no-std-minimal"
-empty="$CARGO_TARGET_DIR/release/wavelet-noise-no-std-empty"
+cargo build -p wavelet-noise-no-std-check --profile no-std --bins
+minimal="$CARGO_TARGET_DIR/no-std/wavelet-noise-no-std-minimal"
+empty="$CARGO_TARGET_DIR/no-std/wavelet-noise-no-std-empty"
 "$minimal" || { echo "budgets.sh: the minimal no_std program failed (exit $?)" >&2; exit 1; }
 text_of() { size -A "$1" | awk '$1 == ".text" { print $2 }'; }
 text=$(text_of "$minimal")

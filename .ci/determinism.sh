@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Tile bits and sampled values must not depend on the build: run the determinism example in
+# Tile bits and sampled values must not depend on the build: run the fingerprints binary of the test kit in
 # debug, release, and release with `-C target-cpu=native` (FMA, AVX, ... available to the
 # compiler), and fail unless all three print the same fingerprints. The native build uses its
 # own target directory so that it does not invalidate the main one.
@@ -10,10 +10,11 @@ target_dir="${CARGO_TARGET_DIR:-target}"
 out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
 
-cargo run --quiet --example determinism >"$out/debug"
-cargo run --quiet --release --example determinism >"$out/release"
+run() { cargo run --quiet -p wavelet-noise-testkit --bin fingerprints "$@"; }
+run >"$out/debug"
+run --release >"$out/release"
 CARGO_TARGET_DIR="$target_dir/native" RUSTFLAGS="${RUSTFLAGS:-} -C target-cpu=native" \
-    cargo run --quiet --release --example determinism >"$out/native"
+    run --release >"$out/native"
 
 status=0
 for build in release native; do

@@ -27,7 +27,7 @@ fi
 echo "installed: lavapipe $(ls /usr/share/vulkan/icd.d/lvp_icd*.json), $(glslangValidator --version | head -n 1)"
 
 step "format and clippy"
-cargo fmt --manifest-path gpu/Cargo.toml --all -- --check
+cargo fmt -p wavelet-noise-gpu -- --check
 cargo clippy --manifest-path gpu/Cargo.toml --all-targets -- -D warnings
 
 step "tests: naga validation, the ports up to date, every function on the GPU against the CPU"

@@ -9,7 +9,7 @@ set -euo pipefail
 cd "$(dirname "$0")"
 
 step() { printf '\n=== capi: %s ===\n' "$*"; }
-target="${CARGO_TARGET_DIR:-target}"
+target="${CARGO_TARGET_DIR:-../target}"
 out="$target/c-test"
 mkdir -p "$out"
 

@@ -1,7 +1,7 @@
 //! A firmware-style tile: fixed-size storage, no heap, no `std` in the noise path.
 //!
 //! Everything in `mod firmware` below uses only `core`, `wavelet_noise` and `heapless`, the
-//! way a `#![no_std]` microcontroller build would (tests/no_std proves the crate itself links
+//! way a `#![no_std]` microcontroller build would (checks/no_std proves the crate itself links
 //! without std or an allocator); this file is an ordinary example binary only so that `main`
 //! can print what it computed.
 //!

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
-# Usage: (cd tests/no_panic && cargo build --release --features probe) and then
-#   objdump -d -l -C --no-show-raw-insn $CARGO_TARGET_DIR/release/wavelet-noise-no-panic-check > np.asm
-#   python3 tools/panic_sites.py np.asm [$CARGO_TARGET_DIR/release/wavelet-noise-no-panic-check]
+# Usage: cargo build -p wavelet-noise-no-panic-check --profile no-panic --features probe and then
+#   objdump -d -l -C --no-show-raw-insn $CARGO_TARGET_DIR/no-panic/wavelet-noise-no-panic-check > np.asm
+#   python3 tools/panic_sites.py np.asm [$CARGO_TARGET_DIR/no-panic/wavelet-noise-no-panic-check]
 # With the binary, each site is named by its innermost line in the crate's own sources and
 # the chain of inlined calls that leads there (`addr2line -i`), which is where a fix goes;
 # without it, by the last line objdump printed before the call (often a line of core).
@@ -37,7 +37,7 @@ if len(sys.argv) > 2:
     for line in out:
         if line.startswith('0x'):
             cur = line[2:].lstrip('0') or '0'; chains[cur] = []
-        elif cur is not None and line.startswith(ROOT) and 'tests/no_panic' not in line:
+        elif cur is not None and line.startswith(ROOT) and 'checks/no_panic' not in line:
             chains[cur].append(line.replace(ROOT, '').split(' ')[0])
 def site_name(addr, loc):
     chain = chains.get(addr.lstrip('0') or '0')
@@ -53,5 +53,5 @@ for w in sorted(set(wrappers)):
     if found:
         print(w.split('::')[1])
         for f, loc, callee in sorted(found):
-            if 'no_panic' in loc and 'tests/no_panic' in loc: continue
+            if 'no_panic' in loc and 'checks/no_panic' in loc: continue
             print('   ', loc, callee, 'in', f)

@@ -2,7 +2,7 @@
 //! computed here by the core (`wavelet_noise::Tile`, `Bands<K>` of the exact band count)
 //! directly, never through the C API, so the C test compares the FFI path against Rust.
 //!
-//! The header also carries the pinned golden values (`tests/common/golden.rs`, the table the
+//! The header also carries the pinned golden values (the test kit's table, the one the
 //! Rust tests check) so that the C test checks the same pins without a copy of its own.
 //!
 //! `cargo run --release --example expected -- OUT.h` (run-c-test.sh does this).
@@ -11,8 +11,7 @@ use std::fmt::Write as _;
 
 use wavelet_noise::{Bands, Footprint, FootprintBands, Tile};
 
-#[path = "../../tests/common/golden.rs"]
-mod golden;
+use wavelet_noise_testkit::golden;
 
 use golden::fnv1a;
 
@@ -563,7 +562,7 @@ fn main() {
 
     writeln!(
         h,
-        "\n/* Pinned in tests/common/golden.rs, not computed: the table the Rust tests check. */"
+        "\n/* Pinned in testkit/src/golden.rs, not computed: the table the Rust tests check. */"
     )
     .unwrap();
     writeln!(h, "static const WnExpectTile WN_GOLDEN_TILES[] = {{").unwrap();

@@ -7,8 +7,7 @@ use std::ptr::{null, null_mut};
 use wavelet_noise::{Bands, Tile};
 use wavelet_noise_capi::*;
 
-#[path = "../../tests/common/golden.rs"]
-mod golden;
+use wavelet_noise_testkit::golden;
 
 use golden::fnv1a;
 
@@ -115,7 +114,7 @@ fn tile_len_and_generate_errors() {
     assert_eq!(&buf[..64], direct.coefficients());
 }
 
-/// The pinned tile hashes (tests/common/golden.rs, `TILE_HASHES`), through the C entry point.
+/// The pinned tile hashes (testkit/src/golden.rs, `TILE_HASHES`), through the C entry point.
 #[test]
 fn golden_hashes_through_the_c_entry_point() {
     for g in &golden::TILE_HASHES {
@@ -408,7 +407,7 @@ fn every_mode_equals_the_core() {
         OK
     );
     assert_eq!(pr.to_bits(), tile.sample_projected(p, normal).to_bits());
-    // The pinned values (tests/common/golden.rs, `SAMPLED`), through the C entry points.
+    // The pinned values (testkit/src/golden.rs, `SAMPLED`), through the C entry points.
     let bands = golden.weights;
     let first = golden.first_band;
     let width = libm::exp2(f64::from(golden.s));

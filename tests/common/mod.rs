@@ -2,7 +2,7 @@
 //! DFT, the golden values and their hash. Each test binary uses a subset.
 #![allow(dead_code)]
 
-pub mod golden;
+pub use wavelet_noise_testkit::golden;
 
 pub use golden::{fnv1a, GoldenTile};
 use wavelet_noise::{GenerateOptions, Tile};

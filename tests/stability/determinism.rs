@@ -2,13 +2,13 @@
 
 use super::*;
 
-/// The fingerprints of `tests/determinism/mod.rs` (tile bits, variances, plain, gradient,
+/// The fingerprints of `wavelet_noise_testkit::determinism` (tile bits, variances, plain, gradient,
 /// multiband and projected values at hard points), pinned. The same hashes must come out of
 /// every build: `.ci/determinism.sh` compares debug, release and release with
 /// `-C target-cpu=native`. A change here changes tiles or sampled values: a breaking change.
 #[test]
 fn determinism_golden_hashes() {
-    let pinned = fingerprint::golden::FINGERPRINTS;
+    let pinned = golden::FINGERPRINTS;
     let got = fingerprint::all();
     assert_eq!(got.len(), pinned.len());
     let mut differ = 0;

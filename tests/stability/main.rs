@@ -11,8 +11,7 @@
 //! weights, periodicity, gradient against differences, storage, golden values); this crate
 //! covers what happens at the edges, one module per kind of input.
 
-#[path = "../determinism/mod.rs"]
-mod fingerprint;
+use wavelet_noise_testkit::{determinism as fingerprint, golden};
 
 mod bounds;
 mod points;

@@ -1,6 +1,6 @@
 /* The C API seen from C: built with the system cc against the static library by
  * capi/run-c-test.sh. Values are compared bit for bit with
- *   - the golden values pinned in tests/common/golden.rs (the table the Rust tests check),
+ *   - the golden values pinned in testkit/src/golden.rs (the table the Rust tests check),
  *     which capi/examples/expected.rs copies into wn_expected.h as WN_GOLDEN_*, and
  *   - the rest of wn_expected.h, written by capi/examples/expected.rs from the Rust core
  *     directly.
@@ -53,7 +53,7 @@ static double bits_double(uint64_t u) {
     return f;
 }
 
-/* FNV-1a over the little-endian bytes of each value's bit pattern, as tests/common/golden.rs. */
+/* FNV-1a over the little-endian bytes of each value's bit pattern, as testkit/src/golden.rs. */
 static uint64_t fnv1a(const float *v, size_t len) {
     uint64_t h = 0xcbf29ce484222325ull;
     for (size_t i = 0; i < len; i++) {
@@ -103,7 +103,7 @@ static void test_abi(void) {
     CHECK(strcmp(wn_status_message(WN_OK), "ok") == 0, "WN_OK message");
 }
 
-/* The pinned tile hashes (tests/common/golden.rs, TILE_HASHES). */
+/* The pinned tile hashes (testkit/src/golden.rs, TILE_HASHES). */
 static void test_golden_hashes(void) {
     const WnExpectTile *golden = WN_GOLDEN_TILES;
     CHECK(COUNT(WN_GOLDEN_TILES) == 4, "%zu golden tiles", COUNT(WN_GOLDEN_TILES));
@@ -156,7 +156,7 @@ static void test_every_size(void) {
     }
 }
 
-/* The pinned values (tests/common/golden.rs, SAMPLED): tile 16^3 seed 0, point
+/* The pinned values (testkit/src/golden.rs, SAMPLED): tile 16^3 seed 0, point
  * (1.25, -7.5, 1000.0625), normal (0.3, -0.4, 0.5), bands -3 with weights 1, 1/2, 1/4, 1/8
  * at s = -1.5 (a footprint of 2^-1.5). */
 static void test_golden_values(void) {

@@ -2,12 +2,9 @@
 //! `f32`'s bit pattern) and the tables of golden values. A change to any value here changes
 //! every user's tiles or sampled values and is a breaking change.
 //!
-//! One file, included with `#[path]` by the integration tests (through `tests/common/` and
-//! `tests/determinism/`), the C ABI's tests and expected-values generator (`capi/`) and the
-//! no_std check (`tests/no_std/`), so that no value or hash is written twice. That last crate
-//! has neither std nor alloc: this file uses `core` only.
-// Every includer uses a subset.
-#![allow(dead_code)]
+//! Read by the integration tests, the C ABI's tests and expected-values generator (`capi/`),
+//! the no_std check (`checks/no_std/`) and the fingerprints binary, so that no value or hash is
+//! written twice. The no_std check has neither std nor alloc: this module uses `core` only.
 
 /// A running 64-bit FNV-1a hash of `f32` bit patterns.
 #[derive(Clone, Copy)]
@@ -141,7 +138,7 @@ pub const SAMPLED: GoldenValues = GoldenValues {
     ],
 };
 
-/// The determinism fingerprints of `tests/determinism/mod.rs` (tile bits, variances, plain,
+/// The determinism fingerprints of [`determinism`](crate::determinism) (tile bits, variances, plain,
 /// gradient, multiband and projected values at hard points), labelled as it labels them.
 pub const FINGERPRINTS: [(&str, u64); 10] = [
     ("N=8 D=1 seed=0", 0xcd9b_0637_3c8f_bc1b),

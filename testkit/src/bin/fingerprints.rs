@@ -4,11 +4,10 @@
 //! `tests/stability/` pins the same hashes.
 //!
 //! ```text
-//! cargo run --release --example determinism
+//! cargo run --release -p wavelet-noise-testkit --bin fingerprints
 //! ```
 
-#[path = "../tests/determinism/mod.rs"]
-mod determinism;
+use wavelet_noise_testkit::determinism;
 
 fn main() {
     for (label, hash) in determinism::all() {

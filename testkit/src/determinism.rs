@@ -1,14 +1,15 @@
-//! The determinism fingerprint shared by `tests/stability/` (which pins it against
-//! `golden::FINGERPRINTS`) and `examples/determinism.rs` (which `.ci/determinism.sh` runs in
-//! debug, release and release with `-C target-cpu=native`): FNV-1a over the `f32` bit patterns
-//! of tiles and of values sampled from them at hard points.
+//! The determinism fingerprints, pinned by `tests/stability/` against
+//! [`golden::FINGERPRINTS`](crate::golden::FINGERPRINTS) and printed by the `fingerprints`
+//! binary (which `.ci/determinism.sh` runs in debug, release and release with
+//! `-C target-cpu=native`, and `.ci/cross.sh` on the other targets): FNV-1a over the `f32` bit
+//! patterns of tiles and of values sampled from them at hard points.
+
+use std::vec;
+use std::vec::Vec;
 
 use wavelet_noise::{Bands, Tile};
 
-#[path = "../common/golden.rs"]
-pub mod golden;
-
-use golden::Fnv;
+use crate::golden::Fnv;
 
 /// Points that exercise every path of the evaluation: lattice points, cell boundaries, seams,
 /// huge `f64`, an `f32` beyond 2^24, subnormals, negatives.

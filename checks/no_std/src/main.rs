@@ -1,6 +1,6 @@
 //! Builds a 16^3 tile in a stack buffer without std or alloc, samples it, and checks the
 //! tile's bits against the hash pinned for the std build (`golden::TILE_HASHES[0]`, the table
-//! in tests/common/golden.rs that tests/core.rs checks).
+//! of the test kit that tests/core.rs checks).
 //! Exit status 0 and a `no_std tile hash ...` line mean the no_std build gives the same bits
 //! as the std build.
 #![no_std]
@@ -8,8 +8,7 @@
 
 mod scaffold;
 
-#[path = "../../common/golden.rs"]
-mod golden;
+use wavelet_noise_testkit::golden;
 
 use wavelet_noise::filter::{AnalysisFilter, Truncation};
 use wavelet_noise::{Bands, Decorrelation, GenerateOptions, Tile};
