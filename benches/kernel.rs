@@ -2,7 +2,7 @@
 //! and analysis filter radius; evaluation per mode at random points and along coherent rows.
 //!
 //! `cargo bench --bench kernel` (a few minutes: small samples, short measurement times). The
-//! accuracy side of every knob is measured by `cargo run --release --example tradeoffs`.
+//! accuracy side of every knob is measured by `cargo run --release -p wavelet-noise-bench --bin tradeoffs`.
 
 use std::hint::black_box;
 use std::time::Duration;

@@ -6,8 +6,7 @@
 //!
 //! `cargo run --example gpu_export [output-dir]` (default `out/`).
 
-#[path = "common/png16.rs"]
-mod png16;
+use wavelet_noise_testkit::png16;
 
 use std::fs;
 use std::path::Path;

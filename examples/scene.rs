@@ -16,9 +16,8 @@
 //! (defaults `out/`, 512, 16). `docs/scene-strip.png` gets crops of (2) and (3) side by side,
 //! `docs/scene-anisotropic.png` crops of (1), (3) and (5) below the horizon.
 
-mod common;
-#[path = "common/scene.rs"]
-mod scene;
+use wavelet_noise_testkit::image;
+use wavelet_noise_testkit::scene;
 
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
@@ -614,7 +613,7 @@ fn write_image(
         .zip(info)
         .flat_map(|(&v, p)| colour(v, p.surface.is_none()))
         .collect();
-    common::write_png(path, &px, size, size, png::ColorType::Rgb)
+    image::write_png(path, &px, size, size, png::ColorType::Rgb)
 }
 
 /// Crops `(x0, y0, w, h)` of renderings side by side with a white gap (of the 512x512
@@ -639,7 +638,7 @@ fn write_strip(
             }
         }
     }
-    common::write_png(path, &px, stride, h, png::ColorType::Rgb)
+    image::write_png(path, &px, stride, h, png::ColorType::Rgb)
 }
 
 /// The error of (3) (one isotropic lookup, before) and (5) (anisotropic probes, after) per

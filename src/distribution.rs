@@ -21,7 +21,7 @@
 //! directions, so it is `N(0, 1)` over a surface whose normals vary. Along one fixed normal
 //! the variance depends a little on the direction, because the B-spline lattice is
 //! axis-aligned: measured for `N = 32` tiles, about 3-5% above 1 for axis-aligned normals and
-//! 1-3% below along diagonals (`cargo run --release --example histogram` prints the figures).
+//! 1-3% below along diagonals (`cargo run --release -p wavelet-noise-bench --bin histogram` prints the figures).
 //! A flat, axis-aligned plane therefore gets slightly more contrast than average; if that
 //! matters, measure the variance along your normal and divide by its square root.
 

@@ -573,43 +573,24 @@ fn floor_to_i32(x: f32) -> i32 {
     }
 }
 
-/// The canonical transcription the tests compare against (shared with tests/canonical.rs).
-#[cfg(test)]
-#[path = "../tests/common/projected_reference.rs"]
-mod reference;
-
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::bspline::basis;
 
-    /// The canonical loop (the shared transcription of `tests/common`).
+    /// The canonical loop (the test kit's transcription, shared with tests/canonical.rs).
     fn canonical(c: &[f32], n: usize, r: [f64; 3], nrm: [f32; 3]) -> f32 {
-        reference::projected_reduced(c, n, r, nrm, basis)
+        wavelet_noise_testkit::reference::projected_reduced(c, n, r, nrm, basis)
     }
 
-    /// xorshift64*, uniform in [0, 1).
-    struct Uniform(u64);
-
-    impl Uniform {
-        fn next(&mut self) -> f64 {
-            self.0 ^= self.0 >> 12;
-            self.0 ^= self.0 << 25;
-            self.0 ^= self.0 >> 27;
-            (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
-        }
-
-        fn signed(&mut self) -> f32 {
-            (self.next() * 2.0 - 1.0) as f32
-        }
-    }
+    use wavelet_noise_testkit::rng::Points as Uniform;
 
     /// Normals of every kind the windows treat differently, before `unit_normal`.
     fn normal(u: &mut Uniform) -> [f32; 3] {
-        let axis = (u.next() * 3.0) as usize;
-        let sign = if u.next() < 0.5 { -1.0 } else { 1.0 };
+        let axis = (u.unit() * 3.0) as usize;
+        let sign = if u.unit() < 0.5 { -1.0 } else { 1.0 };
         let mut v = [u.signed(), u.signed(), u.signed()];
-        match (u.next() * 12.0) as u32 {
+        match (u.unit() * 12.0) as u32 {
             // Along an axis: two flat axes (or axis 0's slope only).
             0 => {
                 v = [0.0; 3];
@@ -622,7 +603,7 @@ mod tests {
             // Nearly along an axis: slopes just above, at and below FLAT_SLOPE.
             3 => {
                 let tiny = [1e-3, 2.0 * FLAT_SLOPE, FLAT_SLOPE, 0.5 * FLAT_SLOPE, 1e-20];
-                let t = tiny[(u.next() * tiny.len() as f64) as usize];
+                let t = tiny[(u.unit() * tiny.len() as f64) as usize];
                 v = v.map(|c| c * t);
                 v[axis] = sign;
             }
@@ -638,13 +619,13 @@ mod tests {
     /// Reduced coordinates: uniform, and at or just off lattice and half-lattice points,
     /// where windows end on integers.
     fn coordinate(u: &mut Uniform, n: usize) -> f64 {
-        let x = u.next() * n as f64;
+        let x = u.unit() * n as f64;
         let k = libm::floor(x);
-        let r = match (u.next() * 5.0) as u32 {
+        let r = match (u.unit() * 5.0) as u32 {
             0 => k,
             1 => k + 0.5,
-            2 => k + 0.5 + (u.next() - 0.5) * 1e-6,
-            3 => k + (u.next() - 0.5) * 1e-6,
+            2 => k + 0.5 + (u.unit() - 0.5) * 1e-6,
+            3 => k + (u.unit() - 0.5) * 1e-6,
             _ => x,
         };
         if r < 0.0 {

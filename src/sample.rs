@@ -352,17 +352,7 @@ mod tests {
     use super::*;
     use crate::coord::reduce;
 
-    /// xorshift64*, uniform in [0, 1).
-    struct Uniform(u64);
-
-    impl Uniform {
-        fn unit(&mut self) -> f64 {
-            self.0 ^= self.0 >> 12;
-            self.0 ^= self.0 << 25;
-            self.0 ^= self.0 >> 27;
-            (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
-        }
-    }
+    use wavelet_noise_testkit::rng::Points as Uniform;
 
     /// Reduced points: uniform in [0, N), lattice and half-lattice points and their
     /// neighbouring floats, the ends of the range, and remainders of tiny negative values.

@@ -5,8 +5,7 @@
 //! most 0.45 times the RMS error of one lookup (0.5 times where the anisotropy is 8 or more).
 
 mod common;
-#[path = "../examples/common/scene.rs"]
-mod scene;
+use wavelet_noise_testkit::scene;
 
 use common::Points;
 use scene::{Lookup, Scene, Textures};

@@ -3,8 +3,7 @@
 //! `src/projected.rs` define), checked bit for bit at many points, tile sizes and normals.
 
 mod common;
-#[path = "common/projected_reference.rs"]
-mod projected_reference;
+use wavelet_noise_testkit::reference as projected_reference;
 
 use common::Points;
 use wavelet_noise::{bspline, Tile};

@@ -113,7 +113,7 @@ fn published_taps_sum_to_one_and_mirror_but_for_the_typo() {
 fn naive_tile(n: usize, d: usize, seed: u64) -> Vec<f32> {
     let len = n.pow(d as u32);
     let mut g = Gaussians::new(Pcg32::new(seed, SEED_STREAM));
-    let noise: Vec<f32> = (0..len).map(|_| g.next()).collect();
+    let noise: Vec<f32> = (0..len).map(|_| g.next_value()).collect();
     let mut temp2 = noise.clone();
     let mut temp1 = vec![0.0f32; len];
     let mut stride = 1;
@@ -178,8 +178,8 @@ fn tile_energy_below_its_band_is_small() {
     let e2 = energy_below_band(t2.coefficients(), 64, 2);
     // White noise, through the same measurement, for scale.
     let mut g = Gaussians::new(Pcg32::new(1, 1));
-    let w3: Vec<f32> = (0..32 * 32 * 32).map(|_| g.next()).collect();
-    let w2: Vec<f32> = (0..64 * 64).map(|_| g.next()).collect();
+    let w3: Vec<f32> = (0..32 * 32 * 32).map(|_| g.next_value()).collect();
+    let w2: Vec<f32> = (0..64 * 64).map(|_| g.next_value()).collect();
     let (we3, we2) = (energy_below_band(&w3, 32, 3), energy_below_band(&w2, 64, 2));
     println!(
         "energy below band: 3D N=32 {e3:.4} (white {we3:.4}), 2D N=64 {e2:.4} (white {we2:.4})"

@@ -1,8 +1,7 @@
 //! Export formats seen from outside: the raw file round trip (bits and documented layout), its
 //! errors, and the 16-bit quantisation through real PNG files, decoded with the `png` crate.
 
-#[path = "../examples/common/png16.rs"]
-mod png16;
+use wavelet_noise_testkit::png16;
 
 use wavelet_noise::export::{
     image_shape, raw_len, read_raw, write_quantized_u16_be, write_raw, Quantization,

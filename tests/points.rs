@@ -4,21 +4,7 @@
 
 use wavelet_noise::{Error, Tile};
 
-/// xorshift64*, uniform in [0, 1).
-struct Uniform(u64);
-
-impl Uniform {
-    fn unit(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
-    }
-
-    fn below(&mut self, n: usize) -> usize {
-        (self.unit() * n as f64) as usize
-    }
-}
+use wavelet_noise_testkit::rng::Points as Uniform;
 
 /// A coordinate of one of several kinds: ordinary, negative, near lattice and half-lattice
 /// points, tiny (including negative ones within N * 2^-29 of zero), huge, zero, non-finite.

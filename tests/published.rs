@@ -1,11 +1,10 @@
 //! The published pipeline (the transcription of the paper's `GenerateNoiseTile` in
-//! benches/common/published.rs) against the crate's tiles: with the odd-offset copy aligned it
+//! testkit/src/published.rs) against the crate's tiles: with the odd-offset copy aligned it
 //! gives the crate's tiles bit for bit, and with the copy as the paper prints it (`ix`
 //! outermost) it gives other tiles, which differ from the crate's by exactly the transposition
 //! of the copied term. The transcription is 3D only, as the paper's code is.
 
-#[path = "../benches/common/published.rs"]
-mod published;
+use wavelet_noise_testkit::published;
 
 use published::{generate_noise_tile, generate_noise_tile_with, OddOffsetCopy};
 use wavelet_noise::Tile;

@@ -5,8 +5,7 @@
 //! evaluations; the default fade window beats the paper's; and culling white-coefficient bands
 //! (not band-limited) is worse than culling wavelet bands.
 
-#[path = "../examples/common/scene.rs"]
-mod scene;
+use wavelet_noise_testkit::scene;
 
 use scene::{Lookup, Scene, Textures};
 use wavelet_noise::FadeWindow;

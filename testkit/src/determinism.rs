@@ -4,9 +4,6 @@
 //! `-C target-cpu=native`, and `.ci/cross.sh` on the other targets): FNV-1a over the `f32` bit
 //! patterns of tiles and of values sampled from them at hard points.
 
-use std::vec;
-use std::vec::Vec;
-
 use wavelet_noise::{Bands, Tile};
 
 use crate::golden::Fnv;

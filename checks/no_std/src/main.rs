@@ -6,7 +6,7 @@
 #![no_std]
 #![no_main]
 
-mod scaffold;
+extern crate wavelet_noise_no_std_check;
 
 use wavelet_noise_testkit::golden;
 

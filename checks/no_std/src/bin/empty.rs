@@ -4,8 +4,7 @@
 #![no_std]
 #![no_main]
 
-#[path = "../scaffold.rs"]
-mod scaffold;
+extern crate wavelet_noise_no_std_check;
 
 #[no_mangle]
 extern "C" fn main(_argc: i32, _argv: *const *const u8) -> i32 {

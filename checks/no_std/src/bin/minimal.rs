@@ -4,8 +4,7 @@
 #![no_std]
 #![no_main]
 
-#[path = "../scaffold.rs"]
-mod scaffold;
+extern crate wavelet_noise_no_std_check;
 
 use wavelet_noise::Tile;
 

@@ -3,11 +3,11 @@
 //! reference, a variance estimate) and the time it takes, prints markdown tables, and writes a
 //! plot of accuracy against time with the Pareto front of each trade-off marked.
 //!
-//! `cargo run --release --example tradeoffs [plot.svg]` (default `docs/tradeoffs.svg`).
+//! `cargo run --release -p wavelet-noise-bench --bin tradeoffs [plot.svg]` (default `docs/tradeoffs.svg`).
 //! Timings are the minimum over repeated runs, on whatever machine this runs on; the table
 //! header names it.
 
-mod common;
+use wavelet_noise_testkit::spectrum;
 
 use std::fmt::Write as _;
 use std::hint::black_box;
@@ -46,7 +46,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     writeln!(out, "Machine: {}", machine())?;
     writeln!(
         out,
-        "Command: `cargo run --release --example tradeoffs` (times: minimum of repeated runs)"
+        "Command: `cargo run --release -p wavelet-noise-bench --bin tradeoffs` (times: minimum of repeated runs)"
     )?;
     writeln!(out)?;
 
@@ -130,7 +130,7 @@ fn filters(out: &mut String, panels: &mut Vec<Panel>) -> Result<(), Box<dyn std:
         let (mut image_below, mut image_above) = (0.0, 0.0);
         for seed in 0..4 {
             let tile = Tile::<_, 64, 2>::generate_with(vec![0.0f32; 64 * 64], seed, &options)?;
-            below2 += common::tile_energy_below_band(tile.coefficients(), 64, 2) / 4.0;
+            below2 += spectrum::energy_below_band(tile.coefficients(), 64, 2) / 4.0;
             if seed < 2 {
                 let e = period_image_energy(&tile);
                 image_below += e.below / 2.0;
@@ -140,7 +140,7 @@ fn filters(out: &mut String, panels: &mut Vec<Panel>) -> Result<(), Box<dyn std:
         let mut below3 = 0.0;
         for seed in 0..2 {
             let tile = Tile::<_, 32, 3>::generate_with(vec![0.0f32; 32768], seed, &options)?;
-            below3 += common::tile_energy_below_band(tile.coefficients(), 32, 3) / 2.0;
+            below3 += spectrum::energy_below_band(tile.coefficients(), 32, 3) / 2.0;
         }
         let mut buffer2 = vec![0.0f32; 64 * 64];
         let gen2 = min_seconds(15, || {
@@ -200,10 +200,10 @@ fn filters(out: &mut String, panels: &mut Vec<Panel>) -> Result<(), Box<dyn std:
 }
 
 /// Band energy of an image of a 2D tile over one period at `SAMPLES_PER_UNIT`.
-fn period_image_energy<const N: usize>(tile: &Tile<Vec<f32>, N, 2>) -> common::BandEnergy {
+fn period_image_energy<const N: usize>(tile: &Tile<Vec<f32>, N, 2>) -> spectrum::BandEnergy {
     let side = N * SAMPLES_PER_UNIT;
     let img = image(side, |x, y| tile.sample([x, y]));
-    common::band_energy(&img, side, side, N / 4, N / 2)
+    spectrum::band_energy(&img, side, side, N / 4, N / 2)
 }
 
 /// A `side × side` image at `SAMPLES_PER_UNIT`, pixel centres at `(i + 1/2) / spu`.
@@ -251,7 +251,7 @@ fn size_row<const N: usize, const D: usize>(
 ) -> Result<(), Box<dyn std::error::Error>> {
     let len = N.pow(D as u32);
     let tile = Tile::<_, N, D>::generate(vec![0.0f32; len], 1)?;
-    let below = common::tile_energy_below_band(tile.coefficients(), N, D);
+    let below = spectrum::energy_below_band(tile.coefficients(), N, D);
     let bands = Bands::new(-3, [1.0, 0.5, 0.25, 0.125])?;
     let var = variance(&random_points::<D>(40_000, 16.0 * N as f64, 5), |p| {
         tile.multiband(p, &bands, f32::NEG_INFINITY)
@@ -341,8 +341,8 @@ fn modes(out: &mut String, panels: &mut Vec<Panel>) -> Result<(), Box<dyn std::e
     let projected = image(side3, |x, y| {
         t3.sample_projected([x, y, z], [0.0, 0.0, 1.0])
     });
-    let es = common::band_energy(&slice, side3, side3, 8, 16);
-    let ep = common::band_energy(&projected, side3, side3, 8, 16);
+    let es = spectrum::band_energy(&slice, side3, side3, 8, 16);
+    let ep = spectrum::band_energy(&projected, side3, side3, 8, 16);
     let normal = [0.0f32, 0.0, 1.0];
 
     let random2 = random_points::<2>(TIMED_POINTS, 1000.0, 7);
@@ -366,7 +366,7 @@ fn modes(out: &mut String, panels: &mut Vec<Panel>) -> Result<(), Box<dyn std::e
     };
     let projected_z = |p: [f64; 3]| t3.sample_projected(p, normal);
     let energy =
-        |e: common::BandEnergy| format!("image below {} / above {}", pct(e.below), pct(e.above));
+        |e: spectrum::BandEnergy| format!("image below {} / above {}", pct(e.below), pct(e.above));
     let rows: Vec<(String, String, f64, f64)> = vec![
         (
             "sample, f64 points".into(),
@@ -855,7 +855,7 @@ fn plot(panels: &[Panel]) -> String {
     );
     let _ = writeln!(
         svg,
-        r#"<rect width="100%" height="100%" fill="white"/><text x="10" y="20" font-size="14">wavelet-noise: accuracy vs time (red: Pareto front, lower left is better). cargo run --release --example tradeoffs</text>"#
+        r#"<rect width="100%" height="100%" fill="white"/><text x="10" y="20" font-size="14">wavelet-noise: accuracy vs time (red: Pareto front, lower left is better). cargo run --release -p wavelet-noise-bench --bin tradeoffs</text>"#
     );
     for (i, panel) in panels.iter().enumerate() {
         let (ox, oy) = ((i % cols) as f64 * pw, (i / cols) as f64 * ph + 30.0);

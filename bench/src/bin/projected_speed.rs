@@ -1,7 +1,7 @@
 //! Times `sample` and `sample_projected` on the same N = 32 tile side by side in one run and
 //! prints ns/sample and the ratio projected / plain (the target of the performance issue is 5).
 //!
-//! `cargo run --release --example projected_speed [rounds]`. Every case is timed once per
+//! `cargo run --release -p wavelet-noise-bench --bin projected_speed [rounds]`. Every case is timed once per
 //! round on its next slice of points, sized so that each takes about half a millisecond: the
 //! rounds interleave the cases finely (so a change of machine load hits all of them alike) and
 //! the table shows the median of the rounds.
@@ -17,17 +17,7 @@ const POINTS: usize = 1 << 16;
 const PLAIN_CHUNK: usize = 8192;
 const PROJECTED_CHUNK: usize = 512;
 
-/// xorshift64*, uniform in [0, 1): the generator of the peer comparison.
-struct Uniform(u64);
-
-impl Uniform {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
+use wavelet_noise_testkit::rng::Points as Uniform;
 
 fn median(times: &mut [f64]) -> f64 {
     times.sort_by(f64::total_cmp);
@@ -42,14 +32,14 @@ fn main() {
     let tile = Tile::<_, 32, 3>::generate(vec![0.0f32; 32 * 32 * 32], 2005).expect("buffer");
     let mut u = Uniform(0x5eed_0001);
     let points: Vec<[f32; 3]> = (0..POINTS)
-        .map(|_| [0, 1, 2].map(|_| (u.next() * 200.0) as f32))
+        .map(|_| [0, 1, 2].map(|_| (u.unit() * 200.0) as f32))
         .collect();
     let mut u = Uniform(0x5eed_0002);
     let normals: Vec<[f32; 3]> = (0..POINTS)
         .map(|_| {
-            let z = 2.0 * u.next() - 1.0;
+            let z = 2.0 * u.unit() - 1.0;
             let rho = (1.0 - z * z).max(0.0).sqrt();
-            let a = std::f64::consts::TAU * u.next();
+            let a = std::f64::consts::TAU * u.unit();
             [(rho * a.cos()) as f32, (rho * a.sin()) as f32, z as f32]
         })
         .collect();

@@ -2,9 +2,9 @@
 //! plane, writes them as PNGs and prints each image's band energies, measured by a DFT of the
 //! image itself, plus generation and evaluation times.
 //!
-//! `cargo run --release --example render [output-dir]` (default `out/`).
+//! `cargo run --release -p wavelet-noise-bench --bin render [output-dir]` (default `out/`).
 
-mod common;
+use wavelet_noise_testkit::{image, spectrum};
 
 use std::f32::consts::FRAC_1_SQRT_2;
 use std::path::PathBuf;
@@ -63,28 +63,28 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .collect();
     let multiband_ns = start.elapsed().as_nanos() as f64 / multiband.len() as f64;
 
-    common::write_grey(
+    image::write_grey(
         &dir.join("tile2d.png"),
         &plain,
         side2,
         side2,
-        3.0 * common::std_dev(&plain),
+        3.0 * spectrum::std_dev(&plain),
     )?;
-    common::write_grey(
+    image::write_grey(
         &dir.join("slice.png"),
         &slice,
         side3,
         side3,
-        3.0 * common::std_dev(&slice),
+        3.0 * spectrum::std_dev(&slice),
     )?;
-    common::write_grey(
+    image::write_grey(
         &dir.join("projected.png"),
         &projected,
         side3,
         side3,
-        3.0 * common::std_dev(&projected),
+        3.0 * spectrum::std_dev(&projected),
     )?;
-    common::write_grey(
+    image::write_grey(
         &dir.join("multiband.png"),
         &multiband,
         side_mb,
@@ -93,15 +93,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     )?;
 
     // The tile's band: N/4 <= |k| < N/2 cycles per tile period (the image spans one period).
-    let e2 = common::band_energy(&plain, side2, side2, 64 / 4, 64 / 2);
-    let es = common::band_energy(&slice, side3, side3, 32 / 4, 32 / 2);
-    let ep = common::band_energy(&projected, side3, side3, 32 / 4, 32 / 2);
+    let e2 = spectrum::band_energy(&plain, side2, side2, 64 / 4, 64 / 2);
+    let es = spectrum::band_energy(&slice, side3, side3, 32 / 4, 32 / 2);
+    let ep = spectrum::band_energy(&projected, side3, side3, 32 / 4, 32 / 2);
 
     println!("wavelet-noise render: images in {}", dir.display());
     println!();
     println!("| image | size | below band | in band | above band | ns/sample |");
     println!("|---|---|---|---|---|---|");
-    let row = |name: &str, side: usize, e: common::BandEnergy, ns: f64| {
+    let row = |name: &str, side: usize, e: spectrum::BandEnergy, ns: f64| {
         println!(
             "| {name} | {side}x{side} | {:.1}% | {:.1}% | {:.1}% | {ns:.1} |",
             100.0 * e.below,
@@ -120,7 +120,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!();
     println!(
         "multiband.png: 5 bands, {multiband_ns:.1} ns/sample, std {:.3} (normalised to 1)",
-        common::std_dev(&multiband)
+        spectrum::std_dev(&multiband)
     );
     println!(
         "generation: 2D N=64 {:.2} ms, 3D N=32 {:.2} ms; single-band variance 2D {:.3}, 3D {:.3}, projected {:.3}",

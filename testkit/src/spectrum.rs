@@ -1,9 +1,5 @@
-//! Shared by the examples: a periodic 2D DFT for band energy, and PNG output.
-#![allow(dead_code)]
-
-use std::fs::File;
-use std::io::BufWriter;
-use std::path::Path;
+//! Spectra of periodic images and tiles, in `f64`: how much energy lies below, inside and
+//! above a band. What the spectrum tests assert and the pictures and tradeoff tables report.
 
 /// Energy fractions of a periodic `w × h` image (row-major): below the band (every |k| < lo),
 /// inside, and above it (some |k| >= hi), with k in cycles per image.
@@ -29,7 +25,7 @@ fn dft_axis(re: &mut [f64], im: &mut [f64], w: usize, h: usize, rows: bool) {
     let twiddle: Vec<(f64, f64)> = (0..len)
         .map(|j| {
             let a = -2.0 * std::f64::consts::PI * j as f64 / len as f64;
-            (a.cos(), a.sin())
+            (libm::cos(a), libm::sin(a))
         })
         .collect();
     let (mut out_re, mut out_im) = (vec![0.0; len], vec![0.0; len]);
@@ -77,37 +73,6 @@ pub fn band_energy(img: &[f32], w: usize, h: usize, lo: usize, hi: usize) -> Ban
     }
 }
 
-/// Write a grey image, mapping `[-range, range]` to black..white.
-pub fn write_grey(path: &Path, img: &[f32], w: usize, h: usize, range: f32) -> std::io::Result<()> {
-    let bytes: Vec<u8> = img
-        .iter()
-        .map(|&v| ((v / range * 0.5 + 0.5).clamp(0.0, 1.0) * 255.0).round() as u8)
-        .collect();
-    write_png(path, &bytes, w, h, png::ColorType::Grayscale)
-}
-
-/// Write 8-bit pixels (`Grayscale` or `Rgb`).
-pub fn write_png(
-    path: &Path,
-    bytes: &[u8],
-    w: usize,
-    h: usize,
-    color: png::ColorType,
-) -> std::io::Result<()> {
-    if let Some(dir) = path.parent() {
-        std::fs::create_dir_all(dir)?;
-    }
-    let file = BufWriter::new(File::create(path)?);
-    let mut enc = png::Encoder::new(file, w as u32, h as u32);
-    enc.set_color(color);
-    enc.set_depth(png::BitDepth::Eight);
-    let mut writer = enc.write_header().map_err(std::io::Error::other)?;
-    writer
-        .write_image_data(bytes)
-        .map_err(std::io::Error::other)?;
-    Ok(())
-}
-
 /// Standard deviation of a slice.
 pub fn std_dev(v: &[f32]) -> f32 {
     let n = v.len() as f64;
@@ -119,17 +84,25 @@ pub fn std_dev(v: &[f32]) -> f32 {
         .sqrt() as f32
 }
 
-/// Fraction of the energy of a periodic D-dimensional grid (side `n`, a power of two, axis 0
-/// fastest) at frequencies with every |k_i| < n/4: a tile's energy below its band. Separable
-/// radix-2 FFT in f64; the zero frequency counts as below the band (it is not removed).
-pub fn tile_energy_below_band(values: &[f32], n: usize, d: usize) -> f64 {
-    assert!(n.is_power_of_two() && values.len() == n.pow(d as u32));
+/// Fraction of the energy of a periodic D-dimensional grid (side `n`, axis 0 fastest) at
+/// frequencies with every |k_i| < n/4: a tile's energy below its band. Separable transforms in
+/// `f64` (a radix-2 FFT for a power-of-two `n`, a plain DFT otherwise); the zero frequency
+/// counts as below the band (it is not removed).
+pub fn energy_below_band(values: &[f32], n: usize, d: usize) -> f64 {
+    assert_eq!(
+        values.len(),
+        n.pow(d as u32),
+        "a grid of side n in d dimensions"
+    );
+    if !n.is_power_of_two() {
+        return energy_below_band_dft(values, n, d);
+    }
     let mut re: Vec<f64> = values.iter().map(|&v| f64::from(v)).collect();
     let mut im = vec![0.0f64; re.len()];
     let twiddles: Vec<(f64, f64)> = (0..n / 2)
         .map(|k| {
             let a = -2.0 * std::f64::consts::PI * k as f64 / n as f64;
-            (a.cos(), a.sin())
+            (libm::cos(a), libm::sin(a))
         })
         .collect();
     let (mut row_re, mut row_im) = (vec![0.0; n], vec![0.0; n]);
@@ -200,4 +173,59 @@ fn fft_in_place(re: &mut [f64], im: &mut [f64], twiddles: &[(f64, f64)]) {
         }
         len <<= 1;
     }
+}
+
+/// [`energy_below_band`] by a plain separable DFT, for any side `n`.
+fn energy_below_band_dft(values: &[f32], n: usize, d: usize) -> f64 {
+    let mut re: Vec<f64> = values.iter().map(|&v| f64::from(v)).collect();
+    let mut im = vec![0.0f64; re.len()];
+    let (cos, sin): (Vec<f64>, Vec<f64>) = (0..n)
+        .map(|j| {
+            let a = -2.0 * std::f64::consts::PI * j as f64 / n as f64;
+            (libm::cos(a), libm::sin(a))
+        })
+        .unzip();
+    let mut stride = 1;
+    for _ in 0..d {
+        let mut row_re = vec![0.0; n];
+        let mut row_im = vec![0.0; n];
+        for start in 0..re.len() {
+            if (start / stride) % n != 0 {
+                continue;
+            }
+            for k in 0..n {
+                let (mut sr, mut si) = (0.0, 0.0);
+                for j in 0..n {
+                    let idx = start + j * stride;
+                    let w = (j * k) % n;
+                    sr += re[idx] * cos[w] - im[idx] * sin[w];
+                    si += re[idx] * sin[w] + im[idx] * cos[w];
+                }
+                row_re[k] = sr;
+                row_im[k] = si;
+            }
+            for k in 0..n {
+                re[start + k * stride] = row_re[k];
+                im[start + k * stride] = row_im[k];
+            }
+        }
+        stride *= n;
+    }
+    let (mut below, mut total) = (0.0, 0.0);
+    for idx in 0..re.len() {
+        let e = re[idx] * re[idx] + im[idx] * im[idx];
+        total += e;
+        let mut rest = idx;
+        let mut inside = true;
+        for _ in 0..d {
+            let k = rest % n;
+            rest /= n;
+            let signed = if k > n / 2 { n - k } else { k };
+            inside &= signed < n / 4;
+        }
+        if inside {
+            below += e;
+        }
+    }
+    below / total
 }

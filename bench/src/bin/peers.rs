@@ -1,21 +1,18 @@
 //! Times the kernel and its peers side by side in one run and prints a markdown table of
 //! ns/sample and the ratios against the targets of the performance issue.
 //!
-//! `cargo run --release --example peers [rounds]` (add `--features rayon` for the parallel
+//! `cargo run --release -p wavelet-noise-bench --bin peers [rounds]` (add `--features rayon` for the parallel
 //! rows). Every case is timed once per round, the rounds interleave the cases (so a change of
 //! machine load hits all of them alike) and the table shows the median of the rounds.
-//! `benches/peers.rs` has the same cases under criterion.
+//! `bench/benches/peers.rs` has the same cases under criterion.
 
-#[path = "../benches/common/published.rs"]
-mod published;
-#[path = "../benches/common/setup.rs"]
-mod setup;
+use wavelet_noise_bench::*;
+use wavelet_noise_testkit::published;
 
 use std::hint::black_box;
 use std::time::Instant;
 
 use noise::NoiseFn;
-use setup::*;
 
 /// A timed case: `run` evaluates `samples` samples and returns something to keep.
 struct Case<'a> {

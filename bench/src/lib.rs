@@ -1,5 +1,5 @@
 //! The cases of the peer comparison, shared by `benches/peers.rs` (criterion) and
-//! `examples/peers.rs` (one-run table): the same tiles, points, grids and peer generators.
+//! the `peers` binary (one-run table): the same tiles, points, grids and peer generators.
 #![allow(dead_code)]
 
 use fastnoise_lite::{FastNoiseLite, FractalType, NoiseType};
@@ -19,23 +19,13 @@ pub fn tile() -> Tile3 {
     Tile::generate(vec![0.0f32; N * N * N], 2005).unwrap()
 }
 
-/// xorshift64*, uniform in [0, 1).
-pub struct Uniform(pub u64);
-
-impl Uniform {
-    pub fn next(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
+pub use wavelet_noise_testkit::rng::Points as Uniform;
 
 /// Uniformly random points in [0, 200)^3.
 pub fn random_points() -> Vec<[f32; 3]> {
     let mut u = Uniform(0x5eed_0001);
     (0..POINTS)
-        .map(|_| [0, 1, 2].map(|_| (u.next() * 200.0) as f32))
+        .map(|_| [0, 1, 2].map(|_| (u.unit() * 200.0) as f32))
         .collect()
 }
 
@@ -44,9 +34,9 @@ pub fn random_normals() -> Vec<[f32; 3]> {
     let mut u = Uniform(0x5eed_0002);
     (0..POINTS)
         .map(|_| {
-            let z = 2.0 * u.next() - 1.0;
+            let z = 2.0 * u.unit() - 1.0;
             let rho = (1.0 - z * z).max(0.0).sqrt();
-            let a = std::f64::consts::TAU * u.next();
+            let a = std::f64::consts::TAU * u.unit();
             [(rho * a.cos()) as f32, (rho * a.sin()) as f32, z as f32]
         })
         .collect()

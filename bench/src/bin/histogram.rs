@@ -2,7 +2,7 @@
 //! normal density to `docs/histogram.png` and prints the measured moments and Kolmogorov–Smirnov
 //! distances.
 //!
-//! Run with `cargo run --release --example histogram`.
+//! Run with `cargo run --release -p wavelet-noise-bench --bin histogram`.
 
 use std::fs::File;
 use std::io::BufWriter;

@@ -1,18 +1,15 @@
 //! The kernel against its peers: noise-rs, fastnoise-lite, simdnoise and a transcription of
 //! the published C code (Cook & DeRose 2005, appendix 1), per sample, same machine, same run.
-//! `cargo bench --bench peers` (add `--features rayon` for the parallel cases);
-//! `cargo run --release --example peers` prints the same cases as one table of ratios.
+//! `cargo bench -p wavelet-noise-bench --bench peers` (add `--features rayon` for the parallel cases);
+//! `cargo run --release -p wavelet-noise-bench --bin peers` prints the same cases as one table of ratios.
 
-#[path = "common/published.rs"]
-mod published;
-#[path = "common/setup.rs"]
-mod setup;
+use wavelet_noise_bench::*;
+use wavelet_noise_testkit::published;
 
 use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use noise::NoiseFn;
-use setup::*;
 
 fn sample(c: &mut Criterion) {
     let tile = tile();
