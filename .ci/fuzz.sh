@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Fuzz every cargo-fuzz target in fuzz/ for a bounded time with AddressSanitizer; any crash,
 # panic or failed check fails the script. Without a nightly toolchain (or cargo-fuzz), say so
-# loudly and replay the committed corpora on stable instead (tests/fuzz_corpus.rs, which needs
-# the `arbitrary` feature: the checks decode the crate's parameter types through it).
+# loudly and replay the committed corpora on stable instead (fuzz/tests/corpus.rs, built
+# without libFuzzer).
 #
 # Usage, from the repository root: bash .ci/fuzz.sh
 # FUZZ_SECONDS (default 60) sets the time per target.
@@ -21,7 +21,7 @@ replay_only() {
         echo "## The fuzz targets are NOT run; only the committed corpora are replayed on stable."
         echo "################################################################################"
     } >&2
-    cargo test --features arbitrary --test fuzz_corpus
+    cargo test -p wavelet-noise-fuzz --no-default-features
 }
 
 if ! cargo +nightly --version >/dev/null 2>&1; then

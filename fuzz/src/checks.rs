@@ -2,8 +2,7 @@
 //!
 //! Each `check_*` function decodes its input with [`Bytes`] and panics when the crate breaks a
 //! promise; the libFuzzer targets in `fuzz_targets/` are one-line wrappers, and
-//! `tests/fuzz_corpus.rs` includes this module (through a `#[path]` to `fuzz/src/`) to replay
-//! the committed corpora on stable. The checks therefore depend on nothing but `wavelet_noise`
+//! `tests/corpus.rs` replays the committed corpora through them on stable. The checks therefore depend on nothing but `wavelet_noise`
 //! (with its `arbitrary` feature), `arbitrary` and `std`. This file holds the input decoding; each target's checks are a submodule named
 //! for what they exercise.
 

@@ -1,6 +1,6 @@
-//! The fuzz targets' checks. They live in `checks.rs` and `checks/` so that
-//! `tests/fuzz_corpus.rs` of the main crate can include the same module on stable and replay
-//! the corpora through it.
+//! The fuzz targets' checks, as plain functions over raw bytes: the libFuzzer targets in
+//! `fuzz_targets/` call them, and `tests/corpus.rs` replays the committed corpora through them
+//! on stable (built without the `libfuzzer` feature).
 
 mod checks;
 

@@ -1,19 +1,10 @@
 //! The fuzz targets' invariants on stable: every file of `fuzz/corpus/<target>/` goes through
-//! the same `check_*` function the libFuzzer target calls (`fuzz/src/checks.rs` and its
-//! submodules in `fuzz/src/checks/`, included here), so the committed corpora, crash
-//! reproducers included, keep passing without nightly. The checks decode through the crate's
-//! `Arbitrary` impls, so this test needs the feature (`required-features` in Cargo.toml):
-//! `cargo test --features arbitrary --test fuzz_corpus`.
+//! the same `check_*` function the libFuzzer target calls (the fuzz crate's library,
+//! `src/checks.rs` and `src/checks/`), so the committed corpora, crash reproducers included,
+//! keep passing without nightly and without libFuzzer:
+//! `cargo test -p wavelet-noise-fuzz --no-default-features`.
 
-// A `#[path]` on an inline module, not on `checks` itself: a file included by `#[path]` looks
-// for its submodules beside it, and `checks.rs` keeps them in `checks/` as the fuzz crate
-// expects.
-#[path = "../fuzz/src"]
-mod fuzz_src {
-    pub mod checks;
-}
-
-use fuzz_src::checks;
+use wavelet_noise_fuzz as checks;
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::PathBuf;
@@ -21,7 +12,7 @@ use std::path::PathBuf;
 /// Replay every file of one target's corpus; fail naming each file whose check panicked.
 fn replay(target: &str, check: fn(&[u8])) {
     let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("fuzz/corpus")
+        .join("corpus")
         .join(target);
     let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
         .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
