@@ -1,0 +1,156 @@
+#!/usr/bin/env bash
+# The Cortex-M4F firmware (embedded/, docs/embedded.md): builds it for thumbv7em-none-eabihf
+# with Debian's Rust and `-Zbuild-std=core`, runs it on qemu-system-arm's MPS2-AN386 board with
+# semihosting and `-icount shift=0` (one instruction per virtual nanosecond), and fails when
+# - the firmware fails a check (tile hash, pinned values, flash table, its own calibrations),
+# - an entry point's instructions per call or stack bytes exceed the budgets below,
+# - `.text` or `.rodata` of the image exceed theirs,
+# - the soft-double proof (tools/soft_double.py) finds software double arithmetic in an f32
+#   entry point that is not on its PENDING list.
+# It installs what it needs with apt when missing.
+#
+# Usage, from the repository root: bash .ci/firmware.sh
+set -euo pipefail
+cd "$(dirname "$0")/.."
+export CARGO_TARGET_DIR="${CARGO_TARGET_DIR:-$PWD/target}"
+started=$(date +%s)
+
+# The budgets: the figures measured on this firmware plus 25 % (instructions rounded up to
+# 10, stack as .ci/budgets.sh: at least 128 bytes of margin, rounded up to 64 bytes). Per call,
+# or per point for the fills and sample_points, per coefficient for generate and
+# from_coefficients. The f32 entry points still compute in f64 here (software double on this
+# FPU): when that changes, measure again (the run prints every figure) and lower these.
+#   name                         instructions   stack
+budgets='
+    generate_16                       108670   5952
+    sample                               320   320
+    sample_with_gradient                 430   448
+    multiband                          30160   1088
+    footprint_width                    35200   1536
+    footprint_anisotropic              72530   1664
+    curl                               13540   640
+    curl_footprint                     73260   1472
+    sample_projected                   21550   3904
+    multiband_projected                83490   4480
+    fill_plain                           610   2496
+    fill_projected                     19220   4416
+    fill_multiband                     30310   2688
+    fill_multiband_projected           83550   6080
+    fill_footprint                     35350   3136
+    fill_footprint_on_surface          88700   6080
+    sample_points                        610   1664
+    to_uniform                          7380   448
+    threshold_for_coverage              5080   448
+    inverse_normal_cdf                  5230   448
+    normal_cdf                          6840   384
+    retained_std_dev                    4480   512
+    f64_sample                          2940   448
+    f64_multiband                      30050   1088
+    f64_footprint_width                35280   1536
+    f64_curl                           13680   704
+    f64_sample_projected               21780   3968
+    f64_multiband_projected            83460   4544
+    generate_8                        110340   4736
+    generate_32                       107950   8064
+    from_coefficients_8                99540   3456
+    from_coefficients_16               97790   3904
+    from_coefficients_32               97090   4800
+'
+# Bounds on the image's sections, bytes (measured + 25 %, rounded up to a KiB).
+text_bound=254976
+rodata_bound=33792
+
+# The targets of the f32 work (instructions, as a multiple of one `sample` or per coefficient):
+# reported, not enforced, until that work lands.
+#   name               at most
+targets='
+    multiband          5
+    footprint_width    6
+    sample_projected   20
+'
+generate_target=10000
+
+# --- tools --------------------------------------------------------------------------------
+missing=()
+for pkg in rustc-web cargo-web rust-web-src lld-22 llvm-22 qemu-system-arm; do
+    dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || missing+=("$pkg")
+done
+if ((${#missing[@]})); then
+    echo "firmware.sh: installing ${missing[*]}"
+    apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}"
+fi
+
+# --- build --------------------------------------------------------------------------------
+target=thumbv7em-none-eabihf
+PATH=/usr/bin:$PATH RUSTC=/usr/bin/rustc RUSTC_BOOTSTRAP=1 /usr/bin/cargo build --quiet \
+    -p wavelet-noise-firmware --profile firmware --target "$target" -Zbuild-std=core
+elf="$CARGO_TARGET_DIR/$target/firmware/wavelet-noise-firmware"
+built=$(date +%s)
+
+# --- run ----------------------------------------------------------------------------------
+out=$(mktemp)
+trap 'rm -f "$out"' EXIT
+status=0
+timeout 600 qemu-system-arm -machine mps2-an386 -cpu cortex-m4 -nographic -monitor none \
+    -semihosting-config enable=on,target=native -icount shift=0 -kernel "$elf" >"$out" 2>&1 || status=$?
+cat "$out"
+ran=$(date +%s)
+if ((status != 0)); then
+    echo "firmware.sh: the firmware exited with status $status (1 wrong bits, 2 calibration, 3 fault, 124 timeout)" >&2
+    exit 1
+fi
+
+# --- budgets ------------------------------------------------------------------------------
+fail=0
+echo
+echo "instructions per call (per point for fills, per coefficient for generate/from_coefficients) and stack bytes"
+printf '  %-28s %12s %10s %8s %8s\n' entry instructions bound stack bound
+while read -r name instructions stack; do
+    [[ -z "$name" ]] && continue
+    got=$(awk -v n="$name" '$1 == "entry" && $2 == n { print $3, $4 }' "$out")
+    if [[ -z "$got" ]]; then
+        echo "firmware.sh: no measurement for $name" >&2
+        fail=1
+        continue
+    fi
+    read -r gi gs <<<"$got"
+    flag=""
+    if ((gi > instructions)); then flag+=" INSTRUCTIONS OVER"; fail=1; fi
+    if ((gs > stack)); then flag+=" STACK OVER"; fail=1; fi
+    printf '  %-28s %12d %10d %8d %8d%s\n' "$name" "$gi" "$instructions" "$gs" "$stack" "$flag"
+done <<<"$budgets"
+for name in $(awk '$1 == "entry" { print $2 }' "$out"); do
+    if ! awk -v n="$name" '$1 == n { found = 1 } END { exit !found }' <<<"$budgets"; then
+        echo "firmware.sh: $name is measured but has no budget" >&2
+        fail=1
+    fi
+done
+
+sample=$(awk '$1 == "entry" && $2 == "sample" { print $3 }' "$out")
+while read -r name most; do
+    [[ -z "$name" ]] && continue
+    got=$(awk -v n="$name" '$1 == "entry" && $2 == n { print $3 }' "$out")
+    awk -v n="$name" -v g="$got" -v s="$sample" -v m="$most" 'BEGIN {
+        printf "  target: %s at most %d x sample: %.1f x (%s)\n", n, m, g / s, g <= m * s ? "met" : "not met" }'
+done <<<"$targets"
+gen=$(awk '$1 == "entry" && $2 == "generate_16" { print $3 }' "$out")
+echo "  target: generate 16^3 at most $generate_target per coefficient: $gen ($( ((gen <= generate_target)) && echo met || echo "not met"))"
+
+size_of() { llvm-size-22 -A "$elf" | awk -v s="$1" '$1 == s { print $2 }'; }
+text=$(size_of .text)
+rodata=$(size_of .rodata)
+echo "sections: .text $text (bound $text_bound), .rodata $rodata (bound $rodata_bound), .data $(size_of .data), .bss $(size_of .bss) bytes"
+if ((text > text_bound)); then echo "firmware.sh: .text $text exceeds $text_bound" >&2; fail=1; fi
+if ((rodata > rodata_bound)); then echo "firmware.sh: .rodata $rodata exceeds $rodata_bound" >&2; fail=1; fi
+
+# --- soft double --------------------------------------------------------------------------
+echo
+python3 tools/soft_double.py "$elf" llvm-objdump-22 || fail=1
+
+echo "firmware.sh: build $((built - started)) s, qemu run $((ran - built)) s, total $(( $(date +%s) - started )) s"
+if ((fail)); then
+    echo "firmware.sh: FAILED" >&2
+    exit 1
+fi
+echo "firmware.sh: every check and budget holds"
