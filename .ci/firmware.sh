@@ -10,6 +10,9 @@
 # It installs what it needs with apt when missing.
 #
 # Usage, from the repository root: bash .ci/firmware.sh
+# With WN_PRINT_BUDGETS=1 it also prints the budget table and section bounds that the rule
+# below gives for this run's figures, ready to replace the ones here (after a change that makes
+# the firmware faster or smaller).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export CARGO_TARGET_DIR="${CARGO_TARGET_DIR:-$PWD/target}"
@@ -72,7 +75,7 @@ generate_target=10000
 
 # --- tools --------------------------------------------------------------------------------
 missing=()
-for pkg in rustc-web cargo-web rust-web-src lld-22 llvm-22 qemu-system-arm; do
+for pkg in rustc-web cargo-web rust-web-src rust-web-llvm lld-22 llvm-22 qemu-system-arm; do
     dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || missing+=("$pkg")
 done
 if ((${#missing[@]})); then
@@ -93,7 +96,7 @@ out=$(mktemp)
 trap 'rm -f "$out"' EXIT
 status=0
 timeout 600 qemu-system-arm -machine mps2-an386 -cpu cortex-m4 -nographic -monitor none \
-    -semihosting-config enable=on,target=native -icount shift=0 -kernel "$elf" >"$out" 2>&1 || status=$?
+    -semihosting-config enable=on,target=native -icount shift=0 -kernel "$elf" </dev/null >"$out" 2>&1 || status=$?
 cat "$out"
 ran=$(date +%s)
 if ((status != 0)); then
@@ -143,6 +146,16 @@ rodata=$(size_of .rodata)
 echo "sections: .text $text (bound $text_bound), .rodata $rodata (bound $rodata_bound), .data $(size_of .data), .bss $(size_of .bss) bytes"
 if ((text > text_bound)); then echo "firmware.sh: .text $text exceeds $text_bound" >&2; fail=1; fi
 if ((rodata > rodata_bound)); then echo "firmware.sh: .rodata $rodata exceeds $rodata_bound" >&2; fail=1; fi
+
+if [[ "${WN_PRINT_BUDGETS:-}" == 1 ]]; then
+    echo
+    echo "budgets for this run's figures (the rule above):"
+    awk '$1 == "entry" {
+        i = $3; s = $4; m = int(s / 4); if (m < 128) m = 128
+        printf "    %-32s%8d   %d\n", $2, int((i * 1.25 + 9) / 10) * 10, int((s + m + 63) / 64) * 64 }' "$out"
+    echo "text_bound=$(( (text * 5 / 4 + 1023) / 1024 * 1024 ))"
+    echo "rodata_bound=$(( (rodata * 5 / 4 + 1023) / 1024 * 1024 ))"
+fi
 
 # --- soft double --------------------------------------------------------------------------
 echo
