@@ -1,8 +1,11 @@
 #!/usr/bin/env python3
-# Usage: python3 tools/soft_double.py ELF [OBJDUMP]
+# Usage: python3 tools/soft_double.py [--lines] ELF [OBJDUMP]
 #   ELF: the firmware built for thumbv7em-none-eabihf (.ci/firmware.sh builds it);
-#   OBJDUMP: an LLVM objdump that reads Thumb-2 (default llvm-objdump-22; the llvm-nm of the
-#   same name is used for the symbol table).
+#   OBJDUMP: an LLVM objdump that reads Thumb-2 (default llvm-objdump-22; the llvm-nm and
+#   llvm-addr2line of the same name are used for the symbol table and the lines);
+#   --lines: under each f32 wrapper that reaches soft double, the lines of the crate's src/
+#   where its soft-double calls were inlined from (innermost line of the crate, from the debug
+#   info), the most frequent first: where the f64 arithmetic to remove is.
 """The soft-double proof: does any f32 entry point reach software double arithmetic?
 
 The Cortex-M4F's FPU has single precision only, so every `f64` operation of the f32 paths
@@ -116,7 +119,7 @@ def graph(funcs, insns):
             callee = owner(int(t.group(1), 16))
             if callee is not None and callee != start:
                 calls[start].add(callee)
-                sites.append((start, callee))
+                sites.append((start, callee, addr))
         elif BX.match(mnemonic) and ops.split()[0] != 'lr':
             indirect[start].append(addr)
     return calls, indirect, sites
@@ -154,19 +157,43 @@ def short(name):
     return name if len(name) <= 70 else name[:67] + '...'
 
 
+def crate_lines(elf, objdump, addrs):
+    """(line, count) of the innermost line of the crate's own src/ in the inline chain of each
+    address, most frequent first."""
+    if not addrs:
+        return []
+    out = subprocess.run([objdump.replace('objdump', 'addr2line'), '-i', '-a', '-e', elf]
+                         + [hex(a) for a in addrs], capture_output=True, text=True,
+                         check=True).stdout
+    counts = collections.Counter()
+    found = None
+    for line in out.split('\n') + ['0x']:
+        if line.startswith('0x'):
+            if found is not None:
+                counts[found] += 1
+            found = '?'
+        elif found == '?' and '/src/' in line and '/embedded/' not in line \
+                and '/rustlib/' not in line and '/.cargo/' not in line:
+            found = line[line.index('/src/') + 1:]
+    return counts.most_common()
+
+
 def main():
-    if len(sys.argv) < 2:
+    args = sys.argv[1:]
+    lines = '--lines' in args
+    args = [a for a in args if a != '--lines']
+    if not args:
         sys.exit(__doc__)
-    elf = sys.argv[1]
-    objdump = sys.argv[2] if len(sys.argv) > 2 else 'llvm-objdump-22'  # and llvm-nm-22 beside it
+    elf = args[0]
+    objdump = args[1] if len(args) > 1 else 'llvm-objdump-22'  # llvm-nm-22 etc. beside it
     funcs, insns, names = disassemble(elf, objdump)
     calls, indirect, sites = graph(funcs, insns)
     soft = {a for a, n in funcs.items()
             if SOFT_DOUBLE.match(n) or any(SOFT_DOUBLE.match(x) for x in names.get(a, ()))}
     if not soft:
         print('soft_double: no soft-double routine in the image at all')
-    total = sum(1 for _, callee in sites if callee in soft)
-    outside = sum(1 for caller, callee in sites if callee in soft and caller not in soft)
+    total = sum(1 for _, callee, _ in sites if callee in soft)
+    outside = sum(1 for caller, callee, _ in sites if callee in soft and caller not in soft)
     print(f'soft_double: {len(soft)} soft-double routines in the image, called from {total} '
           f'branch sites ({outside} of them outside the soft-float routines)')
     by_name = {n: a for a, n in funcs.items()}
@@ -185,7 +212,8 @@ def main():
     for name in wrappers:
         chain, seen = reach(by_name[name], calls, funcs, soft)
         blind = sorted(hex(a) for f in seen for a in indirect.get(f, ()))
-        hit_sites = sum(1 for f, g in sites if g in soft and f in seen and f not in soft)
+        hit = [a for f, g, a in sites if g in soft and f in seen and f not in soft]
+        hit_sites = len(hit)
         if name.startswith('wn_'):
             reached_by_f32 |= set(seen)
         if name.startswith('f64_'):
@@ -206,7 +234,10 @@ def main():
         if chain:
             detail += f', {hit_sites} soft-double call sites; ' + ' -> '.join(short(c) for c in chain[1:])
         print(f'  {name:32} {status}: {detail}')
-    f32_sites = sum(1 for f, g in sites if g in soft and f in reached_by_f32 and f not in soft)
+        if lines and chain and name.startswith('wn_'):
+            for where, count in crate_lines(elf, objdump, hit)[:8]:
+                print(f'      {count:5} x {where}')
+    f32_sites = sum(1 for f, g, _ in sites if g in soft and f in reached_by_f32 and f not in soft)
     print(f'soft_double: {f32_sites} soft-double call sites in the code the f32 wrappers reach')
     print(f'soft_double: {len(clean)} f32 wrappers free of soft double, {len(pending_hits)} pending'
           + (f', {len(stale)} pending but clean (take them out of PENDING)' if stale else ''))
