@@ -413,13 +413,7 @@ fn probe_rules(
     };
     let rules = [
         rule("one lookup (3)", 1, 2.0, 1.0, false),
-        rule(
-            "the issue's prototype: width 1x shorter, at most 16",
-            16,
-            1.0,
-            1.0,
-            false,
-        ),
+        rule("width 1x shorter, at most 16", 16, 1.0, 1.0, false),
         rule("width 1x shorter", 64, 1.0, 1.0, false),
         rule("width 1.5x shorter", 64, 1.5, 1.0, false),
         rule("width 2x shorter (the crate's)", 64, 2.0, 1.0, false),
@@ -641,8 +635,8 @@ fn write_strip(
     image::write_png(path, &px, stride, h, png::ColorType::Rgb)
 }
 
-/// The error of (3) (one isotropic lookup, before) and (5) (anisotropic probes, after) per
-/// distance band and per anisotropy class, with their band evaluations.
+/// The error of (3) (one isotropic lookup) and (5) (anisotropic probes) per distance band
+/// and per anisotropy class, with their band evaluations.
 fn anisotropy_tables(
     view: &Scene,
     bands: &Bands<{ scene::BANDS }>,
@@ -687,7 +681,7 @@ fn anisotropy_tables(
         );
     };
     let header = |what: &str| {
-        println!("| {what} | pixels | RMS before (3) | RMS after (5) | after / before | band evaluations per pixel, before | after | after / before |");
+        println!("| {what} | pixels | RMS (3) | RMS (5) | (5) / (3) | band evaluations per pixel, (3) | (5) | (5) / (3) |");
         println!("|---|---|---|---|---|---|---|---|");
     };
     println!(
