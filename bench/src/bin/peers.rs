@@ -1,5 +1,5 @@
 //! Times the kernel and its peers side by side in one run and prints a markdown table of
-//! ns/sample and the ratios against the targets of the performance issue.
+//! ns/sample and the ratios against the crate's own speed targets (docs/performance.md).
 //!
 //! `cargo run --release -p wavelet-noise-bench --bin peers [rounds]` (add `--features rayon` for the parallel
 //! rows). Every case is timed once per round, the rounds interleave the cases (so a change of

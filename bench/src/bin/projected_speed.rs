@@ -1,5 +1,5 @@
 //! Times `sample` and `sample_projected` on the same N = 32 tile side by side in one run and
-//! prints ns/sample and the ratio projected / plain (the target of the performance issue is 5).
+//! prints ns/sample and the ratio projected / plain (the crate's speed target: at most 5).
 //!
 //! `cargo run --release -p wavelet-noise-bench --bin projected_speed [rounds]`. Every case is timed once per
 //! round on its next slice of points, sized so that each takes about half a millisecond: the
