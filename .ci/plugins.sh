@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Engine-plugin checks of the C ABI (docs/capi.md: "Shared library", "Unity and C#", "CMake and
 # pkg-config"): the shared library exports exactly the header's functions under a versioned
-# soname and passes the C test; later steps add the C# binding under Mono and the CMake package.
-# Installs what it needs from Debian when missing. Run from anywhere: `bash .ci/plugins.sh`.
+# soname and passes the C test; the C# binding (capi/bindings/csharp), compiled with Mono's mcs,
+# passes its test under mono. Installs what it needs from Debian (mono-mcs, mono-runtime) when
+# missing. Run from anywhere: `bash .ci/plugins.sh`.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -13,6 +14,22 @@ release="$CARGO_TARGET_DIR/release"
 out="$CARGO_TARGET_DIR/plugins"
 rm -rf "$out"
 mkdir -p "$out"
+
+# command -> Debian package, installed in one apt run when any is missing.
+declare -A packages=([mcs]=mono-mcs [mono]=mono-runtime)
+missing=()
+for command in "${!packages[@]}"; do
+  command -v "$command" >/dev/null 2>&1 || missing+=("${packages[$command]}")
+done
+if [ "${#missing[@]}" -gt 0 ]; then
+  step "apt-get install ${missing[*]}"
+  apt_started=$(date +%s)
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+  echo "installed in $(( $(date +%s) - apt_started )) s"
+fi
 
 step "shared library: exactly the header's wn_* functions exported, versioned soname"
 # With the example, so that this is the build capi/run-c-test.sh left (nothing to redo).
@@ -28,7 +45,9 @@ echo "soname: $soname"
 [[ "$soname" =~ ^libwavelet_noise_capi\.so\.[0-9]+$ ]]
 
 step "the C test linked against the shared library"
-cargo run --release -p wavelet-noise-capi --example expected -- "$out/wn_expected.h"
+cs="$out/csharp"
+mkdir -p "$cs"
+cargo run --release -p wavelet-noise-capi --example expected -- "$out/wn_expected.h" "$cs/WnExpected.cs"
 # The loader looks the library up by its soname: the file under that name, and the link name.
 mkdir -p "$out/lib"
 cp "$so" "$out/lib/$soname"
@@ -38,5 +57,23 @@ cc -std=c99 -Wall -Wextra -Werror -pedantic -Icapi/include -I"$out" capi/tests/c
 # The program records the soname, not the unversioned link name.
 objdump -p "$out/test_capi_shared" | grep -q "NEEDED *$soname\$"
 "$out/test_capi_shared"
+
+step "C# binding: compiled with mcs, run with mono against the golden table"
+mcs --version
+# As in a Unity project: the binding as source, the native library next to the assembly.
+cp "$so" "$cs/libwavelet_noise_capi.so"
+sources=(capi/bindings/csharp/WaveletNoise.cs capi/bindings/csharp/tests/TestWaveletNoise.cs "$cs/WnExpected.cs")
+mcs -warnaserror+ -out:"$cs/test.exe" "${sources[@]}"
+mono "$cs/test.exe"
+# Runtimes without System.Span (Unity before 2021.2): the array overloads alone.
+mcs -warnaserror+ -define:WAVELET_NOISE_NO_SPAN -out:"$cs/test_no_span.exe" "${sources[@]}"
+mono "$cs/test_no_span.exe"
+# The C# example of docs/capi.md.
+awk '/^```csharp$/ { on = 1; next } /^```$/ { on = 0 } on' docs/capi.md >"$cs/docs_example.cs"
+test -s "$cs/docs_example.cs"
+mcs -warnaserror+ -out:"$cs/docs_example.exe" capi/bindings/csharp/WaveletNoise.cs "$cs/docs_example.cs"
+mono "$cs/docs_example.exe"
+# The iOS / WebGL player build (IL2CPP, DllImport("__Internal")) compiles too.
+mcs -warnaserror+ -target:library -define:UNITY_IOS -out:"$cs/ios.dll" capi/bindings/csharp/WaveletNoise.cs
 
 step "done in $(( $(date +%s) - started )) s"
