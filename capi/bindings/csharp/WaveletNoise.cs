@@ -37,7 +37,8 @@ namespace WaveletNoise
     /// <summary>A call into the library answered a status other than Ok.</summary>
     public sealed class WaveletNoiseException : Exception
     {
-        public readonly Status Status;
+        /// <summary>The status the library answered.</summary>
+        public Status Status { get; private set; }
 
         public WaveletNoiseException(Status status)
             : base(Native.Message(status) + " (" + status + ")")
