@@ -10,6 +10,13 @@
 #[derive(Clone, Copy)]
 pub struct Fnv(u64);
 
+impl Default for Fnv {
+    /// [`Fnv::new`].
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
 impl Fnv {
     /// The FNV-1a offset basis: the hash of nothing.
     pub const fn new() -> Self {
