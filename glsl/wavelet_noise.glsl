@@ -890,7 +890,7 @@ float wavelet_noise_log2_footprint(vec3 dx, vec3 dy) {
     }
     bool _e22 = local_18;
     if (_e22) {
-        return uintBitsToFloat(2143289344u);
+        return uintBitsToFloat(2139095040u);
     }
     if (!(any(equal(mx, uvec3(2139095040u))))) {
         local_19 = any(equal(my, uvec3(2139095040u)));

@@ -1006,7 +1006,7 @@ float wavelet_noise_log2_footprint(float3 dx, float3 dy)
     }
     bool _e22 = local_18;
     if (_e22) {
-        return asfloat(2143289344u);
+        return asfloat(2139095040u);
     }
     if (!(any((mx == (2139095040u).xxx)))) {
         local_19 = any((my == (2139095040u).xxx));

@@ -99,6 +99,7 @@ pub fn write_raw<S: AsRef<[f32]>, const N: usize, const D: usize>(
 /// header names another `N` or `D` than the tile type; [`Error::RawLength`] unless `bytes` is
 /// exactly [`raw_len`]`(N, D)` long; [`Error::BufferLength`] unless `storage` holds exactly
 /// `N^D` values; [`Error::InvalidCoefficient`] for a NaN, infinite or too large coefficient.
+/// Nothing is written into `storage` on an error.
 pub fn read_raw<S: AsRef<[f32]> + AsMut<[f32]>, const N: usize, const D: usize>(
     bytes: &[u8],
     mut storage: S,
@@ -132,11 +133,18 @@ pub fn read_raw<S: AsRef<[f32]> + AsMut<[f32]>, const N: usize, const D: usize>(
             actual: coeffs.len(),
         });
     }
-    for (c, chunk) in coeffs
-        .iter_mut()
-        .zip(bytes[RAW_HEADER_LEN..].chunks_exact(4))
-    {
-        *c = f32::from_le_bytes([chunk[0], chunk[1], chunk[2], chunk[3]]);
+    let values = || {
+        bytes[RAW_HEADER_LEN..]
+            .chunks_exact(4)
+            .map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+    };
+    // Validated before anything is written: storage lent by the caller stays as it was on an
+    // error, as a fill's output does.
+    if let Some(index) = values().position(|c| !c.is_finite() || c.abs() > MAX_COEFFICIENT) {
+        return Err(Error::InvalidCoefficient { index });
+    }
+    for (c, v) in coeffs.iter_mut().zip(values()) {
+        *c = v;
     }
     Tile::from_coefficients(storage)
 }

@@ -126,9 +126,14 @@ impl<const D: usize, const G: usize> Grid<D, G> {
         x
     }
 
-    /// The points per output row (`dims[0]`) and the number of rows.
+    /// The points per output row (`dims[0]`) and the number of rows: none for an empty
+    /// grid, whose other dimensions may multiply past `usize` (the fills check `len` only).
     pub(crate) fn shape(&self) -> (usize, usize) {
-        let rows = self.dims[1..].iter().product();
+        let rows = self.dims[1..]
+            .iter()
+            .try_fold(1usize, |n, &d| n.checked_mul(d))
+            .filter(|_| !self.is_empty())
+            .unwrap_or(0);
         (self.dims[0], rows)
     }
 

@@ -52,15 +52,16 @@ impl<const D: usize> Footprint<D> {
     /// ellipse a unit circle of the image maps to. Unlike `max(|dx|, |dy|)` it does not change
     /// when the image is rotated.
     ///
-    /// A zero footprint gives `-inf` (every band visible), an infinite one `+inf` (none), a NaN
-    /// component NaN, which [`FootprintBands`] treats as [`Bands::fade`] does: nothing culled.
+    /// A zero footprint gives `-inf` (every band visible); an infinite or NaN one (a width or
+    /// any component) gives `+inf`: every band culled, the value the mean, 0. A footprint that
+    /// cannot be measured shows no detail rather than all of it.
     pub fn log2_width(&self) -> f32 {
         match *self {
+            Footprint::Width(w) if w.is_nan() => f32::INFINITY,
             Footprint::Width(w) => libm::log2(f64::from(w).abs()) as f32,
             Footprint::Differentials { dx, dy } => {
                 if !dx.iter().chain(&dy).all(|c| c.is_finite()) {
-                    let nan = dx.iter().chain(&dy).any(|c| c.is_nan());
-                    return if nan { f32::NAN } else { f32::INFINITY };
+                    return f32::INFINITY;
                 }
                 // f32 squares cannot overflow f64: the Gram matrix is exact enough as it is.
                 let (mut a, mut b, mut c) = (0.0f64, 0.0f64, 0.0f64);
@@ -189,12 +190,25 @@ impl Footprint<3> {
     /// its tangent plane, so this only removes rounding and curvature; it matters for
     /// differentials taken in another plane, where the part along the normal is a length
     /// that projected noise does not show. A zero or NaN normal returns `self` unchanged.
+    /// Finite differentials stay free of NaN however large they are (a part in the plane
+    /// beyond `f32::MAX` becomes infinite, which culls every band).
     pub fn in_plane(&self, normal: [f32; 3]) -> Self {
         match (*self, unit_normal(normal)) {
             (Footprint::Differentials { dx, dy }, Some(n)) => {
-                let flatten = |v: [f32; 3]| {
+                let remove = |v: [f32; 3]| {
                     let along = v[0] * n[0] + v[1] * n[1] + v[2] * n[2];
                     [0, 1, 2].map(|i| v[i] - along * n[i])
+                };
+                let flatten = |v: [f32; 3]| {
+                    let flat = remove(v);
+                    if flat.iter().all(|c| c.is_finite()) || !v.iter().all(|c| c.is_finite()) {
+                        return flat;
+                    }
+                    // Near f32::MAX the dot product overflows and `inf - inf` is NaN: again in
+                    // units of 2^64, exact for components that large, then scaled back.
+                    let up = 18_446_744_073_709_551_616.0f32;
+                    let down = 1.0 / up;
+                    remove(v.map(|c| c * down)).map(|c| c * up)
                 };
                 Footprint::Differentials {
                     dx: flatten(dx),
@@ -235,7 +249,9 @@ impl Footprint<3> {
         let t = f64::from(distance);
         let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
         let facing = dot(dir, n);
-        let finite = dir.iter().chain(&n).all(|c| c.is_finite()) && t.is_finite();
+        let finite = dir.iter().chain(&n).all(|c| c.is_finite())
+            && d_direction.iter().flatten().all(|c| c.is_finite())
+            && t.is_finite();
         if !finite || facing == 0.0 || !facing.is_finite() {
             return Footprint::Width(f32::INFINITY);
         }

@@ -301,7 +301,7 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
     /// mean of several such lookups along its longer axis, each culled by the shorter one; a
     /// probe that leaves the finite numbers (a point near `f64::MAX`) counts as the mean, 0.
     /// A width, and zero or non-finite differentials, are one lookup as without the setting:
-    /// zero differentials show every band, infinite ones none, NaN ones every band.
+    /// zero differentials show every band, infinite and NaN ones none.
     ///
     /// A NaN or infinite coordinate gives `0.0`.
     ///

@@ -298,3 +298,30 @@ fn png_round_trip_is_within_the_stated_quantisation_error() {
         assert!(worst > 0.4 * f64::from(q.scale()));
     }
 }
+
+/// `read_raw` validates before it writes: on any error, storage lent to it (`&mut [f32]`) is
+/// left exactly as it was, as `fill` leaves its output.
+#[test]
+fn read_raw_errors_write_nothing() {
+    let tile = Tile::<_, 8, 2>::generate(vec![0.0f32; 64], 5).unwrap();
+    let good = raw_bytes(&tile);
+    let bad_values = [f32::NAN, f32::INFINITY, -f32::INFINITY, 2e30, -f32::MAX];
+    for (k, &bad) in bad_values.iter().enumerate() {
+        let index = 7 * k + 3;
+        let mut bytes = good.clone();
+        let at = RAW_HEADER_LEN + 4 * index;
+        bytes[at..at + 4].copy_from_slice(&bad.to_le_bytes());
+        let mut storage = [7.5f32; 64];
+        let got = read_raw::<_, 8, 2>(&bytes, &mut storage[..]).map(|_| ());
+        assert_eq!(got, Err(Error::InvalidCoefficient { index }));
+        assert!(storage.iter().all(|&v| v == 7.5), "{bad}: storage written");
+    }
+    // The other errors, for completeness: none writes either.
+    let mut storage = [7.5f32; 64];
+    assert!(read_raw::<_, 8, 2>(&good[..good.len() - 1], &mut storage[..]).is_err());
+    assert!(read_raw::<_, 4, 3>(&good, &mut storage[..]).is_err());
+    assert!(storage.iter().all(|&v| v == 7.5));
+    // And the good file still reads, bit for bit.
+    let read = read_raw::<_, 8, 2>(&good, &mut storage[..]).unwrap();
+    assert_eq!(read.coefficients(), tile.coefficients());
+}

@@ -423,3 +423,36 @@ fn rotated_bands_fill_like_per_point_calls() {
         }
     }
 }
+
+/// A grid with a zero dimension has no points however large the others are: their product
+/// may overflow `usize`, and the fills must neither compute it nor panic (debug builds check
+/// overflow) but return `Ok` and write nothing.
+#[test]
+fn empty_grids_whose_other_dimensions_overflow_are_empty() {
+    use wavelet_noise::{Eval, Footprint, FootprintBands};
+    let tile = Tile::<_, 8, 3>::generate(vec![0.0f32; 512], 3).unwrap();
+    let bands = Bands::new(-1, [1.0f32, 0.5, 0.25]).unwrap();
+    let fb = FootprintBands::new(bands);
+    let fp = Footprint::Width(0.01);
+    let n = [0.0f32, 0.0, 1.0];
+    let evals: [Eval<'_, 3, 3>; 6] = [
+        Eval::Plain,
+        Eval::multiband(&bands, -4.0),
+        Eval::Projected { normal: n.into() },
+        Eval::multiband_projected(n, &bands, -4.0),
+        Eval::footprint(fp, &fb),
+        Eval::footprint_on_surface(fp, n, &fb),
+    ];
+    for dims in [
+        [0, usize::MAX, 2],
+        [0, 2, usize::MAX],
+        [0, usize::MAX, usize::MAX],
+    ] {
+        let g = Grid::volume([0.0f64; 3], [[0.5, 0.0, 0.0]; 3], dims);
+        assert_eq!(g.len(), Some(0));
+        for eval in &evals {
+            assert_eq!(tile.fill(&g, eval, &mut []), Ok(()), "{dims:?}");
+            assert!(tile.fill(&g, eval, &mut [0.0]).is_err(), "{dims:?}");
+        }
+    }
+}

@@ -162,7 +162,8 @@ fn log2_width_is_the_longer_semi_axis() {
         Footprint::<2>::Width(f32::INFINITY).log2_width(),
         f32::INFINITY
     );
-    assert!(Footprint::<2>::Width(f32::NAN).log2_width().is_nan());
+    // A non-finite footprint culls every band, as an infinite one does.
+    assert_eq!(Footprint::<2>::Width(f32::NAN).log2_width(), f32::INFINITY);
     let zero = Footprint::Differentials {
         dx: [0.0f32; 3],
         dy: [0.0; 3],
@@ -177,7 +178,7 @@ fn log2_width_is_the_longer_semi_axis() {
         dx: [0.0f32, f32::INFINITY],
         dy: [f32::NAN, 0.0],
     };
-    assert!(nan.log2_width().is_nan());
+    assert_eq!(nan.log2_width(), f32::INFINITY);
     // Extremes of f32 neither overflow nor underflow.
     let big = Footprint::Differentials {
         dx: [f32::MAX, f32::MAX],
@@ -420,4 +421,114 @@ fn time_varying_noise_changes_smoothly_with_time() {
     // Continuous in time, and decorrelated after several lattice cells of the lowest band.
     assert!(small < 1e-4, "{small}");
     assert!((large - 2.0).abs() < 0.3, "{large}");
+}
+
+/// A footprint with a NaN (a width or any differential) culls every band, as an infinite one
+/// does, through every footprint entry point: the value is the culled value, 0.
+#[test]
+fn non_finite_footprints_cull_every_band() {
+    use wavelet_noise::{Eval, Grid};
+    let t3 = Tile::<_, 16, 3>::generate(vec![0.0f32; 4096], 3).unwrap();
+    let fb = FootprintBands::new(bands6());
+    let nans = [
+        Footprint::Width(f32::NAN),
+        Footprint::Differentials {
+            dx: [f32::NAN, 0.0, 0.0],
+            dy: [0.0, 0.01, 0.0],
+        },
+        Footprint::Differentials {
+            dx: [0.01, 0.0, 0.0],
+            dy: [0.0, f32::NAN, f32::INFINITY],
+        },
+    ];
+    let n = [0.0f32, 0.0, 1.0];
+    let p = [0.3f64, 1.7, 2.2];
+    let fine = Footprint::Width(1e-3);
+    // The point shows detail at a small footprint, so 0 below is culling, not chance.
+    assert_ne!(t3.sample_footprint(p, &fine, &fb), 0.0);
+    for fp in nans {
+        assert_eq!(fp.log2_width(), f32::INFINITY, "{fp:?}");
+        assert_eq!(fb.lookups(&fp), (1, f32::INFINITY), "{fp:?}");
+        assert!(fb.visible(fp.log2_width()).is_empty());
+        assert_eq!(fp.in_plane(n).log2_width(), f32::INFINITY, "{fp:?}");
+        assert_eq!(t3.sample_footprint(p, &fp, &fb), 0.0, "{fp:?}");
+        assert_eq!(t3.curl_footprint(p, &fp, &fb), [0.0; 3], "{fp:?}");
+        for many in [fb, fb.with_max_anisotropy(8)] {
+            let grid = Grid::row(p, [0.25, 0.0, 0.0], 8);
+            let mut out = [1.0f32; 8];
+            t3.fill(&grid, &Eval::footprint(fp, &many), &mut out)
+                .unwrap();
+            assert_eq!(out, [0.0; 8], "{fp:?}");
+            let mut out = [1.0f32; 8];
+            t3.fill(&grid, &Eval::footprint_on_surface(fp, n, &many), &mut out)
+                .unwrap();
+            assert_eq!(out, [0.0; 8], "{fp:?}");
+        }
+    }
+}
+
+/// `in_plane` of a huge finite footprint: the part along the normal is removed without the
+/// f32 dot product overflowing into NaN, so a footprint that differentials of `1e30` cull
+/// entirely is culled entirely with a `3e38` part along the normal too.
+#[test]
+fn in_plane_of_huge_footprints_is_finite() {
+    use wavelet_noise::{Eval, Grid};
+    let huge = Footprint::Differentials {
+        dx: [3e38f32, 3e38, 0.0],
+        dy: [0.0, 0.0, 1e30],
+    };
+    let n = [1.0f32, 1.0, 0.0];
+    let Footprint::Differentials { dx, dy } = huge.in_plane(n) else {
+        panic!("in_plane of differentials")
+    };
+    // dx lies along the normal: what is left is rounding, far below |dx| = 4.2e38.
+    assert!(dx.iter().all(|c| c.abs() <= 3e38 * 1e-6), "{dx:?}");
+    assert_eq!(dy, [0.0, 0.0, 1e30]);
+    for f32max in [f32::MAX, -f32::MAX] {
+        let fp = Footprint::Differentials {
+            dx: [f32max; 3],
+            dy: [f32max, -f32max, f32max],
+        };
+        for normal in [[1.0f32, 1.0, 1.0], [1.0, -1.0, 0.5], [f32::MAX, 1.0, 0.0]] {
+            let Footprint::Differentials { dx, dy } = fp.in_plane(normal) else {
+                panic!()
+            };
+            assert!(dx.iter().chain(&dy).all(|c| !c.is_nan()), "{dx:?} {dy:?}");
+        }
+    }
+    // Through the fill on a surface: the values of the culled footprint of 1e30 differentials.
+    let t3 = Tile::<_, 16, 3>::generate(vec![0.0f32; 4096], 3).unwrap();
+    let fb = FootprintBands::new(Bands::new(-2, [1.0f32, 0.5, 0.25]).unwrap());
+    let grid = Grid::row([0.3f64, 1.7, 2.2], [0.37, 0.0, 0.0], 4);
+    let culled = Footprint::Differentials {
+        dx: [1e30f32, 0.0, 0.0],
+        dy: [0.0, 0.0, 1e30],
+    };
+    let mut want = [1.0f32; 4];
+    t3.fill(
+        &grid,
+        &Eval::footprint_on_surface(culled, n, &fb),
+        &mut want,
+    )
+    .unwrap();
+    assert_eq!(want, [0.0; 4]);
+    let mut got = [1.0f32; 4];
+    t3.fill(&grid, &Eval::footprint_on_surface(huge, n, &fb), &mut got)
+        .unwrap();
+    assert_eq!(got, want);
+}
+
+/// `transfer` with a non-finite derivative of the direction: the documented infinite
+/// footprint, not NaN differentials.
+#[test]
+fn transfer_of_non_finite_direction_derivatives_is_infinite() {
+    let (dir, normal) = ([0.0f32, -1.0, 0.0], [0.0f32, 1.0, 0.0]);
+    for bad in [f32::NAN, f32::INFINITY, f32::NEG_INFINITY] {
+        for at in 0..6 {
+            let mut dd = [[0.01f32, 0.0, 0.0], [0.0, 0.0, 0.01]];
+            dd[at / 3][at % 3] = bad;
+            let f = Footprint::transfer(dir, dd, 2.0, normal);
+            assert_eq!(f, Footprint::Width(f32::INFINITY), "{dd:?}");
+        }
+    }
 }

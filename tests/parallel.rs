@@ -144,3 +144,23 @@ fn par_fill_of_a_point_slice_gives_the_serial_values() {
     assert_eq!(a, b);
     assert!(tile.par_fill(&points[..], &eval, &mut b[..4999]).is_err());
 }
+
+/// `par_fill` of a grid with a zero dimension and others whose product overflows `usize`:
+/// `Ok`, nothing written, no overflow (tests build with overflow checks).
+#[test]
+fn par_fill_of_empty_grids_whose_other_dimensions_overflow() {
+    let tile = Tile::<_, 8, 3>::generate(vec![0.0f32; 512], 3).unwrap();
+    let bands = Bands::new(-1, [1.0f32, 0.5, 0.25]).unwrap();
+    for dims in [
+        [0, usize::MAX, 2],
+        [0, 2, usize::MAX],
+        [0, usize::MAX, usize::MAX],
+    ] {
+        let g = Grid::volume([0.0f64; 3], [[0.5, 0.0, 0.0]; 3], dims);
+        let plain = wavelet_noise::Eval::plain();
+        assert_eq!(tile.par_fill(&g, &plain, &mut []), Ok(()), "{dims:?}");
+        let multiband = wavelet_noise::Eval::multiband(&bands, -3.0);
+        assert_eq!(tile.par_fill(&g, &multiband, &mut []), Ok(()), "{dims:?}");
+        assert!(tile.par_fill(&g, &plain, &mut [0.0]).is_err(), "{dims:?}");
+    }
+}

@@ -615,13 +615,13 @@ fn wavelet_noise_multiband_projected(
 // log2 of the footprint of a pixel whose noise coordinate moves by `dx` and `dy` per pixel
 // step along the image's axes: `Footprint::Differentials { dx, dy }.log2_width()`, the log2 of
 // the largest singular value of [dx dy] (scaled by the largest component first, so nothing
-// overflows in f32). Zero gives -inf (every band), an infinite component +inf (none), a NaN
-// component NaN (every band, as in the crate).
+// overflows in f32). Zero gives -inf (every band), an infinite or NaN component +inf (none,
+// as in the crate: a footprint that cannot be measured shows no detail).
 fn wavelet_noise_log2_footprint(dx: vec3<f32>, dy: vec3<f32>) -> f32 {
     let mx = bitcast<vec3<u32>>(dx) & vec3<u32>(0x7fffffffu);
     let my = bitcast<vec3<u32>>(dy) & vec3<u32>(0x7fffffffu);
     if (any(mx > vec3<u32>(0x7f800000u)) || any(my > vec3<u32>(0x7f800000u))) {
-        return bitcast<f32>(0x7fc00000u);
+        return bitcast<f32>(0x7f800000u);
     }
     if (any(mx == vec3<u32>(0x7f800000u)) || any(my == vec3<u32>(0x7f800000u))) {
         return bitcast<f32>(0x7f800000u);
