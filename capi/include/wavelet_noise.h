@@ -483,7 +483,9 @@ enum WnStatus wn_fill_row(const struct WnTile *tile,
  * sub-rectangle of a larger image.
  *
  * Errors: as `wn_fill_row` (`step_v` is checked after `step_u`), and `WN_ERR_SIZE` if
- * `row_stride < width` or the plane's extent overflows. Nothing is written on an error.
+ * `row_stride < width` or the plane's extent overflows. Nothing is written on an error. An
+ * empty plane (`width` or `height` 0) is `WN_OK` at once after the pointer, dimension and
+ * `eval` checks, whatever the other sizes: a fill's work is bounded by its output.
  *
  * # Safety
  * As `wn_fill_row`, with `step_u` and `step_v` valid for reading `dims` doubles and `out`

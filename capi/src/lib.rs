@@ -717,7 +717,9 @@ pub unsafe extern "C" fn wn_fill_row(
 /// sub-rectangle of a larger image.
 ///
 /// Errors: as `wn_fill_row` (`step_v` is checked after `step_u`), and `WN_ERR_SIZE` if
-/// `row_stride < width` or the plane's extent overflows. Nothing is written on an error.
+/// `row_stride < width` or the plane's extent overflows. Nothing is written on an error. An
+/// empty plane (`width` or `height` 0) is `WN_OK` at once after the pointer, dimension and
+/// `eval` checks, whatever the other sizes: a fill's work is bounded by its output.
 ///
 /// # Safety
 /// As `wn_fill_row`, with `step_u` and `step_v` valid for reading `dims` doubles and `out`
@@ -741,6 +743,11 @@ pub unsafe extern "C" fn wn_fill_plane(
         // borrowed.
         let (tile, eval, [origin, step_u, step_v]) =
             unsafe { fill_inputs(tile, eval, [origin, step_u, step_v], dims, out) }?;
+        // The work is bounded by the output: an empty plane has no extent to check and no row
+        // to walk, however many rows or however wide a stride it names.
+        if width == 0 || height == 0 {
+            return Ok(());
+        }
         if row_stride < width {
             return Err(WnStatus::WnErrSize);
         }

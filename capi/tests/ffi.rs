@@ -737,6 +737,66 @@ fn fill_errors_write_nothing() {
     assert!(out.iter().all(|&v| v == SENTINEL));
 }
 
+/// A fill's work is bounded by its output: an empty output (`count`, `width` or `height` 0)
+/// returns `WN_OK` at once, writing nothing, whatever the other dimensions. A fill that walked
+/// the rows of an empty plane would not return within the test's lifetime (`SIZE_MAX` rows),
+/// so the calls run on a thread that has 20 s to report.
+#[test]
+fn empty_fills_return_at_once_whatever_the_other_dimensions() {
+    let (done, finished) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let t = Handle::generated(8, 3, 1);
+        let (o, su, sv) = ([0.0f64; 3], [0.5f64, 0.0, 0.0], [0.0f64, 0.5, 0.0]);
+        let mut dummy = SENTINEL;
+        let d: *mut f32 = &mut dummy;
+        let plane = |w, h, stride| unsafe {
+            wn_fill_plane(
+                t.0,
+                null(),
+                o.as_ptr(),
+                su.as_ptr(),
+                sv.as_ptr(),
+                3,
+                w,
+                h,
+                d,
+                stride,
+            )
+        };
+        let got = [
+            plane(0, usize::MAX, 0),
+            plane(0, usize::MAX, usize::MAX),
+            plane(0, usize::MAX / 4, 1),
+            plane(usize::MAX, 0, 0),
+            plane(5, 0, usize::MAX),
+            unsafe { wn_fill_row(t.0, null(), o.as_ptr(), su.as_ptr(), 3, 0, d) },
+        ];
+        // The checks that come before the sizes still apply to an empty output.
+        let null_step = unsafe {
+            wn_fill_plane(
+                t.0,
+                null(),
+                o.as_ptr(),
+                su.as_ptr(),
+                null(),
+                3,
+                0,
+                usize::MAX,
+                d,
+                0,
+            )
+        };
+        drop(t);
+        done.send((got, null_step, dummy)).unwrap();
+    });
+    let (got, null_step, dummy) = finished
+        .recv_timeout(std::time::Duration::from_secs(20))
+        .expect("an empty fill did not return within 20 s");
+    assert_eq!(got, [OK; 6]);
+    assert_eq!(null_step, WnStatus::WnErrNull);
+    assert_eq!(dummy, SENTINEL);
+}
+
 /// Every `extern "C"` function runs its body through `guard`/`guard_void`, so none can let a
 /// panic escape (the guard itself is tested in src/status.rs).
 #[test]

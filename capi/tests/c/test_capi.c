@@ -14,6 +14,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "wavelet_noise.h"
 #include "wn_expected.h"
@@ -445,6 +446,28 @@ static void test_fills(void) {
     wn_tile_free(t);
 }
 
+/* A fill's work is bounded by its output: an empty output returns WN_OK at once, writing
+ * nothing, whatever the other dimensions. A fill that walked the SIZE_MAX rows of an empty
+ * plane would not return; the alarm ends the test (and fails it) if a call takes 20 s. */
+static void test_empty_fills(void) {
+    WnTile *t = generated(8, 3, 1);
+    const double o[3] = {0.0, 0.0, 0.0}, su[3] = {0.5, 0.0, 0.0}, sv[3] = {0.0, 0.5, 0.0};
+    float dummy = SENTINEL;
+    alarm(20);
+    CHECK(wn_fill_plane(t, NULL, o, su, sv, 3, 0, SIZE_MAX, &dummy, 0) == WN_OK,
+          "empty plane of SIZE_MAX rows");
+    CHECK(wn_fill_plane(t, NULL, o, su, sv, 3, 0, SIZE_MAX, &dummy, SIZE_MAX) == WN_OK,
+          "empty plane, SIZE_MAX stride");
+    CHECK(wn_fill_plane(t, NULL, o, su, sv, 3, SIZE_MAX, 0, &dummy, 0) == WN_OK,
+          "plane of no rows");
+    CHECK(wn_fill_row(t, NULL, o, su, 3, 0, &dummy) == WN_OK, "empty row");
+    CHECK(wn_fill_plane(t, NULL, o, su, NULL, 3, 0, SIZE_MAX, &dummy, 0) == WN_ERR_NULL,
+          "an empty plane still checks its pointers");
+    alarm(0);
+    CHECK(dummy == SENTINEL, "an empty fill wrote");
+    wn_tile_free(t);
+}
+
 /* Error codes from C; outputs stay unwritten. */
 static void test_errors(void) {
     WnTile *t2 = generated(16, 2, 1), *t3 = generated(8, 3, 1);
@@ -571,6 +594,7 @@ int main(void) {
     test_flows();
     test_from_coefficients();
     test_fills();
+    test_empty_fills();
     test_errors();
     test_threads();
     printf("%d passed, %d failed\n", passed, failed);
