@@ -11,6 +11,7 @@
 pub struct Fnv(u64);
 
 impl Default for Fnv {
+    /// [`Fnv::new`].
     fn default() -> Self {
         Self::new()
     }
