@@ -7,7 +7,8 @@
 
 use core::ops::Range;
 
-use crate::coord::{exact_reciprocal, pow2, reduce, reduce_lane, reduce_scaled};
+use crate::coord::{exact_reciprocal, reduce, reduce_lane, reduce_scaled};
+use crate::float::Real;
 use crate::footprint::{Footprint, Probes};
 use crate::Error;
 #[cfg(doc)]
@@ -294,7 +295,13 @@ impl FadeWindow {
     /// and "a non-zero weight" stay the same thing.
     #[inline]
     pub fn fade(&self, j: f64) -> f32 {
-        let (start, end) = (f64::from(self.start), f64::from(self.end));
+        self.fade_in(j)
+    }
+
+    /// [`fade`](Self::fade) computed in the precision of `j` (that of the point).
+    #[inline]
+    pub(crate) fn fade_in<F: Real>(&self, j: F) -> f32 {
+        let (start, end) = (F::from_f32(self.start), F::from_f32(self.end));
         if j.is_nan() {
             1.0
         } else if j >= end {
@@ -302,7 +309,7 @@ impl FadeWindow {
         } else if j <= start {
             1.0
         } else {
-            (((end - j) / (end - start)) as f32).max(f32::from_bits(1))
+            ((end - j) / (end - start)).to_f32().max(f32::from_bits(1))
         }
     }
 }
@@ -421,7 +428,7 @@ impl<const K: usize> FootprintBands<K> {
     /// [`visible`](Self::visible)`(s)` band evaluations. One probe is the isotropic lookup,
     /// `s = footprint.log2_width()`.
     pub fn lookups<const D: usize>(&self, footprint: &Footprint<D>) -> (u32, f32) {
-        match Probes::of(footprint, self) {
+        match Probes::<D, f64>::of(footprint, self) {
             Some(probes) => (probes.count, probes.s),
             None => (1, footprint.log2_width()),
         }
@@ -441,8 +448,14 @@ impl<const K: usize> FootprintBands<K> {
     /// `j = s + first_band + b`.
     #[inline]
     pub fn fade(&self, b: usize, s: f32) -> f32 {
-        let j = f64::from(s) + f64::from(self.bands.first_band()) + b as f64;
-        self.window.fade(j)
+        self.fade_in::<f64>(b, s)
+    }
+
+    /// [`fade`](Self::fade) computed in `F` (the precision of the point).
+    #[inline]
+    pub(crate) fn fade_in<F: Real>(&self, b: usize, s: f32) -> f32 {
+        let j = F::from_f32(s) + F::from_small(self.bands.first_band()) + F::from_usize(b);
+        self.window.fade_in(j)
     }
 
     /// The bands a pixel of footprint `2^s` can show, `0..k`: exactly those with a non-zero
@@ -453,6 +466,13 @@ impl<const K: usize> FootprintBands<K> {
     /// length times the cost of one band.
     #[inline]
     pub fn visible(&self, s: f32) -> Range<usize> {
+        self.visible_in::<f64>(s)
+    }
+
+    /// [`visible`](Self::visible) computed in `F` (the precision of the point), the prefix of
+    /// the bands [`fade_in`](Self::fade_in) keeps.
+    #[inline]
+    pub(crate) fn visible_in<F: Real>(&self, s: f32) -> Range<usize> {
         if s.is_nan() {
             return 0..K;
         }
@@ -461,16 +481,16 @@ impl<const K: usize> FootprintBands<K> {
         // prefix; `b < end - s - first_band` finds its length up to the rounding of the two
         // sums (s + first_band is inexact for an s far below one ulp of first_band), which the
         // loops settle with `fade`'s own j.
-        let base = f64::from(s) + f64::from(self.bands.first_band());
-        let end = f64::from(self.window.end);
-        let shows = |b: usize| (base + b as f64) < end;
+        let base = F::from_f32(s) + F::from_small(self.bands.first_band());
+        let end = F::from_f32(self.window.end);
+        let shows = |b: usize| (base + F::from_usize(b)) < end;
         let limit = end - base;
-        let mut count = if limit <= 0.0 {
+        let mut count = if limit <= F::ZERO {
             0
-        } else if limit >= K as f64 {
+        } else if limit >= F::from_usize(K) {
             K
         } else {
-            libm::ceil(limit) as usize
+            limit.ceil().to_usize()
         };
         while count > 0 && !shows(count - 1) {
             count -= 1;
@@ -501,10 +521,10 @@ impl<const K: usize> FootprintBands<K> {
     /// loop: the per-point sums, the fills, curl and the retained standard deviation all walk
     /// it.
     #[inline]
-    pub(crate) fn shown(&self, s: f32) -> impl Iterator<Item = Band> + '_ {
+    pub(crate) fn shown<F: Real>(&self, s: f32) -> impl Iterator<Item = Band> + '_ {
         let weights = self.bands.unit_weights();
-        self.visible(s).filter_map(move |b| {
-            let fade = self.fade(b, s);
+        self.visible_in::<F>(s).filter_map(move |b| {
+            let fade = self.fade_in::<F>(b, s);
             // `visible` never passes K; `get` says so without a panic path.
             let weight = weights.get(b)? * fade;
             (weight != 0.0).then(|| Band {
@@ -519,70 +539,69 @@ impl<const K: usize> FootprintBands<K> {
 
 /// A shown band at a point: the reduced point at which it is evaluated, and its rotation
 /// (with [`Decorrelation::Rotations`] in 2D and 3D).
-pub(crate) struct BandAt<const D: usize> {
-    pub(crate) point: [f64; D],
+pub(crate) struct BandAt<const D: usize, F> {
+    pub(crate) point: [F; D],
     pub(crate) rotation: Option<BandRotation>,
 }
 
 /// `Σ weight_b · value(band b at p)` over the bands `bands` shows at `s`, in band order, in
-/// `f64`: the sum of every scalar multiband evaluation.
+/// the point's precision `F`: the sum of every scalar multiband evaluation.
 #[inline]
-pub(crate) fn band_sum<const N: usize, const D: usize, const K: usize>(
-    p: [f64; D],
+pub(crate) fn band_sum<const N: usize, const D: usize, const K: usize, F: Real>(
+    p: [F; D],
     s: f32,
     bands: &FootprintBands<K>,
-    mut value: impl FnMut(&BandAt<D>) -> f32,
-) -> f64 {
+    mut value: impl FnMut(&BandAt<D, F>) -> f32,
+) -> F {
     let decorrelation = bands.bands().decorrelation();
-    if let Some(shown) = ShownPoints::<D, K>::of::<N>(p, s, bands) {
-        let mut sum = 0.0f64;
+    if let Some(shown) = ShownPoints::<D, K, F>::of::<N>(p, s, bands) {
+        let mut sum = F::ZERO;
         for (l, &weight) in shown.weights.iter().enumerate().take(shown.count) {
             let at = BandAt {
                 point: shown.point(l),
                 rotation: None,
             };
-            sum += f64::from(weight) * f64::from(value(&at));
+            sum += F::from_f32(weight) * F::from_f32(value(&at));
         }
         return sum;
     }
-    let mut sum = 0.0f64;
-    for band in bands.shown(s) {
-        let at = band_at::<N, D>(p, band, decorrelation);
-        sum += f64::from(band.weight) * f64::from(value(&at));
+    let mut sum = F::ZERO;
+    for band in bands.shown::<F>(s) {
+        let at = band_at::<N, D, F>(p, band, decorrelation);
+        sum += F::from_f32(band.weight) * F::from_f32(value(&at));
     }
     sum
 }
 
 /// The bands a footprint shows at a point, with [`Decorrelation::Offsets`]: the first `count`
 /// lanes hold each shown band's weight and point, in band order.
-pub(crate) struct ShownPoints<const D: usize, const K: usize> {
+pub(crate) struct ShownPoints<const D: usize, const K: usize, F> {
     pub(crate) count: usize,
     pub(crate) weights: [f32; K],
     /// `points[axis][l]`: the band point of lane `l`.
-    pub(crate) points: [[f64; K]; D],
+    pub(crate) points: [[F; K]; D],
 }
 
-impl<const D: usize, const K: usize> ShownPoints<D, K> {
+impl<const D: usize, const K: usize, F: Real> ShownPoints<D, K, F> {
     /// The shown bands of `bands` at `s` and their points at `p` (what [`band_at`] gives
     /// each), or `None` for [`Decorrelation::Rotations`] or a point beyond the range of the
     /// lanes (see [`band_points`]), which the band loop takes one band at a time.
     #[inline(always)]
-    pub(crate) fn of<const N: usize>(
-        p: [f64; D],
-        s: f32,
-        bands: &FootprintBands<K>,
-    ) -> Option<Self> {
+    pub(crate) fn of<const N: usize>(p: [F; D], s: f32, bands: &FootprintBands<K>) -> Option<Self> {
         if bands.bands().decorrelation() != Decorrelation::Offsets {
             return None;
         }
         let mut exponents = [0i32; K];
         let mut weights = [0.0f32; K];
         let mut count = 0;
-        for (band, (e, w)) in bands.shown(s).zip(exponents.iter_mut().zip(&mut weights)) {
+        for (band, (e, w)) in bands
+            .shown::<F>(s)
+            .zip(exponents.iter_mut().zip(&mut weights))
+        {
             (*e, *w) = (band.exponent, band.weight);
             count += 1;
         }
-        let points = band_points::<N, D, K>(p, &exponents, count)?;
+        let points = band_points::<N, D, K, F>(p, &exponents, count)?;
         Some(ShownPoints {
             count,
             weights,
@@ -592,7 +611,7 @@ impl<const D: usize, const K: usize> ShownPoints<D, K> {
 
     /// The point of lane `l`.
     #[inline(always)]
-    pub(crate) fn point(&self, l: usize) -> [f64; D] {
+    pub(crate) fn point(&self, l: usize) -> [F; D] {
         core::array::from_fn(|axis| self.points[axis][l])
     }
 }
@@ -607,17 +626,17 @@ impl<const D: usize, const K: usize> ShownPoints<D, K> {
 /// different branch of `reduce` at random, and the bands of a point are independent, so
 /// here they are reduced side by side without a branch on the point.
 #[inline(always)]
-fn band_points<const N: usize, const D: usize, const K: usize>(
-    p: [f64; D],
+fn band_points<const N: usize, const D: usize, const K: usize, F: Real>(
+    p: [F; D],
     exponents: &[i32; K],
     count: usize,
-) -> Option<[[f64; K]; D]> {
-    let mut points = [[0.0f64; K]; D];
+) -> Option<[[F; K]; D]> {
+    let mut points = [[F::ZERO; K]; D];
     let mut near = true;
     for (axis, (&x, points)) in p.iter().zip(&mut points).enumerate() {
         // The lanes of shown bands only: culled bands cost nothing.
         for (&e, point) in exponents.iter().zip(points.iter_mut()).take(count) {
-            let (w, w_near) = band_lane::<N>(x, e, axis);
+            let (w, w_near) = band_lane::<N, F>(x, e, axis);
             near &= w_near;
             *point = w;
         }
@@ -633,20 +652,20 @@ fn band_points<const N: usize, const D: usize, const K: usize>(
 /// and reduced modulo `N`: the rotation maps `(m N)Z^D` into `N Z^D`, so this is the rotated
 /// point modulo `N`, without seams.
 #[inline(always)]
-pub(crate) fn band_at<const N: usize, const D: usize>(
-    p: [f64; D],
+pub(crate) fn band_at<const N: usize, const D: usize, F: Real>(
+    p: [F; D],
     band: Band,
     decorrelation: Decorrelation,
-) -> BandAt<D> {
+) -> BandAt<D, F> {
     let rotation = band_rotation(decorrelation, band.exponent, D);
     let point = match &rotation {
-        Some(rotation) => rotated_band_point::<N, D>(p, band.exponent, rotation),
+        Some(rotation) => rotated_band_point::<N, D, F>(p, band.exponent, rotation),
         None => {
             // A loop rather than `array::from_fn`, whose closure the compiler leaves out of
             // line (a call per axis and band).
-            let mut point = [0.0f64; D];
+            let mut point = [F::ZERO; D];
             for (axis, (r, &x)) in point.iter_mut().zip(&p).enumerate() {
-                *r = band_coordinate::<N>(x, band.exponent, axis);
+                *r = band_coordinate::<N, F>(x, band.exponent, axis);
             }
             point
         }
@@ -656,25 +675,26 @@ pub(crate) fn band_at<const N: usize, const D: usize>(
 
 /// The point of a rotated band (see [`band_at`]).
 #[inline]
-pub(crate) fn rotated_band_point<const N: usize, const D: usize>(
-    p: [f64; D],
+pub(crate) fn rotated_band_point<const N: usize, const D: usize, F: Real>(
+    p: [F; D],
     exponent: i32,
     rotation: &BandRotation,
-) -> [f64; D] {
-    let period = rotation.denominator() * N as f64;
+) -> [F; D] {
+    let n = F::from_usize(N);
+    let period = rotation.denominator::<F>() * n;
     let scaled = p.map(|x| reduce_scaled(x, exponent, period));
-    let mut r = rotation.rotate(scaled).map(|x| reduce(x, N as f64));
+    let mut r = rotation.rotate(scaled).map(|x| reduce(x, n));
     for (axis, x) in r.iter_mut().enumerate() {
-        *x = reduce(*x + band_offset(exponent, axis, N), N as f64);
+        *x = reduce(*x + band_offset::<F>(exponent, axis, N), n);
     }
     r
 }
 
 /// The normal of a projected band: `normal` turned by the band's rotation, if any.
 #[inline]
-pub(crate) fn band_normal(normal: [f32; 3], rotation: Option<&BandRotation>) -> [f32; 3] {
+pub(crate) fn band_normal<F: Real>(normal: [f32; 3], rotation: Option<&BandRotation>) -> [f32; 3] {
     match rotation {
-        Some(rotation) => rotation.rotate(normal.map(f64::from)).map(|x| x as f32),
+        Some(rotation) => rotation.rotate(normal.map(F::from_f32)).map(F::to_f32),
         None => normal,
     }
 }
@@ -683,12 +703,13 @@ pub(crate) fn band_normal(normal: [f32; 3], rotation: Option<&BandRotation>) -> 
 /// which is what lets a batched fill share the work of an axis between the points that have
 /// the same coordinate.
 #[inline(always)]
-pub(crate) fn band_coordinate<const N: usize>(x: f64, exponent: i32, axis: usize) -> f64 {
-    match band_lane::<N>(x, exponent, axis) {
+pub(crate) fn band_coordinate<const N: usize, F: Real>(x: F, exponent: i32, axis: usize) -> F {
+    match band_lane::<N, F>(x, exponent, axis) {
         (w, true) => w,
         _ => {
-            let x = reduce_scaled(x, exponent, N as f64);
-            reduce(x + band_offset(exponent, axis, N), N as f64)
+            let n = F::from_usize(N);
+            let x = reduce_scaled(x, exponent, n);
+            reduce(x + band_offset::<F>(exponent, axis, N), n)
         }
     }
 }
@@ -701,32 +722,43 @@ pub(crate) fn band_coordinate<const N: usize>(x: f64, exponent: i32, axis: usize
 ///
 /// For `exponent >= 0`, as in `reduce_scaled`, `x` is reduced modulo `N 2^-exponent` first, so
 /// that the scaling cannot overflow.
+///
+/// An `f32` band exponent beyond [`Real::LANE_EXPONENTS`] is not a lane's (the scalar
+/// reduction scales it in steps).
 #[inline(always)]
-fn band_lane<const N: usize>(x: f64, exponent: i32, axis: usize) -> (f64, bool) {
-    let n = N as f64;
+fn band_lane<const N: usize, F: Real>(x: F, exponent: i32, axis: usize) -> (F, bool) {
+    let n = F::from_usize(N);
+    let (lowest, highest) = F::LANE_EXPONENTS;
+    if exponent < lowest || exponent > highest {
+        return (F::ZERO, false);
+    }
     // A branch on the band, not the point: the same way for every point in a band loop.
     let (base, first_near) = if exponent >= 0 {
-        reduce_lane(x, n * pow2(-exponent), exact_reciprocal::<N>(exponent))
+        reduce_lane(
+            x,
+            n * F::pow2(-exponent),
+            exact_reciprocal::<N, F>(exponent),
+        )
     } else {
         (x, true)
     };
-    let (r, r_near) = reduce_lane(base * pow2(exponent), n, exact_reciprocal::<N>(0));
+    let (r, r_near) = reduce_lane(base * F::pow2(exponent), n, exact_reciprocal::<N, F>(0));
     // reduce(r + offset, N) for r + offset in [0, 2N): its quotient is in [1, 2) or rounds up
     // to 2, and either way it leaves the exact r + offset - N.
-    let z = r + band_offset(exponent, axis, N);
+    let z = r + band_offset::<F>(exponent, axis, N);
     let w = if z < n { z } else { z - n };
     let near = first_near & r_near & (w < n);
     (w, near)
 }
 
 /// The decorrelating offset of the band with frequency exponent `exponent` along `axis`, in
-/// `[0, n)` in steps of 1/256.
+/// `[0, n)` in steps of 1/256 (exact in `f32` too: `256 n` is below `2^24`).
 ///
 /// The offsets move each band off the lattice of the others (the paper's remedy for bands that
 /// share the tile's grid); they depend only on the exponent, so a band looks the same in every
 /// `Bands` that contains it.
 #[inline(always)]
-pub(crate) fn band_offset(exponent: i32, axis: usize, n: usize) -> f64 {
+pub(crate) fn band_offset<F: Real>(exponent: i32, axis: usize, n: usize) -> F {
     let mut z = (exponent as u32 as u64) << 8 | axis as u64;
     // splitmix64 finaliser
     z = z.wrapping_add(0x9e37_79b9_7f4a_7c15);
@@ -735,7 +767,7 @@ pub(crate) fn band_offset(exponent: i32, axis: usize, n: usize) -> f64 {
     z ^= z >> 31;
     let steps = (n as u64) * 256;
     // Below 2^24, so the signed conversion (one instruction) is exact.
-    (z % steps) as i64 as f64 / 256.0
+    F::from_small((z % steps) as i32) / F::from_usize(256)
 }
 
 /// A rotation with rational entries, `matrix / denominator` (orthogonal: `AᵀA = m² I`).
@@ -830,19 +862,19 @@ impl BandRotation {
     /// The period, `m`, of the rotation's lattice in units of `N`: reduce points modulo `m N`
     /// before [`rotate`](Self::rotate).
     #[inline]
-    pub(crate) fn denominator(&self) -> f64 {
-        f64::from(self.denominator)
+    pub(crate) fn denominator<F: Real>(&self) -> F {
+        F::from_small(self.denominator)
     }
 
     /// `A x / m` for the first `D <= 3` axes, summed in axis order.
     #[inline]
-    pub(crate) fn rotate<const D: usize>(&self, x: [f64; D]) -> [f64; D] {
-        let m = self.denominator();
-        let mut y = [0.0f64; D];
+    pub(crate) fn rotate<const D: usize, F: Real>(&self, x: [F; D]) -> [F; D] {
+        let m = self.denominator::<F>();
+        let mut y = [F::ZERO; D];
         for (row, out) in self.matrix.iter().zip(y.iter_mut()) {
-            let mut sum = 0.0f64;
+            let mut sum = F::ZERO;
             for (&a, &v) in row.iter().zip(&x) {
-                sum += f64::from(a) * v;
+                sum += F::from_small(a) * v;
             }
             *out = sum / m;
         }
@@ -852,12 +884,12 @@ impl BandRotation {
     /// The inverse rotation, `Aᵀ x / m` (the transpose, as the rotation is orthogonal), summed
     /// in axis order: turns a gradient taken in band coordinates back to the input's axes.
     #[inline]
-    pub(crate) fn rotate_back(&self, x: [f64; 3]) -> [f64; 3] {
-        let m = self.denominator();
+    pub(crate) fn rotate_back<F: Real>(&self, x: [F; 3]) -> [F; 3] {
+        let m = self.denominator::<F>();
         core::array::from_fn(|column| {
-            let mut sum = 0.0f64;
+            let mut sum = F::ZERO;
             for (row, &v) in self.matrix.iter().zip(&x) {
-                sum += f64::from(row[column]) * v;
+                sum += F::from_small(row[column]) * v;
             }
             sum / m
         })

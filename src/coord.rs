@@ -11,9 +11,15 @@
 //! division, from the integer nearest to the point (a rounding bias: exact, and branch-free)
 //! with the cell reduced modulo `N` in integer arithmetic.
 
+use crate::float::Real;
+
 mod sealed {
     /// The per-type part of [`super::Coord`]: the lattice split of a plain evaluation.
     pub trait Sealed: Copy {
+        /// The precision the evaluations of such a point compute in: the point's own.
+        type Float: crate::float::Real;
+        /// The coordinate in [`Sealed::Float`] (itself).
+        fn to_float(self) -> Self::Float;
         /// Where the finite coordinate falls on the lattice of an `n`-periodic tile, as
         /// [`super::lattice`] of its remainder modulo `n` says, with the middle index wrapped
         /// into `0..n`.
@@ -30,6 +36,11 @@ mod sealed {
     }
 
     impl Sealed for f32 {
+        type Float = f32;
+        #[inline(always)]
+        fn to_float(self) -> f32 {
+            self
+        }
         #[inline(always)]
         fn split<const N: usize>(self) -> (usize, f32) {
             // The exact f64 remainder of an f32 never rounds except for a negative x within
@@ -56,6 +67,11 @@ mod sealed {
     }
 
     impl Sealed for f64 {
+        type Float = f64;
+        #[inline(always)]
+        fn to_float(self) -> f64 {
+            self
+        }
         #[inline(always)]
         fn split<const N: usize>(self) -> (usize, f32) {
             super::split_remainder::<N>(self)
@@ -82,12 +98,16 @@ mod sealed {
 
 /// A coordinate type accepted by the evaluation functions: `f32` or `f64`.
 ///
-/// `f32` points are widened to `f64` (exactly), so a point gives the same value whichever of
-/// the two types carries it, with one exception in the plain evaluations (`sample`,
-/// `sample_with_gradient`, `sample_points`): for a negative coordinate within `N * 2^-29` of
+/// A point is computed in its own precision: `f64` points in `f64`, `f32` points in `f32`
+/// (band points, band sums, footprints, projected windows), so that an `f32` point costs no
+/// `f64` arithmetic (which a single-precision FPU runs in software). The plain evaluations
+/// (`sample`, `sample_with_gradient`, `sample_points`) give the same value whichever of the two
+/// types carries a point, with one exception: for a negative coordinate within `N * 2^-29` of
 /// zero the `f64` remainder `x + N` rounds before the lattice split, and an `f32` point's
 /// `t = mid - (x - 1/2)` is the correctly rounded one while an `f64` point's is rounded twice
-/// (one `f32` ulp apart at most, and only for `N > 32`).
+/// (one `f32` ulp apart at most, and only for `N > 32`). The band, footprint and projected
+/// evaluations of an `f32` point differ from those of the same point as `f64` by the rounding
+/// of `f32` arithmetic (docs/numerical-guarantees.md states the bound a test asserts).
 pub trait Coord: Copy + sealed::Sealed {
     /// The coordinate as `f64` (exact for both implementations).
     fn to_f64(self) -> f64;
@@ -106,9 +126,6 @@ impl Coord for f64 {
     }
 }
 
-/// `2^40`: below this quotient `floor(x / period) * period` is an exact product.
-const EXACT_QUOTIENT: f64 = 1_099_511_627_776.0;
-
 /// `x mod period` in `[0, period)` for finite `x` and a finite `period > 0`.
 ///
 /// The remainder is exact (it equals `x - q * period` for an integer `q` without rounding),
@@ -122,12 +139,12 @@ const EXACT_QUOTIENT: f64 = 1_099_511_627_776.0;
 /// paths keep this remainder). A remainder that rounds up to `period` is returned as `0.0`, its
 /// periodic twin.
 #[inline]
-pub(crate) fn reduce(x: f64, period: f64) -> f64 {
-    if (0.0..period).contains(&x) {
+pub(crate) fn reduce<F: Real>(x: F, period: F) -> F {
+    if (F::ZERO..period).contains(&x) {
         return x;
     }
     let quotient = x / period;
-    let mut r = if quotient.abs() < EXACT_QUOTIENT {
+    let mut r = if F::exact_quotient(quotient, period) {
         // q * period is exact (an integer times a power-of-two multiple of N that fits in 53
         // bits) and the subtraction is exact when its true result is at most |x| (see above).
         x - floor_small(quotient) * period
@@ -136,16 +153,16 @@ pub(crate) fn reduce(x: f64, period: f64) -> f64 {
     };
     // The rounded quotient may be one off; the exact remainder then lies in (-period, 0) or
     // [period, 2 * period).
-    if r < 0.0 {
+    if r < F::ZERO {
         r += period;
     }
     if r >= period {
         r -= period;
     }
-    if (0.0..period).contains(&r) {
+    if (F::ZERO..period).contains(&r) {
         r
     } else {
-        0.0
+        F::ZERO
     }
 }
 
@@ -159,20 +176,21 @@ pub(crate) fn reduce(x: f64, period: f64) -> f64 {
 /// binary order of magnitude between `x` and `period` (at most about 2100 steps, for
 /// coordinates near `f64::MAX` on the finest band), and only for quotients of `2^40` and more.
 #[inline(never)]
-fn remainder_far(x: f64, period: f64) -> f64 {
+fn remainder_far<F: Real>(x: F, period: F) -> F {
+    let two = F::ONE + F::ONE;
     let mut r = x.abs();
     let mut step = period;
     // The largest period · 2^k not above r (exact: scaling by two).
-    while step <= r * 0.5 && step * 2.0 <= f64::MAX {
-        step *= 2.0;
+    while step <= r * F::HALF && step * two <= F::MAX {
+        step = step * two;
     }
     while step >= period {
         if r >= step {
             r -= step;
         }
-        step *= 0.5;
+        step = step * F::HALF;
     }
-    if x < 0.0 {
+    if x < F::ZERO {
         -r
     } else {
         r
@@ -186,10 +204,10 @@ fn remainder_far(x: f64, period: f64) -> f64 {
 /// `floor(-0.0)` is `-0.0` and this gives `+0.0`; callers only multiply the result by a
 /// positive period and subtract it from a non-zero `x`, where the sign of a zero is lost.
 #[inline]
-fn floor_small(q: f64) -> f64 {
-    let t = q as i64 as f64;
+fn floor_small<F: Real>(q: F) -> F {
+    let t = q.trunc_small();
     if t > q {
-        t - 1.0
+        t - F::ONE
     } else {
         t
     }
@@ -219,41 +237,46 @@ pub(crate) fn pow2(e: i32) -> f64 {
 /// The bias floor equals `reduce`'s `floor_small` below `2^51` (a `-0.0` quotient included: both
 /// give `+0.0`).
 #[inline(always)]
-pub(crate) fn reduce_lane(x: f64, period: f64, reciprocal: Option<f64>) -> (f64, bool) {
+pub(crate) fn reduce_lane<F: Real>(x: F, period: F, reciprocal: Option<F>) -> (F, bool) {
     let quotient = match reciprocal {
         Some(r) => x * r,
         None => x / period,
     };
-    let nearest = (quotient + ROUNDING_BIAS) - ROUNDING_BIAS;
+    let nearest = (quotient + F::ROUNDING_BIAS) - F::ROUNDING_BIAS;
     let floor = if nearest > quotient {
-        nearest - 1.0
+        nearest - F::ONE
     } else {
         nearest
     };
     let r = x - floor * period;
-    let exact = (quotient.abs() < EXACT_QUOTIENT) & (r >= 0.0) & (r < period);
+    let exact = F::exact_quotient(quotient, period) & (r >= F::ZERO) & (r < period);
     (r, exact)
 }
 
 /// `1 / (N * 2^-e)` for `e >= 0` if it is exact (a power-of-two `N`), for [`reduce_lane`]: a
 /// power of two in the normal range for every band exponent and supported `N`.
 #[inline(always)]
-pub(crate) fn exact_reciprocal<const N: usize>(e: i32) -> Option<f64> {
+pub(crate) fn exact_reciprocal<const N: usize, F: Real>(e: i32) -> Option<F> {
     N.is_power_of_two()
-        .then(|| pow2(e) * pow2(-(N.trailing_zeros() as i32)))
+        .then(|| F::pow2(e) * F::pow2(-(N.trailing_zeros() as i32)))
 }
 
 /// `(x * 2^exponent) mod period`, exact, for finite `x`, an integer-valued `period > 0` and
 /// `exponent` in the band range: reduces before scaling so that nothing overflows.
+/// For `f32` the exponents beyond [`Real::LANE_EXPONENTS`] (where `P * 2^-e` or `2^e` is not a
+/// normal `f32`) are reduced by [`Real::reduce_scaled_far`] and [`Real::scale`].
 #[inline]
-pub(crate) fn reduce_scaled(x: f64, exponent: i32, period: f64) -> f64 {
-    if exponent >= 0 {
+pub(crate) fn reduce_scaled<F: Real>(x: F, exponent: i32, period: F) -> F {
+    let (_, highest) = F::LANE_EXPONENTS;
+    if exponent > highest {
+        x.reduce_scaled_far(exponent, period)
+    } else if exponent >= 0 {
         // x * 2^e mod P == ((x mod P * 2^-e) * 2^e): both scalings are exact because
         // P * 2^-e is a normal number for every exponent in the band range.
-        let r = reduce(x, period * pow2(-exponent));
-        reduce(r * pow2(exponent), period)
+        let r = reduce(x, period * F::pow2(-exponent));
+        reduce(r * F::pow2(exponent), period)
     } else {
-        reduce(x * pow2(exponent), period)
+        reduce(x.scale(exponent), period)
     }
 }
 
@@ -263,14 +286,14 @@ pub(crate) fn reduce_scaled(x: f64, exponent: i32, period: f64) -> f64 {
 /// Computed from the cell's integer part and fraction, so `t` carries the full precision of
 /// the fraction instead of that of `r - 0.5`.
 #[inline]
-pub(crate) fn lattice(r: f64) -> (usize, f32) {
+pub(crate) fn lattice<F: Real>(r: F) -> (usize, f32) {
     // r is in [0, N] with N <= MAX_N, so the 32-bit conversion (one instruction) is floor.
-    let cell = r as u32 as usize;
-    let frac = r - cell as f64;
-    if frac > 0.5 {
-        (cell + 1, (1.5 - frac) as f32)
+    let cell = r.to_u32() as usize;
+    let frac = r - F::from_usize(cell);
+    if frac > F::HALF {
+        (cell + 1, (F::ONE + F::HALF - frac).to_f32())
     } else {
-        (cell, (0.5 - frac) as f32)
+        (cell, (F::HALF - frac).to_f32())
     }
 }
 
@@ -308,7 +331,7 @@ pub(crate) fn split_point<const N: usize>(x: f64) -> (usize, f32) {
     if x.abs() < SPLIT_LIMIT {
         split_near::<N>(x)
     } else {
-        split_large::<N>(x)
+        split_large::<N, f64>(x)
     }
 }
 
@@ -318,7 +341,7 @@ pub(crate) fn split_point_checked<const N: usize>(x: f64) -> Option<(usize, f32)
     if x.abs() < SPLIT_LIMIT {
         Some(split_near::<N>(x))
     } else {
-        split_large_checked::<N>(x)
+        split_large_checked::<N, f64>(x)
     }
 }
 
@@ -347,9 +370,9 @@ pub(crate) fn split_near<const N: usize>(x: f64) -> (usize, f32) {
 /// [`split_large`], or `None` for a NaN or infinite `x`.
 #[cold]
 #[inline(never)]
-fn split_large_checked<const N: usize>(x: f64) -> Option<(usize, f32)> {
+fn split_large_checked<const N: usize, F: Real>(x: F) -> Option<(usize, f32)> {
     if x.is_finite() {
-        Some(split_large::<N>(x))
+        Some(split_large::<N, F>(x))
     } else {
         None
     }
@@ -360,8 +383,8 @@ fn split_large_checked<const N: usize>(x: f64) -> Option<(usize, f32)> {
 /// enough for the compiler to unroll the axes.
 #[cold]
 #[inline(never)]
-fn split_large<const N: usize>(x: f64) -> (usize, f32) {
-    let (mid, t) = lattice(reduce(x, N as f64));
+fn split_large<const N: usize, F: Real>(x: F) -> (usize, f32) {
+    let (mid, t) = lattice(reduce(x, F::from_usize(N)));
     (wrap_mid::<N>(mid), t)
 }
 
@@ -389,7 +412,8 @@ pub(crate) fn split_f32_checked<const N: usize>(x: f32) -> Option<(usize, f32)> 
     if x.abs() < F32_SPLIT_LIMIT {
         Some(split_f32_near::<N>(x))
     } else {
-        split_large_checked::<N>(f64::from(x))
+        // The exact remainder of an integer-valued x, in f32: the split of the f64 route.
+        split_large_checked::<N, f32>(x)
     }
 }
 
@@ -414,11 +438,13 @@ pub(crate) fn split_f32_near<const N: usize>(x: f32) -> (usize, f32) {
     (mid, f32::from_bits(t))
 }
 
-/// [`split_f32`] beyond `2^22`, out of line.
+/// [`split_f32`] beyond `2^22`, out of line, in `f32`.
 #[cold]
 #[inline(never)]
 fn split_f32_large<const N: usize>(x: f32) -> (usize, f32) {
-    split_large::<N>(f64::from(x))
+    // x is a multiple of 1/2 here: its remainder is exact in f32 as in f64, and so is the
+    // split of it.
+    split_large::<N, f32>(x)
 }
 
 /// The lattice split of a finite `x`, bit for bit `lattice(reduce(x, N))` with the middle index

@@ -10,6 +10,7 @@
 
 use crate::bands::{band_at, BandRotation, FootprintBands};
 use crate::coord::{reduce, Coord};
+use crate::float::Real;
 use crate::footprint::{Footprint, Probes};
 use crate::sample::value_and_gradient_reduced;
 use crate::tile::{finite, Tile};
@@ -39,18 +40,26 @@ pub fn curl_offset(n: usize, component: usize) -> [f64; 3] {
 /// The gradient of potential component `c` at the reduced point `r` (the noise at
 /// `r + curl_offset(N, c)`), per unit of the reduced coordinate: the per-band kernel's, whose
 /// bits are those of the canonical stencil.
+/// [`curl_offset`] in `F` (exact: a multiple of 1/8 below `N`).
 #[inline]
-fn component_gradient<const N: usize>(coeffs: &[f32], r: [f64; 3], c: usize) -> [f32; 3] {
-    let o = curl_offset(N, c);
-    value_and_gradient_reduced::<N, 3>(coeffs, [0, 1, 2].map(|i| reduce(r[i] + o[i], N as f64))).1
+fn offset_in<F: Real>(n: usize, component: usize) -> F {
+    let c = component % 3;
+    F::from_usize(c * n / 3) + F::from_usize(c) * F::from_f32(0.375)
+}
+
+#[inline]
+fn component_gradient<const N: usize, F: Real>(coeffs: &[f32], r: [F; 3], c: usize) -> [f32; 3] {
+    let o = offset_in::<F>(N, c);
+    let n = F::from_usize(N);
+    value_and_gradient_reduced::<N, 3, F>(coeffs, [0, 1, 2].map(|i| reduce(r[i] + o, n))).1
 }
 
 /// The curl of the potential whose components sit at `r + curl_offset(N, c)`, per unit of the
 /// reduced coordinate. Of the nine partial derivatives the six a curl uses are kept (the
 /// optimiser drops the other three).
 #[inline]
-fn curl_at<const N: usize>(coeffs: &[f32], r: [f64; 3]) -> [f32; 3] {
-    let g = [0, 1, 2].map(|c| component_gradient::<N>(coeffs, r, c));
+fn curl_at<const N: usize, F: Real>(coeffs: &[f32], r: [F; 3]) -> [f32; 3] {
+    let g = [0, 1, 2].map(|c| component_gradient::<N, F>(coeffs, r, c));
     [g[2][1] - g[1][2], g[0][2] - g[2][0], g[1][0] - g[0][1]]
 }
 
@@ -60,13 +69,13 @@ fn curl_at<const N: usize>(coeffs: &[f32], r: [f64; 3]) -> [f32; 3] {
 /// (the chain rule through `r = R p`); the curl is then assembled from those. Nine derivative
 /// sums instead of six.
 #[inline]
-fn rotated_curl_at<const N: usize>(
+fn rotated_curl_at<const N: usize, F: Real>(
     coeffs: &[f32],
-    r: [f64; 3],
+    r: [F; 3],
     rotation: &BandRotation,
-) -> [f64; 3] {
+) -> [F; 3] {
     let g = [0, 1, 2]
-        .map(|c| rotation.rotate_back(component_gradient::<N>(coeffs, r, c).map(f64::from)));
+        .map(|c| rotation.rotate_back(component_gradient::<N, F>(coeffs, r, c).map(F::from_f32)));
     [g[2][1] - g[1][2], g[0][2] - g[2][0], g[1][0] - g[0][1]]
 }
 
@@ -92,7 +101,8 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
     /// ```
     pub fn curl<T: Coord>(&self, p: [T; 3]) -> [f32; 3] {
         let Some(p) = finite(p) else { return [0.0; 3] };
-        curl_at::<N>(self.coefficients(), p.map(|x| reduce(x, N as f64)))
+        let n = <T::Float as Real>::from_usize(N);
+        curl_at::<N, T::Float>(self.coefficients(), p.map(|x| reduce(x, n)))
     }
 
     /// Multiband curl noise filtered by a pixel's (or a grid cell's) footprint: the curl of the
@@ -131,25 +141,30 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
         bands: &FootprintBands<K>,
     ) -> [f32; 3] {
         let Some(p) = finite(p) else { return [0.0; 3] };
-        let sum = match Probes::of(footprint, bands) {
-            None => self.curl_sum(p, footprint.log2_width(), bands),
+        let sum = match Probes::<3, T::Float>::of(footprint, bands) {
+            None => self.curl_sum(p, footprint.log2_width_in::<T::Float>(), bands),
             Some(probes) => {
-                let mut sum = [0.0f64; 3];
+                let mut sum = [<T::Float as Real>::ZERO; 3];
                 for q in probes.points(p).flatten() {
                     let v = self.curl_sum(q, probes.s, bands);
                     for (acc, vk) in sum.iter_mut().zip(v) {
                         *acc += vk;
                     }
                 }
-                sum.map(|x| x / f64::from(probes.count))
+                sum.map(|x| x / <T::Float as Real>::from_small(probes.count as i32))
             }
         };
+        let limit = <T::Float as Real>::from_f32(f32::MAX);
         sum.map(|x| {
-            let v = x * self.inv_std();
+            let v = x * self.inv_std_in::<T::Float>();
             if v.is_nan() {
                 0.0
+            } else if v > limit {
+                f32::MAX
+            } else if v < -limit {
+                -f32::MAX
             } else {
-                v.clamp(-f64::from(f32::MAX), f64::from(f32::MAX)) as f32
+                v.to_f32()
             }
         })
     }
@@ -158,17 +173,23 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
 impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
     /// The un-normalised curl of the bands `bands` shows at `s`, at the finite point `p`.
     #[inline]
-    fn curl_sum<const K: usize>(&self, p: [f64; 3], s: f32, bands: &FootprintBands<K>) -> [f64; 3] {
+    fn curl_sum<const K: usize, F: Real>(
+        &self,
+        p: [F; 3],
+        s: f32,
+        bands: &FootprintBands<K>,
+    ) -> [F; 3] {
         let c = self.coefficients();
         let decorrelation = bands.bands().decorrelation();
-        let mut sum = [0.0f64; 3];
-        for band in bands.shown(s) {
-            // d/dp of noise(p · 2^e) is 2^e times the gradient in band coordinates.
-            let scale = libm::ldexp(f64::from(band.weight), band.exponent);
-            let at = band_at::<N, 3>(p, band, decorrelation);
+        let mut sum = [F::ZERO; 3];
+        for band in bands.shown::<F>(s) {
+            // d/dp of noise(p · 2^e) is 2^e times the gradient in band coordinates (`ldexp`,
+            // correctly rounded; an f32 scale beyond the range is infinite and the sum clamps).
+            let scale = F::from_f32(band.weight).scale(band.exponent);
+            let at = band_at::<N, 3, F>(p, band, decorrelation);
             let v = match &at.rotation {
-                Some(rotation) => rotated_curl_at::<N>(c, at.point, rotation),
-                None => curl_at::<N>(c, at.point).map(f64::from),
+                Some(rotation) => rotated_curl_at::<N, F>(c, at.point, rotation),
+                None => curl_at::<N, F>(c, at.point).map(F::from_f32),
             };
             for (acc, &vk) in sum.iter_mut().zip(&v) {
                 *acc += scale * vk;
@@ -199,7 +220,7 @@ mod tests {
     ) -> f64 {
         let as_if = FootprintBands::new(bands.bands().with_decorrelation(as_if));
         let o = curl_offset(16, c);
-        let sum = band_sum::<16, 3, 3>(p, s, &as_if, |band| {
+        let sum = band_sum::<16, 3, 3, f64>(p, s, &as_if, |band| {
             let q = [0, 1, 2].map(|i| reduce(band.point[i] + o[i], 16.0));
             Stencil::at(q, 16).value(t.coefficients())
         });

@@ -272,7 +272,7 @@ pub fn retained_std_dev<const K: usize>(bands: &impl BandSet<K>, s: f32) -> f32 
     let bands = bands.footprint_bands();
     let weights = bands.bands().unit_weights();
     let mut sum = 0.0f64;
-    for band in bands.shown(s) {
+    for band in bands.shown::<f64>(s) {
         let kept = f64::from(weights[band.index]) * f64::from(band.fade);
         sum += kept * kept;
     }

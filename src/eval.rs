@@ -7,9 +7,10 @@
 
 use crate::bands::{band_normal, band_sum, BandSet, FootprintBands};
 use crate::coord::Coord;
+use crate::float::Real;
 use crate::footprint::{Footprint, Probes};
 use crate::projected::{projected_value, unit_normal};
-use crate::tile::{finite, reduced, Tile};
+use crate::tile::{finite, Tile};
 use crate::Error;
 
 /// A value shared by every point of a batch, or one per point (in the batch's output order).
@@ -241,21 +242,21 @@ impl<'a, const D: usize, const K: usize> Eval<'a, D, K> {
     /// The value of point `i`, `p`, of a batch that [`check`](Self::check) accepted: the
     /// per-point method's value, bit for bit.
     #[inline]
-    pub(crate) fn value<S: AsRef<[f32]>, const N: usize>(
+    pub(crate) fn value<S: AsRef<[f32]>, T: Coord, const N: usize>(
         &self,
         tile: &Tile<S, N, D>,
-        p: [f64; D],
+        p: [T; D],
         i: usize,
     ) -> f32 {
         let c = tile.coefficients();
         match self {
             Eval::Plain => tile.sample(p),
-            Eval::Projected { normal } => match (reduced::<f64, N, D>(p), unit(normal, i)) {
+            Eval::Projected { normal } => match (finite(p), unit::<T::Float>(normal, i)) {
                 (Some(r), Some(n)) => projected_value(c, N, as_3d(r), n),
                 _ => 0.0,
             },
             Eval::Multiband { bands, s } => tile.multiband(p, bands, *s),
-            Eval::MultibandProjected { normal, bands, s } => match unit(normal, i) {
+            Eval::MultibandProjected { normal, bands, s } => match unit::<T::Float>(normal, i) {
                 Some(n) => multiband_projected_unit(tile, p, n, bands, *s),
                 None => 0.0,
             },
@@ -272,7 +273,7 @@ impl<'a, const D: usize, const K: usize> Eval<'a, D, K> {
                 bands,
                 normal: Some(normal),
             } => match (footprint.get(i), normal.get(i)) {
-                (Some(f), Some(&n)) => match unit_normal(n) {
+                (Some(f), Some(&n)) => match unit_normal::<T::Float>(n) {
                     Some(unit) => {
                         footprint_on_surface(tile, p, &footprint_3d(f).in_plane(n), unit, bands)
                     }
@@ -286,15 +287,15 @@ impl<'a, const D: usize, const K: usize> Eval<'a, D, K> {
 
 /// The unit normal of point `i`, or `None` for a normal without direction.
 #[inline]
-fn unit(normal: &PerPoint<'_, [f32; 3]>, i: usize) -> Option<[f32; 3]> {
-    normal.get(i).copied().and_then(unit_normal)
+fn unit<F: Real>(normal: &PerPoint<'_, [f32; 3]>, i: usize) -> Option<[f32; 3]> {
+    normal.get(i).copied().and_then(unit_normal::<F>)
 }
 
 /// The first three coordinates (the projected modes run on 3D tiles only, which
 /// [`Eval::check`] ensures).
 #[inline]
-fn as_3d<const D: usize>(p: [f64; D]) -> [f64; 3] {
-    core::array::from_fn(|a| if a < D { p[a] } else { 0.0 })
+fn as_3d<const D: usize, F: Real>(p: [F; D]) -> [F; 3] {
+    core::array::from_fn(|a| if a < D { p[a] } else { F::ZERO })
 }
 
 /// A footprint of a 3D tile (see [`as_3d`]).
@@ -314,29 +315,36 @@ fn footprint_3d<const D: usize>(f: &Footprint<D>) -> Footprint<3> {
 /// `footprint` lying in its plane: one lookup at the footprint's `s`, or the mean of the
 /// probes of an anisotropic footprint (which run along it, in the plane).
 #[inline]
-fn footprint_on_surface<S: AsRef<[f32]>, const N: usize, const D: usize, const K: usize>(
+fn footprint_on_surface<
+    S: AsRef<[f32]>,
+    T: Coord,
+    const N: usize,
+    const D: usize,
+    const K: usize,
+>(
     tile: &Tile<S, N, D>,
-    p: [f64; D],
+    p: [T; D],
     footprint: &Footprint<3>,
     unit_normal: [f32; 3],
     bands: &FootprintBands<K>,
 ) -> f32 {
-    let Some(probes) = Probes::of(footprint, bands) else {
-        return multiband_projected_unit(tile, p, unit_normal, bands, footprint.log2_width());
+    let Some(probes) = Probes::<3, T::Float>::of(footprint, bands) else {
+        let s = footprint.log2_width_in::<T::Float>();
+        return multiband_projected_unit(tile, p, unit_normal, bands, s);
     };
     let Some(p) = finite(p) else { return 0.0 };
     let c = tile.coefficients();
     let mean = probes.mean(as_3d(p), |q, s| {
-        band_sum::<N, 3, K>(q, s, bands, |band| {
+        band_sum::<N, 3, K, T::Float>(q, s, bands, |band| {
             projected_value(
                 c,
                 N,
                 band.point,
-                band_normal(unit_normal, band.rotation.as_ref()),
+                band_normal::<T::Float>(unit_normal, band.rotation.as_ref()),
             )
         })
     });
-    (mean * tile.inv_std_projected()) as f32
+    (mean * tile.inv_std_projected_in::<T::Float>()).to_f32()
 }
 
 /// [`Tile::multiband_projected`] for a normal that is already of unit length.
@@ -356,13 +364,13 @@ pub(crate) fn multiband_projected_unit<
 ) -> f32 {
     let Some(p) = finite(p) else { return 0.0 };
     let c = tile.coefficients();
-    let sum = band_sum::<N, 3, K>(as_3d(p), s, bands, |band| {
+    let sum = band_sum::<N, 3, K, T::Float>(as_3d(p), s, bands, |band| {
         projected_value(
             c,
             N,
             band.point,
-            band_normal(unit_normal, band.rotation.as_ref()),
+            band_normal::<T::Float>(unit_normal, band.rotation.as_ref()),
         )
     });
-    (sum * tile.inv_std_projected()) as f32
+    (sum * tile.inv_std_projected_in::<T::Float>()).to_f32()
 }

@@ -16,7 +16,7 @@ use crate::eval::{Eval, PerPoint};
 use crate::lanes;
 use crate::projected::{unit_normal, Projection};
 use crate::sample::{weighted_sum, wrapped_neighbours};
-use crate::tile::{reduced, Tile};
+use crate::tile::{finite, reduced, Tile};
 use crate::Error;
 
 /// A regular grid of `G` dimensions (1: row, 2: plane, 3: volume) of points in `D`
@@ -229,7 +229,7 @@ impl Transform {
     fn apply<const N: usize>(self, x: f64, axis: usize) -> f64 {
         match self {
             Transform::Plain => reduce(x, N as f64),
-            Transform::Band(e) => band_coordinate::<N>(x, e, axis),
+            Transform::Band(e) => band_coordinate::<N, f64>(x, e, axis),
         }
     }
 }
@@ -606,7 +606,7 @@ impl<const D: usize, const G: usize> Batch<D> for Grid<D, G> {
             }
             Eval::Projected {
                 normal: PerPoint::All(normal),
-            } => return tile.fill_projected_rows(self, unit_normal(*normal), rows, out),
+            } => return tile.fill_projected_rows(self, unit_normal::<f64>(*normal), rows, out),
             Eval::MultibandProjected {
                 normal: PerPoint::All(normal),
                 bands,
@@ -614,7 +614,7 @@ impl<const D: usize, const G: usize> Batch<D> for Grid<D, G> {
             } if bands.bands().decorrelation() == Decorrelation::Offsets => {
                 return tile.fill_multiband_projected_rows(
                     self,
-                    unit_normal(*normal),
+                    unit_normal::<f64>(*normal),
                     bands,
                     *s,
                     rows,
@@ -655,12 +655,12 @@ impl<T: Coord, const D: usize> Batch<D> for [[T; D]] {
             Eval::Projected {
                 normal: PerPoint::All(normal),
             } => {
-                let Some(projection) = unit_normal(*normal).map(Projection::new) else {
+                let Some(projection) = unit_normal::<T::Float>(*normal).map(Projection::new) else {
                     return out.fill(0.0);
                 };
                 let c = tile.coefficients();
                 for (p, v) in points.iter().zip(out.iter_mut()) {
-                    *v = match reduced::<T, N, D>(*p) {
+                    *v = match finite::<T, D>(*p) {
                         Some(r) => projection.value(c, N, core::array::from_fn(|a| r[a])),
                         None => 0.0,
                     };
@@ -670,7 +670,7 @@ impl<T: Coord, const D: usize> Batch<D> for [[T; D]] {
             _ => {}
         }
         for (k, (p, v)) in points.iter().zip(out.iter_mut()).enumerate() {
-            *v = eval.value(tile, p.map(Coord::to_f64), first + k);
+            *v = eval.value(tile, *p, first + k);
         }
     }
 }
@@ -826,7 +826,7 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
                     let p = grid.point(grid.index(start, block + b));
                     *ok = p[1..].iter().all(|x| x.is_finite());
                 }
-                for band in bands.shown(s) {
+                for band in bands.shown::<f64>(s) {
                     let weight = band.weight;
                     let t = Transform::Band(band.exponent);
                     for (k, row_acc) in acc.iter_mut().enumerate().take(block_rows) {
@@ -906,9 +906,9 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
                 return 0.0;
             }
             let mut sum = 0.0f64;
-            for band in bands.shown(s) {
+            for band in bands.shown::<f64>(s) {
                 let e = band.exponent;
-                let q = core::array::from_fn(|a| band_coordinate::<N>(p[a], e, a));
+                let q = core::array::from_fn(|a| band_coordinate::<N, f64>(p[a], e, a));
                 sum += f64::from(band.weight) * f64::from(projection.value(c, N, q));
             }
             (sum * self.inv_std_projected()) as f32

@@ -8,6 +8,7 @@
 //! shorter one ([`Probes`]), the footprint-assembly idea of anisotropic texture filtering
 //! (Schilling, Knittel and Strasser 1996) applied to the band sum.
 
+use crate::float::Real;
 use crate::projected::unit_normal;
 use crate::FootprintBands;
 #[cfg(doc)]
@@ -54,25 +55,26 @@ impl<const D: usize> Footprint<D> {
     ///
     /// A zero footprint gives `-inf` (every band visible), an infinite one `+inf` (none), a NaN
     /// component NaN, which [`FootprintBands`] treats as [`Bands::fade`] does: nothing culled.
+    ///
+    /// Computed in `f64`; the evaluations of `f32` points compute the same in `f32`.
     pub fn log2_width(&self) -> f32 {
+        self.log2_width_in::<f64>()
+    }
+
+    /// [`log2_width`](Self::log2_width) in `F`, the precision of the point. In `f32` a
+    /// differential whose square leaves the `f32` range (a component beyond about `1.8e19` or,
+    /// for all components, below about `5e-20`) gives `+inf` or `-inf`: no band, or every band.
+    pub(crate) fn log2_width_in<F: Real>(&self) -> f32 {
         match *self {
-            Footprint::Width(w) => libm::log2(f64::from(w).abs()) as f32,
+            Footprint::Width(w) => F::from_f32(w).abs().log2().to_f32(),
             Footprint::Differentials { dx, dy } => {
                 if !dx.iter().chain(&dy).all(|c| c.is_finite()) {
                     let nan = dx.iter().chain(&dy).any(|c| c.is_nan());
                     return if nan { f32::NAN } else { f32::INFINITY };
                 }
                 // f32 squares cannot overflow f64: the Gram matrix is exact enough as it is.
-                let (mut a, mut b, mut c) = (0.0f64, 0.0f64, 0.0f64);
-                for i in 0..D {
-                    let (x, y) = (f64::from(dx[i]), f64::from(dy[i]));
-                    a += x * x;
-                    b += y * y;
-                    c += x * y;
-                }
-                let half_diff = 0.5 * (a - b);
-                let largest = 0.5 * (a + b) + libm::sqrt(half_diff * half_diff + c * c);
-                (0.5 * libm::log2(largest)) as f32
+                let largest = gram::<F, D>(dx, dy).largest();
+                (F::HALF * largest.log2()).to_f32()
             }
         }
     }
@@ -83,23 +85,52 @@ impl<const D: usize> Footprint<D> {
 /// (docs/scene.md): against one lookup, 2 gives 0.28 times the RMS error for 5.5 times the
 /// band evaluations; 1.5 has 22% less error than 2 for 48% more evaluations, 2.5 has 29% more
 /// error for 24% fewer, 1 (probes as wide as the shorter axis) 2.5 times the evaluations.
-const PROBE_WIDTH: f64 = 2.0;
+const PROBE_WIDTH: f32 = 2.0;
+
+/// The Gram matrix `[[a, c], [c, b]]` of the differentials `[dx dy]`, summed in axis order.
+struct Gram<F> {
+    a: F,
+    b: F,
+    c: F,
+}
+
+#[inline]
+fn gram<F: Real, const D: usize>(dx: [f32; D], dy: [f32; D]) -> Gram<F> {
+    let (mut a, mut b, mut c) = (F::ZERO, F::ZERO, F::ZERO);
+    for i in 0..D {
+        let (x, y) = (F::from_f32(dx[i]), F::from_f32(dy[i]));
+        a += x * x;
+        b += y * y;
+        c += x * y;
+    }
+    Gram { a, b, c }
+}
+
+impl<F: Real> Gram<F> {
+    /// The larger eigenvalue: the squared longer semi-axis of the footprint's ellipse.
+    #[inline]
+    fn largest(&self) -> F {
+        let (a, b, c) = (self.a, self.b, self.c);
+        let half_diff = F::HALF * (a - b);
+        F::HALF * (a + b) + (half_diff * half_diff + c * c).sqrt()
+    }
+}
 
 /// The lookups an anisotropic footprint is evaluated by: `count` probes spaced evenly along
 /// the longer axis of the footprint's ellipse (the midpoints of `count` equal parts of the
 /// segment from `-major / 2` to `major / 2`, the pixel's extent along the axis), with equal
 /// weights (the box filter of the pixel along that axis), each culled at `s`.
 #[derive(Clone, Copy, Debug)]
-pub(crate) struct Probes<const D: usize> {
+pub(crate) struct Probes<const D: usize, F> {
     /// At least 2.
     pub(crate) count: u32,
     /// The culling variable of every probe.
     pub(crate) s: f32,
     /// The longer semi-axis of the footprint (a vector in `p`'s space).
-    major: [f64; D],
+    major: [F; D],
 }
 
-impl<const D: usize> Probes<D> {
+impl<const D: usize, F: Real> Probes<D, F> {
     /// The probes of `footprint` under `bands`, or `None` where one isotropic lookup at
     /// [`Footprint::log2_width`] is what the footprint entry points evaluate: a width, a
     /// zero or non-finite footprint, one probe allowed, a pixel whose axes differ by at most
@@ -116,34 +147,29 @@ impl<const D: usize> Probes<D> {
         if max <= 1 || !dx.iter().chain(&dy).all(|c| c.is_finite()) {
             return None;
         }
-        let (mut a, mut b, mut c) = (0.0f64, 0.0f64, 0.0f64);
-        for i in 0..D {
-            let (x, y) = (f64::from(dx[i]), f64::from(dy[i]));
-            a += x * x;
-            b += y * y;
-            c += x * y;
-        }
-        let half_diff = 0.5 * (a - b);
-        let largest = 0.5 * (a + b) + libm::sqrt(half_diff * half_diff + c * c);
-        if largest <= 0.0 || !largest.is_finite() {
+        let gram = gram::<F, D>(dx, dy);
+        let (a, b, c) = (gram.a, gram.b, gram.c);
+        let largest = gram.largest();
+        if largest <= F::ZERO || !largest.is_finite() {
             return None;
         }
         // The smaller eigenvalue from the determinant: the difference of the two halves
         // cancels for thin footprints.
-        let smallest = ((a * b - c * c) / largest).max(0.0);
-        let (longer, shorter) = (libm::sqrt(largest), libm::sqrt(smallest));
-        let wanted = libm::ceil(longer / (PROBE_WIDTH * shorter));
-        if wanted <= 1.0 {
+        let smallest = ((a * b - c * c) / largest).max(F::ZERO);
+        let (longer, shorter) = (largest.sqrt(), smallest.sqrt());
+        let probe_width = F::from_f32(PROBE_WIDTH);
+        let wanted = (longer / (probe_width * shorter)).ceil();
+        if wanted <= F::ONE {
             return None;
         }
-        let count = if wanted >= f64::from(max) {
+        let count = if wanted >= F::from_small(max as i32) {
             max
         } else {
-            wanted as u32
+            wanted.to_u32()
         };
-        let width = (PROBE_WIDTH * shorter).max(longer / f64::from(count));
-        let s = libm::log2(width) as f32;
-        if bands.visible(s).is_empty() {
+        let width = (probe_width * shorter).max(longer / F::from_small(count as i32));
+        let s = width.log2().to_f32();
+        if bands.visible_in::<F>(s).is_empty() {
             return None;
         }
         // The image direction the ellipse is longest in: an eigenvector of the Gram matrix
@@ -153,31 +179,31 @@ impl<const D: usize> Probes<D> {
         } else {
             (c, largest - a)
         };
-        let norm = libm::sqrt(u * u + v * v);
+        let norm = (u * u + v * v).sqrt();
         let (u, v) = (u / norm, v / norm);
-        let major = core::array::from_fn(|i| f64::from(dx[i]) * u + f64::from(dy[i]) * v);
+        let major = core::array::from_fn(|i| F::from_f32(dx[i]) * u + F::from_f32(dy[i]) * v);
         Some(Probes { count, s, major })
     }
 
     /// The probe points around `p`, in order; `None` for one that leaves the finite numbers
     /// (it contributes the mean, 0).
-    pub(crate) fn points(&self, p: [f64; D]) -> impl Iterator<Item = Option<[f64; D]>> + '_ {
-        let count = f64::from(self.count);
+    pub(crate) fn points(&self, p: [F; D]) -> impl Iterator<Item = Option<[F; D]>> + '_ {
+        let count = F::from_small(self.count as i32);
         (0..self.count).map(move |i| {
-            let t = (f64::from(i) + 0.5) / count - 0.5;
-            let q: [f64; D] = core::array::from_fn(|a| p[a] + t * self.major[a]);
+            let t = (F::from_small(i as i32) + F::HALF) / count - F::HALF;
+            let q: [F; D] = core::array::from_fn(|a| p[a] + t * self.major[a]);
             q.iter().all(|x| x.is_finite()).then_some(q)
         })
     }
 
     /// The mean of `value` over the probes around `p` (each probe's un-normalised band sum).
     #[inline]
-    pub(crate) fn mean(&self, p: [f64; D], mut value: impl FnMut([f64; D], f32) -> f64) -> f64 {
-        let mut sum = 0.0f64;
+    pub(crate) fn mean(&self, p: [F; D], mut value: impl FnMut([F; D], f32) -> F) -> F {
+        let mut sum = F::ZERO;
         for q in self.points(p).flatten() {
             sum += value(q, self.s);
         }
-        sum / f64::from(self.count)
+        sum / F::from_small(self.count as i32)
     }
 }
 
@@ -190,7 +216,7 @@ impl Footprint<3> {
     /// differentials taken in another plane, where the part along the normal is a length
     /// that projected noise does not show. A zero or NaN normal returns `self` unchanged.
     pub fn in_plane(&self, normal: [f32; 3]) -> Self {
-        match (*self, unit_normal(normal)) {
+        match (*self, unit_normal::<f64>(normal)) {
             (Footprint::Differentials { dx, dy }, Some(n)) => {
                 let flatten = |v: [f32; 3]| {
                     let along = v[0] * n[0] + v[1] * n[1] + v[2] * n[2];

@@ -13,7 +13,8 @@
 //! (about twice the time of this layout for a 32^3 tile).
 
 use crate::bands::ShownPoints;
-use crate::coord::{split_near, Coord};
+use crate::coord::Coord;
+use crate::float::Real;
 use crate::sample::{sample_point, tap, Split, Stencil};
 use crate::{Error, Tile};
 
@@ -176,28 +177,28 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
     }
 }
 
-impl<const D: usize, const K: usize> ShownPoints<D, K> {
+impl<const D: usize, const K: usize, F: Real> ShownPoints<D, K, F> {
     /// `Σ weight_l · value_reduced(point_l)` over the lanes, in band order (the terms of
     /// `band_sum` for plain multiband noise): the lattice splits of all the bands are taken
     /// lane-wise first, then the stencils are summed, independent of each other.
     #[inline(always)]
-    pub(crate) fn value_sum<const N: usize>(&self, c: &[f32]) -> f64 {
+    pub(crate) fn value_sum<const N: usize>(&self, c: &[f32]) -> F {
         // A reduced point is in [0, N), below 2^51: split_point is split_near there.
         let mut mid = [[0usize; K]; D];
         let mut t = [[0.0f32; K]; D];
         for axis in 0..D {
             for l in 0..self.count.min(K) {
-                (mid[axis][l], t[axis][l]) = split_near::<N>(self.points[axis][l]);
+                (mid[axis][l], t[axis][l]) = self.points[axis][l].split_near::<N>();
             }
         }
-        let mut sum = 0.0f64;
+        let mut sum = F::ZERO;
         for (l, &weight) in self.weights.iter().enumerate().take(self.count) {
             let split = Split::<D> {
                 mid: core::array::from_fn(|axis| mid[axis][l]),
                 t: core::array::from_fn(|axis| t[axis][l]),
             };
             let value = split.stencil::<N>().value_exact::<N>(c);
-            sum += f64::from(weight) * f64::from(value);
+            sum += F::from_f32(weight) * F::from_f32(value);
         }
         sum
     }
@@ -207,6 +208,7 @@ impl<const D: usize, const K: usize> ShownPoints<D, K> {
 mod tests {
     use crate::bands::{band_coordinate, band_offset, Bands, FootprintBands, ShownPoints};
     use crate::coord::{exact_reciprocal, pow2, reduce, reduce_lane, reduce_scaled};
+    use crate::float::Real;
     use crate::sample::value_reduced;
 
     /// xorshift64*.
@@ -245,11 +247,31 @@ mod tests {
     }
 
     /// The band coordinate as the band loop defined it before the lanes.
-    fn canonical_band_coordinate<const N: usize>(x: f64, e: i32, axis: usize) -> f64 {
-        reduce(
-            reduce_scaled(x, e, N as f64) + band_offset(e, axis, N),
-            N as f64,
-        )
+    fn canonical_band_coordinate<const N: usize, F: Real>(x: F, e: i32, axis: usize) -> F {
+        let n = F::from_usize(N);
+        reduce(reduce_scaled(x, e, n) + band_offset::<F>(e, axis, N), n)
+    }
+
+    /// A test coordinate in `F`: [`Bits::coordinate`], rounded to `f32` for `f32`.
+    trait FromTest: Real {
+        fn from_test(x: f64) -> Self;
+        fn bits(self) -> u64;
+    }
+    impl FromTest for f64 {
+        fn from_test(x: f64) -> Self {
+            x
+        }
+        fn bits(self) -> u64 {
+            self.to_bits()
+        }
+    }
+    impl FromTest for f32 {
+        fn from_test(x: f64) -> Self {
+            x as f32
+        }
+        fn bits(self) -> u64 {
+            u64::from(self.to_bits())
+        }
     }
 
     #[test]
@@ -260,10 +282,10 @@ mod tests {
             let x = bits.coordinate();
             for e in [0, 1, 3, 17] {
                 for (period, reciprocal) in [
-                    (32.0 * pow2(-e), exact_reciprocal::<32>(e)),
+                    (32.0 * pow2(-e), exact_reciprocal::<32, f64>(e)),
                     (32.0 * pow2(-e), None),
                     (6.0 * pow2(-e), None),
-                    (4096.0, exact_reciprocal::<4096>(0)),
+                    (4096.0, exact_reciprocal::<4096, f64>(0)),
                 ] {
                     let (r, near) = reduce_lane(x, period, reciprocal);
                     if x >= 0.0 && (x / period).abs() < 1_099_511_627_776.0 {
@@ -288,32 +310,45 @@ mod tests {
         assert!(taken > total / 100 * 99, "{taken} of {total}");
     }
 
-    fn check_band_coordinates<const N: usize>() {
+    fn check_band_coordinates<const N: usize, F: FromTest>() {
         let mut bits = Bits(0x1234_5678_9abc_def1 ^ N as u64);
         for i in 0..200_000 {
-            let x = bits.coordinate();
+            let x = F::from_test(bits.coordinate());
             let e = match i % 4 {
                 0 => (bits.next() % 2001) as i32 - 1000,
                 _ => (bits.next() % 24) as i32 - 16,
             };
             let axis = i % 4;
+            let got = band_coordinate::<N, F>(x, e, axis);
             assert_eq!(
-                band_coordinate::<N>(x, e, axis).to_bits(),
-                canonical_band_coordinate::<N>(x, e, axis).to_bits(),
-                "x = {x:e}, e = {e}, axis = {axis}"
+                got.bits(),
+                canonical_band_coordinate::<N, F>(x, e, axis).bits(),
+                "x = {x:?}, e = {e}, axis = {axis}"
+            );
+            assert!(
+                got >= F::ZERO && got < F::from_usize(N),
+                "x = {x:?}, e = {e}"
             );
         }
     }
 
     #[test]
     fn band_coordinates_have_the_bits_of_the_scalar_reductions() {
-        check_band_coordinates::<32>();
-        check_band_coordinates::<6>();
-        check_band_coordinates::<4096>();
+        check_band_coordinates::<32, f64>();
+        check_band_coordinates::<6, f64>();
+        check_band_coordinates::<4096, f64>();
+        check_band_coordinates::<32, f32>();
+        check_band_coordinates::<6, f32>();
+        check_band_coordinates::<4096, f32>();
     }
 
     #[test]
     fn the_band_lanes_have_the_bits_of_the_band_loop() {
+        band_lanes::<f64>();
+        band_lanes::<f32>();
+    }
+
+    fn band_lanes<F: FromTest>() {
         const N: usize = 8;
         let mut bits = Bits(0x0dd_ba11);
         let coeffs: [f32; N * N * N] =
@@ -324,21 +359,22 @@ mod tests {
             let bands = FootprintBands::new(Bands::new(first_band, weights).unwrap());
             for i in 0..20_000 {
                 let p = [bits.coordinate(), bits.coordinate(), bits.coordinate()];
+                let p = p.map(F::from_test);
                 let s = [f32::NEG_INFINITY, -3.5, 0.25, 2.0, f32::NAN][i % 5];
-                let mut expected = 0.0f64;
-                for band in bands.shown(s) {
+                let mut expected = F::ZERO;
+                for band in bands.shown::<F>(s) {
                     let point = core::array::from_fn(|a| {
-                        canonical_band_coordinate::<N>(p[a], band.exponent, a)
+                        canonical_band_coordinate::<N, F>(p[a], band.exponent, a)
                     });
-                    expected +=
-                        f64::from(band.weight) * f64::from(value_reduced::<N, 3>(&coeffs, point));
+                    expected += F::from_f32(band.weight)
+                        * F::from_f32(value_reduced::<N, 3, F>(&coeffs, point));
                 }
                 tried += 1;
-                if let Some(shown) = ShownPoints::<3, 8>::of::<N>(p, s, &bands) {
+                if let Some(shown) = ShownPoints::<3, 8, F>::of::<N>(p, s, &bands) {
                     laned += 1;
                     assert_eq!(
-                        shown.value_sum::<N>(&coeffs).to_bits(),
-                        expected.to_bits(),
+                        shown.value_sum::<N>(&coeffs).bits(),
+                        expected.bits(),
                         "p = {p:?}, s = {s}, first band {first_band}"
                     );
                 }

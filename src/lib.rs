@@ -63,6 +63,7 @@ mod eval;
 pub mod export;
 mod fill;
 pub mod filter;
+mod float;
 mod footprint;
 mod gaussian;
 mod generate;

@@ -6,6 +6,7 @@
 //! the 3D noise along the normal and keeps a 2D slice band-limited.
 
 use crate::bspline::basis_branch_free;
+use crate::float::Real;
 
 /// The normal scaled to unit length, or `None` when it has no direction (all components zero,
 /// or any NaN). Infinite components dominate: `(inf, 1, 0)` points along `+x`.
@@ -13,7 +14,7 @@ use crate::bspline::basis_branch_free;
 /// The vector is first divided by its largest component, so tiny (even subnormal) and huge
 /// normals give the same direction as their unit-length twin and nothing over- or underflows.
 #[inline]
-pub(crate) fn unit_normal(n: [f32; 3]) -> Option<[f32; 3]> {
+pub(crate) fn unit_normal<F: Real>(n: [f32; 3]) -> Option<[f32; 3]> {
     if n.iter().any(|c| c.is_nan()) {
         return None;
     }
@@ -26,9 +27,9 @@ pub(crate) fn unit_normal(n: [f32; 3]) -> Option<[f32; 3]> {
     if largest == 0.0 {
         return None;
     }
-    let s = v.map(|c| f64::from(c) / f64::from(largest));
-    let len = libm::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
-    Some(s.map(|c| (c / len) as f32))
+    let s = v.map(|c| F::from_f32(c) / F::from_f32(largest));
+    let len = (s[0] * s[0] + s[1] * s[1] + s[2] * s[2]).sqrt();
+    Some(s.map(|c| (c / len).to_f32()))
 }
 
 /// Projected noise at a point `r` already reduced into `[0, n)^3`, for a unit normal.
@@ -40,7 +41,12 @@ pub(crate) fn unit_normal(n: [f32; 3]) -> Option<[f32; 3]> {
 /// term `((w0 w1) w2) c` added to a running `f32` sum. Terms of zero weight add nothing (the sum
 /// starts at `+0.0` and never becomes `-0.0`), so visiting fewer coefficients gives the same
 /// bits as long as none with a non-zero weight is skipped; see [`Projection`].
-pub(crate) fn projected_value(coeffs: &[f32], n: usize, r: [f64; 3], normal: [f32; 3]) -> f32 {
+pub(crate) fn projected_value<F: Real>(
+    coeffs: &[f32],
+    n: usize,
+    r: [F; 3],
+    normal: [f32; 3],
+) -> f32 {
     Projection::new(normal).value(coeffs, n, r)
 }
 
@@ -149,11 +155,13 @@ impl Projection {
     /// Projected noise at `r` in `[0, n)^3`: the canonical value of [`projected_value`].
     /// `coeffs` holds the tile's `n^3` coefficients (every index the box visits is below `n`;
     /// a coefficient missing from a shorter slice would count as 0).
-    pub(crate) fn value(&self, coeffs: &[f32], n: usize, r: [f64; 3]) -> f32 {
+    pub(crate) fn value<F: Real>(&self, coeffs: &[f32], n: usize, r: [F; 3]) -> f32 {
         let normal = self.normal;
         // r < n <= MAX_N, so the 32-bit conversion is floor.
-        let cell = r.map(|x| x as u32 as usize);
-        let frac = [0, 1, 2].map(|i| (r[i] - cell[i] as f64) as f32);
+        let (mut cell, mut frac) = ([0usize; 3], [0.0f32; 3]);
+        for i in 0..3 {
+            (cell[i], frac[i]) = r[i].cell_fraction(n);
+        }
         let mut lo = [0i32; 3];
         let mut len = [0usize; 3];
         for i in 0..3 {
@@ -664,7 +672,7 @@ mod tests {
         }
         for _ in 0..count {
             let r = [0, 1, 2].map(|_| coordinate(&mut u, n));
-            let Some(nrm) = unit_normal(normal(&mut u)) else {
+            let Some(nrm) = unit_normal::<f64>(normal(&mut u)) else {
                 continue;
             };
             let got = Projection::new(nrm).value(&c, n, r);

@@ -6,7 +6,8 @@
 //! what every fast path must reproduce bit for bit).
 
 use crate::bspline;
-use crate::coord::{split_point, wrap_mid, Coord};
+use crate::coord::{wrap_mid, Coord};
+use crate::float::Real;
 
 /// The per-axis part of a plain evaluation: for each axis the three coefficient offsets
 /// (already multiplied by that axis's stride `N^axis`) and their weights.
@@ -167,14 +168,14 @@ impl<const D: usize> Split<D> {
 
     /// The split of a point already reduced into `[0, N)^D` (what `band_point` returns).
     #[inline(always)]
-    pub(crate) fn of_reduced<const N: usize>(r: [f64; D]) -> Self {
+    pub(crate) fn of_reduced<const N: usize, F: Real>(r: [F; D]) -> Self {
         // On [0, N) `floor` and the fraction are those `lattice` takes from the remainder.
         let mut split = Split {
             mid: [0; D],
             t: [0.0; D],
         };
         for (axis, &x) in r.iter().enumerate() {
-            (split.mid[axis], split.t[axis]) = split_point::<N>(x);
+            (split.mid[axis], split.t[axis]) = x.split_point::<N>();
         }
         split
     }
@@ -269,8 +270,11 @@ pub(crate) fn sample_point_with_gradient<T: Coord, const N: usize, const D: usiz
 /// The value at a point already reduced into `[0, N)^D` (a band's point, from `band_point`),
 /// bit for bit `Stencil::at(r, N).value(coeffs)`.
 #[inline(always)]
-pub(crate) fn value_reduced<const N: usize, const D: usize>(coeffs: &[f32], r: [f64; D]) -> f32 {
-    Split::<D>::of_reduced::<N>(r)
+pub(crate) fn value_reduced<const N: usize, const D: usize, F: Real>(
+    coeffs: &[f32],
+    r: [F; D],
+) -> f32 {
+    Split::<D>::of_reduced::<N, F>(r)
         .stencil::<N>()
         .value_exact::<N>(coeffs)
 }
@@ -279,11 +283,11 @@ pub(crate) fn value_reduced<const N: usize, const D: usize>(coeffs: &[f32], r: [
 /// `Stencil::at(r, N)`'s `value` and `gradient` (curl noise needs the gradient of every band).
 #[allow(dead_code)] // The kernel of the per-band curl sums; the unit tests pin its bits.
 #[inline(always)]
-pub(crate) fn value_and_gradient_reduced<const N: usize, const D: usize>(
+pub(crate) fn value_and_gradient_reduced<const N: usize, const D: usize, F: Real>(
     coeffs: &[f32],
-    r: [f64; D],
+    r: [F; D],
 ) -> (f32, [f32; D]) {
-    let stencil = Split::<D>::of_reduced::<N>(r).stencil::<N>();
+    let stencil = Split::<D>::of_reduced::<N, F>(r).stencil::<N>();
     (
         stencil.value_exact::<N>(coeffs),
         stencil.gradient_exact::<N>(coeffs),
@@ -399,9 +403,9 @@ mod tests {
         for _ in 0..count {
             let r: [f64; D] = core::array::from_fn(|_| reduced_coordinate(&mut u, N));
             let stencil = Stencil::at(r, N);
-            let (v, g) = value_and_gradient_reduced::<N, D>(c, r);
+            let (v, g) = value_and_gradient_reduced::<N, D, f64>(c, r);
             assert_eq!(
-                value_reduced::<N, D>(c, r).to_bits(),
+                value_reduced::<N, D, f64>(c, r).to_bits(),
                 stencil.value(c).to_bits(),
                 "r = {r:?}"
             );

@@ -4,6 +4,7 @@
 
 use crate::bands::{band_normal, band_sum, BandSet, ShownPoints};
 use crate::coord::{reduce, Coord};
+use crate::float::Real;
 use crate::footprint::{Footprint, Probes};
 use crate::projected::{projected_value, unit_normal};
 use crate::sample::value_reduced;
@@ -61,6 +62,9 @@ pub struct Tile<S, const N: usize, const D: usize> {
     projected_variance: f32,
     inv_std: f64,
     inv_std_projected: f64,
+    /// The normalisations rounded to `f32`, for `f32` points.
+    inv_std_f32: f32,
+    inv_std_projected_f32: f32,
 }
 
 impl<S, const N: usize, const D: usize> Tile<S, N, D> {
@@ -142,6 +146,8 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
             projected_variance: projected as f32,
             inv_std: inv(plain),
             inv_std_projected: inv(projected),
+            inv_std_f32: inv(plain) as f32,
+            inv_std_projected_f32: inv(projected) as f32,
             storage,
         }
     }
@@ -155,6 +161,18 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
     #[inline]
     pub(crate) fn inv_std(&self) -> f64 {
         self.inv_std
+    }
+
+    /// [`inv_std`](Self::inv_std) in `F` (rounded to `f32` for `f32` points).
+    #[inline]
+    pub(crate) fn inv_std_in<F: Real>(&self) -> F {
+        F::pick(self.inv_std, self.inv_std_f32)
+    }
+
+    /// [`inv_std_projected`](Self::inv_std_projected) in `F`.
+    #[inline]
+    pub(crate) fn inv_std_projected_in<F: Real>(&self) -> F {
+        F::pick(self.inv_std_projected, self.inv_std_projected_f32)
     }
 
     /// `1 / sqrt(projected_variance)` (0 for a flat tile or `D != 3`).
@@ -285,12 +303,14 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
         let Some(p) = finite(p) else { return 0.0 };
         let c = self.coefficients_exact();
         let bands = bands.footprint_bands();
-        let sum = match ShownPoints::<D, K>::of::<N>(p, s, &bands) {
+        let sum = match ShownPoints::<D, K, T::Float>::of::<N>(p, s, &bands) {
             // band_sum's terms, with every band's point split lane-wise first.
             Some(shown) => shown.value_sum::<N>(c),
-            None => band_sum::<N, D, K>(p, s, &bands, |band| value_reduced::<N, D>(c, band.point)),
+            None => {
+                band_sum::<N, D, K, _>(p, s, &bands, |band| value_reduced::<N, D, _>(c, band.point))
+            }
         };
-        (sum * self.inv_std) as f32
+        (sum * self.inv_std_in::<T::Float>()).to_f32()
     }
 
     /// Multiband noise filtered by a pixel's footprint: [`multiband`](Self::multiband) with
@@ -322,15 +342,17 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
         footprint: &Footprint<D>,
         bands: &FootprintBands<K>,
     ) -> f32 {
-        match Probes::of(footprint, bands) {
-            None => self.multiband(p, bands, footprint.log2_width()),
+        match Probes::<D, T::Float>::of(footprint, bands) {
+            None => self.multiband(p, bands, footprint.log2_width_in::<T::Float>()),
             Some(probes) => {
                 let Some(p) = finite(p) else { return 0.0 };
                 let c = self.coefficients_exact();
                 let mean = probes.mean(p, |q, s| {
-                    band_sum::<N, D, K>(q, s, bands, |band| value_reduced::<N, D>(c, band.point))
+                    band_sum::<N, D, K, _>(q, s, bands, |band| {
+                        value_reduced::<N, D, _>(c, band.point)
+                    })
                 });
-                (mean * self.inv_std) as f32
+                (mean * self.inv_std_in::<T::Float>()).to_f32()
             }
         }
     }
@@ -356,7 +378,8 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
     /// # Ok::<(), wavelet_noise::Error>(())
     /// ```
     pub fn sample_projected<T: Coord>(&self, p: [T; 3], normal: [f32; 3]) -> f32 {
-        match (reduced::<T, N, 3>(p), unit_normal(normal)) {
+        // The projection splits the point into cell and offset itself (exactly, in f32).
+        match (finite(p), unit_normal::<T::Float>(normal)) {
             (Some(r), Some(n)) => projected_value(self.coefficients(), N, r, n),
             _ => 0.0,
         }
@@ -387,19 +410,19 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
         bands: &B,
         s: f32,
     ) -> f32 {
-        let (Some(p), Some(normal)) = (finite(p), unit_normal(normal)) else {
+        let (Some(p), Some(normal)) = (finite(p), unit_normal::<T::Float>(normal)) else {
             return 0.0;
         };
         let c = self.coefficients();
-        let sum = band_sum::<N, 3, K>(p, s, &bands.footprint_bands(), |band| {
+        let sum = band_sum::<N, 3, K, _>(p, s, &bands.footprint_bands(), |band| {
             projected_value(
                 c,
                 N,
                 band.point,
-                band_normal(normal, band.rotation.as_ref()),
+                band_normal::<T::Float>(normal, band.rotation.as_ref()),
             )
         });
-        (sum * self.inv_std_projected) as f32
+        (sum * self.inv_std_projected_in::<T::Float>()).to_f32()
     }
 }
 
@@ -415,14 +438,14 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> core::fmt::Debug for Tile<
     }
 }
 
-/// `p` in `f64`, or `None` if a coordinate is not finite (every evaluation gives the mean, 0,
-/// there).
+/// `p` in its own precision, or `None` if a coordinate is not finite (every evaluation gives
+/// the mean, 0, there).
 #[inline]
-pub(crate) fn finite<T: Coord, const D: usize>(p: [T; D]) -> Option<[f64; D]> {
+pub(crate) fn finite<T: Coord, const D: usize>(p: [T; D]) -> Option<[T::Float; D]> {
     // Loops rather than `array::map`, which the compiler leaves out of line here.
-    let mut r = [0.0f64; D];
+    let mut r = [<T::Float as Real>::ZERO; D];
     for (r, x) in r.iter_mut().zip(p) {
-        *r = x.to_f64();
+        *r = x.to_float();
         if !r.is_finite() {
             return None;
         }
@@ -432,10 +455,12 @@ pub(crate) fn finite<T: Coord, const D: usize>(p: [T; D]) -> Option<[f64; D]> {
 
 /// `p` reduced into `[0, N)^D`, or `None` if a coordinate is not finite.
 #[inline]
-pub(crate) fn reduced<T: Coord, const N: usize, const D: usize>(p: [T; D]) -> Option<[f64; D]> {
+pub(crate) fn reduced<T: Coord, const N: usize, const D: usize>(
+    p: [T; D],
+) -> Option<[T::Float; D]> {
     let mut r = finite(p)?;
     for r in r.iter_mut() {
-        *r = reduce(*r, N as f64);
+        *r = reduce(*r, <T::Float as Real>::from_usize(N));
     }
     Some(r)
 }

@@ -236,6 +236,15 @@ const PLAIN_AUTOCORRELATION: [f64; 3] = [11.0 / 20.0, 13.0 / 60.0, 1.0 / 120.0];
 /// `plain * Σ R K / Σ R G`, where `Σ R G` over the whole tile is `plain` exactly. For tiles up
 /// to `32^3` the result is exact up to the kernel's truncation. 0 if `coeffs` is not `n^3`
 /// values (not a tile's: the tile checks it).
+///
+/// The products and the sums of a plane run in `f32` (a single-precision FPU's own arithmetic:
+/// this is most of the work of generating a 3D tile), on the coefficients scaled by a power of
+/// two that brings the largest to at most 1 (exact, and a factor that cancels in the ratio, so
+/// coefficients up to [`MAX_COEFFICIENT`](crate::MAX_COEFFICIENT) neither overflow nor lose
+/// precision). Each lag's sum over a row (at most 32 products) and each plane's sum of rows (at
+/// most 32) are `f32`; the planes and the kernel weights are added in `f64`. Every lag sum is
+/// then within `(2 + 2 · 31) u Σ|a b|` of its exact value (`u = 2^-24`), which the unit tests
+/// hold the result to.
 pub(crate) fn projected_variance(coeffs: &[f32], n: usize, plain: f64) -> f64 {
     // Any other length is not a tile's (the tile checks it): 0, as for a flat tile.
     if n == 0 || n.checked_pow(3) != Some(coeffs.len()) {
@@ -251,6 +260,7 @@ pub(crate) fn projected_variance(coeffs: &[f32], n: usize, plain: f64) -> f64 {
         }
     }
     let (mut projected, mut flat) = (0.0f64, 0.0f64);
+    let scale = unit_scale(coeffs);
     // Where the lagged row starts: position -LAG_RADIUS, wrapped.
     let first_lagged = shifted[0][0];
     // The lagged row's length: the box row and the lags on either side.
@@ -265,10 +275,11 @@ pub(crate) fn projected_variance(coeffs: &[f32], n: usize, plain: f64) -> f64 {
             // (z, y, x) order, but nine independent sums run at the adder's throughput, where
             // one waits for its previous addition at every term.
             let mut sums = [0.0f64; LAGS];
-            // The lagged row, widened and unwrapped: lag dx of position x is at x + dx + r, so
+            // The lagged row, scaled and unwrapped: lag dx of position x is at x + dx + r, so
             // the nine terms of a position are contiguous (vector loads).
-            let mut lagged = [0.0f64; AUTOCORRELATION_BOX + 2 * LAG_RADIUS];
+            let mut lagged = [0.0f32; AUTOCORRELATION_BOX + 2 * LAG_RADIUS];
             for (z, &z2) in shift_z.iter().enumerate().take(span) {
+                let mut plane = [0.0f32; LAGS];
                 for (y, &y2) in shift_y.iter().enumerate().take(span) {
                     // Both rows are in the tile (positions and wrapped lags are below n).
                     let row = coeffs.get((z * n + y) * n..).and_then(|c| c.get(..span));
@@ -288,18 +299,24 @@ pub(crate) fn projected_variance(coeffs: &[f32], n: usize, plain: f64) -> f64 {
                         }
                         let copied = slots.len().min(run.len());
                         for (slot, &v) in slots.iter_mut().zip(run) {
-                            *slot = f64::from(v);
+                            *slot = v * scale;
                         }
                         (filled, at) = (filled + copied, 0);
                     }
+                    let mut line = [0.0f32; LAGS];
                     for (&c, terms) in row.iter().zip(lagged.windows(LAGS)) {
-                        // f64 products: squares of coefficients up to MAX_COEFFICIENT stay
-                        // finite.
-                        let c = f64::from(c);
-                        for (sum, &b) in sums.iter_mut().zip(terms) {
+                        // Scaled products are at most 1: no overflow.
+                        let c = c * scale;
+                        for (sum, &b) in line.iter_mut().zip(terms) {
                             *sum += c * b;
                         }
                     }
+                    for (sum, &l) in plane.iter_mut().zip(&line) {
+                        *sum += l;
+                    }
+                }
+                for (sum, &l) in sums.iter_mut().zip(&plane) {
+                    *sum += f64::from(l);
                 }
             }
             for ((dx, &sum), &k) in (-r..=r).zip(&sums).zip(kernel_zy) {
@@ -324,13 +341,30 @@ pub(crate) fn projected_variance(coeffs: &[f32], n: usize, plain: f64) -> f64 {
     }
 }
 
+/// The power of two that brings the largest magnitude of `coeffs` to `[1/2, 1]` (1 for an
+/// all-zero or empty slice, and never a value that overflows or underflows `f32`).
+fn unit_scale(coeffs: &[f32]) -> f32 {
+    let largest = coeffs.iter().fold(0.0f32, |m, c| m.max(c.abs()));
+    if !(largest > 0.0 && largest.is_finite()) {
+        return 1.0;
+    }
+    // The exponent of the largest: 2^e <= largest < 2^(e + 1); scale by 2^-(e + 1).
+    let e = ((largest.to_bits() >> 23) as i32 - 127).max(-126);
+    let k = (-(e + 1)).clamp(-126, 127);
+    f32::from_bits(((127 + k) as u32) << 23)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
     /// The lag sums one lag at a time, in lag order: what [`projected_variance`] computed
     /// before its axis-0 lags were summed side by side.
-    fn projected_variance_lag_by_lag(coeffs: &[f32], n: usize, plain: f64) -> f64 {
+    /// The projected variance from every lag's sum of products in `f64` (the reference), and
+    /// the bound on how far the `f32` sums of [`projected_variance`] may move it: each lag sum
+    /// within `64 u Σ|a b|`, so the two kernel sums within `Σ pairs |k| 64 u Σ|a b|`, and
+    /// the ratio by the sum of their relative errors (plus the `f64` rounding of the sums).
+    fn projected_variance_lag_by_lag(coeffs: &[f32], n: usize, plain: f64) -> (f64, f64) {
         let mut kernel = [0.0f64; (LAG_RADIUS + 1) * (LAG_RADIUS + 1) * (LAG_RADIUS + 1)];
         let class = |a: usize, b: usize, c: usize| {
             let mut v = [a, b, c];
@@ -344,6 +378,9 @@ mod tests {
         let r = LAG_RADIUS as isize;
         let wrap = |x: usize, d: isize| (x as isize + d).rem_euclid(n as isize) as usize;
         let (mut projected, mut flat) = (0.0f64, 0.0f64);
+        let (mut projected_error, mut flat_error) = (0.0f64, 0.0f64);
+        let (mut projected_abs, mut flat_abs) = (0.0f64, 0.0f64);
+        let u = f64::from(f32::EPSILON) / 2.0;
         for dz in -r..=r {
             for dy in -r..=r {
                 for dx in -r..=r {
@@ -351,35 +388,47 @@ mod tests {
                     if lag < (0, 0, 0) {
                         continue;
                     }
-                    let mut sum = 0.0f64;
+                    let (mut sum, mut magnitude) = (0.0f64, 0.0f64);
                     for z in 0..span {
                         for y in 0..span {
                             for x in 0..span {
                                 let a = coeffs[(z * n + y) * n + x];
                                 let b = coeffs[(wrap(z, dz) * n + wrap(y, dy)) * n + wrap(x, dx)];
-                                sum += f64::from(a) * f64::from(b);
+                                let product = f64::from(a) * f64::from(b);
+                                sum += product;
+                                magnitude += product.abs();
                             }
                         }
                     }
                     let (ax, ay, az) = (dx.unsigned_abs(), dy.unsigned_abs(), dz.unsigned_abs());
                     let pairs = if lag == (0, 0, 0) { 1.0 } else { 2.0 };
-                    projected += pairs * kernel[class(ax, ay, az)] * sum;
+                    let k = pairs * kernel[class(ax, ay, az)];
+                    projected += k * sum;
+                    projected_error += k.abs() * 64.0 * u * magnitude;
+                    projected_abs += (k * sum).abs();
                     if ax <= 2 && ay <= 2 && az <= 2 {
                         let g = PLAIN_AUTOCORRELATION;
-                        flat += pairs * g[ax] * g[ay] * g[az] * sum;
+                        let k = pairs * g[ax] * g[ay] * g[az];
+                        flat += k * sum;
+                        flat_error += k.abs() * 64.0 * u * magnitude;
+                        flat_abs += (k * sum).abs();
                     }
                 }
             }
         }
         if flat > 0.0 {
-            plain * projected / flat
+            let value = plain * projected / flat;
+            // The f64 sums of either computation: far below the f32 terms, but stated.
+            let wide = 1e-12 * (projected_abs / projected.abs() + flat_abs / flat.abs());
+            let relative = projected_error / projected.abs() + flat_error / flat.abs() + wide;
+            (value, 1.01 * value.abs() * relative)
         } else {
-            0.0
+            (0.0, 0.0)
         }
     }
 
     #[test]
-    fn projected_variance_has_the_bits_of_the_lag_by_lag_sums() {
+    fn projected_variance_is_within_its_bound_of_the_f64_lag_by_lag_sums() {
         let mut state = 0x2545_f491_4f6c_dd1du64;
         let mut values = [0.0f32; 40 * 40 * 40];
         for v in values.iter_mut() {
@@ -388,13 +437,22 @@ mod tests {
             state ^= state >> 27;
             *v = (state.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 40) as f32 / 8_388_608.0 - 1.0;
         }
+        let mut scaled = [0.0f32; 40 * 40 * 40];
         for n in [3, 8, 9, 32, 33, 40] {
-            let c = &values[..n * n * n];
-            assert_eq!(
-                projected_variance(c, n, 0.25).to_bits(),
-                projected_variance_lag_by_lag(c, n, 0.25).to_bits(),
-                "n = {n}"
-            );
+            // Unit coefficients, tiny ones and ones near MAX_COEFFICIENT (whose f32 squares
+            // overflow without the scaling).
+            for scale in [1.0f32, 3.0e-20, 1.0e30] {
+                let c = &mut scaled[..n * n * n];
+                for (s, &v) in c.iter_mut().zip(&values) {
+                    *s = v * scale;
+                }
+                let (want, bound) = projected_variance_lag_by_lag(c, n, 0.25);
+                let got = projected_variance(c, n, 0.25);
+                assert!(
+                    (got - want).abs() <= bound && bound < 1e-3 * want,
+                    "n = {n}, scale {scale:e}: {got} vs {want}, bound {bound:e}"
+                );
+            }
         }
     }
 }

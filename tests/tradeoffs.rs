@@ -446,10 +446,30 @@ fn rotated_bands_are_continuous_across_their_reduction_period_and_exact_far_away
         tile.multiband(p, &bands, all),
         tile.multiband(far, &bands, all)
     );
-    // f32 and f64 points take the same path.
-    assert_eq!(
+    // An f32 point computes in f32: the rotation `A x / m` rounds its products (entries and
+    // denominators up to m = 61, points below m N), so a band point moves by at most
+    // (3 m + 5) N u and the value by 2 D max|c| per unit of that; plus the band sum's and the
+    // normalisation's roundings (docs/numerical-guarantees.md).
+    let u = f64::from(f32::EPSILON) / 2.0;
+    let largest = tile
+        .coefficients()
+        .iter()
+        .fold(0.0f32, |m, c| m.max(c.abs()));
+    let inv_std = 1.0 / f64::from(tile.variance()).sqrt();
+    let weight_sum: f64 = bands
+        .unit_weights()
+        .iter()
+        .map(|w| f64::from(w.abs()))
+        .sum();
+    let k = (2 * 2 * (3 * 61 + 5) * 16 + 3 + 4) as f64;
+    let bound = k * u * inv_std * (1.0 + 4.0 * u) * weight_sum * f64::from(largest);
+    let (a, b) = (
         tile.multiband([1.375f32, -2.625], &bands, all),
-        tile.multiband(p, &bands, all)
+        tile.multiband(p, &bands, all),
+    );
+    assert!(
+        (f64::from(a) - f64::from(b)).abs() <= bound && bound < 0.05,
+        "{a} vs {b}, bound {bound:e}"
     );
     // One- and four-dimensional tiles have no rotation: the offsets alone.
     let t1 = Tile::<_, 16, 1>::generate(vec![0.0f32; 16], 1).unwrap();

@@ -490,13 +490,22 @@ fn tiny_negative_f32_points_round_t_once_in_the_crate_and_the_shader() {
     assert!((row(0.5) - row(exact_t as f32)).abs() <= 1e-6);
 }
 
-/// The crate's normalisation of a normal (src/projected.rs `unit_normal`, in f64), to tell
-/// which differences come from the shader normalising in f32.
-fn crate_unit_normal(n: [f32; 3]) -> [f32; 3] {
+/// The crate's normalisation of a normal for `f64` points (src/projected.rs `unit_normal`, in
+/// f64), to tell which differences come from the shader normalising in f32. `f32` points
+/// normalise in f32, as the shader does.
+fn crate_unit_normal_f64(n: [f32; 3]) -> [f32; 3] {
     let largest = n.iter().fold(0.0f32, |m, c| m.max(c.abs()));
     let s = n.map(|c| f64::from(c) / f64::from(largest));
     let len = (s[0] * s[0] + s[1] * s[1] + s[2] * s[2]).sqrt();
     s.map(|c| (c / len) as f32)
+}
+
+/// The crate's normalisation of a normal for `f32` points, in f32.
+fn tile_unit_normal_f32(n: [f32; 3]) -> [f32; 3] {
+    let largest = n.iter().fold(0.0f32, |m, c| m.max(c.abs()));
+    let s = n.map(|c| c / largest);
+    let len = libm::sqrtf(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
+    s.map(|c| c / len)
 }
 
 #[test]
@@ -510,6 +519,9 @@ fn projected_transcription_matches_the_crate() {
     let xs = probe_coordinates(&mut rng, 3 * 20_000, 16);
     let uniform = |rng: &mut Pcg32| (rng.next_u32() >> 8) as f32 / 16777216.0 * 2.0 - 1.0;
     let (mut same_normal, mut equal_bits, mut max_diff) = (0usize, 0usize, 0.0f32);
+    // The same points evaluated as f64 points (which is how f32 points were computed before
+    // they were computed in f32): how much closer the f32 path brings the crate to the shader.
+    let (mut equal_bits_f64, mut max_diff_f64, mut same_normal_f64) = (0usize, 0.0f32, 0usize);
     for (i, p) in xs.chunks_exact(3).enumerate() {
         let p = [p[0], p[1], p[2]];
         let normal = match i % 4 {
@@ -524,22 +536,34 @@ fn projected_transcription_matches_the_crate() {
         let diff = (got - want).abs();
         max_diff = max_diff.max(diff);
         assert!(diff <= 1e-6, "p = {p:?}, n = {normal:?}: {got} vs {want}");
-        if wn_unit_normal(normal) == crate_unit_normal(normal) {
-            // The same unit normal: the same terms in the same order, the same bits (tiny
-            // negative coordinates aside, as for plain noise).
-            same_normal += 1;
-            if !p.iter().any(|&x| crate_remainder_rounds(x, 16)) {
-                assert_eq!(got.to_bits(), want.to_bits(), "p = {p:?}, n = {normal:?}");
-            }
-        }
+        // The crate's f32 unit normal is the shader's, and so are its cell and offset (the
+        // floor of the point and `x - floor(x)`, not a remainder `x + N` that rounds): the same
+        // terms in the same order, the same bits.
+        assert_eq!(wn_unit_normal(normal), tile_unit_normal_f32(normal));
+        same_normal += 1;
+        assert_eq!(got.to_bits(), want.to_bits(), "p = {p:?}, n = {normal:?}");
         if got.to_bits() == want.to_bits() {
             equal_bits += 1;
+        }
+        let wide = tile.sample_projected(p.map(f64::from), normal);
+        max_diff_f64 = max_diff_f64.max((got - wide).abs());
+        if got.to_bits() == wide.to_bits() {
+            equal_bits_f64 += 1;
+        }
+        if wn_unit_normal(normal) == crate_unit_normal_f64(normal) {
+            same_normal_f64 += 1;
         }
     }
     println!(
         "projected: {equal_bits} of {} bit-equal ({same_normal} with the crate's unit normal), \
-         max |shader - crate| = {max_diff:e}",
+         max |shader - crate| = {max_diff:e}; the same points as f64 points: {equal_bits_f64} \
+         bit-equal ({same_normal_f64} with the crate's unit normal), max |shader - crate| = \
+         {max_diff_f64:e}",
         xs.len() / 3
+    );
+    assert!(
+        equal_bits >= equal_bits_f64,
+        "{equal_bits} < {equal_bits_f64}"
     );
     // At least the axis-aligned normals (every fourth point) are unit vectors either way.
     assert!(same_normal >= xs.len() / 3 / 4);

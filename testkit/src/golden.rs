@@ -146,9 +146,113 @@ pub const FINGERPRINTS: [(&str, u64); 10] = [
     ("N=16 D=2 seed=1", 0xbe74_1fd8_24fc_6f6e),
     ("N=10 D=2 seed=42", 0xf853_e65a_8a51_b95c),
     ("N=48 D=2 seed=9", 0x8714_6731_c4ad_2d9b),
-    ("N=2 D=3 seed=5", 0x3fe4_4e2a_4e96_f904),
-    ("N=6 D=3 seed=2005", 0xc03c_4847_6af6_361a),
+    ("N=2 D=3 seed=5", 0xba64_701c_2fa9_18cb),
+    ("N=6 D=3 seed=2005", 0x801c_7430_a191_2e87),
     ("N=32 D=3 seed=7", 0xca09_8dd0_18d6_4108),
     ("N=4 D=4 seed=3", 0x863f_d025_625a_1713),
     ("N=8 D=4 seed=u64::MAX", 0x2478_32df_3780_02a2),
 ];
+
+/// Pinned values of the evaluations of an `f32` point, which compute in `f32` end to end (band
+/// points, band sums, footprints, projected windows), on the tile of [`SAMPLED`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GoldenF32 {
+    /// The tile (`16^3`, seed 0: [`TILE_HASHES`]`[0]`).
+    pub tile: GoldenTile,
+    /// The point ([`SAMPLED`]'s, exact in `f32`).
+    pub point: [f32; 3],
+    /// The normal of the projected modes.
+    pub normal: [f32; 3],
+    /// The exponent of the first band of the multiband modes.
+    pub first_band: i32,
+    /// The band weights of the multiband modes.
+    pub weights: [f32; 4],
+    /// The footprint exponent `s` of the multiband modes.
+    pub s: f32,
+    /// The width of the isotropic footprint.
+    pub width: f32,
+    /// The differentials `dx`, `dy` of the anisotropic footprint.
+    pub differentials: [[f32; 3]; 2],
+    /// The most probes of the anisotropic footprint.
+    pub max_anisotropy: u32,
+    /// The bit patterns of the values, in the order of [`SAMPLED_F32_NAMES`].
+    pub bits: [u32; 13],
+    /// [`fnv1a`] of `fill` over [`FILL_POINTS_F32`] for each mode of [`FILL_F32_NAMES`].
+    pub fills: [u64; 6],
+}
+
+/// What each entry of [`GoldenF32::bits`] is.
+pub const SAMPLED_F32_NAMES: [&str; 13] = [
+    "multiband",
+    "multiband, rotations",
+    "sample_footprint, width",
+    "sample_footprint, anisotropic",
+    "curl x",
+    "curl y",
+    "curl z",
+    "curl_footprint x (anisotropic)",
+    "sample_projected",
+    "multiband_projected",
+    "to_uniform(0.3)",
+    "threshold_for_coverage(0.3)",
+    "retained_std_dev",
+];
+
+/// The `Eval` modes of [`GoldenF32::fills`], in order.
+pub const FILL_F32_NAMES: [&str; 6] = [
+    "plain",
+    "projected",
+    "multiband",
+    "multiband_projected",
+    "footprint (anisotropic)",
+    "footprint_on_surface (anisotropic)",
+];
+
+/// The `f32` points the fills of [`GoldenF32::fills`] evaluate: far out, negative, on the
+/// lattice, next to zero.
+pub const FILL_POINTS_F32: [[f32; 3]; 8] = [
+    [1.25, -7.5, 1000.0625],
+    [0.0, 0.0, 0.0],
+    [-0.3, 0.7, 1.1],
+    [123.456, -654.321, 42.0],
+    [16_777_218.0, -16_777_216.0, 8_388_609.5],
+    [7.999_999, 8.0, -8.0],
+    [1e-30, -1e-7, 3.5],
+    [-1234.5, 0.125, 77.75],
+];
+
+/// The pinned values of the `f32` paths.
+pub const SAMPLED_F32: GoldenF32 = GoldenF32 {
+    tile: TILE_HASHES[0],
+    point: [1.25, -7.5, 1000.0625],
+    normal: [0.3, -0.4, 0.5],
+    first_band: -3,
+    weights: [1.0, 0.5, 0.25, 0.125],
+    s: -1.5,
+    width: 0.3,
+    differentials: [[0.01, 0.0, 0.002], [0.0, 0.4, 0.1]],
+    max_anisotropy: 8,
+    bits: [
+        0x3f53_da98,
+        0x3f50_cd22,
+        0x3f53_da98,
+        0x3f59_6f03,
+        0x3fbf_495a,
+        0x3f1f_ee42,
+        0x3f99_e28f,
+        0xbf8f_55e7,
+        0xbeb2_6b94,
+        0xbe47_e290,
+        0x3f1e_2f71,
+        0x3f06_3f1c,
+        0x3f80_0000,
+    ],
+    fills: [
+        0x3073_47c5_37aa_0572,
+        0x5416_d1b3_5f07_8b37,
+        0x8d92_fb30_fc4a_bcb7,
+        0xdcbc_20a9_b290_fe3f,
+        0x2448_84b7_98ab_8579,
+        0x9c27_9184_4113_77c9,
+    ],
+};

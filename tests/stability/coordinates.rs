@@ -321,8 +321,10 @@ fn prop_coordinates_arbitrary_f64_bits() {
     );
 }
 
-/// Arbitrary `f32` points equal the same points read as `f64`, bit for bit, in every entry
-/// point: the kernel adds nothing of its own for `f32`.
+/// Arbitrary `f32` points equal the same points read as `f64`, bit for bit, in the plain entry
+/// points (which compute the lattice split of either in its own type, exactly). The band,
+/// footprint and projected entry points compute an `f32` point in `f32`: `tests/f32_points.rs`
+/// bounds their difference; here they must at least agree on the non-finite inputs.
 #[test]
 fn prop_coordinates_f32_equals_f64() {
     let tile = generate::<8, 3>(41);
@@ -347,24 +349,30 @@ fn prop_coordinates_f32_equals_f64() {
                 );
                 prop_assert_eq!(g32.0.to_bits(), g64.0.to_bits());
                 prop_assert_eq!(g32.1.map(f32::to_bits), g64.1.map(f32::to_bits));
-                prop_assert_eq!(
-                    tile.multiband(p32, &bands, s).to_bits(),
-                    tile.multiband(p64, &bands, s).to_bits()
-                );
-                prop_assert_eq!(
-                    tile.sample_projected(p32, n).to_bits(),
-                    tile.sample_projected(p64, n).to_bits()
-                );
-                prop_assert_eq!(
-                    tile.multiband_projected(p32, n, &bands, s).to_bits(),
-                    tile.multiband_projected(p64, n, &bands, s).to_bits()
-                );
+                let banded = [
+                    (
+                        tile.multiband(p32, &bands, s),
+                        tile.multiband(p64, &bands, s),
+                    ),
+                    (tile.sample_projected(p32, n), tile.sample_projected(p64, n)),
+                    (
+                        tile.multiband_projected(p32, n, &bands, s),
+                        tile.multiband_projected(p64, n, &bands, s),
+                    ),
+                ];
+                let finite = p32.iter().all(|x| x.is_finite());
+                for (a, b) in banded {
+                    prop_assert!(a.is_finite() && b.is_finite());
+                    if !finite {
+                        prop_assert_eq!((a.to_bits(), b.to_bits()), (0, 0));
+                    }
+                }
                 Ok(())
             },
         )
         .unwrap();
     report(
-        "coordinates: f32 point vs same point as f64 [bit differences]",
+        "coordinates: f32 point vs same point as f64, plain entry points [bit differences]",
         0.0,
         0.0,
     );
