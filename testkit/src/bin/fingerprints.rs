@@ -1,16 +1,31 @@
 //! Prints the determinism fingerprints (FNV-1a over the `f32` bits of tiles and of values sampled
 //! from them), one `label: hash` line each. `.ci/determinism.sh` runs it in debug, release and
 //! release with `-C target-cpu=native` and fails unless all three print the same lines;
-//! `tests/stability/` pins the same hashes.
+//! `.ci/cross.sh` runs it on other architectures and on wasm32; `tests/stability/` pins the same
+//! hashes. With `--pinned` it prints the pinned table (`golden::FINGERPRINTS`) in the same form
+//! instead, so that a script can compare a run with the pins by `diff`.
 //!
 //! ```text
 //! cargo run --release -p wavelet-noise-testkit --bin fingerprints
+//! cargo run --release -p wavelet-noise-testkit --bin fingerprints -- --pinned
 //! ```
 
-use wavelet_noise_testkit::determinism;
+use std::process::ExitCode;
 
-fn main() {
-    for (label, hash) in determinism::all() {
+use wavelet_noise_testkit::{determinism, golden};
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let lines = match args.as_slice() {
+        [] => determinism::all(),
+        [flag] if flag == "--pinned" => golden::FINGERPRINTS.to_vec(),
+        _ => {
+            eprintln!("usage: fingerprints [--pinned]");
+            return ExitCode::from(2);
+        }
+    };
+    for (label, hash) in lines {
         println!("{label}: {hash:016x}");
     }
+    ExitCode::SUCCESS
 }
