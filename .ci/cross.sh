@@ -21,7 +21,9 @@ trap 'rm -rf "$out"' EXIT
 step() { printf '\n=== cross: %s ===\n' "$*"; }
 
 step "system packages (Debian's Rust with std sources, lld, wasi-libc, qemu, cross gcc, node)"
-packages=(rustc-web cargo-web rust-web-src lld-22 wasi-libc qemu-user qemu-system-arm
+# rust-web-llvm (rust-lld, the wasm linker) is only recommended by rustc-web.
+packages=(rustc-web cargo-web rust-web-src rust-web-llvm lld-22 wasi-libc
+  qemu-user qemu-system-arm
   gcc-aarch64-linux-gnu gcc-arm-linux-gnueabihf gcc-powerpc64-linux-gnu gcc-i686-linux-gnu
   libc6-dev-arm64-cross libc6-dev-armhf-cross libc6-dev-ppc64-cross libc6-dev-i386-cross)
 missing=()
@@ -68,11 +70,14 @@ fi
 lines=$(wc -l <"$out/pinned")
 echo "x86_64 host: $(wc -l <"$out/host") fingerprints, pinned: $lines"
 
-step "build the fingerprints for ${targets[*]} (Debian's rustc, -Zbuild-std, release)"
+step "build the fingerprints for ${targets[*]} (Debian's rustc, -Zbuild-std, release, panic = abort)"
 build_started=$(date +%s)
 target_flags=()
 for t in "${targets[@]}"; do target_flags+=(--target "$t"); done
-deb build --release -Zbuild-std=std,panic_abort "${target_flags[@]}" \
+# panic = abort and no std features (no backtrace symbolizer): less of std to compile, and
+# neither changes an arithmetic instruction of the code under test.
+deb build --release --config 'profile.release.panic="abort"' \
+  -Zbuild-std=std,panic_abort -Zbuild-std-features= "${target_flags[@]}" \
   -p wavelet-noise-testkit --bin fingerprints
 build_seconds=$(($(date +%s) - build_started))
 
