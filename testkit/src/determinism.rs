@@ -10,7 +10,7 @@ use crate::golden::Fnv;
 
 /// Points that exercise every path of the evaluation: lattice points, cell boundaries, seams,
 /// huge `f64`, an `f32` beyond 2^24, subnormals, negatives.
-const POINTS: [[f64; 4]; 8] = [
+pub(crate) const POINTS: [[f64; 4]; 8] = [
     [0.0, 0.0, 0.0, 0.0],
     [0.5, 1.5, 2.5, 3.5],
     [1.25, -2.75, 3.125, -0.0625],
@@ -21,7 +21,8 @@ const POINTS: [[f64; 4]; 8] = [
     [-0.3, 0.7, 1.1, -1.9],
 ];
 
-const NORMALS: [[f32; 3]; 5] = [
+/// Normals of the projected modes: along an axis, next to one, unit, not of unit length.
+pub(crate) const NORMALS: [[f32; 3]; 5] = [
     [0.0, 0.0, 1.0],
     [1.0, 1e-7, 0.0],
     [0.267_261_24, 0.534_522_5, 0.801_783_7],
