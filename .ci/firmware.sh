@@ -21,50 +21,50 @@ started=$(date +%s)
 # The budgets: the figures measured on this firmware plus 25 % (instructions rounded up to
 # 10, stack as .ci/budgets.sh: at least 128 bytes of margin, rounded up to 64 bytes). Per call,
 # or per point for the fills and sample_points, per coefficient for generate and
-# from_coefficients. The f32 entry points still compute in f64 here (software double on this
-# FPU): when that changes, measure again (the run prints every figure) and lower these.
+# from_coefficients. When a change moves a figure, measure again (`WN_PRINT_BUDGETS=1` prints
+# every figure and this table) and set these from that run.
 #   name                         instructions   stack
 budgets='
-    generate_16                       108670   5952
+    generate_16                        13300   5760
     sample                               320   320
     sample_with_gradient                 430   448
-    multiband                          30160   1088
-    footprint_width                    35200   1536
-    footprint_anisotropic              72530   1664
-    curl                               13540   640
-    curl_footprint                     73260   1472
-    sample_projected                   21550   3904
-    multiband_projected                83490   4480
-    fill_plain                           610   2496
-    fill_projected                     19220   4416
-    fill_multiband                     30310   2688
-    fill_multiband_projected           83550   6080
-    fill_footprint                     35350   3136
-    fill_footprint_on_surface          88700   6080
+    multiband                           2860   640
+    footprint_width                     2980   640
+    footprint_anisotropic               6440   768
+    curl                                1830   512
+    curl_footprint                      7270   960
+    sample_projected                   18460   3776
+    multiband_projected                57030   4224
+    fill_plain                           610   2176
+    fill_projected                     17930   4096
+    fill_multiband                      2840   1536
+    fill_multiband_projected           57020   5056
+    fill_footprint                      2990   1536
+    fill_footprint_on_surface          57190   5056
     sample_points                        610   1664
-    to_uniform                          7380   448
+    to_uniform                          7420   448
     threshold_for_coverage              5080   448
     inverse_normal_cdf                  5230   448
     normal_cdf                          6840   384
     retained_std_dev                    4480   512
     f64_sample                          2940   448
-    f64_multiband                      30050   1088
-    f64_footprint_width                35280   1536
-    f64_curl                           13680   704
-    f64_sample_projected               21780   3968
-    f64_multiband_projected            83460   4544
-    generate_8                        110340   4736
-    generate_32                       107950   8064
-    from_coefficients_8                99540   3456
-    from_coefficients_16               97790   3904
-    from_coefficients_32               97090   4800
+    f64_multiband                      29880   1088
+    f64_footprint_width                34820   1472
+    f64_curl                           12920   576
+    f64_sample_projected               21730   3840
+    f64_multiband_projected            84160   4352
+    generate_8                         15040   4480
+    generate_32                        12690   7808
+    from_coefficients_8                 4240   3200
+    from_coefficients_16                2420   3648
+    from_coefficients_32                1830   4544
 '
 # Bounds on the image's sections, bytes (measured + 25 %, rounded up to a KiB).
-text_bound=254976
+text_bound=287744
 rodata_bound=33792
 
-# The targets of the f32 work (instructions, as a multiple of one `sample` or per coefficient):
-# reported, not enforced, until that work lands.
+# The speed targets for the f32 paths (instructions, as a multiple of one `sample` or per
+# coefficient): reported, not enforced, because they are not met yet (docs/embedded.md).
 #   name               at most
 targets='
     multiband          5

@@ -193,7 +193,9 @@ impl<'a, const D: usize, const K: usize> Eval<'a, D, K> {
     /// ([`Footprint::in_plane`]), the bands faded by `bands`' window (3D tiles). With
     /// [`FootprintBands::with_max_anisotropy`] above 1 an anisotropic footprint is the mean of
     /// that lookup at several probes along the longer axis of the in-plane footprint, each
-    /// culled by its shorter axis.
+    /// culled by its shorter axis. For `f32` points the normal is made a unit vector in `f32`,
+    /// as their projected lookup does, so the in-plane footprint can differ from
+    /// `in_plane`'s in its last bits.
     pub fn footprint_on_surface(
         footprint: impl Into<PerPoint<'a, Footprint<D>>>,
         normal: impl Into<PerPoint<'a, [f32; 3]>>,
@@ -275,7 +277,8 @@ impl<'a, const D: usize, const K: usize> Eval<'a, D, K> {
             } => match (footprint.get(i), normal.get(i)) {
                 (Some(f), Some(&n)) => match unit_normal::<T::Float>(n) {
                     Some(unit) => {
-                        footprint_on_surface(tile, p, &footprint_3d(f).in_plane(n), unit, bands)
+                        let flat = footprint_3d(f).in_unit_plane(Some(unit));
+                        footprint_on_surface(tile, p, &flat, unit, bands)
                     }
                     None => 0.0,
                 },

@@ -219,7 +219,14 @@ impl Footprint<3> {
     /// Finite differentials stay free of NaN however large they are (a part in the plane
     /// beyond `f32::MAX` becomes infinite, which culls every band).
     pub fn in_plane(&self, normal: [f32; 3]) -> Self {
-        match (*self, unit_normal::<f64>(normal)) {
+        self.in_unit_plane(unit_normal::<f64>(normal))
+    }
+
+    /// [`in_plane`](Self::in_plane) for a normal already made a unit vector (`None`: no
+    /// direction, `self` unchanged), so that the evaluations of `f32` points, which normalise
+    /// in `f32`, reach no `f64` arithmetic.
+    pub(crate) fn in_unit_plane(&self, unit: Option<[f32; 3]>) -> Self {
+        match (*self, unit) {
             (Footprint::Differentials { dx, dy }, Some(n)) => {
                 let remove = |v: [f32; 3]| {
                     let along = v[0] * n[0] + v[1] * n[1] + v[2] * n[2];

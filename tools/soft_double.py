@@ -26,25 +26,12 @@ name in PENDING has no wrapper.
 """
 import bisect, collections, re, subprocess, sys
 
-# The wrappers still computing in f64 (reported, not failed). When the f32 work removes the
-# double arithmetic from one, the check says so: take it out of this list.
+# The wrappers that still reach f64 (reported, not failed). When a change removes the double
+# arithmetic from one, the check says so: take it out of this list. What is left is not per
+# point: the distribution functions (`to_uniform`, `threshold_for_coverage`, the normal CDF and
+# its inverse, `retained_std_dev`) are f64 by design, for their quantile accuracy; a tile's
+# construction adds its per-plane variance sums in f64, once per tile.
 PENDING = [
-    'wn_sample',
-    'wn_sample_with_gradient',
-    'wn_sample_points',
-    'wn_fill_plain',
-    'wn_multiband',
-    'wn_footprint_width',
-    'wn_footprint_anisotropic',
-    'wn_curl',
-    'wn_curl_footprint',
-    'wn_sample_projected',
-    'wn_multiband_projected',
-    'wn_fill_projected',
-    'wn_fill_multiband',
-    'wn_fill_multiband_projected',
-    'wn_fill_footprint',
-    'wn_fill_footprint_on_surface',
     'wn_to_uniform',
     'wn_threshold_for_coverage',
     'wn_inverse_normal_cdf',
