@@ -496,7 +496,7 @@ impl<const K: usize> FootprintBands<K> {
             count -= 1;
         }
         while count < K && shows(count) {
-            count += 1;
+            count = count.saturating_add(1);
         }
         0..count
     }
@@ -593,13 +593,14 @@ impl<const D: usize, const K: usize, F: Real> ShownPoints<D, K, F> {
         }
         let mut exponents = [0i32; K];
         let mut weights = [0.0f32; K];
-        let mut count = 0;
+        let mut count = 0usize;
         for (band, (e, w)) in bands
             .shown::<F>(s)
             .zip(exponents.iter_mut().zip(&mut weights))
         {
             (*e, *w) = (band.exponent, band.weight);
-            count += 1;
+            // At most `K` (the zip ends with the arrays).
+            count = count.saturating_add(1);
         }
         let points = band_points::<N, D, K, F>(p, &exponents, count)?;
         Some(ShownPoints {
@@ -633,7 +634,7 @@ fn band_points<const N: usize, const D: usize, const K: usize, F: Real>(
 ) -> Option<[[F; K]; D]> {
     let mut points = [[F::ZERO; K]; D];
     let mut near = true;
-    for (axis, (&x, points)) in p.iter().zip(&mut points).enumerate() {
+    for (axis, (&x, points)) in crate::indexed(p.iter().zip(&mut points)) {
         // The lanes of shown bands only: culled bands cost nothing.
         for (&e, point) in exponents.iter().zip(points.iter_mut()).take(count) {
             let (w, w_near) = band_lane::<N, F>(x, e, axis);
@@ -664,7 +665,7 @@ pub(crate) fn band_at<const N: usize, const D: usize, F: Real>(
             // A loop rather than `array::from_fn`, whose closure the compiler leaves out of
             // line (a call per axis and band).
             let mut point = [F::ZERO; D];
-            for (axis, (r, &x)) in point.iter_mut().zip(&p).enumerate() {
+            for ((r, &x), axis) in point.iter_mut().zip(&p).zip(0..D) {
                 *r = band_coordinate::<N, F>(x, band.exponent, axis);
             }
             point
@@ -824,39 +825,65 @@ pub(crate) fn band_rotation(
     }
     let index = exponent.rem_euclid(8) as usize;
     match d {
-        2 => {
-            let (a, b, c) = PLANE_ROTATIONS[index];
-            Some(BandRotation {
-                matrix: [[a, -b, 0], [b, a, 0], [0, 0, c]],
-                denominator: c,
-            })
-        }
-        3 => {
-            let [w, x, y, z] = SPACE_ROTATIONS[index];
-            Some(BandRotation {
-                matrix: [
-                    [
-                        w * w + x * x - y * y - z * z,
-                        2 * (x * y - w * z),
-                        2 * (x * z + w * y),
-                    ],
-                    [
-                        2 * (x * y + w * z),
-                        w * w - x * x + y * y - z * z,
-                        2 * (y * z - w * x),
-                    ],
-                    [
-                        2 * (x * z - w * y),
-                        2 * (y * z + w * x),
-                        w * w - x * x - y * y + z * z,
-                    ],
-                ],
-                denominator: w * w + x * x + y * y + z * z,
-            })
-        }
+        2 => PLANE_MATRICES.get(index).copied(),
+        3 => SPACE_MATRICES.get(index).copied(),
         _ => None,
     }
 }
+
+/// The matrices of [`PLANE_ROTATIONS`] and [`SPACE_ROTATIONS`], computed at compile time
+/// (so no integer arithmetic is left at run time to overflow).
+const PLANE_MATRICES: [BandRotation; 8] = {
+    let mut out = [BandRotation {
+        matrix: [[0; 3]; 3],
+        denominator: 1,
+    }; 8];
+    let mut i = 0;
+    while i < 8 {
+        let (a, b, c) = PLANE_ROTATIONS[i];
+        out[i] = BandRotation {
+            matrix: [[a, -b, 0], [b, a, 0], [0, 0, c]],
+            denominator: c,
+        };
+        i += 1;
+    }
+    out
+};
+
+/// See [`PLANE_MATRICES`]: the rotation matrix of the quaternion `(w, x, y, z)`, scaled by
+/// its squared norm.
+const SPACE_MATRICES: [BandRotation; 8] = {
+    let mut out = [BandRotation {
+        matrix: [[0; 3]; 3],
+        denominator: 1,
+    }; 8];
+    let mut i = 0;
+    while i < 8 {
+        let [w, x, y, z] = SPACE_ROTATIONS[i];
+        out[i] = BandRotation {
+            matrix: [
+                [
+                    w * w + x * x - y * y - z * z,
+                    2 * (x * y - w * z),
+                    2 * (x * z + w * y),
+                ],
+                [
+                    2 * (x * y + w * z),
+                    w * w - x * x + y * y - z * z,
+                    2 * (y * z - w * x),
+                ],
+                [
+                    2 * (x * z - w * y),
+                    2 * (y * z + w * x),
+                    w * w - x * x - y * y + z * z,
+                ],
+            ],
+            denominator: w * w + x * x + y * y + z * z,
+        };
+        i += 1;
+    }
+    out
+};
 
 impl BandRotation {
     /// The period, `m`, of the rotation's lattice in units of `N`: reduce points modulo `m N`

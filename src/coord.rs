@@ -218,7 +218,8 @@ fn floor_small<F: Real>(q: F) -> F {
 #[inline]
 pub(crate) fn pow2(e: i32) -> f64 {
     debug_assert!((-1022..=1023).contains(&e));
-    f64::from_bits(((1023 + e) as u64) << 52)
+    // Wrapping: the same sum for `e` in range, and no overflow path for one that is not.
+    f64::from_bits((1023i32.wrapping_add(e) as u64) << 52)
 }
 
 /// [`reduce`]`(x, period)` with the same bits where the second value is `true`, written for

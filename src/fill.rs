@@ -17,7 +17,7 @@ use crate::lanes;
 use crate::projected::{unit_normal, Projection};
 use crate::sample::{weighted_sum, wrapped_neighbours};
 use crate::tile::{finite, reduced, Tile};
-use crate::Error;
+use crate::{indexed, Error};
 
 /// A regular grid of `G` dimensions (1: row, 2: plane, 3: volume) of points in `D`
 /// dimensions: the point of index `[i0, i1, …]` is `origin + i0·steps[0] + i1·steps[1] + …`,
@@ -161,8 +161,11 @@ impl<const D: usize, const G: usize> Grid<D, G> {
     ) {
         let (width, _) = self.shape();
         for (r, out_row) in rows.zip(out.chunks_exact_mut(width.max(1))) {
-            for (i0, v) in out_row.iter_mut().enumerate() {
-                *v = f(self.point(self.index(i0, r)), r * width + i0);
+            for (i0, v) in indexed(out_row.iter_mut()) {
+                *v = f(
+                    self.point(self.index(i0, r)),
+                    r.wrapping_mul(width).wrapping_add(i0),
+                );
             }
         }
     }
@@ -267,8 +270,7 @@ impl AxisStencils {
         self.len = len.min(CHUNK);
         self.any_invalid = false;
         let stencils = self.offsets.iter_mut().zip(&mut self.weights);
-        for (l, (invalid, (offsets, weights))) in self.invalid.iter_mut().zip(stencils).enumerate()
-        {
+        for (l, (invalid, (offsets, weights))) in indexed(self.invalid.iter_mut().zip(stencils)) {
             if l == self.len {
                 break;
             }
@@ -301,9 +303,11 @@ impl<const D: usize> RowStencil<D> {
                 return None;
             }
             let (mid, ta) = lattice(t.apply::<N>(p[axis], axis));
-            offsets[axis] = wrapped_neighbours(mid, N).map(|i| i * stride);
+            // Below `N^D` (the tile's length) for every axis of a tile: wrapping only drops
+            // the overflow path (a wrapped offset would read zeros through `get`).
+            offsets[axis] = wrapped_neighbours(mid, N).map(|i| i.wrapping_mul(stride));
             weights[axis] = bspline::weights(ta);
-            stride *= N;
+            stride = stride.wrapping_mul(N);
         }
         Some(RowStencil { offsets, weights })
     }
@@ -320,7 +324,7 @@ impl<const D: usize> RowStencil<D> {
             _ => {
                 for kz in 0..3 {
                     for ky in 0..3 {
-                        bases[ky + 3 * kz] = self.offsets[1][ky] + self.offsets[2][kz];
+                        bases[ky + 3 * kz] = self.offsets[1][ky].wrapping_add(self.offsets[2][kz]);
                     }
                 }
                 (bases, 9)
@@ -396,7 +400,7 @@ impl<'a> RowCache<'a> {
                 continue;
             };
             three_tap_sums::<N>(row, axis, out);
-            spare += usize::from(!mapped);
+            spare = spare.saturating_add(usize::from(!mapped));
             slot_of[k] = slot;
         }
         slot_of
@@ -489,8 +493,9 @@ impl<'a> RowKernel<'a> {
         out: &mut [f32],
     ) {
         if fresh_axis {
-            self.axis
-                .compute::<N>(len, t, |l| grid.coordinate(grid.index(start + l, row), 0));
+            self.axis.compute::<N>(len, t, |l| {
+                grid.coordinate(grid.index(start.wrapping_add(l), row), 0)
+            });
             self.cache.clear();
         }
         let Some(out) = out.get_mut(..len) else {
@@ -674,8 +679,8 @@ impl<T: Coord, const D: usize> Batch<D> for [[T; D]] {
             }
             _ => {}
         }
-        for (k, (p, v)) in points.iter().zip(out.iter_mut()).enumerate() {
-            *v = eval.value(tile, *p, first + k);
+        for (k, (p, v)) in indexed(points.iter().zip(out.iter_mut())) {
+            *v = eval.value(tile, *p, first.wrapping_add(k));
         }
     }
 }
@@ -767,12 +772,17 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
         let mut cached = [[0.0f32; CHUNK]; SLOTS];
         let mut kernel = RowKernel::new(shared && rows.len() > 1, &mut cached);
         for start in (0..width).step_by(CHUNK) {
-            let len = CHUNK.min(width - start);
+            // `start < width` (the range's step): the same difference, no overflow path.
+            let len = CHUNK.min(width.saturating_sub(start));
             let mut fresh = true;
             grid.blocked_rows(rows.clone(), |r| {
-                let at = (r - rows.start) * width + start;
-                // `out` holds exactly the rows `rows` (the fills check it).
-                let Some(out) = out.get_mut(at..at + len) else {
+                // `out` holds exactly the rows `rows` (the fills check it), so no index wraps;
+                // one that did would be out of range.
+                let at = r
+                    .wrapping_sub(rows.start)
+                    .wrapping_mul(width)
+                    .wrapping_add(start);
+                let Some(out) = out.get_mut(at..at.wrapping_add(len)) else {
                     return;
                 };
                 kernel.chunk::<N, D, G>(
@@ -819,27 +829,28 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
         let mut finite = [true; BLOCK];
         let first_row = rows.start;
         for start in (0..width).step_by(CHUNK) {
-            let len = CHUNK.min(width - start);
+            // `start < width` (the range's step): the same difference, no overflow path.
+            let len = CHUNK.min(width.saturating_sub(start));
             for block in rows.clone().step_by(BLOCK) {
-                let block_rows = BLOCK.min(rows.end - block);
-                for (b, (row_acc, ok)) in acc.iter_mut().zip(&mut finite).enumerate() {
+                let block_rows = BLOCK.min(rows.end.saturating_sub(block));
+                for (b, (row_acc, ok)) in indexed(acc.iter_mut().zip(&mut finite)) {
                     if b == block_rows {
                         break;
                     }
                     row_acc.fill(0.0);
                     // The per-point call gives 0 for a point with any non-finite coordinate.
-                    let p = grid.point(grid.index(start, block + b));
+                    let p = grid.point(grid.index(start, block.wrapping_add(b)));
                     *ok = p[1..].iter().all(|x| x.is_finite());
                 }
                 for band in bands.shown::<f64>(s) {
                     let weight = band.weight;
                     let t = Transform::Band(band.exponent);
-                    for (k, row_acc) in acc.iter_mut().enumerate().take(block_rows) {
+                    for (k, row_acc) in indexed(acc.iter_mut()).take(block_rows) {
                         kernel.chunk::<N, D, G>(
                             c,
                             grid,
                             t,
-                            block + k,
+                            block.wrapping_add(k),
                             (start, len),
                             !shared || k == 0,
                             &mut values,
@@ -849,15 +860,18 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
                         }
                     }
                 }
-                for (k, (row_acc, &ok)) in acc.iter().zip(&finite).enumerate().take(block_rows) {
-                    let r = block + k;
-                    let at = (r - first_row) * width + start;
-                    let Some(dst) = out.get_mut(at..at + len) else {
+                for (k, (row_acc, &ok)) in indexed(acc.iter().zip(&finite)).take(block_rows) {
+                    let r = block.wrapping_add(k);
+                    let at = r
+                        .wrapping_sub(first_row)
+                        .wrapping_mul(width)
+                        .wrapping_add(start);
+                    let Some(dst) = out.get_mut(at..at.wrapping_add(len)) else {
                         continue;
                     };
                     let mut index = grid.index(start, r);
-                    for (l, (v, &a)) in dst.iter_mut().zip(row_acc).enumerate() {
-                        index[0] = start + l;
+                    for (l, (v, &a)) in indexed(dst.iter_mut().zip(row_acc)) {
+                        index[0] = start.wrapping_add(l);
                         let x = grid.coordinate(index, 0);
                         *v = if ok && x.is_finite() {
                             (a * self.inv_std()) as f32

@@ -417,7 +417,7 @@ pub(crate) fn downsample_lanes(taps: &[f32], from: &[[f32; LANES]], to: &mut [[f
     for (i, out) in to.iter_mut().enumerate() {
         let mut sum = [0.0f32; LANES];
         // (2i - r) mod n, in unsigned arithmetic.
-        let mut k = ((2 * i) % n + n - r % n) % n;
+        let mut k = ((2 * i) % n).wrapping_add(n - r % n) % n;
         for &a in taps {
             // k < n always; `get` says so without a panic path.
             let Some(x) = from.get(k) else { return };

@@ -267,7 +267,8 @@ impl Real for f32 {
     #[inline(always)]
     fn pow2(e: i32) -> Self {
         debug_assert!((-126..=127).contains(&e));
-        f32::from_bits(((127 + e) as u32) << 23)
+        // Wrapping: the same sum for `e` in range, and no overflow path for one that is not.
+        f32::from_bits((127i32.wrapping_add(e) as u32) << 23)
     }
     #[inline(always)]
     fn scale(self, e: i32) -> Self {
@@ -305,7 +306,12 @@ impl Real for f32 {
     fn cell_fraction(self, n: usize) -> (usize, f32) {
         if self.abs() < Self::BIAS_LIMIT {
             let t = self as i32;
-            let floor = if t as f32 > self { t - 1 } else { t };
+            // `t > self > -BIAS_LIMIT` here: no wrap, and no overflow path.
+            let floor = if t as f32 > self {
+                t.wrapping_sub(1)
+            } else {
+                t
+            };
             // n <= MAX_N fits i32; the remainder is in 0..n.
             let cell = floor.rem_euclid(n as i32) as usize;
             (cell, self - floor as f32)
@@ -336,27 +342,38 @@ fn reduce_scaled_f32_far(x: f32, e: i32, period: f32) -> f32 {
     if m == 0 {
         return 0.0;
     }
-    let p = period as u128;
-    let j = k + e;
+    // A period below 1 is outside the contract; it reduces nothing.
+    let Some(p) = core::num::NonZero::new(period as u128) else {
+        return 0.0;
+    };
+    // The exponents of the bands are far from the ends of `i32`; saturating keeps one that
+    // was not out of the overflow paths.
+    let j = k.saturating_add(e);
     let (r, fraction_bits) = if j >= 0 {
-        // m · 2^j mod p by square and multiply (the operands stay below p^2 < 2^48).
+        // m · 2^j mod p by square and multiply (the operands stay below p^2 < 2^48, so the
+        // products never wrap).
         let (mut power, mut base, mut n) = (1u128 % p, 2u128 % p, j as u32);
         while n > 0 {
             if n & 1 == 1 {
-                power = power * base % p;
+                power = power.wrapping_mul(base) % p;
             }
-            base = base * base % p;
+            base = base.wrapping_mul(base) % p;
             n >>= 1;
         }
-        (u128::from(m) % p * power % p, 0)
-    } else if -j < 100 {
-        (u128::from(m) % (p << -j), -j)
+        ((u128::from(m) % p).wrapping_mul(power) % p, 0)
+    } else if j > -100 {
+        let shift = j.unsigned_abs();
+        let Some(r) = u128::from(m).checked_rem(p.get() << shift) else {
+            return 0.0;
+        };
+        (r, shift as i32)
     } else {
         // Below 2^-76 · 2^24: smaller than the period, the value itself.
         return libm::scalbnf(x, e);
     };
     let r = if x < 0.0 && r != 0 {
-        (p << fraction_bits) - r
+        // r < p << fraction_bits.
+        (p.get() << fraction_bits).wrapping_sub(r)
     } else {
         r
     };

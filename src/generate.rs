@@ -308,8 +308,10 @@ pub(crate) fn project_to_coarse_along<const N: usize>(
     axis: usize,
     taps: &[f32],
 ) {
-    let stride = N.pow(axis as u32);
-    let span = stride * N;
+    // At most N^D, the length of the tile's coefficients: wrapping only drops the
+    // overflow paths.
+    let stride = N.wrapping_pow(axis as u32);
+    let span = stride.wrapping_mul(N);
     let mut rows = [[0.0f32; LANES]; N];
     let mut half = [[0.0f32; LANES]; N];
     let mut filter =
@@ -342,21 +344,24 @@ pub(crate) fn project_to_coarse_along<const N: usize>(
     // within it without a panic path (the ranges always fit).
     for slab in coeffs.chunks_mut(span) {
         for inner in (0..stride).step_by(LANES) {
-            let lanes = LANES.min(stride - inner);
-            for (j, lane_values) in rows.iter_mut().enumerate() {
-                let at = inner + j * stride;
-                if let (Some(dst), Some(src)) =
-                    (lane_values.get_mut(..lanes), slab.get(at..at + lanes))
-                {
+            let lanes = LANES.min(stride.saturating_sub(inner));
+            for (j, lane_values) in crate::indexed(rows.iter_mut()) {
+                // Within the slab (a wrapped index would be out of it too).
+                let at = inner.wrapping_add(j.wrapping_mul(stride));
+                if let (Some(dst), Some(src)) = (
+                    lane_values.get_mut(..lanes),
+                    slab.get(at..at.wrapping_add(lanes)),
+                ) {
                     dst.copy_from_slice(src);
                 }
             }
             filter(&mut rows);
-            for (j, lane_values) in rows.iter().enumerate() {
-                let at = inner + j * stride;
-                if let (Some(dst), Some(src)) =
-                    (slab.get_mut(at..at + lanes), lane_values.get(..lanes))
-                {
+            for (j, lane_values) in crate::indexed(rows.iter()) {
+                let at = inner.wrapping_add(j.wrapping_mul(stride));
+                if let (Some(dst), Some(src)) = (
+                    slab.get_mut(at..at.wrapping_add(lanes)),
+                    lane_values.get(..lanes),
+                ) {
                     dst.copy_from_slice(src);
                 }
             }

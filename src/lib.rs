@@ -93,3 +93,10 @@ pub use tile::{tile_len, Tile, MAX_COEFFICIENT, MAX_N};
 #[doc = include_str!("../README.md")]
 #[cfg(doctest)]
 pub struct ReadmeDoctests;
+
+/// `iter.enumerate()` without an overflow path for the counter (which overflow checks would
+/// give `Enumerate`): the index comes from a range, whose end bounds it.
+#[inline(always)]
+pub(crate) fn indexed<I: Iterator>(iter: I) -> impl Iterator<Item = (usize, I::Item)> {
+    (0..usize::MAX).zip(iter)
+}

@@ -168,7 +168,8 @@ impl Projection {
             lo[i] = ceil_to_i32(frac[i] - self.support[i]);
             let hi = floor_to_i32(frac[i] + self.support[i]);
             debug_assert!((1..=BOX as i32).contains(&(hi - lo[i] + 1)));
-            len[i] = (hi - lo[i] + 1).clamp(0, BOX as i32) as usize;
+            // Small: frac and the support are below 2 (wrapping only drops overflow paths).
+            len[i] = hi.wrapping_sub(lo[i]).wrapping_add(1).clamp(0, BOX as i32) as usize;
         }
 
         // Per-axis tables over the box: n_i d_i and 1.5 - d_i (d_i = f_i - k_i, exact as the
@@ -179,7 +180,7 @@ impl Projection {
         let index0 = indices::<PADDED>(cell[0], lo[0], n);
         let index1 = indices::<BOX>(cell[1], lo[1], n);
         let index2 = indices::<BOX>(cell[2], lo[2], n);
-        let row_offset: [u32; BOX] = index1.map(|i| i * n as u32);
+        let row_offset: [u32; BOX] = index1.map(|i| i.wrapping_mul(n as u32));
 
         // All the windows first: their arithmetic then overlaps, and no row waits for it.
         let windows = RowWindows::new(self, frac, lo, len);
@@ -189,7 +190,7 @@ impl Projection {
         let mut count = [[0u32; LANES]; BOX];
         let mut rows = [0u64; BOX];
         for j2 in 0..planes {
-            (jf[j2], count[j2]) = windows.plane(self, (lo[2] + j2 as i32) as f32);
+            (jf[j2], count[j2]) = windows.plane(self, lo[2].wrapping_add(j2 as i32) as f32);
             let mut bytes = [0u8; LANES];
             for (b, &c) in bytes.iter_mut().zip(&count[j2]) {
                 *b = c as u8;
@@ -253,7 +254,8 @@ impl<const E: usize> AxisTable<E> {
         let mut nd = [0.0f32; E];
         let mut e = [0.0f32; E];
         for j in 0..E {
-            let d = frac - (lo + j as i32) as f32;
+            // |lo| <= 4 and j < E: small (wrapping only drops the overflow path).
+            let d = frac - lo.wrapping_add(j as i32) as f32;
             nd[j] = normal * d;
             e[j] = 1.5 - d;
         }
@@ -265,22 +267,22 @@ impl<const E: usize> AxisTable<E> {
 #[inline(always)]
 fn indices<const E: usize>(cell: usize, lo: i32, n: usize) -> [u32; E] {
     let mut out = [0u32; E];
-    let w = cell as isize + lo as isize;
+    let w = (cell as isize).wrapping_add(lo as isize);
     if n >= E {
         // cell < n and |lo| <= 4 < n: one correction brings cell + lo into the tile, one
         // more each entry.
-        let w = if w < 0 { w + n as isize } else { w } as usize;
+        let w = if w < 0 { w.wrapping_add(n as isize) } else { w } as usize;
         let b = if w >= n { w - n } else { w } as i32;
         let n = n as i32;
-        for (j, o) in out.iter_mut().enumerate() {
-            let w = b + j as i32;
-            *o = (w - (n & -i32::from(w >= n))) as u32;
+        for (j, o) in crate::indexed(out.iter_mut()) {
+            let w = b.wrapping_add(j as i32);
+            *o = w.wrapping_sub(n & -i32::from(w >= n)) as u32;
         }
     } else {
         let mut w = w.rem_euclid(n as isize) as usize;
         for o in out.iter_mut() {
             *o = w as u32;
-            w = if w + 1 == n { 0 } else { w + 1 };
+            w = if w >= n.wrapping_sub(1) { 0 } else { w + 1 };
         }
     }
     out
@@ -304,7 +306,7 @@ impl RowWindows {
     fn new(p: &Projection, frac: [f32; 3], lo: [i32; 3], len: [usize; 3]) -> Self {
         let n = p.normal;
         let dot = (n[0] * frac[0] + n[1] * frac[1]) + n[2] * frac[2];
-        let k1: Lanes = core::array::from_fn(|q| (lo[1] + q as i32) as f32);
+        let k1: Lanes = core::array::from_fn(|q| lo[1].wrapping_add(q as i32) as f32);
         let mut lower = [[0.0f32; LANES]; 3];
         let mut upper = [[0.0f32; LANES]; 3];
         for i in 0..3 {
@@ -321,12 +323,12 @@ impl RowWindows {
                 }
             }
         }
-        let (lo0, hi0) = (lo[0], lo[0] + len[0] as i32 - 1);
+        let (lo0, hi0) = (lo[0], lo[0].wrapping_add(len[0] as i32).wrapping_sub(1));
         let first = core::array::from_fn(|q| {
             if q < len[1] {
                 lo0 as f32
             } else {
-                (hi0 + 1) as f32
+                hi0.wrapping_add(1) as f32
             }
         });
         RowWindows {
@@ -343,7 +345,7 @@ impl RowWindows {
     fn plane(&self, p: &Projection, k2: f32) -> ([u32; LANES], [u32; LANES]) {
         let mut first = self.first;
         let mut last = [self.hi0 as f32; LANES];
-        let empty = (self.hi0 + 1) as f32;
+        let empty = self.hi0.wrapping_add(1) as f32;
         for i in 0..3 {
             let inv = p.inv_slope[i];
             if inv != 0.0 {
@@ -363,7 +365,7 @@ impl RowWindows {
         }
         let mut jf = [0u32; LANES];
         let mut count = [0u32; LANES];
-        let below = (self.lo0 - 1) as f32;
+        let below = self.lo0.wrapping_sub(1) as f32;
         let origin = ROUND.to_bits().wrapping_add(self.lo0 as u32);
         for q in 0..LANES {
             // Both ends within [lo0 - 1, hi0 + 1], rounded outwards (see `SNAP`) to integers
@@ -563,8 +565,9 @@ const SNAP: f32 = 0.5 - 1.0 / 1024.0;
 #[inline(always)]
 fn ceil_to_i32(x: f32) -> i32 {
     let t = x as i32;
+    // `t < x < 2^31`: no wrap (and no overflow path).
     if (t as f32) < x {
-        t + 1
+        t.wrapping_add(1)
     } else {
         t
     }
@@ -575,7 +578,7 @@ fn ceil_to_i32(x: f32) -> i32 {
 fn floor_to_i32(x: f32) -> i32 {
     let t = x as i32;
     if (t as f32) > x {
-        t - 1
+        t.wrapping_sub(1)
     } else {
         t
     }

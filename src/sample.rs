@@ -74,7 +74,8 @@ impl<const D: usize> Stencil<D> {
 pub(crate) fn wrapped_neighbours(mid: usize, n: usize) -> [usize; 3] {
     let m = if mid >= n { mid - n } else { mid };
     let lo = if m == 0 { n - 1 } else { m - 1 };
-    let hi = if m + 1 == n { 0 } else { m + 1 };
+    // `m >= n - 1` is `m + 1 == n` for `m < n`, without an overflow path for others.
+    let hi = if m >= n.wrapping_sub(1) { 0 } else { m + 1 };
     [lo, m, hi]
 }
 
@@ -85,7 +86,8 @@ pub(crate) fn wrapped_neighbours(mid: usize, n: usize) -> [usize; 3] {
 /// `n^D`) would count as zeros.
 #[inline(always)]
 fn row(c: &[f32], start: usize, n: usize, off: &[usize; 3], w: &[f32; 3]) -> f32 {
-    let Some(r) = c.get(start..start + n) else {
+    // A wrapped end is below `start`: out of range, as the row would be.
+    let Some(r) = c.get(start..start.wrapping_add(n)) else {
         return 0.0;
     };
     let mask = if n.is_power_of_two() {
@@ -100,17 +102,17 @@ fn row(c: &[f32], start: usize, n: usize, off: &[usize; 3], w: &[f32; 3]) -> f32
 #[inline(always)]
 fn plane(c: &[f32], base: usize, n: usize, off: &[[usize; 3]], w: &[[f32; 3]]) -> f32 {
     let (o, wa) = (&off[1], &w[1]);
-    wa[0] * row(c, base + o[0], n, &off[0], &w[0])
-        + wa[1] * row(c, base + o[1], n, &off[0], &w[0])
-        + wa[2] * row(c, base + o[2], n, &off[0], &w[0])
+    wa[0] * row(c, base.wrapping_add(o[0]), n, &off[0], &w[0])
+        + wa[1] * row(c, base.wrapping_add(o[1]), n, &off[0], &w[0])
+        + wa[2] * row(c, base.wrapping_add(o[2]), n, &off[0], &w[0])
 }
 
 #[inline(always)]
 fn volume(c: &[f32], base: usize, n: usize, off: &[[usize; 3]], w: &[[f32; 3]]) -> f32 {
     let (o, wa) = (&off[2], &w[2]);
-    wa[0] * plane(c, base + o[0], n, off, w)
-        + wa[1] * plane(c, base + o[1], n, off, w)
-        + wa[2] * plane(c, base + o[2], n, off, w)
+    wa[0] * plane(c, base.wrapping_add(o[0]), n, off, w)
+        + wa[1] * plane(c, base.wrapping_add(o[1]), n, off, w)
+        + wa[2] * plane(c, base.wrapping_add(o[2]), n, off, w)
 }
 
 #[inline(always)]

@@ -43,14 +43,17 @@ fn plain_variance_by_points<const N: usize, const D: usize>(coeffs: &[f32]) -> f
         let mut stride = 1;
         for axis in 0..D {
             // Neighbours point, point + 1, point + 2 (mod n).
-            offsets[axis] = wrapped_neighbours(point[axis] + 1, n).map(|i| i * stride);
-            stride *= n;
+            // Below `n^D` (wrapping only drops the overflow paths).
+            offsets[axis] =
+                wrapped_neighbours(point[axis].wrapping_add(1), n).map(|i| i.wrapping_mul(stride));
+            stride = stride.wrapping_mul(n);
         }
         let v = f64::from(weighted_sum(coeffs, n, &offsets, &weights));
         sum += v * v;
         // Advance the odometer, axis 0 fastest.
         for p in point.iter_mut() {
-            *p += 1;
+            // Below n (the odometer wraps at n).
+            *p = p.wrapping_add(1);
             if *p < n {
                 break;
             }
@@ -282,8 +285,10 @@ pub(crate) fn projected_variance(coeffs: &[f32], n: usize, plain: f64) -> f64 {
                 let mut plane = [0.0f32; LAGS];
                 for (y, &y2) in shift_y.iter().enumerate().take(span) {
                     // Both rows are in the tile (positions and wrapped lags are below n).
-                    let row = coeffs.get((z * n + y) * n..).and_then(|c| c.get(..span));
-                    let row2 = coeffs.get((z2 * n + y2) * n..).and_then(|c| c.get(..n));
+                    // Wrapped starts would be out of range too (no wrap for a tile's indices).
+                    let at = |z: usize, y: usize| z.wrapping_mul(n).wrapping_add(y).wrapping_mul(n);
+                    let row = coeffs.get(at(z, y)..).and_then(|c| c.get(..span));
+                    let row2 = coeffs.get(at(z2, y2)..).and_then(|c| c.get(..n));
                     let (Some(row), Some(row2)) = (row, row2) else {
                         return 0.0;
                     };
