@@ -23,6 +23,7 @@ mod evaluate;
 mod fills;
 mod filters;
 mod footprint;
+mod raw;
 mod tiles;
 
 pub use distribution::check_distribution;
@@ -30,6 +31,7 @@ pub use evaluate::check_evaluate;
 pub use fills::check_fills;
 pub use filters::{check_filters, naive_downsample, naive_upsample, PUBLISHED_ANALYSIS};
 pub use footprint::check_footprint;
+pub use raw::check_raw;
 pub use tiles::{check_tiles, check_tiles3d};
 
 /// A reader over fuzz input that never fails: past the end every read gives zero, so every

@@ -188,3 +188,8 @@ fn footprint_corpus() {
 fn distribution_corpus() {
     replay("distribution", checks::check_distribution);
 }
+
+#[test]
+fn raw_corpus() {
+    replay("raw", checks::check_raw);
+}
