@@ -93,8 +93,12 @@ impl<const D: usize, const G: usize> Grid<D, G> {
         }
     }
 
-    /// The number of points, or `None` if it overflows `usize`.
+    /// The number of points, or `None` if it overflows `usize`. A grid with a zero dimension
+    /// has 0 points, whatever the product of the others.
     pub fn len(&self) -> Option<usize> {
+        if self.is_empty() {
+            return Some(0);
+        }
         self.dims.iter().try_fold(1usize, |n, &d| n.checked_mul(d))
     }
 
@@ -599,7 +603,10 @@ impl<const D: usize, const G: usize> Batch<D> for Grid<D, G> {
         rows: core::ops::Range<usize>,
         out: &mut [f32],
     ) {
-        if self.shape().0 == 0 {
+        // No rows (an empty grid, or an empty part of one): nothing to write. The row kernels
+        // walk the width in chunks, which a grid with a huge first dimension and no rows
+        // would make endless.
+        if self.shape().0 == 0 || rows.is_empty() {
             return;
         }
         match eval {

@@ -456,3 +456,44 @@ fn empty_grids_whose_other_dimensions_overflow_are_empty() {
         }
     }
 }
+
+/// Found by the raw fuzz target (corpus file `grid-huge-width-no-rows`): a grid with a huge
+/// first dimension and no rows has no points, but the row kernels walked its width in chunks
+/// before finding no row to write, which for `usize::MAX` never ends. Each fill must return
+/// at once (here: within 20 s, where the old walk took longer than the age of the universe).
+#[test]
+fn empty_grids_with_a_huge_first_dimension_return_at_once() {
+    use std::sync::mpsc;
+    use std::time::Duration;
+    use wavelet_noise::Eval;
+    let (done, finished) = mpsc::channel();
+    std::thread::spawn(move || {
+        let tile = Tile::<_, 8, 3>::generate(vec![0.0f32; 512], 3).unwrap();
+        let bands = Bands::new(-1, [1.0f32, 0.5, 0.25]).unwrap();
+        for dims in [
+            [usize::MAX, 0, 0],
+            [usize::MAX, 0, 7],
+            [usize::MAX - 1, 3, 0],
+        ] {
+            let g = Grid::volume([0.0f64; 3], [[0.5, 0.0, 0.0]; 3], dims);
+            assert_eq!(g.len(), Some(0));
+            let evals: [Eval<'_, 3, 3>; 3] = [
+                Eval::Plain,
+                Eval::multiband(&bands, -4.0),
+                Eval::Projected {
+                    normal: [0.0f32, 0.0, 1.0].into(),
+                },
+            ];
+            for eval in &evals {
+                assert_eq!(tile.fill(&g, eval, &mut []), Ok(()), "{dims:?}");
+            }
+        }
+        let plane = Grid::plane([0.0f32; 3], [[0.5, 0.0, 0.0]; 2], usize::MAX, 0);
+        assert_eq!(tile.fill(&plane, &Eval::plain(), &mut []), Ok(()));
+        done.send(()).unwrap();
+    });
+    assert!(
+        finished.recv_timeout(Duration::from_secs(20)).is_ok(),
+        "a fill of an empty grid did not return (or panicked)"
+    );
+}

@@ -90,10 +90,13 @@ fn grid_fill(input: &mut Bytes<'_>) {
 fn fill_one<const G: usize>(grid: Grid<3, G>, wanted_len: usize, mode: u8, normal: [f32; 3]) {
     let tile = tile3();
     let len = grid.len();
-    let product = grid
-        .dims()
-        .iter()
-        .try_fold(1usize, |n, &d| n.checked_mul(d));
+    let product = if grid.dims().contains(&0) {
+        Some(0)
+    } else {
+        grid.dims()
+            .iter()
+            .try_fold(1usize, |n, &d| n.checked_mul(d))
+    };
     assert_eq!(len, product, "Grid::len of {:?}", grid.dims());
     // The right length where the grid is small enough to evaluate, a raw one otherwise.
     let out_len = match len {
@@ -243,7 +246,9 @@ fn raw_tile(input: &mut Bytes<'_>) {
         bytes.resize(usize::from(input.u16()) % 200, 0x7f);
     }
     if header & 8 != 0 {
-        bytes[0] ^= 1;
+        if let Some(b) = bytes.first_mut() {
+            *b ^= 1;
+        }
     }
     let storage_len = if header & 16 != 0 {
         usize::from(input.u8()) % 40
