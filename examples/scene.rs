@@ -9,7 +9,7 @@
 //! 3. ours: footprint-culled (`Tile::sample_footprint*`), one sample per pixel;
 //! 4. the same culling over white-coefficient tiles (no downsample/upsample step), against the
 //!    truth of those tiles;
-//! 5. ours with anisotropic footprints: (3) with up to `FootprintBands::MAX_ANISOTROPY` probes
+//! 5. ours with anisotropic footprints: (3) with up to `MAX_ANISOTROPY` probes
 //!    along a pixel's longer axis (`FootprintBands::with_max_anisotropy`).
 //!
 //! `cargo run --release --example scene [output-dir] [size] [truth-samples-per-axis]`

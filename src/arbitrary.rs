@@ -84,7 +84,7 @@ impl<'a, const K: usize> Arbitrary<'a> for FootprintBands<K> {
     fn arbitrary(u: &mut Unstructured<'a>) -> Result<Self> {
         let bands = FootprintBands::with_window(u.arbitrary()?, u.arbitrary()?);
         let probes = if u.ratio(1, 4)? {
-            u.int_in_range(1..=FootprintBands::<K>::MAX_ANISOTROPY)?
+            u.int_in_range(1..=crate::MAX_ANISOTROPY)?
         } else {
             1
         };
@@ -193,7 +193,7 @@ mod tests {
             assert!(grid.point([0, 0, 0]).iter().all(|c| c.is_finite()));
             let fb: FootprintBands<3> = u.arbitrary().unwrap();
             let probes = fb.max_anisotropy();
-            assert!((1..=FootprintBands::<3>::MAX_ANISOTROPY).contains(&probes));
+            assert!((1..=crate::MAX_ANISOTROPY).contains(&probes));
             let options: GenerateOptions = u.arbitrary().unwrap();
             let radius = options.filter.radius();
             assert!((1..=MAX_ANALYSIS_RADIUS).contains(&radius));

@@ -22,6 +22,11 @@ pub const MIN_BAND: i32 = -1000;
 /// reduction of every band exact.
 pub const MAX_BAND: i32 = 1000;
 
+/// The largest number of probes [`FootprintBands::with_max_anisotropy`] allows: a footprint
+/// 128 times longer than wide (a plane seen within a fraction of a degree of grazing) still
+/// gets probes as wide as twice its shorter axis.
+pub const MAX_ANISOTROPY: u32 = 64;
+
 /// A set of `K` noise bands: band `b` is the tile evaluated at `p * 2^(first_band + b + 1)`,
 /// weighted by `w_b`.
 ///
@@ -358,15 +363,10 @@ impl<const K: usize> FootprintBands<K> {
         }
     }
 
-    /// The largest number of probes [`with_max_anisotropy`](Self::with_max_anisotropy)
-    /// allows: a footprint 128 times longer than wide (a plane seen within a fraction of a
-    /// degree of grazing) still gets probes as wide as twice its shorter axis.
-    pub const MAX_ANISOTROPY: u32 = 64;
-
     /// These bands with up to `probes` lookups per anisotropic footprint (1, the default, is
-    /// one isotropic lookup culled by the footprint's longer axis, bit for bit what the
-    /// footprint entry points evaluated before the setting existed; 0 acts as 1; values above
-    /// [`MAX_ANISOTROPY`](Self::MAX_ANISOTROPY) are capped).
+    /// one isotropic lookup culled by the footprint's longer axis, bit for bit
+    /// [`multiband`](crate::Tile::multiband) at [`Footprint::log2_width`]; 0 acts as 1; values above
+    /// [`MAX_ANISOTROPY`] are capped).
     ///
     /// With more than one allowed, a [`Footprint::Differentials`] whose longer semi-axis is
     /// more than twice its shorter one is evaluated by
@@ -374,10 +374,10 @@ impl<const K: usize> FootprintBands<K> {
     /// of its ellipse over the pixel's extent, averaged with equal weights (the box filter of
     /// the pixel along that axis), each culled by `max(2 · shorter, longer / count)`: the
     /// detail across a grazing pixel that one lookup blurs away is kept without aliasing along
-    /// it. A near-isotropic pixel, a width and a zero or non-finite footprint cost one lookup
-    /// as before, and so does a pixel whose probes would show no band. Each probe evaluates
+    /// it. A near-isotropic pixel, a width and a zero or non-finite footprint cost one
+    /// (isotropic) lookup, and so does a pixel whose probes would show no band. Each probe evaluates
     /// only the bands its own width shows; [`lookups`](Self::lookups) says how many probes a
-    /// footprint gets. The rule (probe width, spacing, weights) was chosen by measurement on
+    /// footprint gets. The rule (probe width, spacing, weights) is the one that measures best on
     /// the scene of `examples/scene.rs` (docs/scene.md).
     ///
     /// The entry points that honour it: [`Tile::sample_footprint`] (on a 4D tile the probes
@@ -409,8 +409,8 @@ impl<const K: usize> FootprintBands<K> {
     pub const fn with_max_anisotropy(mut self, probes: u32) -> Self {
         self.max_anisotropy = if probes < 1 {
             1
-        } else if probes > Self::MAX_ANISOTROPY {
-            Self::MAX_ANISOTROPY
+        } else if probes > MAX_ANISOTROPY {
+            MAX_ANISOTROPY
         } else {
             probes
         };
@@ -418,7 +418,7 @@ impl<const K: usize> FootprintBands<K> {
     }
 
     /// The most probes an anisotropic footprint gets (1 to
-    /// [`MAX_ANISOTROPY`](Self::MAX_ANISOTROPY); 1 by default).
+    /// [`MAX_ANISOTROPY`]; 1 by default).
     pub fn max_anisotropy(&self) -> u32 {
         self.max_anisotropy
     }

@@ -26,8 +26,6 @@ mod sealed {
         fn split<const N: usize>(self) -> (usize, f32);
         /// [`Sealed::split`] of any coordinate: `None` if it is NaN or infinite.
         fn split_checked<const N: usize>(self) -> Option<(usize, f32)>;
-        /// Whether the coordinate is neither NaN nor infinite.
-        fn finite(self) -> bool;
         /// Whether [`Sealed::split_near`] applies: the coordinate is finite and small enough
         /// for the rounding bias.
         fn near(self) -> bool;
@@ -53,10 +51,6 @@ mod sealed {
             super::split_f32_checked::<N>(self)
         }
         #[inline(always)]
-        fn finite(self) -> bool {
-            self.is_finite()
-        }
-        #[inline(always)]
         fn near(self) -> bool {
             self.abs() < super::F32_SPLIT_LIMIT
         }
@@ -79,10 +73,6 @@ mod sealed {
         #[inline(always)]
         fn split_checked<const N: usize>(self) -> Option<(usize, f32)> {
             super::split_remainder_checked::<N>(self)
-        }
-        #[inline(always)]
-        fn finite(self) -> bool {
-            self.is_finite()
         }
         #[inline(always)]
         fn near(self) -> bool {

@@ -63,7 +63,8 @@ pub fn normal_cdf(x: f64) -> f64 {
 ///
 /// # Examples
 /// ```
-/// use wavelet_noise::{to_uniform, Bands, Tile};
+/// use wavelet_noise::{Bands, Tile};
+/// use wavelet_noise::distribution::to_uniform;
 /// let tile = Tile::<_, 16, 2>::generate(vec![0.0f32; 256], 4)?;
 /// let bands = Bands::new(-2, [1.0, 0.7, 0.5, 0.35])?;
 /// let u = to_uniform(tile.multiband([3.7f32, -1.2], &bands, f32::NEG_INFINITY));
@@ -172,7 +173,7 @@ fn rational(coeffs: &([f64; 8], [f64; 8]), x: f64) -> f64 {
 ///
 /// # Examples
 /// ```
-/// use wavelet_noise::inverse_normal_cdf;
+/// use wavelet_noise::distribution::inverse_normal_cdf;
 /// assert_eq!(inverse_normal_cdf(0.5), 0.0);
 /// assert!((inverse_normal_cdf(0.975) - 1.959_963_984_540_054).abs() < 1e-15);
 /// assert!((inverse_normal_cdf(1e-300) + 37.047_096_299_361_2).abs() < 1e-13);
@@ -225,7 +226,7 @@ pub fn inverse_normal_cdf(p: f64) -> f64 {
 ///
 /// # Examples
 /// ```
-/// use wavelet_noise::{threshold_for_coverage, to_uniform};
+/// use wavelet_noise::distribution::{threshold_for_coverage, to_uniform};
 /// let t = threshold_for_coverage(0.25);
 /// assert!((t - 0.674_489_75).abs() < 1e-6);
 /// // P(noise > t) = 1 - Φ(t) = 0.25.
@@ -255,8 +256,8 @@ pub fn threshold_for_coverage(c: f32) -> f32 {
 ///
 /// # Examples
 /// ```
-/// use wavelet_noise::distribution::retained_std_dev;
-/// use wavelet_noise::{threshold_for_coverage, Bands};
+/// use wavelet_noise::distribution::{retained_std_dev, threshold_for_coverage};
+/// use wavelet_noise::Bands;
 /// let bands = Bands::new(-1, [1.0, 0.5, 0.25, 0.125])?;
 /// assert!((retained_std_dev(&bands, f32::NEG_INFINITY) - 1.0).abs() < 1e-6);
 /// // A pixel of footprint 2^-1 keeps bands 0 and 1 only.
@@ -290,7 +291,8 @@ pub fn retained_std_dev<const K: usize>(bands: &impl BandSet<K>, s: f32) -> f32 
 ///
 /// # Examples
 /// ```
-/// use wavelet_noise::{Bands, Quantiles, Tile};
+/// use wavelet_noise::{Bands, Tile};
+/// use wavelet_noise::distribution::Quantiles;
 /// // Terrain heights: mostly low ground, few peaks (an exponential distribution of mean 100).
 /// let heights = Quantiles::<64>::from_inverse_cdf(|p| -100.0 * (1.0 - p.min(0.999)).ln())?;
 /// let tile = Tile::<_, 16, 2>::generate(vec![0.0f32; 256], 9)?;
@@ -320,7 +322,7 @@ impl<const K: usize> Quantiles<K> {
     ///
     /// # Examples
     /// ```
-    /// use wavelet_noise::Quantiles;
+    /// use wavelet_noise::distribution::Quantiles;
     /// // Uniform on [-1, 3].
     /// let q = Quantiles::from_values([-1.0, 3.0])?;
     /// assert_eq!(q.apply(0.25), 0.0);
@@ -350,7 +352,7 @@ impl<const K: usize> Quantiles<K> {
     ///
     /// # Examples
     /// ```
-    /// use wavelet_noise::{inverse_normal_cdf, Quantiles};
+    /// use wavelet_noise::distribution::{inverse_normal_cdf, Quantiles};
     /// // N(2, 0.5²), keeping the tails out to 1e-4.
     /// let q = Quantiles::<256>::from_inverse_cdf(|p| {
     ///     2.0 + 0.5 * inverse_normal_cdf(p.clamp(1e-4, 1.0 - 1e-4))
@@ -391,7 +393,7 @@ impl<const K: usize> Quantiles<K> {
     ///
     /// # Examples
     /// ```
-    /// use wavelet_noise::Quantiles;
+    /// use wavelet_noise::distribution::Quantiles;
     /// let q = Quantiles::<3>::from_sorted_samples(&[0.0, 1.0, 1.0, 2.0, 10.0])?;
     /// assert_eq!(q.values(), &[0.0, 1.0, 10.0]);
     /// # Ok::<(), wavelet_noise::Error>(())
@@ -427,7 +429,7 @@ impl<const K: usize> Quantiles<K> {
     ///
     /// # Examples
     /// ```
-    /// use wavelet_noise::Quantiles;
+    /// use wavelet_noise::distribution::Quantiles;
     /// let mut painted = [3.0, 0.5, 2.0, 0.5, 1.0];
     /// let q = Quantiles::<5>::from_samples(&mut painted)?;
     /// assert_eq!(q.values(), &[0.5, 0.5, 1.0, 2.0, 3.0]);
@@ -454,7 +456,7 @@ impl<const K: usize> Quantiles<K> {
     ///
     /// # Examples
     /// ```
-    /// use wavelet_noise::Quantiles;
+    /// use wavelet_noise::distribution::Quantiles;
     /// // Half of the mass in [0, 1], the other half in [1, 3].
     /// let q = Quantiles::<5>::from_histogram(&[0.0, 1.0, 3.0], &[10.0, 10.0])?;
     /// assert_eq!(q.values(), &[0.0, 0.5, 1.0, 2.0, 3.0]);
@@ -516,7 +518,7 @@ impl<const K: usize> Quantiles<K> {
     ///
     /// # Examples
     /// ```
-    /// use wavelet_noise::Quantiles;
+    /// use wavelet_noise::distribution::Quantiles;
     /// let q = Quantiles::from_values([0.0, 1.0, 4.0])?;
     /// assert_eq!(q.apply(0.75), 2.5);
     /// assert_eq!(q.apply(7.0), 4.0);
@@ -535,7 +537,7 @@ impl<const K: usize> Quantiles<K> {
     ///
     /// # Examples
     /// ```
-    /// use wavelet_noise::Quantiles;
+    /// use wavelet_noise::distribution::Quantiles;
     /// // Uniform on [10, 20]: the mean of the noise lands on the middle.
     /// let q = Quantiles::from_values([10.0, 20.0])?;
     /// assert_eq!(q.remap(0.0), 15.0);

@@ -6,6 +6,7 @@
 //! [`Error`] instead of panicking or indexing out of bounds; the `*_row` kernels used by tile
 //! generation work on contiguous rows whose sizes the caller already guarantees.
 
+use crate::float::LANES;
 use crate::Error;
 
 /// Radius of the published analysis filter (`ARAD` in the paper).
@@ -400,9 +401,6 @@ pub(crate) fn upsample_taps(i: usize) -> (f32, f32) {
         (REFINEMENT_COEFFS[3], REFINEMENT_COEFFS[1])
     }
 }
-
-/// Rows filtered together by [`downsample_lanes`] and [`upsample_lanes`].
-pub(crate) const LANES: usize = 8;
 
 /// Downsample [`LANES`] periodic rows at once: element `j` of row `l` is `from[j][l]`, and
 /// `to.len() == from.len() / 2`. Each lane is exactly [`downsample_tap_sum`] of its row (the

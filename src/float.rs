@@ -4,14 +4,18 @@
 //! A single-precision FPU (a Cortex-M4F) runs every `f64` operation as a software routine, so
 //! an `f32` point widened to `f64` costs tens of times a plain sample there. One generic
 //! implementation over [`Real`] keeps the two precisions the same algorithm: the `f64`
-//! instantiation performs exactly the operations the crate always performed (same bits), the
-//! `f32` one the same operations in `f32`. The few places where `f32`'s range needs care (band
+//! instantiation performs the operations that define the pinned `f64` bits, the `f32` one the
+//! same operations in `f32`. The few places where `f32`'s range needs care (band
 //! exponents beyond its normal powers of two) are the hooks of the trait.
 
 use core::fmt::Debug;
 use core::ops::{Add, AddAssign, Div, Mul, Neg, Sub, SubAssign};
 
 use crate::coord;
+
+/// `f32` values computed side by side in the lane loops (rows filtered together, points
+/// split together, the window and weight passes of projected noise): eight, two SSE vectors.
+pub(crate) const LANES: usize = 8;
 
 /// `f32` or `f64`: the arithmetic of an evaluation.
 pub trait Real:
@@ -89,7 +93,7 @@ pub trait Real:
     /// The value of this precision from a pair kept for both (a tile's normalisations).
     fn pick(wide: f64, narrow: f32) -> Self;
     /// The cell of a finite coordinate modulo `n` and its offset in the cell, in `[0, 1]`: for
-    /// `f64` those of the exact remainder ([`coord::reduce`]) as they always were; for `f32`
+    /// `f64` those of the exact remainder ([`coord::reduce`]); for `f32`
     /// the floor of the point itself and the exact `x - floor(x)` (rounded once only for a
     /// negative `x` above `-1`), which keeps the bits a remainder `x + n` would round away.
     fn cell_fraction(self, n: usize) -> (usize, f32);

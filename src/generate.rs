@@ -10,7 +10,8 @@
 use rand_core::Rng;
 use rand_pcg::Pcg32;
 
-use crate::filter::{downsample_lanes, upsample_lanes, AnalysisFilter, LANES};
+use crate::filter::{downsample_lanes, upsample_lanes, AnalysisFilter};
+use crate::float::LANES;
 use crate::gaussian::{Gaussians, SEED_STREAM};
 use crate::tile::Tile;
 use crate::{variance, Error};
@@ -401,17 +402,6 @@ pub(crate) const fn gcd(mut a: usize, mut b: usize) -> usize {
     a
 }
 
-/// `noise[x] += noise[(x + o) mod N]` on every axis at once, in place.
-///
-/// Adding a copy shifted by an odd amount evens out the variance difference between even and
-/// odd coefficient positions that the downsample/upsample pair leaves. The shift permutes the
-/// rows along axis 0 (each row moves by `o` on axes 1.. and rotates by `o` within itself), so
-/// the add walks the cycles of that permutation and keeps one row of the cycle on the stack:
-/// no second buffer is needed.
-///
-/// The coordinates are shifted in the same order on both sides: the point `(x, y, z)` gets
-/// `(x + o, y + o, z + o)`. The published loop fills its copy with the first axis outermost
-/// and so adds the transposed point `(z + o, y + o, x + o)` (docs/design.md).
 /// The index of the row that row `r` (of rows along axis 0, over `axes` further axes) moves to
 /// when each of those axes' coordinates gains `o` modulo N.
 pub(crate) fn shifted_row<const N: usize>(r: usize, axes: usize, o: usize) -> usize {
@@ -424,6 +414,17 @@ pub(crate) fn shifted_row<const N: usize>(r: usize, axes: usize, o: usize) -> us
     out
 }
 
+/// `noise[x] += noise[(x + o) mod N]` on every axis at once, in place.
+///
+/// Adding a copy shifted by an odd amount evens out the variance difference between even and
+/// odd coefficient positions that the downsample/upsample pair leaves. The shift permutes the
+/// rows along axis 0 (each row moves by `o` on axes 1.. and rotates by `o` within itself), so
+/// the add walks the cycles of that permutation and keeps one row of the cycle on the stack:
+/// no second buffer is needed.
+///
+/// The coordinates are shifted in the same order on both sides: the point `(x, y, z)` gets
+/// `(x + o, y + o, z + o)`. The published loop fills its copy with the first axis outermost
+/// and so adds the transposed point `(z + o, y + o, x + o)` (docs/design.md).
 pub(crate) fn add_odd_offset_copy<const N: usize, const D: usize>(coeffs: &mut [f32]) {
     let o = odd_offset(N);
     let rows = coeffs.len() / N;

@@ -18,8 +18,7 @@ use crate::float::Real;
 use crate::sample::{sample_point, tap, Split, Stencil};
 use crate::{Error, Tile};
 
-/// Points evaluated side by side.
-const LANES: usize = 8;
+use crate::float::LANES;
 
 /// One value per lane.
 type Lanes<V> = [V; LANES];

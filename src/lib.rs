@@ -77,10 +77,11 @@ mod variance;
 
 #[cfg(feature = "arbitrary")]
 pub use arbitrary::MAX_ARBITRARY_POINTS;
-pub use bands::{BandSet, Bands, Decorrelation, FadeWindow, FootprintBands, MAX_BAND, MIN_BAND};
+pub use bands::{
+    BandSet, Bands, Decorrelation, FadeWindow, FootprintBands, MAX_ANISOTROPY, MAX_BAND, MIN_BAND,
+};
 pub use coord::Coord;
 pub use curl::curl_offset;
-pub use distribution::{inverse_normal_cdf, threshold_for_coverage, to_uniform, Quantiles};
 pub use error::Error;
 pub use eval::{Eval, PerPoint};
 pub use fill::{Batch, Grid};

@@ -16,7 +16,7 @@ use rayon::prelude::*;
 
 use crate::eval::Eval;
 use crate::fill::Batch;
-use crate::filter::LANES;
+use crate::float::LANES;
 use crate::gaussian::{Gaussians, SEED_STREAM};
 use crate::generate::{
     self, coarse_part_of_lanes, gcd, odd_offset, project_to_coarse_along, shifted_row, Steps,

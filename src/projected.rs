@@ -6,7 +6,7 @@
 //! the 3D noise along the normal and keeps a 2D slice band-limited.
 
 use crate::bspline::basis_branch_free;
-use crate::float::Real;
+use crate::float::{Real, LANES};
 
 /// The normal scaled to unit length, or `None` when it has no direction (all components zero,
 /// or any NaN). Infinite components dominate: `(inf, 1, 0)` points along `+x`.
@@ -75,10 +75,6 @@ const FLAT_MARGIN: f32 = WINDOW_MARGIN + 1.0 / 4096.0;
 /// its first entry (at most 8).
 const BOX: usize = 8;
 const PADDED: usize = 16;
-
-/// Lanes of the window pass (the eight rows of a plane) and of the weight pass (eight terms):
-/// two SSE vectors.
-const LANES: usize = 8;
 
 /// Terms gathered before they are weighted and summed.
 const BATCH: usize = 64;

@@ -281,7 +281,6 @@ pub(crate) fn value_reduced<const N: usize, const D: usize, F: Real>(
 
 /// The value and gradient at a point already reduced into `[0, N)^D`, bit for bit
 /// `Stencil::at(r, N)`'s `value` and `gradient` (curl noise needs the gradient of every band).
-#[allow(dead_code)] // The kernel of the per-band curl sums; the unit tests pin its bits.
 #[inline(always)]
 pub(crate) fn value_and_gradient_reduced<const N: usize, const D: usize, F: Real>(
     coeffs: &[f32],

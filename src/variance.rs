@@ -358,8 +358,8 @@ fn unit_scale(coeffs: &[f32]) -> f32 {
 mod tests {
     use super::*;
 
-    /// The lag sums one lag at a time, in lag order: what [`projected_variance`] computed
-    /// before its axis-0 lags were summed side by side.
+    /// The lag sums one lag at a time, in lag order: what [`projected_variance`] computes with
+    /// its axis-0 lags summed side by side.
     /// The projected variance from every lag's sum of products in `f64` (the reference), and
     /// the bound on how far the `f32` sums of [`projected_variance`] may move it: each lag sum
     /// within `64 u Σ|a b|`, so the two kernel sums within `Σ pairs |k| 64 u Σ|a b|`, and

@@ -88,7 +88,7 @@ fn the_setting_is_clamped_to_one_and_the_cap() {
     assert_eq!(fb.with_max_anisotropy(0).max_anisotropy(), 1);
     assert_eq!(fb.with_max_anisotropy(1).max_anisotropy(), 1);
     assert_eq!(fb.with_max_anisotropy(17).max_anisotropy(), 17);
-    let cap = FootprintBands::<5>::MAX_ANISOTROPY;
+    let cap = wavelet_noise::MAX_ANISOTROPY;
     assert_eq!(cap, 64);
     assert_eq!(fb.with_max_anisotropy(cap).max_anisotropy(), cap);
     assert_eq!(fb.with_max_anisotropy(cap + 1).max_anisotropy(), cap);

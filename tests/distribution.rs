@@ -7,10 +7,10 @@
 //! several periods of the lowest band. Run with `--nocapture` to see the measured figures.
 
 use proptest::prelude::*;
-use wavelet_noise::distribution::{normal_cdf, retained_std_dev};
-use wavelet_noise::{
-    inverse_normal_cdf, threshold_for_coverage, to_uniform, Bands, Error, Quantiles, Tile,
+use wavelet_noise::distribution::{
+    inverse_normal_cdf, normal_cdf, retained_std_dev, threshold_for_coverage, to_uniform, Quantiles,
 };
+use wavelet_noise::{Bands, Error, Tile};
 
 /// The standard normal CDF, written here independently of the crate's `normal_cdf`.
 fn phi(x: f64) -> f64 {
@@ -562,8 +562,8 @@ fn quantile_apply_interpolates() {
     assert_eq!(q.remap(f32::NAN), 4.0);
 }
 
-/// Found by the distribution fuzz target: nodes far apart in magnitude make `hi - lo` inexact
-/// in f64, and the end of the table was missed (`apply(1)` gave 0 for the nodes -3e38 and 1).
+/// Nodes far apart in magnitude make `hi - lo` inexact in f64; the end of the table must still
+/// be reached (`apply(1)` is the last node's value for the nodes -3e38 and 1).
 #[test]
 fn quantile_ends_are_exact_for_nodes_far_apart() {
     for (lo, hi) in [

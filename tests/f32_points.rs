@@ -1,10 +1,8 @@
 //! `f32` points compute in `f32` end to end: their pinned values, and how far they may lie
 //! from the `f32` point evaluated as `f64` (docs/numerical-guarantees.md).
 
-use wavelet_noise::distribution::retained_std_dev;
-use wavelet_noise::{
-    threshold_for_coverage, to_uniform, Bands, Decorrelation, Eval, Footprint, FootprintBands, Tile,
-};
+use wavelet_noise::distribution::{retained_std_dev, threshold_for_coverage, to_uniform};
+use wavelet_noise::{Bands, Decorrelation, Eval, Footprint, FootprintBands, Tile};
 use wavelet_noise_testkit::golden::{
     fnv1a, FILL_F32_NAMES, FILL_POINTS_F32, SAMPLED_F32, SAMPLED_F32_NAMES,
 };

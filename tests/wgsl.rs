@@ -519,8 +519,8 @@ fn projected_transcription_matches_the_crate() {
     let xs = probe_coordinates(&mut rng, 3 * 20_000, 16);
     let uniform = |rng: &mut Pcg32| (rng.next_u32() >> 8) as f32 / 16777216.0 * 2.0 - 1.0;
     let (mut same_normal, mut equal_bits, mut max_diff) = (0usize, 0usize, 0.0f32);
-    // The same points evaluated as f64 points (which is how f32 points were computed before
-    // they were computed in f32): how much closer the f32 path brings the crate to the shader.
+    // The same points evaluated as f64 points (the f32 points widened): how much closer the
+    // f32 path brings the crate to the shader.
     let (mut equal_bits_f64, mut max_diff_f64, mut same_normal_f64) = (0usize, 0.0f32, 0usize);
     for (i, p) in xs.chunks_exact(3).enumerate() {
         let p = [p[0], p[1], p[2]];

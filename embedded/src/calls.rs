@@ -7,11 +7,10 @@
 //! calls with f64 points, which may use double (the proof reports them, and must find double
 //! in them: they show the check can see it).
 
-use wavelet_noise::distribution::{normal_cdf, retained_std_dev};
-use wavelet_noise::{
-    inverse_normal_cdf, threshold_for_coverage, to_uniform, Bands, Error, Eval, Footprint,
-    FootprintBands, Tile,
+use wavelet_noise::distribution::{
+    inverse_normal_cdf, normal_cdf, retained_std_dev, threshold_for_coverage, to_uniform,
 };
+use wavelet_noise::{Bands, Error, Eval, Footprint, FootprintBands, Tile};
 
 /// The tile every evaluation reads: 16³, borrowed (from the flash table).
 pub type T3 = Tile<&'static [f32], 16, 3>;

@@ -10,12 +10,13 @@ use std::sync::OnceLock;
 
 use arbitrary::{Arbitrary, Unstructured};
 
-use wavelet_noise::distribution::normal_cdf;
+use wavelet_noise::distribution::{
+    inverse_normal_cdf, normal_cdf, threshold_for_coverage, to_uniform, Quantiles,
+};
 use wavelet_noise::filter::{downsample, upsample, ANALYSIS_COEFFS, REFINEMENT_COEFFS};
 use wavelet_noise::{
-    inverse_normal_cdf, threshold_for_coverage, to_uniform, Bands, Decorrelation, Error,
-    FadeWindow, Footprint, FootprintBands, GenerateOptions, Grid, Quantiles, Tile, MAX_BAND,
-    MAX_COEFFICIENT, MIN_BAND,
+    Bands, Decorrelation, Error, FadeWindow, Footprint, FootprintBands, GenerateOptions, Grid,
+    Tile, MAX_BAND, MAX_COEFFICIENT, MIN_BAND,
 };
 
 mod distribution;

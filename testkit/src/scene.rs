@@ -116,7 +116,7 @@ pub enum Lookup {
 }
 
 /// The most probes the anisotropic rendering allows per pixel.
-pub const PROBES: u32 = FootprintBands::<BANDS>::MAX_ANISOTROPY;
+pub const PROBES: u32 = wavelet_noise::MAX_ANISOTROPY;
 
 /// Ways to reduce an anisotropic footprint to one width (for the measurement that chose the
 /// crate's rule).

@@ -7,7 +7,8 @@
 use std::fs::File;
 use std::io::BufWriter;
 
-use wavelet_noise::{to_uniform, Bands, Tile};
+use wavelet_noise::distribution::to_uniform;
+use wavelet_noise::{Bands, Tile};
 
 const WIDTH: usize = 480;
 const HEIGHT: usize = 240;

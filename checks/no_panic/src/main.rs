@@ -11,11 +11,10 @@ mod stack;
 
 #[cfg_attr(feature = "probe", allow(unused_imports))]
 use no_panic::no_panic;
-use wavelet_noise::distribution::{inverse_normal_cdf, normal_cdf, retained_std_dev};
-use wavelet_noise::{
-    threshold_for_coverage, to_uniform, Bands, Error, Eval, FadeWindow, Footprint, FootprintBands,
-    Grid, Quantiles, Tile,
+use wavelet_noise::distribution::{
+    inverse_normal_cdf, normal_cdf, retained_std_dev, threshold_for_coverage, to_uniform, Quantiles,
 };
+use wavelet_noise::{Bands, Error, Eval, FadeWindow, Footprint, FootprintBands, Grid, Tile};
 
 type T1 = Tile<[f32; 64], 64, 1>;
 type T2 = Tile<[f32; 256], 16, 2>;

@@ -97,7 +97,7 @@ fn probed<const K: usize, const D: usize>(
         1 => input.u32(),
         _ => u32::from(input.u8() % 8),
     };
-    let cap = FootprintBands::<K>::MAX_ANISOTROPY;
+    let cap = wavelet_noise::MAX_ANISOTROPY;
     let many = fb.with_max_anisotropy(asked);
     assert_eq!(many.max_anisotropy(), asked.clamp(1, cap), "asked {asked}");
     let (count, s) = many.lookups(footprint);

@@ -125,10 +125,9 @@ impl Projection<3> for Dim<3> {
 /// `generate_with` structured options) or handed to `from_coefficients` with fuzzed contents.
 ///
 /// With `build_3d == false` the 3D cases stop where the crate would accept the buffer, after
-/// checking that prediction is the only thing left; the `tiles3d` target runs them whole. The
-/// split dates from when an accepted 3D tile cost ~40 ms (its projected variance was then
-/// estimated from 16384 samples). It is computed exactly now and a small 3D case costs about
-/// as much as the others, but the split is kept so each target's corpus stays its own.
+/// checking that prediction is the only thing left; the `tiles3d` target runs them whole. A
+/// small 3D case costs about as much as the others; the split keeps each target's corpus its
+/// own.
 fn check_tile_case<const N: usize, const D: usize>(input: &mut Bytes<'_>, build_3d: bool)
 where
     Dim<D>: Projection<D>,
