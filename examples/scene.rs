@@ -1,12 +1,12 @@
 //! The paper's classic test, rendered: a noise-textured infinite plane receding to the horizon
 //! under a perspective camera, and a noise-textured sphere, with each pixel's footprint taken
 //! from the camera (ray differentials). Writes five renderings as PNGs and prints, as markdown,
-//! their RMS error against the truth (overall, per unit of `s` and per anisotropy class), the
+//! their RMS error against the truth (overall, per unit of `log2_width` and per anisotropy class), the
 //! band evaluations and render times, the fade-window and anisotropy measurements.
 //!
 //! 1. truth: full-band noise box-filtered by 16x16 jittered samples per pixel;
 //! 2. full band, one sample per pixel;
-//! 3. ours: footprint-culled (`Tile::sample_footprint*`), one sample per pixel;
+//! 3. ours: footprint-culled (`Tile::multiband_footprint*`), one sample per pixel;
 //! 4. the same culling over white-coefficient tiles (no downsample/upsample step), against the
 //!    truth of those tiles;
 //! 5. ours with anisotropic footprints: (3) with up to `MAX_ANISOTROPY` probes
@@ -216,7 +216,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     );
 
     // Fade windows, with the crate's anisotropy rule.
-    println!("### Fade window (j = s + first_band + b; a band fades from 1 at start to 0 at end)");
+    println!("### Fade window (j = log2_width + first_band + b; a band fades from 1 at start to 0 at end)");
     println!();
     println!("| window | RMS (3) wavelet | RMS (4) white | band evaluations |");
     println!("|---|---|---|---|");
@@ -329,7 +329,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
 }
 
 /// A rule for the probes of an anisotropic footprint, emulated through the public per-point
-/// calls (`multiband` and `multiband_projected` at each probe's point and `s`): up to `max`
+/// calls (`multiband` and `multiband_projected` at each probe's point and `log2_width`): up to `max`
 /// probes, each `width` times the shorter semi-axis wide, `spacing` times their width apart
 /// along the longer axis, equal weights or the pixel square's projection onto the axis.
 #[derive(Clone, Copy)]
@@ -342,7 +342,7 @@ struct ProbeRule {
 }
 
 /// The probes of `rule` for differentials `dx`, `dy`: `(offset along the longer axis, weight)`
-/// pairs, their `s`, and the unit vector of the axis; one probe at the footprint's own `s`
+/// pairs, their `log2_width`, and the unit vector of the axis; one probe at the footprint's own `log2_width`
 /// where the rule takes one.
 fn rule_probes(dx: &[f32], dy: &[f32], rule: ProbeRule) -> (Vec<(f64, f64)>, f32, Vec<f64>) {
     let (longer, shorter) = scene::axes(dx, dy);
@@ -536,8 +536,8 @@ fn opt_in_costs(
     };
     let rows = [
         (
-            "plain 3D (`sample_footprint`, N=32)",
-            time(&mut |p| f64::from(tex.sphere.sample_footprint([p[0], p[1], p[2]], &fp, &fb))),
+            "plain 3D (`multiband_footprint`, N=32)",
+            time(&mut |p| f64::from(tex.sphere.multiband_footprint([p[0], p[1], p[2]], &fp, &fb))),
         ),
         (
             "projected 3D (`multiband_projected`, s in the plane)",

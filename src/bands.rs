@@ -2,7 +2,7 @@
 //! fade instead of integer band culling and with per-band decorrelating offsets.
 //!
 //! Everything that sums bands goes through [`FootprintBands::shown`] (which bands a footprint
-//! `2^s` shows, and their faded weights) and the band geometry here ([`band_point`], the
+//! `2^log2_width` shows, and their faded weights) and the band geometry here ([`band_point`], the
 //! offsets and rotations); [`band_sum`] is the scalar sum on top of them, in band order.
 
 use core::ops::Range;
@@ -176,14 +176,14 @@ impl<const K: usize> Bands<K> {
         e.clamp(i64::from(i32::MIN), i64::from(i32::MAX)) as i32
     }
 
-    /// How much of band `b` a pixel of footprint `2^s` keeps: [`FadeWindow::PAPER`] at
-    /// `j = s + first_band + b`, `clamp(-j, 0, 1)`. Equal to the paper's culling rule at
-    /// integer `s` and continuous in between, so a band fades out instead of popping.
-    /// `s = -inf` keeps every band, `s = +inf` none; a NaN `s` is treated as `-inf` (nothing
+    /// How much of band `b` a pixel of footprint `2^log2_width` keeps: [`FadeWindow::PAPER`] at
+    /// `j = log2_width + first_band + b`, `clamp(-j, 0, 1)`. Equal to the paper's culling rule at
+    /// integer `log2_width` and continuous in between, so a band fades out instead of popping.
+    /// `log2_width = -inf` keeps every band, `log2_width = +inf` none; a NaN `log2_width` is treated as `-inf` (nothing
     /// culled), the footprint of an unfiltered lookup.
     #[inline]
-    pub fn fade(&self, b: usize, s: f32) -> f32 {
-        FootprintBands::with_window(*self, FadeWindow::PAPER).fade(b, s)
+    pub fn fade(&self, b: usize, log2_width: f32) -> f32 {
+        FootprintBands::with_window(*self, FadeWindow::PAPER).fade(b, log2_width)
     }
 }
 
@@ -214,7 +214,7 @@ impl<const K: usize> BandSet<K> for FootprintBands<K> {
     }
 }
 
-/// Where the last visible band fades out, in terms of `j = s + first_band + b` (the paper's
+/// Where the last visible band fades out, in terms of `j = log2_width + first_band + b` (the paper's
 /// culling variable): band `b` keeps none of its weight for `j >= end`, all of it for
 /// `j <= start`, and a linear ramp in between (`start == end` is a hard cut, the integer
 /// culling that makes bands pop).
@@ -294,7 +294,7 @@ impl FadeWindow {
 
     /// The weight a band keeps at `j`: 0 for `j >= end`, else 1 for `j <= start`, linear
     /// between (so a hard cut keeps a band while `j < end`, as the paper's integer rule does).
-    /// A NaN `j` keeps the whole band (a NaN `s` culls nothing). Inside the ramp
+    /// A NaN `j` keeps the whole band (a NaN `log2_width` culls nothing). Inside the ramp
     /// the weight is never 0: where `(end - j) / (end - start)` is below the smallest `f32`
     /// (ramps wider than about 2^100) it is that smallest positive value, so that "`j < end`"
     /// and "a non-zero weight" stay the same thing.
@@ -327,7 +327,7 @@ impl Default for FadeWindow {
 }
 
 /// A set of [`Bands`] with the [`FadeWindow`] that culls them by footprint: what the
-/// footprint-driven entry points ([`Tile::sample_footprint`], [`Tile::multiband`] and the
+/// footprint-driven entry points ([`Tile::multiband_footprint`], [`Tile::multiband`] and the
 /// footprint [`Eval`](crate::Eval)) take.
 ///
 /// # Examples
@@ -335,7 +335,7 @@ impl Default for FadeWindow {
 /// use wavelet_noise::{Bands, FadeWindow, FootprintBands};
 /// let bands = FootprintBands::new(Bands::new(-2, [1.0; 8])?);
 /// assert_eq!(bands.window(), FadeWindow::WIDE);
-/// // At s = 0 bands b with j = s - 2 + b < 1 are visible: 0, 1 and 2.
+/// // At log2_width = 0 bands b with j = log2_width - 2 + b < 1 are visible: 0, 1 and 2.
 /// assert_eq!(bands.visible(0.0), 0..3);
 /// assert_eq!(bands.visible(f32::NEG_INFINITY), 0..8);
 /// assert_eq!(bands.visible(9.0), 0..0);
@@ -380,7 +380,7 @@ impl<const K: usize> FootprintBands<K> {
     /// footprint gets. The rule (probe width, spacing, weights) is the one that measures best on
     /// the scene of `examples/scene.rs` (docs/scene.md).
     ///
-    /// The entry points that honour it: [`Tile::sample_footprint`] (on a 4D tile the probes
+    /// The entry points that honour it: [`Tile::multiband_footprint`] (on a 4D tile the probes
     /// follow the footprint in all four coordinates, so differentials with zero time
     /// components probe at the point's time), the footprint [`Eval`](crate::Eval)s (plain
     /// and on a surface, where the probes run along the footprint in the surface's plane) and
@@ -396,14 +396,14 @@ impl<const K: usize> FootprintBands<K> {
     /// let grazing = Footprint::Differentials { dx: [0.015625f32, 0.0], dy: [0.0, 1.0] };
     /// assert_eq!(isotropic.lookups(&grazing), (1, 0.0));
     /// assert_eq!(anisotropic.lookups(&grazing), (16, -4.0));
-    /// let (one, many) = (tile.sample_footprint([3.5f32, 1.25], &grazing, &isotropic),
-    ///                    tile.sample_footprint([3.5f32, 1.25], &grazing, &anisotropic));
+    /// let (one, many) = (tile.multiband_footprint([3.5f32, 1.25], &grazing, &isotropic),
+    ///                    tile.multiband_footprint([3.5f32, 1.25], &grazing, &anisotropic));
     /// assert!(one != many);
     /// // A square pixel costs one lookup either way, with the same bits.
     /// let square = Footprint::Differentials { dx: [0.1f32, 0.0], dy: [0.0, 0.1] };
     /// assert_eq!(anisotropic.lookups(&square).0, 1);
-    /// assert_eq!(tile.sample_footprint([3.5f32, 1.25], &square, &anisotropic),
-    ///            tile.sample_footprint([3.5f32, 1.25], &square, &isotropic));
+    /// assert_eq!(tile.multiband_footprint([3.5f32, 1.25], &square, &anisotropic),
+    ///            tile.multiband_footprint([3.5f32, 1.25], &square, &isotropic));
     /// # Ok::<(), wavelet_noise::Error>(())
     /// ```
     pub const fn with_max_anisotropy(mut self, probes: u32) -> Self {
@@ -423,13 +423,13 @@ impl<const K: usize> FootprintBands<K> {
         self.max_anisotropy
     }
 
-    /// How the footprint entry points evaluate `footprint`: `(probes, s)`, the number of
+    /// How the footprint entry points evaluate `footprint`: `(probes, log2_width)`, the number of
     /// lookups and the culling variable of each. Their cost is `probes` times the length of
-    /// [`visible`](Self::visible)`(s)` band evaluations. One probe is the isotropic lookup,
-    /// `s = footprint.log2_width()`.
+    /// [`visible`](Self::visible)`(log2_width)` band evaluations. One probe is the isotropic lookup,
+    /// `log2_width = footprint.log2_width()`.
     pub fn lookups<const D: usize>(&self, footprint: &Footprint<D>) -> (u32, f32) {
         match Probes::<D, f64>::of(footprint, self) {
-            Some(probes) => (probes.count, probes.s),
+            Some(probes) => (probes.count, probes.log2_width),
             None => (1, footprint.log2_width()),
         }
     }
@@ -444,44 +444,44 @@ impl<const K: usize> FootprintBands<K> {
         self.window
     }
 
-    /// How much of band `b` a pixel of footprint `2^s` keeps: the window's fade at
-    /// `j = s + first_band + b`.
+    /// How much of band `b` a pixel of footprint `2^log2_width` keeps: the window's fade at
+    /// `j = log2_width + first_band + b`.
     #[inline]
-    pub fn fade(&self, b: usize, s: f32) -> f32 {
-        self.fade_in::<f64>(b, s)
+    pub fn fade(&self, b: usize, log2_width: f32) -> f32 {
+        self.fade_in::<f64>(b, log2_width)
     }
 
     /// [`fade`](Self::fade) computed in `F` (the precision of the point).
     #[inline]
-    pub(crate) fn fade_in<F: Real>(&self, b: usize, s: f32) -> f32 {
-        let j = F::from_f32(s) + F::from_small(self.bands.first_band()) + F::from_usize(b);
+    pub(crate) fn fade_in<F: Real>(&self, b: usize, log2_width: f32) -> f32 {
+        let j = F::from_f32(log2_width) + F::from_small(self.bands.first_band()) + F::from_usize(b);
         self.window.fade_in(j)
     }
 
-    /// The bands a pixel of footprint `2^s` can show, `0..k`: exactly those with a non-zero
+    /// The bands a pixel of footprint `2^log2_width` can show, `0..k`: exactly those with a non-zero
     /// [`fade`](Self::fade) (`j < end`). Lower bands are never culled, so the visible set is
-    /// always a prefix. A NaN `s` shows every band.
+    /// always a prefix. A NaN `log2_width` shows every band.
     ///
     /// This range is what the footprint-driven evaluations iterate over, so their cost is its
     /// length times the cost of one band.
     #[inline]
-    pub fn visible(&self, s: f32) -> Range<usize> {
-        self.visible_in::<f64>(s)
+    pub fn visible(&self, log2_width: f32) -> Range<usize> {
+        self.visible_in::<f64>(log2_width)
     }
 
     /// [`visible`](Self::visible) computed in `F` (the precision of the point), the prefix of
     /// the bands [`fade_in`](Self::fade_in) keeps.
     #[inline]
-    pub(crate) fn visible_in<F: Real>(&self, s: f32) -> Range<usize> {
-        if s.is_nan() {
+    pub(crate) fn visible_in<F: Real>(&self, log2_width: f32) -> Range<usize> {
+        if log2_width.is_nan() {
             return 0..K;
         }
-        // Band b shows while its j = (s + first_band) + b, computed as `fade` computes it, is
+        // Band b shows while its j = (log2_width + first_band) + b, computed as `fade` computes it, is
         // below `end`. j grows with b (rounding is monotone), so the bands that show are a
-        // prefix; `b < end - s - first_band` finds its length up to the rounding of the two
-        // sums (s + first_band is inexact for an s far below one ulp of first_band), which the
+        // prefix; `b < end - log2_width - first_band` finds its length up to the rounding of the two
+        // sums (log2_width + first_band is inexact for a log2_width far below one ulp of first_band), which the
         // loops settle with `fade`'s own j.
-        let base = F::from_f32(s) + F::from_small(self.bands.first_band());
+        let base = F::from_f32(log2_width) + F::from_small(self.bands.first_band());
         let end = F::from_f32(self.window.end);
         let shows = |b: usize| (base + F::from_usize(b)) < end;
         let limit = end - base;
@@ -516,15 +516,15 @@ pub(crate) struct Band {
 }
 
 impl<const K: usize> FootprintBands<K> {
-    /// The bands a footprint `2^s` shows, in band order, with their faded weights: every band
+    /// The bands a footprint `2^log2_width` shows, in band order, with their faded weights: every band
     /// of [`visible`](Self::visible) whose weight times fade is not zero. This is the one band
     /// loop: the per-point sums, the fills, curl and the retained standard deviation all walk
     /// it.
     #[inline]
-    pub(crate) fn shown<F: Real>(&self, s: f32) -> impl Iterator<Item = Band> + '_ {
+    pub(crate) fn shown<F: Real>(&self, log2_width: f32) -> impl Iterator<Item = Band> + '_ {
         let weights = self.bands.unit_weights();
-        self.visible_in::<F>(s).filter_map(move |b| {
-            let fade = self.fade_in::<F>(b, s);
+        self.visible_in::<F>(log2_width).filter_map(move |b| {
+            let fade = self.fade_in::<F>(b, log2_width);
             // `visible` never passes K; `get` says so without a panic path.
             let weight = weights.get(b)? * fade;
             (weight != 0.0).then(|| Band {
@@ -544,17 +544,17 @@ pub(crate) struct BandAt<const D: usize, F> {
     pub(crate) rotation: Option<BandRotation>,
 }
 
-/// `Σ weight_b · value(band b at p)` over the bands `bands` shows at `s`, in band order, in
+/// `Σ weight_b · value(band b at p)` over the bands `bands` shows at `log2_width`, in band order, in
 /// the point's precision `F`: the sum of every scalar multiband evaluation.
 #[inline]
 pub(crate) fn band_sum<const N: usize, const D: usize, const K: usize, F: Real>(
     p: [F; D],
-    s: f32,
+    log2_width: f32,
     bands: &FootprintBands<K>,
     mut value: impl FnMut(&BandAt<D, F>) -> f32,
 ) -> F {
     let decorrelation = bands.bands().decorrelation();
-    if let Some(shown) = ShownPoints::<D, K, F>::of::<N>(p, s, bands) {
+    if let Some(shown) = ShownPoints::<D, K, F>::of::<N>(p, log2_width, bands) {
         let mut sum = F::ZERO;
         for (l, &weight) in shown.weights.iter().enumerate().take(shown.count) {
             let at = BandAt {
@@ -566,7 +566,7 @@ pub(crate) fn band_sum<const N: usize, const D: usize, const K: usize, F: Real>(
         return sum;
     }
     let mut sum = F::ZERO;
-    for band in bands.shown::<F>(s) {
+    for band in bands.shown::<F>(log2_width) {
         let at = band_at::<N, D, F>(p, band, decorrelation);
         sum += F::from_f32(band.weight) * F::from_f32(value(&at));
     }
@@ -583,11 +583,15 @@ pub(crate) struct ShownPoints<const D: usize, const K: usize, F> {
 }
 
 impl<const D: usize, const K: usize, F: Real> ShownPoints<D, K, F> {
-    /// The shown bands of `bands` at `s` and their points at `p` (what [`band_at`] gives
+    /// The shown bands of `bands` at `log2_width` and their points at `p` (what [`band_at`] gives
     /// each), or `None` for [`Decorrelation::Rotations`] or a point beyond the range of the
     /// lanes (see [`band_points`]), which the band loop takes one band at a time.
     #[inline(always)]
-    pub(crate) fn of<const N: usize>(p: [F; D], s: f32, bands: &FootprintBands<K>) -> Option<Self> {
+    pub(crate) fn of<const N: usize>(
+        p: [F; D],
+        log2_width: f32,
+        bands: &FootprintBands<K>,
+    ) -> Option<Self> {
         if bands.bands().decorrelation() != Decorrelation::Offsets {
             return None;
         }
@@ -595,7 +599,7 @@ impl<const D: usize, const K: usize, F: Real> ShownPoints<D, K, F> {
         let mut weights = [0.0f32; K];
         let mut count = 0;
         for (band, (e, w)) in bands
-            .shown::<F>(s)
+            .shown::<F>(log2_width)
             .zip(exponents.iter_mut().zip(&mut weights))
         {
             (*e, *w) = (band.exponent, band.weight);

@@ -107,7 +107,7 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
 
     /// Multiband curl noise filtered by a pixel's (or a grid cell's) footprint: the curl of the
     /// potential whose components are multiband noise, each band at its band point plus
-    /// [`curl_offset`], culled and faded as [`sample_footprint`](Self::sample_footprint) culls
+    /// [`curl_offset`], culled and faded as [`multiband_footprint`](Self::multiband_footprint) culls
     /// and fades (component 0 of the potential is exactly that scalar noise; with
     /// [`FootprintBands::with_max_anisotropy`] above 1 an anisotropic footprint is the mean of
     /// the curls at the same probes). Bands decorrelated
@@ -146,7 +146,7 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
             Some(probes) => {
                 let mut sum = [<T::Float as Real>::ZERO; 3];
                 for q in probes.points(p).flatten() {
-                    let v = self.curl_sum(q, probes.s, bands);
+                    let v = self.curl_sum(q, probes.log2_width, bands);
                     for (acc, vk) in sum.iter_mut().zip(v) {
                         *acc += vk;
                     }
@@ -171,18 +171,18 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
 }
 
 impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
-    /// The un-normalised curl of the bands `bands` shows at `s`, at the finite point `p`.
+    /// The un-normalised curl of the bands `bands` shows at `log2_width`, at the finite point `p`.
     #[inline]
     fn curl_sum<const K: usize, F: Real>(
         &self,
         p: [F; 3],
-        s: f32,
+        log2_width: f32,
         bands: &FootprintBands<K>,
     ) -> [F; 3] {
         let c = self.coefficients();
         let decorrelation = bands.bands().decorrelation();
         let mut sum = [F::ZERO; 3];
-        for band in bands.shown::<F>(s) {
+        for band in bands.shown::<F>(log2_width) {
             // d/dp of noise(p · 2^e) is 2^e times the gradient in band coordinates (`ldexp`,
             // correctly rounded; an f32 scale beyond the range is infinite and the sum clamps).
             let scale = F::from_f32(band.weight).scale(band.exponent);

@@ -7,9 +7,9 @@
 //! # What culling does to the distribution
 //! [`Tile::multiband`](crate::Tile::multiband) and
 //! [`Tile::multiband_projected`](crate::Tile::multiband_projected) have variance 1 only when
-//! nothing is culled (`s = f32::NEG_INFINITY`). Culled and fading bands still count in the
+//! nothing is culled (`log2_width = f32::NEG_INFINITY`). Culled and fading bands still count in the
 //! normalisation, by design: a distant surface fades towards the mean, as a filtered texture
-//! would, and its values follow `N(0, σ²)` with `σ =` [`retained_std_dev`]`(bands, s) < 1`.
+//! would, and its values follow `N(0, σ²)` with `σ =` [`retained_std_dev`]`(bands, log2_width) < 1`.
 //! [`to_uniform`] then gathers them around 0.5 and a mask `noise > t` with
 //! `t = threshold_for_coverage(c)` covers less than `c` (more for `c > 0.5`): distant clouds
 //! thin out instead of aliasing. To keep the coverage (or the uniform distribution) at every
@@ -244,10 +244,10 @@ pub fn threshold_for_coverage(c: f32) -> f32 {
     (-inverse_normal_cdf(f64::from(c))) as f32
 }
 
-/// The standard deviation of multiband noise at footprint `2^s`: `sqrt(Σ_b (w_b·fade_b(s))²)`
+/// The standard deviation of multiband noise at footprint `2^log2_width`: `sqrt(Σ_b (w_b·fade_b(log2_width))²)`
 /// with the unit weights of `bands` and their fade: the paper's window for [`Bands`]
 /// ([`Tile::multiband`](crate::Tile::multiband)), the set's own window for a
-/// [`FootprintBands`](crate::FootprintBands) ([`Tile::sample_footprint`](crate::Tile::sample_footprint)).
+/// [`FootprintBands`](crate::FootprintBands) ([`Tile::multiband_footprint`](crate::Tile::multiband_footprint)).
 ///
 /// It is 1 with nothing culled and falls towards 0 as bands are culled (exactly 0 once all
 /// are). Bands are nearly orthogonal, so the variance of the weighted sum is the sum of the
@@ -269,11 +269,11 @@ pub fn threshold_for_coverage(c: f32) -> f32 {
 /// assert!(t < threshold_for_coverage(0.1));
 /// # Ok::<(), wavelet_noise::Error>(())
 /// ```
-pub fn retained_std_dev<const K: usize>(bands: &impl BandSet<K>, s: f32) -> f32 {
+pub fn retained_std_dev<const K: usize>(bands: &impl BandSet<K>, log2_width: f32) -> f32 {
     let bands = bands.footprint_bands();
     let weights = bands.bands().unit_weights();
     let mut sum = 0.0f64;
-    for band in bands.shown::<f64>(s) {
+    for band in bands.shown::<f64>(log2_width) {
         let kept = f64::from(weights[band.index]) * f64::from(band.fade);
         sum += kept * kept;
     }

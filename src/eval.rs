@@ -78,8 +78,8 @@ impl<'a, T> From<&'a [T]> for PerPoint<'a, T> {
 /// | [`Eval::projected`] | [`Tile::sample_projected`] (3D) |
 /// | [`Eval::multiband`] | [`Tile::multiband`] |
 /// | [`Eval::multiband_projected`] | [`Tile::multiband_projected`] (3D) |
-/// | [`Eval::footprint`] | [`Tile::sample_footprint`] |
-/// | [`Eval::footprint_on_surface`] | [`Tile::multiband_projected`] at the footprint's `s` in the surface's plane (3D), or its mean over the probes of an anisotropic footprint ([`FootprintBands::with_max_anisotropy`]) |
+/// | [`Eval::footprint`] | [`Tile::multiband_footprint`] |
+/// | [`Eval::footprint_on_surface`] | [`Tile::multiband_projected`] at the footprint's `log2_width` in the surface's plane (3D), or its mean over the probes of an anisotropic footprint ([`FootprintBands::with_max_anisotropy`]) |
 ///
 /// Normals and footprints are [`PerPoint`]: one for the whole batch, or one per point (a
 /// G-buffer, particles).
@@ -109,21 +109,21 @@ pub enum Eval<'a, const D: usize, const K: usize = 0> {
         /// The normals (any length; see [`Tile::sample_projected`]).
         normal: PerPoint<'a, [f32; 3]>,
     },
-    /// Multiband noise culled at `s`.
+    /// Multiband noise culled at `log2_width`.
     Multiband {
         /// The bands and their fade window.
         bands: FootprintBands<K>,
-        /// log2 of the footprint.
-        s: f32,
+        /// log2 of the footprint's width, in units of `p` (see [`Tile::multiband`]).
+        log2_width: f32,
     },
-    /// Multiband projected noise culled at `s` (3D tiles).
+    /// Multiband projected noise culled at `log2_width` (3D tiles).
     MultibandProjected {
         /// The normals.
         normal: PerPoint<'a, [f32; 3]>,
         /// The bands and their fade window.
         bands: FootprintBands<K>,
-        /// log2 of the footprint.
-        s: f32,
+        /// log2 of the footprint's width, in units of `p` (see [`Tile::multiband`]).
+        log2_width: f32,
     },
     /// Multiband noise culled by each point's footprint; with normals, projected noise culled
     /// by the footprint as it lies in the surface's plane (3D tiles).
@@ -155,11 +155,11 @@ impl<'a, const D: usize> Eval<'a, D, 0> {
 
 impl<'a, const D: usize, const K: usize> Eval<'a, D, K> {
     /// [`Tile::multiband`] with `bands` ([`Bands`](crate::Bands) or [`FootprintBands`]) at
-    /// `s` at every point.
-    pub fn multiband(bands: &impl BandSet<K>, s: f32) -> Self {
+    /// `log2_width` at every point.
+    pub fn multiband(bands: &impl BandSet<K>, log2_width: f32) -> Self {
         Eval::Multiband {
             bands: bands.footprint_bands(),
-            s,
+            log2_width,
         }
     }
 
@@ -167,16 +167,16 @@ impl<'a, const D: usize, const K: usize> Eval<'a, D, K> {
     pub fn multiband_projected(
         normal: impl Into<PerPoint<'a, [f32; 3]>>,
         bands: &impl BandSet<K>,
-        s: f32,
+        log2_width: f32,
     ) -> Self {
         Eval::MultibandProjected {
             normal: normal.into(),
             bands: bands.footprint_bands(),
-            s,
+            log2_width,
         }
     }
 
-    /// [`Tile::sample_footprint`] at every point, with one footprint or one per point.
+    /// [`Tile::multiband_footprint`] at every point, with one footprint or one per point.
     pub fn footprint(
         footprint: impl Into<PerPoint<'a, Footprint<D>>>,
         bands: &FootprintBands<K>,
@@ -188,7 +188,7 @@ impl<'a, const D: usize, const K: usize> Eval<'a, D, K> {
         }
     }
 
-    /// Footprint-filtered noise on a surface: [`Tile::multiband_projected`] with `s` from the
+    /// Footprint-filtered noise on a surface: [`Tile::multiband_projected`] with `log2_width` from the
     /// footprint as it lies in the surface's plane, `footprint.in_plane(normal).log2_width()`
     /// ([`Footprint::in_plane`]), the bands faded by `bands`' window (3D tiles). With
     /// [`FootprintBands::with_max_anisotropy`] above 1 an anisotropic footprint is the mean of
@@ -257,9 +257,13 @@ impl<'a, const D: usize, const K: usize> Eval<'a, D, K> {
                 (Some(r), Some(n)) => projected_value(c, N, as_3d(r), n),
                 _ => 0.0,
             },
-            Eval::Multiband { bands, s } => tile.multiband(p, bands, *s),
-            Eval::MultibandProjected { normal, bands, s } => match unit::<T::Float>(normal, i) {
-                Some(n) => multiband_projected_unit(tile, p, n, bands, *s),
+            Eval::Multiband { bands, log2_width } => tile.multiband(p, bands, *log2_width),
+            Eval::MultibandProjected {
+                normal,
+                bands,
+                log2_width,
+            } => match unit::<T::Float>(normal, i) {
+                Some(n) => multiband_projected_unit(tile, p, n, bands, *log2_width),
                 None => 0.0,
             },
             Eval::Footprint {
@@ -267,7 +271,7 @@ impl<'a, const D: usize, const K: usize> Eval<'a, D, K> {
                 bands,
                 normal: None,
             } => match footprint.get(i) {
-                Some(f) => tile.sample_footprint(p, f, bands),
+                Some(f) => tile.multiband_footprint(p, f, bands),
                 None => 0.0,
             },
             Eval::Footprint {
@@ -315,7 +319,7 @@ fn footprint_3d<const D: usize>(f: &Footprint<D>) -> Footprint<3> {
 }
 
 /// Footprint-filtered projected noise at `p` on the surface with unit normal `unit_normal`,
-/// `footprint` lying in its plane: one lookup at the footprint's `s`, or the mean of the
+/// `footprint` lying in its plane: one lookup at the footprint's `log2_width`, or the mean of the
 /// probes of an anisotropic footprint (which run along it, in the plane).
 #[inline]
 fn footprint_on_surface<
@@ -332,13 +336,13 @@ fn footprint_on_surface<
     bands: &FootprintBands<K>,
 ) -> f32 {
     let Some(probes) = Probes::<3, T::Float>::of(footprint, bands) else {
-        let s = footprint.log2_width_in::<T::Float>();
-        return multiband_projected_unit(tile, p, unit_normal, bands, s);
+        let log2_width = footprint.log2_width_in::<T::Float>();
+        return multiband_projected_unit(tile, p, unit_normal, bands, log2_width);
     };
     let Some(p) = finite(p) else { return 0.0 };
     let c = tile.coefficients();
-    let mean = probes.mean(as_3d(p), |q, s| {
-        band_sum::<N, 3, K, T::Float>(q, s, bands, |band| {
+    let mean = probes.mean(as_3d(p), |q, log2_width| {
+        band_sum::<N, 3, K, T::Float>(q, log2_width, bands, |band| {
             projected_value(
                 c,
                 N,
@@ -363,11 +367,11 @@ pub(crate) fn multiband_projected_unit<
     p: [T; D],
     unit_normal: [f32; 3],
     bands: &FootprintBands<K>,
-    s: f32,
+    log2_width: f32,
 ) -> f32 {
     let Some(p) = finite(p) else { return 0.0 };
     let c = tile.coefficients();
-    let sum = band_sum::<N, 3, K, T::Float>(as_3d(p), s, bands, |band| {
+    let sum = band_sum::<N, 3, K, T::Float>(as_3d(p), log2_width, bands, |band| {
         projected_value(
             c,
             N,

@@ -599,8 +599,8 @@ impl<const D: usize, const G: usize> Batch<D> for Grid<D, G> {
         }
         match eval {
             Eval::Plain => return tile.fill_rows(self, rows, out),
-            Eval::Multiband { bands, s } => {
-                return tile.fill_multiband_rows(self, bands, *s, rows, out)
+            Eval::Multiband { bands, log2_width } => {
+                return tile.fill_multiband_rows(self, bands, *log2_width, rows, out)
             }
             Eval::Footprint {
                 footprint: PerPoint::All(footprint),
@@ -615,13 +615,13 @@ impl<const D: usize, const G: usize> Batch<D> for Grid<D, G> {
             Eval::MultibandProjected {
                 normal: PerPoint::All(normal),
                 bands,
-                s,
+                log2_width,
             } if bands.bands().decorrelation() == Decorrelation::Offsets => {
                 return tile.fill_multiband_projected_rows(
                     self,
                     unit_normal::<f64>(*normal),
                     bands,
-                    *s,
+                    *log2_width,
                     rows,
                     out,
                 )
@@ -796,7 +796,7 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
         &self,
         grid: &Grid<D, G>,
         bands: &FootprintBands<K>,
-        s: f32,
+        log2_width: f32,
         rows: core::ops::Range<usize>,
         out: &mut [f32],
     ) {
@@ -807,7 +807,7 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
         // Rotated bands mix the axes, so no axis can be shared between points: per point.
         let rotated = bands.bands().decorrelation() != Decorrelation::Offsets;
         if D > 3 || !grid.rows_along_axis_0() || rotated {
-            grid.per_point_rows(rows, out, |p, _| self.multiband(p, bands, s));
+            grid.per_point_rows(rows, out, |p, _| self.multiband(p, bands, log2_width));
             return;
         }
         let c = self.coefficients_exact();
@@ -831,7 +831,7 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
                     let p = grid.point(grid.index(start, block + b));
                     *ok = p[1..].iter().all(|x| x.is_finite());
                 }
-                for band in bands.shown::<f64>(s) {
+                for band in bands.shown::<f64>(log2_width) {
                     let weight = band.weight;
                     let t = Transform::Band(band.exponent);
                     for (k, row_acc) in acc.iter_mut().enumerate().take(block_rows) {
@@ -897,7 +897,7 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
         grid: &Grid<D, G>,
         normal: Option<[f32; 3]>,
         bands: &FootprintBands<K>,
-        s: f32,
+        log2_width: f32,
         rows: core::ops::Range<usize>,
         out: &mut [f32],
     ) {
@@ -911,7 +911,7 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
                 return 0.0;
             }
             let mut sum = 0.0f64;
-            for band in bands.shown::<f64>(s) {
+            for band in bands.shown::<f64>(log2_width) {
                 let e = band.exponent;
                 let q = core::array::from_fn(|a| band_coordinate::<N, f64>(p[a], e, a));
                 sum += f64::from(band.weight) * f64::from(projection.value(c, N, q));

@@ -2,8 +2,8 @@
 //! knows how large each pixel is on the surface, so it evaluates only the bands the pixel can
 //! show), with the footprint taken from ray differentials (Igehy 1999).
 //!
-//! A [`Footprint`] becomes `s = log2(width)`, the culling variable of the band sum
-//! (`bands.rs`), which then walks only the bands that `s` leaves visible. An anisotropic
+//! A [`Footprint`] becomes `log2_width = log2(width)`, the culling variable of the band sum
+//! (`bands.rs`), which then walks only the bands that `log2_width` leaves visible. An anisotropic
 //! footprint may instead become several probes along its longer axis, each culled by the
 //! shorter one ([`Probes`]), the footprint-assembly idea of anisotropic texture filtering
 //! (Schilling, Knittel and Strasser 1996) applied to the band sum.
@@ -16,7 +16,7 @@ use crate::{Bands, FadeWindow};
 
 /// How large a pixel is where it meets the noise, in units of the noise's input `p`.
 ///
-/// [`log2_width`](Self::log2_width) turns it into the `s` of [`Bands::fade`]. For
+/// [`log2_width`](Self::log2_width) turns it into the `log2_width` of [`Bands::fade`]. For
 /// differentials that is the footprint's longer axis: one sample per pixel must not alias in
 /// any direction, and the direction in which the pixel is longest has the lowest Nyquist
 /// frequency; the price is blur along the shorter axis, which only more samples avoid:
@@ -47,7 +47,7 @@ pub enum Footprint<const D: usize> {
 }
 
 impl<const D: usize> Footprint<D> {
-    /// `s`, the log2 of the footprint's width: `log2(|width|)`, or for differentials the log2
+    /// `log2_width`, the log2 of the footprint's width: `log2(|width|)`, or for differentials the log2
     /// of the farthest `p` moves for a one-pixel step in any direction of the image: the
     /// largest singular value of the `D x 2` matrix `[dx dy]`, the longer semi-axis of the
     /// ellipse a unit circle of the image maps to. Unlike `max(|dx|, |dy|)` it does not change
@@ -120,13 +120,13 @@ impl<F: Real> Gram<F> {
 /// The lookups an anisotropic footprint is evaluated by: `count` probes spaced evenly along
 /// the longer axis of the footprint's ellipse (the midpoints of `count` equal parts of the
 /// segment from `-major / 2` to `major / 2`, the pixel's extent along the axis), with equal
-/// weights (the box filter of the pixel along that axis), each culled at `s`.
+/// weights (the box filter of the pixel along that axis), each culled at `log2_width`.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Probes<const D: usize, F> {
     /// At least 2.
     pub(crate) count: u32,
-    /// The culling variable of every probe.
-    pub(crate) s: f32,
+    /// The culling variable of every probe, the log2 of its width.
+    pub(crate) log2_width: f32,
     /// The longer semi-axis of the footprint (a vector in `p`'s space).
     major: [F; D],
 }
@@ -169,8 +169,8 @@ impl<const D: usize, F: Real> Probes<D, F> {
             wanted.to_u32()
         };
         let width = (probe_width * shorter).max(longer / F::from_small(count as i32));
-        let s = width.log2().to_f32();
-        if bands.visible_in::<F>(s).is_empty() {
+        let log2_width = width.log2().to_f32();
+        if bands.visible_in::<F>(log2_width).is_empty() {
             return None;
         }
         // The image direction the ellipse is longest in: an eigenvector of the Gram matrix
@@ -183,7 +183,11 @@ impl<const D: usize, F: Real> Probes<D, F> {
         let norm = (u * u + v * v).sqrt();
         let (u, v) = (u / norm, v / norm);
         let major = core::array::from_fn(|i| F::from_f32(dx[i]) * u + F::from_f32(dy[i]) * v);
-        Some(Probes { count, s, major })
+        Some(Probes {
+            count,
+            log2_width,
+            major,
+        })
     }
 
     /// The probe points around `p`, in order; `None` for one that leaves the finite numbers
@@ -202,7 +206,7 @@ impl<const D: usize, F: Real> Probes<D, F> {
     pub(crate) fn mean(&self, p: [F; D], mut value: impl FnMut([F; D], f32) -> F) -> F {
         let mut sum = F::ZERO;
         for q in self.points(p).flatten() {
-            sum += value(q, self.s);
+            sum += value(q, self.log2_width);
         }
         sum / F::from_small(self.count as i32)
     }

@@ -254,14 +254,16 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
         crate::sample::sample_point_with_gradient::<T, N, D>(self.coefficients_exact(), p)
     }
 
-    /// Multiband noise: `Σ_b w_b · fade_b(s) · noise(p · 2^(first_band + b + 1) + o_b)`,
+    /// Multiband noise: `Σ_b w_b · fade_b(log2_width) · noise(p · 2^(first_band + b + 1) + o_b)`,
     /// divided by the tile's single-band standard deviation.
     ///
-    /// `s` is log2 of the pixel's footprint in units of `p`. `bands` is a [`Bands`] (faded by
+    /// `log2_width` is the log2 of the width of the pixel's footprint in units of `p` (what
+    /// [`Footprint::log2_width`] gives; `-3.0` for a pixel 1/8 unit wide), the variable the bands
+    /// are culled by. `bands` is a [`Bands`] (faded by
     /// the paper's window, [`FadeWindow::PAPER`](crate::FadeWindow::PAPER)) or a
     /// [`FootprintBands`] (faded by its own window): band `b` keeps the fraction
     /// [`FootprintBands::fade`] of its weight, and bands that are culled completely are not
-    /// evaluated. `s = f32::NEG_INFINITY` keeps every band; a NaN `s` does too. With nothing
+    /// evaluated. `log2_width = f32::NEG_INFINITY` keeps every band; a NaN `log2_width` does too. With nothing
     /// culled the output has variance 1; culled bands still count in the normalisation, so
     /// distant surfaces fade towards the mean as a filtered texture would. `o_b` is a fixed
     /// pseudo-random offset per band that keeps the bands off each other's lattice; with
@@ -275,7 +277,7 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
     /// let tile = Tile::<_, 16, 2>::generate(vec![0.0f32; 256], 11)?;
     /// let bands = Bands::new(-4, [1.0, 0.7, 0.5, 0.35])?;
     /// let all = tile.multiband([10.3f32, -4.2], &bands, f32::NEG_INFINITY);
-    /// // Band b is kept while s + first_band + b < 0: at a footprint of 2^4 units none is.
+    /// // Band b is kept while log2_width + first_band + b < 0: at a footprint of 2^4 units none is.
     /// assert_eq!(tile.multiband([10.3f32, -4.2], &bands, 4.0), 0.0);
     /// assert!(all != 0.0);
     /// # Ok::<(), wavelet_noise::Error>(())
@@ -283,14 +285,14 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
     ///
     /// Time-varying noise is a 4D tile with time as the last coordinate: every band scales
     /// time as it scales space, so finer bands change faster, as small eddies do. A pixel's
-    /// footprint says nothing about time, so `s` comes from the spatial footprint:
+    /// footprint says nothing about time, so `log2_width` comes from the spatial footprint:
     /// ```
     /// use wavelet_noise::{Bands, Footprint, FootprintBands, Tile};
     /// let tile = Tile::<_, 8, 4>::generate(vec![0.0f32; 4096], 5)?;
     /// let bands = FootprintBands::new(Bands::new(-2, [1.0, 0.5, 0.25])?);
-    /// let s = Footprint::<3>::Width(0.05).log2_width();
-    /// let now = tile.multiband([1.2f32, 3.4, 5.6, 0.0], &bands, s);
-    /// let later = tile.multiband([1.2f32, 3.4, 5.6, 0.5], &bands, s);
+    /// let log2_width = Footprint::<3>::Width(0.05).log2_width();
+    /// let now = tile.multiband([1.2f32, 3.4, 5.6, 0.0], &bands, log2_width);
+    /// let later = tile.multiband([1.2f32, 3.4, 5.6, 0.5], &bands, log2_width);
     /// assert!(now != later);
     /// # Ok::<(), wavelet_noise::Error>(())
     /// ```
@@ -298,23 +300,23 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
         &self,
         p: [T; D],
         bands: &B,
-        s: f32,
+        log2_width: f32,
     ) -> f32 {
         let Some(p) = finite(p) else { return 0.0 };
         let c = self.coefficients_exact();
         let bands = bands.footprint_bands();
-        let sum = match ShownPoints::<D, K, T::Float>::of::<N>(p, s, &bands) {
+        let sum = match ShownPoints::<D, K, T::Float>::of::<N>(p, log2_width, &bands) {
             // band_sum's terms, with every band's point split lane-wise first.
             Some(shown) => shown.value_sum::<N>(c),
-            None => {
-                band_sum::<N, D, K, _>(p, s, &bands, |band| value_reduced::<N, D, _>(c, band.point))
-            }
+            None => band_sum::<N, D, K, _>(p, log2_width, &bands, |band| {
+                value_reduced::<N, D, _>(c, band.point)
+            }),
         };
         (sum * self.inv_std_in::<T::Float>()).to_f32()
     }
 
     /// Multiband noise filtered by a pixel's footprint: [`multiband`](Self::multiband) with
-    /// `s` taken from `footprint` ([`Footprint::log2_width`]) and the bands faded by `bands`'
+    /// `log2_width` taken from `footprint` ([`Footprint::log2_width`]) and the bands faded by `bands`'
     /// window. Only the [`visible`](FootprintBands::visible) bands are evaluated.
     ///
     /// With [`FootprintBands::with_max_anisotropy`] above 1, an anisotropic footprint is the
@@ -330,13 +332,13 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
     /// use wavelet_noise::{Bands, Footprint, FootprintBands, Tile};
     /// let tile = Tile::<_, 16, 2>::generate(vec![0.0f32; 256], 11)?;
     /// let bands = FootprintBands::new(Bands::new(-2, [1.0, 0.7, 0.5, 0.35])?);
-    /// let near = tile.sample_footprint([10.3f32, -4.2], &Footprint::Width(0.01), &bands);
-    /// let far = tile.sample_footprint([10.3f32, -4.2], &Footprint::Width(100.0), &bands);
+    /// let near = tile.multiband_footprint([10.3f32, -4.2], &Footprint::Width(0.01), &bands);
+    /// let far = tile.multiband_footprint([10.3f32, -4.2], &Footprint::Width(100.0), &bands);
     /// assert!(near != 0.0);
     /// assert_eq!(far, 0.0);
     /// # Ok::<(), wavelet_noise::Error>(())
     /// ```
-    pub fn sample_footprint<T: Coord, const K: usize>(
+    pub fn multiband_footprint<T: Coord, const K: usize>(
         &self,
         p: [T; D],
         footprint: &Footprint<D>,
@@ -347,8 +349,8 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
             Some(probes) => {
                 let Some(p) = finite(p) else { return 0.0 };
                 let c = self.coefficients_exact();
-                let mean = probes.mean(p, |q, s| {
-                    band_sum::<N, D, K, _>(q, s, bands, |band| {
+                let mean = probes.mean(p, |q, log2_width| {
+                    band_sum::<N, D, K, _>(q, log2_width, bands, |band| {
                         value_reduced::<N, D, _>(c, band.point)
                     })
                 });
@@ -390,7 +392,7 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
     /// normalised by the projected variance. `bands` is a [`Bands`] or a [`FootprintBands`],
     /// as for `multiband`.
     ///
-    /// On a surface seen through a pixel, take `s` from the footprint as it lies in the
+    /// On a surface seen through a pixel, take `log2_width` from the footprint as it lies in the
     /// surface's plane, [`Footprint::in_plane`]:
     /// ```
     /// use wavelet_noise::{Bands, Footprint, FootprintBands, Tile};
@@ -398,8 +400,8 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
     /// let bands = FootprintBands::new(Bands::new(-2, [1.0, 0.5, 0.25])?);
     /// let pixel = Footprint::Differentials { dx: [0.01f32, 0.0, 0.0], dy: [0.0, 0.02, 0.0] };
     /// let normal = [0.0, 0.0, 1.0];
-    /// let s = pixel.in_plane(normal).log2_width();
-    /// let v = tile.multiband_projected([1.2f32, 3.4, 5.6], normal, &bands, s);
+    /// let log2_width = pixel.in_plane(normal).log2_width();
+    /// let v = tile.multiband_projected([1.2f32, 3.4, 5.6], normal, &bands, log2_width);
     /// assert!(v.is_finite() && v != 0.0);
     /// # Ok::<(), wavelet_noise::Error>(())
     /// ```
@@ -408,13 +410,13 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
         p: [T; 3],
         normal: [f32; 3],
         bands: &B,
-        s: f32,
+        log2_width: f32,
     ) -> f32 {
         let (Some(p), Some(normal)) = (finite(p), unit_normal::<T::Float>(normal)) else {
             return 0.0;
         };
         let c = self.coefficients();
-        let sum = band_sum::<N, 3, K, _>(p, s, &bands.footprint_bands(), |band| {
+        let sum = band_sum::<N, 3, K, _>(p, log2_width, &bands.footprint_bands(), |band| {
             projected_value(
                 c,
                 N,

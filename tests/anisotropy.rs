@@ -99,12 +99,12 @@ fn the_setting_is_clamped_to_one_and_the_cap() {
         dx: [0.01f32, 0.0],
         dy: [0.0, 0.5],
     };
-    let v = t.sample_footprint([1.25f64, 3.5], &grazing, &fb);
-    let zero = t.sample_footprint([1.25f64, 3.5], &grazing, &fb.with_max_anisotropy(0));
+    let v = t.multiband_footprint([1.25f64, 3.5], &grazing, &fb);
+    let zero = t.multiband_footprint([1.25f64, 3.5], &grazing, &fb.with_max_anisotropy(0));
     assert_eq!(v.to_bits(), zero.to_bits());
     assert_ne!(
         v,
-        t.sample_footprint([1.25f64, 3.5], &grazing, &fb.with_max_anisotropy(8))
+        t.multiband_footprint([1.25f64, 3.5], &grazing, &fb.with_max_anisotropy(8))
     );
 }
 
@@ -138,7 +138,7 @@ fn one_probe_is_the_isotropic_lookup_bit_for_bit() {
                 for one in [fb, fb.with_max_anisotropy(1), fb.with_max_anisotropy(0)] {
                     let (count, s1) = one.lookups(&fp);
                     assert_eq!((count, s1.to_bits()), (1, s.to_bits()));
-                    let v = t3.sample_footprint(p, &fp, &one);
+                    let v = t3.multiband_footprint(p, &fp, &one);
                     assert_eq!(v.to_bits(), t3.multiband(p, &one, s).to_bits());
                     // Curl: against a width of the same s, where one has it exactly.
                     let width = Footprint::Width(s.exp2());
@@ -168,7 +168,7 @@ fn one_probe_is_the_isotropic_lookup_bit_for_bit() {
                 if longer <= 1.99 * shorter {
                     let many = fb.with_max_anisotropy(64);
                     assert_eq!(many.lookups(&fp), (1, s));
-                    let v = t3.sample_footprint(p, &fp, &many);
+                    let v = t3.multiband_footprint(p, &fp, &many);
                     assert_eq!(v.to_bits(), t3.multiband(p, &fb, s).to_bits());
                 }
                 let q = [p[0], p[1]];
@@ -179,7 +179,7 @@ fn one_probe_is_the_isotropic_lookup_bit_for_bit() {
                     dx: [dx[0], dx[1]],
                     dy: [dy[0], dy[1]],
                 };
-                let v = t2.sample_footprint(q, &fp2, &fb);
+                let v = t2.multiband_footprint(q, &fp2, &fb);
                 assert_eq!(
                     v.to_bits(),
                     t2.multiband(q, &fb, fp2.log2_width()).to_bits()
@@ -218,12 +218,12 @@ fn probes_are_the_mean_of_lookups_along_the_longer_axis() {
                 .map(|&q| f64::from(t2.multiband(q, &many, s)))
                 .sum::<f64>()
                 / f64::from(count);
-            let got = t2.sample_footprint(p, &fp, &many);
+            let got = t2.multiband_footprint(p, &fp, &many);
             assert!(
                 (f64::from(got) - want).abs() < 1e-4,
                 "{fp:?}: {got} vs {want}"
             );
-            let one = t2.sample_footprint(p, &fp, &fb);
+            let one = t2.multiband_footprint(p, &fp, &fb);
             probed += 1;
             differs += usize::from(one != got);
             // A fill with the footprint shared by a grid gives the per-point values.
@@ -234,7 +234,8 @@ fn probes_are_the_mean_of_lookups_along_the_longer_axis() {
             for (i, v) in out.iter().enumerate() {
                 assert_eq!(
                     v.to_bits(),
-                    t2.sample_footprint(grid.point([i]), &fp, &many).to_bits()
+                    t2.multiband_footprint(grid.point([i]), &fp, &many)
+                        .to_bits()
                 );
             }
         }
@@ -303,7 +304,7 @@ fn probes_are_the_mean_of_lookups_along_the_longer_axis() {
         .map(|&q| f64::from(t4.multiband(q, &many, s)))
         .sum::<f64>()
         / 8.0;
-    assert!((f64::from(t4.sample_footprint(p4, &fp4, &many)) - want).abs() < 1e-4);
+    assert!((f64::from(t4.multiband_footprint(p4, &fp4, &many)) - want).abs() < 1e-4);
 }
 
 #[test]
@@ -321,14 +322,14 @@ fn bad_differentials_behave_as_without_probes() {
         ([f32::from_bits(1), 0.0], [0.0, 1e-30]),
     ] {
         let fp = Footprint::Differentials { dx, dy };
-        let v = t.sample_footprint(p, &fp, &many);
+        let v = t.multiband_footprint(p, &fp, &many);
         assert!(v.is_finite(), "{fp:?}: {v}");
         if !dx.iter().chain(&dy).all(|c| c.is_finite()) || dx.iter().chain(&dy).all(|&c| c == 0.0) {
             let (count, s) = many.lookups(&fp);
             assert_eq!((count, s.to_bits()), (1, fp.log2_width().to_bits()));
             assert_eq!(
                 v.to_bits(),
-                t.sample_footprint(p, &fp, &fb).to_bits(),
+                t.multiband_footprint(p, &fp, &fb).to_bits(),
                 "{fp:?}"
             );
         }
@@ -339,22 +340,22 @@ fn bad_differentials_behave_as_without_probes() {
         dy: [0.0; 2],
     };
     assert_eq!(
-        t.sample_footprint(p, &zero, &many),
+        t.multiband_footprint(p, &zero, &many),
         t.multiband(p, &fb, f32::NEG_INFINITY)
     );
     let inf = Footprint::Differentials {
         dx: [f32::INFINITY, 0.0],
         dy: [0.0; 2],
     };
-    assert_eq!(t.sample_footprint(p, &inf, &many), 0.0);
+    assert_eq!(t.multiband_footprint(p, &inf, &many), 0.0);
     // A point near the end of the f64 range: probes past it count as the mean, finitely.
     let far = [f64::MAX, 0.5];
     let grazing = Footprint::Differentials {
         dx: [0.0f32, 1e-3],
         dy: [f32::MAX, 0.0],
     };
-    assert!(t.sample_footprint(far, &grazing, &many).is_finite());
-    assert_eq!(t.sample_footprint([f64::NAN, 0.5], &grazing, &many), 0.0);
+    assert!(t.multiband_footprint(far, &grazing, &many).is_finite());
+    assert_eq!(t.multiband_footprint([f64::NAN, 0.5], &grazing, &many), 0.0);
 }
 
 const FULL: usize = 512;

@@ -512,10 +512,10 @@ fn fade_is_the_papers_rule_at_integers_and_continuous_between() {
     let bands = Bands::new(-4, [1.0; 6]).unwrap();
     for s in -12..6 {
         for b in 0..6 {
-            // The paper keeps band b while s + first_band + b < 0.
+            // The paper keeps band b while log2_width + first_band + b < 0.
             let paper = if s + -4 + (b as i32) < 0 { 1.0 } else { 0.0 };
             // At integer s the continuous rule equals the paper's except at the one band whose
-            // j = s + first_band + b is exactly -1..0, which it keeps whole (clamp(1) = 1).
+            // j = log2_width + first_band + b is exactly -1..0, which it keeps whole (clamp(1) = 1).
             assert_eq!(bands.fade(b, s as f32), paper, "s={s} b={b}");
         }
     }

@@ -87,7 +87,7 @@ fn point_slices_give_the_per_point_bits_in_every_mode() {
         );
         run(
             &Eval::footprint(&fp[..], &fb),
-            &|i| tile.sample_footprint(p[i], &fp[i], &fb),
+            &|i| tile.multiband_footprint(p[i], &fp[i], &fb),
             "footprint, per point",
         );
         run(
@@ -193,7 +193,7 @@ fn bad_requests_are_errors_and_leave_the_output_alone() {
 }
 
 /// `retained_std_dev` follows the window of a `FootprintBands`: the measured standard
-/// deviation of `sample_footprint` matches it, and the paper's window (all the function knew
+/// deviation of `multiband_footprint` matches it, and the paper's window (all the function knew
 /// before) gives a value off by far more than the measurement's error.
 #[test]
 fn retained_std_dev_follows_the_band_sets_window() {
@@ -213,7 +213,7 @@ fn retained_std_dev_follows_the_band_sets_window() {
                     uniform(&mut rng, 0.0, 4096.0),
                     uniform(&mut rng, 0.0, 4096.0),
                 ];
-                sum2 += f64::from(tile.sample_footprint(p, &fp, &fb)).powi(2);
+                sum2 += f64::from(tile.multiband_footprint(p, &fp, &fb)).powi(2);
             }
             let measured = (sum2 / count as f64).sqrt();
             let predicted = f64::from(retained_std_dev(&fb, s));

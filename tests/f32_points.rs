@@ -28,8 +28,8 @@ fn f32_values(tile: &T3) -> [u32; 13] {
     [
         tile.multiband(p, &bands, g.s),
         tile.multiband(p, &rotated, g.s),
-        tile.sample_footprint(p, &Footprint::Width(g.width), &footprint_bands),
-        tile.sample_footprint(p, &anisotropic, &footprint_bands),
+        tile.multiband_footprint(p, &Footprint::Width(g.width), &footprint_bands),
+        tile.multiband_footprint(p, &anisotropic, &footprint_bands),
         curl[0],
         curl[1],
         curl[2],
@@ -69,7 +69,7 @@ fn f32_fills(tile: &T3) -> [u64; 6] {
         &|p| tile.sample_projected(p, g.normal),
         &|p| tile.multiband(p, &bands, g.s),
         &|p| tile.multiband_projected(p, g.normal, &bands, g.s),
-        &|p| tile.sample_footprint(p, &anisotropic, &footprint_bands),
+        &|p| tile.multiband_footprint(p, &anisotropic, &footprint_bands),
     ];
     let mut hashes = [0u64; 6];
     for (k, eval) in evals.iter().enumerate() {

@@ -1,4 +1,4 @@
-//! The footprint-driven entry points seen from outside: `s` from a footprint, the fade window,
+//! The footprint-driven entry points seen from outside: `log2_width` from a footprint, the fade window,
 //! the visible band range, ray-differential transfer, and their agreement with `multiband`.
 
 mod common;
@@ -18,14 +18,14 @@ fn some_windows() -> Vec<FadeWindow> {
         FadeWindow::new(0.25, 0.25).unwrap(),
         FadeWindow::new(-2.5, -0.75).unwrap(),
         // Found by the footprint fuzz target: for s far below one ulp of first_band,
-        // s + first_band rounds, and visible() once disagreed with fade() about the last band.
+        // log2_width + first_band rounds; visible() and fade() must agree about the last band.
         FadeWindow::new(0.0, 3.205_324_2e-23).unwrap(),
         // A ramp so wide that a weight inside it is below the smallest f32.
         FadeWindow::new(-f32::MAX, 2.0f32.powi(-140)).unwrap(),
     ]
 }
 
-/// Values of `s` that matter: integers, half-integers, fractions near the band edges, huge,
+/// Values of `log2_width` that matter: integers, half-integers, fractions near the band edges, huge,
 /// infinite and NaN.
 fn some_s() -> Vec<f32> {
     let mut s: Vec<f32> = (-40..=40).map(|k| k as f32 * 0.25).collect();
@@ -295,7 +295,7 @@ fn paper_window_reproduces_multiband_bit_for_bit() {
         let s = fp1.log2_width();
         let bands = bands6();
         assert_eq!(
-            t1.sample_footprint([p[0]], &Footprint::Width(w), &fb)
+            t1.multiband_footprint([p[0]], &Footprint::Width(w), &fb)
                 .to_bits(),
             t1.multiband([p[0]], &bands, s).to_bits()
         );
@@ -304,13 +304,14 @@ fn paper_window_reproduces_multiband_bit_for_bit() {
             dy: [-0.1 * w, 0.5 * w],
         };
         assert_eq!(
-            t2.sample_footprint([p[0], p[1]], &d2, &fb).to_bits(),
+            t2.multiband_footprint([p[0], p[1]], &d2, &fb).to_bits(),
             t2.multiband([p[0], p[1]], &bands, d2.log2_width())
                 .to_bits()
         );
         let p3 = [p[0], p[1], p[2]];
         assert_eq!(
-            t3.sample_footprint(p3, &Footprint::Width(w), &fb).to_bits(),
+            t3.multiband_footprint(p3, &Footprint::Width(w), &fb)
+                .to_bits(),
             t3.multiband(p3, &bands, s).to_bits()
         );
         let n = [0.2f32, -0.5, 0.8];
@@ -320,7 +321,8 @@ fn paper_window_reproduces_multiband_bit_for_bit() {
             t3.multiband_projected(p3, n, &bands, s).to_bits()
         );
         assert_eq!(
-            t4.sample_footprint(p, &Footprint::Width(w), &fb).to_bits(),
+            t4.multiband_footprint(p, &Footprint::Width(w), &fb)
+                .to_bits(),
             t4.multiband(p, &bands, s).to_bits()
         );
         // Time-varying noise is the 4D noise with the footprint measured in space alone.
@@ -335,7 +337,7 @@ fn paper_window_reproduces_multiband_bit_for_bit() {
         assert_eq!(
             t4.multiband([p3[0], p3[1], p3[2], p[3]], &fb, d3.log2_width())
                 .to_bits(),
-            t4.sample_footprint(p, &d4, &fb).to_bits()
+            t4.multiband_footprint(p, &d4, &fb).to_bits()
         );
     }
 }
@@ -371,7 +373,7 @@ fn on_a_surface_the_footprint_is_measured_in_its_plane() {
         0.0
     );
     assert_eq!(
-        t3.sample_footprint([f64::INFINITY, 0.0, 0.0], &flat, &fb),
+        t3.multiband_footprint([f64::INFINITY, 0.0, 0.0], &flat, &fb),
         0.0
     );
 }
@@ -386,8 +388,11 @@ fn footprints_beyond_every_band_give_the_mean_and_cost_nothing() {
     let mut pts = Points(3);
     for _ in 0..100 {
         let p = [pts.unit() * 50.0, pts.unit() * 50.0];
-        assert_eq!(t2.sample_footprint(p, &Footprint::Width(16.01), &fb), 0.0);
-        assert!(t2.sample_footprint(p, &Footprint::Width(15.9), &fb) != 0.0);
+        assert_eq!(
+            t2.multiband_footprint(p, &Footprint::Width(16.01), &fb),
+            0.0
+        );
+        assert!(t2.multiband_footprint(p, &Footprint::Width(15.9), &fb) != 0.0);
     }
 }
 
@@ -445,13 +450,13 @@ fn non_finite_footprints_cull_every_band() {
     let p = [0.3f64, 1.7, 2.2];
     let fine = Footprint::Width(1e-3);
     // The point shows detail at a small footprint, so 0 below is culling, not chance.
-    assert_ne!(t3.sample_footprint(p, &fine, &fb), 0.0);
+    assert_ne!(t3.multiband_footprint(p, &fine, &fb), 0.0);
     for fp in nans {
         assert_eq!(fp.log2_width(), f32::INFINITY, "{fp:?}");
         assert_eq!(fb.lookups(&fp), (1, f32::INFINITY), "{fp:?}");
         assert!(fb.visible(fp.log2_width()).is_empty());
         assert_eq!(fp.in_plane(n).log2_width(), f32::INFINITY, "{fp:?}");
-        assert_eq!(t3.sample_footprint(p, &fp, &fb), 0.0, "{fp:?}");
+        assert_eq!(t3.multiband_footprint(p, &fp, &fb), 0.0, "{fp:?}");
         assert_eq!(t3.curl_footprint(p, &fp, &fb), [0.0; 3], "{fp:?}");
         for many in [fb, fb.with_max_anisotropy(8)] {
             let grid = Grid::row(p, [0.25, 0.0, 0.0], 8);

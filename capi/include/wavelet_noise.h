@@ -329,12 +329,12 @@ enum WnStatus wn_sample_projected(const struct WnTile *tile,
  * that the output has variance 1 when nothing is culled. `o_b` is a fixed offset per band.
  *
  * `footprint` is the width of the pixel's footprint in units of `p` (isotropic). With
- * `s = log2(footprint)`, band `b` keeps the fraction `clamp(-(s + first_band + b), 0, 1)` of
+ * `log2_width = log2(footprint)`, band `b` keeps the fraction `clamp(-(log2_width + first_band + b), 0, 1)` of
  * its weight, so a band fades out continuously where it would alias, and fully culled bands
  * cost nothing. A footprint `<= 0` or NaN culls nothing (an unfiltered lookup); an infinite
  * footprint culls everything (0). Culled bands still count in the normalisation, so distant
  * surfaces fade to the mean as a filtered texture would. The result equals Rust's
- * `Tile::multiband(p, &Bands::<count>::new(first_band, weights)?, s)` bit for bit.
+ * `Tile::multiband(p, &Bands::<count>::new(first_band, weights)?, log2_width)` bit for bit.
  *
  * Errors: `WN_ERR_NULL` / `WN_ERR_ALIGN` (`tile`, `p`, `weights` unless `count` is 0, `out`),
  * `WN_ERR_DIMENSION` (`dims != d`), `WN_ERR_SIZE` (`count > WN_MAX_BANDS`), `WN_ERR_WEIGHT`
@@ -396,7 +396,7 @@ enum WnStatus wn_curl(const struct WnTile *tile, const double *p, float *out);
  * evaluated. `footprint` is the width of a particle's cell (or a pixel) in units of `p`,
  * rounded to `float` (the core's `Footprint::Width`); a width `<= 0` or NaN culls nothing, an
  * infinite one culls everything (zero flow). Bands fade with the core's default window for
- * footprints, `FadeWindow::WIDE` (`-1..1` in `s + first_band + b`; `wn_multiband` uses the
+ * footprints, `FadeWindow::WIDE` (`-1..1` in `log2_width + first_band + b`; `wn_multiband` uses the
  * paper's `-1..0`). Band `b` contributes in proportion to `w_b * 2^(first_band + b + 1)`: use
  * weights falling faster than `2^-b` for a flow dominated by its large eddies. Always finite.
  *

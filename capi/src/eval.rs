@@ -129,7 +129,7 @@ impl Eval {
         }
     }
 
-    /// Checked band parameters and the footprint's `s`.
+    /// Checked band parameters and the footprint's `log2_width`.
     ///
     /// # Safety
     /// If `count > 0` and `weights` is non-NULL and aligned, it must be valid for reads of
@@ -163,7 +163,7 @@ impl Eval {
 /// `MAX_BAND`, zeros first and `first_band` lowered to match: every real band keeps its
 /// exponent). The same bits follow because the normalisation adds only `0.0` terms for the
 /// zeros, the evaluation skips zero-weight bands, a band's exponent is `first_band + b + 1` in
-/// both, and its fade `clamp(-(s + first_band + b))` differs only in how the integers are
+/// both, and its fade `clamp(-(log2_width + first_band + b))` differs only in how the integers are
 /// split: where the fade is strictly between 0 and 1, `|s|` is below 2^11 with at most 24
 /// significant bits, so both sums are exact; elsewhere rounding is monotone and both clamp to
 /// the same end.
@@ -223,7 +223,7 @@ pub unsafe fn footprint_bands(
     Ok((FootprintBands::new(bands), footprint_width(width)))
 }
 
-/// `s = log2(width)` for an isotropic footprint `width > 0` (computed in `f64` through
+/// `log2_width = log2(width)` for an isotropic footprint `width > 0` (computed in `f64` through
 /// `libm`, then rounded to `f32`); a width `<= 0` or NaN gives `-inf`, which culls nothing.
 /// An infinite width gives `+inf`, which culls every band.
 pub fn footprint_log2(width: f64) -> f32 {

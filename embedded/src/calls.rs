@@ -34,10 +34,10 @@ calls! {
     wn_sample_with_gradient(t: &T3, p: [f32; 3]) -> (f32, [f32; 3]) { t.sample_with_gradient(p) }
     wn_multiband(t: &T3, p: [f32; 3], b: &B3, s: f32) -> f32 { t.multiband(p, b, s) }
     wn_footprint_width(t: &T3, p: [f32; 3], f: &Footprint<3>, b: &F3) -> f32 {
-        t.sample_footprint(p, f, b)
+        t.multiband_footprint(p, f, b)
     }
     wn_footprint_anisotropic(t: &T3, p: [f32; 3], f: &Footprint<3>, b: &F3) -> f32 {
-        t.sample_footprint(p, f, b)
+        t.multiband_footprint(p, f, b)
     }
     wn_curl(t: &T3, p: [f32; 3]) -> [f32; 3] { t.curl(p) }
     wn_curl_footprint(t: &T3, p: [f32; 3], f: &Footprint<3>, b: &F3) -> [f32; 3] {
@@ -115,7 +115,7 @@ calls! {
     f64_sample(t: &T3, p: [f64; 3]) -> f32 { t.sample(p) }
     f64_multiband(t: &T3, p: [f64; 3], b: &B3, s: f32) -> f32 { t.multiband(p, b, s) }
     f64_footprint_width(t: &T3, p: [f64; 3], f: &Footprint<3>, b: &F3) -> f32 {
-        t.sample_footprint(p, f, b)
+        t.multiband_footprint(p, f, b)
     }
     f64_curl(t: &T3, p: [f64; 3]) -> [f32; 3] { t.curl(p) }
     f64_sample_projected(t: &T3, p: [f64; 3], n: [f32; 3]) -> f32 { t.sample_projected(p, n) }

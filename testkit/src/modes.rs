@@ -224,7 +224,8 @@ fn fill_batch<'a, B, const N: usize, const D: usize, const K: usize>(
 }
 
 /// The modes of every dimension `D`, named by [`dimension_names!`] in the order of
-/// [`dimension_modes`].
+/// [`dimension_modes`]. The names are the keys of the pins in [`golden::MODES`]
+/// (`sample_footprint` is `Tile::multiband_footprint`).
 const DIMENSION_MODES: usize = 22;
 
 macro_rules! dimension_names {
@@ -269,7 +270,7 @@ fn dimension_modes<const N: usize, const D: usize>(tile: &Pinned<N, D>) -> [u64;
     let per_point = per_point_footprints::<D>(MAX_BATCH);
 
     let footprint = |fs: &[Footprint<D>], b: FootprintBands<5>| {
-        hash(|h| at_points(h, fs, |p, f| tile.sample_footprint(p, f, &b)))
+        hash(|h| at_points(h, fs, |p, f| tile.multiband_footprint(p, f, &b)))
     };
     let geometry = hash(|h| {
         for f in &fs {

@@ -108,7 +108,7 @@ pub enum Lookup {
     FullBand,
     /// Footprint-culled with the crate's rule (the longer axis of the differentials).
     Culled(FadeWindow),
-    /// Footprint-culled with `s` from another reading of the anisotropic footprint.
+    /// Footprint-culled with `log2_width` from another reading of the anisotropic footprint.
     CulledBy(FadeWindow, Anisotropy),
     /// Footprint-culled with up to this many probes along an anisotropic footprint
     /// (`FootprintBands::with_max_anisotropy`).
@@ -291,7 +291,7 @@ impl Scene {
         (sub(hit.point, self.center), hit.footprint())
     }
 
-    /// `s` of a hit as the crate's kernel computes it (plane: the 2D footprint; sphere: the
+    /// `log2_width` of a hit as the crate's kernel computes it (plane: the 2D footprint; sphere: the
     /// footprint in the tangent plane, in noise units).
     pub fn log2_footprint(&self, hit: &Hit) -> f32 {
         match hit.surface {
@@ -340,7 +340,7 @@ impl Scene {
     /// row's sphere points in one batch, with the same bits).
     pub fn shade(&self, tex: &Textures, bands: &Bands<BANDS>, hit: &Hit, lookup: Lookup) -> f32 {
         match self.lookup(bands, hit, lookup) {
-            (fb, LookupFootprint::Plane(p, fp)) => tex.plane.sample_footprint(p, &fp, &fb),
+            (fb, LookupFootprint::Plane(p, fp)) => tex.plane.multiband_footprint(p, &fp, &fb),
             (fb, LookupFootprint::Sphere(p, fp)) => {
                 let mut v = [0.0f32];
                 let eval = Eval::footprint_on_surface(fp, hit.normal, &fb);
@@ -354,7 +354,7 @@ impl Scene {
 
     /// The number of bands [`shade`](Self::shade) evaluates for a hit: the probes the crate
     /// takes times the length of the visible range each iterates over (every weight of the
-    /// texture is non-zero, so none is skipped inside it), for the `s` the kernel derives.
+    /// texture is non-zero, so none is skipped inside it), for the `log2_width` the kernel derives.
     pub fn bands_evaluated(&self, bands: &Bands<BANDS>, hit: &Hit, lookup: Lookup) -> usize {
         let (fb, (probes, s)) = match self.lookup(bands, hit, lookup) {
             (fb, LookupFootprint::Plane(_, fp)) => (fb, fb.lookups(&fp)),
@@ -443,7 +443,7 @@ impl Evaluations {
     }
 }
 
-/// The centre of each pixel: which surface it shows (if any) and its `s`.
+/// The centre of each pixel: which surface it shows (if any) and its `log2_width`.
 #[derive(Clone, Copy, Debug)]
 pub struct PixelInfo {
     pub surface: Option<Surface>,
@@ -500,7 +500,7 @@ pub fn render_row(
             continue;
         };
         match scene.lookup(bands, &hit, lookup) {
-            (fb, LookupFootprint::Plane(p, fp)) => *v = tex.plane.sample_footprint(p, &fp, &fb),
+            (fb, LookupFootprint::Plane(p, fp)) => *v = tex.plane.multiband_footprint(p, &fp, &fb),
             (fb, LookupFootprint::Sphere(p, fp)) => {
                 sphere_bands = Some(fb);
                 at.push(x);
@@ -674,7 +674,7 @@ pub fn anisotropy_class(anisotropy: f32) -> usize {
 /// The labels of [`anisotropy_class`].
 pub const ANISOTROPY_CLASSES: [&str; 6] = ["1..2", "2..4", "4..8", "8..16", "16..32", ">= 32"];
 
-/// The distance bands of the error table: `floor(s)` from `lo` up, everything at or above
+/// The distance bands of the error table: `floor(log2_width)` from `lo` up, everything at or above
 /// `hi` in one bin.
 pub fn distance_bin(s: f32, lo: i32, hi: i32) -> i32 {
     (s.floor() as i32).clamp(lo, hi)

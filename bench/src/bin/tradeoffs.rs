@@ -469,16 +469,16 @@ fn aliasing(out: &mut String, panels: &mut Vec<Panel>) -> Result<(), Box<dyn std
     let weights: [f32; 8] = std::array::from_fn(|b| (-(b as f32) / 2.0).exp2());
     writeln!(
         out,
-        "### Bands and culling: aliasing at a pixel footprint of 2^s units"
+        "### Bands and culling: aliasing at a pixel footprint of 2^log2_width units"
     )?;
     writeln!(out)?;
     writeln!(
         out,
         "2D N=64 tile; bands with exponents -4.. (first band -5), weights 2^(-b/2). A \
-         {PIXELS}x{PIXELS} image with pixel spacing 2^s, one sample per pixel, against the \
+         {PIXELS}x{PIXELS} image with pixel spacing 2^log2_width, one sample per pixel, against the \
          reference: all 8 bands averaged over {SUPER}x{SUPER} supersamples per pixel (a box \
          filter). RMS error in units of the noise's standard deviation (1). Culled: \
-         `multiband(p, bands, s)` (bands fade out as they would alias); unculled: s = -inf."
+         `multiband(p, bands, log2_width)` (bands fade out as they would alias); unculled: log2_width = -inf."
     )?;
     writeln!(out)?;
     writeln!(

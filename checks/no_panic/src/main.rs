@@ -55,10 +55,10 @@ checked! {
     multiband_3d(t: &T3, p: [f64; 3], b: &B, s: f32) -> f32 { t.multiband(p, b, s) }
     multiband_4d(t: &T4, p: [f32; 4], b: &FB, s: f32) -> f32 { t.multiband(p, b, s) }
     footprint_2d(t: &T2, p: [f32; 2], f: &Footprint<2>, b: &FB) -> f32 {
-        t.sample_footprint(p, f, b)
+        t.multiband_footprint(p, f, b)
     }
     footprint_3d(t: &T3, p: [f64; 3], f: &Footprint<3>, b: &FB) -> f32 {
-        t.sample_footprint(p, f, b)
+        t.multiband_footprint(p, f, b)
     }
     to_uniform_f(x: f32) -> f32 { to_uniform(x) }
     threshold(c: f32) -> f32 { threshold_for_coverage(c) }

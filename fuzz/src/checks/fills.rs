@@ -310,7 +310,7 @@ fn check_point_fills<const N: usize, const K: usize>(
     );
     run(
         &Eval::footprint(&footprints[..], &fb),
-        &|i| t.sample_footprint(points[i], &footprints[i], &fb),
+        &|i| t.multiband_footprint(points[i], &footprints[i], &fb),
         "footprint, per-point footprints",
     );
     run(

@@ -50,7 +50,7 @@ fn fuzzed_window(input: &mut Bytes<'_>) -> FadeWindow {
     }
 }
 
-/// `visible(s)` is a prefix of the bands, and exactly those whose fade is not zero.
+/// `visible(log2_width)` is a prefix of the bands, and exactly those whose fade is not zero.
 fn check_visible<const K: usize>(bands: &FootprintBands<K>, s: f32) {
     let visible = bands.visible(s);
     assert_eq!(visible.start, 0, "visible({s}) = {visible:?}");
@@ -178,13 +178,13 @@ fn check_curl_footprint<const N: usize>(
     }
 }
 
-/// Fuzz the footprint-driven entry points (`sample_footprint` in 2D and 3D,
-/// `multiband_projected` at the footprint's `s` in the surface's plane, `multiband` at a 4D
+/// Fuzz the footprint-driven entry points (`multiband_footprint` in 2D and 3D,
+/// `multiband_projected` at the footprint's `log2_width` in the surface's plane, `multiband` at a 4D
 /// point with time, `curl_footprint`) and the
 /// footprint arithmetic (`log2_width`, `in_plane`, `transfer`, `FadeWindow`, `visible`)
 /// against fixed tiles. Besides no panic and finite output: `visible` is exactly the bands
 /// with a non-zero fade, and with the paper's window every footprint-driven value equals the
-/// `multiband` call at the footprint's `s` bit for bit. Each case also runs with a fuzzed
+/// `multiband` call at the footprint's `log2_width` bit for bit. Each case also runs with a fuzzed
 /// `with_max_anisotropy` (the entry points above and the on-surface batch): the setting is
 /// clamped to `1..=MAX_ANISOTROPY`, `lookups` never exceeds it, and one probe (one allowed,
 /// a width, bad or zero differentials, a near-isotropic pixel) gives the isotropic bits.
@@ -227,26 +227,26 @@ pub fn check_footprint(data: &[u8]) {
             let s = fp.log2_width();
             check_visible(&fb, s);
             let q = [p[0], p[1]];
-            let v = f.d2.sample_footprint(q, &fp, &fb);
-            check_footprint_value(v, finite(&q), "sample_footprint 2D");
-            let v = f.d2.sample_footprint(q, &fp, &paper);
+            let v = f.d2.multiband_footprint(q, &fp, &fb);
+            check_footprint_value(v, finite(&q), "multiband_footprint 2D");
+            let v = f.d2.multiband_footprint(q, &fp, &paper);
             let want = f.d2.multiband(q, &bands, s);
             assert!(
                 same_value(v, want),
                 "2D paper window {v} vs multiband {want}"
             );
-            let isotropic = f.d2.sample_footprint(q, &fp, &fb);
+            let isotropic = f.d2.multiband_footprint(q, &fp, &fb);
             let (many, count) = probed(&mut input, &fb, &fp);
-            let v = f.d2.sample_footprint(q, &fp, &many);
+            let v = f.d2.multiband_footprint(q, &fp, &many);
             check_probed_value(
                 v,
                 isotropic,
                 count,
                 finite(&q),
-                "sample_footprint 2D, probed",
+                "multiband_footprint 2D, probed",
             );
             // One probe allowed is today's evaluation: multiband at the footprint's s.
-            let one = f.d2.sample_footprint(q, &fp, &fb.with_max_anisotropy(1));
+            let one = f.d2.multiband_footprint(q, &fp, &fb.with_max_anisotropy(1));
             let want = f.d2.multiband(q, &fb, s);
             assert!(same_value(one, want), "one probe {one} vs multiband {want}");
         }
@@ -271,7 +271,7 @@ pub fn check_footprint(data: &[u8]) {
                     "surface paper window {v} vs multiband_projected {want}"
                 );
             }
-            let v = f.d3.sample_footprint(q, &fp, &paper);
+            let v = f.d3.multiband_footprint(q, &fp, &paper);
             let want = f.d3.multiband(q, &bands, fp.log2_width());
             assert!(
                 same_value(v, want),
@@ -322,15 +322,15 @@ pub fn check_footprint(data: &[u8]) {
             if !has_direction(normal) {
                 assert_eq!(out[0], 0.0, "no normal gave {}", out[0]);
             }
-            let isotropic = f.d3.sample_footprint(q, &fp, &fb);
+            let isotropic = f.d3.multiband_footprint(q, &fp, &fb);
             let (many, count) = probed(&mut input, &fb, &fp);
-            let v = f.d3.sample_footprint(q, &fp, &many);
+            let v = f.d3.multiband_footprint(q, &fp, &many);
             check_probed_value(
                 v,
                 isotropic,
                 count,
                 finite(&q),
-                "sample_footprint 3D, probed",
+                "multiband_footprint 3D, probed",
             );
         }
         2 => {
@@ -356,7 +356,7 @@ pub fn check_footprint(data: &[u8]) {
             };
             let isotropic = f.d4.multiband(p, &fb, fp4.log2_width());
             let (many, count) = probed(&mut input, &fb, &fp4);
-            let v = f.d4.sample_footprint(p, &fp4, &many);
+            let v = f.d4.multiband_footprint(p, &fp4, &many);
             check_probed_value(
                 v,
                 isotropic,
