@@ -3,7 +3,7 @@
 //! show), with the footprint taken from ray differentials (Igehy 1999).
 //!
 //! A [`Footprint`] becomes `log2_width = log2(width)`, the culling variable of the band sum
-//! (`bands.rs`), which then walks only the bands that `log2_width` leaves visible. An anisotropic
+//! (`bands/`), which then walks only the bands that `log2_width` leaves visible. An anisotropic
 //! footprint may instead become several probes along its longer axis, each culled by the
 //! shorter one ([`Probes`]), the footprint-assembly idea of anisotropic texture filtering
 //! (Schilling, Knittel and Strasser 1996) applied to the band sum.

@@ -1,6 +1,6 @@
 //! The noise tile: its storage and statistics, and the per-point evaluations (Cook & DeRose
 //! 2005, appendix 1: `WNoise`, `WProjectedNoise`, `WMultibandNoise`). Generation is in
-//! `generate.rs`, batches in `fill.rs`.
+//! `generate.rs`, batches in `fill/`.
 
 use crate::bands::{band_normal, band_sum, BandSet, ShownPoints};
 use crate::coord::{reduce, Coord};

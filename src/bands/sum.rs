@@ -1,0 +1,81 @@
+//! The scalar band sum: the shown bands of a footprint at a point, in band order.
+
+use super::geometry::{band_at, band_points};
+use super::{BandAt, Decorrelation, FootprintBands};
+use crate::float::Real;
+
+/// `Σ weight_b · value(band b at p)` over the bands `bands` shows at `log2_width`, in band order, in
+/// the point's precision `F`: the sum of every scalar multiband evaluation.
+#[inline]
+pub(crate) fn band_sum<const N: usize, const D: usize, const K: usize, F: Real>(
+    p: [F; D],
+    log2_width: f32,
+    bands: &FootprintBands<K>,
+    mut value: impl FnMut(&BandAt<D, F>) -> f32,
+) -> F {
+    let decorrelation = bands.bands().decorrelation();
+    if let Some(shown) = ShownPoints::<D, K, F>::of::<N>(p, log2_width, bands) {
+        let mut sum = F::ZERO;
+        for (l, &weight) in shown.weights.iter().enumerate().take(shown.count) {
+            let at = BandAt {
+                point: shown.point(l),
+                rotation: None,
+            };
+            sum += F::from_f32(weight) * F::from_f32(value(&at));
+        }
+        return sum;
+    }
+    let mut sum = F::ZERO;
+    for band in bands.shown::<F>(log2_width) {
+        let at = band_at::<N, D, F>(p, band, decorrelation);
+        sum += F::from_f32(band.weight) * F::from_f32(value(&at));
+    }
+    sum
+}
+
+/// The bands a footprint shows at a point, with [`Decorrelation::Offsets`]: the first `count`
+/// lanes hold each shown band's weight and point, in band order.
+pub(crate) struct ShownPoints<const D: usize, const K: usize, F> {
+    pub(crate) count: usize,
+    pub(crate) weights: [f32; K],
+    /// `points[axis][l]`: the band point of lane `l`.
+    pub(crate) points: [[F; K]; D],
+}
+
+impl<const D: usize, const K: usize, F: Real> ShownPoints<D, K, F> {
+    /// The shown bands of `bands` at `log2_width` and their points at `p` (what [`band_at`] gives
+    /// each), or `None` for [`Decorrelation::Rotations`] or a point beyond the range of the
+    /// lanes (see [`band_points`]), which the band loop takes one band at a time.
+    #[inline(always)]
+    pub(crate) fn of<const N: usize>(
+        p: [F; D],
+        log2_width: f32,
+        bands: &FootprintBands<K>,
+    ) -> Option<Self> {
+        if bands.bands().decorrelation() != Decorrelation::Offsets {
+            return None;
+        }
+        let mut exponents = [0i32; K];
+        let mut weights = [0.0f32; K];
+        let mut count = 0;
+        for (band, (e, w)) in bands
+            .shown::<F>(log2_width)
+            .zip(exponents.iter_mut().zip(&mut weights))
+        {
+            (*e, *w) = (band.exponent, band.weight);
+            count += 1;
+        }
+        let points = band_points::<N, D, K, F>(p, &exponents, count)?;
+        Some(ShownPoints {
+            count,
+            weights,
+            points,
+        })
+    }
+
+    /// The point of lane `l`.
+    #[inline(always)]
+    pub(crate) fn point(&self, l: usize) -> [F; D] {
+        core::array::from_fn(|axis| self.points[axis][l])
+    }
+}

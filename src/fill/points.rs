@@ -1,0 +1,56 @@
+//! Slices of arbitrary points: the batched lookups of [`Tile::fill`] over `[[T; D]]`.
+
+use super::Batch;
+use crate::coord::Coord;
+use crate::eval::{Eval, PerPoint};
+use crate::lanes;
+use crate::projected::{unit_normal, Projection};
+use crate::tile::{finite, Tile};
+
+impl<T: Coord, const D: usize> Batch<D> for [[T; D]] {
+    fn point_count(&self) -> Option<usize> {
+        Some(self.len())
+    }
+
+    fn parts(&self) -> (usize, usize) {
+        (1, self.len())
+    }
+
+    fn fill_parts<S: AsRef<[f32]>, const N: usize, const K: usize>(
+        &self,
+        tile: &Tile<S, N, D>,
+        eval: &Eval<'_, D, K>,
+        parts: core::ops::Range<usize>,
+        out: &mut [f32],
+    ) {
+        let first = parts.start;
+        let Some(points) = self.get(parts) else {
+            return;
+        };
+        match eval {
+            Eval::Plain => {
+                return lanes::sample_points::<T, N, D>(tile.coefficients_exact(), points, out)
+            }
+            // One normal for every point: its constants once, as a grid fill has them.
+            Eval::Projected {
+                normal: PerPoint::All(normal),
+            } => {
+                let Some(projection) = unit_normal::<T::Float>(*normal).map(Projection::new) else {
+                    return out.fill(0.0);
+                };
+                let c = tile.coefficients();
+                for (p, v) in points.iter().zip(out.iter_mut()) {
+                    *v = match finite::<T, D>(*p) {
+                        Some(r) => projection.value(c, N, core::array::from_fn(|a| r[a])),
+                        None => 0.0,
+                    };
+                }
+                return;
+            }
+            _ => {}
+        }
+        for (k, (p, v)) in points.iter().zip(out.iter_mut()).enumerate() {
+            *v = eval.value(tile, *p, first + k);
+        }
+    }
+}
