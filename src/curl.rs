@@ -222,7 +222,7 @@ mod tests {
         let o = curl_offset(16, c);
         let sum = band_sum::<16, 3, 3, f64>(p, s, &as_if, |band| {
             let q = [0, 1, 2].map(|i| reduce(band.point[i] + o[i], 16.0));
-            Stencil::at(q, 16).value(t.coefficients())
+            Stencil::at(q, 16).value_exact::<16>(t.coefficients())
         });
         sum * t.inv_std()
     }

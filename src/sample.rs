@@ -17,9 +17,6 @@ pub(crate) struct Stencil<const D: usize> {
     pub(crate) weights: [[f32; 3]; D],
     /// The `t` of each axis, kept for gradients.
     pub(crate) t: [f32; D],
-    /// The tile size (read by the run-time-`n` definition the unit tests keep).
-    #[cfg_attr(not(test), allow(dead_code))]
-    pub(crate) n: usize,
 }
 
 impl<const D: usize> Stencil<D> {
@@ -43,29 +40,7 @@ impl<const D: usize> Stencil<D> {
             offsets,
             weights,
             t,
-            n,
         }
-    }
-
-    /// The value of the stencil over `coeffs`, in the canonical order (the definition the
-    /// unit tests hold the fast kernels to).
-    #[cfg(test)]
-    #[inline]
-    pub(crate) fn value(&self, coeffs: &[f32]) -> f32 {
-        weighted_sum(coeffs, self.n, &self.offsets, &self.weights)
-    }
-
-    /// The gradient: one sum per axis with that axis's weights replaced by their derivatives.
-    #[cfg(test)]
-    #[inline]
-    pub(crate) fn gradient(&self, coeffs: &[f32]) -> [f32; D] {
-        let mut grad = [0.0f32; D];
-        for (axis, g) in grad.iter_mut().enumerate() {
-            let mut w = self.weights;
-            w[axis] = bspline::derivative_weights(self.t[axis]);
-            *g = weighted_sum(coeffs, self.n, &self.offsets, &w);
-        }
-        grad
     }
 }
 
@@ -78,71 +53,9 @@ pub(crate) fn wrapped_neighbours(mid: usize, n: usize) -> [usize; 3] {
     [lo, m, hi]
 }
 
-/// The three taps of the coefficient row starting at `start`: the row is taken as one slice
-/// of `n` values, so a single check covers it, and the axis-0 offsets (the same for all rows
-/// of a stencil, below `n`) are checked once, or seen in range when `n` is a power of two.
-/// The rows and taps of a stencil are in the tile; one that was not (a slice shorter than
-/// `n^D`) would count as zeros.
-#[inline(always)]
-fn row(c: &[f32], start: usize, n: usize, off: &[usize; 3], w: &[f32; 3]) -> f32 {
-    let Some(r) = c.get(start..start + n) else {
-        return 0.0;
-    };
-    let mask = if n.is_power_of_two() {
-        n - 1
-    } else {
-        usize::MAX
-    };
-    let tap = |i: usize| r.get(i & mask).copied().unwrap_or(0.0);
-    w[0] * tap(off[0]) + w[1] * tap(off[1]) + w[2] * tap(off[2])
-}
-
-#[inline(always)]
-fn plane(c: &[f32], base: usize, n: usize, off: &[[usize; 3]], w: &[[f32; 3]]) -> f32 {
-    let (o, wa) = (&off[1], &w[1]);
-    wa[0] * row(c, base + o[0], n, &off[0], &w[0])
-        + wa[1] * row(c, base + o[1], n, &off[0], &w[0])
-        + wa[2] * row(c, base + o[2], n, &off[0], &w[0])
-}
-
-#[inline(always)]
-fn volume(c: &[f32], base: usize, n: usize, off: &[[usize; 3]], w: &[[f32; 3]]) -> f32 {
-    let (o, wa) = (&off[2], &w[2]);
-    wa[0] * plane(c, base + o[0], n, off, w)
-        + wa[1] * plane(c, base + o[1], n, off, w)
-        + wa[2] * plane(c, base + o[2], n, off, w)
-}
-
-#[inline(always)]
-fn hypervolume(c: &[f32], n: usize, off: &[[usize; 3]], w: &[[f32; 3]]) -> f32 {
-    let (o, wa) = (&off[3], &w[3]);
-    wa[0] * volume(c, o[0], n, off, w)
-        + wa[1] * volume(c, o[1], n, off, w)
-        + wa[2] * volume(c, o[2], n, off, w)
-}
-
-/// `Σ Π_axis w[axis][j_axis] · c[Σ offsets[axis][j_axis]]`, nested with axis 0 innermost:
-/// `((w0·a + w1·b) + w2·c)` at every level. `offsets[0]` are indices within a row of `n`
-/// (below `n`), the others multiples of the axis stride.
-#[inline(always)]
-pub(crate) fn weighted_sum<const D: usize>(
-    c: &[f32],
-    n: usize,
-    offsets: &[[usize; 3]; D],
-    w: &[[f32; 3]; D],
-) -> f32 {
-    match D {
-        1 => row(c, 0, n, &offsets[0], &w[0]),
-        2 => plane(c, 0, n, offsets, w),
-        3 => volume(c, 0, n, offsets, w),
-        _ => hypervolume(c, n, offsets, w),
-    }
-}
-
-// The per-point kernel with the tile size known at compile time. It computes what
-// `Stencil::at` and `weighted_sum` compute, operation for operation, but splits each
-// coordinate without a division or a data-dependent branch and checks the whole stencil
-// against the `N^D` coefficients once.
+// The per-point kernel with the tile size known at compile time. It builds what `Stencil::at`
+// builds, operation for operation, but splits each coordinate without a division or a
+// data-dependent branch, and checks the whole stencil against the `N^D` coefficients once.
 
 /// Where a point falls on the lattice, per axis: the middle coefficient index in `0..N` and
 /// `t = mid - (x - 1/2)` of [`lattice`].
@@ -209,20 +122,19 @@ impl<const D: usize> Split<D> {
             offsets,
             weights,
             t: self.t,
-            n: N,
         }
     }
 }
 
 impl<const D: usize> Stencil<D> {
-    /// [`value`](Self::value) for a stencil of an `N`-tile built by [`Split::stencil`], over
-    /// exactly `N^D` coefficients.
+    /// The value of the stencil of an `N`-tile over its `N^D` coefficients: [`tile_sum`].
     #[inline(always)]
     pub(crate) fn value_exact<const N: usize>(&self, coeffs: &[f32]) -> f32 {
         tile_sum::<N, D>(coeffs, &self.offsets, &self.weights)
     }
 
-    /// [`gradient`](Self::gradient) for a stencil built by [`Split::stencil`].
+    /// The gradient: one [`tile_sum`] per axis with that axis's weights replaced by their
+    /// derivatives.
     #[inline(always)]
     pub(crate) fn gradient_exact<const N: usize>(&self, coeffs: &[f32]) -> [f32; D] {
         let mut grad = [0.0f32; D];
@@ -268,7 +180,7 @@ pub(crate) fn sample_point_with_gradient<T: Coord, const N: usize, const D: usiz
 }
 
 /// The value at a point already reduced into `[0, N)^D` (a band's point, from `band_point`),
-/// bit for bit `Stencil::at(r, N).value(coeffs)`.
+/// bit for bit `Stencil::at(r, N).value_exact::<N>(coeffs)`.
 #[inline(always)]
 pub(crate) fn value_reduced<const N: usize, const D: usize, F: Real>(
     coeffs: &[f32],
@@ -280,7 +192,7 @@ pub(crate) fn value_reduced<const N: usize, const D: usize, F: Real>(
 }
 
 /// The value and gradient at a point already reduced into `[0, N)^D`, bit for bit
-/// `Stencil::at(r, N)`'s `value` and `gradient` (curl noise needs the gradient of every band).
+/// `Stencil::at(r, N)`'s `value_exact` and `gradient_exact` (curl noise needs the gradient of every band).
 #[inline(always)]
 pub(crate) fn value_and_gradient_reduced<const N: usize, const D: usize, F: Real>(
     coeffs: &[f32],
@@ -328,10 +240,12 @@ fn tile_volume<const N: usize>(c: &[f32], base: usize, off: &[[usize; 3]], w: &[
         + wa[2] * tile_plane::<N>(c, base + o[2], off, w)
 }
 
-/// [`weighted_sum`] over exactly `N^D` coefficients (`c` is cut to that length once, so one
-/// check covers all the taps), in the same order with the same roundings.
+/// `Σ Π_axis w[axis][j_axis] · c[Σ off[axis][j_axis]]` over exactly `N^D` coefficients,
+/// nested with axis 0 innermost: `((w0·a + w1·b) + w2·c)` at every level. This order is the
+/// definition of a value. `off` are the coefficient offsets times the axis strides (each
+/// stencil's within the tile); `c` is cut to `N^D` once, so one check covers all the taps.
 #[inline(always)]
-fn tile_sum<const N: usize, const D: usize>(
+pub(crate) fn tile_sum<const N: usize, const D: usize>(
     c: &[f32],
     off: &[[usize; 3]; D],
     w: &[[f32; 3]; D],
@@ -393,15 +307,16 @@ mod tests {
             let r: [f64; D] = core::array::from_fn(|_| reduced_coordinate(&mut u, N));
             let stencil = Stencil::at(r, N);
             let (v, g) = value_and_gradient_reduced::<N, D, f64>(c, r);
+            let want = stencil.value_exact::<N>(c);
             assert_eq!(
                 value_reduced::<N, D, f64>(c, r).to_bits(),
-                stencil.value(c).to_bits(),
+                want.to_bits(),
                 "r = {r:?}"
             );
-            assert_eq!(v.to_bits(), stencil.value(c).to_bits(), "r = {r:?}");
+            assert_eq!(v.to_bits(), want.to_bits(), "r = {r:?}");
             assert_eq!(
                 g.map(f32::to_bits),
-                stencil.gradient(c).map(f32::to_bits),
+                stencil.gradient_exact::<N>(c).map(f32::to_bits),
                 "r = {r:?}"
             );
         }

@@ -2,7 +2,7 @@
 //! normalises multiband noise (the paper hard-codes 0.210 and 0.296, right only for its N = 128
 //! tiles).
 
-use crate::sample::{weighted_sum, wrapped_neighbours};
+use crate::sample::{tile_sum, wrapped_neighbours};
 
 /// A three-tap spectral factor `h` of the quadratic B-spline's autocorrelation
 /// `g = (1/120, 13/60, 11/20, 13/60, 1/120)`: `Σ_k h_k h_{k+d} = g_d`. It is the scaled
@@ -34,6 +34,10 @@ pub(crate) const fn uses_rows<const N: usize, const D: usize>() -> bool {
 /// [`plain_variance`] point by point, through the generic stencil (with `n = N`, which the
 /// compiler sees).
 fn plain_variance_by_points<const N: usize, const D: usize>(coeffs: &[f32]) -> f64 {
+    // A tile's coefficients, `N^D` of them; `get` says so without a panic path.
+    let Some(coeffs) = coeffs.get(..N.pow(D as u32)) else {
+        return 0.0;
+    };
     let n = N;
     let weights = [AUTOCORRELATION_FACTOR; D];
     let mut sum = 0.0f64;
@@ -46,7 +50,7 @@ fn plain_variance_by_points<const N: usize, const D: usize>(coeffs: &[f32]) -> f
             offsets[axis] = wrapped_neighbours(point[axis] + 1, n).map(|i| i * stride);
             stride *= n;
         }
-        let v = f64::from(weighted_sum(coeffs, n, &offsets, &weights));
+        let v = f64::from(tile_sum::<N, D>(coeffs, &offsets, &weights));
         sum += v * v;
         // Advance the odometer, axis 0 fastest.
         for p in point.iter_mut() {

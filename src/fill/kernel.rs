@@ -6,7 +6,7 @@ use super::grid::Grid;
 use crate::bands::band_coordinate;
 use crate::bspline;
 use crate::coord::{lattice, reduce};
-use crate::sample::{weighted_sum, wrapped_neighbours};
+use crate::sample::{tile_sum, wrapped_neighbours};
 
 /// Points per chunk of an output row: the unit of reuse of the axis-0 work.
 pub(super) const CHUNK: usize = 64;
@@ -228,7 +228,7 @@ impl<'a> RowKernel<'a> {
                     let axis = self.axis.offsets.iter().zip(&self.axis.weights);
                     for (v, (o, w)) in out.iter_mut().zip(axis) {
                         (offsets[0], weights[0]) = (*o, *w);
-                        *v = weighted_sum(coeffs, N, &offsets, &weights);
+                        *v = tile_sum::<N, D>(coeffs, &offsets, &weights);
                     }
                 }
                 Some(stencil) => {
