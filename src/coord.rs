@@ -464,6 +464,49 @@ pub(crate) fn remainder_operand<const N: usize>(x: f64) -> f64 {
     }
 }
 
+/// `p` in its own precision, or `None` if a coordinate is not finite (every evaluation gives
+/// the mean, 0, there).
+#[inline]
+pub(crate) fn finite<T: Coord, const D: usize>(p: [T; D]) -> Option<[T::Float; D]> {
+    // Loops rather than `array::map`, which the compiler leaves out of line here.
+    let mut r = [<T::Float as Real>::ZERO; D];
+    for (r, x) in r.iter_mut().zip(p) {
+        *r = x.to_float();
+        if !r.is_finite() {
+            return None;
+        }
+    }
+    Some(r)
+}
+
+/// `p` reduced into `[0, N)^D`, or `None` if a coordinate is not finite.
+#[inline]
+pub(crate) fn reduced<T: Coord, const N: usize, const D: usize>(
+    p: [T; D],
+) -> Option<[T::Float; D]> {
+    let mut r = finite(p)?;
+    for r in r.iter_mut() {
+        *r = reduce(*r, <T::Float as Real>::from_usize(N));
+    }
+    Some(r)
+}
+
+/// The first three coordinates (the projected modes run on 3D tiles only, which
+/// [`Eval::check`](crate::Eval) ensures).
+#[inline]
+pub(crate) fn as_3d<const D: usize, F: Real>(p: [F; D]) -> [F; 3] {
+    core::array::from_fn(|a| if a < D { p[a] } else { F::ZERO })
+}
+
+/// `mid - 1`, `mid`, `mid + 1` modulo `n`, for `mid` in `0..=n`.
+#[inline]
+pub(crate) fn wrapped_neighbours(mid: usize, n: usize) -> [usize; 3] {
+    let m = if mid >= n { mid - n } else { mid };
+    let lo = if m == 0 { n - 1 } else { m - 1 };
+    let hi = if m + 1 == n { 0 } else { m + 1 };
+    [lo, m, hi]
+}
+
 #[cfg(test)]
 mod tests {
     /// The long division gives `libm::fmod`'s exact remainder, bit for bit, over huge and

@@ -8,12 +8,13 @@
 //! construction, not by correction. Each band is band-limited (a derivative keeps a band in
 //! its octave), so the field culls by footprint exactly as the scalar noise does.
 
-use crate::bands::{band_at, BandRotation, FootprintBands};
+use crate::bands::{shown_at, BandRotation, FootprintBands};
+use crate::coord::finite;
 use crate::coord::{reduce, Coord};
 use crate::float::Real;
 use crate::footprint::{Footprint, Probes};
 use crate::sample::value_and_gradient_reduced;
-use crate::tile::{finite, Tile};
+use crate::tile::Tile;
 
 /// The offsets, in tile units, of the three components of the vector potential of a tile of
 /// size `n`: component `c` of the potential is the noise at `p + curl_offset(n, c)`.
@@ -143,16 +144,7 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
         let Some(p) = finite(p) else { return [0.0; 3] };
         let sum = match Probes::<3, T::Float>::of(footprint, bands) {
             None => self.curl_sum(p, footprint.log2_width_in::<T::Float>(), bands),
-            Some(probes) => {
-                let mut sum = [<T::Float as Real>::ZERO; 3];
-                for q in probes.points(p).flatten() {
-                    let v = self.curl_sum(q, probes.log2_width, bands);
-                    for (acc, vk) in sum.iter_mut().zip(v) {
-                        *acc += vk;
-                    }
-                }
-                sum.map(|x| x / <T::Float as Real>::from_small(probes.count as i32))
-            }
+            Some(probes) => probes.mean(p, |q, log2_width| self.curl_sum(q, log2_width, bands)),
         };
         let limit = <T::Float as Real>::from_f32(f32::MAX);
         sum.map(|x| {
@@ -180,13 +172,11 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
         bands: &FootprintBands<K>,
     ) -> [F; 3] {
         let c = self.coefficients();
-        let decorrelation = bands.bands().decorrelation();
         let mut sum = [F::ZERO; 3];
-        for band in bands.shown::<F>(log2_width) {
+        for (band, at) in shown_at::<N, 3, K, F>(p, log2_width, bands) {
             // d/dp of noise(p · 2^e) is 2^e times the gradient in band coordinates (`ldexp`,
             // correctly rounded; an f32 scale beyond the range is infinite and the sum clamps).
             let scale = F::from_f32(band.weight).scale(band.exponent);
-            let at = band_at::<N, 3, F>(p, band, decorrelation);
             let v = match &at.rotation {
                 Some(rotation) => rotated_curl_at::<N, F>(c, at.point, rotation),
                 None => curl_at::<N, F>(c, at.point).map(F::from_f32),

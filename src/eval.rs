@@ -5,12 +5,13 @@
 //! Every mode's value at a point is the per-point method's value there, bit for bit: a batch
 //! may share work between its points, never change what a point gets.
 
-use crate::bands::{band_normal, band_sum, BandSet, FootprintBands};
+use crate::bands::{BandSet, FootprintBands};
 use crate::coord::Coord;
+use crate::coord::{as_3d, finite};
 use crate::float::Real;
 use crate::footprint::{Footprint, Probes};
 use crate::projected::{projected_value, unit_normal};
-use crate::tile::{finite, Tile};
+use crate::tile::Tile;
 use crate::Error;
 
 /// A value shared by every point of a batch, or one per point (in the batch's output order).
@@ -263,7 +264,7 @@ impl<'a, const D: usize, const K: usize> Eval<'a, D, K> {
                 bands,
                 log2_width,
             } => match unit::<T::Float>(normal, i) {
-                Some(n) => multiband_projected_unit(tile, p, n, bands, *log2_width),
+                Some(n) => tile.multiband_projected_unit(p, n, bands, *log2_width),
                 None => 0.0,
             },
             Eval::Footprint {
@@ -298,13 +299,6 @@ fn unit<F: Real>(normal: &PerPoint<'_, [f32; 3]>, i: usize) -> Option<[f32; 3]> 
     normal.get(i).copied().and_then(unit_normal::<F>)
 }
 
-/// The first three coordinates (the projected modes run on 3D tiles only, which
-/// [`Eval::check`] ensures).
-#[inline]
-fn as_3d<const D: usize, F: Real>(p: [F; D]) -> [F; 3] {
-    core::array::from_fn(|a| if a < D { p[a] } else { F::ZERO })
-}
-
 /// A footprint of a 3D tile (see [`as_3d`]).
 #[inline]
 fn footprint_3d<const D: usize>(f: &Footprint<D>) -> Footprint<3> {
@@ -337,47 +331,11 @@ fn footprint_on_surface<
 ) -> f32 {
     let Some(probes) = Probes::<3, T::Float>::of(footprint, bands) else {
         let log2_width = footprint.log2_width_in::<T::Float>();
-        return multiband_projected_unit(tile, p, unit_normal, bands, log2_width);
+        return tile.multiband_projected_unit(p, unit_normal, bands, log2_width);
     };
     let Some(p) = finite(p) else { return 0.0 };
-    let c = tile.coefficients();
-    let mean = probes.mean(as_3d(p), |q, log2_width| {
-        band_sum::<N, 3, K, T::Float>(q, log2_width, bands, |band| {
-            projected_value(
-                c,
-                N,
-                band.point,
-                band_normal::<T::Float>(unit_normal, band.rotation.as_ref()),
-            )
-        })
+    let [mean] = probes.mean(as_3d(p), |q, log2_width| {
+        [tile.projected_band_sum(q, unit_normal, bands, log2_width)]
     });
     (mean * tile.inv_std_projected_in::<T::Float>()).to_f32()
-}
-
-/// [`Tile::multiband_projected`] for a normal that is already of unit length.
-#[inline]
-pub(crate) fn multiband_projected_unit<
-    S: AsRef<[f32]>,
-    T: Coord,
-    const N: usize,
-    const D: usize,
-    const K: usize,
->(
-    tile: &Tile<S, N, D>,
-    p: [T; D],
-    unit_normal: [f32; 3],
-    bands: &FootprintBands<K>,
-    log2_width: f32,
-) -> f32 {
-    let Some(p) = finite(p) else { return 0.0 };
-    let c = tile.coefficients();
-    let sum = band_sum::<N, 3, K, T::Float>(as_3d(p), log2_width, bands, |band| {
-        projected_value(
-            c,
-            N,
-            band.point,
-            band_normal::<T::Float>(unit_normal, band.rotation.as_ref()),
-        )
-    });
-    (sum * tile.inv_std_projected_in::<T::Float>()).to_f32()
 }

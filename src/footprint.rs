@@ -201,14 +201,21 @@ impl<const D: usize, F: Real> Probes<D, F> {
         })
     }
 
-    /// The mean of `value` over the probes around `p` (each probe's un-normalised band sum).
+    /// The mean of `value` over the probes around `p` (each probe's un-normalised band sum, or
+    /// the `M` components of one), summed in probe order, each component on its own.
     #[inline]
-    pub(crate) fn mean(&self, p: [F; D], mut value: impl FnMut([F; D], f32) -> F) -> F {
-        let mut sum = F::ZERO;
+    pub(crate) fn mean<const M: usize>(
+        &self,
+        p: [F; D],
+        mut value: impl FnMut([F; D], f32) -> [F; M],
+    ) -> [F; M] {
+        let mut sum = [F::ZERO; M];
         for q in self.points(p).flatten() {
-            sum += value(q, self.log2_width);
+            for (acc, v) in sum.iter_mut().zip(value(q, self.log2_width)) {
+                *acc += v;
+            }
         }
-        sum / F::from_small(self.count as i32)
+        sum.map(|x| x / F::from_small(self.count as i32))
     }
 }
 

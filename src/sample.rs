@@ -31,7 +31,7 @@ impl<const D: usize> Stencil<D> {
         let mut stride = 1usize;
         for axis in 0..D {
             let (mid, ta) = crate::coord::lattice(reduced[axis]);
-            offsets[axis] = wrapped_neighbours(mid, n).map(|i| i * stride);
+            offsets[axis] = crate::coord::wrapped_neighbours(mid, n).map(|i| i * stride);
             weights[axis] = bspline::weights(ta);
             t[axis] = ta;
             stride *= n;
@@ -42,15 +42,6 @@ impl<const D: usize> Stencil<D> {
             t,
         }
     }
-}
-
-/// `mid - 1`, `mid`, `mid + 1` modulo `n`, for `mid` in `0..=n`.
-#[inline]
-pub(crate) fn wrapped_neighbours(mid: usize, n: usize) -> [usize; 3] {
-    let m = if mid >= n { mid - n } else { mid };
-    let lo = if m == 0 { n - 1 } else { m - 1 };
-    let hi = if m + 1 == n { 0 } else { m + 1 };
-    [lo, m, hi]
 }
 
 // The per-point kernel with the tile size known at compile time. It builds what `Stencil::at`

@@ -3,7 +3,7 @@
 //! `generate.rs`, batches in `fill/`.
 
 use crate::bands::{band_normal, band_sum, BandSet, ShownPoints};
-use crate::coord::{reduce, Coord};
+use crate::coord::{as_3d, finite, Coord};
 use crate::float::Real;
 use crate::footprint::{Footprint, Probes};
 use crate::projected::{projected_value, unit_normal};
@@ -349,10 +349,10 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
             Some(probes) => {
                 let Some(p) = finite(p) else { return 0.0 };
                 let c = self.coefficients_exact();
-                let mean = probes.mean(p, |q, log2_width| {
-                    band_sum::<N, D, K, _>(q, log2_width, bands, |band| {
+                let [mean] = probes.mean(p, |q, log2_width| {
+                    [band_sum::<N, D, K, _>(q, log2_width, bands, |band| {
                         value_reduced::<N, D, _>(c, band.point)
-                    })
+                    })]
                 });
                 (mean * self.inv_std_in::<T::Float>()).to_f32()
             }
@@ -412,19 +412,47 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
         bands: &B,
         log2_width: f32,
     ) -> f32 {
-        let (Some(p), Some(normal)) = (finite(p), unit_normal::<T::Float>(normal)) else {
-            return 0.0;
-        };
-        let c = self.coefficients();
-        let sum = band_sum::<N, 3, K, _>(p, log2_width, &bands.footprint_bands(), |band| {
-            projected_value(
-                c,
-                N,
-                band.point,
-                band_normal::<T::Float>(normal, band.rotation.as_ref()),
-            )
-        });
+        match unit_normal::<T::Float>(normal) {
+            Some(unit) => {
+                self.multiband_projected_unit(p, unit, &bands.footprint_bands(), log2_width)
+            }
+            None => 0.0,
+        }
+    }
+}
+
+impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
+    /// [`multiband_projected`](Self::multiband_projected) for a normal that is already of unit
+    /// length, at the first three coordinates of `p` (the projected modes run on 3D tiles only,
+    /// which [`Eval::check`](crate::Eval) ensures).
+    #[inline]
+    pub(crate) fn multiband_projected_unit<T: Coord, const K: usize>(
+        &self,
+        p: [T; D],
+        unit_normal: [f32; 3],
+        bands: &FootprintBands<K>,
+        log2_width: f32,
+    ) -> f32 {
+        let Some(p) = finite(p) else { return 0.0 };
+        let sum = self.projected_band_sum(as_3d(p), unit_normal, bands, log2_width);
         (sum * self.inv_std_projected_in::<T::Float>()).to_f32()
+    }
+
+    /// The un-normalised multiband projected sum at the finite point `p` with a unit normal
+    /// (turned with each rotated band).
+    #[inline]
+    pub(crate) fn projected_band_sum<F: Real, const K: usize>(
+        &self,
+        p: [F; 3],
+        unit_normal: [f32; 3],
+        bands: &FootprintBands<K>,
+        log2_width: f32,
+    ) -> F {
+        let c = self.coefficients();
+        band_sum::<N, 3, K, F>(p, log2_width, bands, |band| {
+            let normal = band_normal::<F>(unit_normal, band.rotation.as_ref());
+            projected_value(c, N, band.point, normal)
+        })
     }
 }
 
@@ -438,31 +466,4 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> core::fmt::Debug for Tile<
             .field("projected_variance", &self.projected_variance)
             .finish_non_exhaustive()
     }
-}
-
-/// `p` in its own precision, or `None` if a coordinate is not finite (every evaluation gives
-/// the mean, 0, there).
-#[inline]
-pub(crate) fn finite<T: Coord, const D: usize>(p: [T; D]) -> Option<[T::Float; D]> {
-    // Loops rather than `array::map`, which the compiler leaves out of line here.
-    let mut r = [<T::Float as Real>::ZERO; D];
-    for (r, x) in r.iter_mut().zip(p) {
-        *r = x.to_float();
-        if !r.is_finite() {
-            return None;
-        }
-    }
-    Some(r)
-}
-
-/// `p` reduced into `[0, N)^D`, or `None` if a coordinate is not finite.
-#[inline]
-pub(crate) fn reduced<T: Coord, const N: usize, const D: usize>(
-    p: [T; D],
-) -> Option<[T::Float; D]> {
-    let mut r = finite(p)?;
-    for r in r.iter_mut() {
-        *r = reduce(*r, <T::Float as Real>::from_usize(N));
-    }
-    Some(r)
 }

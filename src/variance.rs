@@ -2,7 +2,8 @@
 //! normalises multiband noise (the paper hard-codes 0.210 and 0.296, right only for its N = 128
 //! tiles).
 
-use crate::sample::{tile_sum, wrapped_neighbours};
+use crate::coord::wrapped_neighbours;
+use crate::sample::tile_sum;
 
 /// A three-tap spectral factor `h` of the quadratic B-spline's autocorrelation
 /// `g = (1/120, 13/60, 11/20, 13/60, 1/120)`: `Σ_k h_k h_{k+d} = g_d`. It is the scaled

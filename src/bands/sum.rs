@@ -1,7 +1,7 @@
 //! The scalar band sum: the shown bands of a footprint at a point, in band order.
 
 use super::geometry::{band_at, band_points};
-use super::{BandAt, Decorrelation, FootprintBands};
+use super::{Band, BandAt, Decorrelation, FootprintBands};
 use crate::float::Real;
 
 /// `Σ weight_b · value(band b at p)` over the bands `bands` shows at `log2_width`, in band order, in
@@ -13,7 +13,6 @@ pub(crate) fn band_sum<const N: usize, const D: usize, const K: usize, F: Real>(
     bands: &FootprintBands<K>,
     mut value: impl FnMut(&BandAt<D, F>) -> f32,
 ) -> F {
-    let decorrelation = bands.bands().decorrelation();
     if let Some(shown) = ShownPoints::<D, K, F>::of::<N>(p, log2_width, bands) {
         let mut sum = F::ZERO;
         for (l, &weight) in shown.weights.iter().enumerate().take(shown.count) {
@@ -26,11 +25,24 @@ pub(crate) fn band_sum<const N: usize, const D: usize, const K: usize, F: Real>(
         return sum;
     }
     let mut sum = F::ZERO;
-    for band in bands.shown::<F>(log2_width) {
-        let at = band_at::<N, D, F>(p, band, decorrelation);
+    for (band, at) in shown_at::<N, D, K, F>(p, log2_width, bands) {
         sum += F::from_f32(band.weight) * F::from_f32(value(&at));
     }
     sum
+}
+
+/// The bands `bands` shows at `log2_width`, in band order, each with where it is evaluated at
+/// the finite point `p`: the band loop of every per-point multiband evaluation.
+#[inline]
+pub(crate) fn shown_at<'a, const N: usize, const D: usize, const K: usize, F: Real + 'a>(
+    p: [F; D],
+    log2_width: f32,
+    bands: &'a FootprintBands<K>,
+) -> impl Iterator<Item = (Band, BandAt<D, F>)> + 'a {
+    let decorrelation = bands.bands().decorrelation();
+    bands
+        .shown::<F>(log2_width)
+        .map(move |band| (band, band_at::<N, D, F>(p, band, decorrelation)))
 }
 
 /// The bands a footprint shows at a point, with [`Decorrelation::Offsets`]: the first `count`

@@ -5,8 +5,9 @@ use super::cache::{three_tap_sums, RowCache};
 use super::grid::Grid;
 use crate::bands::band_coordinate;
 use crate::bspline;
+use crate::coord::wrapped_neighbours;
 use crate::coord::{lattice, reduce};
-use crate::sample::{tile_sum, wrapped_neighbours};
+use crate::sample::tile_sum;
 
 /// Points per chunk of an output row: the unit of reuse of the axis-0 work.
 pub(super) const CHUNK: usize = 64;

@@ -1,11 +1,12 @@
 //! Slices of arbitrary points: the batched lookups of [`Tile::fill`] over `[[T; D]]`.
 
 use super::Batch;
+use crate::coord::finite;
 use crate::coord::Coord;
 use crate::eval::{Eval, PerPoint};
 use crate::lanes;
 use crate::projected::{unit_normal, Projection};
-use crate::tile::{finite, Tile};
+use crate::tile::Tile;
 
 impl<T: Coord, const D: usize> Batch<D> for [[T; D]] {
     fn point_count(&self) -> Option<usize> {

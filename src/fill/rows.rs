@@ -3,9 +3,10 @@
 
 use super::grid::Grid;
 use super::kernel::{RowKernel, Transform, BLOCK, CHUNK, SLOTS};
-use crate::bands::{band_coordinate, Decorrelation, FootprintBands};
+use crate::bands::{band_sum, Decorrelation, FootprintBands};
+use crate::coord::{as_3d, finite, reduced};
 use crate::projected::Projection;
-use crate::tile::{reduced, Tile};
+use crate::tile::Tile;
 
 impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
     /// Plain noise over the output rows `rows` only; `out` holds exactly those rows.
@@ -170,15 +171,11 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
         };
         let c = self.coefficients();
         grid.per_point_rows(rows, out, |p, _| {
-            if !p.iter().all(|x| x.is_finite()) {
-                return 0.0;
-            }
-            let mut sum = 0.0f64;
-            for band in bands.shown::<f64>(log2_width) {
-                let e = band.exponent;
-                let q = core::array::from_fn(|a| band_coordinate::<N, f64>(p[a], e, a));
-                sum += f64::from(band.weight) * f64::from(projection.value(c, N, q));
-            }
+            let Some(p) = finite(p) else { return 0.0 };
+            // Bands decorrelated by offsets only: no band turns the normal.
+            let sum = band_sum::<N, 3, K, f64>(as_3d(p), log2_width, bands, |band| {
+                projection.value(c, N, band.point)
+            });
             (sum * self.inv_std_projected()) as f32
         });
     }
