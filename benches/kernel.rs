@@ -88,13 +88,8 @@ fn generation(c: &mut Criterion) {
 /// Deterministic points: `POINTS` random ones in `[0, 1000)^D`, and a coherent row of
 /// `POINTS` at spacing 1/16 (a scanline at 16 pixels per unit).
 fn points<const D: usize>() -> (Vec<[f64; D]>, Vec<[f64; D]>) {
-    let mut state = 0x9e37_79b9_7f4a_7c15u64;
-    let mut unit = move || {
-        state ^= state >> 12;
-        state ^= state << 25;
-        state ^= state >> 27;
-        (state.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut rng = wavelet_noise_testkit::rng::Points(0x9e37_79b9_7f4a_7c15);
+    let mut unit = move || rng.unit();
     let random = (0..POINTS)
         .map(|_| [(); D].map(|_| unit() * 1000.0))
         .collect();

@@ -513,13 +513,8 @@ mod tests {
     /// tiny quotients, both signs, integer and power-of-two-scaled periods.
     #[test]
     fn remainder_far_is_fmod() {
-        let mut z = 0x0123_4567_89ab_cdefu64;
-        let mut next = || {
-            z ^= z << 13;
-            z ^= z >> 7;
-            z ^= z << 17;
-            z
-        };
+        let mut rng = wavelet_noise_testkit::rng::Points(0x0123_4567_89ab_cdef);
+        let mut next = || rng.next_u64();
         for i in 0..200_000u32 {
             let bits = next();
             // Any finite x of magnitude 2^-60 .. 2^1023.
@@ -597,12 +592,9 @@ mod tests {
 
     #[test]
     fn the_f64_split_has_the_bits_of_the_remainder_split() {
-        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut rng = wavelet_noise_testkit::rng::Points(0x2545_f491_4f6c_dd1d);
         for i in 0..2_000_000u64 {
-            state ^= state >> 12;
-            state ^= state << 25;
-            state ^= state >> 27;
-            let r = state.wrapping_mul(0x2545_f491_4f6c_dd1d);
+            let r = rng.next_u64();
             // Random patterns of magnitude 2^-60 to 2^61, and half-integers and their neighbours.
             let x = if i % 2 == 0 {
                 let exponent = 963 + (r >> 52) % 121; // 2^-60 ..= 2^60

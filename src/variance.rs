@@ -434,13 +434,10 @@ mod tests {
 
     #[test]
     fn projected_variance_is_within_its_bound_of_the_f64_lag_by_lag_sums() {
-        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut rng = wavelet_noise_testkit::rng::Points(0x2545_f491_4f6c_dd1d);
         let mut values = [0.0f32; 40 * 40 * 40];
         for v in values.iter_mut() {
-            state ^= state >> 12;
-            state ^= state << 25;
-            state ^= state >> 27;
-            *v = (state.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 40) as f32 / 8_388_608.0 - 1.0;
+            *v = (rng.next_u64() >> 40) as f32 / 8_388_608.0 - 1.0;
         }
         let mut scaled = [0.0f32; 40 * 40 * 40];
         for n in [3, 8, 9, 32, 33, 40] {

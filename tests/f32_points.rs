@@ -6,6 +6,7 @@ use wavelet_noise::{Bands, Decorrelation, Eval, Footprint, FootprintBands, Tile}
 use wavelet_noise_testkit::golden::{
     fnv1a, FILL_F32_NAMES, FILL_POINTS_F32, SAMPLED_F32, SAMPLED_F32_NAMES,
 };
+use wavelet_noise_testkit::rng::Points;
 
 type T3 = Tile<Vec<f32>, 16, 3>;
 
@@ -105,18 +106,6 @@ fn f32_point_values_are_pinned() {
     assert_eq!(fills, SAMPLED_F32.fills);
 }
 
-/// xorshift64*, uniform in [0, 1).
-struct Uniform(u64);
-
-impl Uniform {
-    fn unit(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
-
 /// The multiband noise of an `f32` point, computed in `f32`, and of the same point as `f64`
 /// differ by at most `k u inv_std Σ_b |w_b| max|c|` with `u = 2^-24` and
 /// `k = 4 D (N + 1) + K + 4`: each band point is rounded once in `f32`, at the ulp of `2N`
@@ -151,7 +140,7 @@ fn check_f32_against_f64<const N: usize, const D: usize, const K: usize>(
         bound < 1e-2,
         "N={N} D={D}: the bound {bound:e} says nothing"
     );
-    let mut rng = Uniform(seed ^ 0x5eed);
+    let mut rng = Points(seed ^ 0x5eed);
     let mut used = 0.0f64;
     for i in 0..20_000 {
         let scale = [1.0, 64.0, 1e4, 3e6][i % 4];

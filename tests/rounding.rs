@@ -5,6 +5,7 @@
 
 use wavelet_noise::bspline::weights;
 use wavelet_noise::Tile;
+use wavelet_noise_testkit::rng::Points;
 
 /// Fixed-point scale of the exact arithmetic: values are integers times `2^-SCALE`.
 const SCALE: u32 = 100;
@@ -69,14 +70,9 @@ fn value_at(c: &[f32], mid: usize, t: f32) -> f32 {
 /// A random tile, except around 0: `c[N-1] = 1` and `c[0] = c[1] = 0`, so that near 0 (where
 /// the f64 remainder rounds) the value is the weight `t^2 / 2` and tells neighbouring `t` apart.
 fn tile<const N: usize>(seed: u64) -> Tile<Vec<f32>, N, 1> {
-    let mut state = seed | 1;
+    let mut rng = Points(seed | 1);
     let mut coefficients: Vec<f32> = (0..N)
-        .map(|_| {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 40) as f32 / (1u64 << 24) as f32 * 2.0 - 1.0
-        })
+        .map(|_| (rng.next_u64() >> 40) as f32 / (1u64 << 24) as f32 * 2.0 - 1.0)
         .collect();
     coefficients[N - 1] = 1.0;
     coefficients[0] = 0.0;
@@ -130,18 +126,6 @@ fn a_tiny_negative_f32_point_gets_the_correctly_rounded_t() {
     );
 }
 
-/// xorshift64*.
-struct Bits(u64);
-
-impl Bits {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
-    }
-}
-
 /// `sample` (and `sample_points`) of `f32` points equals the value at the exact split, at
 /// random points of every magnitude the exact arithmetic covers and densely among the tiny
 /// negative ones; returns how many of them an `f64` carrier of the same point evaluates
@@ -149,10 +133,10 @@ impl Bits {
 fn check_against_exact<const N: usize>(count: usize) -> usize {
     let t = tile::<N>(N as u64);
     let c = t.coefficients();
-    let mut bits = Bits(0x7e57 + N as u64);
+    let mut bits = Points(0x7e57 + N as u64);
     let mut xs = Vec::with_capacity(count);
     for i in 0..count {
-        let r = bits.next();
+        let r = bits.next_u64();
         let x = match i % 3 {
             0 => {
                 // Exponents 2^-77 ..= 2^23 (every f32 there is exact on the 2^-100 grid).

@@ -6,12 +6,17 @@
 pub struct Points(pub u64);
 
 impl Points {
-    /// The next value, uniform in `[0, 1)` (53 bits).
-    pub fn unit(&mut self) -> f64 {
+    /// The next 64 bits of the stream.
+    pub fn next_u64(&mut self) -> u64 {
         self.0 ^= self.0 >> 12;
         self.0 ^= self.0 << 25;
         self.0 ^= self.0 >> 27;
-        (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
+        self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
+    }
+
+    /// The next value, uniform in `[0, 1)` (the top 53 bits of [`next_u64`](Self::next_u64)).
+    pub fn unit(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
     }
 
     /// The next value, uniform in `[-1, 1)`, as `f32`.

@@ -7,6 +7,7 @@
 //! Timings are the minimum over repeated runs, on whatever machine this runs on; the table
 //! header names it.
 
+use wavelet_noise_testkit::rng::Points;
 use wavelet_noise_testkit::spectrum;
 
 use std::fmt::Write as _;
@@ -665,7 +666,7 @@ fn cell_contrast<const D: usize>(count: usize, noise: impl Fn([f64; D]) -> f32) 
     let variances: Vec<f64> = (0..offsets)
         .map(|o| {
             let f: [f64; D] = std::array::from_fn(|axis| ((o >> (2 * axis)) & 3) as f64 / 4.0);
-            let mut rng = Rng(0x9e37_79b9 ^ (o as u64 + 1) << 20);
+            let mut rng = Points(0x9e37_79b9 ^ (o as u64 + 1) << 20);
             let values: Vec<f64> = (0..count)
                 .map(|_| {
                     let p: [f64; D] =
@@ -686,10 +687,10 @@ fn cell_contrast<const D: usize>(count: usize, noise: impl Fn([f64; D]) -> f32) 
 fn contrast_floor(offsets: usize, count: usize) -> f64 {
     let mut runs: Vec<f64> = (0..5)
         .map(|run| {
-            let mut rng = Rng(0x5151 + run);
+            let mut rng = Points(0x5151 + run);
             let variances: Vec<f64> = (0..offsets)
                 .map(|_| {
-                    let values: Vec<f64> = (0..count).map(|_| rng.normal()).collect();
+                    let values: Vec<f64> = (0..count).map(|_| normal(&mut rng)).collect();
                     moments(&values).1
                 })
                 .collect();
@@ -734,25 +735,14 @@ fn variance<const D: usize>(points: &[[f64; D]], f: impl Fn([f64; D]) -> f32) ->
     moments(&values).1
 }
 
-/// xorshift64* in [0, 1), and normal values by Box–Muller.
-struct Rng(u64);
-
-impl Rng {
-    fn unit(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
-    }
-
-    fn normal(&mut self) -> f64 {
-        let u = 1.0 - self.unit();
-        (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * self.unit()).cos()
-    }
+/// A normal value from the test generator, by Box–Muller.
+fn normal(rng: &mut Points) -> f64 {
+    let u = 1.0 - rng.unit();
+    (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * rng.unit()).cos()
 }
 
 fn random_points<const D: usize>(count: usize, extent: f64, seed: u64) -> Vec<[f64; D]> {
-    let mut rng = Rng(0x2545_f491_4f6c_dd1d ^ seed.wrapping_mul(0x9e37_79b9_7f4a_7c15));
+    let mut rng = Points(0x2545_f491_4f6c_dd1d ^ seed.wrapping_mul(0x9e37_79b9_7f4a_7c15));
     (0..count)
         .map(|_| std::array::from_fn(|_| rng.unit() * extent))
         .collect()
