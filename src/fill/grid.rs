@@ -234,20 +234,18 @@ impl<const D: usize, const G: usize> Batch<D> for Grid<D, G> {
             }
             Eval::Projected {
                 normal: PerPoint::All(normal),
-            } => return tile.fill_projected_rows(self, unit_normal::<f64>(*normal), rows, out),
+            } => {
+                let normal = unit_normal::<f64>(*normal);
+                return tile.fill_projected_rows::<G, K>(self, normal, None, rows, out);
+            }
             Eval::MultibandProjected {
                 normal: PerPoint::All(normal),
                 bands,
                 log2_width,
             } if bands.bands().decorrelation() == Decorrelation::Offsets => {
-                return tile.fill_multiband_projected_rows(
-                    self,
-                    unit_normal::<f64>(*normal),
-                    bands,
-                    *log2_width,
-                    rows,
-                    out,
-                )
+                let normal = unit_normal::<f64>(*normal);
+                let multiband = Some((bands, *log2_width));
+                return tile.fill_projected_rows(self, normal, multiband, rows, out);
             }
             _ => {}
         }

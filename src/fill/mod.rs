@@ -64,6 +64,8 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
     /// all the output rows (and, when no other step moves along axis 0, between all of them):
     /// in 3D about three taps per point instead of 27, for plain and multiband noise; projected
     /// noise shares its per-normal constants when the normal is the same for every point.
+    /// Plain noise at a slice of points is [`sample_points`](Self::sample_points), the same
+    /// batched lookup without an [`Eval`].
     ///
     /// # Errors
     /// Nothing is written on an error:

@@ -135,11 +135,14 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
     }
 
     /// Projected noise with one unit normal (`None`: no direction, 0) over the output rows
-    /// `rows` (3D tiles: [`Eval::check`] ensures it).
-    pub(super) fn fill_projected_rows<const G: usize>(
+    /// `rows` (3D tiles: [`Eval::check`](crate::Eval) ensures it), single-band, or multiband
+    /// with `multiband`'s bands (decorrelated by offsets, so that no band turns the normal) and
+    /// `log2_width`: the per-normal constants are computed once.
+    pub(super) fn fill_projected_rows<const G: usize, const K: usize>(
         &self,
         grid: &Grid<D, G>,
         normal: Option<[f32; 3]>,
+        multiband: Option<(&FootprintBands<K>, f32)>,
         rows: core::ops::Range<usize>,
         out: &mut [f32],
     ) {
@@ -148,35 +151,18 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
             return;
         };
         let c = self.coefficients();
-        grid.per_point_rows(rows, out, |p, _| match reduced::<f64, N, D>(p) {
-            Some(r) => projection.value(c, N, core::array::from_fn(|a| r[a])),
-            None => 0.0,
-        });
-    }
-
-    /// Multiband projected noise with one unit normal and bands decorrelated by offsets over
-    /// the output rows `rows` (3D tiles): the per-normal constants are computed once.
-    pub(super) fn fill_multiband_projected_rows<const G: usize, const K: usize>(
-        &self,
-        grid: &Grid<D, G>,
-        normal: Option<[f32; 3]>,
-        bands: &FootprintBands<K>,
-        log2_width: f32,
-        rows: core::ops::Range<usize>,
-        out: &mut [f32],
-    ) {
-        let Some(projection) = normal.map(Projection::new) else {
-            out.fill(0.0);
-            return;
-        };
-        let c = self.coefficients();
-        grid.per_point_rows(rows, out, |p, _| {
-            let Some(p) = finite(p) else { return 0.0 };
-            // Bands decorrelated by offsets only: no band turns the normal.
-            let sum = band_sum::<N, 3, K, f64>(as_3d(p), log2_width, bands, |band| {
-                projection.value(c, N, band.point)
-            });
-            (sum * self.inv_std_projected()) as f32
-        });
+        match multiband {
+            None => grid.per_point_rows(rows, out, |p, _| match reduced::<f64, N, D>(p) {
+                Some(r) => projection.value(c, N, as_3d(r)),
+                None => 0.0,
+            }),
+            Some((bands, log2_width)) => grid.per_point_rows(rows, out, |p, _| {
+                let Some(p) = finite(p) else { return 0.0 };
+                let sum = band_sum::<N, 3, K, f64>(as_3d(p), log2_width, bands, |band| {
+                    projection.value(c, N, band.point)
+                });
+                (sum * self.inv_std_projected()) as f32
+            }),
+        }
     }
 }
