@@ -84,9 +84,9 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
     /// Single-band curl noise: `∇ × (ψ0, ψ1, ψ2)` at `p`, where `ψc` is the noise at
     /// `p + `[`curl_offset`]`(N, c)`, from analytic gradients (per unit of `p`).
     ///
-    /// The result equals the curl assembled from [`sample_with_gradient`](Self::sample_with_gradient)
-    /// at the three points bit for bit, at the cost of six derivative sums instead of twelve
-    /// sums. A NaN or infinite coordinate gives zero.
+    /// The result equals the curl assembled from
+    /// [`sample_with_gradient`](Self::sample_with_gradient) at the three points bit for bit, at the
+    /// cost of six derivative sums instead of twelve sums. A NaN or infinite coordinate gives zero.
     ///
     /// # Examples
     /// ```
@@ -108,21 +108,21 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
 
     /// Multiband curl noise filtered by a pixel's (or a grid cell's) footprint: the curl of the
     /// potential whose components are multiband noise, each band at its band point plus
-    /// [`curl_offset`], culled and faded as [`multiband_footprint`](Self::multiband_footprint) culls
-    /// and fades (component 0 of the potential is exactly that scalar noise; with
-    /// [`FootprintBands::with_max_anisotropy`] above 1 an anisotropic footprint is the mean of
-    /// the curls at the same probes). Bands decorrelated
-    /// by [`Decorrelation::Rotations`](crate::Decorrelation::Rotations) are rotated here too:
-    /// their gradients are turned back to the axes of `p` before the curl is taken.
+    /// [`curl_offset`], culled and faded as [`multiband_footprint`](Self::multiband_footprint)
+    /// culls and fades (component 0 of the potential is exactly that scalar noise; with
+    /// [`FootprintBands::with_max_anisotropy`] above 1 an anisotropic footprint is the mean of the
+    /// curls at the same probes). Bands decorrelated by
+    /// [`Decorrelation::Rotations`](crate::Decorrelation::Rotations) are rotated here too: their
+    /// gradients are turned back to the axes of `p` before the curl is taken.
     ///
-    /// The potential is normalised as multiband noise is (variance 1 when nothing is culled);
-    /// the field is its curl per unit of `p`, so band `b` contributes in proportion to
-    /// `w_b · 2^(first_band + b + 1)`: choose weights falling faster than `2^-b` for a field
-    /// dominated by its large scales. Only the visible bands are evaluated, six derivative sums
-    /// each (nine for a rotated band). A NaN or infinite coordinate gives zero. Components beyond `f32::MAX` (band
-    /// exponents above about 120) saturate to `±f32::MAX`, and one whose `f64` sum overflows
-    /// in both directions (exponents near [`MAX_BAND`](crate::MAX_BAND) with huge
-    /// coefficients) is `0.0`: the result is always finite.
+    /// The potential is normalised as multiband noise is (variance 1 when nothing is culled); the
+    /// field is its curl per unit of `p`, so band `b` contributes in proportion to `w_b ·
+    /// 2^(first_band + b + 1)`: choose weights falling faster than `2^-b` for a field dominated by
+    /// its large scales. Only the visible bands are evaluated, six derivative sums each (nine for a
+    /// rotated band). A NaN or infinite coordinate gives zero. Components beyond `f32::MAX` (band
+    /// exponents above about 120) saturate to `±f32::MAX`, and one whose `f64` sum overflows in
+    /// both directions (exponents near [`MAX_BAND`](crate::MAX_BAND) with huge coefficients) is
+    /// `0.0`: the result is always finite.
     ///
     /// # Examples
     /// ```

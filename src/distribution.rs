@@ -8,22 +8,22 @@
 //! [`Tile::multiband`](crate::Tile::multiband) and
 //! [`Tile::multiband_projected`](crate::Tile::multiband_projected) have variance 1 only when
 //! nothing is culled (`log2_width = f32::NEG_INFINITY`). Culled and fading bands still count in the
-//! normalisation, by design: a distant surface fades towards the mean, as a filtered texture
-//! would, and its values follow `N(0, σ²)` with `σ =` [`retained_std_dev`]`(bands, log2_width) < 1`.
-//! [`to_uniform`] then gathers them around 0.5 and a mask `noise > t` with
-//! `t = threshold_for_coverage(c)` covers less than `c` (more for `c > 0.5`): distant clouds
-//! thin out instead of aliasing. To keep the coverage (or the uniform distribution) at every
-//! distance instead, compare against `σ · t` (or remap `noise / σ`), guarding `σ = 0`, where
-//! every band is culled and the noise is the constant 0.
+//! normalisation, by design: a distant surface fades towards the mean, as a filtered texture would,
+//! and its values follow `N(0, σ²)` with `σ =` [`retained_std_dev`]`(bands, log2_width) < 1`.
+//! [`to_uniform`] then gathers them around 0.5 and a mask `noise > t` with `t =
+//! threshold_for_coverage(c)` covers less than `c` (more for `c > 0.5`): distant clouds thin out
+//! instead of aliasing. To keep the coverage (or the uniform distribution) at every distance
+//! instead, compare against `σ · t` (or remap `noise / σ`), guarding `σ = 0`, where every band is
+//! culled and the noise is the constant 0.
 //!
 //! # Projected noise and one fixed normal
-//! Projected noise is normalised by its variance averaged over positions *and* normal
-//! directions, so it is `N(0, 1)` over a surface whose normals vary. Along one fixed normal
-//! the variance depends a little on the direction, because the B-spline lattice is
-//! axis-aligned: measured for `N = 32` tiles, about 3-5% above 1 for axis-aligned normals and
-//! 1-3% below along diagonals (`cargo run --release -p wavelet-noise-bench --bin histogram` prints the figures).
-//! A flat, axis-aligned plane therefore gets slightly more contrast than average; if that
-//! matters, measure the variance along your normal and divide by its square root.
+//! Projected noise is normalised by its variance averaged over positions *and* normal directions,
+//! so it is `N(0, 1)` over a surface whose normals vary. Along one fixed normal the variance
+//! depends a little on the direction, because the B-spline lattice is axis-aligned: measured for `N
+//! = 32` tiles, about 3-5% above 1 for axis-aligned normals and 1-3% below along diagonals (`cargo
+//! run --release -p wavelet-noise-bench --bin histogram` prints the figures). A flat, axis-aligned
+//! plane therefore gets slightly more contrast than average; if that matters, measure the variance
+//! along your normal and divide by its square root.
 
 #[cfg(doc)]
 use crate::Bands;
@@ -244,10 +244,11 @@ pub fn threshold_for_coverage(c: f32) -> f32 {
     (-inverse_normal_cdf(f64::from(c))) as f32
 }
 
-/// The standard deviation of multiband noise at footprint `2^log2_width`: `sqrt(Σ_b (w_b·fade_b(log2_width))²)`
-/// with the unit weights of `bands` and their fade: the paper's window for [`Bands`]
-/// ([`Tile::multiband`](crate::Tile::multiband)), the set's own window for a
-/// [`FootprintBands`](crate::FootprintBands) ([`Tile::multiband_footprint`](crate::Tile::multiband_footprint)).
+/// The standard deviation of multiband noise at footprint `2^log2_width`: `sqrt(Σ_b
+/// (w_b·fade_b(log2_width))²)` with the unit weights of `bands` and their fade: the paper's window
+/// for [`Bands`] ([`Tile::multiband`](crate::Tile::multiband)), the set's own window for a
+/// [`FootprintBands`](crate::FootprintBands)
+/// ([`Tile::multiband_footprint`](crate::Tile::multiband_footprint)).
 ///
 /// It is 1 with nothing culled and falls towards 0 as bands are culled (exactly 0 once all
 /// are). Bands are nearly orthogonal, so the variance of the weighted sum is the sum of the

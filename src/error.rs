@@ -84,8 +84,9 @@ pub enum Error {
         /// The number of bands.
         count: usize,
     },
-    /// A value a [`Quantiles`](crate::distribution::Quantiles) table is built from (a quantile, a sample, a
-    /// histogram edge or weight) is NaN or infinite, or an inverse CDF left the `f32` range.
+    /// A value a [`Quantiles`](crate::distribution::Quantiles) table is built from (a quantile, a
+    /// sample, a histogram edge or weight) is NaN or infinite, or an inverse CDF left the `f32`
+    /// range.
     NonFiniteValue {
         /// Which input: `"values"`, `"inverse_cdf"`, `"samples"`, `"edges"` or `"weights"`.
         which: &'static str,

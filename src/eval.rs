@@ -189,14 +189,13 @@ impl<'a, const D: usize, const K: usize> Eval<'a, D, K> {
         }
     }
 
-    /// Footprint-filtered noise on a surface: [`Tile::multiband_projected`] with `log2_width` from the
-    /// footprint as it lies in the surface's plane, `footprint.in_plane(normal).log2_width()`
+    /// Footprint-filtered noise on a surface: [`Tile::multiband_projected`] with `log2_width` from
+    /// the footprint as it lies in the surface's plane, `footprint.in_plane(normal).log2_width()`
     /// ([`Footprint::in_plane`]), the bands faded by `bands`' window (3D tiles). With
-    /// [`FootprintBands::with_max_anisotropy`] above 1 an anisotropic footprint is the mean of
-    /// that lookup at several probes along the longer axis of the in-plane footprint, each
-    /// culled by its shorter axis. For `f32` points the normal is made a unit vector in `f32`,
-    /// as their projected lookup does, so the in-plane footprint can differ from
-    /// `in_plane`'s in its last bits.
+    /// [`FootprintBands::with_max_anisotropy`] above 1 an anisotropic footprint is the mean of that
+    /// lookup at several probes along the longer axis of the in-plane footprint, each culled by its
+    /// shorter axis. For `f32` points the normal is made a unit vector in `f32`, as their projected
+    /// lookup does, so the in-plane footprint can differ from `in_plane`'s in its last bits.
     pub fn footprint_on_surface(
         footprint: impl Into<PerPoint<'a, Footprint<D>>>,
         normal: impl Into<PerPoint<'a, [f32; 3]>>,

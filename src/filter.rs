@@ -135,13 +135,13 @@ pub enum Truncation {
 /// The analysis (downsample) filter a tile is generated with: `2r` taps `a[-r..r]`, `r` from 1
 /// to [`MAX_ANALYSIS_RADIUS`].
 ///
-/// The filter's share of generation grows linearly with the radius (each downsampled value is
-/// a sum of `2r` products); the accuracy (how little of the tile's energy falls below its band)
-/// improves little beyond radius 8 and not at all beyond 12. Measured in 2D, N = 64 (mean of
-/// four tiles; `cargo run --release -p wavelet-noise-bench --bin tradeoffs`): radius 2 leaves 11.7% of the energy
-/// below the band ([`Truncation::Rescale`]: 10.7%), radius 4 4.5%, radius 8 2.2%, radius 16
-/// and the exact filter 2.0%. [`AnalysisFilter::PUBLISHED`], the default, is the paper's 32
-/// taps and gives the tiles every other implementation gives.
+/// The filter's share of generation grows linearly with the radius (each downsampled value is a sum
+/// of `2r` products); the accuracy (how little of the tile's energy falls below its band) improves
+/// little beyond radius 8 and not at all beyond 12. Measured in 2D, N = 64 (mean of four tiles;
+/// `cargo run --release -p wavelet-noise-bench --bin tradeoffs`): radius 2 leaves 11.7% of the
+/// energy below the band ([`Truncation::Rescale`]: 10.7%), radius 4 4.5%, radius 8 2.2%, radius 16
+/// and the exact filter 2.0%. [`AnalysisFilter::PUBLISHED`], the default, is the paper's 32 taps
+/// and gives the tiles every other implementation gives.
 ///
 /// # Examples
 /// ```

@@ -47,11 +47,11 @@ pub enum Footprint<const D: usize> {
 }
 
 impl<const D: usize> Footprint<D> {
-    /// `log2_width`, the log2 of the footprint's width: `log2(|width|)`, or for differentials the log2
-    /// of the farthest `p` moves for a one-pixel step in any direction of the image: the
-    /// largest singular value of the `D x 2` matrix `[dx dy]`, the longer semi-axis of the
-    /// ellipse a unit circle of the image maps to. Unlike `max(|dx|, |dy|)` it does not change
-    /// when the image is rotated.
+    /// `log2_width`, the log2 of the footprint's width: `log2(|width|)`, or for differentials the
+    /// log2 of the farthest `p` moves for a one-pixel step in any direction of the image: the
+    /// largest singular value of the `D x 2` matrix `[dx dy]`, the longer semi-axis of the ellipse
+    /// a unit circle of the image maps to. Unlike `max(|dx|, |dy|)` it does not change when the
+    /// image is rotated.
     ///
     /// A zero footprint gives `-inf` (every band visible); an infinite or NaN one (a width or
     /// any component) gives `+inf`: every band culled, the value the mean, 0. A footprint that

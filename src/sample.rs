@@ -182,8 +182,8 @@ pub(crate) fn value_reduced<const N: usize, const D: usize, F: Real>(
         .value_exact::<N>(coeffs)
 }
 
-/// The value and gradient at a point already reduced into `[0, N)^D`, bit for bit
-/// `Stencil::at(r, N)`'s `value_exact` and `gradient_exact` (curl noise needs the gradient of every band).
+/// The value and gradient at a point already reduced into `[0, N)^D`, bit for bit `Stencil::at(r,
+/// N)`'s `value_exact` and `gradient_exact` (curl noise needs the gradient of every band).
 #[inline(always)]
 pub(crate) fn value_and_gradient_reduced<const N: usize, const D: usize, F: Real>(
     coeffs: &[f32],

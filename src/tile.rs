@@ -259,15 +259,15 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
     ///
     /// `log2_width` is the log2 of the width of the pixel's footprint in units of `p` (what
     /// [`Footprint::log2_width`] gives; `-3.0` for a pixel 1/8 unit wide), the variable the bands
-    /// are culled by. `bands` is a [`Bands`] (faded by
-    /// the paper's window, [`FadeWindow::PAPER`](crate::FadeWindow::PAPER)) or a
-    /// [`FootprintBands`] (faded by its own window): band `b` keeps the fraction
-    /// [`FootprintBands::fade`] of its weight, and bands that are culled completely are not
-    /// evaluated. `log2_width = f32::NEG_INFINITY` keeps every band; a NaN `log2_width` does too. With nothing
-    /// culled the output has variance 1; culled bands still count in the normalisation, so
-    /// distant surfaces fade towards the mean as a filtered texture would. `o_b` is a fixed
-    /// pseudo-random offset per band that keeps the bands off each other's lattice; with
-    /// [`Decorrelation::Rotations`](crate::Decorrelation) each band's point is also rotated.
+    /// are culled by. `bands` is a [`Bands`] (faded by the paper's window,
+    /// [`FadeWindow::PAPER`](crate::FadeWindow::PAPER)) or a [`FootprintBands`] (faded by its own
+    /// window): band `b` keeps the fraction [`FootprintBands::fade`] of its weight, and bands that
+    /// are culled completely are not evaluated. `log2_width = f32::NEG_INFINITY` keeps every band;
+    /// a NaN `log2_width` does too. With nothing culled the output has variance 1; culled bands
+    /// still count in the normalisation, so distant surfaces fade towards the mean as a filtered
+    /// texture would. `o_b` is a fixed pseudo-random offset per band that keeps the bands off each
+    /// other's lattice; with [`Decorrelation::Rotations`](crate::Decorrelation) each band's point
+    /// is also rotated.
     ///
     /// A NaN or infinite coordinate gives `0.0`.
     ///
@@ -316,8 +316,8 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
     }
 
     /// Multiband noise filtered by a pixel's footprint: [`multiband`](Self::multiband) with
-    /// `log2_width` taken from `footprint` ([`Footprint::log2_width`]) and the bands faded by `bands`'
-    /// window. Only the [`visible`](FootprintBands::visible) bands are evaluated.
+    /// `log2_width` taken from `footprint` ([`Footprint::log2_width`]) and the bands faded by
+    /// `bands`' window. Only the [`visible`](FootprintBands::visible) bands are evaluated.
     ///
     /// With [`FootprintBands::with_max_anisotropy`] above 1, an anisotropic footprint is the
     /// mean of several such lookups along its longer axis, each culled by the shorter one; a

@@ -40,9 +40,9 @@ pub(super) fn band_points<const N: usize, const D: usize, const K: usize, F: Rea
     near.then_some(points)
 }
 
-/// `band` at the (finite) point `p`: the reduced point at which it is evaluated,
-/// `p · 2^exponent`, reduced, plus the band's offset, reduced again. The sum rounds at most once, at the ulp of `2N` (below
-/// 1e-12 for every supported N), far under what the `f32` weights resolve.
+/// `band` at the (finite) point `p`: the reduced point at which it is evaluated, `p · 2^exponent`,
+/// reduced, plus the band's offset, reduced again. The sum rounds at most once, at the ulp of `2N`
+/// (below 1e-12 for every supported N), far under what the `f32` weights resolve.
 ///
 /// With a band rotation `A / m` the scaled point is reduced modulo `m N` (exactly), rotated
 /// and reduced modulo `N`: the rotation maps `(m N)Z^D` into `N Z^D`, so this is the rotated
@@ -95,8 +95,8 @@ pub(crate) fn band_normal<F: Real>(normal: [f32; 3], rotation: Option<&BandRotat
     }
 }
 
-/// One coordinate of a band point without a rotation (see [`band_at`]): each axis is reduced on its own,
-/// which is what lets a batched fill share the work of an axis between the points that have
+/// One coordinate of a band point without a rotation (see [`band_at`]): each axis is reduced on its
+/// own, which is what lets a batched fill share the work of an axis between the points that have
 /// the same coordinate.
 #[inline(always)]
 pub(crate) fn band_coordinate<const N: usize, F: Real>(x: F, exponent: i32, axis: usize) -> F {

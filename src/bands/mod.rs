@@ -186,11 +186,11 @@ impl<const K: usize> Bands<K> {
         e.clamp(i64::from(i32::MIN), i64::from(i32::MAX)) as i32
     }
 
-    /// How much of band `b` a pixel of footprint `2^log2_width` keeps: [`FadeWindow::PAPER`] at
-    /// `j = log2_width + first_band + b`, `clamp(-j, 0, 1)`. Equal to the paper's culling rule at
+    /// How much of band `b` a pixel of footprint `2^log2_width` keeps: [`FadeWindow::PAPER`] at `j
+    /// = log2_width + first_band + b`, `clamp(-j, 0, 1)`. Equal to the paper's culling rule at
     /// integer `log2_width` and continuous in between, so a band fades out instead of popping.
-    /// `log2_width = -inf` keeps every band, `log2_width = +inf` none; a NaN `log2_width` is treated as `-inf` (nothing
-    /// culled), the footprint of an unfiltered lookup.
+    /// `log2_width = -inf` keeps every band, `log2_width = +inf` none; a NaN `log2_width` is
+    /// treated as `-inf` (nothing culled), the footprint of an unfiltered lookup.
     #[inline]
     pub fn fade(&self, b: usize, log2_width: f32) -> f32 {
         FootprintBands::with_window(*self, FadeWindow::PAPER).fade(b, log2_width)

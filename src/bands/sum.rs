@@ -4,8 +4,8 @@ use super::geometry::{band_at, band_points};
 use super::{Band, BandAt, Decorrelation, FootprintBands};
 use crate::float::Real;
 
-/// `Σ weight_b · value(band b at p)` over the bands `bands` shows at `log2_width`, in band order, in
-/// the point's precision `F`: the sum of every scalar multiband evaluation.
+/// `Σ weight_b · value(band b at p)` over the bands `bands` shows at `log2_width`, in band order,
+/// in the point's precision `F`: the sum of every scalar multiband evaluation.
 #[inline]
 pub(crate) fn band_sum<const N: usize, const D: usize, const K: usize, F: Real>(
     p: [F; D],

@@ -9,10 +9,10 @@ use crate::Error;
 #[cfg(doc)]
 use crate::Tile;
 
-/// Where the last visible band fades out, in terms of `j = log2_width + first_band + b` (the paper's
-/// culling variable): band `b` keeps none of its weight for `j >= end`, all of it for
-/// `j <= start`, and a linear ramp in between (`start == end` is a hard cut, the integer
-/// culling that makes bands pop).
+/// Where the last visible band fades out, in terms of `j = log2_width + first_band + b` (the
+/// paper's culling variable): band `b` keeps none of its weight for `j >= end`, all of it for `j <=
+/// start`, and a linear ramp in between (`start == end` is a hard cut, the integer culling that
+/// makes bands pop).
 ///
 /// At a given `j` the band's energy lies between `2^(j-1)` and `2^j` cycles per pixel: at
 /// `j = -1` its upper edge is the Nyquist frequency of one sample per pixel, at `j = 0` its
@@ -158,22 +158,21 @@ impl<const K: usize> FootprintBands<K> {
         }
     }
 
-    /// These bands with up to `probes` lookups per anisotropic footprint (1, the default, is
-    /// one isotropic lookup culled by the footprint's longer axis, bit for bit
-    /// [`multiband`](crate::Tile::multiband) at [`Footprint::log2_width`]; 0 acts as 1; values above
-    /// [`MAX_ANISOTROPY`] are capped).
+    /// These bands with up to `probes` lookups per anisotropic footprint (1, the default, is one
+    /// isotropic lookup culled by the footprint's longer axis, bit for bit
+    /// [`multiband`](crate::Tile::multiband) at [`Footprint::log2_width`]; 0 acts as 1; values
+    /// above [`MAX_ANISOTROPY`] are capped).
     ///
-    /// With more than one allowed, a [`Footprint::Differentials`] whose longer semi-axis is
-    /// more than twice its shorter one is evaluated by
-    /// `min(probes, ceil(longer / (2 · shorter)))` lookups spread evenly along the longer axis
-    /// of its ellipse over the pixel's extent, averaged with equal weights (the box filter of
-    /// the pixel along that axis), each culled by `max(2 · shorter, longer / count)`: the
-    /// detail across a grazing pixel that one lookup blurs away is kept without aliasing along
-    /// it. A near-isotropic pixel, a width and a zero or non-finite footprint cost one
-    /// (isotropic) lookup, and so does a pixel whose probes would show no band. Each probe evaluates
-    /// only the bands its own width shows; [`lookups`](Self::lookups) says how many probes a
-    /// footprint gets. The rule (probe width, spacing, weights) is the one that measures best on
-    /// the scene of `examples/scene.rs` (docs/scene.md).
+    /// With more than one allowed, a [`Footprint::Differentials`] whose longer semi-axis is more
+    /// than twice its shorter one is evaluated by `min(probes, ceil(longer / (2 · shorter)))`
+    /// lookups spread evenly along the longer axis of its ellipse over the pixel's extent, averaged
+    /// with equal weights (the box filter of the pixel along that axis), each culled by `max(2 ·
+    /// shorter, longer / count)`: the detail across a grazing pixel that one lookup blurs away is
+    /// kept without aliasing along it. A near-isotropic pixel, a width and a zero or non-finite
+    /// footprint cost one (isotropic) lookup, and so does a pixel whose probes would show no band.
+    /// Each probe evaluates only the bands its own width shows; [`lookups`](Self::lookups) says how
+    /// many probes a footprint gets. The rule (probe width, spacing, weights) is the one that
+    /// measures best on the scene of `examples/scene.rs` (docs/scene.md).
     ///
     /// The entry points that honour it: [`Tile::multiband_footprint`] (on a 4D tile the probes
     /// follow the footprint in all four coordinates, so differentials with zero time
@@ -220,8 +219,8 @@ impl<const K: usize> FootprintBands<K> {
 
     /// How the footprint entry points evaluate `footprint`: `(probes, log2_width)`, the number of
     /// lookups and the culling variable of each. Their cost is `probes` times the length of
-    /// [`visible`](Self::visible)`(log2_width)` band evaluations. One probe is the isotropic lookup,
-    /// `log2_width = footprint.log2_width()`.
+    /// [`visible`](Self::visible)`(log2_width)` band evaluations. One probe is the isotropic
+    /// lookup, `log2_width = footprint.log2_width()`.
     pub fn lookups<const D: usize>(&self, footprint: &Footprint<D>) -> (u32, f32) {
         match Probes::<D, f64>::of(footprint, self) {
             Some(probes) => (probes.count, probes.log2_width),
@@ -253,9 +252,9 @@ impl<const K: usize> FootprintBands<K> {
         self.window.fade_in(j)
     }
 
-    /// The bands a pixel of footprint `2^log2_width` can show, `0..k`: exactly those with a non-zero
-    /// [`fade`](Self::fade) (`j < end`). Lower bands are never culled, so the visible set is
-    /// always a prefix. A NaN `log2_width` shows every band.
+    /// The bands a pixel of footprint `2^log2_width` can show, `0..k`: exactly those with a
+    /// non-zero [`fade`](Self::fade) (`j < end`). Lower bands are never culled, so the visible set
+    /// is always a prefix. A NaN `log2_width` shows every band.
     ///
     /// This range is what the footprint-driven evaluations iterate over, so their cost is its
     /// length times the cost of one band.
@@ -271,11 +270,11 @@ impl<const K: usize> FootprintBands<K> {
         if log2_width.is_nan() {
             return 0..K;
         }
-        // Band b shows while its j = (log2_width + first_band) + b, computed as `fade` computes it, is
-        // below `end`. j grows with b (rounding is monotone), so the bands that show are a
-        // prefix; `b < end - log2_width - first_band` finds its length up to the rounding of the two
-        // sums (log2_width + first_band is inexact for a log2_width far below one ulp of first_band), which the
-        // loops settle with `fade`'s own j.
+        // Band b shows while its j = (log2_width + first_band) + b, computed as `fade` computes it,
+        // is below `end`. j grows with b (rounding is monotone), so the bands that show are a
+        // prefix; `b < end - log2_width - first_band` finds its length up to the rounding of the
+        // two sums (log2_width + first_band is inexact for a log2_width far below one ulp of
+        // first_band), which the loops settle with `fade`'s own j.
         let base = F::from_f32(log2_width) + F::from_small(self.bands.first_band());
         let end = F::from_f32(self.window.end);
         let shows = |b: usize| (base + F::from_usize(b)) < end;
@@ -311,10 +310,9 @@ pub(crate) struct Band {
 }
 
 impl<const K: usize> FootprintBands<K> {
-    /// The bands a footprint `2^log2_width` shows, in band order, with their faded weights: every band
-    /// of [`visible`](Self::visible) whose weight times fade is not zero. This is the one band
-    /// loop: the per-point sums, the fills, curl and the retained standard deviation all walk
-    /// it.
+    /// The bands a footprint `2^log2_width` shows, in band order, with their faded weights: every
+    /// band of [`visible`](Self::visible) whose weight times fade is not zero. This is the one band
+    /// loop: the per-point sums, the fills, curl and the retained standard deviation all walk it.
     #[inline]
     pub(crate) fn shown<F: Real>(&self, log2_width: f32) -> impl Iterator<Item = Band> + '_ {
         let weights = self.bands.unit_weights();
