@@ -57,16 +57,16 @@ pub enum Eval {
     Multiband {
         /// The bands, padded to `WN_MAX_BANDS`.
         bands: Bands<WN_MAX_BANDS>,
-        /// log2 of the footprint.
-        s: f32,
+        /// log2 of the footprint's width.
+        log2_width: f32,
     },
     /// `Tile::multiband` with `FootprintBands` (the default window, `FadeWindow::WIDE`): the
     /// 4D time entry point.
     FootprintMultiband {
         /// The bands, padded to `WN_MAX_BANDS`, with the default window.
         bands: FootprintBands<WN_MAX_BANDS>,
-        /// log2 of the footprint.
-        s: f32,
+        /// log2 of the footprint's width.
+        log2_width: f32,
     },
     /// `Tile::multiband_projected` (3D tiles only).
     MultibandProjected {
@@ -74,8 +74,8 @@ pub enum Eval {
         normal: [f32; 3],
         /// The bands, padded to `WN_MAX_BANDS`.
         bands: Bands<WN_MAX_BANDS>,
-        /// log2 of the footprint.
-        s: f32,
+        /// log2 of the footprint's width.
+        log2_width: f32,
     },
 }
 
@@ -102,12 +102,16 @@ impl Eval {
         match e.mode {
             WN_EVAL_PLAIN => Ok(Eval::Plain),
             WN_EVAL_PROJECTED => Ok(Eval::Projected { normal: e.normal }),
-            WN_EVAL_MULTIBAND => bands().map(|(bands, s)| Eval::Multiband { bands, s }),
-            WN_EVAL_MULTIBAND_PROJECTED => bands().map(|(bands, s)| Eval::MultibandProjected {
-                normal: e.normal,
-                bands,
-                s,
-            }),
+            WN_EVAL_MULTIBAND => {
+                bands().map(|(bands, log2_width)| Eval::Multiband { bands, log2_width })
+            }
+            WN_EVAL_MULTIBAND_PROJECTED => {
+                bands().map(|(bands, log2_width)| Eval::MultibandProjected {
+                    normal: e.normal,
+                    bands,
+                    log2_width,
+                })
+            }
             _ => Err(WnStatus::WnErrUnsupported),
         }
     }
@@ -121,11 +125,17 @@ impl Eval {
             Eval::Projected { normal } => wavelet_noise::Eval::Projected {
                 normal: PerPoint::All(normal),
             },
-            Eval::Multiband { bands, s } => wavelet_noise::Eval::multiband(&bands, s),
-            Eval::FootprintMultiband { bands, s } => wavelet_noise::Eval::multiband(&bands, s),
-            Eval::MultibandProjected { normal, bands, s } => {
-                wavelet_noise::Eval::multiband_projected(normal, &bands, s)
+            Eval::Multiband { bands, log2_width } => {
+                wavelet_noise::Eval::multiband(&bands, log2_width)
             }
+            Eval::FootprintMultiband { bands, log2_width } => {
+                wavelet_noise::Eval::multiband(&bands, log2_width)
+            }
+            Eval::MultibandProjected {
+                normal,
+                bands,
+                log2_width,
+            } => wavelet_noise::Eval::multiband_projected(normal, &bands, log2_width),
         }
     }
 

@@ -448,10 +448,13 @@ pub unsafe extern "C" fn wn_multiband(
         let out = unsafe { Out::new(out) }?;
         tile.check_dims(dims)?;
         // SAFETY: the caller guarantees `count` readable floats at `weights`.
-        let (bands, s) = unsafe { Eval::bands(first_band, weights, count, footprint) }?;
+        let (bands, log2_width) = unsafe { Eval::bands(first_band, weights, count, footprint) }?;
         // SAFETY: the caller guarantees `dims` readable doubles at `p`.
         let p = unsafe { ptr::read_point(p, dims) }?;
-        out.write(tile.kernel.value(&Eval::Multiband { bands, s }, &p)?);
+        out.write(
+            tile.kernel
+                .value(&Eval::Multiband { bands, log2_width }, &p)?,
+        );
         Ok(())
     })
 }
@@ -488,13 +491,17 @@ pub unsafe extern "C" fn wn_multiband_projected(
         let out = unsafe { Out::new(out) }?;
         tile.check_3d()?;
         // SAFETY: the caller guarantees `count` readable floats at `weights`.
-        let (bands, s) = unsafe { Eval::bands(first_band, weights, count, footprint) }?;
+        let (bands, log2_width) = unsafe { Eval::bands(first_band, weights, count, footprint) }?;
         // SAFETY: the caller guarantees 3 readable doubles at `p` and 3 floats at `normal`.
         let (p, normal) = unsafe { (ptr::read_point(p, 3)?, ptr::read_array(normal)?) };
-        out.write(
-            tile.kernel
-                .value(&Eval::MultibandProjected { normal, bands, s }, &p)?,
-        );
+        out.write(tile.kernel.value(
+            &Eval::MultibandProjected {
+                normal,
+                bands,
+                log2_width,
+            },
+            &p,
+        )?);
         Ok(())
     })
 }
@@ -627,7 +634,7 @@ pub unsafe extern "C" fn wn_multiband_4d(
         let [x, y, z, _] = unsafe { ptr::read_point(p, 3) }?;
         let eval = Eval::FootprintMultiband {
             bands,
-            s: footprint.log2_width(),
+            log2_width: footprint.log2_width(),
         };
         out.write(tile.kernel.value(&eval, &[x, y, z, time])?);
         Ok(())
