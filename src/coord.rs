@@ -26,8 +26,6 @@ mod sealed {
         fn split<const N: usize>(self) -> (usize, f32);
         /// [`Sealed::split`] of any coordinate: `None` if it is NaN or infinite.
         fn split_checked<const N: usize>(self) -> Option<(usize, f32)>;
-        /// Whether the coordinate is neither NaN nor infinite.
-        fn finite(self) -> bool;
         /// Whether [`Sealed::split_near`] applies: the coordinate is finite and small enough
         /// for the rounding bias.
         fn near(self) -> bool;
@@ -53,10 +51,6 @@ mod sealed {
             super::split_f32_checked::<N>(self)
         }
         #[inline(always)]
-        fn finite(self) -> bool {
-            self.is_finite()
-        }
-        #[inline(always)]
         fn near(self) -> bool {
             self.abs() < super::F32_SPLIT_LIMIT
         }
@@ -79,10 +73,6 @@ mod sealed {
         #[inline(always)]
         fn split_checked<const N: usize>(self) -> Option<(usize, f32)> {
             super::split_remainder_checked::<N>(self)
-        }
-        #[inline(always)]
-        fn finite(self) -> bool {
-            self.is_finite()
         }
         #[inline(always)]
         fn near(self) -> bool {
@@ -475,19 +465,58 @@ pub(crate) fn remainder_operand<const N: usize>(x: f64) -> f64 {
     }
 }
 
+/// `p` in its own precision, or `None` if a coordinate is not finite (every evaluation gives
+/// the mean, 0, there).
+#[inline]
+pub(crate) fn finite<T: Coord, const D: usize>(p: [T; D]) -> Option<[T::Float; D]> {
+    // Loops rather than `array::map`, which the compiler leaves out of line here.
+    let mut r = [<T::Float as Real>::ZERO; D];
+    for (r, x) in r.iter_mut().zip(p) {
+        *r = x.to_float();
+        if !r.is_finite() {
+            return None;
+        }
+    }
+    Some(r)
+}
+
+/// `p` reduced into `[0, N)^D`, or `None` if a coordinate is not finite.
+#[inline]
+pub(crate) fn reduced<T: Coord, const N: usize, const D: usize>(
+    p: [T; D],
+) -> Option<[T::Float; D]> {
+    let mut r = finite(p)?;
+    for r in r.iter_mut() {
+        *r = reduce(*r, <T::Float as Real>::from_usize(N));
+    }
+    Some(r)
+}
+
+/// The first three coordinates (the projected modes run on 3D tiles only, which
+/// [`Eval::check`](crate::Eval) ensures).
+#[inline]
+pub(crate) fn as_3d<const D: usize, F: Real>(p: [F; D]) -> [F; 3] {
+    core::array::from_fn(|a| if a < D { p[a] } else { F::ZERO })
+}
+
+/// `mid - 1`, `mid`, `mid + 1` modulo `n`, for `mid` in `0..=n`.
+#[inline]
+pub(crate) fn wrapped_neighbours(mid: usize, n: usize) -> [usize; 3] {
+    let m = if mid >= n { mid - n } else { mid };
+    let lo = if m == 0 { n - 1 } else { m - 1 };
+    // `m >= n - 1` is `m + 1 == n` for `m < n`, without an overflow path for others.
+    let hi = if m >= n.wrapping_sub(1) { 0 } else { m + 1 };
+    [lo, m, hi]
+}
+
 #[cfg(test)]
 mod tests {
     /// The long division gives `libm::fmod`'s exact remainder, bit for bit, over huge and
     /// tiny quotients, both signs, integer and power-of-two-scaled periods.
     #[test]
     fn remainder_far_is_fmod() {
-        let mut z = 0x0123_4567_89ab_cdefu64;
-        let mut next = || {
-            z ^= z << 13;
-            z ^= z >> 7;
-            z ^= z << 17;
-            z
-        };
+        let mut rng = wavelet_noise_testkit::rng::Points(0x0123_4567_89ab_cdef);
+        let mut next = || rng.next_u64();
         for i in 0..200_000u32 {
             let bits = next();
             // Any finite x of magnitude 2^-60 .. 2^1023.
@@ -565,12 +594,9 @@ mod tests {
 
     #[test]
     fn the_f64_split_has_the_bits_of_the_remainder_split() {
-        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut rng = wavelet_noise_testkit::rng::Points(0x2545_f491_4f6c_dd1d);
         for i in 0..2_000_000u64 {
-            state ^= state >> 12;
-            state ^= state << 25;
-            state ^= state >> 27;
-            let r = state.wrapping_mul(0x2545_f491_4f6c_dd1d);
+            let r = rng.next_u64();
             // Random patterns of magnitude 2^-60 to 2^61, and half-integers and their neighbours.
             let x = if i % 2 == 0 {
                 let exponent = 963 + (r >> 52) % 121; // 2^-60 ..= 2^60

@@ -8,12 +8,13 @@
 //! construction, not by correction. Each band is band-limited (a derivative keeps a band in
 //! its octave), so the field culls by footprint exactly as the scalar noise does.
 
-use crate::bands::{band_at, BandRotation, FootprintBands};
+use crate::bands::{shown_at, BandRotation, FootprintBands};
+use crate::coord::finite;
 use crate::coord::{reduce, Coord};
 use crate::float::Real;
 use crate::footprint::{Footprint, Probes};
 use crate::sample::value_and_gradient_reduced;
-use crate::tile::{finite, Tile};
+use crate::tile::Tile;
 
 /// The offsets, in tile units, of the three components of the vector potential of a tile of
 /// size `n`: component `c` of the potential is the noise at `p + curl_offset(n, c)`.
@@ -83,9 +84,9 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
     /// Single-band curl noise: `∇ × (ψ0, ψ1, ψ2)` at `p`, where `ψc` is the noise at
     /// `p + `[`curl_offset`]`(N, c)`, from analytic gradients (per unit of `p`).
     ///
-    /// The result equals the curl assembled from [`sample_with_gradient`](Self::sample_with_gradient)
-    /// at the three points bit for bit, at the cost of six derivative sums instead of twelve
-    /// sums. A NaN or infinite coordinate gives zero.
+    /// The result equals the curl assembled from
+    /// [`sample_with_gradient`](Self::sample_with_gradient) at the three points bit for bit, at the
+    /// cost of six derivative sums instead of twelve sums. A NaN or infinite coordinate gives zero.
     ///
     /// # Examples
     /// ```
@@ -107,21 +108,21 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
 
     /// Multiband curl noise filtered by a pixel's (or a grid cell's) footprint: the curl of the
     /// potential whose components are multiband noise, each band at its band point plus
-    /// [`curl_offset`], culled and faded as [`sample_footprint`](Self::sample_footprint) culls
-    /// and fades (component 0 of the potential is exactly that scalar noise; with
-    /// [`FootprintBands::with_max_anisotropy`] above 1 an anisotropic footprint is the mean of
-    /// the curls at the same probes). Bands decorrelated
-    /// by [`Decorrelation::Rotations`](crate::Decorrelation::Rotations) are rotated here too:
-    /// their gradients are turned back to the axes of `p` before the curl is taken.
+    /// [`curl_offset`], culled and faded as [`multiband_footprint`](Self::multiband_footprint)
+    /// culls and fades (component 0 of the potential is exactly that scalar noise; with
+    /// [`FootprintBands::with_max_anisotropy`] above 1 an anisotropic footprint is the mean of the
+    /// curls at the same probes). Bands decorrelated by
+    /// [`Decorrelation::Rotations`](crate::Decorrelation::Rotations) are rotated here too: their
+    /// gradients are turned back to the axes of `p` before the curl is taken.
     ///
-    /// The potential is normalised as multiband noise is (variance 1 when nothing is culled);
-    /// the field is its curl per unit of `p`, so band `b` contributes in proportion to
-    /// `w_b · 2^(first_band + b + 1)`: choose weights falling faster than `2^-b` for a field
-    /// dominated by its large scales. Only the visible bands are evaluated, six derivative sums
-    /// each (nine for a rotated band). A NaN or infinite coordinate gives zero. Components beyond `f32::MAX` (band
-    /// exponents above about 120) saturate to `±f32::MAX`, and one whose `f64` sum overflows
-    /// in both directions (exponents near [`MAX_BAND`](crate::MAX_BAND) with huge
-    /// coefficients) is `0.0`: the result is always finite.
+    /// The potential is normalised as multiband noise is (variance 1 when nothing is culled); the
+    /// field is its curl per unit of `p`, so band `b` contributes in proportion to `w_b ·
+    /// 2^(first_band + b + 1)`: choose weights falling faster than `2^-b` for a field dominated by
+    /// its large scales. Only the visible bands are evaluated, six derivative sums each (nine for a
+    /// rotated band). A NaN or infinite coordinate gives zero. Components beyond `f32::MAX` (band
+    /// exponents above about 120) saturate to `±f32::MAX`, and one whose `f64` sum overflows in
+    /// both directions (exponents near [`MAX_BAND`](crate::MAX_BAND) with huge coefficients) is
+    /// `0.0`: the result is always finite.
     ///
     /// # Examples
     /// ```
@@ -143,16 +144,7 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
         let Some(p) = finite(p) else { return [0.0; 3] };
         let sum = match Probes::<3, T::Float>::of(footprint, bands) {
             None => self.curl_sum(p, footprint.log2_width_in::<T::Float>(), bands),
-            Some(probes) => {
-                let mut sum = [<T::Float as Real>::ZERO; 3];
-                for q in probes.points(p).flatten() {
-                    let v = self.curl_sum(q, probes.s, bands);
-                    for (acc, vk) in sum.iter_mut().zip(v) {
-                        *acc += vk;
-                    }
-                }
-                sum.map(|x| x / <T::Float as Real>::from_small(probes.count as i32))
-            }
+            Some(probes) => probes.mean(p, |q, log2_width| self.curl_sum(q, log2_width, bands)),
         };
         let limit = <T::Float as Real>::from_f32(f32::MAX);
         sum.map(|x| {
@@ -171,22 +163,20 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
 }
 
 impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
-    /// The un-normalised curl of the bands `bands` shows at `s`, at the finite point `p`.
+    /// The un-normalised curl of the bands `bands` shows at `log2_width`, at the finite point `p`.
     #[inline]
     fn curl_sum<const K: usize, F: Real>(
         &self,
         p: [F; 3],
-        s: f32,
+        log2_width: f32,
         bands: &FootprintBands<K>,
     ) -> [F; 3] {
         let c = self.coefficients();
-        let decorrelation = bands.bands().decorrelation();
         let mut sum = [F::ZERO; 3];
-        for band in bands.shown::<F>(s) {
+        for (band, at) in shown_at::<N, 3, K, F>(p, log2_width, bands) {
             // d/dp of noise(p · 2^e) is 2^e times the gradient in band coordinates (`ldexp`,
             // correctly rounded; an f32 scale beyond the range is infinite and the sum clamps).
             let scale = F::from_f32(band.weight).scale(band.exponent);
-            let at = band_at::<N, 3, F>(p, band, decorrelation);
             let v = match &at.rotation {
                 Some(rotation) => rotated_curl_at::<N, F>(c, at.point, rotation),
                 None => curl_at::<N, F>(c, at.point).map(F::from_f32),
@@ -222,7 +212,7 @@ mod tests {
         let o = curl_offset(16, c);
         let sum = band_sum::<16, 3, 3, f64>(p, s, &as_if, |band| {
             let q = [0, 1, 2].map(|i| reduce(band.point[i] + o[i], 16.0));
-            Stencil::at(q, 16).value(t.coefficients())
+            Stencil::at(q, 16).value_exact::<16>(t.coefficients())
         });
         sum * t.inv_std()
     }

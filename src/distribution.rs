@@ -7,23 +7,23 @@
 //! # What culling does to the distribution
 //! [`Tile::multiband`](crate::Tile::multiband) and
 //! [`Tile::multiband_projected`](crate::Tile::multiband_projected) have variance 1 only when
-//! nothing is culled (`s = f32::NEG_INFINITY`). Culled and fading bands still count in the
-//! normalisation, by design: a distant surface fades towards the mean, as a filtered texture
-//! would, and its values follow `N(0, σ²)` with `σ =` [`retained_std_dev`]`(bands, s) < 1`.
-//! [`to_uniform`] then gathers them around 0.5 and a mask `noise > t` with
-//! `t = threshold_for_coverage(c)` covers less than `c` (more for `c > 0.5`): distant clouds
-//! thin out instead of aliasing. To keep the coverage (or the uniform distribution) at every
-//! distance instead, compare against `σ · t` (or remap `noise / σ`), guarding `σ = 0`, where
-//! every band is culled and the noise is the constant 0.
+//! nothing is culled (`log2_width = f32::NEG_INFINITY`). Culled and fading bands still count in the
+//! normalisation, by design: a distant surface fades towards the mean, as a filtered texture would,
+//! and its values follow `N(0, σ²)` with `σ =` [`retained_std_dev`]`(bands, log2_width) < 1`.
+//! [`to_uniform`] then gathers them around 0.5 and a mask `noise > t` with `t =
+//! threshold_for_coverage(c)` covers less than `c` (more for `c > 0.5`): distant clouds thin out
+//! instead of aliasing. To keep the coverage (or the uniform distribution) at every distance
+//! instead, compare against `σ · t` (or remap `noise / σ`), guarding `σ = 0`, where every band is
+//! culled and the noise is the constant 0.
 //!
 //! # Projected noise and one fixed normal
-//! Projected noise is normalised by its variance averaged over positions *and* normal
-//! directions, so it is `N(0, 1)` over a surface whose normals vary. Along one fixed normal
-//! the variance depends a little on the direction, because the B-spline lattice is
-//! axis-aligned: measured for `N = 32` tiles, about 3-5% above 1 for axis-aligned normals and
-//! 1-3% below along diagonals (`cargo run --release -p wavelet-noise-bench --bin histogram` prints the figures).
-//! A flat, axis-aligned plane therefore gets slightly more contrast than average; if that
-//! matters, measure the variance along your normal and divide by its square root.
+//! Projected noise is normalised by its variance averaged over positions *and* normal directions,
+//! so it is `N(0, 1)` over a surface whose normals vary. Along one fixed normal the variance
+//! depends a little on the direction, because the B-spline lattice is axis-aligned: measured for `N
+//! = 32` tiles, about 3-5% above 1 for axis-aligned normals and 1-3% below along diagonals (`cargo
+//! run --release -p wavelet-noise-bench --bin histogram` prints the figures). A flat, axis-aligned
+//! plane therefore gets slightly more contrast than average; if that matters, measure the variance
+//! along your normal and divide by its square root.
 
 #[cfg(doc)]
 use crate::Bands;
@@ -63,7 +63,8 @@ pub fn normal_cdf(x: f64) -> f64 {
 ///
 /// # Examples
 /// ```
-/// use wavelet_noise::{to_uniform, Bands, Tile};
+/// use wavelet_noise::{Bands, Tile};
+/// use wavelet_noise::distribution::to_uniform;
 /// let tile = Tile::<_, 16, 2>::generate(vec![0.0f32; 256], 4)?;
 /// let bands = Bands::new(-2, [1.0, 0.7, 0.5, 0.35])?;
 /// let u = to_uniform(tile.multiband([3.7f32, -1.2], &bands, f32::NEG_INFINITY));
@@ -172,7 +173,7 @@ fn rational(coeffs: &([f64; 8], [f64; 8]), x: f64) -> f64 {
 ///
 /// # Examples
 /// ```
-/// use wavelet_noise::inverse_normal_cdf;
+/// use wavelet_noise::distribution::inverse_normal_cdf;
 /// assert_eq!(inverse_normal_cdf(0.5), 0.0);
 /// assert!((inverse_normal_cdf(0.975) - 1.959_963_984_540_054).abs() < 1e-15);
 /// assert!((inverse_normal_cdf(1e-300) + 37.047_096_299_361_2).abs() < 1e-13);
@@ -225,7 +226,7 @@ pub fn inverse_normal_cdf(p: f64) -> f64 {
 ///
 /// # Examples
 /// ```
-/// use wavelet_noise::{threshold_for_coverage, to_uniform};
+/// use wavelet_noise::distribution::{threshold_for_coverage, to_uniform};
 /// let t = threshold_for_coverage(0.25);
 /// assert!((t - 0.674_489_75).abs() < 1e-6);
 /// // P(noise > t) = 1 - Φ(t) = 0.25.
@@ -243,10 +244,11 @@ pub fn threshold_for_coverage(c: f32) -> f32 {
     (-inverse_normal_cdf(f64::from(c))) as f32
 }
 
-/// The standard deviation of multiband noise at footprint `2^s`: `sqrt(Σ_b (w_b·fade_b(s))²)`
-/// with the unit weights of `bands` and their fade: the paper's window for [`Bands`]
-/// ([`Tile::multiband`](crate::Tile::multiband)), the set's own window for a
-/// [`FootprintBands`](crate::FootprintBands) ([`Tile::sample_footprint`](crate::Tile::sample_footprint)).
+/// The standard deviation of multiband noise at footprint `2^log2_width`: `sqrt(Σ_b
+/// (w_b·fade_b(log2_width))²)` with the unit weights of `bands` and their fade: the paper's window
+/// for [`Bands`] ([`Tile::multiband`](crate::Tile::multiband)), the set's own window for a
+/// [`FootprintBands`](crate::FootprintBands)
+/// ([`Tile::multiband_footprint`](crate::Tile::multiband_footprint)).
 ///
 /// It is 1 with nothing culled and falls towards 0 as bands are culled (exactly 0 once all
 /// are). Bands are nearly orthogonal, so the variance of the weighted sum is the sum of the
@@ -255,8 +257,8 @@ pub fn threshold_for_coverage(c: f32) -> f32 {
 ///
 /// # Examples
 /// ```
-/// use wavelet_noise::distribution::retained_std_dev;
-/// use wavelet_noise::{threshold_for_coverage, Bands};
+/// use wavelet_noise::distribution::{retained_std_dev, threshold_for_coverage};
+/// use wavelet_noise::Bands;
 /// let bands = Bands::new(-1, [1.0, 0.5, 0.25, 0.125])?;
 /// assert!((retained_std_dev(&bands, f32::NEG_INFINITY) - 1.0).abs() < 1e-6);
 /// // A pixel of footprint 2^-1 keeps bands 0 and 1 only.
@@ -268,11 +270,11 @@ pub fn threshold_for_coverage(c: f32) -> f32 {
 /// assert!(t < threshold_for_coverage(0.1));
 /// # Ok::<(), wavelet_noise::Error>(())
 /// ```
-pub fn retained_std_dev<const K: usize>(bands: &impl BandSet<K>, s: f32) -> f32 {
+pub fn retained_std_dev<const K: usize>(bands: &impl BandSet<K>, log2_width: f32) -> f32 {
     let bands = bands.footprint_bands();
     let weights = bands.bands().unit_weights();
     let mut sum = 0.0f64;
-    for band in bands.shown::<f64>(s) {
+    for band in bands.shown::<f64>(log2_width) {
         let kept = f64::from(weights[band.index]) * f64::from(band.fade);
         sum += kept * kept;
     }
@@ -290,7 +292,8 @@ pub fn retained_std_dev<const K: usize>(bands: &impl BandSet<K>, s: f32) -> f32 
 ///
 /// # Examples
 /// ```
-/// use wavelet_noise::{Bands, Quantiles, Tile};
+/// use wavelet_noise::{Bands, Tile};
+/// use wavelet_noise::distribution::Quantiles;
 /// // Terrain heights: mostly low ground, few peaks (an exponential distribution of mean 100).
 /// let heights = Quantiles::<64>::from_inverse_cdf(|p| -100.0 * (1.0 - p.min(0.999)).ln())?;
 /// let tile = Tile::<_, 16, 2>::generate(vec![0.0f32; 256], 9)?;
@@ -320,7 +323,7 @@ impl<const K: usize> Quantiles<K> {
     ///
     /// # Examples
     /// ```
-    /// use wavelet_noise::Quantiles;
+    /// use wavelet_noise::distribution::Quantiles;
     /// // Uniform on [-1, 3].
     /// let q = Quantiles::from_values([-1.0, 3.0])?;
     /// assert_eq!(q.apply(0.25), 0.0);
@@ -350,7 +353,7 @@ impl<const K: usize> Quantiles<K> {
     ///
     /// # Examples
     /// ```
-    /// use wavelet_noise::{inverse_normal_cdf, Quantiles};
+    /// use wavelet_noise::distribution::{inverse_normal_cdf, Quantiles};
     /// // N(2, 0.5²), keeping the tails out to 1e-4.
     /// let q = Quantiles::<256>::from_inverse_cdf(|p| {
     ///     2.0 + 0.5 * inverse_normal_cdf(p.clamp(1e-4, 1.0 - 1e-4))
@@ -391,7 +394,7 @@ impl<const K: usize> Quantiles<K> {
     ///
     /// # Examples
     /// ```
-    /// use wavelet_noise::Quantiles;
+    /// use wavelet_noise::distribution::Quantiles;
     /// let q = Quantiles::<3>::from_sorted_samples(&[0.0, 1.0, 1.0, 2.0, 10.0])?;
     /// assert_eq!(q.values(), &[0.0, 1.0, 10.0]);
     /// # Ok::<(), wavelet_noise::Error>(())
@@ -427,7 +430,7 @@ impl<const K: usize> Quantiles<K> {
     ///
     /// # Examples
     /// ```
-    /// use wavelet_noise::Quantiles;
+    /// use wavelet_noise::distribution::Quantiles;
     /// let mut painted = [3.0, 0.5, 2.0, 0.5, 1.0];
     /// let q = Quantiles::<5>::from_samples(&mut painted)?;
     /// assert_eq!(q.values(), &[0.5, 0.5, 1.0, 2.0, 3.0]);
@@ -454,7 +457,7 @@ impl<const K: usize> Quantiles<K> {
     ///
     /// # Examples
     /// ```
-    /// use wavelet_noise::Quantiles;
+    /// use wavelet_noise::distribution::Quantiles;
     /// // Half of the mass in [0, 1], the other half in [1, 3].
     /// let q = Quantiles::<5>::from_histogram(&[0.0, 1.0, 3.0], &[10.0, 10.0])?;
     /// assert_eq!(q.values(), &[0.0, 0.5, 1.0, 2.0, 3.0]);
@@ -516,7 +519,7 @@ impl<const K: usize> Quantiles<K> {
     ///
     /// # Examples
     /// ```
-    /// use wavelet_noise::Quantiles;
+    /// use wavelet_noise::distribution::Quantiles;
     /// let q = Quantiles::from_values([0.0, 1.0, 4.0])?;
     /// assert_eq!(q.apply(0.75), 2.5);
     /// assert_eq!(q.apply(7.0), 4.0);
@@ -535,7 +538,7 @@ impl<const K: usize> Quantiles<K> {
     ///
     /// # Examples
     /// ```
-    /// use wavelet_noise::Quantiles;
+    /// use wavelet_noise::distribution::Quantiles;
     /// // Uniform on [10, 20]: the mean of the noise lands on the middle.
     /// let q = Quantiles::from_values([10.0, 20.0])?;
     /// assert_eq!(q.remap(0.0), 15.0);

@@ -5,12 +5,13 @@
 //! Every mode's value at a point is the per-point method's value there, bit for bit: a batch
 //! may share work between its points, never change what a point gets.
 
-use crate::bands::{band_normal, band_sum, BandSet, FootprintBands};
+use crate::bands::{BandSet, FootprintBands};
 use crate::coord::Coord;
+use crate::coord::{as_3d, finite};
 use crate::float::Real;
 use crate::footprint::{Footprint, Probes};
 use crate::projected::{projected_value, unit_normal};
-use crate::tile::{finite, Tile};
+use crate::tile::Tile;
 use crate::Error;
 
 /// A value shared by every point of a batch, or one per point (in the batch's output order).
@@ -78,8 +79,8 @@ impl<'a, T> From<&'a [T]> for PerPoint<'a, T> {
 /// | [`Eval::projected`] | [`Tile::sample_projected`] (3D) |
 /// | [`Eval::multiband`] | [`Tile::multiband`] |
 /// | [`Eval::multiband_projected`] | [`Tile::multiband_projected`] (3D) |
-/// | [`Eval::footprint`] | [`Tile::sample_footprint`] |
-/// | [`Eval::footprint_on_surface`] | [`Tile::multiband_projected`] at the footprint's `s` in the surface's plane (3D), or its mean over the probes of an anisotropic footprint ([`FootprintBands::with_max_anisotropy`]) |
+/// | [`Eval::footprint`] | [`Tile::multiband_footprint`] |
+/// | [`Eval::footprint_on_surface`] | [`Tile::multiband_projected`] at the footprint's `log2_width` in the surface's plane (3D), or its mean over the probes of an anisotropic footprint ([`FootprintBands::with_max_anisotropy`]) |
 ///
 /// Normals and footprints are [`PerPoint`]: one for the whole batch, or one per point (a
 /// G-buffer, particles).
@@ -109,21 +110,21 @@ pub enum Eval<'a, const D: usize, const K: usize = 0> {
         /// The normals (any length; see [`Tile::sample_projected`]).
         normal: PerPoint<'a, [f32; 3]>,
     },
-    /// Multiband noise culled at `s`.
+    /// Multiband noise culled at `log2_width`.
     Multiband {
         /// The bands and their fade window.
         bands: FootprintBands<K>,
-        /// log2 of the footprint.
-        s: f32,
+        /// log2 of the footprint's width, in units of `p` (see [`Tile::multiband`]).
+        log2_width: f32,
     },
-    /// Multiband projected noise culled at `s` (3D tiles).
+    /// Multiband projected noise culled at `log2_width` (3D tiles).
     MultibandProjected {
         /// The normals.
         normal: PerPoint<'a, [f32; 3]>,
         /// The bands and their fade window.
         bands: FootprintBands<K>,
-        /// log2 of the footprint.
-        s: f32,
+        /// log2 of the footprint's width, in units of `p` (see [`Tile::multiband`]).
+        log2_width: f32,
     },
     /// Multiband noise culled by each point's footprint; with normals, projected noise culled
     /// by the footprint as it lies in the surface's plane (3D tiles).
@@ -155,11 +156,11 @@ impl<'a, const D: usize> Eval<'a, D, 0> {
 
 impl<'a, const D: usize, const K: usize> Eval<'a, D, K> {
     /// [`Tile::multiband`] with `bands` ([`Bands`](crate::Bands) or [`FootprintBands`]) at
-    /// `s` at every point.
-    pub fn multiband(bands: &impl BandSet<K>, s: f32) -> Self {
+    /// `log2_width` at every point.
+    pub fn multiband(bands: &impl BandSet<K>, log2_width: f32) -> Self {
         Eval::Multiband {
             bands: bands.footprint_bands(),
-            s,
+            log2_width,
         }
     }
 
@@ -167,16 +168,16 @@ impl<'a, const D: usize, const K: usize> Eval<'a, D, K> {
     pub fn multiband_projected(
         normal: impl Into<PerPoint<'a, [f32; 3]>>,
         bands: &impl BandSet<K>,
-        s: f32,
+        log2_width: f32,
     ) -> Self {
         Eval::MultibandProjected {
             normal: normal.into(),
             bands: bands.footprint_bands(),
-            s,
+            log2_width,
         }
     }
 
-    /// [`Tile::sample_footprint`] at every point, with one footprint or one per point.
+    /// [`Tile::multiband_footprint`] at every point, with one footprint or one per point.
     pub fn footprint(
         footprint: impl Into<PerPoint<'a, Footprint<D>>>,
         bands: &FootprintBands<K>,
@@ -188,14 +189,13 @@ impl<'a, const D: usize, const K: usize> Eval<'a, D, K> {
         }
     }
 
-    /// Footprint-filtered noise on a surface: [`Tile::multiband_projected`] with `s` from the
-    /// footprint as it lies in the surface's plane, `footprint.in_plane(normal).log2_width()`
+    /// Footprint-filtered noise on a surface: [`Tile::multiband_projected`] with `log2_width` from
+    /// the footprint as it lies in the surface's plane, `footprint.in_plane(normal).log2_width()`
     /// ([`Footprint::in_plane`]), the bands faded by `bands`' window (3D tiles). With
-    /// [`FootprintBands::with_max_anisotropy`] above 1 an anisotropic footprint is the mean of
-    /// that lookup at several probes along the longer axis of the in-plane footprint, each
-    /// culled by its shorter axis. For `f32` points the normal is made a unit vector in `f32`,
-    /// as their projected lookup does, so the in-plane footprint can differ from
-    /// `in_plane`'s in its last bits.
+    /// [`FootprintBands::with_max_anisotropy`] above 1 an anisotropic footprint is the mean of that
+    /// lookup at several probes along the longer axis of the in-plane footprint, each culled by its
+    /// shorter axis. For `f32` points the normal is made a unit vector in `f32`, as their projected
+    /// lookup does, so the in-plane footprint can differ from `in_plane`'s in its last bits.
     pub fn footprint_on_surface(
         footprint: impl Into<PerPoint<'a, Footprint<D>>>,
         normal: impl Into<PerPoint<'a, [f32; 3]>>,
@@ -257,9 +257,13 @@ impl<'a, const D: usize, const K: usize> Eval<'a, D, K> {
                 (Some(r), Some(n)) => projected_value(c, N, as_3d(r), n),
                 _ => 0.0,
             },
-            Eval::Multiband { bands, s } => tile.multiband(p, bands, *s),
-            Eval::MultibandProjected { normal, bands, s } => match unit::<T::Float>(normal, i) {
-                Some(n) => multiband_projected_unit(tile, p, n, bands, *s),
+            Eval::Multiband { bands, log2_width } => tile.multiband(p, bands, *log2_width),
+            Eval::MultibandProjected {
+                normal,
+                bands,
+                log2_width,
+            } => match unit::<T::Float>(normal, i) {
+                Some(n) => tile.multiband_projected_unit(p, n, bands, *log2_width),
                 None => 0.0,
             },
             Eval::Footprint {
@@ -267,7 +271,7 @@ impl<'a, const D: usize, const K: usize> Eval<'a, D, K> {
                 bands,
                 normal: None,
             } => match footprint.get(i) {
-                Some(f) => tile.sample_footprint(p, f, bands),
+                Some(f) => tile.multiband_footprint(p, f, bands),
                 None => 0.0,
             },
             Eval::Footprint {
@@ -294,13 +298,6 @@ fn unit<F: Real>(normal: &PerPoint<'_, [f32; 3]>, i: usize) -> Option<[f32; 3]> 
     normal.get(i).copied().and_then(unit_normal::<F>)
 }
 
-/// The first three coordinates (the projected modes run on 3D tiles only, which
-/// [`Eval::check`] ensures).
-#[inline]
-fn as_3d<const D: usize, F: Real>(p: [F; D]) -> [F; 3] {
-    core::array::from_fn(|a| if a < D { p[a] } else { F::ZERO })
-}
-
 /// A footprint of a 3D tile (see [`as_3d`]).
 #[inline]
 fn footprint_3d<const D: usize>(f: &Footprint<D>) -> Footprint<3> {
@@ -315,7 +312,7 @@ fn footprint_3d<const D: usize>(f: &Footprint<D>) -> Footprint<3> {
 }
 
 /// Footprint-filtered projected noise at `p` on the surface with unit normal `unit_normal`,
-/// `footprint` lying in its plane: one lookup at the footprint's `s`, or the mean of the
+/// `footprint` lying in its plane: one lookup at the footprint's `log2_width`, or the mean of the
 /// probes of an anisotropic footprint (which run along it, in the plane).
 #[inline]
 fn footprint_on_surface<
@@ -332,48 +329,12 @@ fn footprint_on_surface<
     bands: &FootprintBands<K>,
 ) -> f32 {
     let Some(probes) = Probes::<3, T::Float>::of(footprint, bands) else {
-        let s = footprint.log2_width_in::<T::Float>();
-        return multiband_projected_unit(tile, p, unit_normal, bands, s);
+        let log2_width = footprint.log2_width_in::<T::Float>();
+        return tile.multiband_projected_unit(p, unit_normal, bands, log2_width);
     };
     let Some(p) = finite(p) else { return 0.0 };
-    let c = tile.coefficients();
-    let mean = probes.mean(as_3d(p), |q, s| {
-        band_sum::<N, 3, K, T::Float>(q, s, bands, |band| {
-            projected_value(
-                c,
-                N,
-                band.point,
-                band_normal::<T::Float>(unit_normal, band.rotation.as_ref()),
-            )
-        })
+    let [mean] = probes.mean(as_3d(p), |q, log2_width| {
+        [tile.projected_band_sum(q, unit_normal, bands, log2_width)]
     });
     (mean * tile.inv_std_projected_in::<T::Float>()).to_f32()
-}
-
-/// [`Tile::multiband_projected`] for a normal that is already of unit length.
-#[inline]
-pub(crate) fn multiband_projected_unit<
-    S: AsRef<[f32]>,
-    T: Coord,
-    const N: usize,
-    const D: usize,
-    const K: usize,
->(
-    tile: &Tile<S, N, D>,
-    p: [T; D],
-    unit_normal: [f32; 3],
-    bands: &FootprintBands<K>,
-    s: f32,
-) -> f32 {
-    let Some(p) = finite(p) else { return 0.0 };
-    let c = tile.coefficients();
-    let sum = band_sum::<N, 3, K, T::Float>(as_3d(p), s, bands, |band| {
-        projected_value(
-            c,
-            N,
-            band.point,
-            band_normal::<T::Float>(unit_normal, band.rotation.as_ref()),
-        )
-    });
-    (sum * tile.inv_std_projected_in::<T::Float>()).to_f32()
 }

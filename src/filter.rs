@@ -6,6 +6,7 @@
 //! [`Error`] instead of panicking or indexing out of bounds; the `*_row` kernels used by tile
 //! generation work on contiguous rows whose sizes the caller already guarantees.
 
+use crate::float::LANES;
 use crate::Error;
 
 /// Radius of the published analysis filter (`ARAD` in the paper).
@@ -134,13 +135,13 @@ pub enum Truncation {
 /// The analysis (downsample) filter a tile is generated with: `2r` taps `a[-r..r]`, `r` from 1
 /// to [`MAX_ANALYSIS_RADIUS`].
 ///
-/// The filter's share of generation grows linearly with the radius (each downsampled value is
-/// a sum of `2r` products); the accuracy (how little of the tile's energy falls below its band)
-/// improves little beyond radius 8 and not at all beyond 12. Measured in 2D, N = 64 (mean of
-/// four tiles; `cargo run --release -p wavelet-noise-bench --bin tradeoffs`): radius 2 leaves 11.7% of the energy
-/// below the band ([`Truncation::Rescale`]: 10.7%), radius 4 4.5%, radius 8 2.2%, radius 16
-/// and the exact filter 2.0%. [`AnalysisFilter::PUBLISHED`], the default, is the paper's 32
-/// taps and gives the tiles every other implementation gives.
+/// The filter's share of generation grows linearly with the radius (each downsampled value is a sum
+/// of `2r` products); the accuracy (how little of the tile's energy falls below its band) improves
+/// little beyond radius 8 and not at all beyond 12. Measured in 2D, N = 64 (mean of four tiles;
+/// `cargo run --release -p wavelet-noise-bench --bin tradeoffs`): radius 2 leaves 11.7% of the
+/// energy below the band ([`Truncation::Rescale`]: 10.7%), radius 4 4.5%, radius 8 2.2%, radius 16
+/// and the exact filter 2.0%. [`AnalysisFilter::PUBLISHED`], the default, is the paper's 32 taps
+/// and gives the tiles every other implementation gives.
 ///
 /// # Examples
 /// ```
@@ -400,9 +401,6 @@ pub(crate) fn upsample_taps(i: usize) -> (f32, f32) {
         (REFINEMENT_COEFFS[3], REFINEMENT_COEFFS[1])
     }
 }
-
-/// Rows filtered together by [`downsample_lanes`] and [`upsample_lanes`].
-pub(crate) const LANES: usize = 8;
 
 /// Downsample [`LANES`] periodic rows at once: element `j` of row `l` is `from[j][l]`, and
 /// `to.len() == from.len() / 2`. Each lane is exactly [`downsample_tap_sum`] of its row (the

@@ -2,7 +2,8 @@
 //! normalises multiband noise (the paper hard-codes 0.210 and 0.296, right only for its N = 128
 //! tiles).
 
-use crate::sample::{weighted_sum, wrapped_neighbours};
+use crate::coord::wrapped_neighbours;
+use crate::sample::tile_sum;
 
 /// A three-tap spectral factor `h` of the quadratic B-spline's autocorrelation
 /// `g = (1/120, 13/60, 11/20, 13/60, 1/120)`: `Σ_k h_k h_{k+d} = g_d`. It is the scaled
@@ -34,6 +35,10 @@ pub(crate) const fn uses_rows<const N: usize, const D: usize>() -> bool {
 /// [`plain_variance`] point by point, through the generic stencil (with `n = N`, which the
 /// compiler sees).
 fn plain_variance_by_points<const N: usize, const D: usize>(coeffs: &[f32]) -> f64 {
+    // A tile's coefficients, `N^D` of them; `get` says so without a panic path.
+    let Some(coeffs) = coeffs.get(..N.pow(D as u32)) else {
+        return 0.0;
+    };
     let n = N;
     let weights = [AUTOCORRELATION_FACTOR; D];
     let mut sum = 0.0f64;
@@ -48,7 +53,7 @@ fn plain_variance_by_points<const N: usize, const D: usize>(coeffs: &[f32]) -> f
                 wrapped_neighbours(point[axis].wrapping_add(1), n).map(|i| i.wrapping_mul(stride));
             stride = stride.wrapping_mul(n);
         }
-        let v = f64::from(weighted_sum(coeffs, n, &offsets, &weights));
+        let v = f64::from(tile_sum::<N, D>(coeffs, &offsets, &weights));
         sum += v * v;
         // Advance the odometer, axis 0 fastest.
         for p in point.iter_mut() {
@@ -363,8 +368,8 @@ fn unit_scale(coeffs: &[f32]) -> f32 {
 mod tests {
     use super::*;
 
-    /// The lag sums one lag at a time, in lag order: what [`projected_variance`] computed
-    /// before its axis-0 lags were summed side by side.
+    /// The lag sums one lag at a time, in lag order: what [`projected_variance`] computes with
+    /// its axis-0 lags summed side by side.
     /// The projected variance from every lag's sum of products in `f64` (the reference), and
     /// the bound on how far the `f32` sums of [`projected_variance`] may move it: each lag sum
     /// within `64 u Σ|a b|`, so the two kernel sums within `Σ pairs |k| 64 u Σ|a b|`, and
@@ -434,13 +439,10 @@ mod tests {
 
     #[test]
     fn projected_variance_is_within_its_bound_of_the_f64_lag_by_lag_sums() {
-        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut rng = wavelet_noise_testkit::rng::Points(0x2545_f491_4f6c_dd1d);
         let mut values = [0.0f32; 40 * 40 * 40];
         for v in values.iter_mut() {
-            state ^= state >> 12;
-            state ^= state << 25;
-            state ^= state >> 27;
-            *v = (state.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 40) as f32 / 8_388_608.0 - 1.0;
+            *v = (rng.next_u64() >> 40) as f32 / 8_388_608.0 - 1.0;
         }
         let mut scaled = [0.0f32; 40 * 40 * 40];
         for n in [3, 8, 9, 32, 33, 40] {

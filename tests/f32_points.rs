@@ -1,13 +1,12 @@
 //! `f32` points compute in `f32` end to end: their pinned values, and how far they may lie
 //! from the `f32` point evaluated as `f64` (docs/numerical-guarantees.md).
 
-use wavelet_noise::distribution::retained_std_dev;
-use wavelet_noise::{
-    threshold_for_coverage, to_uniform, Bands, Decorrelation, Eval, Footprint, FootprintBands, Tile,
-};
+use wavelet_noise::distribution::{retained_std_dev, threshold_for_coverage, to_uniform};
+use wavelet_noise::{Bands, Decorrelation, Eval, Footprint, FootprintBands, Tile};
 use wavelet_noise_testkit::golden::{
     fnv1a, FILL_F32_NAMES, FILL_POINTS_F32, SAMPLED_F32, SAMPLED_F32_NAMES,
 };
+use wavelet_noise_testkit::rng::Points;
 
 type T3 = Tile<Vec<f32>, 16, 3>;
 
@@ -30,8 +29,8 @@ fn f32_values(tile: &T3) -> [u32; 13] {
     [
         tile.multiband(p, &bands, g.s),
         tile.multiband(p, &rotated, g.s),
-        tile.sample_footprint(p, &Footprint::Width(g.width), &footprint_bands),
-        tile.sample_footprint(p, &anisotropic, &footprint_bands),
+        tile.multiband_footprint(p, &Footprint::Width(g.width), &footprint_bands),
+        tile.multiband_footprint(p, &anisotropic, &footprint_bands),
         curl[0],
         curl[1],
         curl[2],
@@ -71,7 +70,7 @@ fn f32_fills(tile: &T3) -> [u64; 6] {
         &|p| tile.sample_projected(p, g.normal),
         &|p| tile.multiband(p, &bands, g.s),
         &|p| tile.multiband_projected(p, g.normal, &bands, g.s),
-        &|p| tile.sample_footprint(p, &anisotropic, &footprint_bands),
+        &|p| tile.multiband_footprint(p, &anisotropic, &footprint_bands),
     ];
     let mut hashes = [0u64; 6];
     for (k, eval) in evals.iter().enumerate() {
@@ -105,18 +104,6 @@ fn f32_point_values_are_pinned() {
     println!("fills: {fills:#018x?}");
     assert_eq!(got, SAMPLED_F32.bits);
     assert_eq!(fills, SAMPLED_F32.fills);
-}
-
-/// xorshift64*, uniform in [0, 1).
-struct Uniform(u64);
-
-impl Uniform {
-    fn unit(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
-    }
 }
 
 /// The multiband noise of an `f32` point, computed in `f32`, and of the same point as `f64`
@@ -153,7 +140,7 @@ fn check_f32_against_f64<const N: usize, const D: usize, const K: usize>(
         bound < 1e-2,
         "N={N} D={D}: the bound {bound:e} says nothing"
     );
-    let mut rng = Uniform(seed ^ 0x5eed);
+    let mut rng = Points(seed ^ 0x5eed);
     let mut used = 0.0f64;
     for i in 0..20_000 {
         let scale = [1.0, 64.0, 1e4, 3e6][i % 4];

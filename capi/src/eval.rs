@@ -57,16 +57,16 @@ pub enum Eval {
     Multiband {
         /// The bands, padded to `WN_MAX_BANDS`.
         bands: Bands<WN_MAX_BANDS>,
-        /// log2 of the footprint.
-        s: f32,
+        /// log2 of the footprint's width.
+        log2_width: f32,
     },
     /// `Tile::multiband` with `FootprintBands` (the default window, `FadeWindow::WIDE`): the
     /// 4D time entry point.
     FootprintMultiband {
         /// The bands, padded to `WN_MAX_BANDS`, with the default window.
         bands: FootprintBands<WN_MAX_BANDS>,
-        /// log2 of the footprint.
-        s: f32,
+        /// log2 of the footprint's width.
+        log2_width: f32,
     },
     /// `Tile::multiband_projected` (3D tiles only).
     MultibandProjected {
@@ -74,8 +74,8 @@ pub enum Eval {
         normal: [f32; 3],
         /// The bands, padded to `WN_MAX_BANDS`.
         bands: Bands<WN_MAX_BANDS>,
-        /// log2 of the footprint.
-        s: f32,
+        /// log2 of the footprint's width.
+        log2_width: f32,
     },
 }
 
@@ -102,12 +102,16 @@ impl Eval {
         match e.mode {
             WN_EVAL_PLAIN => Ok(Eval::Plain),
             WN_EVAL_PROJECTED => Ok(Eval::Projected { normal: e.normal }),
-            WN_EVAL_MULTIBAND => bands().map(|(bands, s)| Eval::Multiband { bands, s }),
-            WN_EVAL_MULTIBAND_PROJECTED => bands().map(|(bands, s)| Eval::MultibandProjected {
-                normal: e.normal,
-                bands,
-                s,
-            }),
+            WN_EVAL_MULTIBAND => {
+                bands().map(|(bands, log2_width)| Eval::Multiband { bands, log2_width })
+            }
+            WN_EVAL_MULTIBAND_PROJECTED => {
+                bands().map(|(bands, log2_width)| Eval::MultibandProjected {
+                    normal: e.normal,
+                    bands,
+                    log2_width,
+                })
+            }
             _ => Err(WnStatus::WnErrUnsupported),
         }
     }
@@ -121,15 +125,21 @@ impl Eval {
             Eval::Projected { normal } => wavelet_noise::Eval::Projected {
                 normal: PerPoint::All(normal),
             },
-            Eval::Multiband { bands, s } => wavelet_noise::Eval::multiband(&bands, s),
-            Eval::FootprintMultiband { bands, s } => wavelet_noise::Eval::multiband(&bands, s),
-            Eval::MultibandProjected { normal, bands, s } => {
-                wavelet_noise::Eval::multiband_projected(normal, &bands, s)
+            Eval::Multiband { bands, log2_width } => {
+                wavelet_noise::Eval::multiband(&bands, log2_width)
             }
+            Eval::FootprintMultiband { bands, log2_width } => {
+                wavelet_noise::Eval::multiband(&bands, log2_width)
+            }
+            Eval::MultibandProjected {
+                normal,
+                bands,
+                log2_width,
+            } => wavelet_noise::Eval::multiband_projected(normal, &bands, log2_width),
         }
     }
 
-    /// Checked band parameters and the footprint's `s`.
+    /// Checked band parameters and the footprint's `log2_width`.
     ///
     /// # Safety
     /// If `count > 0` and `weights` is non-NULL and aligned, it must be valid for reads of
@@ -163,7 +173,7 @@ impl Eval {
 /// `MAX_BAND`, zeros first and `first_band` lowered to match: every real band keeps its
 /// exponent). The same bits follow because the normalisation adds only `0.0` terms for the
 /// zeros, the evaluation skips zero-weight bands, a band's exponent is `first_band + b + 1` in
-/// both, and its fade `clamp(-(s + first_band + b))` differs only in how the integers are
+/// both, and its fade `clamp(-(log2_width + first_band + b))` differs only in how the integers are
 /// split: where the fade is strictly between 0 and 1, `|s|` is below 2^11 with at most 24
 /// significant bits, so both sums are exact; elsewhere rounding is monotone and both clamp to
 /// the same end.
@@ -223,7 +233,7 @@ pub unsafe fn footprint_bands(
     Ok((FootprintBands::new(bands), footprint_width(width)))
 }
 
-/// `s = log2(width)` for an isotropic footprint `width > 0` (computed in `f64` through
+/// `log2_width = log2(width)` for an isotropic footprint `width > 0` (computed in `f64` through
 /// `libm`, then rounded to `f32`); a width `<= 0` or NaN gives `-inf`, which culls nothing.
 /// An infinite width gives `+inf`, which culls every band.
 pub fn footprint_log2(width: f64) -> f32 {

@@ -411,12 +411,12 @@ pub unsafe extern "C" fn wn_sample_projected(
 /// that the output has variance 1 when nothing is culled. `o_b` is a fixed offset per band.
 ///
 /// `footprint` is the width of the pixel's footprint in units of `p` (isotropic). With
-/// `s = log2(footprint)`, band `b` keeps the fraction `clamp(-(s + first_band + b), 0, 1)` of
+/// `log2_width = log2(footprint)`, band `b` keeps the fraction `clamp(-(log2_width + first_band + b), 0, 1)` of
 /// its weight, so a band fades out continuously where it would alias, and fully culled bands
 /// cost nothing. A footprint `<= 0` or NaN culls nothing (an unfiltered lookup); an infinite
 /// footprint culls everything (0). Culled bands still count in the normalisation, so distant
 /// surfaces fade to the mean as a filtered texture would. The result equals Rust's
-/// `Tile::multiband(p, &Bands::<count>::new(first_band, weights)?, s)` bit for bit.
+/// `Tile::multiband(p, &Bands::<count>::new(first_band, weights)?, log2_width)` bit for bit.
 ///
 /// Errors: `WN_ERR_NULL` / `WN_ERR_ALIGN` (`tile`, `p`, `weights` unless `count` is 0, `out`),
 /// `WN_ERR_DIMENSION` (`dims != d`), `WN_ERR_SIZE` (`count > WN_MAX_BANDS`), `WN_ERR_WEIGHT`
@@ -448,10 +448,13 @@ pub unsafe extern "C" fn wn_multiband(
         let out = unsafe { Out::new(out) }?;
         tile.check_dims(dims)?;
         // SAFETY: the caller guarantees `count` readable floats at `weights`.
-        let (bands, s) = unsafe { Eval::bands(first_band, weights, count, footprint) }?;
+        let (bands, log2_width) = unsafe { Eval::bands(first_band, weights, count, footprint) }?;
         // SAFETY: the caller guarantees `dims` readable doubles at `p`.
         let p = unsafe { ptr::read_point(p, dims) }?;
-        out.write(tile.kernel.value(&Eval::Multiband { bands, s }, &p)?);
+        out.write(
+            tile.kernel
+                .value(&Eval::Multiband { bands, log2_width }, &p)?,
+        );
         Ok(())
     })
 }
@@ -488,13 +491,17 @@ pub unsafe extern "C" fn wn_multiband_projected(
         let out = unsafe { Out::new(out) }?;
         tile.check_3d()?;
         // SAFETY: the caller guarantees `count` readable floats at `weights`.
-        let (bands, s) = unsafe { Eval::bands(first_band, weights, count, footprint) }?;
+        let (bands, log2_width) = unsafe { Eval::bands(first_band, weights, count, footprint) }?;
         // SAFETY: the caller guarantees 3 readable doubles at `p` and 3 floats at `normal`.
         let (p, normal) = unsafe { (ptr::read_point(p, 3)?, ptr::read_array(normal)?) };
-        out.write(
-            tile.kernel
-                .value(&Eval::MultibandProjected { normal, bands, s }, &p)?,
-        );
+        out.write(tile.kernel.value(
+            &Eval::MultibandProjected {
+                normal,
+                bands,
+                log2_width,
+            },
+            &p,
+        )?);
         Ok(())
     })
 }
@@ -535,7 +542,7 @@ pub unsafe extern "C" fn wn_curl(tile: *const WnTile, p: *const f64, out: *mut f
 /// evaluated. `footprint` is the width of a particle's cell (or a pixel) in units of `p`,
 /// rounded to `float` (the core's `Footprint::Width`); a width `<= 0` or NaN culls nothing, an
 /// infinite one culls everything (zero flow). Bands fade with the core's default window for
-/// footprints, `FadeWindow::WIDE` (`-1..1` in `s + first_band + b`; `wn_multiband` uses the
+/// footprints, `FadeWindow::WIDE` (`-1..1` in `log2_width + first_band + b`; `wn_multiband` uses the
 /// paper's `-1..0`). Band `b` contributes in proportion to `w_b * 2^(first_band + b + 1)`: use
 /// weights falling faster than `2^-b` for a flow dominated by its large eddies. Always finite.
 ///
@@ -627,7 +634,7 @@ pub unsafe extern "C" fn wn_multiband_4d(
         let [x, y, z, _] = unsafe { ptr::read_point(p, 3) }?;
         let eval = Eval::FootprintMultiband {
             bands,
-            s: footprint.log2_width(),
+            log2_width: footprint.log2_width(),
         };
         out.write(tile.kernel.value(&eval, &[x, y, z, time])?);
         Ok(())

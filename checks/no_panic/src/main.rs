@@ -11,11 +11,10 @@ mod stack;
 
 #[cfg_attr(feature = "probe", allow(unused_imports))]
 use no_panic::no_panic;
-use wavelet_noise::distribution::{inverse_normal_cdf, normal_cdf, retained_std_dev};
-use wavelet_noise::{
-    threshold_for_coverage, to_uniform, Bands, Error, Eval, FadeWindow, Footprint, FootprintBands,
-    Grid, Quantiles, Tile,
+use wavelet_noise::distribution::{
+    inverse_normal_cdf, normal_cdf, retained_std_dev, threshold_for_coverage, to_uniform, Quantiles,
 };
+use wavelet_noise::{Bands, Error, Eval, FadeWindow, Footprint, FootprintBands, Grid, Tile};
 
 type T1 = Tile<[f32; 64], 64, 1>;
 type T2 = Tile<[f32; 256], 16, 2>;
@@ -56,10 +55,10 @@ checked! {
     multiband_3d(t: &T3, p: [f64; 3], b: &B, s: f32) -> f32 { t.multiband(p, b, s) }
     multiband_4d(t: &T4, p: [f32; 4], b: &FB, s: f32) -> f32 { t.multiband(p, b, s) }
     footprint_2d(t: &T2, p: [f32; 2], f: &Footprint<2>, b: &FB) -> f32 {
-        t.sample_footprint(p, f, b)
+        t.multiband_footprint(p, f, b)
     }
     footprint_3d(t: &T3, p: [f64; 3], f: &Footprint<3>, b: &FB) -> f32 {
-        t.sample_footprint(p, f, b)
+        t.multiband_footprint(p, f, b)
     }
     to_uniform_f(x: f32) -> f32 { to_uniform(x) }
     threshold(c: f32) -> f32 { threshold_for_coverage(c) }

@@ -211,8 +211,8 @@ fn footprint_value(f: &Footprint<3>, normal: [f32; 3]) {
     let tile = tile3();
     let bands = FootprintBands::new(bands3()).with_max_anisotropy(4);
     let p = [0.3f32, 1.7, 2.9];
-    let v = tile.sample_footprint(p, f, &bands);
-    assert!(v.is_finite(), "sample_footprint at {f:?}: {v}");
+    let v = tile.multiband_footprint(p, f, &bands);
+    assert!(v.is_finite(), "multiband_footprint at {f:?}: {v}");
     let mut out = [0.0f32; 1];
     let fill = tile.fill(
         &[p][..],
@@ -419,8 +419,8 @@ fn footprint_values(input: &mut Bytes<'_>) {
     };
     let p: [f32; 3] = core::array::from_fn(|_| input.f32());
     let bands = FootprintBands::new(bands3()).with_max_anisotropy(u32::from(input.u8()));
-    let v = tile3().sample_footprint(p, &f, &bands);
-    assert!(v.is_finite(), "sample_footprint({p:?}, {f:?}) = {v}");
+    let v = tile3().multiband_footprint(p, &f, &bands);
+    assert!(v.is_finite(), "multiband_footprint({p:?}, {f:?}) = {v}");
     if f.log2_width() == f32::INFINITY {
         assert_eq!(v, 0.0, "an infinite footprint {f:?} showed a band");
     }
@@ -431,8 +431,8 @@ fn footprint_values(input: &mut Bytes<'_>) {
             dy: [dy[0], dy[1]],
         },
     };
-    let v2 = tile2().sample_footprint([p[0], p[1]], &f2, &bands);
-    assert!(v2.is_finite(), "sample_footprint 2D at {f2:?}: {v2}");
+    let v2 = tile2().multiband_footprint([p[0], p[1]], &f2, &bands);
+    assert!(v2.is_finite(), "multiband_footprint 2D at {f2:?}: {v2}");
 }
 
 /// `Tile::from_coefficients` with a slice of raw length and raw values: `BufferLength`, or
