@@ -148,7 +148,7 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
         };
         let limit = <T::Float as Real>::from_f32(f32::MAX);
         sum.map(|x| {
-            let v = x * self.inv_std_in::<T::Float>();
+            let v = self.normalised_in(x);
             if v.is_nan() {
                 0.0
             } else if v > limit {

@@ -336,5 +336,5 @@ fn footprint_on_surface<
     let [mean] = probes.mean(as_3d(p), |q, log2_width| {
         [tile.projected_band_sum(q, unit_normal, bands, log2_width)]
     });
-    (mean * tile.inv_std_projected_in::<T::Float>()).to_f32()
+    tile.normalised_projected_in(mean).to_f32()
 }

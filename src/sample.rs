@@ -210,25 +210,25 @@ pub(crate) fn tap<const N: usize>(c: &[f32], i: usize) -> f32 {
 
 #[inline(always)]
 fn tile_row<const N: usize>(c: &[f32], base: usize, o: &[usize; 3], w: &[f32; 3]) -> f32 {
-    w[0] * tap::<N>(c, base + o[0])
-        + w[1] * tap::<N>(c, base + o[1])
-        + w[2] * tap::<N>(c, base + o[2])
+    w[0] * tap::<N>(c, base.wrapping_add(o[0]))
+        + w[1] * tap::<N>(c, base.wrapping_add(o[1]))
+        + w[2] * tap::<N>(c, base.wrapping_add(o[2]))
 }
 
 #[inline(always)]
 fn tile_plane<const N: usize>(c: &[f32], base: usize, off: &[[usize; 3]], w: &[[f32; 3]]) -> f32 {
     let (o, wa) = (&off[1], &w[1]);
-    wa[0] * tile_row::<N>(c, base + o[0], &off[0], &w[0])
-        + wa[1] * tile_row::<N>(c, base + o[1], &off[0], &w[0])
-        + wa[2] * tile_row::<N>(c, base + o[2], &off[0], &w[0])
+    wa[0] * tile_row::<N>(c, base.wrapping_add(o[0]), &off[0], &w[0])
+        + wa[1] * tile_row::<N>(c, base.wrapping_add(o[1]), &off[0], &w[0])
+        + wa[2] * tile_row::<N>(c, base.wrapping_add(o[2]), &off[0], &w[0])
 }
 
 #[inline(always)]
 fn tile_volume<const N: usize>(c: &[f32], base: usize, off: &[[usize; 3]], w: &[[f32; 3]]) -> f32 {
     let (o, wa) = (&off[2], &w[2]);
-    wa[0] * tile_plane::<N>(c, base + o[0], off, w)
-        + wa[1] * tile_plane::<N>(c, base + o[1], off, w)
-        + wa[2] * tile_plane::<N>(c, base + o[2], off, w)
+    wa[0] * tile_plane::<N>(c, base.wrapping_add(o[0]), off, w)
+        + wa[1] * tile_plane::<N>(c, base.wrapping_add(o[1]), off, w)
+        + wa[2] * tile_plane::<N>(c, base.wrapping_add(o[2]), off, w)
 }
 
 /// `Σ Π_axis w[axis][j_axis] · c[Σ off[axis][j_axis]]` over exactly `N^D` coefficients,

@@ -62,9 +62,9 @@ pub struct Tile<S, const N: usize, const D: usize> {
     projected_variance: f32,
     inv_std: f64,
     inv_std_projected: f64,
-    /// The normalisations rounded to `f32`, for `f32` points.
-    inv_std_f32: f32,
-    inv_std_projected_f32: f32,
+    /// The normalisations for `f32` points, as two `f32` factors (see [`f32_factors`]).
+    inv_std_f32: [f32; 2],
+    inv_std_projected_f32: [f32; 2],
 }
 
 impl<S, const N: usize, const D: usize> Tile<S, N, D> {
@@ -146,8 +146,8 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
             projected_variance: projected as f32,
             inv_std: inv(plain),
             inv_std_projected: inv(projected),
-            inv_std_f32: inv(plain) as f32,
-            inv_std_projected_f32: inv(projected) as f32,
+            inv_std_f32: f32_factors(inv(plain)),
+            inv_std_projected_f32: f32_factors(inv(projected)),
             storage,
         }
     }
@@ -163,16 +163,20 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
         self.inv_std
     }
 
-    /// [`inv_std`](Self::inv_std) in `F` (rounded to `f32` for `f32` points).
+    /// `x` times [`inv_std`](Self::inv_std) in `F`: one product for `f64`, two for `f32`
+    /// (the factors of [`f32_factors`]; the second is 1 unless `1/std` leaves the `f32` range).
     #[inline]
-    pub(crate) fn inv_std_in<F: Real>(&self) -> F {
-        F::pick(self.inv_std, self.inv_std_f32)
+    pub(crate) fn normalised_in<F: Real>(&self, x: F) -> F {
+        let [a, b] = self.inv_std_f32;
+        x * F::pick(self.inv_std, a) * F::pick(1.0, b)
     }
 
-    /// [`inv_std_projected`](Self::inv_std_projected) in `F`.
+    /// `x` times [`inv_std_projected`](Self::inv_std_projected) in `F`, as
+    /// [`normalised_in`](Self::normalised_in).
     #[inline]
-    pub(crate) fn inv_std_projected_in<F: Real>(&self) -> F {
-        F::pick(self.inv_std_projected, self.inv_std_projected_f32)
+    pub(crate) fn normalised_projected_in<F: Real>(&self, x: F) -> F {
+        let [a, b] = self.inv_std_projected_f32;
+        x * F::pick(self.inv_std_projected, a) * F::pick(1.0, b)
     }
 
     /// `1 / sqrt(projected_variance)` (0 for a flat tile or `D != 3`).
@@ -312,7 +316,7 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
                 value_reduced::<N, D, _>(c, band.point)
             }),
         };
-        (sum * self.inv_std_in::<T::Float>()).to_f32()
+        self.normalised_in(sum).to_f32()
     }
 
     /// Multiband noise filtered by a pixel's footprint: [`multiband`](Self::multiband) with
@@ -354,7 +358,7 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
                         value_reduced::<N, D, _>(c, band.point)
                     })]
                 });
-                (mean * self.inv_std_in::<T::Float>()).to_f32()
+                self.normalised_in(mean).to_f32()
             }
         }
     }
@@ -435,7 +439,7 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
     ) -> f32 {
         let Some(p) = finite(p) else { return 0.0 };
         let sum = self.projected_band_sum(as_3d(p), unit_normal, bands, log2_width);
-        (sum * self.inv_std_projected_in::<T::Float>()).to_f32()
+        self.normalised_projected_in(sum).to_f32()
     }
 
     /// The un-normalised multiband projected sum at the finite point `p` with a unit normal
@@ -466,4 +470,18 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> core::fmt::Debug for Tile<
             .field("projected_variance", &self.projected_variance)
             .finish_non_exhaustive()
     }
+}
+
+/// `1/std` for `f32` points as two `f32` factors whose product is it: the value rounded to
+/// `f32` and 1 where it fits, else its square root twice over. A tile of subnormal coefficients
+/// has a standard deviation below `1 / f32::MAX`; one rounded factor would be infinite and turn
+/// its finite values into infinities. With a second factor of 1 the product is the one
+/// rounding of the first.
+fn f32_factors(inv: f64) -> [f32; 2] {
+    let single = inv as f32;
+    if single.is_finite() {
+        return [single, 1.0];
+    }
+    let root = libm::sqrt(inv) as f32;
+    [root, (inv / f64::from(root)) as f32]
 }

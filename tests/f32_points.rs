@@ -170,3 +170,35 @@ fn f32_points_stay_within_the_stated_bound_of_f64_points() {
     // The two precisions do differ (the f32 path is not the f64 one rounded at the end).
     assert!(used.iter().any(|&u| u > 0.0), "{used:?}");
 }
+
+/// A tile of subnormal coefficients has `1 / std` beyond `f32::MAX`: the normalisation of an
+/// `f32` point still gives finite values, bounded as every value is by
+/// `inv_std · Σ_b |w_b| · max|c|` (the B-spline weights of a point sum to 1 per axis).
+#[test]
+fn f32_points_on_a_subnormal_tile_stay_finite() {
+    let normal = Tile::<_, 16, 3>::generate(vec![0.0f32; 4096], 7).unwrap();
+    let scale = 2f32.powi(-140);
+    let tiny: Vec<f32> = normal.coefficients().iter().map(|c| c * scale).collect();
+    let largest = tiny.iter().fold(0.0f32, |m, c| m.max(c.abs()));
+    assert!(largest < f32::MIN_POSITIVE, "the coefficients are subnormal");
+    let tile = Tile::<_, 16, 3>::from_coefficients(tiny).unwrap();
+    let inv_std = 1.0 / f64::from(tile.variance()).sqrt();
+    assert!(inv_std > f64::from(f32::MAX), "1/std is beyond f32");
+    let bands = Bands::new(-1, [1.0, 0.5, 0.25]).unwrap();
+    let weights: f64 = bands.unit_weights().iter().map(|w| f64::from(w.abs())).sum();
+    let bound = inv_std * weights * f64::from(largest);
+    let mut rng = Points(11);
+    for _ in 0..2000 {
+        let p: [f32; 3] = core::array::from_fn(|_| ((rng.unit() - 0.5) * 64.0) as f32);
+        for v in [
+            tile.multiband(p, &bands, f32::NEG_INFINITY),
+            tile.multiband(p, &bands, -0.5),
+            tile.sample_projected(p, [0.3, -0.4, 0.5]),
+            tile.multiband_projected(p, [0.3, -0.4, 0.5], &bands, f32::NEG_INFINITY),
+        ] {
+            assert!(v.is_finite(), "{p:?}: {v}");
+        }
+        let v = tile.multiband(p, &bands, f32::NEG_INFINITY);
+        assert!(f64::from(v.abs()) <= bound, "{p:?}: |{v}| > {bound}");
+    }
+}

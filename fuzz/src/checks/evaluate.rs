@@ -196,10 +196,33 @@ fn check_point<const N: usize, const D: usize, const K: usize>(
             "multiband({p32:?}, {bands:?}, {s}) = {m32}"
         );
     }
-    assert_eq!(
-        m32.to_bits(),
-        tile.multiband(p32.map(f64::from), bands, s).to_bits()
-    );
+    // An f32 point is computed in f32: within the documented bound of the same point as f64
+    // (docs/numerical-guarantees.md), `k u inv_std Σ|w_b| max|c|` with `k = 4D(N + 1) + K + 4`,
+    // with every band shown (a fading band's weight rounds in the point's precision too), on
+    // tiles of normal coefficients (subnormal products round at a fixed absolute spacing, which
+    // no relative bound covers; there only finiteness is promised).
+    let largest = tile
+        .coefficients()
+        .iter()
+        .fold(0.0f32, |m, c| m.max(c.abs()));
+    if p32.iter().all(|x| x.is_finite()) && largest >= f32::MIN_POSITIVE * 2f32.powi(40) {
+        let m32 = tile.multiband(p32, bands, f32::NEG_INFINITY);
+        let m64 = tile.multiband(p32.map(f64::from), bands, f32::NEG_INFINITY);
+        let inv_std = 1.0 / f64::from(tile.variance()).sqrt();
+        let weights: f64 = bands
+            .unit_weights()
+            .iter()
+            .map(|w| f64::from(w.abs()))
+            .sum();
+        let u = f64::from(f32::EPSILON) / 2.0;
+        let k = (4 * D * (N + 1) + K + 4) as f64;
+        let bound = k * u * inv_std * (1.0 + 4.0 * u) * weights * f64::from(largest);
+        let diff = (f64::from(m32) - f64::from(m64)).abs();
+        assert!(
+            diff <= bound,
+            "multiband at {p32:?}: f32 {m32} vs f64 {m64}, |d| = {diff:e} > {bound:e}"
+        );
+    }
     // Every band is periodic in p with period N * 2^-exponent, so the sum is periodic with
     // the largest of them (N for bands at exponents >= 0). Not so for rotated bands in 2D and
     // 3D (only the structured bands rotate here): a rotation's lattice repeats only every
@@ -266,10 +289,17 @@ fn check_projected<const N: usize, const K: usize>(
             );
         }
     }
-    assert_eq!(
-        tile.sample_projected(p32, normal).to_bits(),
-        tile.sample_projected(p32.map(f64::from), normal).to_bits()
-    );
+    // An f32 point is computed in f32 (its normal made a unit vector in f32): finite wherever
+    // the point is, and again even in the normal.
+    if p32.iter().all(|x| x.is_finite()) {
+        let w = tile.sample_projected(p32, normal);
+        assert!(w.is_finite(), "sample_projected({p32:?}, {normal:?}) = {w}");
+        assert_eq!(
+            tile.sample_projected(p32, normal.map(|c| -c)).to_bits(),
+            w.to_bits(),
+            "f32 point {p32:?}: normal {normal:?} against its opposite"
+        );
+    }
     for axis in 0..3 {
         if let Some(q) = exact_sum64(p64[axis], N as f64) {
             let mut shifted = p64;
