@@ -2,18 +2,27 @@
 //! time.
 //!
 //! Points are taken [`LANES`] at a time. The lattice split of all of them comes first, written
-//! over arrays with one entry per point so that it runs as vector arithmetic; then each point's
-//! stencil is summed by the per-point kernel. The points of a chunk are independent, so their
-//! coefficient loads overlap (which hides much of the memory latency of a tile larger than the
-//! caches). Every lane does exactly the operations of [`sample_point`] in the same order, so
-//! every value has the bits of `sample`.
+//! over arrays with one entry per point so that it runs as vector arithmetic; then the weights,
+//! offsets and the products and sums of the lanes' stencils are written lane-wise too
+//! ([`LaneSplits::lane_values`]), level by level in the order of the per-point kernel, so that
+//! they run as vector arithmetic as well; only the loads of the taps stay one per lane. The
+//! points of a chunk are independent, so their coefficient loads overlap (which hides much of
+//! the memory latency of a tile larger than the caches). Every lane does exactly the
+//! operations of [`sample_point`] in the same order, so every value has the bits of `sample`.
 //!
-//! Gathering the 27 taps of the lanes into vectors and summing them lane-wise was measured
-//! too: on x86-64 without AVX2 gathers the packing costs more than the vector sums save
-//! (about twice the time of this layout for a 32^3 tile).
+//! With the `std` feature on x86 and x86-64 the batch runs under the widest vector extension
+//! the CPU has, chosen at run time by `pulp` (whose dispatch keeps the `unsafe` call of a
+//! `#[target_feature]` function inside that crate): x86-64-v3 (AVX2, 8 lanes in one register)
+//! where the CPU and the OS support it, otherwise the build's baseline (SSE2 on x86-64: two
+//! registers per chunk). Elsewhere, and without `std` (where the CPU's support of the AVX
+//! state could only be read from `cpuid`, not from the OS), it runs under the build's
+//! baseline. The arithmetic is the same on every path: no fused multiply-add is ever formed
+//! (Rust does not contract a product and a sum, even where FMA is enabled), so the bits do not
+//! depend on the path.
 
 use crate::bands::ShownPoints;
-use crate::coord::Coord;
+use crate::bspline;
+use crate::coord::{wrap_mid, Coord};
 use crate::float::Real;
 use crate::sample::{sample_point, tap, Split, Stencil};
 use crate::{Error, Tile};
@@ -24,9 +33,83 @@ const LANES: usize = 8;
 /// One value per lane.
 type Lanes<V> = [V; LANES];
 
+/// Whether the batches dispatch at run time (see the module documentation).
+const DISPATCH: bool = cfg!(all(
+    feature = "std",
+    any(target_arch = "x86", target_arch = "x86_64")
+));
+
 /// `out[i] = sample(points[i])` over the `N^D` coefficients `coeffs`, for
-/// `points.len() == out.len()` (checked by the caller).
+/// `points.len() == out.len()` (checked by the caller), on the widest vector path the CPU has.
 pub(crate) fn sample_points<T: Coord, const N: usize, const D: usize>(
+    coeffs: &[f32],
+    points: &[[T; D]],
+    out: &mut [f32],
+) {
+    #[cfg(all(feature = "std", any(target_arch = "x86", target_arch = "x86_64")))]
+    pulp::Arch::new().dispatch(Batch::<T, N, D> {
+        coeffs,
+        points,
+        out,
+    });
+    #[cfg(not(all(feature = "std", any(target_arch = "x86", target_arch = "x86_64"))))]
+    sample_points_in::<T, N, D>(coeffs, points, out);
+}
+
+/// [`sample_points`] on the build's baseline, whatever the CPU has.
+pub(crate) fn sample_points_baseline<T: Coord, const N: usize, const D: usize>(
+    coeffs: &[f32],
+    points: &[[T; D]],
+    out: &mut [f32],
+) {
+    sample_points_in::<T, N, D>(coeffs, points, out);
+}
+
+/// The arguments of [`sample_points`], for `pulp`'s dispatch.
+#[cfg(all(feature = "std", any(target_arch = "x86", target_arch = "x86_64")))]
+struct Batch<'a, T, const N: usize, const D: usize> {
+    coeffs: &'a [f32],
+    points: &'a [[T; D]],
+    out: &'a mut [f32],
+}
+
+#[cfg(all(feature = "std", any(target_arch = "x86", target_arch = "x86_64")))]
+impl<T: Coord, const N: usize, const D: usize> pulp::WithSimd for Batch<'_, T, N, D> {
+    type Output = ();
+
+    // Inlined into pulp's function with the target features, so that they apply to the loop.
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, _simd: S) {
+        sample_points_in::<T, N, D>(self.coeffs, self.points, self.out);
+    }
+}
+
+/// The vector extension [`Tile::sample_points`] runs its lanes with on this CPU: `"AVX2"`
+/// (x86-64-v3, chosen at run time), `"baseline"` (the build's target features: SSE2 on
+/// x86-64 unless the build enables more) or, where nothing is chosen at run time (without
+/// `std`, or off x86), `"baseline (no run-time dispatch)"`. Only the speed depends on it: every
+/// path gives the same bits.
+///
+/// # Examples
+/// ```
+/// let path = wavelet_noise::sample_points_path();
+/// assert!(["AVX2", "baseline", "baseline (no run-time dispatch)"].contains(&path));
+/// ```
+pub fn sample_points_path() -> &'static str {
+    #[cfg(all(feature = "std", any(target_arch = "x86", target_arch = "x86_64")))]
+    if let pulp::Arch::V3(_) = pulp::Arch::new() {
+        return "AVX2";
+    }
+    if DISPATCH {
+        "baseline"
+    } else {
+        "baseline (no run-time dispatch)"
+    }
+}
+
+/// [`sample_points`] under whatever target features the caller has.
+#[inline(always)]
+fn sample_points_in<T: Coord, const N: usize, const D: usize>(
     coeffs: &[f32],
     points: &[[T; D]],
     out: &mut [f32],
@@ -51,12 +134,22 @@ pub(crate) fn sample_points<T: Coord, const N: usize, const D: usize>(
             splits.touch::<N>(c);
         }
         *o = match current {
+            Some(splits) if lane_indices::<N, D>() => splits.lane_values::<N>(c),
             Some(splits) => splits.values::<N>(c),
             None => p.map(|q| sample_point::<T, N, D>(c, q)),
         };
     }
     for (p, o) in point_rest.iter().zip(out_rest) {
         *o = sample_point::<T, N, D>(c, *p);
+    }
+}
+
+/// Whether the coefficient indices of an `N^D` tile fit the `u32` lanes of
+/// [`LaneSplits::lane_values`] (at most `2^31` coefficients: 8 GiB).
+const fn lane_indices<const N: usize, const D: usize>() -> bool {
+    match N.checked_pow(D as u32) {
+        Some(count) => count <= 1 << 31,
+        None => false,
     }
 }
 
@@ -75,7 +168,14 @@ impl<const D: usize> LaneSplits<D> {
     /// split (rare: `sample` gives that chunk its values).
     #[inline(always)]
     fn of<T: Coord, const N: usize>(p: &[[T; D]; LANES]) -> Option<Self> {
-        if !p.iter().all(|q| q.iter().all(|x| x.near())) {
+        // One test of all the coordinates (no branch per coordinate).
+        let mut near = true;
+        for q in p {
+            for x in q {
+                near &= x.near();
+            }
+        }
+        if !near {
             return None;
         }
         let mut mid = [[0usize; LANES]; D];
@@ -117,6 +217,132 @@ impl<const D: usize> LaneSplits<D> {
         }
         out
     }
+}
+
+impl<const D: usize> LaneSplits<D> {
+    /// The values of the lanes with the arithmetic written lane-wise, so that it runs as
+    /// vector arithmetic: the weights and offsets of every axis, then the products and sums of
+    /// the stencil in `tile_sum`'s order, level by level. Each lane's operations are those of
+    /// [`value_exact`](crate::sample::Stencil::value_exact) on the stencil
+    /// [`Split::stencil`] builds, so each value has its bits; only the loads of the taps stay
+    /// one per lane.
+    ///
+    /// For tiles of at most `2^31` coefficients (the indices are `u32` lanes).
+    #[inline(always)]
+    fn lane_values<const N: usize>(&self, c: &[f32]) -> Lanes<f32> {
+        let mut off = [[[0u32; LANES]; 3]; D];
+        let mut w = [[[0.0f32; LANES]; 3]; D];
+        let mut stride = 1u32;
+        for axis in 0..D {
+            for l in 0..LANES {
+                // As `Split::stencil` builds them; every index is below N, and N^D <= 2^31.
+                let m = below::<N>(self.mid[axis][l]);
+                let lo = below::<N>(wrap_mid::<N>(m + N - 1));
+                let hi = below::<N>(wrap_mid::<N>(m + 1));
+                off[axis][0][l] = (lo as u32).wrapping_mul(stride);
+                off[axis][1][l] = (m as u32).wrapping_mul(stride);
+                off[axis][2][l] = (hi as u32).wrapping_mul(stride);
+                let [w0, w1, w2] = bspline::weights(self.t[axis][l]);
+                (w[axis][0][l], w[axis][1][l], w[axis][2][l]) = (w0, w1, w2);
+            }
+            stride = stride.wrapping_mul(N as u32);
+        }
+        match D {
+            1 => lane_row::<N>(c, &[0; LANES], &off[0], &w[0]),
+            2 => lane_plane::<N, D>(c, &[0; LANES], &off, &w),
+            3 => lane_volume::<N, D>(c, &[0; LANES], &off, &w),
+            _ => {
+                // No closures (`array::from_fn`) here or below: a closure that is not inlined
+                // is compiled without the caller's target features.
+                let parts = [
+                    lane_volume::<N, D>(c, &off[3][0], &off, &w),
+                    lane_volume::<N, D>(c, &off[3][1], &off, &w),
+                    lane_volume::<N, D>(c, &off[3][2], &off, &w),
+                ];
+                lane_weighted(&w[3], &parts)
+            }
+        }
+    }
+}
+
+/// The middle index of a split kept visibly below `N` (a no-op on the splits' indices), as
+/// `Split::stencil` keeps it.
+#[inline(always)]
+fn below<const N: usize>(i: usize) -> usize {
+    if N.is_power_of_two() {
+        i & (N - 1)
+    } else {
+        i.min(N - 1)
+    }
+}
+
+/// `(w[0]·v[0] + w[1]·v[1]) + w[2]·v[2]` lane by lane: one level of the stencil's sum.
+#[inline(always)]
+fn lane_weighted(w: &[Lanes<f32>; 3], v: &[Lanes<f32>; 3]) -> Lanes<f32> {
+    let mut sum = [0.0f32; LANES];
+    for l in 0..LANES {
+        sum[l] = w[0][l] * v[0][l] + w[1][l] * v[1][l] + w[2][l] * v[2][l];
+    }
+    sum
+}
+
+/// `a + b` lane by lane (coefficient indices, below `2^31`).
+#[inline(always)]
+fn lane_add(a: &Lanes<u32>, b: &Lanes<u32>) -> Lanes<u32> {
+    let mut sum = [0u32; LANES];
+    for l in 0..LANES {
+        sum[l] = a[l].wrapping_add(b[l]);
+    }
+    sum
+}
+
+/// The axis-0 sums of the rows starting at `base` (per lane): three taps each.
+#[inline(always)]
+fn lane_row<const N: usize>(
+    c: &[f32],
+    base: &Lanes<u32>,
+    off: &[Lanes<u32>; 3],
+    w: &[Lanes<f32>; 3],
+) -> Lanes<f32> {
+    let mut taps = [[0.0f32; LANES]; 3];
+    for (lane_taps, o) in taps.iter_mut().zip(off) {
+        for l in 0..LANES {
+            lane_taps[l] = tap::<N>(c, base[l].wrapping_add(o[l]) as usize);
+        }
+    }
+    lane_weighted(w, &taps)
+}
+
+/// The sums over axes 0 and 1 from `base`.
+#[inline(always)]
+fn lane_plane<const N: usize, const D: usize>(
+    c: &[f32],
+    base: &Lanes<u32>,
+    off: &[[Lanes<u32>; 3]; D],
+    w: &[[Lanes<f32>; 3]; D],
+) -> Lanes<f32> {
+    let rows = [
+        lane_row::<N>(c, &lane_add(base, &off[1][0]), &off[0], &w[0]),
+        lane_row::<N>(c, &lane_add(base, &off[1][1]), &off[0], &w[0]),
+        lane_row::<N>(c, &lane_add(base, &off[1][2]), &off[0], &w[0]),
+    ];
+    lane_weighted(&w[1], &rows)
+}
+
+/// The sums over axes 0, 1 and 2 from `base`.
+#[inline(always)]
+fn lane_volume<const N: usize, const D: usize>(
+    c: &[f32],
+    base: &Lanes<u32>,
+    off: &[[Lanes<u32>; 3]; D],
+    w: &[[Lanes<f32>; 3]; D],
+) -> Lanes<f32> {
+    let planes = [
+        lane_plane::<N, D>(c, &lane_add(base, &off[2][0]), off, w),
+        lane_plane::<N, D>(c, &lane_add(base, &off[2][1]), off, w),
+        lane_plane::<N, D>(c, &lane_add(base, &off[2][2]), off, w),
+    ];
+    lane_weighted(&w[2], &planes)
 }
 
 /// Read both ends of every coefficient row a stencil uses (the OR of their bits, which the
@@ -177,6 +403,32 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
     }
 }
 
+impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
+    /// [`sample_points`](Self::sample_points) on the build's baseline target features (SSE2
+    /// on x86-64), whatever the CPU has: the same values, bit for bit, without the run-time
+    /// choice of a wider vector extension. For measuring what that choice gains
+    /// ([`sample_points_path`](crate::sample_points_path) names the path `sample_points`
+    /// takes).
+    ///
+    /// # Errors
+    /// [`Error::FillLength`] unless `out` holds exactly one value per point; `out` is untouched
+    /// then.
+    pub fn sample_points_baseline<T: Coord>(
+        &self,
+        points: &[[T; D]],
+        out: &mut [f32],
+    ) -> Result<(), Error> {
+        if points.len() != out.len() {
+            return Err(Error::FillLength {
+                expected: points.len(),
+                actual: out.len(),
+            });
+        }
+        sample_points_baseline::<T, N, D>(self.coefficients_exact(), points, out);
+        Ok(())
+    }
+}
+
 impl<const D: usize, const K: usize, F: Real> ShownPoints<D, K, F> {
     /// `Σ weight_l · value_reduced(point_l)` over the lanes, in band order (the terms of
     /// `band_sum` for plain multiband noise): the lattice splits of all the bands are taken
@@ -207,9 +459,13 @@ impl<const D: usize, const K: usize, F: Real> ShownPoints<D, K, F> {
 #[cfg(test)]
 mod tests {
     use crate::bands::{band_coordinate, band_offset, Bands, FootprintBands, ShownPoints};
+    use crate::coord::Coord;
     use crate::coord::{exact_reciprocal, pow2, reduce, reduce_lane, reduce_scaled};
     use crate::float::Real;
-    use crate::sample::value_reduced;
+    use crate::sample::{sample_point, value_reduced};
+
+    extern crate std;
+    use std::{vec, vec::Vec};
 
     /// xorshift64*.
     struct Bits(u64);
@@ -243,6 +499,129 @@ mod tests {
                 }
                 _ => sign * f32::from_bits((r >> 32) as u32 & 0x7f7f_ffff) as f64 % 1e6,
             }
+        }
+    }
+
+    /// Coordinates of every kind for the plain batches: those of [`Bits::coordinate`], lattice
+    /// and half-lattice points, signed zeros, huge and non-finite values.
+    fn point_coordinate(bits: &mut Bits) -> f64 {
+        let r = bits.next();
+        match r % 16 {
+            0 => ((r >> 8) % 800) as f64 * 0.5 - 200.0,
+            1 => [0.0, -0.0, f64::MIN_POSITIVE, -f64::MIN_POSITIVE][(r >> 8) as usize % 4],
+            2 => [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 1e300, -3e38][(r >> 8) as usize % 5],
+            3 => ((r >> 11) as f64 / (1u64 << 53) as f64) * 200.0,
+            _ => bits.coordinate(),
+        }
+    }
+
+    /// A batch on one path: coefficients, points, output.
+    type Run<T, const D: usize> = dyn FnMut(&[f32], &[[T; D]], &mut [f32]);
+
+    /// The batched values on one of the vector paths (`run`) against `sample_point`, bit for
+    /// bit, for f64 points and their f32 narrowing, every lane of every chunk.
+    fn check_plain_path<const N: usize, const D: usize>(
+        seed: u64,
+        run64: &mut Run<f64, D>,
+        run32: &mut Run<f32, D>,
+    ) {
+        let mut bits = Bits(seed);
+        let c: Vec<f32> = (0..N.pow(D as u32))
+            .map(|_| (bits.next() >> 40) as f32 / (1u64 << 24) as f32 - 0.5)
+            .collect();
+        // Runs of 64 points whose coordinates stay moderate (the chunks of the lanes) alternate
+        // with runs that mix in every kind of coordinate (the chunks of the fallback).
+        let points: Vec<[f64; D]> = (0..4099)
+            .map(|i| {
+                core::array::from_fn(|_| {
+                    let x = point_coordinate(&mut bits);
+                    if (i / 64) % 2 == 0 && (x.is_nan() || x.abs() >= 1e6) {
+                        ((bits.next() >> 11) as f64 / (1u64 << 53) as f64) * 200.0
+                    } else {
+                        x
+                    }
+                })
+            })
+            .collect();
+        let points32: Vec<[f32; D]> = points.iter().map(|p| p.map(|x| x as f32)).collect();
+        let mut out = vec![f32::NAN; points.len()];
+        run64(&c, &points, &mut out);
+        for (p, v) in points.iter().zip(&out) {
+            let want = sample_point::<f64, N, D>(&c, *p);
+            assert_eq!(v.to_bits(), want.to_bits(), "N={N} D={D} p={p:?}");
+        }
+        run32(&c, &points32, &mut out);
+        let mut nonzero = 0;
+        for (p, v) in points32.iter().zip(&out) {
+            let want = sample_point::<f32, N, D>(&c, *p);
+            assert_eq!(v.to_bits(), want.to_bits(), "N={N} D={D} p={p:?}");
+            nonzero += usize::from(*v != 0.0);
+        }
+        assert!(nonzero > points.len() / 2, "{nonzero} nonzero values");
+    }
+
+    /// Every `N` and `D` of the check on one path: `$run` maps the coefficients, points and
+    /// output of a `(T, N, D)` to a batch.
+    macro_rules! check_plain_paths {
+        ($run:ident) => {{
+            check_plain_path::<32, 3>(1, &mut $run::<f64, 32, 3>, &mut $run::<f32, 32, 3>);
+            check_plain_path::<6, 3>(2, &mut $run::<f64, 6, 3>, &mut $run::<f32, 6, 3>);
+            check_plain_path::<16, 1>(3, &mut $run::<f64, 16, 1>, &mut $run::<f32, 16, 1>);
+            check_plain_path::<30, 1>(4, &mut $run::<f64, 30, 1>, &mut $run::<f32, 30, 1>);
+            check_plain_path::<10, 2>(5, &mut $run::<f64, 10, 2>, &mut $run::<f32, 10, 2>);
+            check_plain_path::<30, 3>(6, &mut $run::<f64, 30, 3>, &mut $run::<f32, 30, 3>);
+            check_plain_path::<8, 4>(7, &mut $run::<f64, 8, 4>, &mut $run::<f32, 8, 4>);
+            check_plain_path::<6, 4>(8, &mut $run::<f64, 6, 4>, &mut $run::<f32, 6, 4>);
+        }};
+    }
+
+    #[test]
+    fn the_baseline_path_has_the_bits_of_sample() {
+        use super::sample_points_baseline as run;
+        check_plain_paths!(run);
+    }
+
+    /// Every vector path that this CPU has, each forced (not only the one the dispatch picks).
+    #[cfg(all(feature = "std", any(target_arch = "x86", target_arch = "x86_64")))]
+    #[test]
+    fn every_vector_path_has_the_bits_of_sample() {
+        use super::Batch;
+        use pulp::Simd;
+        fn scalar<T: Coord, const N: usize, const D: usize>(
+            coeffs: &[f32],
+            points: &[[T; D]],
+            out: &mut [f32],
+        ) {
+            Simd::vectorize(
+                pulp::Scalar::new(),
+                Batch::<T, N, D> {
+                    coeffs,
+                    points,
+                    out,
+                },
+            );
+        }
+        fn v3<T: Coord, const N: usize, const D: usize>(
+            coeffs: &[f32],
+            points: &[[T; D]],
+            out: &mut [f32],
+        ) {
+            // The trait's `vectorize` (V3's own takes a closure).
+            let v3 = pulp::x86::V3::try_new().unwrap();
+            Simd::vectorize(
+                v3,
+                Batch::<T, N, D> {
+                    coeffs,
+                    points,
+                    out,
+                },
+            );
+        }
+        check_plain_paths!(scalar);
+        if pulp::x86::V3::try_new().is_some() {
+            check_plain_paths!(v3);
+        } else {
+            std::println!("no x86-64-v3 on this CPU: only the baseline checked");
         }
     }
 

@@ -87,6 +87,7 @@ pub use fill::{Batch, Grid};
 pub use footprint::Footprint;
 pub use gaussian::SEED_STREAM;
 pub use generate::{GenerateOptions, RandomSource};
+pub use lanes::sample_points_path;
 pub use tile::{tile_len, Tile, MAX_COEFFICIENT, MAX_N};
 
 // The README's Rust snippets run as doctests, so that the front page cannot drift from the API.

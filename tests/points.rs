@@ -1,6 +1,7 @@
 //! `Tile::sample_points` (the batched kernel) against `Tile::sample`, bit for bit, for f32 and
 //! f64 points of every kind, D = 1..4, power-of-two and other tile sizes, and batch lengths
-//! that are not multiples of the lane count.
+//! that are not multiples of the lane count; both on the vector path `sample_points` chooses at
+//! run time and on the build's baseline (`sample_points_baseline`).
 
 use wavelet_noise::{Error, Tile};
 
@@ -11,8 +12,17 @@ use wavelet_noise_testkit::rng::Points as Uniform;
 fn coordinate(u: &mut Uniform, n: usize) -> f64 {
     let v = u.unit() * 2.0 - 1.0;
     let n = n as f64;
-    match u.below(12) {
+    match u.below(15) {
         0..=2 => v * 3.0 * n,
+        // Within a few ulps of a multiple of the period (either side, either sign).
+        12 => {
+            let k = (u.below(2001) as f64 - 1000.0) * n;
+            f64::from_bits((k.to_bits() as i64 + u.below(9) as i64 - 4).max(0) as u64)
+        }
+        // Subnormal f64 (and, narrowed, zeros or the smallest f32) of either sign.
+        13 => f64::from_bits(u.below(1 << 52) as u64) * if v < 0.0 { -1.0 } else { 1.0 },
+        // f32 subnormals and their neighbours.
+        14 => v * 2f64.powi(-126 - u.below(24) as i32),
         3 => v * 1e4,
         4 => (u.below(8 * n as usize) as f64 - 4.0 * n) * 0.5 + (u.unit() - 0.5) * 1e-9,
         5 => v * n * 2f64.powi(-29) * 4.0,
@@ -46,12 +56,20 @@ fn check<const N: usize, const D: usize>(count: usize) {
     for len in lengths {
         let mut out = vec![f32::NAN; len];
         tile.sample_points(&points[..len], &mut out).unwrap();
-        for (p, v) in points[..len].iter().zip(&out) {
-            assert_eq!(
-                v.to_bits(),
-                tile.sample(*p).to_bits(),
-                "N={N} D={D} p={p:?}"
-            );
+        let mut baseline = vec![f32::NAN; len];
+        tile.sample_points_baseline(&points[..len], &mut baseline)
+            .unwrap();
+        for ((p, v), b) in points[..len].iter().zip(&out).zip(&baseline) {
+            let want = tile.sample(*p).to_bits();
+            assert_eq!(v.to_bits(), want, "N={N} D={D} p={p:?}");
+            assert_eq!(b.to_bits(), want, "baseline: N={N} D={D} p={p:?}");
+        }
+        let mut baseline32 = vec![f32::NAN; len];
+        tile.sample_points_baseline(&points32[..len], &mut baseline32)
+            .unwrap();
+        for (p, b) in points32[..len].iter().zip(&baseline32) {
+            let want = tile.sample(*p).to_bits();
+            assert_eq!(b.to_bits(), want, "baseline: N={N} D={D} p={p:?}");
         }
         let mut out32 = vec![f32::NAN; len];
         tile.sample_points(&points32[..len], &mut out32).unwrap();
@@ -80,22 +98,23 @@ fn check<const N: usize, const D: usize>(count: usize) {
         .copied()
         .collect();
     let mut out = vec![f32::NAN; finite.len()];
+    let mut baseline = vec![f32::NAN; finite.len()];
     tile.sample_points(&finite, &mut out).unwrap();
-    for (p, v) in finite.iter().zip(&out) {
-        assert_eq!(
-            v.to_bits(),
-            tile.sample(*p).to_bits(),
-            "N={N} D={D} p={p:?}"
-        );
+    tile.sample_points_baseline(&finite, &mut baseline).unwrap();
+    for ((p, v), b) in finite.iter().zip(&out).zip(&baseline) {
+        let want = tile.sample(*p).to_bits();
+        assert_eq!(v.to_bits(), want, "N={N} D={D} p={p:?}");
+        assert_eq!(b.to_bits(), want, "baseline: N={N} D={D} p={p:?}");
     }
     let mut out = vec![f32::NAN; finite64.len()];
+    let mut baseline = vec![f32::NAN; finite64.len()];
     tile.sample_points(&finite64, &mut out).unwrap();
-    for (p, v) in finite64.iter().zip(&out) {
-        assert_eq!(
-            v.to_bits(),
-            tile.sample(*p).to_bits(),
-            "N={N} D={D} p={p:?}"
-        );
+    tile.sample_points_baseline(&finite64, &mut baseline)
+        .unwrap();
+    for ((p, v), b) in finite64.iter().zip(&out).zip(&baseline) {
+        let want = tile.sample(*p).to_bits();
+        assert_eq!(v.to_bits(), want, "N={N} D={D} p={p:?}");
+        assert_eq!(b.to_bits(), want, "baseline: N={N} D={D} p={p:?}");
     }
     assert!(finite.len() > count / 4 && finite64.len() > count / 4);
     // The sample must have exercised the non-finite lanes and nonzero values.
@@ -108,6 +127,14 @@ fn check<const N: usize, const D: usize>(count: usize) {
 #[test]
 fn batched_values_have_the_bits_of_sample() {
     check::<8, 1>(3000);
+    check::<8, 2>(3000);
+    check::<8, 3>(3000);
+    check::<30, 1>(3000);
+    check::<30, 2>(3000);
+    check::<30, 3>(3000);
+    check::<30, 4>(2000);
+    check::<32, 1>(3000);
+    check::<32, 2>(3000);
     check::<6, 1>(3000);
     check::<4096, 1>(3000);
     check::<2, 2>(3000);

@@ -86,6 +86,7 @@ fn main() {
     let mut par_gen_buffer = Some(vec![0.0f32; n3]);
     let sub = POINTS / 16;
     let (mut batch, mut small_batch) = (vec![0.0f32; POINTS], vec![0.0f32; POINTS]);
+    let mut baseline_batch = vec![0.0f32; POINTS];
 
     let mut cases = vec![
         case("sample", POINTS, rounds, || {
@@ -121,6 +122,17 @@ fn main() {
                     .sample_points(black_box(&points), &mut small_batch)
                     .unwrap();
                 small_batch[1]
+            },
+        ),
+        case(
+            "sample_points baseline, N = 32 tile (fits L2)",
+            POINTS,
+            rounds,
+            || {
+                small
+                    .sample_points_baseline(black_box(&points), &mut baseline_batch)
+                    .unwrap();
+                baseline_batch[1]
             },
         ),
         case(
@@ -368,6 +380,11 @@ fn main() {
             "fastnoise-lite Perlin 3D",
             Some(0.5),
         ),
+        (
+            "sample_points, N = 32 tile (fits L2)",
+            "sample_points baseline, N = 32 tile (fits L2)",
+            None,
+        ),
         ("sample_points (batched)", "sample", None),
         (
             "fill, row of 4096",
@@ -449,6 +466,11 @@ fn main() {
         ));
     }
 
+    println!(
+        "sample_points runs its lanes on the {} path (the baseline rows: the build's target features).",
+        wavelet_noise::sample_points_path()
+    );
+    println!();
     println!("| case | ns/sample | against | ns/sample | ratio | target | met |");
     println!("|---|---:|---|---:|---:|---:|:---:|");
     for (ours, theirs, target) in rows {
