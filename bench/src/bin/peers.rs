@@ -87,6 +87,8 @@ fn main() {
     let sub = POINTS / 16;
     let (mut batch, mut small_batch) = (vec![0.0f32; POINTS], vec![0.0f32; POINTS]);
     let mut baseline_batch = vec![0.0f32; POINTS];
+    let (mut projected_batch, mut projected_batch64) = (vec![0.0f32; sub], vec![0.0f32; sub]);
+    let points64: Vec<[f64; 3]> = points.iter().map(|p| p.map(f64::from)).collect();
 
     let mut cases = vec![
         case("sample", POINTS, rounds, || {
@@ -133,6 +135,36 @@ fn main() {
                     .sample_points_baseline(black_box(&points), &mut baseline_batch)
                     .unwrap();
                 baseline_batch[1]
+            },
+        ),
+        case(
+            "fill projected, f32 points, N = 32 tile (fits L2)",
+            sub,
+            rounds,
+            || {
+                small
+                    .fill(
+                        black_box(&points[..sub]),
+                        &wavelet_noise::Eval::projected([0.0, 0.0, 1.0]),
+                        &mut projected_batch[..sub],
+                    )
+                    .unwrap();
+                projected_batch[1]
+            },
+        ),
+        case(
+            "fill projected, f64 points, N = 32 tile (fits L2)",
+            sub,
+            rounds,
+            || {
+                small
+                    .fill(
+                        black_box(&points64[..sub]),
+                        &wavelet_noise::Eval::projected([0.0, 0.0, 1.0]),
+                        &mut projected_batch64[..sub],
+                    )
+                    .unwrap();
+                projected_batch64[1]
             },
         ),
         case(
@@ -378,7 +410,7 @@ fn main() {
         (
             "sample_points, N = 32 tile (fits L2)",
             "fastnoise-lite Perlin 3D",
-            Some(0.5),
+            Some(0.3),
         ),
         (
             "sample_points, N = 32 tile (fits L2)",
@@ -386,6 +418,16 @@ fn main() {
             None,
         ),
         ("sample_points (batched)", "sample", None),
+        (
+            "fill projected, f32 points, N = 32 tile (fits L2)",
+            "sample_points, N = 32 tile (fits L2)",
+            Some(4.0),
+        ),
+        (
+            "fill projected, f64 points, N = 32 tile (fits L2)",
+            "sample_points, N = 32 tile (fits L2)",
+            Some(4.0),
+        ),
         (
             "fill, row of 4096",
             "per-point sample, same row",
