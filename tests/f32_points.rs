@@ -180,12 +180,19 @@ fn f32_points_on_a_subnormal_tile_stay_finite() {
     let scale = 2f32.powi(-140);
     let tiny: Vec<f32> = normal.coefficients().iter().map(|c| c * scale).collect();
     let largest = tiny.iter().fold(0.0f32, |m, c| m.max(c.abs()));
-    assert!(largest < f32::MIN_POSITIVE, "the coefficients are subnormal");
+    assert!(
+        largest < f32::MIN_POSITIVE,
+        "the coefficients are subnormal"
+    );
     let tile = Tile::<_, 16, 3>::from_coefficients(tiny).unwrap();
     let inv_std = 1.0 / f64::from(tile.variance()).sqrt();
     assert!(inv_std > f64::from(f32::MAX), "1/std is beyond f32");
     let bands = Bands::new(-1, [1.0, 0.5, 0.25]).unwrap();
-    let weights: f64 = bands.unit_weights().iter().map(|w| f64::from(w.abs())).sum();
+    let weights: f64 = bands
+        .unit_weights()
+        .iter()
+        .map(|w| f64::from(w.abs()))
+        .sum();
     let bound = inv_std * weights * f64::from(largest);
     let mut rng = Points(11);
     for _ in 0..2000 {

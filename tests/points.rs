@@ -11,8 +11,17 @@ use wavelet_noise_testkit::rng::Points as Uniform;
 fn coordinate(u: &mut Uniform, n: usize) -> f64 {
     let v = u.unit() * 2.0 - 1.0;
     let n = n as f64;
-    match u.below(12) {
+    match u.below(15) {
         0..=2 => v * 3.0 * n,
+        // Within a few ulps of a multiple of the period (either side, either sign).
+        12 => {
+            let k = (u.below(2001) as f64 - 1000.0) * n;
+            f64::from_bits((k.to_bits() as i64 + u.below(9) as i64 - 4).max(0) as u64)
+        }
+        // Subnormal f64 (and, narrowed, zeros or the smallest f32) of either sign.
+        13 => f64::from_bits(u.below(1 << 52) as u64) * if v < 0.0 { -1.0 } else { 1.0 },
+        // f32 subnormals and their neighbours.
+        14 => v * 2f64.powi(-126 - u.below(24) as i32),
         3 => v * 1e4,
         4 => (u.below(8 * n as usize) as f64 - 4.0 * n) * 0.5 + (u.unit() - 0.5) * 1e-9,
         5 => v * n * 2f64.powi(-29) * 4.0,
@@ -108,6 +117,14 @@ fn check<const N: usize, const D: usize>(count: usize) {
 #[test]
 fn batched_values_have_the_bits_of_sample() {
     check::<8, 1>(3000);
+    check::<8, 2>(3000);
+    check::<8, 3>(3000);
+    check::<30, 1>(3000);
+    check::<30, 2>(3000);
+    check::<30, 3>(3000);
+    check::<30, 4>(2000);
+    check::<32, 1>(3000);
+    check::<32, 2>(3000);
     check::<6, 1>(3000);
     check::<4096, 1>(3000);
     check::<2, 2>(3000);
