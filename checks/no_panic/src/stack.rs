@@ -52,7 +52,9 @@ const BOUNDS: &[(&str, usize)] = &[
     ("multiband_3d", 1216),
     ("multiband_4d", 1536),
     ("footprint_2d", 1152),
-    ("footprint_3d", 1344),
+    // 1656 bytes measured: the anisotropic probes of the band code generic over the point's
+    // precision; the bound is the rule's for that figure.
+    ("footprint_3d", 2112),
     ("to_uniform_f", 192),
     ("threshold", 192),
     ("cdf", 192),
