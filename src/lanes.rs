@@ -52,7 +52,7 @@ pub(crate) fn sample_points<T: Coord, const N: usize, const D: usize>(
             splits.touch::<N>(c);
         }
         *o = match current {
-            Some(splits) if lane_indices::<N, D>() => splits.lane_values::<N>(c),
+            Some(splits) if VECTOR_UNITS && lane_indices::<N, D>() => splits.lane_values::<N>(c),
             Some(splits) => splits.values::<N>(c),
             None => p.map(|q| sample_point::<T, N, D>(c, q)),
         };
@@ -61,6 +61,18 @@ pub(crate) fn sample_points<T: Coord, const N: usize, const D: usize>(
         *o = sample_point::<T, N, D>(c, *p);
     }
 }
+
+/// Whether the target has vector units for [`LaneSplits::lane_values`]'s lane-wise arithmetic.
+/// Without them (a Cortex-M, for example) the lane-wise arrays cost more than they save, and
+/// the lanes take the per-lane stencils, which give the same bits.
+const VECTOR_UNITS: bool = cfg!(any(
+    target_arch = "x86",
+    target_arch = "x86_64",
+    target_arch = "aarch64",
+    all(target_arch = "arm", target_feature = "neon"),
+    all(target_arch = "wasm32", target_feature = "simd128"),
+    target_arch = "powerpc64",
+));
 
 /// Whether the coefficient indices of an `N^D` tile fit the `u32` lanes of
 /// [`LaneSplits::lane_values`] (at most `2^31` coefficients: 8 GiB).
