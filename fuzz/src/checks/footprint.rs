@@ -289,8 +289,10 @@ pub fn check_footprint(data: &[u8]) {
             let facing: f64 = (0..3)
                 .map(|i| f64::from(direction[i]) * f64::from(normal[i]))
                 .sum();
-            let all_finite =
-                direction.iter().chain(&normal).all(|c| c.is_finite()) && distance.is_finite();
+            // Non-finite derivatives of the direction are non-finite input too (documented).
+            let all_finite = direction.iter().chain(&normal).all(|c| c.is_finite())
+                && dd.iter().flatten().all(|c| c.is_finite())
+                && distance.is_finite();
             if !all_finite || facing == 0.0 || !facing.is_finite() {
                 assert_eq!(moved, Footprint::Width(f32::INFINITY), "transfer {moved:?}");
             } else {
