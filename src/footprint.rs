@@ -226,7 +226,8 @@ impl Footprint<3> {
     /// Differentials transferred to a surface ([`transfer`](Self::transfer)) already lie in
     /// its tangent plane, so this only removes rounding and curvature; it matters for
     /// differentials taken in another plane, where the part along the normal is a length
-    /// that projected noise does not show. A zero or NaN normal returns `self` unchanged.
+    /// that projected noise does not show. A zero or NaN normal returns `self` unchanged, and
+    /// so does a differential with a NaN or infinite component (which culls every band).
     /// Finite differentials stay free of NaN however large they are (a part in the plane
     /// beyond `f32::MAX` becomes infinite, which culls every band).
     pub fn in_plane(&self, normal: [f32; 3]) -> Self {
@@ -244,8 +245,14 @@ impl Footprint<3> {
                     [0, 1, 2].map(|i| v[i] - along * n[i])
                 };
                 let flatten = |v: [f32; 3]| {
+                    // A non-finite differential stays as it is (it culls every band either
+                    // way): arithmetic on it would make NaNs whose sign and payload differ
+                    // between CPUs.
+                    if !v.iter().all(|c| c.is_finite()) {
+                        return v;
+                    }
                     let flat = remove(v);
-                    if flat.iter().all(|c| c.is_finite()) || !v.iter().all(|c| c.is_finite()) {
+                    if flat.iter().all(|c| c.is_finite()) {
                         return flat;
                     }
                     // Near f32::MAX the dot product overflows and `inf - inf` is NaN: again in

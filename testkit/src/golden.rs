@@ -439,7 +439,7 @@ pub const MODES: [(&str, u64); 112] = [
         "D=3 multiband_projected WIDE Rotations",
         0x2514_5887_5310_df99,
     ),
-    ("D=3 Footprint::in_plane", 0x352d_7061_d113_9e2c),
+    ("D=3 Footprint::in_plane", 0x361f_801c_8b9b_f49e),
     ("D=3 Footprint::transfer", 0x925e_25c3_dcd9_dda8),
     ("D=3 fill grids, projected", 0xe074_889b_d23d_2841),
     ("D=3 fill grids, multiband_projected", 0x9b71_ff21_a2d9_ea3c),
