@@ -205,10 +205,17 @@ fn check_point<const N: usize, const D: usize, const K: usize>(
         .coefficients()
         .iter()
         .fold(0.0f32, |m, c| m.max(c.abs()));
-    if p32.iter().all(|x| x.is_finite()) && largest >= f32::MIN_POSITIVE * 2f32.powi(40) {
+    // The bound needs the tile's variance, which `variance()` gives as an `f32`: infinite for
+    // coefficients near MAX_COEFFICIENT (the crate normalises with its f64 variance there).
+    let variance = tile.variance();
+    if p32.iter().all(|x| x.is_finite())
+        && largest >= f32::MIN_POSITIVE * 2f32.powi(40)
+        && variance.is_finite()
+        && variance > 0.0
+    {
         let m32 = tile.multiband(p32, bands, f32::NEG_INFINITY);
         let m64 = tile.multiband(p32.map(f64::from), bands, f32::NEG_INFINITY);
-        let inv_std = 1.0 / f64::from(tile.variance()).sqrt();
+        let inv_std = 1.0 / f64::from(variance).sqrt();
         let weights: f64 = bands
             .unit_weights()
             .iter()
