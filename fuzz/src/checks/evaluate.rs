@@ -208,7 +208,9 @@ fn check_point<const N: usize, const D: usize, const K: usize>(
     // The bound needs the tile's variance, which `variance()` gives as an `f32`: infinite for
     // coefficients near MAX_COEFFICIENT (the crate normalises with its f64 variance there).
     let variance = tile.variance();
-    if p32.iter().all(|x| x.is_finite())
+    // The bound is established for points up to 3e6 (docs/numerical-guarantees.md); far
+    // beyond, a point at -1e30 in 2D exceeds it (the seed f32-point-far-beyond-the-bound).
+    if p32.iter().all(|x| x.is_finite() && x.abs() <= 3e6)
         && largest >= f32::MIN_POSITIVE * 2f32.powi(40)
         && variance.is_finite()
         && variance > 0.0
