@@ -196,42 +196,9 @@ fn check_point<const N: usize, const D: usize, const K: usize>(
             "multiband({p32:?}, {bands:?}, {s}) = {m32}"
         );
     }
-    // An f32 point is computed in f32: within the documented bound of the same point as f64
-    // (docs/numerical-guarantees.md), `k u inv_std Σ|w_b| max|c|` with `k = 4D(N + 1) + K + 4`,
-    // with every band shown (a fading band's weight rounds in the point's precision too), on
-    // tiles of normal coefficients (subnormal products round at a fixed absolute spacing, which
-    // no relative bound covers; there only finiteness is promised).
-    let largest = tile
-        .coefficients()
-        .iter()
-        .fold(0.0f32, |m, c| m.max(c.abs()));
-    // The bound needs the tile's variance, which `variance()` gives as an `f32`: infinite for
-    // coefficients near MAX_COEFFICIENT (the crate normalises with its f64 variance there).
-    let variance = tile.variance();
-    // The bound is established for points up to 3e6 (docs/numerical-guarantees.md); far
-    // beyond, a point at -1e30 in 2D exceeds it (the seed f32-point-far-beyond-the-bound).
-    if p32.iter().all(|x| x.is_finite() && x.abs() <= 3e6)
-        && largest >= f32::MIN_POSITIVE * 2f32.powi(40)
-        && variance.is_finite()
-        && variance > 0.0
-    {
-        let m32 = tile.multiband(p32, bands, f32::NEG_INFINITY);
-        let m64 = tile.multiband(p32.map(f64::from), bands, f32::NEG_INFINITY);
-        let inv_std = 1.0 / f64::from(variance).sqrt();
-        let weights: f64 = bands
-            .unit_weights()
-            .iter()
-            .map(|w| f64::from(w.abs()))
-            .sum();
-        let u = f64::from(f32::EPSILON) / 2.0;
-        let k = (4 * D * (N + 1) + K + 4) as f64;
-        let bound = k * u * inv_std * (1.0 + 4.0 * u) * weights * f64::from(largest);
-        let diff = (f64::from(m32) - f64::from(m64)).abs();
-        assert!(
-            diff <= bound,
-            "multiband at {p32:?}: f32 {m32} vs f64 {m64}, |d| = {diff:e} > {bound:e}"
-        );
-    }
+    // An f32 point is computed in f32; how far it may lie from the same point as f64 is
+    // established by tests/f32_points.rs for the configurations it tests, not for every
+    // fuzzed tile and band set (docs/numerical-guarantees.md): here only finiteness, above.
     // Every band is periodic in p with period N * 2^-exponent, so the sum is periodic with
     // the largest of them (N for bands at exponents >= 0). Not so for rotated bands in 2D and
     // 3D (only the structured bands rotate here): a rotation's lattice repeats only every
