@@ -108,12 +108,17 @@ fn f32_point_values_are_pinned() {
 
 /// The multiband noise of an `f32` point, computed in `f32`, and of the same point as `f64`
 /// differ by at most `k u inv_std Σ_b |w_b| max|c|` with `u = 2^-24` and
-/// `k = 4 D (N + 1) + K + 4`: each band point is rounded once in `f32`, at the ulp of `2N`
-/// (`N 2^-23` at most), which moves a band's value by at most `2 max|c|` per unit per axis (the
-/// quadratic B-spline's derivative weights sum to at most 2), `t` is rounded to `f32` by both;
-/// the `K` products and sums of the band sum round once each, the normalisation and the
-/// result once more. The test also keeps the bound meaningful (far below the noise's unit
-/// variance) and reports how much of it the measured differences use.
+/// `k = D (6 N + 16) + K + 5` (docs/numerical-guarantees.md derives it): per axis, a band point
+/// rounds at most twice in `f32`, once in the reduction of a negative coordinate (`x + N`, at
+/// the ulp of `N`) and once when the offset is added (at the ulp of `2N`), `3 N u` in all,
+/// which moves a band's value by at most `2 max|c|` per unit (the quadratic B-spline's
+/// derivative weights sum to at most 2), and `t` rounds to `f32` in both paths (`2 u`); each
+/// path evaluates the kernel in `f32`, whose weights are within `3 u` per axis and whose
+/// nested sums add `3 u` per axis (`2 · 6 D u` between the two); the `K` products and sums of
+/// the band sum round once each, the normalisation three times (the tile's `f32` variance and
+/// the two factors of the `f32` normalisation) and the result once more. The test also keeps
+/// the bound meaningful (far below the noise's unit variance) and reports how much of it the
+/// measured differences use.
 fn check_f32_against_f64<const N: usize, const D: usize, const K: usize>(
     seed: u64,
     first_band: i32,
@@ -133,9 +138,9 @@ fn check_f32_against_f64<const N: usize, const D: usize, const K: usize>(
         .map(|w| f64::from(w.abs()))
         .sum();
     let u = f64::from(f32::EPSILON) / 2.0;
-    let k = (4 * D * (N + 1) + K + 4) as f64;
-    // inv_std is taken from the f32 variance: allow for its rounding too.
-    let bound = k * u * inv_std * (1.0 + 4.0 * u) * weight_sum * f64::from(largest);
+    let k = (D * (6 * N + 16) + K + 5) as f64;
+    // The second-order terms of the roundings above.
+    let bound = k * u * inv_std * (1.0 + 8.0 * u) * weight_sum * f64::from(largest);
     assert!(
         bound < 1e-2,
         "N={N} D={D}: the bound {bound:e} says nothing"

@@ -448,8 +448,9 @@ fn rotated_bands_are_continuous_across_their_reduction_period_and_exact_far_away
     );
     // An f32 point computes in f32: the rotation `A x / m` rounds its products (entries and
     // denominators up to m = 61, points below m N), so a band point moves by at most
-    // (3 m + 5) N u and the value by 2 D max|c| per unit of that; plus the band sum's and the
-    // normalisation's roundings (docs/numerical-guarantees.md).
+    // (3 m + 5) N u and the value by 2 max|c| per unit of that per axis; plus the two f32
+    // kernels' roundings (12 D u), the band sum's and the normalisation's
+    // (docs/numerical-guarantees.md).
     let u = f64::from(f32::EPSILON) / 2.0;
     let largest = tile
         .coefficients()
@@ -461,7 +462,7 @@ fn rotated_bands_are_continuous_across_their_reduction_period_and_exact_far_away
         .iter()
         .map(|w| f64::from(w.abs()))
         .sum();
-    let k = (2 * 2 * (3 * 61 + 5) * 16 + 3 + 4) as f64;
+    let k = (2 * (2 * (3 * 61 + 5) * 16 + 16) + 3 + 5) as f64;
     let bound = k * u * inv_std * (1.0 + 4.0 * u) * weight_sum * f64::from(largest);
     let (a, b) = (
         tile.multiband([1.375f32, -2.625], &bands, all),

@@ -513,6 +513,50 @@ fn main() {
         rounds.min(3),
         std::thread::available_parallelism().map_or(1, |n| n.get())
     );
+    println!("{}", machine_line());
+}
+
+/// The CPU, and the path the batched rows took: `sample_points` and the point fills use
+/// their lane-wise arithmetic on targets with vector units, compiled for the target features
+/// of this build (no run-time dispatch: docs/design.md, "Batches of points").
+fn machine_line() -> String {
+    let cpu = std::fs::read_to_string("/proc/cpuinfo")
+        .ok()
+        .and_then(|info| {
+            info.lines()
+                .find(|l| l.starts_with("model name"))
+                .and_then(|l| l.split(':').nth(1))
+                .map(|m| m.trim().to_string())
+        })
+        .unwrap_or_else(|| "unknown CPU".to_string());
+    let compiled: Vec<&str> = [
+        ("sse2", cfg!(target_feature = "sse2")),
+        ("sse4.1", cfg!(target_feature = "sse4.1")),
+        ("avx", cfg!(target_feature = "avx")),
+        ("avx2", cfg!(target_feature = "avx2")),
+        ("neon", cfg!(target_feature = "neon")),
+        ("simd128", cfg!(target_feature = "simd128")),
+    ]
+    .into_iter()
+    .filter_map(|(name, on)| on.then_some(name))
+    .collect();
+    #[cfg(target_arch = "x86_64")]
+    let available: Vec<&str> = [
+        ("avx2", std::arch::is_x86_feature_detected!("avx2")),
+        ("fma", std::arch::is_x86_feature_detected!("fma")),
+        ("avx512f", std::arch::is_x86_feature_detected!("avx512f")),
+    ]
+    .into_iter()
+    .filter_map(|(name, on)| on.then_some(name))
+    .collect();
+    #[cfg(not(target_arch = "x86_64"))]
+    let available: Vec<&str> = Vec::new();
+    format!(
+        "CPU: {cpu} ({arch}); batched path: lane-wise arithmetic compiled for [{}]; the CPU also has [{}], unused by this build.",
+        compiled.join(", "),
+        available.join(", "),
+        arch = std::env::consts::ARCH,
+    )
 }
 
 fn format_ns(ns: f64) -> String {

@@ -196,9 +196,20 @@ fn check_point<const N: usize, const D: usize, const K: usize>(
             "multiband({p32:?}, {bands:?}, {s}) = {m32}"
         );
     }
-    // An f32 point is computed in f32; how far it may lie from the same point as f64 is
-    // established by tests/f32_points.rs for the configurations it tests, not for every
-    // fuzzed tile and band set (docs/numerical-guarantees.md): here only finiteness, above.
+    // An f32 point is computed in f32: within the documented bound of the same point as f64
+    // (docs/numerical-guarantees.md), with every band shown (a fading band's weight rounds in
+    // the point's precision too).
+    if p32.iter().all(|x| x.is_finite()) {
+        if let Some(bound) = f32_point_bound(tile, bands) {
+            let m32 = tile.multiband(p32, bands, f32::NEG_INFINITY);
+            let m64 = tile.multiband(p32.map(f64::from), bands, f32::NEG_INFINITY);
+            let diff = (f64::from(m32) - f64::from(m64)).abs();
+            assert!(
+                diff <= bound,
+                "multiband at {p32:?}: f32 {m32} vs f64 {m64}, |d| = {diff:e} > {bound:e}"
+            );
+        }
+    }
     // Every band is periodic in p with period N * 2^-exponent, so the sum is periodic with
     // the largest of them (N for bands at exponents >= 0). Not so for rotated bands in 2D and
     // 3D (only the structured bands rotate here): a rotation's lattice repeats only every
@@ -219,6 +230,37 @@ fn check_point<const N: usize, const D: usize, const K: usize>(
             }
         }
     }
+}
+
+/// The documented bound on `|multiband(p) - multiband(p as f64)|` for an `f32` point `p` with
+/// every band shown, `k u inv_std Σ|w_b| max|c|` (docs/numerical-guarantees.md), or `None` on
+/// a tile it does not cover: subnormal coefficients (their products round at a fixed absolute
+/// spacing, which no relative bound covers) and coefficients whose `f32` variance is infinite.
+fn f32_point_bound<const N: usize, const D: usize, const K: usize>(
+    tile: &Tile<Vec<f32>, N, D>,
+    bands: &Bands<K>,
+) -> Option<f64> {
+    let largest = tile
+        .coefficients()
+        .iter()
+        .fold(0.0f32, |m, c| m.max(c.abs()));
+    let variance = tile.variance();
+    if largest < f32::MIN_POSITIVE * 2f32.powi(40) || !variance.is_finite() || variance <= 0.0 {
+        return None;
+    }
+    let inv_std = 1.0 / f64::from(variance).sqrt();
+    let weights: f64 = bands
+        .unit_weights()
+        .iter()
+        .map(|w| f64::from(w.abs()))
+        .sum();
+    let u = f64::from(f32::EPSILON) / 2.0;
+    let rotated = bands.decorrelation() == Decorrelation::Rotations && (D == 2 || D == 3);
+    // Per axis, how far a band point may move in units of `u`: two roundings of the
+    // reduction (at the ulp of N and of 2N), or the rotation's `(3 m + 5) N` with m <= 61.
+    let moved = if rotated { (3 * 61 + 5) * N } else { 3 * N };
+    let k = (D * (2 * moved + 16) + K + 5) as f64;
+    Some(k * u * inv_std * (1.0 + 8.0 * u) * weights * f64::from(largest))
 }
 
 /// Projected checks for a fixed 3D tile.
