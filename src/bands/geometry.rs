@@ -41,8 +41,10 @@ pub(super) fn band_points<const N: usize, const D: usize, const K: usize, F: Rea
 }
 
 /// `band` at the (finite) point `p`: the reduced point at which it is evaluated, `p · 2^exponent`,
-/// reduced, plus the band's offset, reduced again. The sum rounds at most once, at the ulp of `2N`
-/// (below 1e-12 for every supported N), far under what the `f32` weights resolve.
+/// reduced, plus the band's offset, reduced again. In `f64` the point rounds at most twice (the
+/// reduction of a negative coordinate, at the ulp of `N`, and the offset's sum, at the ulp of
+/// `2N`: below 1e-12 for every supported N), far under what the `f32` weights resolve; in `f32`
+/// these are the roundings docs/numerical-guarantees.md bounds.
 ///
 /// With a band rotation `A / m` the scaled point is reduced modulo `m N` (exactly), rotated
 /// and reduced modulo `N`: the rotation maps `(m N)Z^D` into `N Z^D`, so this is the rotated

@@ -87,6 +87,7 @@ fn main() {
     let sub = POINTS / 16;
     let (mut batch, mut small_batch) = (vec![0.0f32; POINTS], vec![0.0f32; POINTS]);
     let (mut projected_batch, mut projected_batch64) = (vec![0.0f32; sub], vec![0.0f32; sub]);
+    let mut multiband_batch = vec![0.0f32; sub];
     let points64: Vec<[f64; 3]> = points.iter().map(|p| p.map(f64::from)).collect();
 
     let mut cases = vec![
@@ -186,6 +187,21 @@ fn main() {
             || {
                 let f = |p| small.multiband(p, &bands, f32::NEG_INFINITY);
                 points.iter().take(sub).map(|&p| f(black_box(p))).sum()
+            },
+        ),
+        case(
+            "fill multiband over points, 8 bands, N = 32 tile (fits L2)",
+            sub,
+            rounds,
+            || {
+                small
+                    .fill(
+                        black_box(&points[..sub]),
+                        &wavelet_noise::Eval::multiband(&bands, f32::NEG_INFINITY),
+                        &mut multiband_batch[..sub],
+                    )
+                    .unwrap();
+                multiband_batch[1]
             },
         ),
         case("multiband, 2 of 8 visible", sub, rounds, || {
@@ -458,6 +474,16 @@ fn main() {
             "multiband, 8 bands, N = 32 tile (fits L2)",
             "fastnoise-lite FBm Perlin, 8 octaves",
             Some(1.0),
+        ),
+        (
+            "fill multiband over points, 8 bands, N = 32 tile (fits L2)",
+            "fastnoise-lite FBm Perlin, 8 octaves",
+            Some(0.6),
+        ),
+        (
+            "fill multiband over points, 8 bands, N = 32 tile (fits L2)",
+            "multiband, 8 bands, N = 32 tile (fits L2)",
+            None,
         ),
         ("multiband, 2 of 8 visible", "multiband, 8 bands", Some(0.3)),
         (
