@@ -153,6 +153,25 @@ pub enum Error {
         /// The tile's dimension.
         dimensions: usize,
     },
+    /// A [`Seamless`](crate::Seamless) texture's size along grid axis `axis` is 0, or too
+    /// large for its points to be exact (`size · period` beyond the `f64` range, `period /
+    /// size` below it, or `size` beyond `2^53 / N`); `axis` at least the tile's dimension
+    /// (with `size` 0) means more grid axes than the tile has.
+    SeamlessShape {
+        /// The grid axis.
+        axis: usize,
+        /// The number of texels along it.
+        size: usize,
+    },
+    /// A [`Seamless`](crate::Seamless) texture of bands with
+    /// [`Decorrelation::Rotations`](crate::Decorrelation::Rotations) on a 2D or 3D tile: the
+    /// rotated bands share no period a texture could span.
+    SeamlessRotations,
+    /// An origin coordinate is NaN or infinite.
+    NonFiniteOrigin {
+        /// The first offending axis.
+        axis: usize,
+    },
 }
 
 impl fmt::Display for Error {
@@ -256,6 +275,17 @@ impl fmt::Display for Error {
                 f,
                 "projected noise needs a 3D tile, this one has {dimensions} dimensions"
             ),
+            Error::SeamlessShape { axis, size } => write!(
+                f,
+                "a seamless texture cannot have {size} texels along grid axis {axis} (0, too many for exact points, or more axes than the tile)"
+            ),
+            Error::SeamlessRotations => write!(
+                f,
+                "rotated bands (2D, 3D) share no period: a seamless texture needs Decorrelation::Offsets"
+            ),
+            Error::NonFiniteOrigin { axis } => {
+                write!(f, "origin coordinate {axis} is not finite")
+            }
         }
     }
 }

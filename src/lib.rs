@@ -72,6 +72,7 @@ mod lanes;
 mod parallel;
 mod projected;
 mod sample;
+mod seamless;
 mod tile;
 mod variance;
 
@@ -88,6 +89,7 @@ pub use fill::{Batch, Grid};
 pub use footprint::Footprint;
 pub use gaussian::SEED_STREAM;
 pub use generate::{GenerateOptions, RandomSource};
+pub use seamless::Seamless;
 pub use tile::{tile_len, Tile, MAX_COEFFICIENT, MAX_N};
 
 // The README's Rust snippets run as doctests, so that the front page cannot drift from the API.

@@ -30,8 +30,11 @@ use crate::tile::Tile;
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Grid<const D: usize, const G: usize> {
     origin: [f64; D],
+    /// The step of each grid axis, or for an axis that wraps its span (one period).
     steps: [[f64; D]; G],
     dims: [usize; G],
+    /// Per grid axis: whether its index wraps (a seamless grid, see [`seamless`](Self::seamless)).
+    wraps: [bool; G],
 }
 
 impl<const D: usize> Grid<D, 1> {
@@ -41,6 +44,7 @@ impl<const D: usize> Grid<D, 1> {
             origin: start.map(Coord::to_f64),
             steps: [step.map(Coord::to_f64)],
             dims: [count],
+            wraps: [false],
         }
     }
 }
@@ -57,6 +61,7 @@ impl<const D: usize> Grid<D, 2> {
             origin: origin.map(Coord::to_f64),
             steps: steps.map(|s| s.map(Coord::to_f64)),
             dims: [width, height],
+            wraps: [false; 2],
         }
     }
 }
@@ -68,11 +73,63 @@ impl<const D: usize> Grid<D, 3> {
             origin: origin.map(Coord::to_f64),
             steps: steps.map(|s| s.map(Coord::to_f64)),
             dims,
+            wraps: [false; 3],
         }
     }
 }
 
 impl<const D: usize, const G: usize> Grid<D, G> {
+    /// A grid that wraps: grid axis `g` runs along tile axis `g` and spans exactly `period`
+    /// in `dims[g]` points (see [`point`](Self::point)); the tile axes `G..D` stay at
+    /// `origin`. `origin` is reduced modulo `period` on the wrapped axes, into `[0, period)`.
+    ///
+    /// The caller ([`Seamless`](crate::Seamless)) passes a finite positive period that is
+    /// `N · 2^k`, so that `i · period` is exact for every index (checked here all the same).
+    pub(crate) fn seamless(
+        origin: [f64; D],
+        period: f64,
+        dims: [usize; G],
+    ) -> Result<Self, crate::Error> {
+        use crate::Error;
+        if G == 0 || G > D {
+            return Err(Error::SeamlessShape { axis: G, size: 0 });
+        }
+        if let Some(axis) = origin.iter().position(|x| !x.is_finite()) {
+            return Err(Error::NonFiniteOrigin { axis });
+        }
+        // `i · period` is exact while `i` times the period's significand stays within 53
+        // bits; the points, below `2 · period`, must stay finite and the steps normal.
+        let significand = (period.to_bits() & ((1u64 << 52) - 1)) | (1u64 << 52);
+        let bits = 53 - significand.trailing_zeros();
+        let exact_limit = 1u64 << (53 - bits.min(53));
+        for (axis, &d) in dims.iter().enumerate() {
+            let size = d as f64;
+            let fits = d > 0
+                && (d as u64) <= exact_limit
+                && period.is_finite()
+                && period > 0.0
+                && (2.0 * period).is_finite()
+                && period / size >= f64::MIN_POSITIVE;
+            if !fits {
+                return Err(Error::SeamlessShape { axis, size: d });
+            }
+        }
+        let mut steps = [[0.0f64; D]; G];
+        for (g, step) in steps.iter_mut().enumerate() {
+            step[g] = period;
+        }
+        let mut origin = origin;
+        for x in origin.iter_mut().take(G) {
+            *x = crate::coord::reduce(*x, period);
+        }
+        Ok(Grid {
+            origin,
+            steps,
+            dims,
+            wraps: [true; G],
+        })
+    }
+
     /// The grid of `G` dimensions with these parts (the constructors above, for any `G`).
     #[cfg(feature = "arbitrary")]
     pub(crate) fn from_parts(origin: [f64; D], steps: [[f64; D]; G], dims: [usize; G]) -> Self {
@@ -80,6 +137,7 @@ impl<const D: usize, const G: usize> Grid<D, G> {
             origin,
             steps,
             dims,
+            wraps: [false; G],
         }
     }
 
@@ -106,6 +164,11 @@ impl<const D: usize, const G: usize> Grid<D, G> {
     /// `((origin[a] + i0·steps[0][a]) + i1·steps[1][a]) + …` in `f64`, each index converted
     /// exactly. A fill writes `tile.sample(grid.point(index))` (or the multiband or projected
     /// value there) bit for bit.
+    ///
+    /// On a [`seamless`](Self::seamless) grid the term of grid axis `g` is instead
+    /// `((i_g mod dims[g]) · period) / dims[g]` along tile axis `g`: the index wraps, and the
+    /// product is exact, so the term is the correctly rounded `i_g · period / dims[g]` (at
+    /// `i_g = dims[g]`, unreduced, it would be exactly `period`).
     pub fn point(&self, index: [usize; G]) -> [f64; D] {
         core::array::from_fn(|a| self.coordinate(index, a))
     }
@@ -115,9 +178,20 @@ impl<const D: usize, const G: usize> Grid<D, G> {
     pub(super) fn coordinate(&self, index: [usize; G], a: usize) -> f64 {
         let mut x = self.origin[a];
         for (g, &i) in index.iter().enumerate() {
-            x += i as f64 * self.steps[g][a];
+            x += if self.wraps[g] {
+                let d = self.dims[g];
+                // A seamless grid has no zero dimension (`seamless` checks it).
+                (i.checked_rem(d).unwrap_or(0) as f64 * self.steps[g][a]) / d as f64
+            } else {
+                i as f64 * self.steps[g][a]
+            };
         }
         x
+    }
+
+    /// Whether grid axis `g` wraps (see [`seamless`](Self::seamless)).
+    pub fn wraps(&self) -> [bool; G] {
+        self.wraps
     }
 
     /// The points per output row (`dims[0]`) and the number of rows: none for an empty
