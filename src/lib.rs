@@ -13,6 +13,9 @@
 //! evaluate by an [`Eval`]), with the bits of the per-point calls and several times their
 //! speed.
 //!
+//! A [`Seamless`] texture maps the noise's period onto any number of texels (rows, 2D
+//! textures, volumes, loops in time), so that it wraps without a seam.
+//!
 //! # Example
 //! ```
 //! use wavelet_noise::{Bands, Tile};

@@ -16,6 +16,9 @@ use crate::tile::Tile;
 /// A fill writes the value of point `[i0, i1, i2]` at `i0 + dims[0]·(i1 + dims[1]·i2)`
 /// (index 0 fastest, like the tile itself).
 ///
+/// A seamless grid, made by [`Seamless`](crate::Seamless), spans one period of the noise on
+/// each axis and wraps its indices (see [`point`](Self::point)).
+///
 /// # Examples
 /// ```
 /// use wavelet_noise::{Grid, Tile};
@@ -33,7 +36,7 @@ pub struct Grid<const D: usize, const G: usize> {
     /// The step of each grid axis, or for an axis that wraps its span (one period).
     steps: [[f64; D]; G],
     dims: [usize; G],
-    /// Per grid axis: whether its index wraps (a seamless grid, see [`seamless`](Self::seamless)).
+    /// Per grid axis: whether its index wraps (a seamless grid, see [`Seamless`](crate::Seamless)).
     wraps: [bool; G],
 }
 
@@ -165,7 +168,7 @@ impl<const D: usize, const G: usize> Grid<D, G> {
     /// exactly. A fill writes `tile.sample(grid.point(index))` (or the multiband or projected
     /// value there) bit for bit.
     ///
-    /// On a [`seamless`](Self::seamless) grid the term of grid axis `g` is instead
+    /// On a seamless grid ([`Seamless::grid`](crate::Seamless::grid)) the term of grid axis `g` is instead
     /// `((i_g mod dims[g]) · period) / dims[g]` along tile axis `g`: the index wraps, and the
     /// product is exact, so the term is the correctly rounded `i_g · period / dims[g]` (at
     /// `i_g = dims[g]`, unreduced, it would be exactly `period`).
@@ -189,7 +192,8 @@ impl<const D: usize, const G: usize> Grid<D, G> {
         x
     }
 
-    /// Whether grid axis `g` wraps (see [`seamless`](Self::seamless)).
+    /// Whether each grid axis wraps: `true` on every axis of a seamless grid
+    /// ([`Seamless::grid`](crate::Seamless::grid)), whose index `i` is then `i mod dims[g]`.
     pub fn wraps(&self) -> [bool; G] {
         self.wraps
     }

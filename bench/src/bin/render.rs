@@ -1,6 +1,7 @@
 //! Renders a 2D tile, an axis-aligned slice of a 3D tile and the projected noise on the same
 //! plane, writes them as PNGs and prints each image's band energies, measured by a DFT of the
-//! image itself, plus generation and evaluation times.
+//! image itself, plus generation and evaluation times; and a seamless multiband texture of a
+//! size that is not a power of two, tiled 2x2.
 //!
 //! `cargo run --release -p wavelet-noise-bench --bin render [output-dir]` (default `out/`).
 
@@ -9,7 +10,7 @@ use wavelet_noise_testkit::{image, spectrum};
 use std::f32::consts::FRAC_1_SQRT_2;
 use std::path::PathBuf;
 use std::time::Instant;
-use wavelet_noise::{Bands, Tile};
+use wavelet_noise::{Bands, Seamless, Tile};
 
 /// Image samples per unit of the noise's input.
 const SAMPLES_PER_UNIT: usize = 4;
@@ -130,5 +131,87 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         tile3.variance(),
         tile3.projected_variance()
     );
+    seamless_texture(&dir)?;
+    Ok(())
+}
+
+/// `seamless.png`: a 300 x 200 texture of six bands of a 2D tile, N = 16, over their period (16
+/// units: 16 cells of the coarsest band), culled at the texel's width, shown 2 x 2 (600 x 400)
+/// with ticks in a margin at the seams; prints the mean square step across each seam against
+/// the interior steps'.
+fn seamless_texture(dir: &std::path::Path) -> Result<(), Box<dyn std::error::Error>> {
+    let tile = Tile::<_, 16, 2>::generate(vec![0.0f32; 16 * 16], 2005)?;
+    let tile = &tile;
+    let (w, h) = (300usize, 200usize);
+    let bands = Bands::new(-1, [1.0, FRAC_1_SQRT_2, 0.5, 0.3536, 0.25, 0.1768])?;
+    let texture = Seamless::multiband(tile, &bands, [0.0, 0.0], [w, h])?;
+    let mut values = vec![0.0f32; w * h];
+    tile.fill(texture.grid(), &texture.eval(), &mut values)?;
+
+    // Mean square steps from each column (row) to the next; the last one is the seam.
+    let steps = |axis: usize| -> Vec<f64> {
+        let (n, m) = if axis == 0 { (w, h) } else { (h, w) };
+        (0..n)
+            .map(|c| {
+                let at = |c: usize, r: usize| {
+                    if axis == 0 {
+                        values[r * w + c % n]
+                    } else {
+                        values[(c % n) * w + r]
+                    }
+                };
+                (0..m)
+                    .map(|r| (f64::from(at(c + 1, r)) - f64::from(at(c, r))).powi(2))
+                    .sum::<f64>()
+                    / m as f64
+            })
+            .collect()
+    };
+
+    // 2 x 2 copies below and right of an 8-pixel margin whose black ticks mark the seams.
+    let margin = 8;
+    let range = 3.0 * spectrum::std_dev(&values);
+    let (iw, ih) = (margin + 2 * w, margin + 2 * h);
+    let mut img = vec![range; iw * ih];
+    for y in 0..2 * h {
+        for x in 0..2 * w {
+            img[(margin + y) * iw + margin + x] = values[(y % h) * w + x % w];
+        }
+    }
+    for t in [margin, margin + w, margin + 2 * w - 1] {
+        for y in 0..margin - 2 {
+            img[y * iw + t - 1] = -range;
+            img[y * iw + t] = -range;
+        }
+    }
+    for t in [margin, margin + h, margin + 2 * h - 1] {
+        for x in 0..margin - 2 {
+            img[(t - 1) * iw + x] = -range;
+            img[t * iw + x] = -range;
+        }
+    }
+    image::write_grey(&dir.join("seamless.png"), &img, iw, ih, range)?;
+
+    println!();
+    println!(
+        "seamless.png: {w}x{h} texels over the period {} (log2_width {:.3}: bands 0..{} of 6 shown), tiled 2x2; std {:.3}",
+        texture.period(),
+        texture.log2_width(),
+        (0..6).filter(|&b| bands.fade(b, texture.log2_width()) > 0.0).count(),
+        spectrum::std_dev(&values)
+    );
+    for (axis, name) in [(0, "columns"), (1, "rows")] {
+        let s = steps(axis);
+        let (seam, interior) = s.split_last().expect("a texture has texels");
+        let n = interior.len() as f64;
+        let mean = interior.iter().sum::<f64>() / n;
+        let sd = (interior.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1.0)).sqrt();
+        let (lo, hi) = interior
+            .iter()
+            .fold((f64::MAX, f64::MIN), |(l, u), &v| (l.min(v), u.max(v)));
+        println!(
+            "  mean square step between {name}: across the seam {seam:.4}, interior mean {mean:.4} (sd {sd:.4}, range {lo:.4}..{hi:.4})"
+        );
+    }
     Ok(())
 }
