@@ -2,7 +2,8 @@
 //! `r32float` texture and sample it with wgsl/wavelet_noise.wgsl), 16-bit grayscale PNGs (one
 //! image for the 2D tile, one slice per z for the 3D tile) and a JSON sidecar with the
 //! offset/scale that maps the 16-bit samples back to coefficients. Then reads everything back
-//! and prints the round-trip errors.
+//! and prints the round-trip errors. Last, a seamless 300x200 texture of multiband noise (the
+//! noise itself, not the coefficients) as a 16-bit PNG, for materials that tile it.
 //!
 //! `cargo run --example gpu_export [output-dir]` (default `out/`).
 
@@ -13,7 +14,7 @@ use std::path::Path;
 use wavelet_noise::export::{
     image_shape, raw_len, read_raw, write_quantized_u16_be, write_raw, Quantization,
 };
-use wavelet_noise::Tile;
+use wavelet_noise::{Bands, Seamless, Tile};
 
 const SEED: u64 = 2005;
 
@@ -26,6 +27,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     export(dir, "tile2d_64", &tile2)?;
     let tile3 = Tile::<_, 32, 3>::generate(vec![0.0f32; 32 * 32 * 32], SEED)?;
     export(dir, "tile3d_32", &tile3)?;
+    seamless_texture(dir)?;
     println!(
         "wrote {}: load the .raw body (from byte 16) as an r32float texture and call \
          wavelet_noise_2d / wavelet_noise_3d from wgsl/wavelet_noise.wgsl",
@@ -115,6 +117,49 @@ fn export<const N: usize, const D: usize>(
     );
     if !raw_identical || worst > q.max_error() {
         return Err("round trip outside the documented bounds".into());
+    }
+    Ok(())
+}
+
+/// `seamless_300x200.png`: six bands of a 2D tile (N = 16) over their period, 300 x 200 texels
+/// that wrap, culled at the texel's width, quantised to 16 bits; read back, with the error
+/// checked against the quantisation's bound and the seam checked to wrap.
+fn seamless_texture(dir: &Path) -> Result<(), Box<dyn std::error::Error>> {
+    let tile = Tile::<_, 16, 2>::generate(vec![0.0f32; 16 * 16], SEED)?;
+    let bands = Bands::new(-1, [1.0, 0.707, 0.5, 0.354, 0.25, 0.177])?;
+    let (width, height) = (300, 200);
+    let texture = Seamless::multiband(&tile, &bands, [0.0, 0.0], [width, height])?;
+    let mut texels = vec![0.0f32; width * height];
+    tile.fill(texture.grid(), &texture.eval(), &mut texels)?;
+    let q = Quantization::of(&texels)?;
+    let mut samples = vec![0u8; 2 * texels.len()];
+    write_quantized_u16_be(&texels, &q, &mut samples)?;
+    let name = "seamless_300x200.png";
+    fs::write(
+        dir.join(name),
+        png16::encode(&samples, width, height, q.offset(), q.scale())?,
+    )?;
+    let decoded = png16::decode(&fs::read(dir.join(name))?)?;
+    let worst = decoded
+        .samples
+        .iter()
+        .zip(&texels)
+        .map(|(&u, &v)| (q.decode(u) - v).abs())
+        .fold(0.0f32, f32::max);
+    // The texel past each edge is the first one of its row or column.
+    let wraps = (0..height).all(|j| texture.texel(&tile, [width, j]) == texels[j * width])
+        && (0..width).all(|i| texture.texel(&tile, [i, height]) == texels[i]);
+    println!(
+        "{name}: period {}, log2_width {:.3}, offset {} scale {:e}: max |png - texel| = {worst:e} \
+         (bound {:e}); wraps: {wraps}",
+        texture.period(),
+        texture.log2_width(),
+        q.offset(),
+        q.scale(),
+        q.max_error()
+    );
+    if !wraps || worst > q.max_error() {
+        return Err("seamless texture outside the documented bounds".into());
     }
     Ok(())
 }
