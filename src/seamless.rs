@@ -24,8 +24,9 @@ use crate::Error;
 /// at `origin + (i mod W) · P / W`, the product exact and the quotient rounded once, so the
 /// texel one past the last, `i = W`, is texel 0 exactly (and the point of the unreduced
 /// index, `i · P / W` at `i = W`, would be exactly `P`, where the noise has the bits it has at
-/// 0). Each texel is within half an ulp of `P` of its exact position, so no step, the one
-/// across the edge included, is longer or shorter than another by more than an ulp of `P`.
+/// 0). With the origin at 0 each texel is within half an ulp of `P` of its exact position
+/// (adding an origin rounds once more, by at most an ulp of `P`), so no step, the one across
+/// the edge included, differs from `P / W` by more than an ulp of `P` (three with an origin).
 ///
 /// Grid axis `g` runs along tile axis `g` (`G <= D`); the tile's other axes stay at
 /// `origin`. A 2D texture from a 2D tile, a wrapping volume from a 3D tile, a 2D texture

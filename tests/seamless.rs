@@ -225,8 +225,8 @@ fn seam_deviation(steps: &[f64]) -> f64 {
 /// The seam is continuous: the steps across it are drawn like the interior ones.
 ///
 /// In noise coordinates every step, the seam's included, is `period / W` to within one ulp of
-/// the period (each texel's point is the correctly rounded `i · period / W`, at most a
-/// quarter ulp of the period off, and the seam's far side is exactly `period`). Statistically,
+/// the period (with the origin at 0 each texel's point is the correctly rounded `i · period /
+/// W`, at most half an ulp of the period off, and the seam's far side is exactly `period`). Statistically,
 /// the seam column is one more column of the texture, so its mean square step over the rows is
 /// a draw from the distribution of the interior columns': by Chebyshev's inequality it lies
 /// more than `k` of their standard deviations from their mean with probability at most
@@ -293,7 +293,7 @@ fn culling_matches_multiband_at_the_texel_width() {
     let wide = FootprintBands::with_window(bands, FadeWindow::WIDE);
     for dims in [[300usize, 200], [50, 70], [1, 1], [4096, 3]] {
         let texture = Seamless::multiband(&t, &bands, [0.0; 2], dims).unwrap();
-        let width = (64.0f64 / dims[0].min(dims[1]) as f64).log2() as f32;
+        let width = libm::log2(64.0f64 / dims[0].min(dims[1]) as f64) as f32;
         assert_eq!(texture.log2_width(), width);
         let windowed = Seamless::multiband(&t, &wide, [0.0; 2], dims).unwrap();
         let (a, b) = (fill(&t, &texture), fill(&t, &windowed));
