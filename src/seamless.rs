@@ -14,8 +14,8 @@ use crate::Error;
 ///
 /// - Plain noise ([`Seamless::plain`]) repeats every `N` units, the tile.
 /// - Multiband noise ([`Seamless::multiband`]) repeats every `P = N · 2^-e`, where `e =
-///   first_band + 1` is the coarsest band's frequency exponent: band `b` repeats every `N ·
-///   2^-(e + b)`, which divides `P`, as do the decorrelating offsets (fixed per band, added
+///   first_band + b + 1` is the frequency exponent of the coarsest band `b` with a non-zero
+///   weight (usually `b = 0`): every finer band repeats every `N · 2^-(e + k)`, which divides `P`, as do the decorrelating offsets (fixed per band, added
 ///   after each band's own reduction modulo `N`). The bands are culled by the texel's
 ///   footprint, its longer side `P / min(dims)`: a texel's value is [`Tile::multiband`] at
 ///   its point and `log2_width = log2(P / min(dims))` ([`log2_width`](Self::log2_width)).
@@ -106,7 +106,8 @@ impl<const D: usize, const G: usize> Seamless<D, G, 0> {
 impl<const D: usize, const G: usize, const K: usize> Seamless<D, G, K> {
     /// A texture of multiband noise ([`Tile::multiband`], with the [`Bands`](crate::Bands)'
     /// fade window or a [`FootprintBands`]' own) from `tile`'s type: `dims` texels over the
-    /// period of the coarsest band, `N · 2^-(first_band + 1)` units, from `origin` (reduced
+    /// period of the coarsest band with a non-zero weight, `N · 2^-(first_band + 1)` units
+    /// when that is band 0, from `origin` (reduced
     /// modulo the period on the wrapped axes), every texel culled at
     /// [`log2_width`](Self::log2_width).
     ///
@@ -145,9 +146,12 @@ impl<const D: usize, const G: usize, const K: usize> Seamless<D, G, K> {
         if K > 0 && decorrelation == Decorrelation::Rotations && matches!(D, 2 | 3) {
             return Err(Error::SeamlessRotations);
         }
-        // The coarsest band repeats every N · 2^-exponent(0); every finer band's period
-        // divides it. scalbn is exact (a power of two times a small integer).
-        let period = libm::scalbn(N as f64, set.exponent(0).saturating_neg());
+        // The coarsest band with a weight repeats every N · 2^-exponent; every finer band's
+        // period divides it. (Bands of weight 0 add nothing; with none, the noise is 0 and
+        // band 0's period serves.) scalbn is exact (a power of two times a small integer).
+        let coarsest = set.unit_weights().iter().position(|&w| w != 0.0);
+        let exponent = set.exponent(coarsest.unwrap_or(0));
+        let period = libm::scalbn(N as f64, exponent.saturating_neg());
         if !(period.is_finite() && period > 0.0) {
             return Err(Error::BandOutOfRange {
                 first_band: set.first_band(),

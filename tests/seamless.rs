@@ -170,6 +170,13 @@ fn the_noise_repeats_with_the_texture_period_and_not_with_half_of_it() {
         t2.multiband(p, &bands, f32::NEG_INFINITY)
     });
     check_period(&t2, 12.0, |p| t2.sample(p));
+    // Bands of weight 0 add nothing: the period is the first weighted band's.
+    let upper = Bands::new(-4, [0.0, 0.0, 0.5, 0.35, 0.25]).unwrap();
+    let texture = Seamless::multiband(&t2, &upper, [0.0; 2], [7, 7]).unwrap();
+    assert_eq!(texture.period(), 12.0 * 2.0);
+    check_period(&t2, texture.period(), |p| {
+        t2.multiband(p, &upper, f32::NEG_INFINITY)
+    });
     let t3 = tile::<16, 3>(6);
     check_period(&t3, 128.0, |p| t3.multiband(p, &bands, f32::NEG_INFINITY));
     let t4 = tile::<8, 4>(7);
