@@ -502,6 +502,37 @@ enum WnStatus wn_fill_plane(const struct WnTile *tile,
                             float *out,
                             size_t row_stride);
 
+/**
+ * Fill a seamless texture: `axes` (1 to `d`) axes of `sizes[0] x sizes[1] x ...` texels that
+ * span exactly one period of the noise, so the texture wraps (texel `sizes[g]` along an axis
+ * would be texel 0, bit for bit), for any sizes, powers of two or not. Axis `g` of the texture
+ * runs along tile axis `g`; the tile's other axes stay at `origin`. `eval` NULL or
+ * `WN_EVAL_PLAIN`: plain noise, period `n`; `WN_EVAL_MULTIBAND`: multiband noise, period
+ * `n * 2^-(first_band + 1)`, culled by the texel's longer side, `period / min(sizes)`
+ * (`eval->footprint` is not used). Texel `(i, j, ...)` is at `origin + (i * period) / sizes[0]`
+ * along axis 0 (and so on) and is written at `out[i + sizes[0] * (j + sizes[1] * ...)]`.
+ *
+ * Errors, in the order checked: `WN_ERR_NULL` / `WN_ERR_ALIGN` (`tile`, `eval`'s alignment,
+ * `origin`, `sizes`, `out`), `WN_ERR_DIMENSION` (`dims != d`, or a projected mode on a tile that
+ * is not 3D), `WN_ERR_UNSUPPORTED` (a projected or unknown mode), the band errors of
+ * `wn_multiband`, `WN_ERR_SIZE` (`axes` not in `1..=d`, a size of 0 or too large for exact
+ * texel positions, a non-finite origin, or the product of the sizes overflowing). Nothing is
+ * written on an error.
+ *
+ * # Safety
+ * `tile` must be a live tile; `eval` NULL or a readable `WnEval` (with `band_count` readable
+ * weights in the multiband mode); `origin` valid for reading `dims` doubles and `sizes` for
+ * reading `axes` sizes (at most 4 are read); `out` valid for writing the product of the sizes
+ * floats and overlapping none of the inputs.
+ */
+enum WnStatus wn_fill_seamless(const struct WnTile *tile,
+                               const struct WnEval *eval,
+                               const double *origin,
+                               size_t dims,
+                               const size_t *sizes,
+                               size_t axes,
+                               float *out);
+
 #ifdef __cplusplus
 }  // extern "C"
 #endif  // __cplusplus

@@ -10,7 +10,7 @@
 //! `WN_MAX_N_3D` (128) or `WN_MAX_N_4D` (32) for `D` = 1, 2, 3, 4; the largest tiles are
 //! 16 KiB, 4 MiB, 8 MiB and 4 MiB of coefficients.
 
-use wavelet_noise::{Footprint, FootprintBands, Grid, Tile};
+use wavelet_noise::{Footprint, FootprintBands, Grid, Seamless, Tile};
 
 use crate::eval::{Eval, WN_MAX_BANDS};
 use crate::status::WnStatus;
@@ -130,6 +130,16 @@ pub trait Kernel: Send + Sync {
         step: &[f64; 4],
         out: &mut [f32],
     ) -> Result<(), WnStatus>;
+    /// The core's `Seamless` texture of `sizes.len()` (1 to `D`) axes from `origin`: plain
+    /// noise for `Eval::Plain`, multiband for `Eval::Multiband` (its `log2_width` unused: the
+    /// texel's width culls), filled into `out` (exactly the product of `sizes`).
+    fn fill_seamless(
+        &self,
+        eval: &Eval,
+        origin: &[f64; 4],
+        sizes: &[usize],
+        out: &mut [f32],
+    ) -> Result<(), WnStatus>;
 }
 
 impl<const N: usize, const D: usize> Kernel for Tile<Box<[f32]>, N, D> {
@@ -186,6 +196,45 @@ impl<const N: usize, const D: usize> Kernel for Tile<Box<[f32]>, N, D> {
         self.fill(&grid, &eval.to_core::<D>(), out)?;
         Ok(())
     }
+
+    fn fill_seamless(
+        &self,
+        eval: &Eval,
+        origin: &[f64; 4],
+        sizes: &[usize],
+        out: &mut [f32],
+    ) -> Result<(), WnStatus> {
+        match *sizes {
+            [a] => seamless(self, eval, origin, [a], out),
+            [a, b] => seamless(self, eval, origin, [a, b], out),
+            [a, b, c] => seamless(self, eval, origin, [a, b, c], out),
+            [a, b, c, d] => seamless(self, eval, origin, [a, b, c, d], out),
+            _ => Err(WnStatus::WnErrSize),
+        }
+    }
+}
+
+/// [`Kernel::fill_seamless`] with `G` axes.
+fn seamless<const N: usize, const D: usize, const G: usize>(
+    tile: &Tile<Box<[f32]>, N, D>,
+    eval: &Eval,
+    origin: &[f64; 4],
+    sizes: [usize; G],
+    out: &mut [f32],
+) -> Result<(), WnStatus> {
+    let origin: [f64; D] = core::array::from_fn(|a| origin[a]);
+    match eval {
+        Eval::Plain => {
+            let texture = Seamless::plain(tile, origin, sizes)?;
+            tile.fill(texture.grid(), &texture.eval(), out)?;
+        }
+        Eval::Multiband { bands, .. } => {
+            let texture = Seamless::multiband(tile, bands, origin, sizes)?;
+            tile.fill(texture.grid(), &texture.eval(), out)?;
+        }
+        _ => return Err(WnStatus::WnErrUnsupported),
+    }
+    Ok(())
 }
 
 #[cfg(test)]

@@ -781,3 +781,56 @@ pub unsafe extern "C" fn wn_fill_plane(
         Ok(())
     })
 }
+
+/// Fill a seamless texture: `axes` (1 to `d`) axes of `sizes[0] x sizes[1] x ...` texels that
+/// span exactly one period of the noise, so the texture wraps (texel `sizes[g]` along an axis
+/// would be texel 0, bit for bit), for any sizes, powers of two or not. Axis `g` of the texture
+/// runs along tile axis `g`; the tile's other axes stay at `origin`. `eval` NULL or
+/// `WN_EVAL_PLAIN`: plain noise, period `n`; `WN_EVAL_MULTIBAND`: multiband noise, period
+/// `n * 2^-(first_band + 1)`, culled by the texel's longer side, `period / min(sizes)`
+/// (`eval->footprint` is not used). Texel `(i, j, ...)` is at `origin + (i * period) / sizes[0]`
+/// along axis 0 (and so on) and is written at `out[i + sizes[0] * (j + sizes[1] * ...)]`.
+///
+/// Errors, in the order checked: `WN_ERR_NULL` / `WN_ERR_ALIGN` (`tile`, `eval`'s alignment,
+/// `origin`, `sizes`, `out`), `WN_ERR_DIMENSION` (`dims != d`, or a projected mode on a tile that
+/// is not 3D), `WN_ERR_UNSUPPORTED` (a projected or unknown mode), the band errors of
+/// `wn_multiband`, `WN_ERR_SIZE` (`axes` not in `1..=d`, a size of 0 or too large for exact
+/// texel positions, a non-finite origin, or the product of the sizes overflowing). Nothing is
+/// written on an error.
+///
+/// # Safety
+/// `tile` must be a live tile; `eval` NULL or a readable `WnEval` (with `band_count` readable
+/// weights in the multiband mode); `origin` valid for reading `dims` doubles and `sizes` for
+/// reading `axes` sizes (at most 4 are read); `out` valid for writing the product of the sizes
+/// floats and overlapping none of the inputs.
+#[no_mangle]
+pub unsafe extern "C" fn wn_fill_seamless(
+    tile: *const WnTile,
+    eval: *const WnEval,
+    origin: *const f64,
+    dims: usize,
+    sizes: *const usize,
+    axes: usize,
+    out: *mut f32,
+) -> WnStatus {
+    guard(|| {
+        ptr::check(sizes)?;
+        // SAFETY: the caller guarantees a live tile, `eval` NULL or readable, and `dims`
+        // readable doubles at `origin`; they are copied before `out` is borrowed.
+        let (tile, eval, [origin]) = unsafe { fill_inputs(tile, eval, [origin], dims, out) }?;
+        if axes == 0 || axes > tile.d as usize {
+            return Err(WnStatus::WnErrSize);
+        }
+        // SAFETY: the caller guarantees `axes` readable sizes; `axes <= d <= 4`.
+        let sizes = unsafe { ptr::slice(sizes, axes) }?;
+        let count = sizes
+            .iter()
+            .try_fold(1usize, |n, &s| n.checked_mul(s))
+            .filter(|&n| n <= isize::MAX as usize / core::mem::size_of::<f32>())
+            .ok_or(WnStatus::WnErrSize)?;
+        // SAFETY: the caller guarantees `count` writable floats at `out`, overlapping no input.
+        let out = unsafe { ptr::slice_mut(out, count) }?;
+        tile.kernel.fill_seamless(&eval, &origin, sizes, out)?;
+        Ok(())
+    })
+}

@@ -98,6 +98,8 @@ impl From<Error> for WnStatus {
             Error::BandOutOfRange { .. } => WnStatus::WnErrBandRange,
             Error::NotThreeDimensional { .. } => WnStatus::WnErrDimension,
             Error::FillLength { .. } | Error::PerPointLength { .. } => WnStatus::WnErrSize,
+            Error::SeamlessShape { .. } | Error::NonFiniteOrigin { .. } => WnStatus::WnErrSize,
+            Error::SeamlessRotations => WnStatus::WnErrUnsupported,
             _ => WnStatus::WnErrInternal,
         }
     }

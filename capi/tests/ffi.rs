@@ -821,7 +821,7 @@ fn every_entry_point_is_guarded() {
         );
         count += 1;
     }
-    assert_eq!(count, 19, "entry points found");
+    assert_eq!(count, 20, "entry points found");
 }
 
 fn curl(t: &Handle, p: &[f64; 3]) -> (WnStatus, [f32; 3]) {
@@ -1052,4 +1052,98 @@ fn curl_and_time_errors_leave_outputs_alone() {
     assert_eq!(v, SENTINEL);
     assert_eq!(m(t4.0, p.as_ptr(), w.as_ptr(), 2, &mut v), OK);
     assert!(v.is_finite() && v != SENTINEL);
+}
+
+/// `wn_fill_seamless` gives the core's `Seamless` texture bit for bit (plain and multiband, 1 to
+/// 4 axes), wraps, and writes nothing on an error.
+#[test]
+fn seamless_fills_equal_the_core() {
+    use wavelet_noise::Seamless;
+    let w = [1.0f32, 0.5, 0.25, 0.125];
+    let bands = Bands::new(-3, w).unwrap();
+    let multiband = eval(WN_EVAL_MULTIBAND, [0.0; 3], -3, &w, 123.0);
+    let t2 = Handle::generated(16, 2, 5);
+    let core2 = Tile::<_, 16, 2>::generate(vec![0.0f32; 256], 5).unwrap();
+    let fill = |t: &Handle, e: *const WnEval, origin: &[f64], sizes: &[usize]| {
+        let mut out = vec![SENTINEL; sizes.iter().product::<usize>() + 1];
+        let s = unsafe {
+            wn_fill_seamless(
+                t.0,
+                e,
+                origin.as_ptr(),
+                origin.len(),
+                sizes.as_ptr(),
+                sizes.len(),
+                out.as_mut_ptr(),
+            )
+        };
+        assert_eq!(out.pop(), Some(SENTINEL), "written past the texture");
+        (s, out)
+    };
+    let (s, plain) = fill(&t2, null(), &[0.5, 0.0], &[30, 7]);
+    assert_eq!(s, OK);
+    let texture = Seamless::plain(&core2, [0.5, 0.0], [30, 7]).unwrap();
+    let mut expected = vec![0.0f32; 210];
+    core2
+        .fill(texture.grid(), &texture.eval(), &mut expected)
+        .unwrap();
+    assert_eq!(plain, expected);
+    let (s, mb) = fill(&t2, &multiband, &[0.0, 0.0], &[300, 20]);
+    assert_eq!(s, OK);
+    let texture = Seamless::multiband(&core2, &bands, [0.0, 0.0], [300, 20]).unwrap();
+    for j in 0..20 {
+        assert_eq!(mb[j * 300], texture.texel(&core2, [300, j]));
+        assert_eq!(mb[j * 300 + 299], texture.texel(&core2, [299, j]));
+    }
+    // A row of a 2D tile, and a looping volume of a 4D tile.
+    let (s, row) = fill(&t2, &multiband, &[0.0, 1.5], &[33]);
+    assert_eq!(s, OK);
+    let texture = Seamless::multiband(&core2, &bands, [0.0, 1.5], [33]).unwrap();
+    assert!((0..33).all(|i| row[i] == texture.texel(&core2, [i])));
+    let t4 = Handle::generated(8, 4, 6);
+    let core4 = Tile::<_, 8, 4>::generate(vec![0.0f32; 4096], 6).unwrap();
+    let (s, vol) = fill(&t4, &multiband, &[0.0; 4], &[5, 4, 3, 2]);
+    assert_eq!(s, OK);
+    let texture = Seamless::multiband(&core4, &bands, [0.0; 4], [5, 4, 3, 2]).unwrap();
+    assert_eq!(vol[0], texture.texel(&core4, [5, 4, 3, 2]));
+    // Errors: nothing written.
+    let untouched = |(s, out): (WnStatus, Vec<f32>)| {
+        assert!(out.iter().all(|&v| v == SENTINEL));
+        s
+    };
+    assert_eq!(
+        untouched(fill(&t2, null(), &[0.0, 0.0], &[30, 0])),
+        WnStatus::WnErrSize
+    );
+    assert_eq!(
+        untouched(fill(&t2, null(), &[0.0, 0.0], &[2, 2, 2])),
+        WnStatus::WnErrSize
+    );
+    assert_eq!(
+        untouched(fill(&t2, null(), &[0.0, f64::NAN], &[4])),
+        WnStatus::WnErrSize
+    );
+    assert_eq!(
+        untouched(fill(&t2, null(), &[0.0], &[4])),
+        WnStatus::WnErrDimension
+    );
+    let projected = eval(WN_EVAL_PROJECTED, [0.0, 0.0, 1.0], 0, &[], 0.0);
+    let t3 = Handle::generated(8, 3, 7);
+    assert_eq!(
+        untouched(fill(&t3, &projected, &[0.0; 3], &[4, 4])),
+        WnStatus::WnErrUnsupported
+    );
+    let origin = [0.0f64; 2];
+    let sizes = [4usize; 2];
+    let mut out = [SENTINEL; 16];
+    let call = |sizes: *const usize, out: *mut f32| unsafe {
+        wn_fill_seamless(t2.0, null(), origin.as_ptr(), 2, sizes, 2, out)
+    };
+    assert_eq!(call(null(), out.as_mut_ptr()), WnStatus::WnErrNull);
+    assert_eq!(call(sizes.as_ptr(), null_mut()), WnStatus::WnErrNull);
+    assert_eq!(
+        call(misaligned(sizes.as_ptr()), out.as_mut_ptr()),
+        WnStatus::WnErrAlign
+    );
+    assert_eq!(out, [SENTINEL; 16]);
 }

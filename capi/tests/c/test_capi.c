@@ -585,6 +585,30 @@ static void test_threads(void) {
     wn_tile_free(t);
 }
 
+/* A seamless texture wraps: a 32 x 7 texture of plain noise over the 16-unit period of a
+ * 16 x 16 tile, and the same texture with its origin moved by one texel (16 / 32 = 0.5, so
+ * every point is exact) is the first shifted by one column, bit for bit, the last column
+ * included: its right neighbour is column 0 again. */
+static void test_seamless(void) {
+    WnTile *t = generated(16, 2, 5);
+    enum { W = 32, H = 7 };
+    float a[W * H], b[W * H];
+    double o1[2] = {0.0, 0.25}, o2[2] = {0.5, 0.25}; /* 0.5 = 16 / 32: one texel */
+    size_t sizes[2] = {W, H};
+    CHECK(wn_fill_seamless(t, NULL, o1, 2, sizes, 2, a) == WN_OK &&
+              wn_fill_seamless(t, NULL, o2, 2, sizes, 2, b) == WN_OK,
+          "seamless fills");
+    int same = 1;
+    for (int j = 0; j < H; j++)
+        for (int i = 0; i < W; i++)
+            same &= float_bits(b[j * W + i]) == float_bits(a[j * W + (i + 1) % W]);
+    CHECK(same, "seamless texture shifted by one texel wraps");
+    size_t zero[2] = {W, 0};
+    CHECK(wn_fill_seamless(t, NULL, o1, 2, zero, 2, a) == WN_ERR_SIZE, "seamless size 0");
+    CHECK(wn_fill_seamless(t, NULL, o1, 2, sizes, 3, a) == WN_ERR_SIZE, "seamless axes > d");
+    wn_tile_free(t);
+}
+
 int main(void) {
     test_abi();
     test_golden_hashes();
@@ -597,6 +621,7 @@ int main(void) {
     test_empty_fills();
     test_errors();
     test_threads();
+    test_seamless();
     printf("%d passed, %d failed\n", passed, failed);
     return failed == 0 ? 0 : 1;
 }
