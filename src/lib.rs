@@ -13,6 +13,9 @@
 //! evaluate by an [`Eval`]), with the bits of the per-point calls and several times their
 //! speed.
 //!
+//! A [`Seamless`] texture maps the noise's period onto any number of texels (rows, 2D
+//! textures, volumes, loops in time), so that it wraps without a seam.
+//!
 //! # Example
 //! ```
 //! use wavelet_noise::{Bands, Tile};
@@ -72,6 +75,7 @@ mod lanes;
 mod parallel;
 mod projected;
 mod sample;
+mod seamless;
 mod tile;
 mod variance;
 
@@ -88,6 +92,7 @@ pub use fill::{Batch, Grid};
 pub use footprint::Footprint;
 pub use gaussian::SEED_STREAM;
 pub use generate::{GenerateOptions, RandomSource};
+pub use seamless::Seamless;
 pub use tile::{tile_len, Tile, MAX_COEFFICIENT, MAX_N};
 
 // The README's Rust snippets run as doctests, so that the front page cannot drift from the API.
