@@ -261,6 +261,23 @@ fn projected_multiband_is_standard_normal() {
     check_standard_normal("projected N=16, 6 bands 1/f", &v);
 }
 
+/// Aperiodic bands (`Decorrelation::Aperiodic`): the blend of several lookups keeps the
+/// distribution, and every bound above holds, coverages included.
+#[test]
+fn aperiodic_multiband_is_standard_normal() {
+    use wavelet_noise::Decorrelation;
+    let bands = Bands::new(-2, pink::<5>())
+        .unwrap()
+        .with_decorrelation(Decorrelation::Aperiodic);
+    let v = plain_values::<64, 2, 5>(2, &bands, ALL, PLAIN_POINTS);
+    check_standard_normal("aperiodic N=64 D=2, 5 bands 1/f", &v);
+    let bands = Bands::new(-1, half_octave::<5>())
+        .unwrap()
+        .with_decorrelation(Decorrelation::Aperiodic);
+    let v = plain_values::<32, 3, 5>(1, &bands, ALL, PLAIN_POINTS);
+    check_standard_normal("aperiodic N=32 D=3, 5 bands", &v);
+}
+
 /// Culled bands lower the variance to `retained_std_dev²` (the distribution fades towards the
 /// mean), and dividing by it restores the coverage of the thresholds.
 #[test]

@@ -55,7 +55,11 @@ fn point_slices_give_the_per_point_bits_in_every_mode() {
     let tile = Tile::<_, 16, 3>::generate(vec![0.0f32; 4096], 77).unwrap();
     let n = 600;
     let (p, nrm, fp) = (points(n, 1), normals(n, 1), footprints(n, 1));
-    for decorrelation in [Decorrelation::Offsets, Decorrelation::Rotations] {
+    for decorrelation in [
+        Decorrelation::Offsets,
+        Decorrelation::Rotations,
+        Decorrelation::Aperiodic,
+    ] {
         let bands = Bands::new(-4, [1.0, 0.6, 0.36, 0.2, 0.1])
             .unwrap()
             .with_decorrelation(decorrelation);

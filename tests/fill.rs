@@ -385,41 +385,43 @@ fn non_finite_points_give_zero_in_fills_too() {
 }
 
 #[test]
-fn rotated_bands_fill_like_per_point_calls() {
+fn rotated_and_aperiodic_bands_fill_like_per_point_calls() {
     use wavelet_noise::Decorrelation;
-    let tile = Tile::<_, 16, 3>::generate(vec![0.0f32; 4096], 8).unwrap();
-    let bands = Bands::new(-3, [1.0, 0.5, 0.25])
-        .unwrap()
-        .with_decorrelation(Decorrelation::Rotations);
-    let grid = Grid::plane(
-        [0.25f32, -3.0, 2.5],
-        [[0.375, 0.0, 0.0], [0.0, 0.5, 0.125]],
-        9,
-        7,
-    );
-    let mut out = [0.0f32; 63];
-    tile.fill(
-        &grid,
-        &wavelet_noise::Eval::multiband(&bands, -1.25),
-        &mut out,
-    )
-    .unwrap();
-    let mut projected = [0.0f32; 63];
-    tile.fill(
-        &grid,
-        &wavelet_noise::Eval::multiband_projected([0.2, 0.3, 0.9], &bands, -1.25),
-        &mut projected,
-    )
-    .unwrap();
-    for j in 0..7 {
-        for i in 0..9 {
-            let p = grid.point([i, j]);
-            assert_eq!(
-                out[j * 9 + i].to_bits(),
-                tile.multiband(p, &bands, -1.25).to_bits()
-            );
-            let q = tile.multiband_projected(p, [0.2, 0.3, 0.9], &bands, -1.25);
-            assert_eq!(projected[j * 9 + i].to_bits(), q.to_bits());
+    for decorrelation in [Decorrelation::Rotations, Decorrelation::Aperiodic] {
+        let tile = Tile::<_, 16, 3>::generate(vec![0.0f32; 4096], 8).unwrap();
+        let bands = Bands::new(-3, [1.0, 0.5, 0.25])
+            .unwrap()
+            .with_decorrelation(decorrelation);
+        let grid = Grid::plane(
+            [0.25f32, -3.0, 2.5],
+            [[0.375, 0.0, 0.0], [0.0, 0.5, 0.125]],
+            9,
+            7,
+        );
+        let mut out = [0.0f32; 63];
+        tile.fill(
+            &grid,
+            &wavelet_noise::Eval::multiband(&bands, -1.25),
+            &mut out,
+        )
+        .unwrap();
+        let mut projected = [0.0f32; 63];
+        tile.fill(
+            &grid,
+            &wavelet_noise::Eval::multiband_projected([0.2, 0.3, 0.9], &bands, -1.25),
+            &mut projected,
+        )
+        .unwrap();
+        for j in 0..7 {
+            for i in 0..9 {
+                let p = grid.point([i, j]);
+                assert_eq!(
+                    out[j * 9 + i].to_bits(),
+                    tile.multiband(p, &bands, -1.25).to_bits()
+                );
+                let q = tile.multiband_projected(p, [0.2, 0.3, 0.9], &bands, -1.25);
+                assert_eq!(projected[j * 9 + i].to_bits(), q.to_bits());
+            }
         }
     }
 }

@@ -7,8 +7,10 @@
 //! - `geometry`: where a band is evaluated (`band_at`: the scaled and reduced point, the
 //!   offsets and the rotations);
 //! - `sum`: `band_sum`, the scalar sum over the shown bands in band order, which every scalar
-//!   multiband evaluation goes through.
+//!   multiband evaluation goes through;
+//! - `aperiodic`: the blend of [`Decorrelation::Aperiodic`] bands.
 
+mod aperiodic;
 mod geometry;
 mod sum;
 mod window;
@@ -93,6 +95,23 @@ pub enum Decorrelation {
     /// dimensional tiles use the offsets alone. Costs a 3x3 (2x2) product per band and
     /// rotates the normal of projected noise with the band.
     Rotations,
+    /// The offset, and noise that does not repeat: each band's point lies on a grid of cells
+    /// of side `C` lattice units (`C` the largest power of two at most `N / 2`) split into
+    /// simplices; each simplex vertex draws a random offset into the tile from a fixed integer
+    /// hash of its cell coordinates, and the band is the blend of the `D + 1` lookups at the
+    /// offset points of the point's simplex, `Σ w_j v_j / sqrt(Σ w_j²)` with continuously
+    /// differentiable weights (the variance-preserving blend of Heitz and Neyret, 2018). The
+    /// variance, the distribution and the band limits are those of the periodic noise; the
+    /// noise at `p` and at `p + L` is uncorrelated for every shift `L` that is a multiple of
+    /// `N 2^-exponent` (the period of the band) up to `2^20` periods and beyond: the cells
+    /// repeat only after `2^46` cells per axis. The cell coordinates come from the same exact
+    /// reduction as the band points, so this holds at every finite point.
+    ///
+    /// Costs `D + 1` lookups per band (fewer where a vertex's weight is zero), plus a hash per
+    /// vertex. A single band that does not repeat is a one-band [`Bands`] with this
+    /// decorrelation. Curl noise ([`Tile::curl_footprint`](crate::Tile::curl_footprint)) takes these bands as
+    /// [`Offsets`](Self::Offsets) (its potentials would need the weights' gradients).
+    Aperiodic,
 }
 
 impl<const K: usize> Bands<K> {

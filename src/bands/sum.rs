@@ -1,5 +1,6 @@
 //! The scalar band sum: the shown bands of a footprint at a point, in band order.
 
+use super::aperiodic::blend;
 use super::geometry::{band_at, band_points};
 use super::{Band, BandAt, Decorrelation, FootprintBands};
 use crate::float::Real;
@@ -25,6 +26,12 @@ pub(crate) fn band_sum<const N: usize, const D: usize, const K: usize, F: Real>(
         return sum;
     }
     let mut sum = F::ZERO;
+    if bands.bands().decorrelation() == Decorrelation::Aperiodic {
+        for band in bands.shown::<F>(log2_width) {
+            sum += F::from_f32(band.weight) * blend::<N, D, F>(p, band.exponent, &mut value);
+        }
+        return sum;
+    }
     for (band, at) in shown_at::<N, D, K, F>(p, log2_width, bands) {
         sum += F::from_f32(band.weight) * F::from_f32(value(&at));
     }
