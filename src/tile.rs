@@ -223,6 +223,11 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
     /// `sample(p + k·N)` whenever both are representable, and points far from the origin keep
     /// the precision their type carries. A NaN or infinite coordinate gives `0.0` (the mean).
     ///
+    /// The noise repeats every `N` units. For the same band without repetition, use a one-band
+    /// [`Bands`] with [`Decorrelation::Aperiodic`](crate::Decorrelation::Aperiodic) and
+    /// [`multiband`](Self::multiband) (normalised to variance 1: divide by nothing, or multiply
+    /// by `variance().sqrt()` for the scale of `sample`); it costs up to `D + 1` lookups.
+    ///
     /// # Examples
     /// ```
     /// use wavelet_noise::Tile;
@@ -231,6 +236,19 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
     /// let far = tile.sample([1.5f64 + 8.0e12, 2.25, 0.125]);
     /// assert_eq!(near, far);
     /// assert_eq!(tile.sample([f32::NAN, 0.0, 0.0]), 0.0);
+    /// # Ok::<(), wavelet_noise::Error>(())
+    /// ```
+    ///
+    /// The same band, aperiodic:
+    /// ```
+    /// use wavelet_noise::{Bands, Decorrelation, Tile};
+    /// let tile = Tile::<_, 8, 3>::generate([0.0f32; 512], 3)?;
+    /// // Band exponent first_band + 1 = 0: the tile at unit scale, as `sample` sees it.
+    /// let band = Bands::new(-1, [1.0])?.with_decorrelation(Decorrelation::Aperiodic);
+    /// let all = f32::NEG_INFINITY;
+    /// let near = tile.multiband([1.5f64, 2.25, 0.125], &band, all);
+    /// let far = tile.multiband([1.5f64 + 8.0, 2.25, 0.125], &band, all);
+    /// assert!(near != far);
     /// # Ok::<(), wavelet_noise::Error>(())
     /// ```
     #[inline]

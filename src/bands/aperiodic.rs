@@ -65,19 +65,23 @@ pub(crate) const fn cell_log2(n: usize) -> i32 {
 fn cell_split<F: Real>(x: F, exponent: i32) -> (u64, F) {
     let period = F::pow2(CELL_HALF_LOG2);
     let magnitude = x.abs();
-    let r = reduce_scaled(magnitude, exponent, period);
+    // u = |x| · 2^exponent: exact (or, below the normal range, rounded as reduce_scaled rounds
+    // it), and where it is below the period it is what reduce_scaled returns.
+    let scaled = magnitude.scale(exponent);
+    let (r, high) = if scaled < period {
+        (scaled, 0)
+    } else {
+        // u · 2^-23 = (|x| · 2^-23) · 2^exponent: the first scaling is exact for every |x|
+        // whose u reaches 2^23, and keeps the exponent in the band range.
+        let high = reduce_scaled(magnitude.scale(-CELL_HALF_LOG2), exponent, period).to_u32();
+        (
+            reduce_scaled(magnitude, exponent, period),
+            high & CELL_HALF_MASK,
+        )
+    };
     // r is in [0, 2^23): the conversion truncates, which is the floor.
     let low = r.to_u32() & CELL_HALF_MASK;
     let floor = F::from_usize(low as usize);
-    // The high bits: zero unless u reaches 2^23 (then r differs from u, or u is too large to
-    // scale).
-    let high = if r == magnitude.scale(exponent) {
-        0
-    } else {
-        // u · 2^-23 = (|x| · 2^-23) · 2^exponent: the first scaling is exact for every |x| whose
-        // u can reach 2^23, and keeps the exponent in the band range.
-        reduce_scaled(magnitude.scale(-CELL_HALF_LOG2), exponent, period).to_u32() & CELL_HALF_MASK
-    };
     let whole = u64::from(high) << CELL_HALF_LOG2 | u64::from(low);
     if x >= F::ZERO {
         (whole, r - floor)

@@ -1,6 +1,7 @@
 //! Renders a 2D tile, an axis-aligned slice of a 3D tile and the projected noise on the same
 //! plane, writes them as PNGs and prints each image's band energies, measured by a DFT of the
-//! image itself, plus generation and evaluation times.
+//! image itself, plus generation and evaluation times; and a wide terrain-like view of the same
+//! multiband noise with periodic (`Decorrelation::Offsets`) and aperiodic bands.
 //!
 //! `cargo run --release -p wavelet-noise-bench --bin render [output-dir]` (default `out/`).
 
@@ -9,7 +10,7 @@ use wavelet_noise_testkit::{image, spectrum};
 use std::f32::consts::FRAC_1_SQRT_2;
 use std::path::PathBuf;
 use std::time::Instant;
-use wavelet_noise::{Bands, Tile};
+use wavelet_noise::{Bands, Decorrelation, Tile};
 
 /// Image samples per unit of the noise's input.
 const SAMPLES_PER_UNIT: usize = 4;
@@ -130,5 +131,90 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         tile3.variance(),
         tile3.projected_variance()
     );
+    terrain(&dir)?;
     Ok(())
+}
+
+/// Terrain pixels per panel and the units a pixel spans.
+const TERRAIN_WIDTH: usize = 1024;
+const TERRAIN_HEIGHT: usize = 256;
+const TERRAIN_PIXEL: f64 = 4.0;
+
+/// `terrain.png`: six bands of a 2D tile of 32 (exponents -5..0, 1/f weights, culled by the
+/// pixel's footprint) as shaded relief over 4096 x 1024 units, periodic bands above and
+/// aperiodic ones below. The coarsest band repeats every 1024 units: four times across the
+/// view.
+fn terrain(dir: &std::path::Path) -> Result<(), Box<dyn std::error::Error>> {
+    let tile = Tile::<_, 32, 2>::generate(vec![0.0f32; 32 * 32], 2005)?;
+    let periodic = Bands::new(-6, [1.0, 0.5, 0.25, 0.125, 0.0625, 0.03125])?;
+    let aperiodic = periodic.with_decorrelation(Decorrelation::Aperiodic);
+    let log2_width = TERRAIN_PIXEL.log2() as f32;
+    let gap = 8;
+    let (w, h) = (TERRAIN_WIDTH, 2 * TERRAIN_HEIGHT + gap);
+    let mut rgb = vec![255u8; w * h * 3];
+    for (panel, bands) in [periodic, aperiodic].iter().enumerate() {
+        // One extra row and column for the slopes.
+        let (pw, ph) = (TERRAIN_WIDTH + 1, TERRAIN_HEIGHT + 1);
+        let start = Instant::now();
+        let height: Vec<f32> = (0..pw * ph)
+            .map(|i| {
+                let p = [
+                    (i % pw) as f64 * TERRAIN_PIXEL,
+                    (i / pw) as f64 * TERRAIN_PIXEL,
+                ];
+                tile.multiband(p, bands, log2_width)
+            })
+            .collect();
+        let ns = start.elapsed().as_nanos() as f64 / height.len() as f64;
+        for y in 0..TERRAIN_HEIGHT {
+            for x in 0..TERRAIN_WIDTH {
+                let z = height[y * pw + x];
+                let (dx, dy) = (height[y * pw + x + 1] - z, height[(y + 1) * pw + x] - z);
+                let rgb_px = relief(z, dx, dy);
+                let o = ((panel * (TERRAIN_HEIGHT + gap) + y) * w + x) * 3;
+                rgb[o..o + 3].copy_from_slice(&rgb_px);
+            }
+        }
+        println!(
+            "terrain.png, {}: {:.1} ns/sample, std {:.3}",
+            if panel == 0 {
+                "periodic (top)"
+            } else {
+                "aperiodic (bottom)"
+            },
+            ns,
+            spectrum::std_dev(&height)
+        );
+    }
+    image::write_png(&dir.join("terrain.png"), &rgb, w, h, png::ColorType::Rgb)?;
+    Ok(())
+}
+
+/// A height (variance 1) and its slopes per pixel as a colour: water, grass, rock and snow by
+/// height, lit from the north-west.
+fn relief(z: f32, dx: f32, dy: f32) -> [u8; 3] {
+    let relief = 24.0;
+    let n = [-dx * relief, -dy * relief, 1.0];
+    let len = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+    let light = [-0.5f32, -0.5, 0.7071];
+    let shade = ((n[0] * light[0] + n[1] * light[1] + n[2] * light[2]) / len).clamp(0.0, 1.0);
+    let (base, lit) = if z < -0.4 {
+        let depth = ((-0.4 - z) / 2.0).clamp(0.0, 1.0);
+        (
+            [
+                40.0 - 20.0 * depth,
+                90.0 - 40.0 * depth,
+                160.0 - 50.0 * depth,
+            ],
+            false,
+        )
+    } else if z < 0.5 {
+        ([70.0, 130.0, 60.0], true)
+    } else if z < 1.4 {
+        ([130.0, 110.0, 85.0], true)
+    } else {
+        ([240.0, 240.0, 245.0], true)
+    };
+    let k = if lit { 0.35 + 0.65 * shade } else { 1.0 };
+    base.map(|c: f32| (c * k).clamp(0.0, 255.0) as u8)
 }

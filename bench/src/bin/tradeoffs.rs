@@ -44,6 +44,17 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .map(PathBuf::from)
         .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("docs/tradeoffs.svg"));
     let mut out = String::new();
+    if std::env::args().nth(1).as_deref() == Some("--aperiodic") {
+        writeln!(out, "Machine: {}", machine())?;
+        writeln!(
+            out,
+            "Command: `cargo run --release -p wavelet-noise-bench --bin tradeoffs -- --aperiodic`"
+        )?;
+        writeln!(out)?;
+        aperiodic(&mut out)?;
+        print!("{out}");
+        return Ok(());
+    }
     writeln!(out, "Machine: {}", machine())?;
     writeln!(
         out,
@@ -57,6 +68,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     modes(&mut out, &mut panels)?;
     aliasing(&mut out, &mut panels)?;
     decorrelation(&mut out, &mut panels)?;
+    aperiodic(&mut out)?;
 
     writeln!(
         out,
@@ -701,6 +713,107 @@ fn contrast_floor(offsets: usize, count: usize) -> f64 {
         .collect();
     runs.sort_by(|a, b| a.total_cmp(b));
     runs[2]
+}
+
+// ---------------------------------------------------------------------------------------------
+// Aperiodic bands
+
+/// The cost of `Decorrelation::Aperiodic` against the periodic offsets, one band and four, in
+/// 1D to 4D (random points, ns per sample), and its worst lag correlation over a wider sample
+/// than the test's.
+fn aperiodic(out: &mut String) -> Result<(), Box<dyn std::error::Error>> {
+    writeln!(out, "### Aperiodic bands: cost")?;
+    writeln!(out)?;
+    writeln!(
+        out,
+        "`Decorrelation::Aperiodic` against `Decorrelation::Offsets`: ns per sample at \
+         {TIMED_POINTS} random points in [0, 1000)^D (f64 points), one band (exponent 0) and \
+         four equal bands (exponents -3..0); the ratio is the cost per band relative to the \
+         periodic lookup. Worst |correlation| between the noise at p and at p + k N e (one band; \
+         k in 1, 2, 3, 5, 8, 1024, 65537, 2^20; e the axes and the diagonal; 2^16 (1D) to 2^12 (4D) \
+         random points in [0, 4096 N)^D)."
+    )?;
+    writeln!(out)?;
+    writeln!(
+        out,
+        "| D | N | bands | ns/sample, offsets | ns/sample, aperiodic | ratio | worst lag correlation |"
+    )?;
+    writeln!(out, "|---|---|---|---|---|---|---|")?;
+    aperiodic_rows::<64, 1>(out, 1 << 16)?;
+    aperiodic_rows::<64, 2>(out, 1 << 15)?;
+    aperiodic_rows::<32, 3>(out, 1 << 14)?;
+    aperiodic_rows::<16, 4>(out, 1 << 12)?;
+    writeln!(out)?;
+    Ok(())
+}
+
+fn aperiodic_rows<const N: usize, const D: usize>(
+    out: &mut String,
+    correlation_points: usize,
+) -> Result<(), Box<dyn std::error::Error>> {
+    let tile = Tile::<_, N, D>::generate(vec![0.0f32; N.pow(D as u32)], 5)?;
+    let all = f32::NEG_INFINITY;
+    let points = random_points::<D>(TIMED_POINTS, 1000.0, 3);
+    let one = Bands::new(-1, [1.0f32])?;
+    let four = Bands::new(-4, [1.0f32; 4])?;
+    let ap1 = one.with_decorrelation(Decorrelation::Aperiodic);
+    let ap4 = four.with_decorrelation(Decorrelation::Aperiodic);
+    let (o1, a1) = (
+        ns_per_sample(&points, |p| tile.multiband(p, &one, all)),
+        ns_per_sample(&points, |p| tile.multiband(p, &ap1, all)),
+    );
+    let (o4, a4) = (
+        ns_per_sample(&points, |p| tile.multiband(p, &four, all)),
+        ns_per_sample(&points, |p| tile.multiband(p, &ap4, all)),
+    );
+    let corr = worst_lag_correlation::<N, D>(correlation_points, |p| tile.multiband(p, &ap1, all));
+    writeln!(
+        out,
+        "| {D} | {N} | 1 | {o1:.1} | {a1:.1} | {:.2} | {corr:.4} |",
+        a1 / o1
+    )?;
+    writeln!(
+        out,
+        "| {D} | {N} | 4 | {o4:.1} | {a4:.1} | {:.2} | |",
+        a4 / o4
+    )?;
+    Ok(())
+}
+
+fn worst_lag_correlation<const N: usize, const D: usize>(
+    count: usize,
+    noise: impl Fn([f64; D]) -> f32,
+) -> f64 {
+    let period = N as f64;
+    let points = random_points::<D>(count, 4096.0 * period, 7);
+    let here: Vec<f64> = points.iter().map(|&p| f64::from(noise(p))).collect();
+    let mut worst = 0.0f64;
+    for direction in 0..=D {
+        for k in [1.0, 2.0, 3.0, 5.0, 8.0, 1024.0, 65_537.0, 1_048_576.0] {
+            let there: Vec<f64> = points
+                .iter()
+                .map(|p| {
+                    let mut q = *p;
+                    for (axis, x) in q.iter_mut().enumerate() {
+                        if direction == D || direction == axis {
+                            *x += k * period;
+                        }
+                    }
+                    f64::from(noise(q))
+                })
+                .collect();
+            let (ma, va) = moments(&here);
+            let (mb, vb) = moments(&there);
+            let cov = here
+                .iter()
+                .zip(&there)
+                .map(|(a, b)| (a - ma) * (b - mb))
+                .sum::<f64>()
+                / here.len() as f64;
+            worst = worst.max((cov / (va * vb).sqrt()).abs());
+        }
+    }
+    worst
 }
 
 // ---------------------------------------------------------------------------------------------
