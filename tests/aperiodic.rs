@@ -230,3 +230,88 @@ fn the_band_limits_are_kept() {
     // Cells of 16 lattice units: printed for docs/design.md.
     band_limit_ratio::<32>(3);
 }
+
+/// The largest slope (jump over distance) of one band between points about `h` apart along
+/// each axis (the representable step: far out it is an ulp), at `count` random
+/// points of `[-span, span)^D` and at the same points moved onto cell faces and vertices
+/// (multiples of the cell side `N / 2`, within an ulp, on either side).
+fn largest_step<const N: usize, const D: usize>(
+    centre: f64,
+    span: f64,
+    h: f64,
+    count: usize,
+    seed: u64,
+) -> f64 {
+    let t = tile::<N, D>(seed);
+    let band = one_band(Decorrelation::Aperiodic);
+    let cell = (N / 2) as f64;
+    let mut rng = Points(seed);
+    let mut worst = 0.0f64;
+    for i in 0..count {
+        let mut p: [f64; D] = core::array::from_fn(|_| centre + (rng.unit() * 2.0 - 1.0) * span);
+        if i % 2 == 1 {
+            // Onto a face (every other axis) or a vertex, just below it.
+            for (axis, x) in p.iter_mut().enumerate() {
+                if axis % 2 == 0 || i % 4 == 3 {
+                    *x = (*x / cell).round() * cell - h / 2.0;
+                }
+            }
+        }
+        let here = t.multiband(p, &band, f32::NEG_INFINITY);
+        for axis in 0..D {
+            let mut q = p;
+            q[axis] += h;
+            let there = t.multiband(q, &band, f32::NEG_INFINITY);
+            worst = worst.max(f64::from((there - here).abs()) / (q[axis] - p[axis]));
+        }
+    }
+    worst
+}
+
+/// The blend is continuous: across cell faces and vertices (where the simplex changes), at
+/// negative coordinates, near zero, and far out (beyond `2^23` cells, where the cell
+/// coordinates take their high bits). A wrong vertex set would jump by about one standard
+/// deviation (a slope of 10^4 at these steps); the noise's slope stays below 20 per lattice
+/// unit.
+#[test]
+fn the_blend_is_continuous() {
+    for (centre, span) in [
+        (0.0f64, 100.0),
+        (-3.0e4, 1.0e3),
+        (1.0e12, 1.0e3),
+        (-7.3e13, 1.0e3),
+    ] {
+        // Four ulps of the centre at least, so that the step is not lost.
+        let h = (centre.abs() * f64::EPSILON * 4.0).max(1e-4);
+        let steps = [
+            largest_step::<16, 1>(centre, span, h, 2000, 1),
+            largest_step::<16, 2>(centre, span, h, 2000, 2),
+            largest_step::<8, 3>(centre, span, h, 1000, 3),
+            largest_step::<8, 4>(centre, span, h, 500, 4),
+        ];
+        println!("around {centre:e}: largest slope over steps of {h:e}, D = 1..4: {steps:?}");
+        for (d, step) in steps.iter().enumerate() {
+            assert!(*step < 20.0, "D={}: {step} around {centre}", d + 1);
+        }
+    }
+}
+
+/// `f32` points are blended in `f32`: close to the `f64` value at the same point, including
+/// negative points and points beyond `2^23` cells (`2^26` units for N = 16).
+#[test]
+fn f32_points_agree_with_f64_points() {
+    let t = tile::<16, 2>(9);
+    let band = one_band(Decorrelation::Aperiodic);
+    let mut rng = Points(9);
+    let mut worst = 0.0f32;
+    for i in 0..4000 {
+        let scale = [100.0, 1.0e5, 1.0e8][i % 3];
+        let p32: [f32; 2] = core::array::from_fn(|_| ((rng.unit() * 2.0 - 1.0) * scale) as f32);
+        let p64 = p32.map(f64::from);
+        let a = t.multiband(p32, &band, f32::NEG_INFINITY);
+        let b = t.multiband(p64, &band, f32::NEG_INFINITY);
+        worst = worst.max((a - b).abs());
+    }
+    println!("largest f32 - f64 difference: {worst:e}");
+    assert!(worst < 1e-4, "{worst}");
+}

@@ -269,7 +269,7 @@ pub const SAMPLED_F32: GoldenF32 = GoldenF32 {
 /// surface, every `Eval` mode of the fills over grids and point slices, in 1 to 4 dimensions):
 /// FNV-1a over each mode's values at hard points on the tiles of [`TILE_HASHES`], labelled as
 /// [`modes`](crate::modes) labels them (which says what each evaluates).
-pub const MODES: [(&str, u64); 112] = [
+pub const MODES: [(&str, u64); 119] = [
     (
         "band fades (windows, visible, Bands::fade)",
         0x1e9a_6a38_b5c0_0d45,
@@ -528,5 +528,15 @@ pub const MODES: [(&str, u64); 112] = [
     (
         "D=4 fill points, footprint per point, anisotropic 8",
         0x10ed_ae8a_78b0_78ba,
+    ),
+    ("D=1 multiband Aperiodic", 0x5559_c421_708a_bdf1),
+    ("D=2 multiband Aperiodic", 0xdb90_27b5_1b4e_d3de),
+    ("D=2 multiband Aperiodic, f32 points", 0xa8aa_a614_451a_39b7),
+    ("D=3 multiband WIDE Aperiodic", 0xd986_4264_7cc4_4ca7),
+    ("D=3 multiband_projected Aperiodic", 0x4896_7764_48be_e7c9),
+    ("D=4 multiband Aperiodic", 0x3798_8054_dcf7_492f),
+    (
+        "D=3 fill points, multiband Aperiodic",
+        0xf20b_e99a_6eb0_054f,
     ),
 ];

@@ -590,6 +590,70 @@ fn band_fades() -> u64 {
     })
 }
 
+/// `Decorrelation::Aperiodic`: multiband noise in 1D to 4D (`f64` points, and `f32` points in
+/// 2D, whose cells are split in `f32`), projected multiband noise, and a fill of points.
+fn aperiodic_modes(
+    t1: &Pinned<32, 1>,
+    t2: &Pinned<8, 2>,
+    t3: &Pinned<16, 3>,
+    t4: &Pinned<4, 4>,
+) -> Vec<(&'static str, u64)> {
+    let bands = bands().with_decorrelation(Decorrelation::Aperiodic);
+    let wide = FootprintBands::new(bands);
+    vec![
+        (
+            "D=1 multiband Aperiodic",
+            hash(|h| at_points(h, &S_VALUES, |p, &s| t1.multiband(p, &bands, s))),
+        ),
+        (
+            "D=2 multiband Aperiodic",
+            hash(|h| at_points(h, &S_VALUES, |p, &s| t2.multiband(p, &bands, s))),
+        ),
+        (
+            "D=2 multiband Aperiodic, f32 points",
+            hash(|h| {
+                at_points(h, &S_VALUES, |p: [f64; 2], &s| {
+                    t2.multiband(p.map(|x| x as f32), &bands, s)
+                })
+            }),
+        ),
+        (
+            "D=3 multiband WIDE Aperiodic",
+            hash(|h| at_points(h, &S_VALUES, |p, &s| t3.multiband(p, &wide, s))),
+        ),
+        (
+            "D=3 multiband_projected Aperiodic",
+            hash(|h| {
+                for p in points::<3>() {
+                    for n in NORMALS {
+                        for s in S_VALUES {
+                            h.write_f32(t3.multiband_projected(p, n, &bands, s));
+                        }
+                    }
+                }
+            }),
+        ),
+        (
+            "D=4 multiband Aperiodic",
+            hash(|h| at_points(h, &S_VALUES, |p, &s| t4.multiband(p, &bands, s))),
+        ),
+        (
+            "D=3 fill points, multiband Aperiodic",
+            hash(|h| {
+                let ps = slice_points::<3>();
+                let mut out = vec![0.0f32; ps.len()];
+                for s in S_VALUES {
+                    t3.fill(&ps[..], &Eval::multiband(&bands, s), &mut out)
+                        .expect("fill");
+                    for &v in &out {
+                        h.write_f32(v);
+                    }
+                }
+            }),
+        ),
+    ]
+}
+
 /// Every pinned mode, labelled: what `tests/modes.rs` pins and the `fingerprints` binary
 /// prints.
 pub fn all() -> Vec<(&'static str, u64)> {
@@ -603,6 +667,7 @@ pub fn all() -> Vec<(&'static str, u64)> {
     modes.extend(SURFACE_NAMES.into_iter().zip(surface_modes(&t3)));
     let t4 = pinned_tile::<4, 4>(TILE_HASHES[3]);
     modes.extend(dimension_names!("4").into_iter().zip(dimension_modes(&t4)));
+    modes.extend(aperiodic_modes(&t1, &t2, &t3, &t4));
     // F32 POINTS: the modes of `f32` points (multiband, footprint, curl, projected, the fills
     // over `f32` point slices) and the distribution functions (`to_uniform`,
     // `threshold_for_coverage`, `retained_std_dev`, `Quantiles`) are pinned with the move of
