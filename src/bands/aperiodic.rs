@@ -169,7 +169,12 @@ pub(crate) fn blend<const N: usize, const D: usize, F: Real>(
                 break;
             };
             if fb > fa {
-                order.swap(j - 1, j);
+                if let Some(o) = order.get_mut(j - 1) {
+                    *o = b;
+                }
+                if let Some(o) = order.get_mut(j) {
+                    *o = a;
+                }
                 j -= 1;
             } else {
                 break;
