@@ -227,8 +227,9 @@ fn the_band_limits_are_kept() {
     ] {
         assert!(ratio <= 1.5, "{ratio}");
     }
-    // Cells of 16 lattice units: printed for docs/design.md.
+    // Cells of 16 and 8 lattice units: printed for docs/design.md.
     band_limit_ratio::<32>(3);
+    band_limit_ratio::<16>(2);
 }
 
 /// The largest slope (jump over distance) of one band between points about `h` apart along

@@ -74,7 +74,8 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
         if width == 0 {
             return;
         }
-        // Rotated bands mix the axes, so no axis can be shared between points: per point.
+        // Rotated bands mix the axes, and aperiodic ones blend lookups per cell, so no axis can
+        // be shared between points: per point.
         let rotated = bands.bands().decorrelation() != Decorrelation::Offsets;
         if D > 3 || !grid.rows_along_axis_0() || rotated {
             grid.per_point_rows(rows, out, |p, _| self.multiband(p, bands, log2_width));
