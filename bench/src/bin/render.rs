@@ -136,14 +136,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
 }
 
 /// Terrain pixels per panel and the units a pixel spans.
-const TERRAIN_WIDTH: usize = 1024;
-const TERRAIN_HEIGHT: usize = 256;
+const TERRAIN_WIDTH: usize = 768;
+const TERRAIN_HEIGHT: usize = 192;
 const TERRAIN_PIXEL: f64 = 4.0;
 
 /// `terrain.png`: six bands of a 2D tile of 32 (exponents -5..0, 1/f weights, culled by the
-/// pixel's footprint) as shaded relief over 4096 x 1024 units, periodic bands above and
-/// aperiodic ones below. The coarsest band repeats every 1024 units: four times across the
-/// view.
+/// pixel's footprint) as shaded relief over 3072 x 768 units, periodic bands above and
+/// aperiodic ones below. The coarsest band repeats every 1024 units: three times across the
+/// view. The shading is quantised (8 levels of light, 4 of depth), which keeps the PNG small.
 fn terrain(dir: &std::path::Path) -> Result<(), Box<dyn std::error::Error>> {
     let tile = Tile::<_, 32, 2>::generate(vec![0.0f32; 32 * 32], 2005)?;
     let periodic = Bands::new(-6, [1.0, 0.5, 0.25, 0.125, 0.0625, 0.03125])?;
@@ -199,7 +199,7 @@ fn relief(z: f32, dx: f32, dy: f32) -> [u8; 3] {
     let light = [-0.5f32, -0.5, 0.7071];
     let shade = ((n[0] * light[0] + n[1] * light[1] + n[2] * light[2]) / len).clamp(0.0, 1.0);
     let (base, lit) = if z < -0.4 {
-        let depth = ((-0.4 - z) / 2.0).clamp(0.0, 1.0);
+        let depth = (((-0.4 - z) / 2.0).clamp(0.0, 1.0) * 4.0).round() / 4.0;
         (
             [
                 40.0 - 20.0 * depth,
@@ -215,6 +215,7 @@ fn relief(z: f32, dx: f32, dy: f32) -> [u8; 3] {
     } else {
         ([240.0, 240.0, 245.0], true)
     };
+    let shade = (shade * 8.0).round() / 8.0;
     let k = if lit { 0.35 + 0.65 * shade } else { 1.0 };
     base.map(|c: f32| (c * k).clamp(0.0, 255.0) as u8)
 }
