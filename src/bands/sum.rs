@@ -25,15 +25,28 @@ pub(crate) fn band_sum<const N: usize, const D: usize, const K: usize, F: Real>(
         }
         return sum;
     }
-    let mut sum = F::ZERO;
     if bands.bands().decorrelation() == Decorrelation::Aperiodic {
-        for band in bands.shown::<F>(log2_width) {
-            sum += F::from_f32(band.weight) * blend::<N, D, F>(p, band.exponent, &mut value);
-        }
-        return sum;
+        return aperiodic_sum::<N, D, K, F>(p, log2_width, bands, value);
     }
+    let mut sum = F::ZERO;
     for (band, at) in shown_at::<N, D, K, F>(p, log2_width, bands) {
         sum += F::from_f32(band.weight) * F::from_f32(value(&at));
+    }
+    sum
+}
+
+/// [`band_sum`] of aperiodic bands: each band's blend, in band order. Out of line, so that the
+/// periodic sums keep their code and their stack frame.
+#[inline(never)]
+fn aperiodic_sum<const N: usize, const D: usize, const K: usize, F: Real>(
+    p: [F; D],
+    log2_width: f32,
+    bands: &FootprintBands<K>,
+    mut value: impl FnMut(&BandAt<D, F>) -> f32,
+) -> F {
+    let mut sum = F::ZERO;
+    for band in bands.shown::<F>(log2_width) {
+        sum += F::from_f32(band.weight) * blend::<N, D, F>(p, band.exponent, &mut value);
     }
     sum
 }
