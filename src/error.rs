@@ -164,9 +164,10 @@ pub enum Error {
         size: usize,
     },
     /// A [`Seamless`](crate::Seamless) texture of bands with
-    /// [`Decorrelation::Rotations`](crate::Decorrelation::Rotations) on a 2D or 3D tile: the
-    /// rotated bands share no period a texture could span.
-    SeamlessRotations,
+    /// [`Decorrelation::Rotations`](crate::Decorrelation::Rotations) on a 2D or 3D tile (the
+    /// rotated bands share no period a texture could span) or with
+    /// [`Decorrelation::Aperiodic`](crate::Decorrelation::Aperiodic) (which has no period).
+    SeamlessDecorrelation,
     /// An origin coordinate is NaN or infinite.
     NonFiniteOrigin {
         /// The first offending axis.
@@ -279,9 +280,9 @@ impl fmt::Display for Error {
                 f,
                 "a seamless texture cannot have {size} texels along grid axis {axis} (0, too many for exact points, or more axes than the tile)"
             ),
-            Error::SeamlessRotations => write!(
+            Error::SeamlessDecorrelation => write!(
                 f,
-                "rotated bands (2D, 3D) share no period: a seamless texture needs Decorrelation::Offsets"
+                "rotated bands (2D, 3D) share no period and aperiodic bands have none: a seamless texture needs Decorrelation::Offsets"
             ),
             Error::NonFiniteOrigin { axis } => {
                 write!(f, "origin coordinate {axis} is not finite")

@@ -37,9 +37,11 @@ use crate::Error;
 /// writes texel `[i, j, …]` at `i + W · (j + H · …)`, axis 0 fastest.
 ///
 /// [`Decorrelation::Rotations`](crate::Decorrelation::Rotations) is not supported in 2D and
-/// 3D ([`Error::SeamlessRotations`]): each rotated band repeats only every `m · N` of its own
+/// 3D ([`Error::SeamlessDecorrelation`]): each rotated band repeats only every `m · N` of its own
 /// lattice units, `m` up to 61 and different from band to band, so the bands share no period
 /// a texture could span. In 1D and 4D, where it adds no rotation, it is accepted.
+/// [`Decorrelation::Aperiodic`](crate::Decorrelation::Aperiodic) bands have no period at all,
+/// and are the same error.
 ///
 /// # Examples
 /// ```
@@ -112,8 +114,9 @@ impl<const D: usize, const G: usize, const K: usize> Seamless<D, G, K> {
     /// [`log2_width`](Self::log2_width).
     ///
     /// # Errors
-    /// [`Error::SeamlessRotations`] for [`Decorrelation::Rotations`](crate::Decorrelation)
-    /// on a 2D or 3D tile; [`Error::BandOutOfRange`] for an empty band set whose
+    /// [`Error::SeamlessDecorrelation`] for [`Decorrelation::Rotations`](crate::Decorrelation)
+    /// on a 2D or 3D tile and for [`Decorrelation::Aperiodic`](crate::Decorrelation), which
+    /// has no period; [`Error::BandOutOfRange`] for an empty band set whose
     /// `first_band` gives no finite period; [`Error::SeamlessShape`] for a size of 0 or one
     /// for which `size · period` or `period / size` leaves the normal `f64` range (or more
     /// grid axes than the tile has); [`Error::NonFiniteOrigin`] for a NaN or infinite origin.
@@ -129,7 +132,7 @@ impl<const D: usize, const G: usize, const K: usize> Seamless<D, G, K> {
     /// assert_eq!(texture.texel(&tile, [7, 9, 30]), texture.texel(&tile, [7, 9, 0]));
     /// let rotated = bands.with_decorrelation(Decorrelation::Rotations);
     /// assert_eq!(Seamless::multiband(&tile, &rotated, [0.0; 3], [96, 80, 30]),
-    ///            Err(Error::SeamlessRotations));
+    ///            Err(Error::SeamlessDecorrelation));
     /// # Ok::<(), wavelet_noise::Error>(())
     /// ```
     pub fn multiband<S: AsRef<[f32]>, T: Coord, B: BandSet<K>, const N: usize>(
@@ -143,8 +146,12 @@ impl<const D: usize, const G: usize, const K: usize> Seamless<D, G, K> {
         let set = bands.bands();
         let decorrelation = set.decorrelation();
         // Rotations turn the bands of 2D and 3D tiles only (elsewhere they are the offsets).
-        if K > 0 && decorrelation == Decorrelation::Rotations && matches!(D, 2 | 3) {
-            return Err(Error::SeamlessRotations);
+        // Aperiodic bands have no period at all.
+        if K > 0
+            && (decorrelation == Decorrelation::Aperiodic
+                || (decorrelation == Decorrelation::Rotations && matches!(D, 2 | 3)))
+        {
+            return Err(Error::SeamlessDecorrelation);
         }
         // The coarsest band with a weight repeats every N · 2^-exponent; every finer band's
         // period divides it. (Bands of weight 0 add nothing; with none, the noise is 0 and

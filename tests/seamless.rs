@@ -335,11 +335,20 @@ fn what_cannot_be_seamless_is_an_error() {
     let rotated = bands.with_decorrelation(Decorrelation::Rotations);
     assert_eq!(
         Seamless::multiband(&t2, &rotated, [0.0; 2], [64, 64]),
-        Err(Error::SeamlessRotations)
+        Err(Error::SeamlessDecorrelation)
     );
     assert_eq!(
         Seamless::multiband(&t3, &rotated, [0.0; 3], [8, 8, 8]),
-        Err(Error::SeamlessRotations)
+        Err(Error::SeamlessDecorrelation)
+    );
+    let aperiodic = bands.with_decorrelation(Decorrelation::Aperiodic);
+    assert_eq!(
+        Seamless::multiband(&t2, &aperiodic, [0.0; 2], [64, 64]),
+        Err(Error::SeamlessDecorrelation)
+    );
+    assert_eq!(
+        Seamless::multiband(&tile::<16, 1>(13), &aperiodic, [0.0], [64]),
+        Err(Error::SeamlessDecorrelation)
     );
     assert_eq!(
         Seamless::plain(&t2, [0.0; 2], [64, 0]),

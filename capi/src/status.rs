@@ -99,7 +99,7 @@ impl From<Error> for WnStatus {
             Error::NotThreeDimensional { .. } => WnStatus::WnErrDimension,
             Error::FillLength { .. } | Error::PerPointLength { .. } => WnStatus::WnErrSize,
             Error::SeamlessShape { .. } | Error::NonFiniteOrigin { .. } => WnStatus::WnErrSize,
-            Error::SeamlessRotations => WnStatus::WnErrUnsupported,
+            Error::SeamlessDecorrelation => WnStatus::WnErrUnsupported,
             _ => WnStatus::WnErrInternal,
         }
     }
