@@ -110,8 +110,8 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
     /// potential whose components are multiband noise, each band at its band point plus
     /// [`curl_offset`], culled and faded as [`multiband_footprint`](Self::multiband_footprint)
     /// culls and fades (component 0 of the potential is exactly that scalar noise; with
-    /// [`FootprintBands::with_max_anisotropy`] above 1 an anisotropic footprint is the mean of the
-    /// curls at the same probes). Bands decorrelated by
+    /// [`FootprintBands::with_max_anisotropy`] above 1 an anisotropic footprint takes each band's
+    /// curl at the same probes, band by band). Bands decorrelated by
     /// [`Decorrelation::Rotations`](crate::Decorrelation::Rotations) are rotated here too: their
     /// gradients are turned back to the axes of `p` before the curl is taken.
     ///
@@ -144,7 +144,9 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
         let Some(p) = finite(p) else { return [0.0; 3] };
         let sum = match Probes::<3, T::Float>::of(footprint, bands) {
             None => self.curl_sum(p, footprint.log2_width_in::<T::Float>(), bands),
-            Some(probes) => probes.mean(p, |q, log2_width| self.curl_sum(q, log2_width, bands)),
+            Some(probes) => probes.mean(p, bands, |q, log2_width, group| {
+                self.curl_sum(q, log2_width, group)
+            }),
         };
         let limit = <T::Float as Real>::from_f32(f32::MAX);
         sum.map(|x| {

@@ -80,7 +80,7 @@ impl<'a, T> From<&'a [T]> for PerPoint<'a, T> {
 /// | [`Eval::multiband`] | [`Tile::multiband`] |
 /// | [`Eval::multiband_projected`] | [`Tile::multiband_projected`] (3D) |
 /// | [`Eval::footprint`] | [`Tile::multiband_footprint`] |
-/// | [`Eval::footprint_on_surface`] | [`Tile::multiband_projected`] at the footprint's `log2_width` in the surface's plane (3D), or its mean over the probes of an anisotropic footprint ([`FootprintBands::with_max_anisotropy`]) |
+/// | [`Eval::footprint_on_surface`] | [`Tile::multiband_projected`] at the footprint's `log2_width` in the surface's plane (3D), or each band's mean over its probes for an anisotropic footprint ([`FootprintBands::with_max_anisotropy`]) |
 ///
 /// Normals and footprints are [`PerPoint`]: one for the whole batch, or one per point (a
 /// G-buffer, particles).
@@ -192,9 +192,9 @@ impl<'a, const D: usize, const K: usize> Eval<'a, D, K> {
     /// Footprint-filtered noise on a surface: [`Tile::multiband_projected`] with `log2_width` from
     /// the footprint as it lies in the surface's plane, `footprint.in_plane(normal).log2_width()`
     /// ([`Footprint::in_plane`]), the bands faded by `bands`' window (3D tiles). With
-    /// [`FootprintBands::with_max_anisotropy`] above 1 an anisotropic footprint is the mean of that
-    /// lookup at several probes along the longer axis of the in-plane footprint, each culled by its
-    /// shorter axis. For `f32` points the normal is made a unit vector in `f32`, as their projected
+    /// [`FootprintBands::with_max_anisotropy`] above 1 an anisotropic footprint is filtered band
+    /// by band, each band the mean of its lookups along the longer axis of the in-plane
+    /// footprint, every band culled by its shorter axis ([`FootprintBands::lookups`]). For `f32` points the normal is made a unit vector in `f32`, as their projected
     /// lookup does, so the in-plane footprint can differ from `in_plane`'s in its last bits.
     pub fn footprint_on_surface(
         footprint: impl Into<PerPoint<'a, Footprint<D>>>,
@@ -333,8 +333,8 @@ fn footprint_on_surface<
         return tile.multiband_projected_unit(p, unit_normal, bands, log2_width);
     };
     let Some(p) = finite(p) else { return 0.0 };
-    let [mean] = probes.mean(as_3d(p), |q, log2_width| {
-        [tile.projected_band_sum(q, unit_normal, bands, log2_width)]
+    let [mean] = probes.mean(as_3d(p), bands, |q, log2_width, group| {
+        [tile.projected_band_sum(q, unit_normal, group, log2_width)]
     });
     tile.normalised_projected_in(mean).to_f32()
 }

@@ -4,9 +4,10 @@
 //!
 //! A [`Footprint`] becomes `log2_width = log2(width)`, the culling variable of the band sum
 //! (`bands/`), which then walks only the bands that `log2_width` leaves visible. An anisotropic
-//! footprint may instead become several probes along its longer axis, each culled by the
-//! shorter one ([`Probes`]), the footprint-assembly idea of anisotropic texture filtering
-//! (Schilling, Knittel and Strasser 1996) applied to the band sum.
+//! footprint may instead become probes along its longer axis, every band culled by the
+//! shorter one and each band looked up as often as its wavelength asks ([`Probes`]): the
+//! footprint-assembly idea of anisotropic texture filtering (Schilling, Knittel and Strasser
+//! 1996) applied to the band sum, band by band.
 
 use crate::float::Real;
 use crate::projected::unit_normal;
@@ -21,7 +22,8 @@ use crate::{Bands, FadeWindow};
 /// any direction, and the direction in which the pixel is longest has the lowest Nyquist
 /// frequency; the price is blur along the shorter axis, which only more samples avoid:
 /// [`FootprintBands::with_max_anisotropy`] lets the footprint entry points take several
-/// probes along the longer axis, each culled by the shorter one.
+/// probes along the longer axis, every band culled by the shorter one and looked up as often
+/// as its wavelength asks.
 ///
 /// # Examples
 /// ```
@@ -81,12 +83,20 @@ impl<const D: usize> Footprint<D> {
     }
 }
 
-/// How much wider the probes of an anisotropic footprint are than its shorter semi-axis (and
-/// so how far apart they are along the longer one). Measured on `examples/scene.rs`
-/// (docs/scene.md): against one lookup, 2 gives 0.28 times the RMS error for 5.5 times the
-/// band evaluations; 1.5 has 22% less error than 2 for 48% more evaluations, 2.5 has 29% more
-/// error for 24% fewer, 1 (probes as wide as the shorter axis) 2.5 times the evaluations.
-const PROBE_WIDTH: f32 = 2.0;
+/// How wide the probes of an anisotropic footprint are across, in units of its shorter axis:
+/// every band is culled (and faded) at least at this width, and no band's probes are closer
+/// together along the longer axis. Measured on `examples/scene.rs` (docs/scene.md): against one
+/// lookup on the scene's texture, 1.75 gives 0.26 times the RMS error for 5.6 times the band
+/// evaluations, 2 gives 0.29 times for 4.9, 1.5 0.24 times for 6.6 (about 4 times the time).
+const PROBE_WIDTH: f32 = 1.75;
+
+/// The log2 of the largest spacing of a band's probes along the longer axis, in units of its
+/// wavelength `2^-(first_band + b)` (the shortest in the band; its fade is at half weight where
+/// the width is this): a quarter of it. A power of two, so that the probe counts are exact.
+/// Measured on `examples/scene.rs` (docs/scene.md): probes spaced by the whole wavelength
+/// leave 0.61 times the RMS error of one lookup, by half of it 0.36 times (at the same
+/// width across, more evaluations), by a quarter 0.26 times.
+const PROBE_SPACING_LOG2: i32 = -2;
 
 /// The Gram matrix `[[a, c], [c, b]]` of the differentials `[dx dy]`, summed in axis order.
 struct Gram<F> {
@@ -117,26 +127,39 @@ impl<F: Real> Gram<F> {
     }
 }
 
-/// The lookups an anisotropic footprint is evaluated by: `count` probes spaced evenly along
-/// the longer axis of the footprint's ellipse (the midpoints of `count` equal parts of the
-/// segment from `-major / 2` to `major / 2`, the pixel's extent along the axis), with equal
-/// weights (the box filter of the pixel along that axis), each culled at `log2_width`.
+/// The lookups an anisotropic footprint is evaluated by, decided band by band. Every band is
+/// culled across the footprint at `across = PROBE_WIDTH · shorter`; band `b` that this leaves
+/// gets `n_b = min(max_anisotropy, ceil(longer / spacing_b))` probes, with `spacing_b =
+/// max(across, 2^PROBE_SPACING_LOG2 · 2^-(first_band + b))` (a quarter of its wavelength, but
+/// no closer than the width across): the midpoints of `n_b` equal parts of the segment from
+/// `-major / 2` to `major / 2` (the pixel's extent along its longer axis), with weights `1 /
+/// n_b` (the box filter of the pixel along that axis), each faded at `max(across, longer /
+/// n_b)` (at the footprint's own `log2_width` for `n_b = 1`: one lookup at the centre, as
+/// the isotropic lookup fades it). Bands with the same count share their probes.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Probes<const D: usize, F> {
-    /// At least 2.
-    pub(crate) count: u32,
-    /// The culling variable of every probe, the log2 of its width.
-    pub(crate) log2_width: f32,
+    /// `PROBE_WIDTH · shorter`, the width across.
+    across: F,
+    /// The longer axis (the length of `major`).
+    longer: F,
+    /// `log2(longer)` as [`Footprint::log2_width`] computes it: the culling of one lookup.
+    longer_log2: f32,
     /// The longer semi-axis of the footprint (a vector in `p`'s space).
     major: [F; D],
+    /// The most probes of a band.
+    max: u32,
+    /// The bands the width across shows: `0..visible`.
+    visible: usize,
+    /// The bands' `first_band`.
+    first_band: i32,
 }
 
 impl<const D: usize, F: Real> Probes<D, F> {
     /// The probes of `footprint` under `bands`, or `None` where one isotropic lookup at
     /// [`Footprint::log2_width`] is what the footprint entry points evaluate: a width, a
-    /// zero or non-finite footprint, one probe allowed, a pixel whose axes differ by at most
-    /// [`PROBE_WIDTH`], and a pixel whose probes would show no band (the single lookup then
-    /// shows none either, and costs nothing).
+    /// zero or non-finite footprint, one probe allowed, a pixel whose longer axis is at most
+    /// twice its shorter one, and a pixel whose every band would get at most one probe (that
+    /// is the single lookup) or none.
     pub(crate) fn of<const K: usize>(
         footprint: &Footprint<D>,
         bands: &FootprintBands<K>,
@@ -158,21 +181,11 @@ impl<const D: usize, F: Real> Probes<D, F> {
         // cancels for thin footprints.
         let smallest = ((a * b - c * c) / largest).max(F::ZERO);
         let (longer, shorter) = (largest.sqrt(), smallest.sqrt());
-        let probe_width = F::from_f32(PROBE_WIDTH);
-        let wanted = (longer / (probe_width * shorter)).ceil();
-        if wanted <= F::ONE {
+        let across = F::from_f32(PROBE_WIDTH) * shorter;
+        if longer <= F::from_small(2) * shorter {
             return None;
         }
-        let count = if wanted >= F::from_small(max as i32) {
-            max
-        } else {
-            wanted.to_u32()
-        };
-        let width = (probe_width * shorter).max(longer / F::from_small(count as i32));
-        let log2_width = width.log2().to_f32();
-        if bands.visible_in::<F>(log2_width).is_empty() {
-            return None;
-        }
+        let visible = bands.visible_in::<F>(across.log2().to_f32()).end;
         // The image direction the ellipse is longest in: an eigenvector of the Gram matrix
         // for `largest`, the better conditioned of its two forms.
         let (u, v) = if a >= b {
@@ -183,39 +196,121 @@ impl<const D: usize, F: Real> Probes<D, F> {
         let norm = (u * u + v * v).sqrt();
         let (u, v) = (u / norm, v / norm);
         let major = core::array::from_fn(|i| F::from_f32(dx[i]) * u + F::from_f32(dy[i]) * v);
-        Some(Probes {
-            count,
-            log2_width,
+        let probes = Probes {
+            across,
+            longer,
+            longer_log2: (F::HALF * largest.log2()).to_f32(),
             major,
+            max,
+            visible,
+            first_band: bands.bands().first_band(),
+        };
+        // The counts grow with the band, so the last visible band has the most.
+        if visible == 0 || probes.count(visible - 1) <= 1 {
+            return None;
+        }
+        Some(probes)
+    }
+
+    /// `n_b`, the number of probes of visible band `b`: `ceil(longer / spacing_b)` capped at
+    /// `max`, at least 1.
+    #[inline]
+    pub(crate) fn count(&self, b: usize) -> u32 {
+        let exponent = i32::try_from(b)
+            .unwrap_or(i32::MAX)
+            .saturating_add(self.first_band)
+            .saturating_sub(PROBE_SPACING_LOG2);
+        // longer / spacing_b = longer · 2^exponent, correctly rounded (ldexp); an overflow is
+        // infinite: the cap. No band is sampled more finely than the width across.
+        let by_wavelength = self.longer.scale(exponent).ceil();
+        let by_width = (self.longer / self.across).ceil();
+        let wanted = if by_width < by_wavelength {
+            by_width
+        } else {
+            by_wavelength
+        };
+        if wanted >= F::from_small(self.max as i32) {
+            self.max
+        } else if wanted >= F::ONE {
+            wanted.to_u32()
+        } else {
+            1
+        }
+    }
+
+    /// The culling variable of the bands that get `count` probes: `longer`'s for one, else the
+    /// log2 of `max(across, longer / count)`.
+    #[inline]
+    pub(crate) fn log2_width(&self, count: u32) -> f32 {
+        if count <= 1 {
+            self.longer_log2
+        } else {
+            let spacing = self.longer / F::from_small(count as i32);
+            spacing.max(self.across).log2().to_f32()
+        }
+    }
+
+    /// The groups of bands that share their probes, in band order: `(count, first..end)`.
+    pub(crate) fn groups(&self) -> impl Iterator<Item = (u32, core::ops::Range<usize>)> + '_ {
+        let mut start = 0;
+        core::iter::from_fn(move || {
+            if start >= self.visible {
+                return None;
+            }
+            let count = self.count(start);
+            let mut end = start + 1;
+            while end < self.visible && self.count(end) == count {
+                end += 1;
+            }
+            let group = (count, start..end);
+            start = end;
+            Some(group)
         })
     }
 
-    /// The probe points around `p`, in order; `None` for one that leaves the finite numbers
-    /// (it contributes the mean, 0).
-    pub(crate) fn points(&self, p: [F; D]) -> impl Iterator<Item = Option<[F; D]>> + '_ {
-        let count = F::from_small(self.count as i32);
-        (0..self.count).map(move |i| {
-            let t = (F::from_small(i as i32) + F::HALF) / count - F::HALF;
+    /// The `count` probe points around `p`, in order; `None` for one that leaves the finite
+    /// numbers (it contributes the mean, 0).
+    pub(crate) fn points(
+        &self,
+        p: [F; D],
+        count: u32,
+    ) -> impl Iterator<Item = Option<[F; D]>> + '_ {
+        let n = F::from_small(count as i32);
+        (0..count).map(move |i| {
+            let t = (F::from_small(i as i32) + F::HALF) / n - F::HALF;
             let q: [F; D] = core::array::from_fn(|a| p[a] + t * self.major[a]);
             q.iter().all(|x| x.is_finite()).then_some(q)
         })
     }
 
-    /// The mean of `value` over the probes around `p` (each probe's un-normalised band sum, or
-    /// the `M` components of one), summed in probe order, each component on its own.
+    /// The filtered value at `p`: for each group of bands, in band order, the mean over its
+    /// probes of `value(q, log2_width, bands)` (the un-normalised band sum, or the `M`
+    /// components of one, of the bands `bands` shows at `log2_width` at `q`, where `bands` is
+    /// `all` restricted to the group), summed in probe order, each component on its own; the
+    /// groups' means are added in band order.
     #[inline]
-    pub(crate) fn mean<const M: usize>(
+    pub(crate) fn mean<const M: usize, const K: usize>(
         &self,
         p: [F; D],
-        mut value: impl FnMut([F; D], f32) -> [F; M],
+        all: &FootprintBands<K>,
+        mut value: impl FnMut([F; D], f32, &FootprintBands<K>) -> [F; M],
     ) -> [F; M] {
-        let mut sum = [F::ZERO; M];
-        for q in self.points(p).flatten() {
-            for (acc, v) in sum.iter_mut().zip(value(q, self.log2_width)) {
-                *acc += v;
+        let mut total = [F::ZERO; M];
+        for (count, range) in self.groups() {
+            let log2_width = self.log2_width(count);
+            let group = all.only(range);
+            let mut sum = [F::ZERO; M];
+            for q in self.points(p, count).flatten() {
+                for (acc, v) in sum.iter_mut().zip(value(q, log2_width, &group)) {
+                    *acc += v;
+                }
+            }
+            let n = F::from_small(count as i32);
+            for (acc, s) in total.iter_mut().zip(sum) {
+                *acc += s / n;
             }
         }
-        sum.map(|x| x / F::from_small(self.count as i32))
+        total
     }
 }
 

@@ -323,9 +323,11 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
     /// `log2_width` taken from `footprint` ([`Footprint::log2_width`]) and the bands faded by
     /// `bands`' window. Only the [`visible`](FootprintBands::visible) bands are evaluated.
     ///
-    /// With [`FootprintBands::with_max_anisotropy`] above 1, an anisotropic footprint is the
-    /// mean of several such lookups along its longer axis, each culled by the shorter one; a
-    /// probe that leaves the finite numbers (a point near `f64::MAX`) counts as the mean, 0.
+    /// With [`FootprintBands::with_max_anisotropy`] above 1, an anisotropic footprint is
+    /// filtered band by band: each band is the mean of its lookups along the longer axis (one
+    /// for the coarse bands, more for the finer ones), every band culled by the shorter axis
+    /// ([`FootprintBands::lookups`]); a probe that leaves the finite numbers (a point near
+    /// `f64::MAX`) counts as the mean, 0.
     /// A width, and zero or non-finite differentials, are one lookup as without the setting:
     /// zero differentials show every band, infinite and NaN ones none.
     ///
@@ -353,8 +355,8 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
             Some(probes) => {
                 let Some(p) = finite(p) else { return 0.0 };
                 let c = self.coefficients_exact();
-                let [mean] = probes.mean(p, |q, log2_width| {
-                    [band_sum::<N, D, K, _>(q, log2_width, bands, |band| {
+                let [mean] = probes.mean(p, bands, |q, log2_width, group| {
+                    [band_sum::<N, D, K, _>(q, log2_width, group, |band| {
                         value_reduced::<N, D, _>(c, band.point)
                     })]
                 });

@@ -1,8 +1,12 @@
 //! Anisotropic footprints (`FootprintBands::with_max_anisotropy`): one probe is the isotropic
-//! lookup bit for bit, the probes are the mean of isotropic lookups along the longer axis
-//! culled by the shorter one (checked against that definition), bad input behaves as it does
-//! without probes, and on a small render of the scene of `examples/scene.rs` the probes have at
-//! most 0.45 times the RMS error of one lookup (0.5 times where the anisotropy is 8 or more).
+//! lookup bit for bit; the probes are decided band by band (checked against the documented
+//! rule, computed here independently): a band finer than the width across gets no lookup, a
+//! band whose quarter wavelength covers the longer axis one at the centre, the others lookups
+//! a quarter of their wavelength apart (up to the cap), each band the mean of its lookups; bad
+//! input behaves as it does without probes; on a synthetic band the probes' error against a
+//! box-filtered truth is within the bound the midpoint rule gives; and on a small render of the
+//! scene of `examples/scene.rs`, on both its spectra, the probes have at most 0.45 times the
+//! RMS error of one lookup (0.5 times where the anisotropy is 8 or more).
 
 mod common;
 use wavelet_noise_testkit::scene;
@@ -44,20 +48,22 @@ fn some_differentials<const D: usize>(points: &mut Points) -> Vec<Footprint<D>> 
     out
 }
 
-/// The probes as the documentation defines them: `(count, s, points)`.
-fn probes<const D: usize>(
-    footprint: &Footprint<D>,
-    max: u32,
-    p: [f64; D],
-) -> (u32, f32, Vec<[f64; D]>) {
-    let Footprint::Differentials { dx, dy } = *footprint else {
-        unreachable!()
-    };
-    let (longer, shorter) = scene::axes(&dx, &dy);
-    let count = ((longer / (2.0 * shorter)).ceil().min(f64::from(max))) as u32;
-    let width = (2.0 * shorter).max(longer / f64::from(count));
-    // The longer axis: the image direction maximising |dx u + dy v|, by a fine search (not the
-    // eigenvector formula the crate uses).
+/// The width across, in units of the shorter axis, and the spacing, in units of a band's
+/// wavelength, that the documentation of `with_max_anisotropy` gives.
+const ACROSS: f64 = 1.75;
+const SPACING: f64 = 0.25;
+
+/// One band's lookups as the documentation defines them.
+struct BandProbes<const D: usize> {
+    band: usize,
+    /// The culling variable of its lookups.
+    s: f32,
+    points: Vec<[f64; D]>,
+}
+
+/// The longer axis: the image direction maximising |dx u + dy v|, by a fine search (not the
+/// eigenvector formula the crate uses).
+fn major_axis<const D: usize>(dx: [f32; D], dy: [f32; D]) -> [f64; D] {
     let along = |t: f64| -> [f64; D] {
         let (u, v) = (t.cos(), t.sin());
         core::array::from_fn(|a| f64::from(dx[a]) * u + f64::from(dy[a]) * v)
@@ -71,14 +77,65 @@ fn probes<const D: usize>(
             best = (t, l);
         }
     }
-    let major = along(best.0);
-    let points = (0..count)
-        .map(|i| {
-            let t = (f64::from(i) + 0.5) / f64::from(count) - 0.5;
-            core::array::from_fn(|a| p[a] + t * major[a])
-        })
-        .collect();
-    (count, width.log2() as f32, points)
+    along(best.0)
+}
+
+/// The documented probes of an anisotropic footprint (longer axis more than twice the shorter),
+/// band by band: `(count per band, the bands' lookups)`.
+fn probes<const D: usize, const K: usize>(
+    footprint: &Footprint<D>,
+    fb: &FootprintBands<K>,
+    p: [f64; D],
+) -> ([u32; K], Vec<BandProbes<D>>) {
+    let Footprint::Differentials { dx, dy } = *footprint else {
+        unreachable!()
+    };
+    let (longer, shorter) = scene::axes(&dx, &dy);
+    let across = ACROSS * shorter;
+    let major = major_axis(dx, dy);
+    let mut counts = [0u32; K];
+    let mut out = Vec::new();
+    for b in fb.visible(across.log2() as f32) {
+        let wavelength = (-f64::from(fb.bands().first_band() + b as i32)).exp2();
+        let spacing = across.max(SPACING * wavelength);
+        let n = ((longer / spacing).ceil().max(1.0)).min(f64::from(fb.max_anisotropy())) as u32;
+        let s = if n == 1 {
+            footprint.log2_width()
+        } else {
+            across.max(longer / f64::from(n)).log2() as f32
+        };
+        if fb.fade(b, s) == 0.0 {
+            continue;
+        }
+        counts[b] = n;
+        let points = (0..n)
+            .map(|i| {
+                let t = (f64::from(i) + 0.5) / f64::from(n) - 0.5;
+                core::array::from_fn(|a| p[a] + t * major[a])
+            })
+            .collect();
+        out.push(BandProbes { band: b, s, points });
+    }
+    (counts, out)
+}
+
+/// `fb` with band `b` alone (the others' weights zero, so it keeps its index and so its
+/// decorrelation), and the factor that makes its value band `b`'s term in `fb`'s sum.
+fn alone<const K: usize>(fb: &FootprintBands<K>, b: usize) -> (FootprintBands<K>, f64) {
+    let mut w = [0.0f32; K];
+    w[b] = 1.0;
+    let bands = Bands::new(fb.bands().first_band(), w)
+        .unwrap()
+        .with_decorrelation(fb.bands().decorrelation());
+    (
+        FootprintBands::with_window(bands, fb.window()).with_max_anisotropy(fb.max_anisotropy()),
+        f64::from(fb.bands().unit_weights()[b]),
+    )
+}
+
+/// The one-lookup counts: 1 for every band shown at `s`.
+fn isotropic<const K: usize>(fb: &FootprintBands<K>, s: f32) -> [u32; K] {
+    core::array::from_fn(|b| u32::from(fb.visible(s).contains(&b)))
 }
 
 #[test]
@@ -136,8 +193,7 @@ fn one_probe_is_the_isotropic_lookup_bit_for_bit() {
                 ];
                 let s = fp.log2_width();
                 for one in [fb, fb.with_max_anisotropy(1), fb.with_max_anisotropy(0)] {
-                    let (count, s1) = one.lookups(&fp);
-                    assert_eq!((count, s1.to_bits()), (1, s.to_bits()));
+                    assert_eq!(one.lookups(&fp), isotropic(&one, s));
                     let v = t3.multiband_footprint(p, &fp, &one);
                     assert_eq!(v.to_bits(), t3.multiband(p, &one, s).to_bits());
                     // Curl: against a width of the same s, where one has it exactly.
@@ -167,7 +223,7 @@ fn one_probe_is_the_isotropic_lookup_bit_for_bit() {
                 let (longer, shorter) = scene::axes(&dx, &dy);
                 if longer <= 1.99 * shorter {
                     let many = fb.with_max_anisotropy(64);
-                    assert_eq!(many.lookups(&fp), (1, s));
+                    assert_eq!(many.lookups(&fp), isotropic(&many, s));
                     let v = t3.multiband_footprint(p, &fp, &many);
                     assert_eq!(v.to_bits(), t3.multiband(p, &fb, s).to_bits());
                 }
@@ -190,8 +246,24 @@ fn one_probe_is_the_isotropic_lookup_bit_for_bit() {
     assert!(checked_curl >= 4 * 16, "{checked_curl}");
 }
 
+/// The documented value of a probed footprint: each band's mean over its lookups, summed.
+fn reference<const D: usize, const K: usize>(
+    fb: &FootprintBands<K>,
+    probes: &[BandProbes<D>],
+    mut value: impl FnMut([f64; D], &FootprintBands<K>, f32) -> f64,
+) -> f64 {
+    probes
+        .iter()
+        .map(|band| {
+            let (one, factor) = alone(fb, band.band);
+            let sum: f64 = band.points.iter().map(|&q| value(q, &one, band.s)).sum();
+            factor * sum / band.points.len() as f64
+        })
+        .sum()
+}
+
 #[test]
-fn probes_are_the_mean_of_lookups_along_the_longer_axis() {
+fn each_band_is_the_mean_of_its_own_lookups() {
     let t2 = Tile::<_, 16, 2>::generate(vec![0.0f32; 256], 8).unwrap();
     let t3 = Tile::<_, 16, 3>::generate(vec![0.0f32; 4096], 8).unwrap();
     let fb = FootprintBands::new(bands5());
@@ -201,23 +273,22 @@ fn probes_are_the_mean_of_lookups_along_the_longer_axis() {
         let many = fb.with_max_anisotropy(max);
         for fp in some_differentials::<2>(&mut points).into_iter().take(60) {
             let p = [points.unit() * 30.0, points.unit() * 30.0 - 15.0];
-            let (count, s) = many.lookups(&fp);
+            let lookups = many.lookups(&fp);
             let Footprint::Differentials { dx, dy } = fp else {
                 unreachable!()
             };
             let (longer, shorter) = scene::axes(&dx, &dy);
-            if longer <= 2.0 * shorter || many.visible(s).is_empty() || longer == 0.0 {
-                assert_eq!((count, s), (1, fp.log2_width()), "{fp:?}");
+            let (counts, at) = if longer > 2.0 * shorter {
+                probes(&fp, &many, p)
+            } else {
+                ([0; 5], vec![])
+            };
+            if longer <= 2.0 * shorter || counts.iter().all(|&n| n <= 1) {
+                assert_eq!(lookups, isotropic(&many, fp.log2_width()), "{fp:?}");
                 continue;
             }
-            let (want_count, want_s, at) = probes(&fp, max, p);
-            assert_eq!(count, want_count, "{fp:?}");
-            assert!((s - want_s).abs() < 1e-5, "{s} vs {want_s}");
-            let want = at
-                .iter()
-                .map(|&q| f64::from(t2.multiband(q, &many, s)))
-                .sum::<f64>()
-                / f64::from(count);
+            assert_eq!(lookups, counts, "{fp:?}");
+            let want = reference(&many, &at, |q, one, s| f64::from(t2.multiband(q, one, s)));
             let got = t2.multiband_footprint(p, &fp, &many);
             assert!(
                 (f64::from(got) - want).abs() < 1e-4,
@@ -254,10 +325,9 @@ fn probes_are_the_mean_of_lookups_along_the_longer_axis() {
     };
     let flat = fp.in_plane(normal);
     let p = [1.5f64, 2.25, -3.0];
-    let (count, s) = many.lookups(&flat);
-    assert!(count > 1);
-    let (_, want_s, at) = probes(&flat, 64, p);
-    assert!((s - want_s).abs() < 1e-5);
+    let (counts, at) = probes(&flat, &many, p);
+    assert_eq!(many.lookups(&flat), counts);
+    assert!(counts.iter().any(|&n| n > 1), "{counts:?}");
     let mut out = [0.0f32];
     t3.fill(
         &[p][..],
@@ -265,24 +335,19 @@ fn probes_are_the_mean_of_lookups_along_the_longer_axis() {
         &mut out,
     )
     .unwrap();
-    let want = at
-        .iter()
-        .map(|&q| f64::from(t3.multiband_projected(q, normal, &many, s)))
-        .sum::<f64>()
-        / f64::from(count);
+    let want = reference(&many, &at, |q, one, s| {
+        f64::from(t3.multiband_projected(q, normal, one, s))
+    });
     assert!(
         (f64::from(out[0]) - want).abs() < 1e-4,
         "{} vs {want}",
         out[0]
     );
     let curl = t3.curl_footprint(p, &flat, &many);
-    let width = Footprint::Width(s.exp2());
     for k in 0..3 {
-        let want = at
-            .iter()
-            .map(|&q| f64::from(t3.curl_footprint(q, &width, &many)[k]))
-            .sum::<f64>()
-            / f64::from(count);
+        let want = reference(&many, &at, |q, one, s| {
+            f64::from(t3.curl_footprint(q, &Footprint::Width(s.exp2()), one)[k])
+        });
         assert!(
             (f64::from(curl[k]) - want).abs() < 1e-3 * want.abs().max(1.0),
             "{curl:?}"
@@ -295,16 +360,140 @@ fn probes_are_the_mean_of_lookups_along_the_longer_axis() {
         dy: [0.0, 0.25, 0.0, 0.0],
     };
     let p4 = [1.0f64, 2.0, 3.0, 0.75];
-    let (count, s) = many.lookups(&fp4);
-    assert_eq!(count, 8);
-    let (_, _, at) = probes(&fp4, 64, p4);
-    assert!(at.iter().all(|q| q[3] == 0.75));
-    let want = at
-        .iter()
-        .map(|&q| f64::from(t4.multiband(q, &many, s)))
-        .sum::<f64>()
-        / 8.0;
+    let (counts, at) = probes(&fp4, &many, p4);
+    assert_eq!(many.lookups(&fp4), counts);
+    assert!(counts.iter().any(|&n| n > 1), "{counts:?}");
+    assert!(at.iter().flat_map(|b| &b.points).all(|q| q[3] == 0.75));
+    let want = reference(&many, &at, |q, one, s| f64::from(t4.multiband(q, one, s)));
     assert!((f64::from(t4.multiband_footprint(p4, &fp4, &many)) - want).abs() < 1e-4);
+}
+
+/// A grazing footprint `longer` long and `longer / 64` wide along a direction at 30 degrees.
+fn grazing(longer: f32) -> Footprint<2> {
+    let (c, s) = (0.866_025_4f32, 0.5f32);
+    let shorter = longer / 64.0;
+    Footprint::Differentials {
+        dx: [c * shorter, s * shorter],
+        dy: [-s * longer, c * longer],
+    }
+}
+
+#[test]
+fn bands_are_culled_across_probed_by_their_wavelength_and_coarse_ones_looked_up_once() {
+    // Twelve bands, wavelengths 2^-(first_band + b) = 8, 4, ..., 2^-8.
+    let fb = FootprintBands::new(Bands::new(-3, [1.0; 12]).unwrap()).with_max_anisotropy(16);
+    let wavelength = |b: usize| (3.0 - b as f64).exp2();
+    for longer in [0.75f32, 1.0, 2.0, 3.0] {
+        let fp = grazing(longer);
+        let lookups = fb.lookups(&fp);
+        let (l, shorter) = (f64::from(longer), f64::from(longer) / 64.0);
+        let across = (ACROSS * shorter).log2() as f32;
+        for (b, &n) in lookups.iter().enumerate() {
+            let λ = wavelength(b);
+            if fb.fade(b, across) == 0.0 {
+                // Finer than the width across: no lookup, so no weight.
+                assert_eq!(n, 0, "band {b} at {longer}");
+            } else if SPACING * λ >= l {
+                // A quarter wavelength covers the pixel: one lookup.
+                assert_eq!(n, 1, "band {b} at {longer}");
+            } else if n == 0 {
+                // Capped, and culled by the spacing of the cap.
+                let s = (ACROSS * shorter).max(l / 16.0).log2() as f32;
+                assert_eq!(fb.fade(b, s), 0.0, "band {b} at {longer}");
+            } else {
+                // Spaced by a quarter of its wavelength (no closer than the width across), the
+                // fewest lookups that achieve it, or capped at 16.
+                let want = (ACROSS * shorter).max(SPACING * λ);
+                let spacing = l / f64::from(n);
+                if n < 16 {
+                    assert!(spacing <= want, "band {b}: {spacing} vs {want}");
+                    assert!(l / f64::from(n - 1) > want, "band {b}: {n} too many");
+                } else {
+                    assert!(spacing >= want || l / 15.0 > want, "band {b}: {n}");
+                }
+            }
+        }
+        // The counts grow with the band up to the cap; some band of each kind is there (one
+        // lookup while the coarsest band's quarter wavelength, 2, covers the pixel).
+        assert!(
+            lookups.windows(2).all(|w| w[1] >= w[0] || w[1] == 0),
+            "{lookups:?}"
+        );
+        assert!(
+            (lookups.contains(&1) || longer > 2.0) && lookups.contains(&16) && lookups.contains(&0),
+            "{longer}: {lookups:?}"
+        );
+    }
+    // A band looked up once at the centre is faded as the one lookup fades it: with the
+    // coarse bands alone the probes are the isotropic lookup.
+    let t = Tile::<_, 16, 2>::generate(vec![0.0f32; 256], 3).unwrap();
+    let coarse = FootprintBands::new(Bands::new(-3, [1.0, 0.5, 0.0, 0.0]).unwrap());
+    let fp = grazing(1.0);
+    for p in [[0.3f64, 0.7], [5.5, -2.25], [-7.0, 1.0]] {
+        let (one, many) = (coarse, coarse.with_max_anisotropy(16));
+        assert_eq!(many.lookups(&fp), [1, 1, 0, 0]);
+        assert_eq!(
+            t.multiband_footprint(p, &fp, &many).to_bits(),
+            t.multiband_footprint(p, &fp, &one).to_bits()
+        );
+    }
+}
+
+#[test]
+fn probes_of_one_band_are_within_the_midpoint_rules_bound_of_the_box_filter() {
+    // One band, wavelength 1 (frequencies up to about 1 cycle per unit), seen through a pixel 4
+    // units long and 1/64 wide: one lookup culls it (j = 2), the probes take 16 lookups a
+    // quarter wavelength apart at full weight. Against the box filter of the pixel (a dense
+    // midpoint sum), the midpoint rule with spacing d has, per frequency f along the axis, the
+    // response sin(pi f L) / (n sin(pi f d)) against sin(pi f L) / (pi f L): an error of at
+    // most (x / sin x - 1) times the truth's, x = pi f d. Wavelet noise keeps its energy below
+    // twice its band's upper edge (nearly all of it), f d <= 1/2, so the error is at most
+    // pi/2 - 1 = 0.571 of the truth's RMS, which is one lookup's error; the truth's box across
+    // the pixel (1/16 wide, which the probes leave out) adds at most 1 - sinc(2 / 16) = 0.026
+    // (sinc(x) = sin(pi x) / (pi x)).
+    let t = Tile::<_, 32, 2>::generate(vec![0.0f32; 1024], 21).unwrap();
+    let fb = FootprintBands::new(Bands::new(0, [1.0]).unwrap());
+    let many = fb.with_max_anisotropy(16);
+    let fp = grazing(4.0);
+    assert_eq!(many.lookups(&fp), [16]);
+    assert_eq!(fb.lookups(&fp), [0]);
+    let Footprint::Differentials { dx, dy } = fp else {
+        unreachable!()
+    };
+    let mut points = Points(0xb0c5);
+    let (mut one, mut probed, mut n) = (0.0f64, 0.0f64, 0);
+    let full = Footprint::Width(0.0);
+    for _ in 0..150 {
+        let p = [points.unit() * 32.0, points.unit() * 32.0];
+        // The truth: 256 x 2 midpoints of the pixel's parallelogram.
+        let mut truth = 0.0f64;
+        for i in 0..256 {
+            for j in 0..2 {
+                let (u, v) = (
+                    (f64::from(j) + 0.5) / 2.0 - 0.5,
+                    (f64::from(i) + 0.5) / 256.0 - 0.5,
+                );
+                let q = [0, 1].map(|a| p[a] + u * f64::from(dx[a]) + v * f64::from(dy[a]));
+                truth += f64::from(t.multiband_footprint(q, &full, &fb));
+            }
+        }
+        truth /= 512.0;
+        let iso = f64::from(t.multiband_footprint(p, &fp, &fb));
+        assert_eq!(iso, 0.0);
+        let got = f64::from(t.multiband_footprint(p, &fp, &many));
+        one += (iso - truth).powi(2);
+        probed += (got - truth).powi(2);
+        n += 1;
+    }
+    let (one, probed) = ((one / n as f64).sqrt(), (probed / n as f64).sqrt());
+    println!(
+        "one band through a 64:1 pixel: RMS one lookup {one:.4}, probes {probed:.4} ({:.3}x)",
+        probed / one
+    );
+    assert!(one > 0.05, "the truth keeps the band: {one}");
+    let x = std::f64::consts::PI / 8.0;
+    let bound = (std::f64::consts::FRAC_PI_2 - 1.0) + (1.0 - x.sin() / x);
+    assert!(probed <= bound * one, "{probed} vs {one}");
 }
 
 #[test]
@@ -325,8 +514,7 @@ fn bad_differentials_behave_as_without_probes() {
         let v = t.multiband_footprint(p, &fp, &many);
         assert!(v.is_finite(), "{fp:?}: {v}");
         if !dx.iter().chain(&dy).all(|c| c.is_finite()) || dx.iter().chain(&dy).all(|&c| c == 0.0) {
-            let (count, s) = many.lookups(&fp);
-            assert_eq!((count, s.to_bits()), (1, fp.log2_width().to_bits()));
+            assert_eq!(many.lookups(&fp), isotropic(&many, fp.log2_width()));
             assert_eq!(
                 v.to_bits(),
                 t.multiband_footprint(p, &fp, &fb).to_bits(),
@@ -366,47 +554,50 @@ const TRUTH_PER_AXIS: usize = 8;
 fn probes_cut_the_error_of_the_scene_where_pixels_are_anisotropic() {
     let threads = scene::threads();
     let wavelet = Textures::wavelet(2005);
-    let bands = scene::bands();
     let view = Scene::horizon(FULL, FULL).sampled(SIZE, SIZE);
-    let truth = scene::render_truth(&view, &wavelet, &bands, TRUTH_PER_AXIS, threads);
     let info = scene::pixel_info(&view);
-    let one = Lookup::Culled(FadeWindow::default());
-    let probed = Lookup::Probed(FadeWindow::default(), scene::PROBES);
-    let (before, after) = (
-        scene::render(&view, &wavelet, &bands, one, threads),
-        scene::render(&view, &wavelet, &bands, probed, threads),
-    );
-    let interior = |i: usize| truth.interior[i];
-    let thin = |i: usize| interior(i) && info[i].anisotropy >= 8.0;
-    let (e1, pixels) = scene::rms(&before.values, &truth.values, interior);
-    let (e2, _) = scene::rms(&after.values, &truth.values, interior);
-    let (t1, thin_pixels) = scene::rms(&before.values, &truth.values, thin);
-    let (t2, _) = scene::rms(&after.values, &truth.values, thin);
-    let (n1, n2) = (
-        scene::evaluations(&view, &bands, one).total(),
-        scene::evaluations(&view, &bands, probed).total(),
-    );
-    println!(
-        "{pixels} interior pixels: RMS {e1:.4} -> {e2:.4} ({:.2}x); {thin_pixels} with anisotropy \
-         >= 8: {t1:.4} -> {t2:.4} ({:.2}x); band evaluations {n1} -> {n2} ({:.2}x)",
-        e2 / e1,
-        t2 / t1,
-        n2 as f64 / n1 as f64
-    );
-    assert!(
-        thin_pixels > pixels / 5,
-        "the view is not grazing enough: {thin_pixels}"
-    );
-    assert!(e2 <= 0.45 * e1, "{e2} vs {e1}");
-    assert!(t2 <= 0.5 * t1, "{t2} vs {t1}");
-    // The cost: measured 5.6x the band evaluations of one lookup (3.6x the time, in the
-    // example); the bound catches a rule that probes where it need not.
-    assert!(n2 <= 7 * n1, "{n2} vs {n1}");
-    // Near-isotropic pixels cost what they did.
-    let square: Vec<usize> = (0..info.len())
-        .filter(|&i| info[i].surface.is_some() && info[i].anisotropy <= 2.0)
-        .collect();
-    for &i in &square {
-        assert_eq!(before.values[i].to_bits(), after.values[i].to_bits());
+    for gain in [scene::OCTAVE_GAIN, scene::FLAT_GAIN] {
+        let bands = scene::bands_with_gain(gain);
+        let truth = scene::render_truth(&view, &wavelet, &bands, TRUTH_PER_AXIS, threads);
+        let one = Lookup::Culled(FadeWindow::default());
+        let probed = Lookup::Probed(FadeWindow::default(), scene::PROBES);
+        let (before, after) = (
+            scene::render(&view, &wavelet, &bands, one, threads),
+            scene::render(&view, &wavelet, &bands, probed, threads),
+        );
+        let interior = |i: usize| truth.interior[i];
+        let thin = |i: usize| interior(i) && info[i].anisotropy >= 8.0;
+        let (e1, pixels) = scene::rms(&before.values, &truth.values, interior);
+        let (e2, _) = scene::rms(&after.values, &truth.values, interior);
+        let (t1, thin_pixels) = scene::rms(&before.values, &truth.values, thin);
+        let (t2, _) = scene::rms(&after.values, &truth.values, thin);
+        let (n1, n2) = (
+            scene::evaluations(&view, &bands, one).total(),
+            scene::evaluations(&view, &bands, probed).total(),
+        );
+        println!(
+            "weights x{gain:.3} per octave, {pixels} interior pixels: RMS {e1:.4} -> {e2:.4} \
+             ({:.2}x); {thin_pixels} with anisotropy >= 8: {t1:.4} -> {t2:.4} ({:.2}x); band \
+             evaluations {n1} -> {n2} ({:.2}x)",
+            e2 / e1,
+            t2 / t1,
+            n2 as f64 / n1 as f64
+        );
+        assert!(
+            thin_pixels > pixels / 5,
+            "the view is not grazing enough: {thin_pixels}"
+        );
+        assert!(e2 <= 0.45 * e1, "{gain}: {e2} vs {e1}");
+        assert!(t2 <= 0.5 * t1, "{gain}: {t2} vs {t1}");
+        // The cost: measured 5.6x the band evaluations of one lookup in the example (within 4x
+        // the time); the bound catches a rule that probes where it need not.
+        assert!(n2 <= 7 * n1, "{gain}: {n2} vs {n1}");
+        // Near-isotropic pixels cost what they did.
+        let square: Vec<usize> = (0..info.len())
+            .filter(|&i| info[i].surface.is_some() && info[i].anisotropy <= 2.0)
+            .collect();
+        for &i in &square {
+            assert_eq!(before.values[i].to_bits(), after.values[i].to_bits());
+        }
     }
 }

@@ -453,7 +453,7 @@ fn non_finite_footprints_cull_every_band() {
     assert_ne!(t3.multiband_footprint(p, &fine, &fb), 0.0);
     for fp in nans {
         assert_eq!(fp.log2_width(), f32::INFINITY, "{fp:?}");
-        assert_eq!(fb.lookups(&fp), (1, f32::INFINITY), "{fp:?}");
+        assert_eq!(fb.lookups(&fp), [0; 6], "{fp:?}");
         assert!(fb.visible(fp.log2_width()).is_empty());
         assert_eq!(fp.in_plane(n).log2_width(), f32::INFINITY, "{fp:?}");
         assert_eq!(t3.multiband_footprint(p, &fp, &fb), 0.0, "{fp:?}");

@@ -32,9 +32,9 @@ pub const MIN_BAND: i32 = -1000;
 /// reduction of every band exact.
 pub const MAX_BAND: i32 = 1000;
 
-/// The largest number of probes [`FootprintBands::with_max_anisotropy`] allows: a footprint
-/// 128 times longer than wide (a plane seen within a fraction of a degree of grazing) still
-/// gets probes as wide as twice its shorter axis.
+/// The largest number of lookups per band [`FootprintBands::with_max_anisotropy`] allows: a
+/// footprint 112 times longer than wide (a plane seen within a fraction of a degree of grazing)
+/// still gets probes of its finest bands no further apart than 1.75 times its shorter axis.
 pub const MAX_ANISOTROPY: u32 = 64;
 
 /// A set of `K` noise bands: band `b` is the tile evaluated at `p * 2^(first_band + b + 1)`,
@@ -169,6 +169,17 @@ impl<const K: usize> Bands<K> {
     /// The weights scaled to unit Euclidean length (all zero if every weight was zero).
     pub fn unit_weights(&self) -> &[f32; K] {
         &self.unit_weights
+    }
+
+    /// These bands with the unit weights outside `range` set to zero (the others unchanged,
+    /// not renormalised): the bands one group of anisotropic probes evaluates.
+    pub(crate) fn only(mut self, range: core::ops::Range<usize>) -> Self {
+        for (b, w) in self.unit_weights.iter_mut().enumerate() {
+            if !range.contains(&b) {
+                *w = 0.0;
+            }
+        }
+        self
     }
 
     /// Band `b`'s frequency exponent `first_band + b + 1`: it is evaluated at

@@ -164,15 +164,22 @@ impl<const K: usize> FootprintBands<K> {
     /// above [`MAX_ANISOTROPY`] are capped).
     ///
     /// With more than one allowed, a [`Footprint::Differentials`] whose longer semi-axis is more
-    /// than twice its shorter one is evaluated by `min(probes, ceil(longer / (2 · shorter)))`
-    /// lookups spread evenly along the longer axis of its ellipse over the pixel's extent, averaged
-    /// with equal weights (the box filter of the pixel along that axis), each culled by `max(2 ·
-    /// shorter, longer / count)`: the detail across a grazing pixel that one lookup blurs away is
-    /// kept without aliasing along it. A near-isotropic pixel, a width and a zero or non-finite
-    /// footprint cost one (isotropic) lookup, and so does a pixel whose probes would show no band.
-    /// Each probe evaluates only the bands its own width shows; [`lookups`](Self::lookups) says how
-    /// many probes a footprint gets. The rule (probe width, spacing, weights) is the one that
-    /// measures best on the scene of `examples/scene.rs` (docs/scene.md).
+    /// than twice its shorter one is filtered band by band, by lookups along the longer axis of
+    /// its ellipse: every band is culled across the pixel at 1.75 times the shorter axis (with
+    /// the window's fade); a band that this leaves is looked up at `n = min(probes,
+    /// ceil(longer / spacing))` points spread evenly over the pixel's extent along the longer
+    /// axis, `spacing` being a quarter of the band's wavelength `2^-(first_band + b)` but no
+    /// less than the width across, averaged with equal weights (the box filter of the pixel
+    /// along that axis) and faded at `max(1.75 · shorter, longer / n)`. A band whose quarter
+    /// wavelength covers the longer axis takes one lookup at the centre (faded as the isotropic
+    /// lookup fades it); finer bands take more, up to `probes`, and the finest, capped, fade
+    /// out as their spacing approaches their wavelength: the detail across a grazing pixel that
+    /// one lookup blurs away is kept without aliasing along it, and the coarse bands cost one
+    /// lookup each. A near-isotropic pixel, a width and a zero or non-finite footprint cost one
+    /// (isotropic) lookup, and so does a pixel whose every band would get at most one.
+    /// [`lookups`](Self::lookups) says how many lookups each band gets. The rule (width across,
+    /// spacing, weights) is the one that measures best for its cost on the scene of
+    /// `examples/scene.rs`, on two spectra (docs/scene.md).
     ///
     /// The entry points that honour it: [`Tile::multiband_footprint`] (on a 4D tile the probes
     /// follow the footprint in all four coordinates, so differentials with zero time
@@ -188,14 +195,16 @@ impl<const K: usize> FootprintBands<K> {
     /// let anisotropic = isotropic.with_max_anisotropy(16);
     /// // A grazing pixel: 1/64 unit across, 1 unit deep.
     /// let grazing = Footprint::Differentials { dx: [0.015625f32, 0.0], dy: [0.0, 1.0] };
-    /// assert_eq!(isotropic.lookups(&grazing), (1, 0.0));
-    /// assert_eq!(anisotropic.lookups(&grazing), (16, -4.0));
+    /// // One lookup shows the three bands coarser than the pixel is long; the probes keep the
+    /// // fourth, and take more lookups for the finer bands.
+    /// assert_eq!(isotropic.lookups(&grazing), [1, 1, 1, 0]);
+    /// assert_eq!(anisotropic.lookups(&grazing), [1, 2, 4, 8]);
     /// let (one, many) = (tile.multiband_footprint([3.5f32, 1.25], &grazing, &isotropic),
     ///                    tile.multiband_footprint([3.5f32, 1.25], &grazing, &anisotropic));
     /// assert!(one != many);
     /// // A square pixel costs one lookup either way, with the same bits.
     /// let square = Footprint::Differentials { dx: [0.1f32, 0.0], dy: [0.0, 0.1] };
-    /// assert_eq!(anisotropic.lookups(&square).0, 1);
+    /// assert_eq!(anisotropic.lookups(&square), isotropic.lookups(&square));
     /// assert_eq!(tile.multiband_footprint([3.5f32, 1.25], &square, &anisotropic),
     ///            tile.multiband_footprint([3.5f32, 1.25], &square, &isotropic));
     /// # Ok::<(), wavelet_noise::Error>(())
@@ -217,14 +226,41 @@ impl<const K: usize> FootprintBands<K> {
         self.max_anisotropy
     }
 
-    /// How the footprint entry points evaluate `footprint`: `(probes, log2_width)`, the number of
-    /// lookups and the culling variable of each. Their cost is `probes` times the length of
-    /// [`visible`](Self::visible)`(log2_width)` band evaluations. One probe is the isotropic
-    /// lookup, `log2_width = footprint.log2_width()`.
-    pub fn lookups<const D: usize>(&self, footprint: &Footprint<D>) -> (u32, f32) {
+    /// How the footprint entry points evaluate `footprint`, band by band: `lookups[b]` is the
+    /// number of points band `b` is evaluated at, 0 for a band the footprint culls (or whose
+    /// weight is zero). The cost of a lookup is the sum, in band evaluations. One lookup is a
+    /// 1 for each band [`visible`](Self::visible) at [`Footprint::log2_width`] (a prefix of
+    /// ones); anisotropic probes give the coarse bands one lookup and the finer ones more.
+    pub fn lookups<const D: usize>(&self, footprint: &Footprint<D>) -> [u32; K] {
+        let mut lookups = [0u32; K];
         match Probes::<D, f64>::of(footprint, self) {
-            Some(probes) => (probes.count, probes.log2_width),
-            None => (1, footprint.log2_width()),
+            Some(probes) => {
+                for (count, range) in probes.groups() {
+                    let group = self.only(range);
+                    for band in group.shown::<f64>(probes.log2_width(count)) {
+                        if let Some(l) = lookups.get_mut(band.index) {
+                            *l = count;
+                        }
+                    }
+                }
+            }
+            None => {
+                for band in self.shown::<f64>(footprint.log2_width()) {
+                    if let Some(l) = lookups.get_mut(band.index) {
+                        *l = 1;
+                    }
+                }
+            }
+        }
+        lookups
+    }
+
+    /// These bands with the weights outside `range` zero: what one group of probes evaluates.
+    #[inline]
+    pub(crate) fn only(&self, range: Range<usize>) -> Self {
+        FootprintBands {
+            bands: self.bands.only(range),
+            ..*self
         }
     }
 
@@ -317,9 +353,14 @@ impl<const K: usize> FootprintBands<K> {
     pub(crate) fn shown<F: Real>(&self, log2_width: f32) -> impl Iterator<Item = Band> + '_ {
         let weights = self.bands.unit_weights();
         self.visible_in::<F>(log2_width).filter_map(move |b| {
+            // `visible` never passes K; `get` says so without a panic path. A zero weight (a
+            // band outside a group of probes) needs no fade.
+            let unit = *weights.get(b)?;
+            if unit == 0.0 {
+                return None;
+            }
             let fade = self.fade_in::<F>(b, log2_width);
-            // `visible` never passes K; `get` says so without a panic path.
-            let weight = weights.get(b)? * fade;
+            let weight = unit * fade;
             (weight != 0.0).then(|| Band {
                 index: b,
                 exponent: self.bands.exponent(b),

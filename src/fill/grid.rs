@@ -5,6 +5,7 @@ use super::Batch;
 use crate::bands::Decorrelation;
 use crate::coord::Coord;
 use crate::eval::{Eval, PerPoint};
+use crate::footprint::Probes;
 use crate::indexed;
 use crate::projected::unit_normal;
 use crate::tile::Tile;
@@ -240,7 +241,7 @@ impl<const D: usize, const G: usize> Batch<D> for Grid<D, G> {
                 footprint: PerPoint::All(footprint),
                 bands,
                 normal: None,
-            } if bands.lookups(footprint).0 == 1 => {
+            } if Probes::<D, f64>::of(footprint, bands).is_none() => {
                 return tile.fill_multiband_rows(self, bands, footprint.log2_width(), rows, out)
             }
             Eval::Projected {

@@ -276,9 +276,9 @@ fn dimension_modes<const N: usize, const D: usize>(tile: &Pinned<N, D>) -> [u64;
         for f in &fs {
             h.write_f32(f.log2_width());
             for b in [anisotropic, paper.with_max_anisotropy(64)] {
-                let (count, s) = b.lookups(f);
-                h.write_f32(count as f32);
-                h.write_f32(s);
+                for count in b.lookups(f) {
+                    h.write_f32(count as f32);
+                }
             }
         }
     });

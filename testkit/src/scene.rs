@@ -33,9 +33,18 @@ pub type SphereTile = Tile<Vec<f32>, 32, 3>;
 
 /// The texture's bands, `BANDS` octaves with weights `OCTAVE_GAIN^b`.
 pub fn bands() -> Bands<BANDS> {
+    bands_with_gain(OCTAVE_GAIN)
+}
+
+/// The amplitude ratio between successive octaves of the second spectrum, which keeps more
+/// energy in the fine bands (the anisotropy tables measure both).
+pub const FLAT_GAIN: f32 = 0.8;
+
+/// `BANDS` octaves from `FIRST_BAND` with weights `gain^b`.
+pub fn bands_with_gain(gain: f32) -> Bands<BANDS> {
     let mut w = [0.0f32; BANDS];
     for (b, x) in w.iter_mut().enumerate() {
-        *x = OCTAVE_GAIN.powi(b as i32);
+        *x = gain.powi(b as i32);
     }
     Bands::new(FIRST_BAND, w).expect("finite weights in range")
 }
@@ -115,8 +124,8 @@ pub enum Lookup {
     Probed(FadeWindow, u32),
 }
 
-/// The most probes the anisotropic rendering allows per pixel.
-pub const PROBES: u32 = wavelet_noise::MAX_ANISOTROPY;
+/// The most lookups per band the anisotropic rendering allows.
+pub const PROBES: u32 = 16;
 
 /// Ways to reduce an anisotropic footprint to one width (for the measurement that chose the
 /// crate's rule).
@@ -352,15 +361,14 @@ impl Scene {
         }
     }
 
-    /// The number of bands [`shade`](Self::shade) evaluates for a hit: the probes the crate
-    /// takes times the length of the visible range each iterates over (every weight of the
-    /// texture is non-zero, so none is skipped inside it), for the `log2_width` the kernel derives.
+    /// The number of bands [`shade`](Self::shade) evaluates for a hit: the sum over the bands of
+    /// the points the crate evaluates each at (`FootprintBands::lookups`).
     pub fn bands_evaluated(&self, bands: &Bands<BANDS>, hit: &Hit, lookup: Lookup) -> usize {
-        let (fb, (probes, s)) = match self.lookup(bands, hit, lookup) {
-            (fb, LookupFootprint::Plane(_, fp)) => (fb, fb.lookups(&fp)),
-            (fb, LookupFootprint::Sphere(_, fp)) => (fb, fb.lookups(&fp.in_plane(hit.normal))),
+        let lookups = match self.lookup(bands, hit, lookup) {
+            (fb, LookupFootprint::Plane(_, fp)) => fb.lookups(&fp),
+            (fb, LookupFootprint::Sphere(_, fp)) => fb.lookups(&fp.in_plane(hit.normal)),
         };
-        probes as usize * fb.visible(s).len()
+        lookups.iter().map(|&n| n as usize).sum()
     }
 
     /// The anisotropy of a hit's footprint as the kernel sees it: the longer semi-axis of the

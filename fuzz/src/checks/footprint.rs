@@ -85,8 +85,10 @@ fn check_footprint_value(v: f32, finite_point: bool, what: &str) {
 }
 
 /// The anisotropy setting: a fuzzed probe count (0 and values past the cap too) is clamped to
-/// `1..=MAX_ANISOTROPY`, `lookups` gives one probe at `log2_width` wherever the footprint is
-/// a width, not finite, zero or only one probe is allowed, and at most the allowed count.
+/// `1..=MAX_ANISOTROPY`; `lookups` gives no band more lookups than allowed, and one lookup for
+/// each band shown at `log2_width` (the isotropic lookup) wherever the footprint is a width,
+/// not finite, zero or only one probe is allowed. Returns 1 where the lookups are the
+/// isotropic one's, 2 otherwise.
 fn probed<const K: usize, const D: usize>(
     input: &mut Bytes<'_>,
     fb: &FootprintBands<K>,
@@ -100,11 +102,15 @@ fn probed<const K: usize, const D: usize>(
     let cap = wavelet_noise::MAX_ANISOTROPY;
     let many = fb.with_max_anisotropy(asked);
     assert_eq!(many.max_anisotropy(), asked.clamp(1, cap), "asked {asked}");
-    let (count, s) = many.lookups(footprint);
+    let lookups = many.lookups(footprint);
     assert!(
-        (1..=many.max_anisotropy()).contains(&count),
-        "{count} probes"
+        lookups.iter().all(|&n| n <= many.max_anisotropy()),
+        "{lookups:?} lookups"
     );
+    let s = footprint.log2_width();
+    let weights = many.bands().unit_weights();
+    let isotropic: [u32; K] =
+        core::array::from_fn(|b| u32::from(weights[b] * many.fade(b, s) != 0.0));
     let plain = match footprint {
         Footprint::Width(_) => true,
         Footprint::Differentials { dx, dy } => {
@@ -113,21 +119,9 @@ fn probed<const K: usize, const D: usize>(
         }
     };
     if plain || many.max_anisotropy() == 1 {
-        assert_eq!(count, 1, "{footprint:?} took {count} probes");
+        assert_eq!(lookups, isotropic, "{footprint:?} took {lookups:?} lookups");
     }
-    if count == 1 {
-        assert!(
-            same_value(s, footprint.log2_width()),
-            "one probe at {s}, not at {}",
-            footprint.log2_width()
-        );
-    } else {
-        assert!(
-            !many.visible(s).is_empty(),
-            "{count} probes at {s} show nothing"
-        );
-    }
-    (many, count)
+    (many, if lookups == isotropic { 1 } else { 2 })
 }
 
 /// With probes: finite, 0 for a non-finite point, and one probe gives the isotropic bits.
