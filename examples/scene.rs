@@ -9,11 +9,15 @@
 //! 3. ours: footprint-culled (`Tile::multiband_footprint*`), one sample per pixel;
 //! 4. the same culling over white-coefficient tiles (no downsample/upsample step), against the
 //!    truth of those tiles;
-//! 5. ours with anisotropic footprints: (3) with up to `MAX_ANISOTROPY` probes
+//! 5. ours with anisotropic footprints: (3) with up to `scene::PROBES` lookups per band
 //!    along a pixel's longer axis (`FootprintBands::with_max_anisotropy`).
 //!
-//! `cargo run --release --example scene [output-dir] [size] [truth-samples-per-axis]`
-//! (defaults `out/`, 512, 16). `docs/scene-strip.png` gets crops of (2) and (3) side by side,
+//! The anisotropy tables are printed for the texture's spectrum (weights halve in energy per
+//! octave) and for a second one whose weights fall by 0.8 per octave (more energy in the fine
+//! bands), each against its own truth.
+//!
+//! `cargo run --release --example scene [output-dir] [size] [truth-samples-per-axis] [seed]`
+//! (defaults `out/`, 512, 16, 2005; the docs' images are written only for the defaults). `docs/scene-strip.png` gets crops of (2) and (3) side by side,
 //! `docs/scene-anisotropic.png` crops of (1), (3) and (5) below the horizon.
 
 use wavelet_noise_testkit::image;
@@ -33,11 +37,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let dir = PathBuf::from(args.next().unwrap_or_else(|| "out".into()));
     let size: usize = args.next().map_or(Ok(512), |a| a.parse())?;
     let per_axis: usize = args.next().map_or(Ok(16), |a| a.parse())?;
+    let seed: u64 = args.next().map_or(Ok(2005), |a| a.parse())?;
     let threads = scene::threads();
     let total = Instant::now();
 
-    let wavelet = Textures::wavelet(2005);
-    let white = Textures::white(2005);
+    let wavelet = Textures::wavelet(seed);
+    let white = Textures::white(seed);
     let bands = scene::bands();
     let view = Scene::horizon(size, size);
     let info = scene::pixel_info(&view);
@@ -132,7 +137,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         full_time.as_secs_f64() / ours_time.as_secs_f64()
     );
     println!(
-        "| (5) ours, anisotropic: up to {} probes | {e_probed:.4} | {:.2} | {} ({:.2}x (3)) | {:.1} ({:.2}x (3)) |",
+        "| (5) ours, anisotropic: up to {} lookups per band | {e_probed:.4} | {:.2} | {} ({:.2}x (3)) | {:.1} ({:.2}x (3)) |",
         scene::PROBES,
         e_probed / e_full,
         probed_evals.total(),
@@ -210,9 +215,22 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         &bands,
         &info,
         &truth,
-        &culled,
-        &anisotropic,
+        [&culled, &anisotropic],
         [ours_time, probed_time],
+        "the scene's texture",
+    );
+    let flat_bands = scene::bands_with_gain(scene::FLAT_GAIN);
+    let flat_truth = scene::render_truth(&view, &wavelet, &flat_bands, per_axis, threads);
+    let (flat_culled, flat_probed, flat_times) =
+        timed_pair(&view, &wavelet, &flat_bands, [ours, probed], frames);
+    anisotropy_tables(
+        &view,
+        &flat_bands,
+        &info,
+        &flat_truth,
+        [&flat_culled, &flat_probed],
+        flat_times,
+        "the second texture (weights 0.8 per octave)",
     );
 
     // Fade windows, with the crate's anisotropy rule.
@@ -285,7 +303,16 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     println!();
 
-    probe_rules(&view, &wavelet, &bands, &info, &truth, e_probed);
+    let (e_flat_probed, _) = scene::rms(&flat_probed.values, &flat_truth.values, interior);
+    probe_rules(
+        &view,
+        &wavelet,
+        [
+            (&bands, &truth, e_probed),
+            (&flat_bands, &flat_truth, e_flat_probed),
+        ],
+        &info,
+    );
 
     opt_in_costs(&wavelet, &bands)?;
 
@@ -303,7 +330,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .iter()
         .filter(|p| p.surface == Some(Surface::Sphere))
         .count();
-    if size == 512 {
+    if size == 512 && seed == 2005 {
         write_strip(
             Path::new("docs/scene-strip.png"),
             &[&full.values, &culled.values],
@@ -322,30 +349,254 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!(
         "Images: {}/scene-{{truth,full-band,culled,white-culled,anisotropic}}.png{}; sphere pixels {sphere_pixels}; total {:.1} s",
         dir.display(),
-        if size == 512 { ", docs/scene-strip.png, docs/scene-anisotropic.png" } else { "" },
+        if size == 512 && seed == 2005 { ", docs/scene-strip.png, docs/scene-anisotropic.png" } else { "" },
         total.elapsed().as_secs_f64()
     );
     Ok(())
 }
 
+/// (3) and (5) rendered on this thread with their rows interleaved, `frames` times: the
+/// renderings and the time per frame of each.
+fn timed_pair(
+    view: &Scene,
+    tex: &Textures,
+    bands: &Bands<{ scene::BANDS }>,
+    lookups: [Lookup; 2],
+    frames: u32,
+) -> (Render, Render, [Duration; 2]) {
+    let mut times = [Duration::ZERO; 2];
+    let mut rows = [Vec::new(), Vec::new()];
+    for _ in 0..frames {
+        rows.iter_mut().for_each(Vec::clear);
+        for y in 0..view.height {
+            for k in 0..2 {
+                let t = Instant::now();
+                rows[k].push(scene::render_row(view, tex, bands, lookups[k], y));
+                times[k] += t.elapsed();
+            }
+        }
+    }
+    let [a, b] = rows.map(|r| Render { values: r.concat() });
+    (a, b, times.map(|t| t / frames))
+}
+
 /// A rule for the probes of an anisotropic footprint, emulated through the public per-point
-/// calls (`multiband` and `multiband_projected` at each probe's point and `log2_width`): up to `max`
-/// probes, each `width` times the shorter semi-axis wide, `spacing` times their width apart
-/// along the longer axis, equal weights or the pixel square's projection onto the axis.
+/// call `multiband` (and `multiband_projected` on the sphere) at each probe's point and
+/// `log2_width`, one band at a time: every band alike (probes `width` times the shorter axis
+/// wide and apart, the former rule), or band by band (culled across at `width` times the
+/// shorter axis, probes `spacing` times the band's wavelength apart, no closer than the width
+/// across), at most `max` per band.
 #[derive(Clone, Copy)]
 struct ProbeRule {
     name: &'static str,
     max: u32,
     width: f64,
-    spacing: f64,
-    square_weights: bool,
+    /// `None`: every band alike.
+    spacing: Option<f64>,
 }
 
-/// The probes of `rule` for differentials `dx`, `dy`: `(offset along the longer axis, weight)`
-/// pairs, their `log2_width`, and the unit vector of the axis; one probe at the footprint's own `log2_width`
-/// where the rule takes one.
-fn rule_probes(dx: &[f32], dy: &[f32], rule: ProbeRule) -> (Vec<(f64, f64)>, f32, Vec<f64>) {
-    let (longer, shorter) = scene::axes(dx, dy);
+/// The lookups of `rule` for a pixel with axes `longer`, `shorter`: for each band `(band,
+/// log2_width, count)`; `None` where the rule takes the one isotropic lookup.
+fn rule_lookups(
+    fb: &FootprintBands<{ scene::BANDS }>,
+    longer: f64,
+    shorter: f64,
+    rule: ProbeRule,
+) -> Option<Vec<(usize, f32, u32)>> {
+    if rule.max <= 1 || longer <= 2.0 * shorter {
+        return None;
+    }
+    let across = rule.width * shorter;
+    let max = f64::from(rule.max);
+    let out: Vec<(usize, f32, u32)> = match rule.spacing {
+        None => {
+            let count = (longer / across).ceil().min(max);
+            let s = across.max(longer / count).log2() as f32;
+            fb.visible(s).map(|b| (b, s, count as u32)).collect()
+        }
+        Some(spacing) => fb
+            .visible(across.log2() as f32)
+            .map(|b| {
+                let wavelength = (-f64::from(fb.bands().first_band() + b as i32)).exp2();
+                let n = (longer / across.max(spacing * wavelength))
+                    .ceil()
+                    .clamp(1.0, max);
+                let s = if n == 1.0 {
+                    longer.log2() as f32
+                } else {
+                    across.max(longer / n).log2() as f32
+                };
+                (b, s, n as u32)
+            })
+            .filter(|&(b, s, _)| fb.fade(b, s) > 0.0)
+            .collect(),
+    };
+    out.iter().any(|l| l.2 > 1).then_some(out)
+}
+
+/// The measurement that chose the crate's probe rule: error and band evaluations of several
+/// rules on the scene, on both spectra, the crate's among them (its RMS must be that of (5),
+/// which confirms the emulation).
+fn probe_rules(
+    view: &Scene,
+    tex: &Textures,
+    spectra: [(&Bands<{ scene::BANDS }>, &scene::Truth, f64); 2],
+    info: &[PixelInfo],
+) {
+    let rule = |name, max, width, spacing| ProbeRule {
+        name,
+        max,
+        width,
+        spacing,
+    };
+    let p = scene::PROBES;
+    let rules = [
+        rule("one lookup (3)", 1, 2.0, None),
+        rule(
+            "every band alike, probes 2x the shorter axis wide and apart",
+            p,
+            2.0,
+            None,
+        ),
+        rule(
+            "per band: across 1.875x shorter, 1/4 wavelength apart (the crate's)",
+            p,
+            1.875,
+            Some(0.25),
+        ),
+        rule("per band: across 2x, 1/4 wavelength", p, 2.0, Some(0.25)),
+        rule(
+            "per band: across 1.75x, 1/4 wavelength",
+            p,
+            1.75,
+            Some(0.25),
+        ),
+        rule("per band: across 1.5x, 1/4 wavelength", p, 1.5, Some(0.25)),
+        rule("per band: across 1x, 1/4 wavelength", p, 1.0, Some(0.25)),
+        rule(
+            "per band: across 1.875x, 1/2 wavelength",
+            p,
+            1.875,
+            Some(0.5),
+        ),
+        rule("per band: across 1.875x, 1 wavelength", p, 1.875, Some(1.0)),
+        rule(
+            "per band: across 1.875x, 1/4 wavelength, at most 64",
+            64,
+            1.875,
+            Some(0.25),
+        ),
+    ];
+    println!("### Anisotropic probes: which rule (lookups along the longer axis, equal weights, at most {p} per band unless said)");
+    println!();
+    println!("RMS against one lookup (3) on the scene's texture and on the second one (weights 0.8^b), over the image and where the anisotropy is 8 or more; band evaluations against (3) (the same on both).");
+    println!();
+    println!("| rule | scene: RMS vs (3) | anisotropy >= 8 | second: RMS vs (3) | anisotropy >= 8 | band evaluations vs (3) |");
+    println!("|---|---|---|---|---|---|");
+    let mut base = [(0.0, 0.0); 2];
+    let mut base_evals = 0u64;
+    for r in rules {
+        let mut row = String::new();
+        let mut evaluations = 0u64;
+        for (k, (bands, truth, crate_rms)) in spectra.iter().enumerate() {
+            let fb = FootprintBands::new(**bands);
+            let alone: Vec<(FootprintBands<{ scene::BANDS }>, f64)> = (0..scene::BANDS)
+                .map(|b| {
+                    let mut w = [0.0f32; scene::BANDS];
+                    w[b] = 1.0;
+                    let one = Bands::new(bands.first_band(), w).expect("one band");
+                    (FootprintBands::new(one), f64::from(bands.unit_weights()[b]))
+                })
+                .collect();
+            let interior = |i: usize| truth.interior[i];
+            let thin = |i: usize| interior(i) && info[i].anisotropy >= 8.0;
+            let mut out = vec![0.0f32; view.width * view.height];
+            evaluations = 0;
+            for y in 0..view.height {
+                for x in 0..view.width {
+                    let Some(hit) = view.hit_pixel(x, y) else {
+                        continue;
+                    };
+                    let (dx, dy) = match (hit.surface, hit.footprint().in_plane(hit.normal)) {
+                        (Surface::Plane, _) => match Scene::plane_lookup(&hit).1 {
+                            Footprint::Differentials { dx, dy } => (dx.to_vec(), dy.to_vec()),
+                            Footprint::Width(_) => continue,
+                        },
+                        (Surface::Sphere, Footprint::Differentials { dx, dy }) => {
+                            (dx.to_vec(), dy.to_vec())
+                        }
+                        (Surface::Sphere, Footprint::Width(_)) => continue,
+                    };
+                    let (longer, shorter) = scene::axes(&dx, &dy);
+                    let axis = major_axis(&dx, &dy, longer);
+                    let value = |q_off: f64, fb: &FootprintBands<{ scene::BANDS }>, s: f32| {
+                        f64::from(match hit.surface {
+                            Surface::Plane => {
+                                let p = Scene::plane_lookup(&hit).0;
+                                tex.plane.multiband(
+                                    [p[0] + q_off * axis[0], p[1] + q_off * axis[1]],
+                                    fb,
+                                    s,
+                                )
+                            }
+                            Surface::Sphere => {
+                                let p = view.sphere_lookup(&hit).0;
+                                let q = [0, 1, 2].map(|a| p[a] + q_off * axis[a]);
+                                tex.sphere.multiband_projected(q, hit.normal, fb, s)
+                            }
+                        })
+                    };
+                    let v = match rule_lookups(&fb, longer, shorter, r) {
+                        // The crate's own lookup, with its own s.
+                        None => {
+                            let s = view.log2_footprint(&hit);
+                            evaluations += fb.visible(s).len() as u64;
+                            value(0.0, &fb, s)
+                        }
+                        Some(lookups) => lookups
+                            .iter()
+                            .map(|&(b, s, n)| {
+                                evaluations += u64::from(n);
+                                let (one, factor) = &alone[b];
+                                let sum: f64 = (0..n)
+                                    .map(|i| {
+                                        let t = (f64::from(i) + 0.5) / f64::from(n) - 0.5;
+                                        value(t * longer, one, s)
+                                    })
+                                    .sum();
+                                factor * sum / f64::from(n)
+                            })
+                            .sum(),
+                    };
+                    out[y * view.width + x] = v as f32;
+                }
+            }
+            let (e, _) = scene::rms(&out, &truth.values, interior);
+            let (et, _) = scene::rms(&out, &truth.values, thin);
+            if r.max == 1 {
+                base[k] = (e, et);
+                base_evals = evaluations;
+            }
+            row.push_str(&format!(" {:.2} | {:.2} |", e / base[k].0, et / base[k].1));
+            if r.name.ends_with("(the crate's)") {
+                assert!(
+                    (e - crate_rms).abs() < 1e-3 * crate_rms,
+                    "the emulation is not the crate's rule: {e} vs {crate_rms}"
+                );
+            }
+        }
+        println!(
+            "| {} |{row} {:.2}x |",
+            r.name,
+            evaluations as f64 / base_evals as f64
+        );
+    }
+    println!();
+}
+
+/// The unit vector of the longer axis of the differentials `dx`, `dy` (`longer` its length):
+/// an eigenvector of their Gram matrix, mapped back into `p`'s space.
+fn major_axis(dx: &[f32], dy: &[f32], longer: f64) -> Vec<f64> {
     let (a, b, c) = dx
         .iter()
         .zip(dy)
@@ -360,148 +611,9 @@ fn rule_probes(dx: &[f32], dy: &[f32], rule: ProbeRule) -> (Vec<(f64, f64)>, f32
     };
     let norm = (u * u + v * v).sqrt();
     let (u, v) = (u / norm, v / norm);
-    let axis: Vec<f64> = (0..dx.len())
+    (0..dx.len())
         .map(|i| (f64::from(dx[i]) * u + f64::from(dy[i]) * v) / longer)
-        .collect();
-    let width = (rule.width * shorter).max(longer / (rule.spacing * f64::from(rule.max)));
-    let count = ((longer / (rule.spacing * width)).ceil().max(1.0) as u32).min(rule.max);
-    if count <= 1 || width >= longer {
-        return (vec![(0.0, 1.0)], (longer.log2()) as f32, axis);
-    }
-    // The pixel square projected onto the axis: boxes of half-widths hx and hy convolved.
-    let (hx, hy) = (0.5 * longer * u.abs(), 0.5 * longer * v.abs());
-    let extent = if rule.square_weights {
-        2.0 * (hx + hy)
-    } else {
-        longer
-    };
-    let mut probes: Vec<(f64, f64)> = (0..count)
-        .map(|i| {
-            let t = ((f64::from(i) + 0.5) / f64::from(count) - 0.5) * extent;
-            let (lo, hi) = (hx.min(hy), hx.max(hy));
-            let weight = if !rule.square_weights || t.abs() <= hi - lo {
-                1.0
-            } else {
-                (hi + lo - t.abs()) / (2.0 * lo)
-            };
-            (t, weight)
-        })
-        .collect();
-    let total: f64 = probes.iter().map(|p| p.1).sum();
-    probes.iter_mut().for_each(|p| p.1 /= total);
-    let width = width.max(rule.spacing.min(1.0) * extent / f64::from(count));
-    (probes, width.log2() as f32, axis)
-}
-
-/// The measurement that chose the crate's probe rule: error and band evaluations of several
-/// rules on the scene, the crate's among them (its RMS must be that of (5), which confirms
-/// the emulation).
-fn probe_rules(
-    view: &Scene,
-    tex: &Textures,
-    bands: &Bands<{ scene::BANDS }>,
-    info: &[PixelInfo],
-    truth: &scene::Truth,
-    crate_rms: f64,
-) {
-    let rule = |name, max, width, spacing, square_weights| ProbeRule {
-        name,
-        max,
-        width,
-        spacing,
-        square_weights,
-    };
-    let rules = [
-        rule("one lookup (3)", 1, 2.0, 1.0, false),
-        rule("width 1x shorter, at most 16", 16, 1.0, 1.0, false),
-        rule("width 1x shorter", 64, 1.0, 1.0, false),
-        rule("width 1.5x shorter", 64, 1.5, 1.0, false),
-        rule("width 2x shorter (the crate's)", 64, 2.0, 1.0, false),
-        rule("width 2x shorter, at most 16", 16, 2.0, 1.0, false),
-        rule(
-            "width 2x shorter, spaced 1.25x the width",
-            64,
-            2.0,
-            1.25,
-            false,
-        ),
-        rule("width 2x shorter, pixel-square weights", 64, 2.0, 1.0, true),
-        rule("width 2.5x shorter", 64, 2.5, 1.0, false),
-        rule("width 3x shorter", 64, 3.0, 1.0, false),
-    ];
-    let fb = FootprintBands::new(*bands);
-    let interior = |i: usize| truth.interior[i];
-    let thin = |i: usize| interior(i) && info[i].anisotropy >= 8.0;
-    println!("### Anisotropic probes: which rule (probes along the longer axis, equal weights unless said)");
-    println!();
-    println!("| rule | RMS | vs (3) | RMS, anisotropy >= 8 | vs (3) | band evaluations | vs (3) |");
-    println!("|---|---|---|---|---|---|---|");
-    let mut base = (0.0, 0.0, 0u64);
-    for r in rules {
-        let mut out = vec![0.0f32; view.width * view.height];
-        let mut evaluations = 0u64;
-        for y in 0..view.height {
-            for x in 0..view.width {
-                let Some(hit) = view.hit_pixel(x, y) else {
-                    continue;
-                };
-                let (dx, dy) = match (hit.surface, hit.footprint().in_plane(hit.normal)) {
-                    (Surface::Plane, _) => match Scene::plane_lookup(&hit).1 {
-                        Footprint::Differentials { dx, dy } => (dx.to_vec(), dy.to_vec()),
-                        Footprint::Width(_) => continue,
-                    },
-                    (Surface::Sphere, Footprint::Differentials { dx, dy }) => {
-                        (dx.to_vec(), dy.to_vec())
-                    }
-                    (Surface::Sphere, Footprint::Width(_)) => continue,
-                };
-                let (probes, s, axis) = rule_probes(&dx, &dy, r);
-                // One probe is the crate's own lookup, with its own s.
-                let s = if probes.len() == 1 {
-                    view.log2_footprint(&hit)
-                } else {
-                    s
-                };
-                evaluations += probes.len() as u64 * fb.visible(s).len() as u64;
-                let mut sum = 0.0f64;
-                for &(t, weight) in &probes {
-                    let v = match hit.surface {
-                        Surface::Plane => {
-                            let p = Scene::plane_lookup(&hit).0;
-                            tex.plane
-                                .multiband([p[0] + t * axis[0], p[1] + t * axis[1]], &fb, s)
-                        }
-                        Surface::Sphere => {
-                            let p = view.sphere_lookup(&hit).0;
-                            let q = [0, 1, 2].map(|a| p[a] + t * axis[a]);
-                            tex.sphere.multiband_projected(q, hit.normal, &fb, s)
-                        }
-                    };
-                    sum += weight * f64::from(v);
-                }
-                out[y * view.width + x] = sum as f32;
-            }
-        }
-        let (e, _) = scene::rms(&out, &truth.values, interior);
-        let (et, _) = scene::rms(&out, &truth.values, thin);
-        if r.max == 1 {
-            base = (e, et, evaluations);
-        }
-        println!(
-            "| {} | {e:.4} | {:.2} | {et:.4} | {:.2} | {evaluations} | {:.2}x |",
-            r.name,
-            e / base.0,
-            et / base.1,
-            evaluations as f64 / base.2 as f64
-        );
-        if r.name.ends_with("(the crate's)") {
-            assert!(
-                (e - crate_rms).abs() < 1e-3 * crate_rms,
-                "the emulation is not the crate's rule: {e} vs {crate_rms}"
-            );
-        }
-    }
-    println!();
+        .collect()
 }
 
 /// What each opt-in effect costs per lookup, at a footprint that leaves 4 of the bands
@@ -642,9 +754,9 @@ fn anisotropy_tables(
     bands: &Bands<{ scene::BANDS }>,
     info: &[PixelInfo],
     truth: &scene::Truth,
-    before: &Render,
-    after: &Render,
+    [before, after]: [&Render; 2],
     [before_time, after_time]: [Duration; 2],
+    spectrum: &str,
 ) {
     let ours = Lookup::Culled(FadeWindow::default());
     let probed = Lookup::Probed(FadeWindow::default(), scene::PROBES);
@@ -684,8 +796,10 @@ fn anisotropy_tables(
         println!("| {what} | pixels | RMS (3) | RMS (5) | (5) / (3) | band evaluations per pixel, (3) | (5) | (5) / (3) |");
         println!("|---|---|---|---|---|---|---|---|");
     };
+    println!("### Anisotropic footprints: {spectrum}");
+    println!();
     println!(
-        "### Anisotropic footprints: one lookup (3) against up to {} probes (5)",
+        "One lookup (3) against up to {} lookups per band (5), each against the truth of its own texture.",
         scene::PROBES
     );
     println!();

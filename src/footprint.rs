@@ -87,8 +87,9 @@ impl<const D: usize> Footprint<D> {
 /// every band is culled (and faded) at least at this width, and no band's probes are closer
 /// together along the longer axis. Measured on `examples/scene.rs` (docs/scene.md): against one
 /// lookup on the scene's texture, 1.75 gives 0.26 times the RMS error for 5.6 times the band
-/// evaluations, 2 gives 0.29 times for 4.9, 1.5 0.24 times for 6.6 (about 4 times the time).
-const PROBE_WIDTH: f32 = 1.75;
+/// evaluations (close to 4 times the time), 2 gives 0.29 times for 4.9, 1.5 0.24 times for 6.6;
+/// 1.875, between them, keeps a margin on both the error and the time.
+const PROBE_WIDTH: f32 = 1.875;
 
 /// The log2 of the largest spacing of a band's probes along the longer axis, in units of its
 /// wavelength `2^-(first_band + b)` (the shortest in the band; its fade is at half weight where

@@ -50,7 +50,7 @@ fn some_differentials<const D: usize>(points: &mut Points) -> Vec<Footprint<D>> 
 
 /// The width across, in units of the shorter axis, and the spacing, in units of a band's
 /// wavelength, that the documentation of `with_max_anisotropy` gives.
-const ACROSS: f64 = 1.75;
+const ACROSS: f64 = 1.875;
 const SPACING: f64 = 0.25;
 
 /// One band's lookups as the documentation defines them.

@@ -33,8 +33,8 @@ pub const MIN_BAND: i32 = -1000;
 pub const MAX_BAND: i32 = 1000;
 
 /// The largest number of lookups per band [`FootprintBands::with_max_anisotropy`] allows: a
-/// footprint 112 times longer than wide (a plane seen within a fraction of a degree of grazing)
-/// still gets probes of its finest bands no further apart than 1.75 times its shorter axis.
+/// footprint 120 times longer than wide (a plane seen within a fraction of a degree of grazing)
+/// still gets probes of its finest bands no further apart than 1.875 times its shorter axis.
 pub const MAX_ANISOTROPY: u32 = 64;
 
 /// A set of `K` noise bands: band `b` is the tile evaluated at `p * 2^(first_band + b + 1)`,

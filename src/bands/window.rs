@@ -165,12 +165,12 @@ impl<const K: usize> FootprintBands<K> {
     ///
     /// With more than one allowed, a [`Footprint::Differentials`] whose longer semi-axis is more
     /// than twice its shorter one is filtered band by band, by lookups along the longer axis of
-    /// its ellipse: every band is culled across the pixel at 1.75 times the shorter axis (with
+    /// its ellipse: every band is culled across the pixel at 1.875 times the shorter axis (with
     /// the window's fade); a band that this leaves is looked up at `n = min(probes,
     /// ceil(longer / spacing))` points spread evenly over the pixel's extent along the longer
     /// axis, `spacing` being a quarter of the band's wavelength `2^-(first_band + b)` but no
     /// less than the width across, averaged with equal weights (the box filter of the pixel
-    /// along that axis) and faded at `max(1.75 · shorter, longer / n)`. A band whose quarter
+    /// along that axis) and faded at `max(1.875 · shorter, longer / n)`. A band whose quarter
     /// wavelength covers the longer axis takes one lookup at the centre (faded as the isotropic
     /// lookup fades it); finer bands take more, up to `probes`, and the finest, capped, fade
     /// out as their spacing approaches their wavelength: the detail across a grazing pixel that
