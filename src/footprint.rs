@@ -92,11 +92,11 @@ impl<const D: usize> Footprint<D> {
 const PROBE_WIDTH: f32 = 1.875;
 
 /// The log2 of the largest spacing of a band's probes along the longer axis, in units of its
-/// wavelength `2^-(first_band + b)` (the shortest in the band; its fade is at half weight where
-/// the width is this): a quarter of it. A power of two, so that the probe counts are exact.
-/// Measured on `examples/scene.rs` (docs/scene.md): probes spaced by the whole wavelength
-/// leave 0.61 times the RMS error of one lookup, by half of it 0.36 times (at the same
-/// width across, more evaluations), by a quarter 0.26 times.
+/// wavelength `2^-(first_band + b)` (the shortest in the band; the default window fades it to
+/// half weight where the width is this): a quarter of it. A power of two, so that the probe
+/// counts are exact. Measured on `examples/scene.rs` (docs/scene.md), at the same width across:
+/// probes spaced by the whole wavelength leave 0.59 times the RMS error of one lookup, by half
+/// of it 0.35 times, by a quarter 0.27 times (for 1.4 times the evaluations of the whole).
 const PROBE_SPACING_LOG2: i32 = -2;
 
 /// The Gram matrix `[[a, c], [c, b]]` of the differentials `[dx dy]`, summed in axis order.
