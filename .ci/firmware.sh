@@ -30,7 +30,7 @@ budgets='
     sample_with_gradient                 430   448
     multiband                           2860   640
     footprint_width                     2980   640
-    footprint_anisotropic               6440   768
+    footprint_anisotropic               6420   1088
     curl                                1830   512
     curl_footprint                      7270   960
     sample_projected                   18460   3776

@@ -198,9 +198,10 @@ fn run(
     let fb = FootprintBands::new(b3);
     let fb_aniso = fb.with_max_anisotropy(4);
     let width = Footprint::Width(0.05);
+    // Axes 0.02 and 0.32: the two coarser bands take one lookup, the finest two.
     let aniso = Footprint::Differentials {
         dx: [0.02, 0.0, 0.0],
-        dy: [0.0, 0.08, 0.0],
+        dy: [0.0, 0.32, 0.0],
     };
     let widths = [width; BATCH];
     let mut i = 0usize;
