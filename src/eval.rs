@@ -81,6 +81,14 @@ impl<'a, T> From<&'a [T]> for PerPoint<'a, T> {
 /// | [`Eval::multiband_projected`] | [`Tile::multiband_projected`] (3D) |
 /// | [`Eval::footprint`] | [`Tile::multiband_footprint`] |
 /// | [`Eval::footprint_on_surface`] | [`Tile::multiband_projected`] at the footprint's `log2_width` in the surface's plane (3D), or its mean over the probes of an anisotropic footprint ([`FootprintBands::with_max_anisotropy`]) |
+/// | [`Eval::plain_with_gradient`] | [`Tile::sample_with_gradient`] |
+/// | [`Eval::multiband_with_gradient`] | [`Tile::multiband_with_gradient`] |
+/// | [`Eval::multiband_projected_with_gradient`] | [`Tile::multiband_projected_with_gradient`] (3D) |
+/// | [`Eval::footprint_with_gradient`] | [`Tile::multiband_footprint_with_gradient`] |
+/// | [`Eval::footprint_on_surface_with_gradient`] | [`Eval::footprint_on_surface`]'s value and its gradient in the surface's plane (3D) |
+///
+/// The gradient modes write [`Eval::floats_per_point`] (`D + 1`) floats per point, the value
+/// then the gradient per unit of `p`, point after point.
 ///
 /// Normals and footprints are [`PerPoint`]: one for the whole batch, or one per point (a
 /// G-buffer, particles).
@@ -129,6 +137,36 @@ pub enum Eval<'a, const D: usize, const K: usize = 0> {
     /// Multiband noise culled by each point's footprint; with normals, projected noise culled
     /// by the footprint as it lies in the surface's plane (3D tiles).
     Footprint {
+        /// The footprints.
+        footprint: PerPoint<'a, Footprint<D>>,
+        /// The bands and their fade window.
+        bands: FootprintBands<K>,
+        /// The surface's normals, for noise on a surface.
+        normal: Option<PerPoint<'a, [f32; 3]>>,
+    },
+    /// [`Eval::Plain`] with its gradient: `D + 1` floats per point (see
+    /// [`floats_per_point`](Eval::floats_per_point)).
+    PlainGradient,
+    /// [`Eval::Multiband`] with its gradient: `D + 1` floats per point.
+    MultibandGradient {
+        /// The bands and their fade window.
+        bands: FootprintBands<K>,
+        /// log2 of the footprint's width, in units of `p` (see [`Tile::multiband`]).
+        log2_width: f32,
+    },
+    /// [`Eval::MultibandProjected`] with its gradient in the surface's plane (3D tiles): 4 floats
+    /// per point.
+    MultibandProjectedGradient {
+        /// The normals.
+        normal: PerPoint<'a, [f32; 3]>,
+        /// The bands and their fade window.
+        bands: FootprintBands<K>,
+        /// log2 of the footprint's width, in units of `p` (see [`Tile::multiband`]).
+        log2_width: f32,
+    },
+    /// [`Eval::Footprint`] with its gradient (in the surface's plane, with normals): `D + 1`
+    /// floats per point.
+    FootprintGradient {
         /// The footprints.
         footprint: PerPoint<'a, Footprint<D>>,
         /// The bands and their fade window.
@@ -214,7 +252,12 @@ impl<'a, const D: usize, const K: usize> Eval<'a, D, K> {
             self,
             Eval::Projected { .. }
                 | Eval::MultibandProjected { .. }
+                | Eval::MultibandProjectedGradient { .. }
                 | Eval::Footprint {
+                    normal: Some(_),
+                    ..
+                }
+                | Eval::FootprintGradient {
                     normal: Some(_),
                     ..
                 }
@@ -228,11 +271,17 @@ impl<'a, const D: usize, const K: usize> Eval<'a, D, K> {
             return Err(Error::NotThreeDimensional { dimensions: D });
         }
         match self {
-            Eval::Plain | Eval::Multiband { .. } => Ok(()),
-            Eval::Projected { normal } | Eval::MultibandProjected { normal, .. } => {
-                normal.check(points)
-            }
+            Eval::Plain
+            | Eval::Multiband { .. }
+            | Eval::PlainGradient
+            | Eval::MultibandGradient { .. } => Ok(()),
+            Eval::Projected { normal }
+            | Eval::MultibandProjected { normal, .. }
+            | Eval::MultibandProjectedGradient { normal, .. } => normal.check(points),
             Eval::Footprint {
+                footprint, normal, ..
+            }
+            | Eval::FootprintGradient {
                 footprint, normal, ..
             } => {
                 footprint.check(points)?;
@@ -288,19 +337,24 @@ impl<'a, const D: usize, const K: usize> Eval<'a, D, K> {
                 },
                 _ => 0.0,
             },
+            // The gradient modes write through `gradient_at` (the fills dispatch them first).
+            Eval::PlainGradient
+            | Eval::MultibandGradient { .. }
+            | Eval::MultibandProjectedGradient { .. }
+            | Eval::FootprintGradient { .. } => 0.0,
         }
     }
 }
 
 /// The unit normal of point `i`, or `None` for a normal without direction.
 #[inline]
-fn unit<F: Real>(normal: &PerPoint<'_, [f32; 3]>, i: usize) -> Option<[f32; 3]> {
+pub(crate) fn unit<F: Real>(normal: &PerPoint<'_, [f32; 3]>, i: usize) -> Option<[f32; 3]> {
     normal.get(i).copied().and_then(unit_normal::<F>)
 }
 
 /// A footprint of a 3D tile (see [`as_3d`]).
 #[inline]
-fn footprint_3d<const D: usize>(f: &Footprint<D>) -> Footprint<3> {
+pub(crate) fn footprint_3d<const D: usize>(f: &Footprint<D>) -> Footprint<3> {
     let pad = |v: &[f32; D]| core::array::from_fn(|a| if a < D { v[a] } else { 0.0 });
     match f {
         Footprint::Width(w) => Footprint::Width(*w),

@@ -67,6 +67,7 @@ mod float;
 mod footprint;
 mod gaussian;
 mod generate;
+mod gradient;
 mod lanes;
 #[cfg(feature = "rayon")]
 mod parallel;

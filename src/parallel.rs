@@ -295,11 +295,13 @@ impl<S: AsRef<[f32]> + Sync, const N: usize, const D: usize> Tile<S, N, D> {
             return Ok(());
         }
         let per_task = parts_per_task(parts, batch.parts_per_block());
-        out.par_chunks_mut(width * per_task)
+        // The floats of a part: its points times the mode's floats per point.
+        let part_len = width * eval.floats_per_point();
+        out.par_chunks_mut(part_len * per_task)
             .enumerate()
             .for_each(|(task, part)| {
                 let first = task * per_task;
-                batch.fill_parts(self, eval, first..first + part.len() / width, part);
+                batch.fill_parts(self, eval, first..first + part.len() / part_len, part);
             });
         Ok(())
     }

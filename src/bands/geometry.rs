@@ -303,6 +303,22 @@ impl BandRotation {
         y
     }
 
+    /// [`rotate_back`](Self::rotate_back) for the first `D <= 3` axes (a plane rotation's third
+    /// row and column are zero off the diagonal, so its 2D inverse is the 2x2 block's transpose).
+    #[inline]
+    pub(crate) fn rotate_back_axes<const D: usize, F: Real>(&self, x: [F; D]) -> [F; D] {
+        let m = self.denominator::<F>();
+        let mut y = [F::ZERO; D];
+        for (column, out) in y.iter_mut().enumerate() {
+            let mut sum = F::ZERO;
+            for (row, &v) in self.matrix.iter().zip(&x) {
+                sum += F::from_small(row.get(column).copied().unwrap_or(0)) * v;
+            }
+            *out = sum / m;
+        }
+        y
+    }
+
     /// The inverse rotation, `Aᵀ x / m` (the transpose, as the rotation is orthogonal), summed
     /// in axis order: turns a gradient taken in band coordinates back to the input's axes.
     #[inline]

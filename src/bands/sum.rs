@@ -50,6 +50,8 @@ pub(crate) fn shown_at<'a, const N: usize, const D: usize, const K: usize, F: Re
 pub(crate) struct ShownPoints<const D: usize, const K: usize, F> {
     pub(crate) count: usize,
     pub(crate) weights: [f32; K],
+    /// `exponents[l]`: the frequency exponent of lane `l`'s band.
+    pub(crate) exponents: [i32; K],
     /// `points[axis][l]`: the band point of lane `l`.
     pub(crate) points: [[F; K]; D],
 }
@@ -82,6 +84,7 @@ impl<const D: usize, const K: usize, F: Real> ShownPoints<D, K, F> {
         Some(ShownPoints {
             count,
             weights,
+            exponents,
             points,
         })
     }

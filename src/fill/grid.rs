@@ -231,6 +231,17 @@ impl<const D: usize, const G: usize> Batch<D> for Grid<D, G> {
         if self.shape().0 == 0 || rows.is_empty() {
             return;
         }
+        let stride = eval.floats_per_point();
+        if stride > 1 {
+            let (width, _) = self.shape();
+            let points = out.chunks_exact_mut(stride);
+            let indices = rows.flat_map(|r| (0..width).map(move |i0| (i0, r)));
+            for ((i0, r), v) in indices.zip(points) {
+                let i = r.wrapping_mul(width).wrapping_add(i0);
+                eval.gradient_at(tile, self.point(self.index(i0, r)), i, v);
+            }
+            return;
+        }
         match eval {
             Eval::Plain => return tile.fill_rows(self, rows, out),
             Eval::Multiband { bands, log2_width } => {

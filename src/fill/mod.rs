@@ -58,7 +58,9 @@ pub trait Batch<const D: usize>: sealed::Sealed {
 
 impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
     /// Evaluate `eval` at every point of `batch` (a [`Grid`] or a slice of points) into
-    /// `out`, in the batch's order, with the bits of the per-point calls.
+    /// `out`, in the batch's order, with the bits of the per-point calls. The gradient modes
+    /// ([`Eval::multiband_with_gradient`] and the others) write
+    /// [`Eval::floats_per_point`] floats per point, `[value, gradient…]`, point after point.
     ///
     /// Grids whose first step runs along axis 0 share the axis-0 work of each point between
     /// all the output rows (and, when no other step moves along axis 0, between all of them):
@@ -69,8 +71,8 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
     ///
     /// # Errors
     /// Nothing is written on an error:
-    /// - [`Error::FillLength`] unless `out.len()` is the number of points, [`Error::Overflow`]
-    ///   if that number overflows `usize`;
+    /// - [`Error::FillLength`] unless `out.len()` is the number of points times
+    ///   [`Eval::floats_per_point`], [`Error::Overflow`] if that number overflows `usize`;
     /// - [`Error::NotThreeDimensional`] for a projected mode on a tile that is not 3D;
     /// - [`Error::PerPointLength`] for per-point normals or footprints whose count is not the
     ///   number of points.
@@ -112,14 +114,17 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
         eval: &Eval<'_, D, K>,
         out: &[f32],
     ) -> Result<(usize, usize), Error> {
-        let expected = batch.point_count().ok_or(Error::Overflow)?;
+        let points = batch.point_count().ok_or(Error::Overflow)?;
+        let expected = points
+            .checked_mul(eval.floats_per_point())
+            .ok_or(Error::Overflow)?;
         if out.len() != expected {
             return Err(Error::FillLength {
                 expected,
                 actual: out.len(),
             });
         }
-        eval.check(expected)?;
+        eval.check(points)?;
         Ok(batch.parts())
     }
 }

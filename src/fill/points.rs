@@ -29,6 +29,13 @@ impl<T: Coord, const D: usize> Batch<D> for [[T; D]] {
         let Some(points) = self.get(parts) else {
             return;
         };
+        let stride = eval.floats_per_point();
+        if stride > 1 {
+            for (k, (p, v)) in indexed(points.iter().zip(out.chunks_exact_mut(stride))) {
+                eval.gradient_at(tile, *p, first.wrapping_add(k), v);
+            }
+            return;
+        }
         match eval {
             Eval::Plain => {
                 return lanes::sample_points::<T, N, D>(tile.coefficients_exact(), points, out)
