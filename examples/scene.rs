@@ -16,6 +16,9 @@
 //! (defaults `out/`, 512, 16). `docs/scene-strip.png` gets crops of (2) and (3) side by side,
 //! `docs/scene-anisotropic.png` crops of (1), (3) and (5) below the horizon.
 
+#[path = "support/normals.rs"]
+mod normals;
+
 use wavelet_noise_testkit::image;
 use wavelet_noise_testkit::scene;
 
@@ -286,6 +289,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!();
 
     probe_rules(&view, &wavelet, &bands, &info, &truth, e_probed);
+
+    normals::normals_table(&view, &wavelet, &info, per_axis, threads);
 
     opt_in_costs(&wavelet, &bands)?;
 

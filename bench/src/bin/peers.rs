@@ -47,6 +47,10 @@ fn case<'a>(
     }
 }
 
+/// The footprint of the filtered value and gradient cases: a quarter of a lattice unit, which
+/// fades the two finest of the eight bands (the default window).
+const GRADIENT_FOOTPRINT: wavelet_noise::Footprint<3> = wavelet_noise::Footprint::Width(0.25);
+
 fn main() {
     let rounds: usize = std::env::args()
         .nth(1)
@@ -68,6 +72,7 @@ fn main() {
         assert!((a - b).abs() < 1e-5, "WNoise transcription: {a} vs {b}");
     }
     let bands = bands8();
+    let footprint_bands = wavelet_noise::FootprintBands::new(bands);
     let (fast, fast_fbm) = (fastnoise_perlin(), fastnoise_fbm8());
     let (perlin, fbm) = (noise_perlin(), noise_fbm8());
     let (row, plane, volume) = (row_grid(), plane_grid(), volume_grid());
@@ -192,6 +197,31 @@ fn main() {
             let f = |p| tile.multiband(p, &bands, TWO_BANDS_VISIBLE);
             points.iter().take(sub).map(|&p| f(black_box(p))).sum()
         }),
+        case(
+            "multiband_footprint, 8 bands, width 1/4",
+            sub,
+            rounds,
+            || {
+                let f = |p| tile.multiband_footprint(p, &GRADIENT_FOOTPRINT, &footprint_bands);
+                points.iter().take(sub).map(|&p| f(black_box(p))).sum()
+            },
+        ),
+        case(
+            "multiband_footprint_with_gradient, 8 bands, width 1/4",
+            sub,
+            rounds,
+            || {
+                let f = |p| {
+                    let (v, g) = tile.multiband_footprint_with_gradient(
+                        p,
+                        &GRADIENT_FOOTPRINT,
+                        &footprint_bands,
+                    );
+                    v + g[0] + g[1] + g[2]
+                };
+                points.iter().take(sub).map(|&p| f(black_box(p))).sum()
+            },
+        ),
         case("fastnoise-lite FBm Perlin, 8 octaves", sub, rounds, || {
             let f = |p: [f32; 3]| fast_fbm.get_noise_3d(p[0], p[1], p[2]);
             points.iter().take(sub).map(|&p| f(black_box(p))).sum()
@@ -460,6 +490,11 @@ fn main() {
             Some(1.0),
         ),
         ("multiband, 2 of 8 visible", "multiband, 8 bands", Some(0.3)),
+        (
+            "multiband_footprint_with_gradient, 8 bands, width 1/4",
+            "multiband_footprint, 8 bands, width 1/4",
+            Some(1.6),
+        ),
         (
             "generate, N = 64, D = 3",
             "published GenerateNoiseTile, n = 64",
