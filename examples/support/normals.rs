@@ -289,7 +289,7 @@ pub fn normals_table(
         );
     }
     println!(
-        "| value only, footprint-culled (the (3) lookup), plane pixels | | | | {} | {:.1} ({:.2}x less than (N3)) |",
+        "| value only, footprint-culled (the (3) lookup), plane pixels | | | | {} | {:.1} ((N3) {:.2}x this) |",
         evaluations[1],
         ms(times[3]),
         times[1].as_secs_f64() / times[3].as_secs_f64()

@@ -269,7 +269,7 @@ pub const SAMPLED_F32: GoldenF32 = GoldenF32 {
 /// surface, every `Eval` mode of the fills over grids and point slices, in 1 to 4 dimensions):
 /// FNV-1a over each mode's values at hard points on the tiles of [`TILE_HASHES`], labelled as
 /// [`modes`](crate::modes) labels them (which says what each evaluates).
-pub const MODES: [(&str, u64); 112] = [
+pub const MODES: [(&str, u64); 121] = [
     (
         "band fades (windows, visible, Bands::fade)",
         0x1e9a_6a38_b5c0_0d45,
@@ -529,4 +529,13 @@ pub const MODES: [(&str, u64); 112] = [
         "D=4 fill points, footprint per point, anisotropic 8",
         0x10ed_ae8a_78b0_78ba,
     ),
+    ("D=1 multiband gradients", 0x8f9f_d336_5aee_16a3),
+    ("D=2 multiband gradients", 0x3923_ec8d_df57_3208),
+    ("D=3 multiband gradients", 0x2077_e8f2_91f4_183f),
+    ("D=4 multiband gradients", 0x68ae_11a3_500c_2eb6),
+    ("D=1 multiband gradients, f32 points", 0x873d_9f57_a67d_122c),
+    ("D=2 multiband gradients, f32 points", 0xedb4_39f5_dc8a_8fe2),
+    ("D=3 multiband gradients, f32 points", 0x7faf_5b9b_4279_0966),
+    ("D=4 multiband gradients, f32 points", 0x585c_c8f0_e8ce_b15d),
+    ("D=3 projected gradients", 0x2179_7286_67f4_484a),
 ];

@@ -10,7 +10,9 @@
 //! table pins what they leave: the footprint entry points with every [`FadeWindow`], the
 //! anisotropic probes, [`Decorrelation::Rotations`], curl, the footprint geometry and the
 //! footprint on a surface, every [`Eval`] mode of [`Tile::fill`] over rows, planes, volumes
-//! and slices of points, in every dimension 1 to 4 where the mode exists.
+//! and slices of points, in every dimension 1 to 4 where the mode exists; and the filtered
+//! gradients (`multiband_with_gradient`, `multiband_footprint_with_gradient`, projected and on
+//! a surface), for `f64` points and, already in `f32` arithmetic, for `f32` points.
 //!
 //! # `f32` points
 //! Not pinned here: the evaluations of `f32` points (multiband, footprint, curl, projected,
@@ -590,6 +592,77 @@ fn band_fades() -> u64 {
     })
 }
 
+/// The gradient entry points at every point of [`POINTS`]: `multiband_with_gradient` at
+/// [`S_VALUES`] and `multiband_footprint_with_gradient` at every footprint, with offsets,
+/// rotations and anisotropic probes, the value and every gradient component; for `f32` points
+/// (`f32 == true`) the same calls at the points rounded to `f32`.
+fn gradient_modes<const N: usize, const D: usize>(tile: &Pinned<N, D>, f32_points: bool) -> u64 {
+    let wide = FootprintBands::new(bands());
+    let sets = [
+        wide,
+        FootprintBands::new(rotated()),
+        wide.with_max_anisotropy(8),
+    ];
+    let fs = footprints::<D>();
+    hash(|h| {
+        let mut write = |(v, g): (f32, [f32; D])| {
+            h.write_f32(v);
+            g.iter().for_each(|&x| h.write_f32(x));
+        };
+        for p in points::<D>() {
+            let q = p.map(|x| x as f32);
+            for b in &sets {
+                for s in S_VALUES {
+                    write(if f32_points {
+                        tile.multiband_with_gradient(q, b, s)
+                    } else {
+                        tile.multiband_with_gradient(p, b, s)
+                    });
+                }
+                for f in &fs {
+                    write(if f32_points {
+                        tile.multiband_footprint_with_gradient(q, f, b)
+                    } else {
+                        tile.multiband_footprint_with_gradient(p, f, b)
+                    });
+                }
+            }
+        }
+    })
+}
+
+/// Projected gradients on the 3D tile: `multiband_projected_with_gradient` at every normal and
+/// [`S_VALUES`], and the footprint-on-surface gradient fill over a slice of the points with
+/// per-point footprints and normals, with offsets, rotations and probes.
+fn projected_gradient_modes<const N: usize>(tile: &Pinned<N, 3>) -> u64 {
+    let wide = FootprintBands::new(bands());
+    let sets = [
+        wide,
+        FootprintBands::new(rotated()),
+        wide.with_max_anisotropy(8),
+    ];
+    let pts = points::<3>();
+    let normals = per_point_normals(pts.len());
+    let fs = per_point_footprints::<3>(pts.len());
+    hash(|h| {
+        for p in &pts {
+            for n in per_point_normals(NORMALS.len() + 2) {
+                for s in [f32::NEG_INFINITY, -1.5, 0.6] {
+                    let (v, g) = tile.multiband_projected_with_gradient(*p, n, &bands(), s);
+                    h.write_f32(v);
+                    g.iter().for_each(|&x| h.write_f32(x));
+                }
+            }
+        }
+        for b in &sets {
+            let mut out = vec![0.0f32; pts.len() * 4];
+            let eval = Eval::footprint_on_surface_with_gradient(&fs[..], &normals[..], b);
+            tile.fill(&pts[..], &eval, &mut out).expect("one per point");
+            out.iter().for_each(|&x| h.write_f32(x));
+        }
+    })
+}
+
 /// Every pinned mode, labelled: what `tests/modes.rs` pins and the `fingerprints` binary
 /// prints.
 pub fn all() -> Vec<(&'static str, u64)> {
@@ -603,6 +676,29 @@ pub fn all() -> Vec<(&'static str, u64)> {
     modes.extend(SURFACE_NAMES.into_iter().zip(surface_modes(&t3)));
     let t4 = pinned_tile::<4, 4>(TILE_HASHES[3]);
     modes.extend(dimension_names!("4").into_iter().zip(dimension_modes(&t4)));
+    modes.extend([
+        ("D=1 multiband gradients", gradient_modes(&t1, false)),
+        ("D=2 multiband gradients", gradient_modes(&t2, false)),
+        ("D=3 multiband gradients", gradient_modes(&t3, false)),
+        ("D=4 multiband gradients", gradient_modes(&t4, false)),
+        (
+            "D=1 multiband gradients, f32 points",
+            gradient_modes(&t1, true),
+        ),
+        (
+            "D=2 multiband gradients, f32 points",
+            gradient_modes(&t2, true),
+        ),
+        (
+            "D=3 multiband gradients, f32 points",
+            gradient_modes(&t3, true),
+        ),
+        (
+            "D=4 multiband gradients, f32 points",
+            gradient_modes(&t4, true),
+        ),
+        ("D=3 projected gradients", projected_gradient_modes(&t3)),
+    ]);
     // F32 POINTS: the modes of `f32` points (multiband, footprint, curl, projected, the fills
     // over `f32` point slices) and the distribution functions (`to_uniform`,
     // `threshold_for_coverage`, `retained_std_dev`, `Quantiles`) are pinned with the move of

@@ -198,6 +198,31 @@ fn main() {
             points.iter().take(sub).map(|&p| f(black_box(p))).sum()
         }),
         case(
+            "multiband_footprint, 8 bands, width 1/4, N = 32 tile (fits L2)",
+            sub,
+            rounds,
+            || {
+                let f = |p| small.multiband_footprint(p, &GRADIENT_FOOTPRINT, &footprint_bands);
+                points.iter().take(sub).map(|&p| f(black_box(p))).sum()
+            },
+        ),
+        case(
+            "multiband_footprint_with_gradient, 8 bands, width 1/4, N = 32 tile (fits L2)",
+            sub,
+            rounds,
+            || {
+                let f = |p| {
+                    let (v, g) = small.multiband_footprint_with_gradient(
+                        p,
+                        &GRADIENT_FOOTPRINT,
+                        &footprint_bands,
+                    );
+                    v + g[0] + g[1] + g[2]
+                };
+                points.iter().take(sub).map(|&p| f(black_box(p))).sum()
+            },
+        ),
+        case(
             "multiband_footprint, 8 bands, width 1/4",
             sub,
             rounds,
@@ -493,6 +518,11 @@ fn main() {
         (
             "multiband_footprint_with_gradient, 8 bands, width 1/4",
             "multiband_footprint, 8 bands, width 1/4",
+            Some(1.6),
+        ),
+        (
+            "multiband_footprint_with_gradient, 8 bands, width 1/4, N = 32 tile (fits L2)",
+            "multiband_footprint, 8 bands, width 1/4, N = 32 tile (fits L2)",
             Some(1.6),
         ),
         (
