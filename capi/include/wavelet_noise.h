@@ -355,6 +355,31 @@ enum WnStatus wn_multiband(const struct WnTile *tile,
                            float *out);
 
 /**
+ * Multiband noise at `p` in `*value`, as `wn_multiband` computes it (the same bits), and in
+ * `gradient[0..dims]` its gradient per unit of `p`: the exact gradient of the faded band sum,
+ * culled and faded by `footprint` as the value is (each band's gradient times its
+ * `2^(first_band + b + 1)`). Equals Rust's `Tile::multiband_with_gradient` bit for bit. A
+ * gradient component beyond the `f32` range saturates to `±FLT_MAX`; a NaN or infinite
+ * coordinate gives 0 and a zero gradient.
+ *
+ * Errors: `WN_ERR_NULL` / `WN_ERR_ALIGN` (`tile`, `p`, `weights` unless `count` is 0,
+ * `value`, `gradient`), then as `wn_multiband`.
+ *
+ * # Safety
+ * As `wn_multiband`, with `value` valid for writing one float and `gradient` for writing
+ * `dims` floats.
+ */
+enum WnStatus wn_multiband_gradient(const struct WnTile *tile,
+                                    const double *p,
+                                    size_t dims,
+                                    int32_t first_band,
+                                    const float *weights,
+                                    size_t count,
+                                    double footprint,
+                                    float *value,
+                                    float *gradient);
+
+/**
  * Multiband projected noise: `wn_multiband` with every band evaluated as by
  * `wn_sample_projected` (normal `normal`, 3 floats), normalised by the tile's projected
  * variance. 3D tiles only; `p` has 3 coordinates.

@@ -113,6 +113,14 @@ pub trait Kernel: Send + Sync {
     fn value(&self, eval: &Eval, p: &[f64; 4]) -> Result<f32, WnStatus>;
     /// `Tile::sample_with_gradient` at `p`: the value, and the gradient in `grad[..D]`.
     fn gradient(&self, p: &[f64; 4], grad: &mut [f32; 4]) -> f32;
+    /// `Tile::multiband_with_gradient` at `p`: the value, and the gradient in `grad[..D]`.
+    fn multiband_gradient(
+        &self,
+        bands: &wavelet_noise::Bands<WN_MAX_BANDS>,
+        log2_width: f32,
+        p: &[f64; 4],
+        grad: &mut [f32; 4],
+    ) -> f32;
     /// `Tile::curl` at `p` (`None`), or `Tile::curl_footprint` with the footprint and bands;
     /// `WN_ERR_DIMENSION` unless the tile is 3D.
     fn curl(
@@ -151,6 +159,19 @@ impl<const N: usize, const D: usize> Kernel for Tile<Box<[f32]>, N, D> {
     fn gradient(&self, p: &[f64; 4], grad: &mut [f32; 4]) -> f32 {
         let p: [f64; D] = core::array::from_fn(|a| p[a]);
         let (value, g) = self.sample_with_gradient(p);
+        grad[..D].copy_from_slice(&g);
+        value
+    }
+
+    fn multiband_gradient(
+        &self,
+        bands: &wavelet_noise::Bands<WN_MAX_BANDS>,
+        log2_width: f32,
+        p: &[f64; 4],
+        grad: &mut [f32; 4],
+    ) -> f32 {
+        let p: [f64; D] = core::array::from_fn(|a| p[a]);
+        let (value, g) = self.multiband_with_gradient(p, bands, log2_width);
         grad[..D].copy_from_slice(&g);
         value
     }

@@ -459,6 +459,55 @@ pub unsafe extern "C" fn wn_multiband(
     })
 }
 
+/// Multiband noise at `p` in `*value`, as `wn_multiband` computes it (the same bits), and in
+/// `gradient[0..dims]` its gradient per unit of `p`: the exact gradient of the faded band sum,
+/// culled and faded by `footprint` as the value is (each band's gradient times its
+/// `2^(first_band + b + 1)`). Equals Rust's `Tile::multiband_with_gradient` bit for bit. A
+/// gradient component beyond the `f32` range saturates to `±FLT_MAX`; a NaN or infinite
+/// coordinate gives 0 and a zero gradient.
+///
+/// Errors: `WN_ERR_NULL` / `WN_ERR_ALIGN` (`tile`, `p`, `weights` unless `count` is 0,
+/// `value`, `gradient`), then as `wn_multiband`.
+///
+/// # Safety
+/// As `wn_multiband`, with `value` valid for writing one float and `gradient` for writing
+/// `dims` floats.
+#[no_mangle]
+pub unsafe extern "C" fn wn_multiband_gradient(
+    tile: *const WnTile,
+    p: *const f64,
+    dims: usize,
+    first_band: i32,
+    weights: *const f32,
+    count: usize,
+    footprint: f64,
+    value: *mut f32,
+    gradient: *mut f32,
+) -> WnStatus {
+    guard(|| {
+        // SAFETY: the caller guarantees a live tile.
+        let tile = unsafe { ptr::reference(tile) }?;
+        ptr::check(p)?;
+        if count > 0 {
+            ptr::check(weights)?;
+        }
+        // SAFETY: the caller guarantees one writable float at `value` and `dims` at `gradient`.
+        let (value, gradient) = unsafe { (Out::new(value)?, OutArray::new(gradient, dims)?) };
+        tile.check_dims(dims)?;
+        // SAFETY: the caller guarantees `count` readable floats at `weights`.
+        let (bands, log2_width) = unsafe { Eval::bands(first_band, weights, count, footprint) }?;
+        // SAFETY: the caller guarantees `dims` readable doubles at `p`.
+        let p = unsafe { ptr::read_point(p, dims) }?;
+        let mut g = [0.0f32; 4];
+        let v = tile
+            .kernel
+            .multiband_gradient(&bands, log2_width, &p, &mut g);
+        gradient.write(&g[..dims]);
+        value.write(v);
+        Ok(())
+    })
+}
+
 /// Multiband projected noise: `wn_multiband` with every band evaluated as by
 /// `wn_sample_projected` (normal `normal`, 3 floats), normalised by the tile's projected
 /// variance. 3D tiles only; `p` has 3 coordinates.

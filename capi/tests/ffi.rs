@@ -821,7 +821,7 @@ fn every_entry_point_is_guarded() {
         );
         count += 1;
     }
-    assert_eq!(count, 19, "entry points found");
+    assert_eq!(count, 20, "entry points found");
 }
 
 fn curl(t: &Handle, p: &[f64; 3]) -> (WnStatus, [f32; 3]) {
@@ -1052,4 +1052,64 @@ fn curl_and_time_errors_leave_outputs_alone() {
     assert_eq!(v, SENTINEL);
     assert_eq!(m(t4.0, p.as_ptr(), w.as_ptr(), 2, &mut v), OK);
     assert!(v.is_finite() && v != SENTINEL);
+}
+
+/// `wn_multiband_gradient` is `Tile::multiband_with_gradient` bit for bit (and its value
+/// `wn_multiband`'s), in every dimension; it checks its pointers and dimension as `wn_multiband`.
+#[test]
+fn multiband_gradient_is_the_core_call() {
+    let w = [1.0f32, 0.5, 0.25, 0.125];
+    fn check<const N: usize, const D: usize>(w: &[f32; 4]) {
+        let t = Handle::generated(N as u32, D as u32, 7);
+        let core = Tile::<_, N, D>::generate(vec![0.0f32; N.pow(D as u32)], 7).unwrap();
+        let bands = Bands::new(-3, *w).unwrap();
+        for (i, footprint) in [0.0, 0.0625, 0.5, 4.0].into_iter().enumerate() {
+            let p: [f64; D] = core::array::from_fn(|a| 1.3 + 2.7 * a as f64 - 0.9 * i as f64);
+            let (mut v, mut g) = (SENTINEL, [SENTINEL; 4]);
+            let s = unsafe {
+                wn_multiband_gradient(
+                    t.0,
+                    p.as_ptr(),
+                    D,
+                    -3,
+                    w.as_ptr(),
+                    4,
+                    footprint,
+                    &mut v,
+                    g.as_mut_ptr(),
+                )
+            };
+            assert_eq!(s, WnStatus::WnOk);
+            let log2_width = if footprint > 0.0 {
+                footprint.log2() as f32
+            } else {
+                f32::NEG_INFINITY
+            };
+            let (cv, cg) = core.multiband_with_gradient(p, &bands, log2_width);
+            assert_eq!(v.to_bits(), cv.to_bits());
+            assert_eq!(
+                g[..D].iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
+                cg.iter().map(|x| x.to_bits()).collect::<Vec<_>>()
+            );
+            assert!(g[D..].iter().all(|&x| x.to_bits() == SENTINEL.to_bits()));
+            let (s, mv) = multiband(&t, &p, -3, w, footprint);
+            assert_eq!((s, mv.to_bits()), (WnStatus::WnOk, v.to_bits()));
+        }
+        let p = [0.5f64; 4];
+        let (mut v, mut g) = (SENTINEL, [SENTINEL; 4]);
+        let call = |dims, v: *mut f32, g: *mut f32| unsafe {
+            wn_multiband_gradient(t.0, p.as_ptr(), dims, -3, w.as_ptr(), 4, 0.1, v, g)
+        };
+        assert_eq!(call(D, null_mut(), g.as_mut_ptr()), WnStatus::WnErrNull);
+        assert_eq!(call(D, &mut v, null_mut()), WnStatus::WnErrNull);
+        assert_eq!(
+            call(D + 1, &mut v, g.as_mut_ptr()),
+            WnStatus::WnErrDimension
+        );
+        assert_eq!((v, g), (SENTINEL, [SENTINEL; 4]));
+    }
+    check::<64, 1>(&w);
+    check::<16, 2>(&w);
+    check::<16, 3>(&w);
+    check::<8, 4>(&w);
 }

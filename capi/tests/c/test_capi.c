@@ -183,6 +183,30 @@ static void test_golden_values(void) {
     CHECK(float_bits(g[2]) == e->gradient_z, "gradient z 0x%08x", float_bits(g[2]));
     CHECK(float_bits(pr) == e->projected, "projected 0x%08x", float_bits(pr));
     CHECK(float_bits(mb) == e->multiband, "multiband 0x%08x", float_bits(mb));
+    {
+        /* The filtered gradient: its value is wn_multiband's bit for bit, and its gradient
+         * agrees with central differences of wn_multiband over 2^-12 (a smoke test across the
+         * ABI with a loose tolerance; tests/gradient.rs holds the core to a derived bound, and
+         * capi/tests/ffi.rs holds this call to the core's bits). */
+        float mv = 0, mg[3] = {0}, hi = 0, lo = 0;
+        CHECK(wn_multiband_gradient(t, p, 3, e->first_band, w, 4, footprint, &mv, mg) == WN_OK,
+              "wn_multiband_gradient");
+        CHECK(float_bits(mv) == float_bits(mb), "multiband gradient's value");
+        for (int a = 0; a < 3; a++) {
+            double q[3] = {p[0], p[1], p[2]};
+            const double h = 1.0 / 4096.0;
+            q[a] = p[a] + h;
+            CHECK(wn_multiband(t, q, 3, e->first_band, w, 4, footprint, &hi) == WN_OK, "hi");
+            q[a] = p[a] - h;
+            CHECK(wn_multiband(t, q, 3, e->first_band, w, 4, footprint, &lo) == WN_OK, "lo");
+            const double cd = ((double)hi - (double)lo) / (2.0 * h);
+            CHECK(fabs(cd - mg[a]) < 1e-2 * (1.0 + fabs(cd)), "gradient %d: %g vs %g", a,
+                  (double)mg[a], cd);
+        }
+        CHECK(wn_multiband_gradient(t, p, 2, e->first_band, w, 4, footprint, &mv, mg) ==
+                  WN_ERR_DIMENSION,
+              "multiband gradient dims");
+    }
     CHECK(float_bits(mbp) == e->multiband_projected, "multiband projected 0x%08x",
           float_bits(mbp));
     CHECK(float_bits(var) == e->variance, "variance 0x%08x", float_bits(var));
