@@ -1,8 +1,8 @@
 //! Slices of arbitrary points: the batched lookups of [`Tile::fill`] over `[[T; D]]`.
 
 use super::Batch;
-use crate::coord::finite;
 use crate::coord::Coord;
+use crate::coord::{as_3d, finite};
 use crate::eval::{Eval, PerPoint};
 use crate::indexed;
 use crate::lanes;
@@ -50,7 +50,7 @@ impl<T: Coord, const D: usize> Batch<D> for [[T; D]] {
                 let c = tile.coefficients();
                 for (p, v) in points.iter().zip(out.iter_mut()) {
                     *v = match finite::<T, D>(*p) {
-                        Some(r) => projection.value(c, N, core::array::from_fn(|a| r[a])),
+                        Some(r) => projection.value(c, N, as_3d(r)),
                         None => 0.0,
                     };
                 }

@@ -78,6 +78,30 @@ checked! {
     multiband_projected_3d(t: &T3, p: [f32; 3], n: [f32; 3], b: &B, s: f32) -> f32 {
         t.multiband_projected(p, n, b, s)
     }
+    multiband_gradient_2d(t: &T2, p: [f32; 2], b: &B, s: f32) -> (f32, [f32; 2]) {
+        t.multiband_with_gradient(p, b, s)
+    }
+    footprint_gradient_3d(t: &T3, p: [f32; 3], f: &Footprint<3>, b: &FB) -> (f32, [f32; 3]) {
+        t.multiband_footprint_with_gradient(p, f, b)
+    }
+    multiband_projected_gradient_3d(
+        t: &T3,
+        p: [f32; 3],
+        n: [f32; 3],
+        b: &B,
+        s: f32
+    ) -> (f32, [f32; 3]) {
+        t.multiband_projected_with_gradient(p, n, b, s)
+    }
+    fill_points_footprint_gradient_2d(
+        t: &T2,
+        p: &[[f32; 2]],
+        f: &[Footprint<2>],
+        b: &FB,
+        out: &mut [f32]
+    ) -> Result<(), Error> {
+        t.fill(p, &Eval::footprint_with_gradient(f, b), out)
+    }
     fill_points_plain_2d(t: &T2, p: &[[f32; 2]], out: &mut [f32]) -> Result<(), Error> {
         t.fill(p, &Eval::plain(), out)
     }
@@ -286,6 +310,38 @@ fn main() {
         black_box(&mut out),
     )
     .expect("fill");
+    let mut with_gradient = [0.0f32; 64 * 3];
+    fill_points_footprint_gradient_2d(
+        black_box(&t2),
+        black_box(&p2),
+        black_box(&f2),
+        black_box(&fb),
+        black_box(&mut with_gradient),
+    )
+    .expect("fill");
+    sum += with_gradient.iter().sum::<f32>();
+    sum += multiband_gradient_2d(
+        black_box(&t2),
+        black_box([0.3, 0.4]),
+        black_box(&b),
+        black_box(-1.0),
+    )
+    .1[0]
+        + footprint_gradient_3d(
+            black_box(&t3),
+            black_box([0.3, 0.4, 0.5]),
+            black_box(&f3),
+            black_box(&fb),
+        )
+        .1[1]
+        + multiband_projected_gradient_3d(
+            black_box(&t3),
+            black_box([0.3, 0.4, 0.5]),
+            black_box([0.2, 0.3, 0.9]),
+            black_box(&b),
+            black_box(-1.0),
+        )
+        .1[2];
     let moved = footprint_transfer(
         black_box([0.0, -1.0, 0.0]),
         black_box([[0.01, 0.0, 0.0], [0.0, 0.0, 0.01]]),
