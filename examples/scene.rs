@@ -20,6 +20,9 @@
 //! (defaults `out/`, 512, 16, 2005; the docs' images are written only for the defaults). `docs/scene-strip.png` gets crops of (2) and (3) side by side,
 //! `docs/scene-anisotropic.png` crops of (1), (3) and (5) below the horizon.
 
+#[path = "support/normals.rs"]
+mod normals;
+
 use wavelet_noise_testkit::image;
 use wavelet_noise_testkit::scene;
 
@@ -313,6 +316,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         ],
         &info,
     );
+
+    normals::normals_table(&view, &wavelet, &info, per_axis, threads);
 
     opt_in_costs(&wavelet, &bands)?;
 

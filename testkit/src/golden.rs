@@ -269,7 +269,7 @@ pub const SAMPLED_F32: GoldenF32 = GoldenF32 {
 /// surface, every `Eval` mode of the fills over grids and point slices, in 1 to 4 dimensions):
 /// FNV-1a over each mode's values at hard points on the tiles of [`TILE_HASHES`], labelled as
 /// [`modes`](crate::modes) labels them (which says what each evaluates).
-pub const MODES: [(&str, u64); 119] = [
+pub const MODES: [(&str, u64); 128] = [
     (
         "band fades (windows, visible, Bands::fade)",
         0x1e9a_6a38_b5c0_0d45,
@@ -539,4 +539,13 @@ pub const MODES: [(&str, u64); 119] = [
         "D=3 fill points, multiband Aperiodic",
         0xf20b_e99a_6eb0_054f,
     ),
+    ("D=1 multiband gradients", 0x41a2_c905_2c20_14f2),
+    ("D=2 multiband gradients", 0xa769_c2b1_dd35_0f02),
+    ("D=3 multiband gradients", 0xd1ab_de2b_eb16_6727),
+    ("D=4 multiband gradients", 0x44cb_66c2_d1a2_d239),
+    ("D=1 multiband gradients, f32 points", 0x6446_83de_4d4c_0d8c),
+    ("D=2 multiband gradients, f32 points", 0x7928_27bd_b561_9ffc),
+    ("D=3 multiband gradients, f32 points", 0x7723_c94d_fa01_a3d1),
+    ("D=4 multiband gradients, f32 points", 0x8721_9e0b_9fa9_2472),
+    ("D=3 projected gradients", 0x2179_7286_67f4_484a),
 ];
