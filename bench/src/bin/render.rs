@@ -279,7 +279,7 @@ fn relief(z: f32, dx: f32, dy: f32) -> [u8; 3] {
     let relief = 24.0;
     let n = [-dx * relief, -dy * relief, 1.0];
     let len = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
-    let light = [-0.5f32, -0.5, 0.7071];
+    let light = [-0.5f32, -0.5, FRAC_1_SQRT_2];
     let shade = ((n[0] * light[0] + n[1] * light[1] + n[2] * light[2]) / len).clamp(0.0, 1.0);
     let (base, lit) = if z < -0.4 {
         let depth = (((-0.4 - z) / 2.0).clamp(0.0, 1.0) * 4.0).round() / 4.0;

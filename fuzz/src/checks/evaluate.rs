@@ -235,7 +235,8 @@ fn check_point<const N: usize, const D: usize, const K: usize>(
 /// The documented bound on `|multiband(p) - multiband(p as f64)|` for an `f32` point `p` with
 /// every band shown, `k u inv_std Σ|w_b| max|c|` (docs/numerical-guarantees.md), or `None` on
 /// a tile it does not cover: subnormal coefficients (their products round at a fixed absolute
-/// spacing, which no relative bound covers) and coefficients whose `f32` variance is infinite.
+/// spacing, which no relative bound covers) and coefficients whose `f32` variance is infinite;
+/// or for aperiodic bands, which it does not cover either.
 fn f32_point_bound<const N: usize, const D: usize, const K: usize>(
     tile: &Tile<Vec<f32>, N, D>,
     bands: &Bands<K>,
@@ -246,6 +247,10 @@ fn f32_point_bound<const N: usize, const D: usize, const K: usize>(
         .fold(0.0f32, |m, c| m.max(c.abs()));
     let variance = tile.variance();
     if largest < f32::MIN_POSITIVE * 2f32.powi(40) || !variance.is_finite() || variance <= 0.0 {
+        return None;
+    }
+    // Aperiodic bands blend in the point's precision, outside this derivation.
+    if bands.decorrelation() == Decorrelation::Aperiodic {
         return None;
     }
     let inv_std = 1.0 / f64::from(variance).sqrt();
