@@ -207,7 +207,7 @@ impl<const D: usize, F: Real> Probes<D, F> {
             first_band: bands.bands().first_band(),
         };
         // The counts grow with the band, so the last visible band has the most.
-        if visible == 0 || probes.count(visible - 1) <= 1 {
+        if visible == 0 || probes.count(visible.saturating_sub(1)) <= 1 {
             return None;
         }
         Some(probes)
@@ -259,9 +259,11 @@ impl<const D: usize, F: Real> Probes<D, F> {
                 return None;
             }
             let count = self.count(start);
-            let mut end = start + 1;
+            // Both below `visible`: the additions cannot overflow (saturating says so without
+            // an overflow path).
+            let mut end = start.saturating_add(1);
             while end < self.visible && self.count(end) == count {
-                end += 1;
+                end = end.saturating_add(1);
             }
             let group = (count, start..end);
             start = end;

@@ -193,7 +193,7 @@ impl<const K: usize> Bands<K> {
     /// These bands with the unit weights outside `range` set to zero (the others unchanged,
     /// not renormalised): the bands one group of anisotropic probes evaluates.
     pub(crate) fn only(mut self, range: core::ops::Range<usize>) -> Self {
-        for (b, w) in self.unit_weights.iter_mut().enumerate() {
+        for (b, w) in crate::indexed(self.unit_weights.iter_mut()) {
             if !range.contains(&b) {
                 *w = 0.0;
             }
