@@ -82,6 +82,10 @@ const BOUNDS: &[(&str, usize)] = &[
     ("log2_width_3d", 256),
     ("footprint_in_plane", 320),
     ("footprint_transfer", 256),
+    ("multiband_gradient_2d", 960),
+    ("footprint_gradient_3d", 2304),
+    ("multiband_projected_gradient_3d", 4544),
+    ("fill_points_footprint_gradient_2d", 1984),
 ];
 
 /// The bound the rule of [`BOUNDS`] gives for a measurement.
@@ -216,6 +220,10 @@ fn cases(i: &Inputs) -> Vec<Case<'_>> {
         log2_width_3d(&i.f3);
         footprint_in_plane(&i.f3, [0.0, 1.0, 0.0]);
         footprint_transfer([0.0, -1.0, 0.0], [[0.01, 0.0, 0.0], [0.0, 0.0, 0.01]], 2.0, [0.0, 1.0, 0.0]);
+        multiband_gradient_2d(&i.t2, [0.3, 0.4], &i.b, -1.0);
+        footprint_gradient_3d(&i.t3, [0.3, 0.4, 0.5], &i.f3, &i.fb);
+        multiband_projected_gradient_3d(&i.t3, [0.3, 0.4, 0.5], [0.2, 0.3, 0.9], &i.b, -1.0);
+        fill_points_footprint_gradient_2d(&i.t2, &i.p2[..OUT / 3], &i.f2[..OUT / 3], &i.fb, &mut out[..OUT / 3 * 3]);
     }
 }
 
