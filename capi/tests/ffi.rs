@@ -821,7 +821,7 @@ fn every_entry_point_is_guarded() {
         );
         count += 1;
     }
-    assert_eq!(count, 20, "entry points found");
+    assert_eq!(count, 21, "entry points found");
 }
 
 fn curl(t: &Handle, p: &[f64; 3]) -> (WnStatus, [f32; 3]) {
