@@ -10,7 +10,7 @@ use std::time::Duration;
 use criterion::measurement::WallTime;
 use criterion::{criterion_group, criterion_main, BenchmarkGroup, Criterion, Throughput};
 use wavelet_noise::filter::{AnalysisFilter, Truncation};
-use wavelet_noise::{Bands, Decorrelation, GenerateOptions, Tile};
+use wavelet_noise::{Bands, Decorrelation, Eval, GenerateOptions, Tile};
 
 /// Points per evaluation bench iteration.
 const POINTS: usize = 4096;
@@ -208,6 +208,17 @@ fn multiband_cases<const K: usize>(
                         pts.iter()
                             .map(|&p| tile.multiband(p, bands, black_box(s)))
                             .sum::<f32>()
+                    })
+                });
+                // The same values through `fill` over the point slice: the shown bands found
+                // once, the bands of 8 points at a time in lanes (the vector path).
+                let mut out = vec![0.0f32; pts.len()];
+                group.bench_function(format!("K{K}_{cull}_{dec}_fill/{layout}"), |b| {
+                    b.iter(|| {
+                        let eval = Eval::multiband(bands, black_box(s));
+                        tile.fill(pts, &eval, &mut out)
+                            .expect("one value per point");
+                        out[1]
                     })
                 });
             }

@@ -13,7 +13,7 @@
 //! No fused multiply-add is ever formed (Rust does not contract a product and a sum, even where
 //! FMA is enabled), so the bits do not depend on the target features of the build.
 
-use crate::bands::ShownPoints;
+use crate::bands::{band_lanes, FootprintBands, ShownBands, ShownPoints};
 use crate::bspline;
 use crate::coord::{wrap_mid, Coord};
 use crate::float::Real;
@@ -62,10 +62,101 @@ pub(crate) fn sample_points<T: Coord, const N: usize, const D: usize>(
     }
 }
 
+/// `out[i] = Σ weight_b · sample(band b's point of points[i])` over the bands `bands` shows at
+/// `log2_width` (decorrelated by offsets, else `false` and nothing written), in band order and in the points' precision, then `finish(sum)`: the multiband values of `points`
+/// (`finish` normalises), with the bits of the per-point [`ShownPoints::value_sum`]. A chunk
+/// with a coordinate that is not finite, or beyond the range of the band lanes (see
+/// [`band_lanes`]), takes `each` for every point of it, as does the rest of the slice.
+///
+/// The shown bands and their offsets are found once for the batch; per chunk and band the band
+/// points of the [`LANES`] points are reduced lane-wise, then their stencils are summed
+/// lane-wise, as [`sample_points`] sums the points' own. Out of line, so that the fills of the
+/// other modes keep their stack frames.
+#[inline(never)]
+pub(crate) fn multiband_points<T: Coord, const N: usize, const D: usize, const K: usize>(
+    coeffs: &[f32],
+    bands: &FootprintBands<K>,
+    log2_width: f32,
+    points: &[[T; D]],
+    out: &mut [f32],
+    finish: impl Fn(T::Float) -> f32,
+    each: impl Fn([T; D]) -> f32,
+) -> bool {
+    let Some(shown) = ShownBands::<D, K, T::Float>::of::<N>(log2_width, bands) else {
+        return false;
+    };
+    let Some(c) = coeffs.get(..N.pow(D as u32)) else {
+        return true;
+    };
+    let shown = &shown;
+    let (point_chunks, point_rest) = points.as_chunks::<LANES>();
+    let (out_chunks, out_rest) = out.as_chunks_mut::<LANES>();
+    for (p, o) in point_chunks.iter().zip(out_chunks) {
+        *o = multiband_chunk::<T, N, D, K>(c, shown, p)
+            .map_or_else(|| p.map(&each), |sum| sum.map(&finish));
+    }
+    for (p, o) in point_rest.iter().zip(out_rest) {
+        *o = each(*p);
+    }
+    true
+}
+
+/// The band sums of one chunk of [`multiband_points`], or `None` where a lane cannot vouch for
+/// its bits.
+#[inline(always)]
+fn multiband_chunk<T: Coord, const N: usize, const D: usize, const K: usize>(
+    c: &[f32],
+    shown: &ShownBands<D, K, T::Float>,
+    p: &[[T; D]; LANES],
+) -> Option<Lanes<T::Float>> {
+    let zero = <T::Float as Real>::ZERO;
+    let mut x = [[zero; LANES]; D];
+    let mut finite = true;
+    for (lane, q) in p.iter().enumerate() {
+        for (x, c) in x.iter_mut().zip(q) {
+            x[lane] = c.to_float();
+            finite &= x[lane].is_finite();
+        }
+    }
+    if !finite {
+        return None;
+    }
+    let mut sum = [zero; LANES];
+    for l in 0..shown.count.min(K) {
+        let mut splits = LaneSplits::<D> {
+            mid: [[0usize; LANES]; D],
+            t: [[0.0f32; LANES]; D],
+        };
+        let mut near = true;
+        for (axis, x) in crate::indexed(x.iter()) {
+            let (w, w_near) =
+                band_lanes::<N, LANES, _>(x, shown.exponents[l], shown.offsets[axis][l]);
+            near &= w_near;
+            // A band point is in [0, N), below 2^51: split_point is split_near there.
+            for (lane, w) in w.iter().enumerate() {
+                (splits.mid[axis][lane], splits.t[axis][lane]) = w.split_near::<N>();
+            }
+        }
+        if !near {
+            return None;
+        }
+        let values = if lane_indices::<N, D>() {
+            splits.lane_values::<N>(c)
+        } else {
+            splits.values::<N>(c)
+        };
+        let weight = <T::Float as Real>::from_f32(shown.weights[l]);
+        for (s, &v) in sum.iter_mut().zip(&values) {
+            *s += weight * <T::Float as Real>::from_f32(v);
+        }
+    }
+    Some(sum)
+}
+
 /// Whether the target has vector units for [`LaneSplits::lane_values`]'s lane-wise arithmetic.
 /// Without them (a Cortex-M, for example) the lane-wise arrays cost more than they save, and
 /// the lanes take the per-lane stencils, which give the same bits.
-const VECTOR_UNITS: bool = cfg!(any(
+pub(crate) const VECTOR_UNITS: bool = cfg!(any(
     target_arch = "x86",
     target_arch = "x86_64",
     target_arch = "aarch64",

@@ -178,3 +178,66 @@ fn a_length_mismatch_is_an_error_and_leaves_out_untouched() {
     let mut empty: [f32; 0] = [];
     assert_eq!(tile.sample_points::<f64>(&[], &mut empty), Ok(()));
 }
+
+/// `fill` over points with `Eval::multiband` (the shown bands found once, the bands of a chunk
+/// of points summed lane-wise) against `Tile::multiband` per point, bit for bit: points of
+/// every kind, f32 and f64, footprints that show every band, some or none, and decorrelations
+/// that take the per-point path.
+fn check_multiband<const N: usize, const D: usize>(count: usize) {
+    use wavelet_noise::{Bands, Decorrelation, Eval};
+    let tile = random_tile::<N, D>(N as u64 * 11 + D as u64);
+    let mut u = Uniform(0xba5d + N as u64 * 17 + D as u64);
+    let mixed: Vec<[f64; D]> = (0..count)
+        .map(|_| core::array::from_fn(|_| coordinate(&mut u, N)))
+        .collect();
+    // Mostly moderate coordinates, so that most chunks stay on the lanes.
+    let moderate: Vec<[f64; D]> = mixed
+        .iter()
+        .filter(|p| p.iter().all(|x| x.abs() < 1e6))
+        .copied()
+        .collect();
+    let weights = [1.0, 0.8, 0.64, 0.5, 0.4, 0.3, 0.25, 0.2];
+    let mut nonzero = 0usize;
+    for decorrelation in [
+        Decorrelation::Offsets,
+        Decorrelation::Rotations,
+        Decorrelation::Aperiodic,
+    ] {
+        let bands = Bands::new(-5, weights)
+            .unwrap()
+            .with_decorrelation(decorrelation);
+        for log2_width in [f32::NEG_INFINITY, -1.5, 2.25, 9.0] {
+            let eval = Eval::multiband(&bands, log2_width);
+            for points in [&mixed, &moderate] {
+                let points32: Vec<[f32; D]> = points.iter().map(|p| p.map(|x| x as f32)).collect();
+                for len in (0..=19).chain([points.len()]) {
+                    let mut out = vec![f32::NAN; len];
+                    tile.fill(&points[..len], &eval, &mut out).unwrap();
+                    for (p, v) in points[..len].iter().zip(&out) {
+                        let want = tile.multiband(*p, &bands, log2_width);
+                        assert_eq!(v.to_bits(), want.to_bits(), "N={N} D={D} p={p:?}");
+                    }
+                    let mut out = vec![f32::NAN; len];
+                    tile.fill(&points32[..len], &eval, &mut out).unwrap();
+                    for (p, v) in points32[..len].iter().zip(&out) {
+                        let want = tile.multiband(*p, &bands, log2_width);
+                        assert_eq!(v.to_bits(), want.to_bits(), "N={N} D={D} p={p:?}");
+                        nonzero += usize::from(*v != 0.0);
+                    }
+                }
+            }
+        }
+    }
+    assert!(moderate.len() > count / 4);
+    assert!(nonzero > count, "{nonzero}");
+}
+
+#[test]
+fn multiband_fills_over_points_have_the_bits_of_multiband() {
+    check_multiband::<8, 1>(400);
+    check_multiband::<30, 2>(400);
+    check_multiband::<16, 3>(400);
+    check_multiband::<32, 3>(400);
+    check_multiband::<6, 3>(400);
+    check_multiband::<8, 4>(300);
+}

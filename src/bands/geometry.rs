@@ -32,7 +32,7 @@ pub(super) fn band_points<const N: usize, const D: usize, const K: usize, F: Rea
     for (axis, (&x, points)) in crate::indexed(p.iter().zip(&mut points)) {
         // The lanes of shown bands only: culled bands cost nothing.
         for (&e, point) in exponents.iter().zip(points.iter_mut()).take(count) {
-            let (w, w_near) = band_lane::<N, F>(x, e, axis);
+            let (w, w_near) = band_lane::<N, F>(x, e, band_offset::<F>(e, axis, N));
             near &= w_near;
             *point = w;
         }
@@ -102,17 +102,19 @@ pub(crate) fn band_normal<F: Real>(normal: [f32; 3], rotation: Option<&BandRotat
 /// the same coordinate.
 #[inline(always)]
 pub(crate) fn band_coordinate<const N: usize, F: Real>(x: F, exponent: i32, axis: usize) -> F {
-    match band_lane::<N, F>(x, exponent, axis) {
+    let offset = band_offset::<F>(exponent, axis, N);
+    match band_lane::<N, F>(x, exponent, offset) {
         (w, true) => w,
         _ => {
             let n = F::from_usize(N);
             let x = reduce_scaled(x, exponent, n);
-            reduce(x + band_offset::<F>(exponent, axis, N), n)
+            reduce(x + offset, n)
         }
     }
 }
 
-/// [`band_coordinate`] without a branch on `x` (see [`reduce_lane`]), and whether it has its
+/// [`band_coordinate`] without a branch on `x` (see [`reduce_lane`]), given the band's `offset`
+/// along the axis ([`band_offset`]), and whether it has its
 /// bits: `false` beyond `2^40` tiles, where the quotients leave the range of the lanes, and
 /// where a remainder needs one of `reduce`'s fix-ups (see [`reduce_lane`]; with the exact
 /// quotients of a power-of-two `N`, only a negative coordinate within an ulp of the period of
@@ -124,28 +126,44 @@ pub(crate) fn band_coordinate<const N: usize, F: Real>(x: F, exponent: i32, axis
 /// An `f32` band exponent beyond [`Real::LANE_EXPONENTS`] is not a lane's (the scalar
 /// reduction scales it in steps).
 #[inline(always)]
-fn band_lane<const N: usize, F: Real>(x: F, exponent: i32, axis: usize) -> (F, bool) {
+fn band_lane<const N: usize, F: Real>(x: F, exponent: i32, offset: F) -> (F, bool) {
+    let ([w], near) = band_lanes::<N, 1, F>(&[x], exponent, offset);
+    (w, near)
+}
+
+/// [`band_lane`] of `L` coordinates of one axis in one band, written lane-wise (the branches
+/// are on the band only) so that it runs as vector arithmetic; the second value is whether
+/// every lane has its bits.
+#[inline(always)]
+pub(crate) fn band_lanes<const N: usize, const L: usize, F: Real>(
+    x: &[F; L],
+    exponent: i32,
+    offset: F,
+) -> ([F; L], bool) {
     let n = F::from_usize(N);
     let (lowest, highest) = F::LANE_EXPONENTS;
     if exponent < lowest || exponent > highest {
-        return (F::ZERO, false);
+        return ([F::ZERO; L], false);
     }
+    let mut w = [F::ZERO; L];
+    let mut near = true;
     // A branch on the band, not the point: the same way for every point in a band loop.
-    let (base, first_near) = if exponent >= 0 {
-        reduce_lane(
-            x,
-            n * F::pow2(-exponent),
-            exact_reciprocal::<N, F>(exponent),
-        )
-    } else {
-        (x, true)
-    };
-    let (r, r_near) = reduce_lane(base * F::pow2(exponent), n, exact_reciprocal::<N, F>(0));
-    // reduce(r + offset, N) for r + offset in [0, 2N): its quotient is in [1, 2) or rounds up
-    // to 2, and either way it leaves the exact r + offset - N.
-    let z = r + band_offset::<F>(exponent, axis, N);
-    let w = if z < n { z } else { z - n };
-    let near = first_near & r_near & (w < n);
+    let first =
+        (exponent >= 0).then(|| (n * F::pow2(-exponent), exact_reciprocal::<N, F>(exponent)));
+    let scale = F::pow2(exponent);
+    let reciprocal = exact_reciprocal::<N, F>(0);
+    for (&x, w) in x.iter().zip(&mut w) {
+        let (base, first_near) = match first {
+            Some((period, reciprocal)) => reduce_lane(x, period, reciprocal),
+            None => (x, true),
+        };
+        let (r, r_near) = reduce_lane(base * scale, n, reciprocal);
+        // reduce(r + offset, N) for r + offset in [0, 2N): its quotient is in [1, 2) or rounds
+        // up to 2, and either way it leaves the exact r + offset - N.
+        let z = r + offset;
+        *w = if z < n { z } else { z - n };
+        near &= first_near & r_near & (*w < n);
+    }
     (w, near)
 }
 

@@ -17,8 +17,8 @@ mod window;
 
 #[cfg(test)]
 pub(crate) use geometry::band_offset;
-pub(crate) use geometry::{band_coordinate, band_normal, BandAt, BandRotation};
-pub(crate) use sum::{band_sum, shown_at, ShownPoints};
+pub(crate) use geometry::{band_coordinate, band_lanes, band_normal, BandAt, BandRotation};
+pub(crate) use sum::{band_sum, shown_at, ShownBands, ShownPoints};
 pub(crate) use window::Band;
 pub use window::{FadeWindow, FootprintBands};
 

@@ -1,7 +1,7 @@
 //! The scalar band sum: the shown bands of a footprint at a point, in band order.
 
 use super::aperiodic::blend;
-use super::geometry::{band_at, band_points};
+use super::geometry::{band_at, band_offset, band_points};
 use super::{Band, BandAt, Decorrelation, FootprintBands};
 use crate::float::Real;
 
@@ -86,20 +86,7 @@ impl<const D: usize, const K: usize, F: Real> ShownPoints<D, K, F> {
         log2_width: f32,
         bands: &FootprintBands<K>,
     ) -> Option<Self> {
-        if bands.bands().decorrelation() != Decorrelation::Offsets {
-            return None;
-        }
-        let mut exponents = [0i32; K];
-        let mut weights = [0.0f32; K];
-        let mut count = 0usize;
-        for (band, (e, w)) in bands
-            .shown::<F>(log2_width)
-            .zip(exponents.iter_mut().zip(&mut weights))
-        {
-            (*e, *w) = (band.exponent, band.weight);
-            // At most `K` (the zip ends with the arrays).
-            count = count.saturating_add(1);
-        }
+        let (count, weights, exponents) = shown_offsets::<K, F>(log2_width, bands)?;
         let points = band_points::<N, D, K, F>(p, &exponents, count)?;
         Some(ShownPoints {
             count,
@@ -114,4 +101,62 @@ impl<const D: usize, const K: usize, F: Real> ShownPoints<D, K, F> {
     pub(crate) fn point(&self, l: usize) -> [F; D] {
         core::array::from_fn(|axis| self.points[axis][l])
     }
+}
+
+/// The bands a footprint shows at one `log2_width`, with [`Decorrelation::Offsets`]: the first
+/// `count` lanes hold each shown band's weight, frequency exponent and offset per axis (see
+/// [`band_offset`]), in band order. What a batch of points sharing one `log2_width` finds once
+/// (per point, [`ShownPoints`] finds them with the band points).
+#[derive(Clone, Copy)]
+pub(crate) struct ShownBands<const D: usize, const K: usize, F> {
+    pub(crate) count: usize,
+    pub(crate) weights: [f32; K],
+    pub(crate) exponents: [i32; K],
+    /// `offsets[axis][l]`: the offset of lane `l`'s band along `axis`.
+    pub(crate) offsets: [[F; K]; D],
+}
+
+impl<const D: usize, const K: usize, F: Real> ShownBands<D, K, F> {
+    /// The bands `bands` shows at `log2_width` for points of precision `F` on an `N^D` tile, or
+    /// `None` unless they are decorrelated by [`Decorrelation::Offsets`].
+    #[inline(always)]
+    pub(crate) fn of<const N: usize>(log2_width: f32, bands: &FootprintBands<K>) -> Option<Self> {
+        let (count, weights, exponents) = shown_offsets::<K, F>(log2_width, bands)?;
+        let mut offsets = [[F::ZERO; K]; D];
+        for (axis, offsets) in crate::indexed(offsets.iter_mut()) {
+            for (&e, offset) in exponents.iter().zip(offsets.iter_mut()).take(count) {
+                *offset = band_offset::<F>(e, axis, N);
+            }
+        }
+        Some(ShownBands {
+            count,
+            weights,
+            exponents,
+            offsets,
+        })
+    }
+}
+
+/// The count, weights and frequency exponents of the bands `bands` shows at `log2_width`, in
+/// band order, or `None` unless they are decorrelated by [`Decorrelation::Offsets`].
+#[inline(always)]
+fn shown_offsets<const K: usize, F: Real>(
+    log2_width: f32,
+    bands: &FootprintBands<K>,
+) -> Option<(usize, [f32; K], [i32; K])> {
+    if bands.bands().decorrelation() != Decorrelation::Offsets {
+        return None;
+    }
+    let mut exponents = [0i32; K];
+    let mut weights = [0.0f32; K];
+    let mut count = 0usize;
+    for (band, (e, w)) in bands
+        .shown::<F>(log2_width)
+        .zip(exponents.iter_mut().zip(&mut weights))
+    {
+        (*e, *w) = (band.exponent, band.weight);
+        // At most `K` (the zip ends with the arrays).
+        count = count.saturating_add(1);
+    }
+    Some((count, weights, exponents))
 }

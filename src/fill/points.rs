@@ -4,6 +4,7 @@ use super::Batch;
 use crate::coord::Coord;
 use crate::coord::{as_3d, finite};
 use crate::eval::{Eval, PerPoint};
+use crate::float::Real;
 use crate::indexed;
 use crate::lanes;
 use crate::projected::{unit_normal, Projection};
@@ -55,6 +56,21 @@ impl<T: Coord, const D: usize> Batch<D> for [[T; D]] {
                     };
                 }
                 return;
+            }
+            // The shown bands once for the batch, the bands of 8 points at a time.
+            Eval::Multiband { bands, log2_width }
+                if lanes::VECTOR_UNITS
+                    && lanes::multiband_points::<T, N, D, K>(
+                        tile.coefficients_exact(),
+                        bands,
+                        *log2_width,
+                        points,
+                        out,
+                        |sum| tile.normalised_in(sum).to_f32(),
+                        |p| tile.multiband(p, bands, *log2_width),
+                    ) =>
+            {
+                return
             }
             _ => {}
         }
