@@ -115,12 +115,12 @@ WnAxis wn_lattice(float p, uint n_2)
     float c = floor(p);
     mid = c;
     if ((abs(p) < 4194304.0)) {
-        float h = (c + 0.5);
-        if ((p > h)) {
+        float h_1 = (c + 0.5);
+        if ((p > h_1)) {
             mid = (c + 1.0);
             t = ((c + 1.5) - p);
         } else {
-            t = (h - p);
+            t = (h_1 - p);
         }
     } else {
         t = (0.5 - (p - c));
@@ -173,8 +173,8 @@ float wn_basis(float t_3)
     bool _e19 = local_2;
     if (_e19) {
         float a_7 = (t_3 - 1.0);
-        float b_7 = (2.0 - t_3);
-        return (1.0 - (((a_7 * a_7) + (b_7 * b_7)) * 0.5));
+        float b_10 = (2.0 - t_3);
+        return (1.0 - (((a_7 * a_7) + (b_10 * b_10)) * 0.5));
     }
     if ((t_3 >= 2.0)) {
         local_3 = (t_3 < 3.0);
@@ -227,11 +227,11 @@ float wavelet_noise_2d(Texture2D<float4> tile_2, float2 p_1)
     if (!(_e9)) {
         return 0.0;
     }
-    uint n_9 = NagaDimensions2D(tile_2).x;
-    const WnAxis _e15 = wn_lattice(p_1.x, n_9);
-    const WnAxis _e17 = wn_lattice(p_1.y, n_9);
-    const uint3 _e19 = wn_neighbours(_e15.mid, n_9);
-    const uint3 _e21 = wn_neighbours(_e17.mid, n_9);
+    uint n_10 = NagaDimensions2D(tile_2).x;
+    const WnAxis _e15 = wn_lattice(p_1.x, n_10);
+    const WnAxis _e17 = wn_lattice(p_1.y, n_10);
+    const uint3 _e19 = wn_neighbours(_e15.mid, n_10);
+    const uint3 _e21 = wn_neighbours(_e17.mid, n_10);
     const float3 _e23 = wn_weights(_e15.t);
     const float3 _e25 = wn_weights(_e17.t);
     const float _e26 = wn_sum_2d(tile_2, _e19, _e21, _e23, _e25);
@@ -253,11 +253,11 @@ float3 wavelet_noise_gradient_2d(Texture2D<float4> tile_3, float2 p_2)
     if (!(_e9)) {
         return (0.0).xxx;
     }
-    uint n_10 = NagaDimensions2D(tile_3).x;
-    const WnAxis _e16 = wn_lattice(p_2.x, n_10);
-    const WnAxis _e18 = wn_lattice(p_2.y, n_10);
-    const uint3 _e20 = wn_neighbours(_e16.mid, n_10);
-    const uint3 _e22 = wn_neighbours(_e18.mid, n_10);
+    uint n_11 = NagaDimensions2D(tile_3).x;
+    const WnAxis _e16 = wn_lattice(p_2.x, n_11);
+    const WnAxis _e18 = wn_lattice(p_2.y, n_11);
+    const uint3 _e20 = wn_neighbours(_e16.mid, n_11);
+    const uint3 _e22 = wn_neighbours(_e18.mid, n_11);
     const float3 _e24 = wn_weights(_e16.t);
     const float3 _e26 = wn_weights(_e18.t);
     const float _e27 = wn_sum_2d(tile_3, _e20, _e22, _e24, _e26);
@@ -322,13 +322,13 @@ float wavelet_noise_3d(Texture3D<float4> tile_7, float3 p_3)
     if (!(_e15)) {
         return 0.0;
     }
-    uint n_11 = NagaDimensions3D(tile_7).x;
-    const WnAxis _e21 = wn_lattice(p_3.x, n_11);
-    const WnAxis _e23 = wn_lattice(p_3.y, n_11);
-    const WnAxis _e25 = wn_lattice(p_3.z, n_11);
-    const uint3 _e27 = wn_neighbours(_e21.mid, n_11);
-    const uint3 _e29 = wn_neighbours(_e23.mid, n_11);
-    const uint3 _e31 = wn_neighbours(_e25.mid, n_11);
+    uint n_12 = NagaDimensions3D(tile_7).x;
+    const WnAxis _e21 = wn_lattice(p_3.x, n_12);
+    const WnAxis _e23 = wn_lattice(p_3.y, n_12);
+    const WnAxis _e25 = wn_lattice(p_3.z, n_12);
+    const uint3 _e27 = wn_neighbours(_e21.mid, n_12);
+    const uint3 _e29 = wn_neighbours(_e23.mid, n_12);
+    const uint3 _e31 = wn_neighbours(_e25.mid, n_12);
     const float3 _e33 = wn_weights(_e21.t);
     const float3 _e35 = wn_weights(_e23.t);
     const float3 _e37 = wn_weights(_e25.t);
@@ -359,13 +359,13 @@ float4 wavelet_noise_gradient_3d(Texture3D<float4> tile_8, float3 p_4)
     if (!(_e15)) {
         return (0.0).xxxx;
     }
-    uint n_12 = NagaDimensions3D(tile_8).x;
-    const WnAxis _e22 = wn_lattice(p_4.x, n_12);
-    const WnAxis _e24 = wn_lattice(p_4.y, n_12);
-    const WnAxis _e26 = wn_lattice(p_4.z, n_12);
-    const uint3 _e28 = wn_neighbours(_e22.mid, n_12);
-    const uint3 _e30 = wn_neighbours(_e24.mid, n_12);
-    const uint3 _e32 = wn_neighbours(_e26.mid, n_12);
+    uint n_13 = NagaDimensions3D(tile_8).x;
+    const WnAxis _e22 = wn_lattice(p_4.x, n_13);
+    const WnAxis _e24 = wn_lattice(p_4.y, n_13);
+    const WnAxis _e26 = wn_lattice(p_4.z, n_13);
+    const uint3 _e28 = wn_neighbours(_e22.mid, n_13);
+    const uint3 _e30 = wn_neighbours(_e24.mid, n_13);
+    const uint3 _e32 = wn_neighbours(_e26.mid, n_13);
     const float3 _e34 = wn_weights(_e22.t);
     const float3 _e36 = wn_weights(_e24.t);
     const float3 _e38 = wn_weights(_e26.t);
@@ -400,8 +400,8 @@ float3 wn_unit_normal(float3 normal)
         return (0.0).xxx;
     }
     float3 _e35 = v;
-    float3 s_5 = (_e35 / (largest).xxx);
-    return (s_5 / (sqrt((((s_5.x * s_5.x) + (s_5.y * s_5.y)) + (s_5.z * s_5.z)))).xxx);
+    float3 s_8 = (_e35 / (largest).xxx);
+    return (s_8 / (sqrt((((s_8.x * s_8.x) + (s_8.y * s_8.y)) + (s_8.z * s_8.z)))).xxx);
 }
 
 int3 naga_f2i32(float3 value) {
@@ -535,13 +535,13 @@ float wavelet_noise_projected(Texture3D<float4> tile_10, float3 p_5, float3 norm
     if (all((_e19 == (0.0).xxx))) {
         return 0.0;
     }
-    uint n_13 = NagaDimensions3D(tile_10).x;
+    uint n_14 = NagaDimensions3D(tile_10).x;
     float3 c_2 = floor(p_5);
-    const uint _e29 = wn_wrap(c_2.x, n_13);
-    const uint _e31 = wn_wrap(c_2.y, n_13);
-    const uint _e33 = wn_wrap(c_2.z, n_13);
-    uint3 cell_3 = uint3(_e29, _e31, _e33);
-    const float _e36 = wn_projected_at(tile_10, cell_3, (p_5 - c_2), _e19, n_13);
+    const uint _e29 = wn_wrap(c_2.x, n_14);
+    const uint _e31 = wn_wrap(c_2.y, n_14);
+    const uint _e33 = wn_wrap(c_2.z, n_14);
+    uint3 cell_4 = uint3(_e29, _e31, _e33);
+    const float _e36 = wn_projected_at(tile_10, cell_4, (p_5 - c_2), _e19, n_14);
     return _e36;
 }
 
@@ -612,11 +612,11 @@ WnSplit wn_scaled_split(float x_7, int e, uint n_5)
         }
     } else {
         if ((shift > int(-24))) {
-            uint s_6 = uint(naga_neg(shift));
+            uint s_9 = uint(naga_neg(shift));
             uint _e53 = m_1;
-            whole = naga_mod((_e53 >> s_6), n_5);
+            whole = naga_mod((_e53 >> s_9), n_5);
             uint _e56 = m_1;
-            part = ldexp(float((_e56 & ((1u << s_6) - 1u))), shift);
+            part = ldexp(float((_e56 & ((1u << s_9) - 1u))), shift);
         } else {
             uint _e64 = m_1;
             part = ldexp(float(_e64), shift);
@@ -796,7 +796,7 @@ float wavelet_noise_multiband_2d(Texture2D<float4> tile_11, float2 p_6, WnBands 
     if (!(_e11)) {
         return 0.0;
     }
-    uint n_14 = NagaDimensions2D(tile_11).x;
+    uint n_15 = NagaDimensions2D(tile_11).x;
     uint2 loop_bound_6 = uint2(4294967295u, 4294967295u);
     bool loop_init_6 = true;
     while(true) {
@@ -826,12 +826,12 @@ float wavelet_noise_multiband_2d(Texture2D<float4> tile_11, float2 p_6, WnBands 
             }
             uint _e42 = b_4;
             int e_3 = asint(asuint(asint(asuint(bands_1.first_band) + asuint(int(_e42)))) + asuint(int(1)));
-            const WnSplit _e49 = wn_band_split(p_6.x, e_3, 0u, n_14);
-            const WnAxis _e50 = wn_lattice_split(_e49, n_14);
-            const WnSplit _e53 = wn_band_split(p_6.y, e_3, 1u, n_14);
-            const WnAxis _e54 = wn_lattice_split(_e53, n_14);
-            const uint3 _e56 = wn_neighbours(_e50.mid, n_14);
-            const uint3 _e58 = wn_neighbours(_e54.mid, n_14);
+            const WnSplit _e49 = wn_band_split(p_6.x, e_3, 0u, n_15);
+            const WnAxis _e50 = wn_lattice_split(_e49, n_15);
+            const WnSplit _e53 = wn_band_split(p_6.y, e_3, 1u, n_15);
+            const WnAxis _e54 = wn_lattice_split(_e53, n_15);
+            const uint3 _e56 = wn_neighbours(_e50.mid, n_15);
+            const uint3 _e58 = wn_neighbours(_e54.mid, n_15);
             float _e59 = sum_1;
             const float3 _e61 = wn_weights(_e50.t);
             const float3 _e63 = wn_weights(_e54.t);
@@ -868,7 +868,7 @@ float wavelet_noise_multiband_3d(Texture3D<float4> tile_12, float3 p_7, WnBands 
     if (!(_e17)) {
         return 0.0;
     }
-    uint n_15 = NagaDimensions3D(tile_12).x;
+    uint n_16 = NagaDimensions3D(tile_12).x;
     uint2 loop_bound_7 = uint2(4294967295u, 4294967295u);
     bool loop_init_7 = true;
     while(true) {
@@ -898,15 +898,15 @@ float wavelet_noise_multiband_3d(Texture3D<float4> tile_12, float3 p_7, WnBands 
             }
             uint _e48 = b_5;
             int e_4 = asint(asuint(asint(asuint(bands_2.first_band) + asuint(int(_e48)))) + asuint(int(1)));
-            const WnSplit _e55 = wn_band_split(p_7.x, e_4, 0u, n_15);
-            const WnAxis _e56 = wn_lattice_split(_e55, n_15);
-            const WnSplit _e59 = wn_band_split(p_7.y, e_4, 1u, n_15);
-            const WnAxis _e60 = wn_lattice_split(_e59, n_15);
-            const WnSplit _e63 = wn_band_split(p_7.z, e_4, 2u, n_15);
-            const WnAxis _e64 = wn_lattice_split(_e63, n_15);
-            const uint3 _e66 = wn_neighbours(_e56.mid, n_15);
-            const uint3 _e68 = wn_neighbours(_e60.mid, n_15);
-            const uint3 _e70 = wn_neighbours(_e64.mid, n_15);
+            const WnSplit _e55 = wn_band_split(p_7.x, e_4, 0u, n_16);
+            const WnAxis _e56 = wn_lattice_split(_e55, n_16);
+            const WnSplit _e59 = wn_band_split(p_7.y, e_4, 1u, n_16);
+            const WnAxis _e60 = wn_lattice_split(_e59, n_16);
+            const WnSplit _e63 = wn_band_split(p_7.z, e_4, 2u, n_16);
+            const WnAxis _e64 = wn_lattice_split(_e63, n_16);
+            const uint3 _e66 = wn_neighbours(_e56.mid, n_16);
+            const uint3 _e68 = wn_neighbours(_e60.mid, n_16);
+            const uint3 _e70 = wn_neighbours(_e64.mid, n_16);
             const float3 _e72 = wn_weights(_e56.t);
             const float3 _e74 = wn_weights(_e60.t);
             const float3 _e76 = wn_weights(_e64.t);
@@ -948,7 +948,7 @@ float wavelet_noise_multiband_projected(Texture3D<float4> tile_13, float3 p_8, f
     if (all((_e21 == (0.0).xxx))) {
         return 0.0;
     }
-    uint n_16 = NagaDimensions3D(tile_13).x;
+    uint n_17 = NagaDimensions3D(tile_13).x;
     uint2 loop_bound_8 = uint2(4294967295u, 4294967295u);
     bool loop_init_8 = true;
     while(true) {
@@ -978,13 +978,13 @@ float wavelet_noise_multiband_projected(Texture3D<float4> tile_13, float3 p_8, f
             }
             uint _e55 = b_6;
             int e_5 = asint(asuint(asint(asuint(bands_3.first_band) + asuint(int(_e55)))) + asuint(int(1)));
-            const WnSplit _e62 = wn_band_split(p_8.x, e_5, 0u, n_16);
-            const WnSplit _e65 = wn_band_split(p_8.y, e_5, 1u, n_16);
-            const WnSplit _e68 = wn_band_split(p_8.z, e_5, 2u, n_16);
-            uint3 cell_4 = uint3(_e62.cell, _e65.cell, _e68.cell);
-            float3 frac_2 = float3(_e62.frac_, _e65.frac_, _e68.frac_);
+            const WnSplit _e62 = wn_band_split(p_8.x, e_5, 0u, n_17);
+            const WnSplit _e65 = wn_band_split(p_8.y, e_5, 1u, n_17);
+            const WnSplit _e68 = wn_band_split(p_8.z, e_5, 2u, n_17);
+            uint3 cell_5 = uint3(_e62.cell, _e65.cell, _e68.cell);
+            float3 frac_3 = float3(_e62.frac_, _e65.frac_, _e68.frac_);
             float _e77 = sum_3;
-            const float _e78 = wn_projected_at(tile_13, cell_4, frac_2, _e21, n_16);
+            const float _e78 = wn_projected_at(tile_13, cell_5, frac_3, _e21, n_17);
             sum_3 = (_e77 + (weight_2 * _e78));
         }
     }
@@ -992,45 +992,478 @@ float wavelet_noise_multiband_projected(Texture3D<float4> tile_13, float3 p_8, f
     return (_e84 * bands_3.scale);
 }
 
-float wavelet_noise_log2_footprint(float3 dx, float3 dy)
+float wn_saturate(float x_9)
+{
+    const bool _e1 = wn_is_nan(x_9);
+    if (_e1) {
+        return 0.0;
+    }
+    float largest_1 = asfloat(2139095039u);
+    return clamp(x_9, -(largest_1), largest_1);
+}
+
+float3 wavelet_noise_multiband_gradient_2d(Texture2D<float4> tile_14, float2 p_9, WnBands bands_4, float s_5)
 {
     bool local_18 = (bool)0;
+    float sum_4 = 0.0;
+    float2 grad = (0.0).xx;
+    uint b_7 = 0u;
+
+    const bool _e5 = wn_is_finite(p_9.x);
+    if (_e5) {
+        const bool _e9 = wn_is_finite(p_9.y);
+        local_18 = _e9;
+    } else {
+        local_18 = false;
+    }
+    bool _e11 = local_18;
+    if (!(_e11)) {
+        return (0.0).xxx;
+    }
+    uint n_18 = NagaDimensions2D(tile_14).x;
+    uint2 loop_bound_9 = uint2(4294967295u, 4294967295u);
+    bool loop_init_9 = true;
+    while(true) {
+        if (all(loop_bound_9 == uint2(0u, 0u))) { break; }
+        loop_bound_9 -= uint2(loop_bound_9.y == 0u, 1u);
+        if (!loop_init_9) {
+            uint _e82 = b_7;
+            b_7 = (_e82 + 1u);
+        }
+        loop_init_9 = false;
+        uint _e24 = b_7;
+        if ((_e24 < min(bands_4.count, 16u))) {
+        } else {
+            break;
+        }
+        {
+            uint _e29 = b_7;
+            const float _e30 = wn_band_fade(bands_4, _e29, s_5);
+            if ((_e30 == 0.0)) {
+                break;
+            }
+            uint _e34 = b_7;
+            uint _e38 = b_7;
+            float weight_3 = (bands_4.weights[min(uint((_e34 >> 2u)), 3u)][min(uint((_e38 & 3u)), 3u)] * _e30);
+            if ((weight_3 == 0.0)) {
+                continue;
+            }
+            uint _e46 = b_7;
+            int e_6 = asint(asuint(asint(asuint(bands_4.first_band) + asuint(int(_e46)))) + asuint(int(1)));
+            const WnSplit _e53 = wn_band_split(p_9.x, e_6, 0u, n_18);
+            const WnAxis _e54 = wn_lattice_split(_e53, n_18);
+            const WnSplit _e57 = wn_band_split(p_9.y, e_6, 1u, n_18);
+            const WnAxis _e58 = wn_lattice_split(_e57, n_18);
+            const uint3 _e60 = wn_neighbours(_e54.mid, n_18);
+            const uint3 _e62 = wn_neighbours(_e58.mid, n_18);
+            const float3 _e64 = wn_weights(_e54.t);
+            const float3 _e66 = wn_weights(_e58.t);
+            float _e67 = sum_4;
+            const float _e68 = wn_sum_2d(tile_14, _e60, _e62, _e64, _e66);
+            sum_4 = (_e67 + (weight_3 * _e68));
+            const float3 _e72 = wn_derivative_weights(_e54.t);
+            const float _e73 = wn_sum_2d(tile_14, _e60, _e62, _e72, _e66);
+            const float3 _e75 = wn_derivative_weights(_e58.t);
+            const float _e76 = wn_sum_2d(tile_14, _e60, _e62, _e64, _e75);
+            float2 band = float2(_e73, _e76);
+            float2 _e78 = grad;
+            grad = (_e78 + (ldexp(weight_3, e_6) * band));
+        }
+    }
+    float2 _e85 = grad;
+    float2 g = (_e85 * bands_4.scale);
+    float _e88 = sum_4;
+    const float _e92 = wn_saturate(g.x);
+    const float _e94 = wn_saturate(g.y);
+    return float3((_e88 * bands_4.scale), _e92, _e94);
+}
+
+float4 wavelet_noise_multiband_gradient_3d(Texture3D<float4> tile_15, float3 p_10, WnBands bands_5, float s_6)
+{
     bool local_19 = (bool)0;
+    bool local_20 = (bool)0;
+    float sum_5 = 0.0;
+    float3 grad_1 = (0.0).xxx;
+    uint b_8 = 0u;
+
+    const bool _e5 = wn_is_finite(p_10.x);
+    if (_e5) {
+        const bool _e9 = wn_is_finite(p_10.y);
+        local_19 = _e9;
+    } else {
+        local_19 = false;
+    }
+    bool _e11 = local_19;
+    if (_e11) {
+        const bool _e15 = wn_is_finite(p_10.z);
+        local_20 = _e15;
+    } else {
+        local_20 = false;
+    }
+    bool _e17 = local_20;
+    if (!(_e17)) {
+        return (0.0).xxxx;
+    }
+    uint n_19 = NagaDimensions3D(tile_15).x;
+    uint2 loop_bound_10 = uint2(4294967295u, 4294967295u);
+    bool loop_init_10 = true;
+    while(true) {
+        if (all(loop_bound_10 == uint2(0u, 0u))) { break; }
+        loop_bound_10 -= uint2(loop_bound_10.y == 0u, 1u);
+        if (!loop_init_10) {
+            uint _e99 = b_8;
+            b_8 = (_e99 + 1u);
+        }
+        loop_init_10 = false;
+        uint _e30 = b_8;
+        if ((_e30 < min(bands_5.count, 16u))) {
+        } else {
+            break;
+        }
+        {
+            uint _e35 = b_8;
+            const float _e36 = wn_band_fade(bands_5, _e35, s_6);
+            if ((_e36 == 0.0)) {
+                break;
+            }
+            uint _e40 = b_8;
+            uint _e44 = b_8;
+            float weight_4 = (bands_5.weights[min(uint((_e40 >> 2u)), 3u)][min(uint((_e44 & 3u)), 3u)] * _e36);
+            if ((weight_4 == 0.0)) {
+                continue;
+            }
+            uint _e52 = b_8;
+            int e_7 = asint(asuint(asint(asuint(bands_5.first_band) + asuint(int(_e52)))) + asuint(int(1)));
+            const WnSplit _e59 = wn_band_split(p_10.x, e_7, 0u, n_19);
+            const WnAxis _e60 = wn_lattice_split(_e59, n_19);
+            const WnSplit _e63 = wn_band_split(p_10.y, e_7, 1u, n_19);
+            const WnAxis _e64 = wn_lattice_split(_e63, n_19);
+            const WnSplit _e67 = wn_band_split(p_10.z, e_7, 2u, n_19);
+            const WnAxis _e68 = wn_lattice_split(_e67, n_19);
+            const uint3 _e70 = wn_neighbours(_e60.mid, n_19);
+            const uint3 _e72 = wn_neighbours(_e64.mid, n_19);
+            const uint3 _e74 = wn_neighbours(_e68.mid, n_19);
+            const float3 _e76 = wn_weights(_e60.t);
+            const float3 _e78 = wn_weights(_e64.t);
+            const float3 _e80 = wn_weights(_e68.t);
+            float _e81 = sum_5;
+            const float _e82 = wn_sum_3d(tile_15, _e70, _e72, _e74, _e76, _e78, _e80);
+            sum_5 = (_e81 + (weight_4 * _e82));
+            const float3 _e86 = wn_derivative_weights(_e60.t);
+            const float _e87 = wn_sum_3d(tile_15, _e70, _e72, _e74, _e86, _e78, _e80);
+            const float3 _e89 = wn_derivative_weights(_e64.t);
+            const float _e90 = wn_sum_3d(tile_15, _e70, _e72, _e74, _e76, _e89, _e80);
+            const float3 _e92 = wn_derivative_weights(_e68.t);
+            const float _e93 = wn_sum_3d(tile_15, _e70, _e72, _e74, _e76, _e78, _e92);
+            float3 band_1 = float3(_e87, _e90, _e93);
+            float3 _e95 = grad_1;
+            grad_1 = (_e95 + (ldexp(weight_4, e_7) * band_1));
+        }
+    }
+    float3 _e102 = grad_1;
+    float3 g_1 = (_e102 * bands_5.scale);
+    float _e105 = sum_5;
+    const float _e109 = wn_saturate(g_1.x);
+    const float _e111 = wn_saturate(g_1.y);
+    const float _e113 = wn_saturate(g_1.z);
+    return float4((_e105 * bands_5.scale), _e109, _e111, _e113);
+}
+
+float wn_basis_derivative(float t_4)
+{
+    bool local_21 = (bool)0;
+    bool local_22 = (bool)0;
+    bool local_23 = (bool)0;
+
+    if ((t_4 > 0.0)) {
+        local_21 = (t_4 < 1.0);
+    } else {
+        local_21 = false;
+    }
+    bool _e8 = local_21;
+    if (_e8) {
+        return t_4;
+    }
+    if ((t_4 >= 1.0)) {
+        local_22 = (t_4 < 2.0);
+    } else {
+        local_22 = false;
+    }
+    bool _e16 = local_22;
+    if (_e16) {
+        return (3.0 - (2.0 * t_4));
+    }
+    if ((t_4 >= 2.0)) {
+        local_23 = (t_4 < 3.0);
+    } else {
+        local_23 = false;
+    }
+    bool _e28 = local_23;
+    if (_e28) {
+        return (t_4 - 3.0);
+    }
+    return 0.0;
+}
+
+float4 wn_projected_gradient_at(Texture3D<float4> tile_16, uint3 cell_3, float3 frac_2, float3 nrm_1, uint n_9)
+{
+    float sum_6 = 0.0;
+    float3 h = (0.0).xxx;
+    int k2_1 = (int)0;
+    int k1_1 = (int)0;
+    int k0_1 = (int)0;
+    bool local_24 = (bool)0;
+    bool local_25 = (bool)0;
+    bool local_26 = (bool)0;
+    bool local_27 = (bool)0;
+
+    float3 support_1 = ((3.0 * abs(nrm_1)) + (3.0 * sqrt((max(((1.0).xxx - (nrm_1 * nrm_1)), (0.0).xxx) * 0.5))));
+    int3 lo_2 = naga_f2i32(ceil((frac_2 - support_1)));
+    int3 hi_2 = naga_f2i32(floor((frac_2 + support_1)));
+    k2_1 = lo_2.z;
+    uint2 loop_bound_11 = uint2(4294967295u, 4294967295u);
+    bool loop_init_11 = true;
+    while(true) {
+        if (all(loop_bound_11 == uint2(0u, 0u))) { break; }
+        loop_bound_11 -= uint2(loop_bound_11.y == 0u, 1u);
+        if (!loop_init_11) {
+            int _e152 = k2_1;
+            k2_1 = asint(asuint(_e152) + asuint(int(1)));
+        }
+        loop_init_11 = false;
+        int _e34 = k2_1;
+        if ((_e34 <= hi_2.z)) {
+        } else {
+            break;
+        }
+        {
+            int _e38 = k2_1;
+            float d2_1 = (frac_2.z - float(_e38));
+            int _e42 = k2_1;
+            const uint _e43 = wn_offset(cell_3.z, _e42, n_9);
+            k1_1 = lo_2.y;
+            uint2 loop_bound_12 = uint2(4294967295u, 4294967295u);
+            bool loop_init_12 = true;
+            while(true) {
+                if (all(loop_bound_12 == uint2(0u, 0u))) { break; }
+                loop_bound_12 -= uint2(loop_bound_12.y == 0u, 1u);
+                if (!loop_init_12) {
+                    int _e149 = k1_1;
+                    k1_1 = asint(asuint(_e149) + asuint(int(1)));
+                }
+                loop_init_12 = false;
+                int _e46 = k1_1;
+                if ((_e46 <= hi_2.y)) {
+                } else {
+                    break;
+                }
+                {
+                    int _e50 = k1_1;
+                    float d1_1 = (frac_2.y - float(_e50));
+                    int _e54 = k1_1;
+                    const uint _e55 = wn_offset(cell_3.y, _e54, n_9);
+                    k0_1 = lo_2.x;
+                    uint2 loop_bound_13 = uint2(4294967295u, 4294967295u);
+                    bool loop_init_13 = true;
+                    while(true) {
+                        if (all(loop_bound_13 == uint2(0u, 0u))) { break; }
+                        loop_bound_13 -= uint2(loop_bound_13.y == 0u, 1u);
+                        if (!loop_init_13) {
+                            int _e146 = k0_1;
+                            k0_1 = asint(asuint(_e146) + asuint(int(1)));
+                        }
+                        loop_init_13 = false;
+                        int _e58 = k0_1;
+                        if ((_e58 <= hi_2.x)) {
+                        } else {
+                            break;
+                        }
+                        {
+                            int _e62 = k0_1;
+                            float d0_1 = (frac_2.x - float(_e62));
+                            float along_1 = (((nrm_1.x * d0_1) + (nrm_1.y * d1_1)) + (nrm_1.z * d2_1));
+                            float half_along_1 = (along_1 * 0.5);
+                            float t0_ = ((1.5 - d0_1) + (nrm_1.x * half_along_1));
+                            float t1_ = ((1.5 - d1_1) + (nrm_1.y * half_along_1));
+                            float t2_ = ((1.5 - d2_1) + (nrm_1.z * half_along_1));
+                            const float _e90 = wn_basis(t0_);
+                            const float _e91 = wn_basis(t1_);
+                            const float _e92 = wn_basis(t2_);
+                            if ((_e90 == 0.0)) {
+                                local_24 = (_e91 == 0.0);
+                            } else {
+                                local_24 = false;
+                            }
+                            bool _e100 = local_24;
+                            if (_e100) {
+                                local_25 = (_e92 == 0.0);
+                            } else {
+                                local_25 = false;
+                            }
+                            bool _e106 = local_25;
+                            if (_e106) {
+                                continue;
+                            }
+                            int _e108 = k0_1;
+                            const uint _e109 = wn_offset(cell_3.x, _e108, n_9);
+                            float4 _e112 = tile_16.Load(int4(uint3(_e109, _e55, _e43), int(0)));
+                            float c_3 = _e112.x;
+                            if ((_e90 != 0.0)) {
+                                local_26 = (_e91 != 0.0);
+                            } else {
+                                local_26 = false;
+                            }
+                            bool _e121 = local_26;
+                            if (_e121) {
+                                local_27 = (_e92 != 0.0);
+                            } else {
+                                local_27 = false;
+                            }
+                            bool _e127 = local_27;
+                            if (_e127) {
+                                float _e128 = sum_6;
+                                sum_6 = (_e128 + (((_e90 * _e91) * _e92) * c_3));
+                            }
+                            const float _e133 = wn_basis_derivative(t0_);
+                            const float _e134 = wn_basis_derivative(t1_);
+                            const float _e135 = wn_basis_derivative(t2_);
+                            float3 _e136 = h;
+                            h = (_e136 + (c_3 * float3(((_e133 * _e91) * _e92), ((_e90 * _e134) * _e92), ((_e90 * _e91) * _e135))));
+                        }
+                    }
+                }
+            }
+        }
+    }
+    float _e157 = h.x;
+    float _e161 = h.y;
+    float _e166 = h.z;
+    float along_2 = (((nrm_1.x * _e157) + (nrm_1.y * _e161)) + (nrm_1.z * _e166));
+    float _e169 = sum_6;
+    float3 _e171 = h;
+    return float4(_e169, ((nrm_1 * along_2) - _e171));
+}
+
+float4 wavelet_noise_multiband_projected_gradient(Texture3D<float4> tile_17, float3 p_11, float3 normal_3, WnBands bands_6, float s_7)
+{
+    bool local_28 = (bool)0;
+    bool local_29 = (bool)0;
+    float sum_7 = 0.0;
+    float3 grad_2 = (0.0).xxx;
+    uint b_9 = 0u;
+
+    const bool _e6 = wn_is_finite(p_11.x);
+    if (_e6) {
+        const bool _e10 = wn_is_finite(p_11.y);
+        local_28 = _e10;
+    } else {
+        local_28 = false;
+    }
+    bool _e12 = local_28;
+    if (_e12) {
+        const bool _e16 = wn_is_finite(p_11.z);
+        local_29 = _e16;
+    } else {
+        local_29 = false;
+    }
+    bool _e18 = local_29;
+    if (!(_e18)) {
+        return (0.0).xxxx;
+    }
+    const float3 _e22 = wn_unit_normal(normal_3);
+    if (all((_e22 == (0.0).xxx))) {
+        return (0.0).xxxx;
+    }
+    uint n_20 = NagaDimensions3D(tile_17).x;
+    uint2 loop_bound_14 = uint2(4294967295u, 4294967295u);
+    bool loop_init_14 = true;
+    while(true) {
+        if (all(loop_bound_14 == uint2(0u, 0u))) { break; }
+        loop_bound_14 -= uint2(loop_bound_14.y == 0u, 1u);
+        if (!loop_init_14) {
+            uint _e92 = b_9;
+            b_9 = (_e92 + 1u);
+        }
+        loop_init_14 = false;
+        uint _e38 = b_9;
+        if ((_e38 < min(bands_6.count, 16u))) {
+        } else {
+            break;
+        }
+        {
+            uint _e43 = b_9;
+            const float _e44 = wn_band_fade(bands_6, _e43, s_7);
+            if ((_e44 == 0.0)) {
+                break;
+            }
+            uint _e48 = b_9;
+            uint _e52 = b_9;
+            float weight_5 = (bands_6.weights[min(uint((_e48 >> 2u)), 3u)][min(uint((_e52 & 3u)), 3u)] * _e44);
+            if ((weight_5 == 0.0)) {
+                continue;
+            }
+            uint _e60 = b_9;
+            int e_8 = asint(asuint(asint(asuint(bands_6.first_band) + asuint(int(_e60)))) + asuint(int(1)));
+            const WnSplit _e67 = wn_band_split(p_11.x, e_8, 0u, n_20);
+            const WnSplit _e70 = wn_band_split(p_11.y, e_8, 1u, n_20);
+            const WnSplit _e73 = wn_band_split(p_11.z, e_8, 2u, n_20);
+            uint3 cell_6 = uint3(_e67.cell, _e70.cell, _e73.cell);
+            float3 frac_4 = float3(_e67.frac_, _e70.frac_, _e73.frac_);
+            const float4 _e82 = wn_projected_gradient_at(tile_17, cell_6, frac_4, _e22, n_20);
+            float _e83 = sum_7;
+            sum_7 = (_e83 + (weight_5 * _e82.x));
+            float3 _e87 = grad_2;
+            grad_2 = (_e87 + (ldexp(weight_5, e_8) * _e82.yzw));
+        }
+    }
+    float3 _e95 = grad_2;
+    float3 g_2 = (_e95 * bands_6.scale);
+    float _e98 = sum_7;
+    const float _e102 = wn_saturate(g_2.x);
+    const float _e104 = wn_saturate(g_2.y);
+    const float _e106 = wn_saturate(g_2.z);
+    return float4((_e98 * bands_6.scale), _e102, _e104, _e106);
+}
+
+float wavelet_noise_log2_footprint(float3 dx, float3 dy)
+{
+    bool local_30 = (bool)0;
+    bool local_31 = (bool)0;
 
     uint3 mx = (asuint(dx) & (2147483647u).xxx);
     uint3 my = (asuint(dy) & (2147483647u).xxx);
     if (!(any((mx > (2139095040u).xxx)))) {
-        local_18 = any((my > (2139095040u).xxx));
+        local_30 = any((my > (2139095040u).xxx));
     } else {
-        local_18 = true;
+        local_30 = true;
     }
-    bool _e22 = local_18;
+    bool _e22 = local_30;
     if (_e22) {
         return asfloat(2139095040u);
     }
     if (!(any((mx == (2139095040u).xxx)))) {
-        local_19 = any((my == (2139095040u).xxx));
+        local_31 = any((my == (2139095040u).xxx));
     } else {
-        local_19 = true;
+        local_31 = true;
     }
-    bool _e37 = local_19;
+    bool _e37 = local_31;
     if (_e37) {
         return asfloat(2139095040u);
     }
     float3 a_8 = abs(dx);
-    float3 b_8 = abs(dy);
-    float largest_1 = max(max(a_8.x, max(a_8.y, a_8.z)), max(b_8.x, max(b_8.y, b_8.z)));
-    if ((largest_1 == 0.0)) {
+    float3 b_11 = abs(dy);
+    float largest_2 = max(max(a_8.x, max(a_8.y, a_8.z)), max(b_11.x, max(b_11.y, b_11.z)));
+    if ((largest_2 == 0.0)) {
         return asfloat(4286578688u);
     }
-    float3 u_1 = (dx / (largest_1).xxx);
-    float3 v_1 = (dy / (largest_1).xxx);
+    float3 u_1 = (dx / (largest_2).xxx);
+    float3 v_1 = (dy / (largest_2).xxx);
     float uu = dot(u_1, u_1);
     float vv = dot(v_1, v_1);
     float uv = dot(u_1, v_1);
     float half_diff = (0.5 * (uu - vv));
     float sigma2_ = ((0.5 * (uu + vv)) + sqrt(((half_diff * half_diff) + (uv * uv))));
-    return (log2(largest_1) + (0.5 * log2(sigma2_)));
+    return (log2(largest_2) + (0.5 * log2(sigma2_)));
 }
 
 float wavelet_noise_log2_footprint_2d(float2 dx_1, float2 dy_1)
@@ -1039,18 +1472,18 @@ float wavelet_noise_log2_footprint_2d(float2 dx_1, float2 dy_1)
     return _e6;
 }
 
-float wavelet_noise_footprint_2d(float2 p_9)
+float wavelet_noise_footprint_2d(float2 p_12)
 {
-    float2 _e1 = ddx(p_9);
-    float2 _e2 = ddy(p_9);
+    float2 _e1 = ddx(p_12);
+    float2 _e2 = ddy(p_12);
     const float _e3 = wavelet_noise_log2_footprint_2d(_e1, _e2);
     return _e3;
 }
 
-float wavelet_noise_footprint_3d(float3 p_10)
+float wavelet_noise_footprint_3d(float3 p_13)
 {
-    float3 _e1 = ddx(p_10);
-    float3 _e2 = ddy(p_10);
+    float3 _e1 = ddx(p_13);
+    float3 _e2 = ddy(p_13);
     const float _e3 = wavelet_noise_log2_footprint(_e1, _e2);
     return _e3;
 }

@@ -1,8 +1,9 @@
 // Wavelet noise (Cook & DeRose 2005, appendix 1: WNoise, WProjectedNoise, WMultibandNoise)
 // evaluated from a tile texture: the same quadratic B-spline, periodic wrap and coefficient
 // layout as the `wavelet-noise` crate (`Tile::sample`, `Tile::sample_with_gradient`,
-// `Tile::sample_projected`, `Tile::multiband`, `Tile::multiband_projected` for 2D and 3D tiles,
-// and `Footprint::Differentials { dx, dy }.log2_width()` for the footprint).
+// `Tile::sample_projected`, `Tile::multiband`, `Tile::multiband_projected`,
+// `Tile::multiband_with_gradient` and `Tile::multiband_projected_with_gradient` for 2D and 3D
+// tiles, and `Footprint::Differentials { dx, dy }.log2_width()` for the footprint).
 //
 // Upload the tile's N^D coefficients (the body of the crate's raw export, little-endian f32) as
 // an `r32float` texture of N x N texels (2D tiles) or N x N x N texels (3D tiles): the
@@ -607,6 +608,226 @@ fn wavelet_noise_multiband_projected(
         sum = sum + weight * wn_projected_at(tile, cell, frac, nrm, n);
     }
     return sum * bands.scale;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Multiband gradients
+//
+// The gradients of the multiband functions above, per unit of `p`, as the crate's
+// src/gradient.rs computes them: a band's fade depends on the footprint and not on the point,
+// so the gradient of `scale * Σ_b weight_b * fade_b * band_b(p * 2^e_b)` is
+// `scale * Σ_b weight_b * fade_b * 2^e_b * ∇band_b`, each band's analytic gradient in band
+// coordinates times the chain-rule factor of its scaling (`ldexp`, exact). The culling, the
+// fade and the value are the value function's, operation by operation.
+
+// A gradient component as the crate returns it: a NaN (a band sum that overflowed both ways) is
+// 0.0, and beyond the f32 range it saturates to ±f32::MAX (band exponents above about 120;
+// WGSL leaves overflow indeterminate, so this holds where the GPU's overflow is infinite).
+fn wn_saturate(x: f32) -> f32 {
+    if (wn_is_nan(x)) {
+        return 0.0;
+    }
+    let largest = bitcast<f32>(0x7f7fffffu);
+    return clamp(x, -largest, largest);
+}
+
+// Multiband noise of a 2D tile and its gradient (per unit of `p`) as (value, d/dx, d/dy):
+// `Tile::<_, N, 2>::multiband_with_gradient` with `FootprintBands` (or `Bands`), the footprint
+// 2^s as for `wavelet_noise_multiband_2d`, whose value this is. A NaN or infinite coordinate
+// gives zero.
+fn wavelet_noise_multiband_gradient_2d(
+    tile: texture_2d<f32>,
+    p: vec2<f32>,
+    bands: WnBands,
+    s: f32,
+) -> vec3<f32> {
+    if (!(wn_is_finite(p.x) && wn_is_finite(p.y))) {
+        return vec3<f32>(0.0);
+    }
+    let n = textureDimensions(tile).x;
+    var sum = 0.0;
+    var grad = vec2<f32>(0.0);
+    for (var b = 0u; b < min(bands.count, 16u); b = b + 1u) {
+        let fade = wn_band_fade(bands, b, s);
+        if (fade == 0.0) {
+            break;
+        }
+        let weight = bands.weights[b >> 2u][b & 3u] * fade;
+        if (weight == 0.0) {
+            continue;
+        }
+        let e = bands.first_band + i32(b) + 1;
+        let ax = wn_lattice_split(wn_band_split(p.x, e, 0u, n), n);
+        let ay = wn_lattice_split(wn_band_split(p.y, e, 1u, n), n);
+        let x = wn_neighbours(ax.mid, n);
+        let y = wn_neighbours(ay.mid, n);
+        let wx = wn_weights(ax.t);
+        let wy = wn_weights(ay.t);
+        sum = sum + weight * wn_sum_2d(tile, x, y, wx, wy);
+        let band = vec2<f32>(
+            wn_sum_2d(tile, x, y, wn_derivative_weights(ax.t), wy),
+            wn_sum_2d(tile, x, y, wx, wn_derivative_weights(ay.t)),
+        );
+        grad = grad + ldexp(weight, e) * band;
+    }
+    let g = grad * bands.scale;
+    return vec3<f32>(sum * bands.scale, wn_saturate(g.x), wn_saturate(g.y));
+}
+
+// Multiband noise of a 3D tile and its gradient as (value, d/dx, d/dy, d/dz):
+// `Tile::<_, N, 3>::multiband_with_gradient`, as `wavelet_noise_multiband_gradient_2d`.
+fn wavelet_noise_multiband_gradient_3d(
+    tile: texture_3d<f32>,
+    p: vec3<f32>,
+    bands: WnBands,
+    s: f32,
+) -> vec4<f32> {
+    if (!(wn_is_finite(p.x) && wn_is_finite(p.y) && wn_is_finite(p.z))) {
+        return vec4<f32>(0.0);
+    }
+    let n = textureDimensions(tile).x;
+    var sum = 0.0;
+    var grad = vec3<f32>(0.0);
+    for (var b = 0u; b < min(bands.count, 16u); b = b + 1u) {
+        let fade = wn_band_fade(bands, b, s);
+        if (fade == 0.0) {
+            break;
+        }
+        let weight = bands.weights[b >> 2u][b & 3u] * fade;
+        if (weight == 0.0) {
+            continue;
+        }
+        let e = bands.first_band + i32(b) + 1;
+        let ax = wn_lattice_split(wn_band_split(p.x, e, 0u, n), n);
+        let ay = wn_lattice_split(wn_band_split(p.y, e, 1u, n), n);
+        let az = wn_lattice_split(wn_band_split(p.z, e, 2u, n), n);
+        let x = wn_neighbours(ax.mid, n);
+        let y = wn_neighbours(ay.mid, n);
+        let z = wn_neighbours(az.mid, n);
+        let wx = wn_weights(ax.t);
+        let wy = wn_weights(ay.t);
+        let wz = wn_weights(az.t);
+        sum = sum + weight * wn_sum_3d(tile, x, y, z, wx, wy, wz);
+        let band = vec3<f32>(
+            wn_sum_3d(tile, x, y, z, wn_derivative_weights(ax.t), wy, wz),
+            wn_sum_3d(tile, x, y, z, wx, wn_derivative_weights(ay.t), wz),
+            wn_sum_3d(tile, x, y, z, wx, wy, wn_derivative_weights(az.t)),
+        );
+        grad = grad + ldexp(weight, e) * band;
+    }
+    let g = grad * bands.scale;
+    return vec4<f32>(sum * bands.scale, wn_saturate(g.x), wn_saturate(g.y), wn_saturate(g.z));
+}
+
+// B'(t), the derivative of `wn_basis`: t on (0, 1), 3 - 2t on [1, 2), t - 3 on [2, 3).
+fn wn_basis_derivative(t: f32) -> f32 {
+    if (t > 0.0 && t < 1.0) {
+        return t;
+    }
+    if (t >= 1.0 && t < 2.0) {
+        return 3.0 - 2.0 * t;
+    }
+    if (t >= 2.0 && t < 3.0) {
+        return t - 3.0;
+    }
+    return 0.0;
+}
+
+// `wn_projected_at` and its gradient in the plane of the unit normal `nrm`, per unit of the
+// point, as (value, gradient): the crate's `projected_gradient`, `-(I - n n^T) h` with h_i the
+// coefficients of the same box weighted by B'(t_i) and the other two axes' B (the component of
+// h along the normal, which is where `t` moves at half the rate, is removed). The value is
+// `wn_projected_at`'s: the same terms in the same order.
+fn wn_projected_gradient_at(
+    tile: texture_3d<f32>,
+    cell: vec3<u32>,
+    frac: vec3<f32>,
+    nrm: vec3<f32>,
+    n: u32,
+) -> vec4<f32> {
+    let support = 3.0 * abs(nrm) + 3.0 * sqrt(max(1.0 - nrm * nrm, vec3<f32>(0.0)) * 0.5);
+    let lo = vec3<i32>(ceil(frac - support));
+    let hi = vec3<i32>(floor(frac + support));
+    var sum = 0.0;
+    var h = vec3<f32>(0.0);
+    for (var k2 = lo.z; k2 <= hi.z; k2 = k2 + 1) {
+        let d2 = frac.z - f32(k2);
+        let z = wn_offset(cell.z, k2, n);
+        for (var k1 = lo.y; k1 <= hi.y; k1 = k1 + 1) {
+            let d1 = frac.y - f32(k1);
+            let y = wn_offset(cell.y, k1, n);
+            for (var k0 = lo.x; k0 <= hi.x; k0 = k0 + 1) {
+                let d0 = frac.x - f32(k0);
+                let along = nrm.x * d0 + nrm.y * d1 + nrm.z * d2;
+                let half_along = along * 0.5;
+                let t0 = 1.5 - d0 + nrm.x * half_along;
+                let t1 = 1.5 - d1 + nrm.y * half_along;
+                let t2 = 1.5 - d2 + nrm.z * half_along;
+                let w0 = wn_basis(t0);
+                let w1 = wn_basis(t1);
+                let w2 = wn_basis(t2);
+                if (w0 == 0.0 && w1 == 0.0 && w2 == 0.0) {
+                    continue;
+                }
+                let x = wn_offset(cell.x, k0, n);
+                let c = textureLoad(tile, vec3<u32>(x, y, z), 0).r;
+                if (w0 != 0.0 && w1 != 0.0 && w2 != 0.0) {
+                    sum = sum + w0 * w1 * w2 * c;
+                }
+                let dw0 = wn_basis_derivative(t0);
+                let dw1 = wn_basis_derivative(t1);
+                let dw2 = wn_basis_derivative(t2);
+                h = h + c * vec3<f32>(dw0 * w1 * w2, w0 * dw1 * w2, w0 * w1 * dw2);
+            }
+        }
+    }
+    let along = nrm.x * h.x + nrm.y * h.y + nrm.z * h.z;
+    return vec4<f32>(sum, nrm * along - h);
+}
+
+// Multiband projected noise of a 3D tile and its gradient in the surface's plane (per unit of
+// `p`; no component along the normal) as (value, d/dx, d/dy, d/dz):
+// `Tile::<_, N, 3>::multiband_projected_with_gradient`, the value and the footprint 2^s as for
+// `wavelet_noise_multiband_projected` (`bands.scale` is `1 / sqrt(Tile::projected_variance())`).
+// A NaN or infinite coordinate, or a zero or NaN normal, gives zero.
+fn wavelet_noise_multiband_projected_gradient(
+    tile: texture_3d<f32>,
+    p: vec3<f32>,
+    normal: vec3<f32>,
+    bands: WnBands,
+    s: f32,
+) -> vec4<f32> {
+    if (!(wn_is_finite(p.x) && wn_is_finite(p.y) && wn_is_finite(p.z))) {
+        return vec4<f32>(0.0);
+    }
+    let nrm = wn_unit_normal(normal);
+    if (all(nrm == vec3<f32>(0.0))) {
+        return vec4<f32>(0.0);
+    }
+    let n = textureDimensions(tile).x;
+    var sum = 0.0;
+    var grad = vec3<f32>(0.0);
+    for (var b = 0u; b < min(bands.count, 16u); b = b + 1u) {
+        let fade = wn_band_fade(bands, b, s);
+        if (fade == 0.0) {
+            break;
+        }
+        let weight = bands.weights[b >> 2u][b & 3u] * fade;
+        if (weight == 0.0) {
+            continue;
+        }
+        let e = bands.first_band + i32(b) + 1;
+        let ax = wn_band_split(p.x, e, 0u, n);
+        let ay = wn_band_split(p.y, e, 1u, n);
+        let az = wn_band_split(p.z, e, 2u, n);
+        let cell = vec3<u32>(ax.cell, ay.cell, az.cell);
+        let frac = vec3<f32>(ax.frac, ay.frac, az.frac);
+        let band = wn_projected_gradient_at(tile, cell, frac, nrm, n);
+        sum = sum + weight * band.x;
+        grad = grad + ldexp(weight, e) * band.yzw;
+    }
+    let g = grad * bands.scale;
+    return vec4<f32>(sum * bands.scale, wn_saturate(g.x), wn_saturate(g.y), wn_saturate(g.z));
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -100,7 +100,10 @@ fn wavelet_noise_example(
     let multiband = wavelet_noise_multiband_2d(wn_tile_2d, world.xy, wn_bands, s2)
         + wavelet_noise_multiband_3d(wn_tile_3d, world, wn_bands, s3)
         + wavelet_noise_multiband_projected(wn_tile_3d, world, normal, wn_bands_projected, s3);
-    return vec4<f32>(single, multiband, gradients);
+    let multiband_gradients = wavelet_noise_multiband_gradient_2d(wn_tile_2d, world.xy, wn_bands, s2).yz
+        + wavelet_noise_multiband_gradient_3d(wn_tile_3d, world, wn_bands, s3).yz
+        + wavelet_noise_multiband_projected_gradient(wn_tile_3d, world, normal, wn_bands_projected, s3).yz;
+    return vec4<f32>(single, multiband, gradients + multiband_gradients);
 }
 "#;
 
