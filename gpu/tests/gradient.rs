@@ -148,18 +148,23 @@ fn the_multiband_gradients_match_the_crate_on_a_gpu() {
     );
 
     // Separate agreements for the value part (against the value bound) and the gradient.
-    let mut v2 = Agreement::new("multiband_gradient_2d value");
-    let mut g2 = Agreement::new("multiband_gradient_2d gradient");
-    let mut v3 = Agreement::new("multiband_gradient_3d value");
-    let mut g3 = Agreement::new("multiband_gradient_3d gradient");
-    let mut vp = Agreement::new("multiband_projected_gradient value");
-    let mut gp = Agreement::new("multiband_projected_gradient gradient");
+    // (value, gradient) of the 2D, 3D and projected functions.
+    let names = [
+        "multiband_gradient_2d value",
+        "multiband_gradient_2d gradient",
+        "multiband_gradient_3d value",
+        "multiband_gradient_3d gradient",
+        "multiband_projected_gradient value",
+        "multiband_projected_gradient gradient",
+    ];
+    let mut near = names.map(Agreement::new);
+    let mut far = names.map(|n| Agreement::new(&format!("{n}, far bands")));
     // How many gradient components are not trivially zero (bands shown at a finite point).
     let mut nonzero = 0usize;
     // How many components the crate saturates to ±f32::MAX, per function.
     let mut saturated = [0usize; 3];
     macro_rules! gradient_runs {
-        ($bands:expr, $k:expr, $count:expr, $s:expr) => {{
+        ($bands:expr, $k:expr, $count:expr, $s:expr, $ag:ident) => {{
             let fb = wavelet_noise::BandSet::<$k>::footprint_bands(&$bands);
             let (start, end) = (fb.window().start(), fb.window().end());
             let width = end - start;
@@ -185,11 +190,11 @@ fn the_multiband_gradients_match_the_crate_on_a_gpu() {
                 let (v, dv) = t2.multiband_with_gradient([p[0], p[1]], &$bands, p[3]);
                 let unit_bound = scale(t2.variance()) * c2;
                 let b = multiband_bound(2, $k, plain_bound(2), p[3], first, width);
-                v2.check(i, p, g[0], v, b * w * unit_bound);
+                $ag[0].check(i, p, g[0], v, b * w * unit_bound);
                 let gb = multiband_gradient_bound(2, $k, plain_bound(2), p[3], first, width);
                 let gw = gradient_weight(unit, first, end, p[3]);
                 for a in 0..2 {
-                    g2.check(i, p, g[1 + a], dv[a], gb * gw * unit_bound);
+                    $ag[1].check(i, p, g[1 + a], dv[a], gb * gw * unit_bound);
                     nonzero += usize::from(dv[a] != 0.0);
                     saturated[0] += usize::from(dv[a].abs() == f32::MAX);
                 }
@@ -201,11 +206,11 @@ fn the_multiband_gradients_match_the_crate_on_a_gpu() {
                 let (v, dv) = t3.multiband_with_gradient([p[0], p[1], p[2]], &$bands, p[3]);
                 let unit_bound = scale(t3.variance()) * c3;
                 let b = multiband_bound(3, $k, plain_bound(3), p[3], first, width);
-                v3.check(i, p, g[0], v, b * w * unit_bound);
+                $ag[2].check(i, p, g[0], v, b * w * unit_bound);
                 let gb = multiband_gradient_bound(3, $k, plain_bound(3), p[3], first, width);
                 let gw = gradient_weight(unit, first, end, p[3]);
                 for a in 0..3 {
-                    g3.check(i, p, g[1 + a], dv[a], gb * gw * unit_bound);
+                    $ag[3].check(i, p, g[1 + a], dv[a], gb * gw * unit_bound);
                     nonzero += usize::from(dv[a] != 0.0);
                     saturated[1] += usize::from(dv[a].abs() == f32::MAX);
                 }
@@ -223,41 +228,43 @@ fn the_multiband_gradients_match_the_crate_on_a_gpu() {
                 );
                 let unit_bound = scale(t3.projected_variance()) * c3;
                 let b = multiband_bound(3, $k, projected_bound(), p[3], first, width);
-                vp.check(i, p, g[0], v, b * w * unit_bound);
+                $ag[4].check(i, p, g[0], v, b * w * unit_bound);
                 let gb = projected_gradient_factor()
                     * multiband_bound(3, $k, projected_gradient_value_bound(), p[3], first, width);
                 let gw = gradient_weight(unit, first, end, p[3]);
                 for a in 0..3 {
-                    gp.check(i, p, g[1 + a], dv[a], gb * gw * unit_bound);
+                    $ag[5].check(i, p, g[1 + a], dv[a], gb * gw * unit_bound);
                     nonzero += usize::from(dv[a] != 0.0);
                     saturated[2] += usize::from(dv[a].abs() == f32::MAX);
                 }
             }
         }};
     }
-    gradient_runs!(paper, 5, GRADIENT_POINTS, None);
-    gradient_runs!(wide, 16, GRADIENT_POINTS, None);
-    gradient_runs!(centred, 3, GRADIENT_POINTS, None);
+    gradient_runs!(paper, 5, GRADIENT_POINTS, None, near);
+    gradient_runs!(wide, 16, GRADIENT_POINTS, None, near);
+    gradient_runs!(centred, 3, GRADIENT_POINTS, None, near);
 
     // Bands at exponents 127 and 128 (the largest `ldexp` defines; the weight times 2^128 is
     // still finite), both shown: the gradient leaves the f32 range at some points, where the
     // crate saturates to ±f32::MAX and so must the shader (an infinity fails the check).
     assert_eq!(saturated, [0; 3], "the band sets above stay in range");
-    let far = Bands::new(126, [0.3, 1.0]).unwrap();
-    gradient_runs!(far, 2, 2_000, Some(f32::NEG_INFINITY));
+    let far_bands = Bands::new(126, [0.3, 1.0]).unwrap();
+    gradient_runs!(far_bands, 2, 2_000, Some(f32::NEG_INFINITY), far);
     println!("gpu: far bands: {saturated:?} components saturated (2D, 3D, projected)");
     assert!(saturated.iter().all(|&s| s > 0), "{saturated:?}");
 
-    let results = [v2, g2, v3, g3, vp, gp];
-    let components: usize = results.iter().skip(1).step_by(2).map(|r| r.points).sum();
-    for r in &results {
+    let components: usize = [&near, &far]
+        .iter()
+        .flat_map(|a| a.iter().skip(1).step_by(2))
+        .map(|r| r.points)
+        .sum();
+    for (r, least) in near
+        .iter()
+        .map(|r| (r, 3 * GRADIENT_POINTS))
+        .chain(far.iter().map(|r| (r, 2_000)))
+    {
         r.report();
-        assert!(
-            r.points >= 3 * GRADIENT_POINTS,
-            "{}: only {} values",
-            r.name,
-            r.points
-        );
+        assert!(r.points >= least, "{}: only {} values", r.name, r.points);
     }
     // The bounds are not met by zeros: most components have bands to differentiate.
     println!("gpu: {nonzero} of {components} gradient components non-zero");
