@@ -621,8 +621,9 @@ fn wavelet_noise_multiband_projected(
 // fade and the value are the value function's, operation by operation.
 
 // A gradient component as the crate returns it: a NaN (a band sum that overflowed both ways) is
-// 0.0, and beyond the f32 range it saturates to ±f32::MAX (band exponents above about 120;
-// WGSL leaves overflow indeterminate, so this holds where the GPU's overflow is infinite).
+// 0.0, and beyond the f32 range it saturates to ±f32::MAX (band exponents above about 120).
+// WGSL leaves overflow indeterminate, and `ldexp` beyond the exponent 128, so this holds where
+// the GPU's overflow gives an infinity, for band exponents up to 128.
 fn wn_saturate(x: f32) -> f32 {
     if (wn_is_nan(x)) {
         return 0.0;
@@ -735,9 +736,9 @@ fn wn_basis_derivative(t: f32) -> f32 {
 
 // `wn_projected_at` and its gradient in the plane of the unit normal `nrm`, per unit of the
 // point, as (value, gradient): the crate's `projected_gradient`, `-(I - n n^T) h` with h_i the
-// coefficients of the same box weighted by B'(t_i) and the other two axes' B (the component of
-// h along the normal, which is where `t` moves at half the rate, is removed). The value is
-// `wn_projected_at`'s: the same terms in the same order.
+// coefficients of the same box weighted by B'(t_i) and the other two axes' B (the weights'
+// arguments move by `-(I - n n^T / 2)` per unit of the point, whose part in the plane is
+// `-(I - n n^T)`). The value is `wn_projected_at`'s: the same terms in the same order.
 fn wn_projected_gradient_at(
     tile: texture_3d<f32>,
     cell: vec3<u32>,
