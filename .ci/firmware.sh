@@ -35,6 +35,10 @@ budgets='
     curl_footprint                      7270   960
     sample_projected                   18460   3776
     multiband_projected                57030   4224
+    multiband_with_gradient              3480   832
+    footprint_with_gradient              7130   1152
+    multiband_projected_with_gradient  238340   4352
+    fill_footprint_on_surface_with_gradient 240630   4992
     fill_plain                           610   2176
     fill_projected                     17930   4096
     fill_multiband                      2840   1536

@@ -85,6 +85,31 @@ calls! {
     ) -> Result<(), Error> {
         t.fill(p, &Eval::footprint_on_surface(f, n, b), out)
     }
+    wn_multiband_with_gradient(t: &T3, p: [f32; 3], b: &B3, s: f32) -> (f32, [f32; 3]) {
+        t.multiband_with_gradient(p, b, s)
+    }
+    wn_footprint_with_gradient(t: &T3, p: [f32; 3], f: &Footprint<3>, b: &F3) -> (f32, [f32; 3]) {
+        t.multiband_footprint_with_gradient(p, f, b)
+    }
+    wn_multiband_projected_with_gradient(
+        t: &T3,
+        p: [f32; 3],
+        n: [f32; 3],
+        b: &B3,
+        s: f32
+    ) -> (f32, [f32; 3]) {
+        t.multiband_projected_with_gradient(p, n, b, s)
+    }
+    wn_fill_footprint_on_surface_with_gradient(
+        t: &T3,
+        p: &[[f32; 3]],
+        f: &[Footprint<3>],
+        n: &[[f32; 3]],
+        b: &F3,
+        out: &mut [f32]
+    ) -> Result<(), Error> {
+        t.fill(p, &Eval::footprint_on_surface_with_gradient(f, n, b), out)
+    }
     wn_sample_points(t: &T3, p: &[[f32; 3]], out: &mut [f32]) -> Result<(), Error> {
         t.sample_points(p, out)
     }

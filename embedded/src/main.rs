@@ -258,7 +258,44 @@ fn run(
             bb(s),
         ));
     });
+    ok &= entry("multiband_with_gradient", 1, &mut || {
+        bb(wn_multiband_with_gradient(
+            bb(t),
+            bb(points[next()]),
+            bb(&b3),
+            bb(s),
+        ));
+    });
+    ok &= entry("footprint_with_gradient", 1, &mut || {
+        bb(wn_footprint_with_gradient(
+            bb(t),
+            bb(points[next()]),
+            bb(&aniso),
+            bb(&fb_aniso),
+        ));
+    });
+    ok &= entry("multiband_projected_with_gradient", 1, &mut || {
+        bb(wn_multiband_projected_with_gradient(
+            bb(t),
+            bb(points[next()]),
+            bb(normal),
+            bb(&b3),
+            bb(s),
+        ));
+    });
     let per = BATCH as u64;
+    // The value and the three derivatives of each point.
+    let mut gradients = [0.0f32; 4 * BATCH];
+    ok &= entry("fill_footprint_on_surface_with_gradient", per, &mut || {
+        let _ = bb(wn_fill_footprint_on_surface_with_gradient(
+            bb(t),
+            bb(&points),
+            bb(&widths),
+            bb(&normals),
+            bb(&fb),
+            bb(&mut gradients[..]),
+        ));
+    });
     ok &= entry("fill_plain", per, &mut || {
         let _ = bb(wn_fill_plain(bb(t), bb(&points), bb(&mut out[..])));
     });

@@ -127,42 +127,45 @@ pub(crate) fn band_coordinate<const N: usize, F: Real>(x: F, exponent: i32, axis
 /// reduction scales it in steps).
 #[inline(always)]
 fn band_lane<const N: usize, F: Real>(x: F, exponent: i32, offset: F) -> (F, bool) {
-    let ([w], near) = band_lanes::<N, 1, F>(&[x], exponent, offset);
+    let n = F::from_usize(N);
+    let (lowest, highest) = F::LANE_EXPONENTS;
+    if exponent < lowest || exponent > highest {
+        return (F::ZERO, false);
+    }
+    // A branch on the band, not the point: the same way for every point in a band loop.
+    let (base, first_near) = if exponent >= 0 {
+        reduce_lane(
+            x,
+            n * F::pow2(-exponent),
+            exact_reciprocal::<N, F>(exponent),
+        )
+    } else {
+        (x, true)
+    };
+    let (r, r_near) = reduce_lane(base * F::pow2(exponent), n, exact_reciprocal::<N, F>(0));
+    // reduce(r + offset, N) for r + offset in [0, 2N): its quotient is in [1, 2) or rounds up
+    // to 2, and either way it leaves the exact r + offset - N.
+    let z = r + offset;
+    let w = if z < n { z } else { z - n };
+    let near = first_near & r_near & (w < n);
     (w, near)
 }
 
-/// [`band_lane`] of `L` coordinates of one axis in one band, written lane-wise (the branches
-/// are on the band only) so that it runs as vector arithmetic; the second value is whether
-/// every lane has its bits.
+/// [`band_lane`] of `L` coordinates of one axis in one band (its branches are on the band
+/// only, the same for every lane, so the loop runs as vector arithmetic); the second value is
+/// whether every lane has its bits.
 #[inline(always)]
 pub(crate) fn band_lanes<const N: usize, const L: usize, F: Real>(
     x: &[F; L],
     exponent: i32,
     offset: F,
 ) -> ([F; L], bool) {
-    let n = F::from_usize(N);
-    let (lowest, highest) = F::LANE_EXPONENTS;
-    if exponent < lowest || exponent > highest {
-        return ([F::ZERO; L], false);
-    }
     let mut w = [F::ZERO; L];
     let mut near = true;
-    // A branch on the band, not the point: the same way for every point in a band loop.
-    let first =
-        (exponent >= 0).then(|| (n * F::pow2(-exponent), exact_reciprocal::<N, F>(exponent)));
-    let scale = F::pow2(exponent);
-    let reciprocal = exact_reciprocal::<N, F>(0);
     for (&x, w) in x.iter().zip(&mut w) {
-        let (base, first_near) = match first {
-            Some((period, reciprocal)) => reduce_lane(x, period, reciprocal),
-            None => (x, true),
-        };
-        let (r, r_near) = reduce_lane(base * scale, n, reciprocal);
-        // reduce(r + offset, N) for r + offset in [0, 2N): its quotient is in [1, 2) or rounds
-        // up to 2, and either way it leaves the exact r + offset - N.
-        let z = r + offset;
-        *w = if z < n { z } else { z - n };
-        near &= first_near & r_near & (*w < n);
+        let (v, v_near) = band_lane::<N, F>(x, exponent, offset);
+        *w = v;
+        near &= v_near;
     }
     (w, near)
 }
