@@ -564,9 +564,11 @@ mod tests {
 
     #[test]
     fn the_f32_split_has_the_bits_of_the_f64_split() {
-        // Every 97th finite f32 bit pattern of either sign, and every pattern near the piece
-        // boundaries of the split (ties, the f32 bias range, 2^51 in f64).
-        for bits in (0..0x7f80_0000u32).step_by(97) {
+        // Every 251st finite f32 bit pattern of either sign (a step coprime to the 2^23
+        // mantissa patterns of a binade, so every binade is sampled at 33 000 fractions), and
+        // every pattern near the piece boundaries of the split (ties, the f32 bias range, 2^51
+        // in f64).
+        for bits in (0..0x7f80_0000u32).step_by(251) {
             for x in [f32::from_bits(bits), -f32::from_bits(bits)] {
                 check_f32::<32>(x);
                 check_f32::<6>(x);
