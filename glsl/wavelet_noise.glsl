@@ -23,6 +23,10 @@ struct WnSplit {
     uint cell;
     float frac;
 };
+struct WnCell {
+    uvec2 cell;
+    float frac;
+};
 layout(binding = 0) uniform sampler2D _group_0_binding_0_fs;
 
 layout(binding = 1) uniform sampler3D _group_0_binding_1_fs;
@@ -49,7 +53,7 @@ uint wn_wrap(float m, uint n) {
         r = (_e6 - n * (_e6 / n));
     } else {
         uint bits = floatBitsToUint(a_6);
-        uint e_1 = ((bits >> 23u) - 150u);
+        uint e_5 = ((bits >> 23u) - 150u);
         uint _e16 = ((bits & 8388607u) | 8388608u);
         r = (_e16 - n * (_e16 / n));
         bool loop_init = true;
@@ -60,7 +64,7 @@ uint wn_wrap(float m, uint n) {
             }
             loop_init = false;
             uint _e20 = i;
-            if ((_e20 < e_1)) {
+            if ((_e20 < e_5)) {
             } else {
                 break;
             }
@@ -96,18 +100,18 @@ uint wn_offset(uint cell, int k, uint n_1) {
 WnAxis wn_lattice(float p, uint n_2) {
     float mid = 0.0;
     float t = 0.0;
-    float c = floor(p);
-    mid = c;
+    float c_2 = floor(p);
+    mid = c_2;
     if ((abs(p) < 4194304.0)) {
-        float h = (c + 0.5);
-        if ((p > h)) {
-            mid = (c + 1.0);
-            t = ((c + 1.5) - p);
+        float h_1 = (c_2 + 0.5);
+        if ((p > h_1)) {
+            mid = (c_2 + 1.0);
+            t = ((c_2 + 1.5) - p);
         } else {
-            t = (h - p);
+            t = (h_1 - p);
         }
     } else {
-        t = (0.5 - (p - c));
+        t = (0.5 - (p - c_2));
     }
     float _e20 = mid;
     uint _e21 = wn_wrap(_e20, n_2);
@@ -153,8 +157,8 @@ float wn_basis(float t_3) {
     bool _e19 = local_2;
     if (_e19) {
         float a_7 = (t_3 - 1.0);
-        float b_7 = (2.0 - t_3);
-        return (1.0 - (((a_7 * a_7) + (b_7 * b_7)) * 0.5));
+        float b_9 = (2.0 - t_3);
+        return (1.0 - (((a_7 * a_7) + (b_9 * b_9)) * 0.5));
     }
     if ((t_3 >= 2.0)) {
         local_3 = (t_3 < 3.0);
@@ -163,8 +167,8 @@ float wn_basis(float t_3) {
     }
     bool _e38 = local_3;
     if (_e38) {
-        float c_1 = (3.0 - t_3);
-        return ((c_1 * c_1) * 0.5);
+        float c_3 = (3.0 - t_3);
+        return ((c_3 * c_3) * 0.5);
     }
     return 0.0;
 }
@@ -196,11 +200,11 @@ float wavelet_noise_2d(sampler2D tile_2, vec2 p_1) {
     if (!(_e9)) {
         return 0.0;
     }
-    uint n_9 = uvec2(textureSize(tile_2, 0).xy).x;
-    WnAxis _e15 = wn_lattice(p_1.x, n_9);
-    WnAxis _e17 = wn_lattice(p_1.y, n_9);
-    uvec3 _e19 = wn_neighbours(_e15.mid, n_9);
-    uvec3 _e21 = wn_neighbours(_e17.mid, n_9);
+    uint n_15 = uvec2(textureSize(tile_2, 0).xy).x;
+    WnAxis _e15 = wn_lattice(p_1.x, n_15);
+    WnAxis _e17 = wn_lattice(p_1.y, n_15);
+    uvec3 _e19 = wn_neighbours(_e15.mid, n_15);
+    uvec3 _e21 = wn_neighbours(_e17.mid, n_15);
     vec3 _e23 = wn_weights(_e15.t);
     vec3 _e25 = wn_weights(_e17.t);
     float _e26 = wn_sum_2d(tile_2, _e19, _e21, _e23, _e25);
@@ -220,11 +224,11 @@ vec3 wavelet_noise_gradient_2d(sampler2D tile_3, vec2 p_2) {
     if (!(_e9)) {
         return vec3(0.0);
     }
-    uint n_10 = uvec2(textureSize(tile_3, 0).xy).x;
-    WnAxis _e16 = wn_lattice(p_2.x, n_10);
-    WnAxis _e18 = wn_lattice(p_2.y, n_10);
-    uvec3 _e20 = wn_neighbours(_e16.mid, n_10);
-    uvec3 _e22 = wn_neighbours(_e18.mid, n_10);
+    uint n_16 = uvec2(textureSize(tile_3, 0).xy).x;
+    WnAxis _e16 = wn_lattice(p_2.x, n_16);
+    WnAxis _e18 = wn_lattice(p_2.y, n_16);
+    uvec3 _e20 = wn_neighbours(_e16.mid, n_16);
+    uvec3 _e22 = wn_neighbours(_e18.mid, n_16);
     vec3 _e24 = wn_weights(_e16.t);
     vec3 _e26 = wn_weights(_e18.t);
     float _e27 = wn_sum_2d(tile_3, _e20, _e22, _e24, _e26);
@@ -277,13 +281,13 @@ float wavelet_noise_3d(sampler3D tile_7, vec3 p_3) {
     if (!(_e15)) {
         return 0.0;
     }
-    uint n_11 = uvec3(textureSize(tile_7, 0).xyz).x;
-    WnAxis _e21 = wn_lattice(p_3.x, n_11);
-    WnAxis _e23 = wn_lattice(p_3.y, n_11);
-    WnAxis _e25 = wn_lattice(p_3.z, n_11);
-    uvec3 _e27 = wn_neighbours(_e21.mid, n_11);
-    uvec3 _e29 = wn_neighbours(_e23.mid, n_11);
-    uvec3 _e31 = wn_neighbours(_e25.mid, n_11);
+    uint n_17 = uvec3(textureSize(tile_7, 0).xyz).x;
+    WnAxis _e21 = wn_lattice(p_3.x, n_17);
+    WnAxis _e23 = wn_lattice(p_3.y, n_17);
+    WnAxis _e25 = wn_lattice(p_3.z, n_17);
+    uvec3 _e27 = wn_neighbours(_e21.mid, n_17);
+    uvec3 _e29 = wn_neighbours(_e23.mid, n_17);
+    uvec3 _e31 = wn_neighbours(_e25.mid, n_17);
     vec3 _e33 = wn_weights(_e21.t);
     vec3 _e35 = wn_weights(_e23.t);
     vec3 _e37 = wn_weights(_e25.t);
@@ -312,13 +316,13 @@ vec4 wavelet_noise_gradient_3d(sampler3D tile_8, vec3 p_4) {
     if (!(_e15)) {
         return vec4(0.0);
     }
-    uint n_12 = uvec3(textureSize(tile_8, 0).xyz).x;
-    WnAxis _e22 = wn_lattice(p_4.x, n_12);
-    WnAxis _e24 = wn_lattice(p_4.y, n_12);
-    WnAxis _e26 = wn_lattice(p_4.z, n_12);
-    uvec3 _e28 = wn_neighbours(_e22.mid, n_12);
-    uvec3 _e30 = wn_neighbours(_e24.mid, n_12);
-    uvec3 _e32 = wn_neighbours(_e26.mid, n_12);
+    uint n_18 = uvec3(textureSize(tile_8, 0).xyz).x;
+    WnAxis _e22 = wn_lattice(p_4.x, n_18);
+    WnAxis _e24 = wn_lattice(p_4.y, n_18);
+    WnAxis _e26 = wn_lattice(p_4.z, n_18);
+    uvec3 _e28 = wn_neighbours(_e22.mid, n_18);
+    uvec3 _e30 = wn_neighbours(_e24.mid, n_18);
+    uvec3 _e32 = wn_neighbours(_e26.mid, n_18);
     vec3 _e34 = wn_weights(_e22.t);
     vec3 _e36 = wn_weights(_e24.t);
     vec3 _e38 = wn_weights(_e26.t);
@@ -351,8 +355,8 @@ vec3 wn_unit_normal(vec3 normal_1) {
         return vec3(0.0);
     }
     vec3 _e35 = v;
-    vec3 s_5 = (_e35 / vec3(largest));
-    return (s_5 / vec3(sqrt((((s_5.x * s_5.x) + (s_5.y * s_5.y)) + (s_5.z * s_5.z)))));
+    vec3 s_7 = (_e35 / vec3(largest));
+    return (s_7 / vec3(sqrt((((s_7.x * s_7.x) + (s_7.y * s_7.y)) + (s_7.z * s_7.z)))));
 }
 
 float wn_projected_at(sampler3D tile_9, uvec3 cell_1, vec3 frac, vec3 nrm, uint n_4) {
@@ -469,13 +473,13 @@ float wavelet_noise_projected(sampler3D tile_10, vec3 p_5, vec3 normal_2) {
     if (all(equal(_e19, vec3(0.0)))) {
         return 0.0;
     }
-    uint n_13 = uvec3(textureSize(tile_10, 0).xyz).x;
-    vec3 c_2 = floor(p_5);
-    uint _e29 = wn_wrap(c_2.x, n_13);
-    uint _e31 = wn_wrap(c_2.y, n_13);
-    uint _e33 = wn_wrap(c_2.z, n_13);
-    uvec3 cell_3 = uvec3(_e29, _e31, _e33);
-    float _e36 = wn_projected_at(tile_10, cell_3, (p_5 - c_2), _e19, n_13);
+    uint n_19 = uvec3(textureSize(tile_10, 0).xyz).x;
+    vec3 c_4 = floor(p_5);
+    uint _e29 = wn_wrap(c_4.x, n_19);
+    uint _e31 = wn_wrap(c_4.y, n_19);
+    uint _e33 = wn_wrap(c_4.z, n_19);
+    uvec3 cell_5 = uvec3(_e29, _e31, _e33);
+    float _e36 = wn_projected_at(tile_10, cell_5, (p_5 - c_4), _e19, n_19);
     return _e36;
 }
 
@@ -530,12 +534,12 @@ WnSplit wn_scaled_split(float x_7, int e, uint n_5) {
         }
     } else {
         if ((shift > -24)) {
-            uint s_6 = uint(-(shift));
+            uint s_8 = uint(-(shift));
             uint _e53 = m_1;
-            uint _e54 = (_e53 >> s_6);
+            uint _e54 = (_e53 >> s_8);
             whole = (_e54 - n_5 * (_e54 / n_5));
             uint _e56 = m_1;
-            part = ldexp(float((_e56 & ((1u << s_6) - 1u))), shift);
+            part = ldexp(float((_e56 & ((1u << s_8) - 1u))), shift);
         } else {
             uint _e64 = m_1;
             part = ldexp(float(_e64), shift);
@@ -614,8 +618,8 @@ uint wn_mod64_(uvec2 a_4, uint m_2) {
 
 uint wn_band_offset(int exponent, uint axis, uint n_6) {
     uvec2 z_3 = uvec2(0u);
-    uint e_2 = uint(exponent);
-    z_3 = uvec2(((e_2 << 8u) | axis), (e_2 >> 24u));
+    uint e_6 = uint(exponent);
+    z_3 = uvec2(((e_6 << 8u) | axis), (e_6 >> 24u));
     uvec2 _e11 = z_3;
     uvec2 _e15 = wn_add64_(_e11, uvec2(2135587861u, 2654435769u));
     z_3 = _e15;
@@ -670,14 +674,14 @@ float wn_band_fade(WnBands bands, uint b_3, float s_1) {
     if (_e3) {
         return 1.0;
     }
-    float j = (s_1 + float((bands.first_band + int(b_3))));
-    if ((j >= bands.fade_end)) {
+    float j_2 = (s_1 + float((bands.first_band + int(b_3))));
+    if ((j_2 >= bands.fade_end)) {
         return 0.0;
     }
-    if ((j <= bands.fade_start)) {
+    if ((j_2 <= bands.fade_start)) {
         return 1.0;
     }
-    return ((bands.fade_end - j) / (bands.fade_end - bands.fade_start));
+    return ((bands.fade_end - j_2) / (bands.fade_end - bands.fade_start));
 }
 
 float wavelet_noise_multiband_2d(sampler2D tile_11, vec2 p_6, WnBands bands_1, float s_2) {
@@ -695,7 +699,7 @@ float wavelet_noise_multiband_2d(sampler2D tile_11, vec2 p_6, WnBands bands_1, f
     if (!(_e11)) {
         return 0.0;
     }
-    uint n_14 = uvec2(textureSize(tile_11, 0).xy).x;
+    uint n_20 = uvec2(textureSize(tile_11, 0).xy).x;
     bool loop_init_6 = true;
     while(true) {
         if (!loop_init_6) {
@@ -721,13 +725,13 @@ float wavelet_noise_multiband_2d(sampler2D tile_11, vec2 p_6, WnBands bands_1, f
                 continue;
             }
             uint _e42 = b_4;
-            int e_3 = ((bands_1.first_band + int(_e42)) + 1);
-            WnSplit _e49 = wn_band_split(p_6.x, e_3, 0u, n_14);
-            WnAxis _e50 = wn_lattice_split(_e49, n_14);
-            WnSplit _e53 = wn_band_split(p_6.y, e_3, 1u, n_14);
-            WnAxis _e54 = wn_lattice_split(_e53, n_14);
-            uvec3 _e56 = wn_neighbours(_e50.mid, n_14);
-            uvec3 _e58 = wn_neighbours(_e54.mid, n_14);
+            int e_7 = ((bands_1.first_band + int(_e42)) + 1);
+            WnSplit _e49 = wn_band_split(p_6.x, e_7, 0u, n_20);
+            WnAxis _e50 = wn_lattice_split(_e49, n_20);
+            WnSplit _e53 = wn_band_split(p_6.y, e_7, 1u, n_20);
+            WnAxis _e54 = wn_lattice_split(_e53, n_20);
+            uvec3 _e56 = wn_neighbours(_e50.mid, n_20);
+            uvec3 _e58 = wn_neighbours(_e54.mid, n_20);
             float _e59 = sum_1;
             vec3 _e61 = wn_weights(_e50.t);
             vec3 _e63 = wn_weights(_e54.t);
@@ -762,7 +766,7 @@ float wavelet_noise_multiband_3d(sampler3D tile_12, vec3 p_7, WnBands bands_2, f
     if (!(_e17)) {
         return 0.0;
     }
-    uint n_15 = uvec3(textureSize(tile_12, 0).xyz).x;
+    uint n_21 = uvec3(textureSize(tile_12, 0).xyz).x;
     bool loop_init_7 = true;
     while(true) {
         if (!loop_init_7) {
@@ -788,16 +792,16 @@ float wavelet_noise_multiband_3d(sampler3D tile_12, vec3 p_7, WnBands bands_2, f
                 continue;
             }
             uint _e48 = b_5;
-            int e_4 = ((bands_2.first_band + int(_e48)) + 1);
-            WnSplit _e55 = wn_band_split(p_7.x, e_4, 0u, n_15);
-            WnAxis _e56 = wn_lattice_split(_e55, n_15);
-            WnSplit _e59 = wn_band_split(p_7.y, e_4, 1u, n_15);
-            WnAxis _e60 = wn_lattice_split(_e59, n_15);
-            WnSplit _e63 = wn_band_split(p_7.z, e_4, 2u, n_15);
-            WnAxis _e64 = wn_lattice_split(_e63, n_15);
-            uvec3 _e66 = wn_neighbours(_e56.mid, n_15);
-            uvec3 _e68 = wn_neighbours(_e60.mid, n_15);
-            uvec3 _e70 = wn_neighbours(_e64.mid, n_15);
+            int e_8 = ((bands_2.first_band + int(_e48)) + 1);
+            WnSplit _e55 = wn_band_split(p_7.x, e_8, 0u, n_21);
+            WnAxis _e56 = wn_lattice_split(_e55, n_21);
+            WnSplit _e59 = wn_band_split(p_7.y, e_8, 1u, n_21);
+            WnAxis _e60 = wn_lattice_split(_e59, n_21);
+            WnSplit _e63 = wn_band_split(p_7.z, e_8, 2u, n_21);
+            WnAxis _e64 = wn_lattice_split(_e63, n_21);
+            uvec3 _e66 = wn_neighbours(_e56.mid, n_21);
+            uvec3 _e68 = wn_neighbours(_e60.mid, n_21);
+            uvec3 _e70 = wn_neighbours(_e64.mid, n_21);
             vec3 _e72 = wn_weights(_e56.t);
             vec3 _e74 = wn_weights(_e60.t);
             vec3 _e76 = wn_weights(_e64.t);
@@ -837,7 +841,7 @@ float wavelet_noise_multiband_projected(sampler3D tile_13, vec3 p_8, vec3 normal
     if (all(equal(_e21, vec3(0.0)))) {
         return 0.0;
     }
-    uint n_16 = uvec3(textureSize(tile_13, 0).xyz).x;
+    uint n_22 = uvec3(textureSize(tile_13, 0).xyz).x;
     bool loop_init_8 = true;
     while(true) {
         if (!loop_init_8) {
@@ -863,14 +867,14 @@ float wavelet_noise_multiband_projected(sampler3D tile_13, vec3 p_8, vec3 normal
                 continue;
             }
             uint _e55 = b_6;
-            int e_5 = ((bands_3.first_band + int(_e55)) + 1);
-            WnSplit _e62 = wn_band_split(p_8.x, e_5, 0u, n_16);
-            WnSplit _e65 = wn_band_split(p_8.y, e_5, 1u, n_16);
-            WnSplit _e68 = wn_band_split(p_8.z, e_5, 2u, n_16);
-            uvec3 cell_4 = uvec3(_e62.cell, _e65.cell, _e68.cell);
+            int e_9 = ((bands_3.first_band + int(_e55)) + 1);
+            WnSplit _e62 = wn_band_split(p_8.x, e_9, 0u, n_22);
+            WnSplit _e65 = wn_band_split(p_8.y, e_9, 1u, n_22);
+            WnSplit _e68 = wn_band_split(p_8.z, e_9, 2u, n_22);
+            uvec3 cell_6 = uvec3(_e62.cell, _e65.cell, _e68.cell);
             vec3 frac_2 = vec3(_e62.frac, _e65.frac, _e68.frac);
             float _e77 = sum_3;
-            float _e78 = wn_projected_at(tile_13, cell_4, frac_2, _e21, n_16);
+            float _e78 = wn_projected_at(tile_13, cell_6, frac_2, _e21, n_22);
             sum_3 = (_e77 + (weight_2 * _e78));
         }
     }
@@ -902,16 +906,16 @@ float wavelet_noise_log2_footprint(vec3 dx, vec3 dy) {
         return uintBitsToFloat(2139095040u);
     }
     vec3 a_8 = abs(dx);
-    vec3 b_8 = abs(dy);
-    float largest_1 = max(max(a_8.x, max(a_8.y, a_8.z)), max(b_8.x, max(b_8.y, b_8.z)));
+    vec3 b_10 = abs(dy);
+    float largest_1 = max(max(a_8.x, max(a_8.y, a_8.z)), max(b_10.x, max(b_10.y, b_10.z)));
     if ((largest_1 == 0.0)) {
         return uintBitsToFloat(4286578688u);
     }
     vec3 u_1 = (dx / vec3(largest_1));
-    vec3 v_1 = (dy / vec3(largest_1));
+    vec3 v_2 = (dy / vec3(largest_1));
     float uu = dot(u_1, u_1);
-    float vv = dot(v_1, v_1);
-    float uv = dot(u_1, v_1);
+    float vv = dot(v_2, v_2);
+    float uv = dot(u_1, v_2);
     float half_diff = (0.5 * (uu - vv));
     float sigma2_ = ((0.5 * (uu + vv)) + sqrt(((half_diff * half_diff) + (uv * uv))));
     return (log2(largest_1) + (0.5 * log2(sigma2_)));
@@ -936,6 +940,503 @@ float wavelet_noise_footprint_3d(vec3 p_10) {
     return _e3;
 }
 
+uvec2 wn_mix64_(uvec2 v_1) {
+    uvec2 z_4 = uvec2(0u);
+    uvec2 _e4 = wn_add64_(v_1, uvec2(2135587861u, 2654435769u));
+    z_4 = _e4;
+    uvec2 _e6 = z_4;
+    uvec2 _e7 = z_4;
+    uvec2 _e9 = wn_shr64_(_e7, 30u);
+    uvec2 _e14 = wn_mul64_((_e6 ^ _e9), uvec2(484763065u, 3210233709u));
+    z_4 = _e14;
+    uvec2 _e15 = z_4;
+    uvec2 _e16 = z_4;
+    uvec2 _e18 = wn_shr64_(_e16, 27u);
+    uvec2 _e23 = wn_mul64_((_e15 ^ _e18), uvec2(321982955u, 2496678331u));
+    z_4 = _e23;
+    uvec2 _e24 = z_4;
+    uvec2 _e25 = z_4;
+    uvec2 _e27 = wn_shr64_(_e25, 31u);
+    return (_e24 ^ _e27);
+}
+
+uvec2 wn_band_seed(int exponent_2) {
+    uvec2 _e4 = wn_mix64_(uvec2(uint(exponent_2), 2782989596u));
+    return _e4;
+}
+
+int wn_cell_log2_(uint n_9) {
+    return int(uint(findMSB(max((n_9 / 2u), 1u))));
+}
+
+WnCell wn_cell_split(float x_9, int e_1) {
+    uint m_3 = 0u;
+    int k_2 = -149;
+    uvec2 whole_1 = uvec2(0u, 0u);
+    float part_1 = 0.0;
+    uvec2 neg = uvec2(0u);
+    uint bits_2 = floatBitsToUint(x_9);
+    int biased_1 = int(((bits_2 >> 23u) & 255u));
+    m_3 = (bits_2 & 8388607u);
+    if ((biased_1 != 0)) {
+        uint _e15 = m_3;
+        m_3 = (_e15 | 8388608u);
+        k_2 = (biased_1 - 150);
+    }
+    int _e20 = k_2;
+    int shift_1 = (_e20 + e_1);
+    if ((shift_1 >= 46)) {
+    } else {
+        if ((shift_1 >= 32)) {
+            uint _e33 = m_3;
+            whole_1 = uvec2(0u, (_e33 << uint((shift_1 - 32))));
+        } else {
+            if ((shift_1 > 0)) {
+                uint _e41 = m_3;
+                uint _e44 = m_3;
+                whole_1 = uvec2((_e41 << uint(shift_1)), (_e44 >> uint((32 - shift_1))));
+            } else {
+                if ((shift_1 == 0)) {
+                    uint _e52 = m_3;
+                    whole_1 = uvec2(_e52, 0u);
+                } else {
+                    if ((shift_1 > -24)) {
+                        uint s_9 = uint(-(shift_1));
+                        uint _e59 = m_3;
+                        whole_1 = uvec2((_e59 >> s_9), 0u);
+                        uint _e63 = m_3;
+                        part_1 = ldexp(float((_e63 & ((1u << s_9) - 1u))), shift_1);
+                    } else {
+                        uint _e71 = m_3;
+                        part_1 = ldexp(float(_e71), shift_1);
+                    }
+                }
+            }
+        }
+    }
+    uint _e76 = whole_1.y;
+    whole_1.y = (_e76 & 16383u);
+    if (((bits_2 >> 31u) == 0u)) {
+        uvec2 _e83 = whole_1;
+        float _e84 = part_1;
+        return WnCell(_e83, _e84);
+    }
+    float _e86 = part_1;
+    if ((_e86 == 0.0)) {
+        uvec2 _e89 = whole_1;
+        uvec2 _e94 = wn_add64_(~(_e89), uvec2(1u, 0u));
+        neg = _e94;
+        uint _e98 = neg.y;
+        neg.y = (_e98 & 16383u);
+        uvec2 _e101 = neg;
+        return WnCell(_e101, 0.0);
+    }
+    uint _e105 = whole_1.x;
+    float low = float(_e105);
+    uint _e108 = whole_1.x;
+    uint _e111 = whole_1.y;
+    float _e118 = part_1;
+    return WnCell(uvec2(~(_e108), (~(_e111) & 16383u)), ((low + 1.0) - (low + _e118)));
+}
+
+float wn_band_coordinate(float x_10, int e_2, uint axis_2, uint n_10) {
+    float r_2 = 0.0;
+    float nf = float(n_10);
+    WnSplit _e6 = wn_scaled_split(abs(x_10), e_2, n_10);
+    r_2 = (float(_e6.cell) + _e6.frac);
+    if (((floatBitsToUint(x_10) >> 31u) != 0u)) {
+        r_2 = (float((n_10 - _e6.cell)) - _e6.frac);
+        float _e22 = r_2;
+        if ((_e22 >= nf)) {
+            r_2 = 0.0;
+        }
+    }
+    float _e25 = r_2;
+    uint _e26 = wn_band_offset(e_2, axis_2, n_10);
+    float z_5 = (_e25 + (float(_e26) * 0.00390625));
+    return ((z_5 < nf) ? z_5 : (z_5 - nf));
+}
+
+float wn_vertex_offset(uvec2 h, uint axis_3, uint n_11) {
+    uint word_1 = ((axis_3 >= 2u) ? h.y : h.x);
+    uint bits_3 = ((word_1 >> (16u * (axis_3 & 1u))) & 65535u);
+    return (float(((bits_3 * n_11) >> 8u)) * 0.00390625);
+}
+
+float wn_offset_point(float base, float offset, uint n_12) {
+    float x_11 = 0.0;
+    float nf_1 = float(n_12);
+    float z_6 = (base + offset);
+    x_11 = ((z_6 < nf_1) ? z_6 : (z_6 - nf_1));
+    float _e9 = x_11;
+    if (!((_e9 < nf_1))) {
+        x_11 = 0.0;
+    }
+    float _e13 = x_11;
+    return _e13;
+}
+
+float wn_aperiodic_band_2d(sampler2D tile_14, vec2 p_11, int e_3, uint n_13) {
+    uvec2 cell_3[2] = uvec2[2](uvec2(0u), uvec2(0u));
+    vec2 d = vec2(0.0);
+    uvec2 order = uvec2(0u, 1u);
+    float acc = 0.0;
+    float weight_sq = 0.0;
+    uint j = 0u;
+    uvec2 c = uvec2(0u);
+    float len_sq = 0.0;
+    float sum_4 = 0.0;
+    float _e6 = wn_band_coordinate(p_11.x, e_3, 0u, n_13);
+    float _e9 = wn_band_coordinate(p_11.y, e_3, 1u, n_13);
+    vec2 base_1 = vec2(_e6, _e9);
+    int _e11 = wn_cell_log2_(n_13);
+    int ce = (e_3 - _e11);
+    WnCell _e14 = wn_cell_split(p_11.x, ce);
+    WnCell _e16 = wn_cell_split(p_11.y, ce);
+    cell_3 = uvec2[2](_e14.cell, _e16.cell);
+    d = vec2(_e14.frac, _e16.frac);
+    float _e30 = d.y;
+    float _e32 = d.x;
+    if ((_e30 > _e32)) {
+        order = uvec2(1u, 0u);
+    }
+    uvec2 _e37 = wn_band_seed(e_3);
+    bool loop_init_9 = true;
+    while(true) {
+        if (!loop_init_9) {
+            uint _e149 = j;
+            j = (_e149 + 1u);
+        }
+        loop_init_9 = false;
+        uint _e44 = j;
+        if ((_e44 <= 2u)) {
+        } else {
+            break;
+        }
+        {
+            uint _e47 = j;
+            if ((_e47 > 0u)) {
+                uint _e50 = j;
+                uint axis_4 = order[(_e50 - 1u)];
+                uvec2 _e56 = cell_3[axis_4];
+                uvec2 _e60 = wn_add64_(_e56, uvec2(1u, 0u));
+                c = _e60;
+                uint _e64 = c.y;
+                c.y = (_e64 & 16383u);
+                uvec2 _e68 = c;
+                cell_3[axis_4] = _e68;
+                float _e71 = d[axis_4];
+                d[axis_4] = (_e71 - 1.0);
+            }
+            len_sq = 0.0;
+            sum_4 = 0.0;
+            float _e78 = len_sq;
+            float _e80 = d.x;
+            float _e82 = d.x;
+            len_sq = (_e78 + (_e80 * _e82));
+            float _e85 = sum_4;
+            float _e87 = d.x;
+            sum_4 = (_e85 + _e87);
+            float _e89 = len_sq;
+            float _e91 = d.y;
+            float _e93 = d.y;
+            len_sq = (_e89 + (_e91 * _e93));
+            float _e96 = sum_4;
+            float _e98 = d.y;
+            sum_4 = (_e96 + _e98);
+            float _e100 = len_sq;
+            float _e101 = sum_4;
+            float _e102 = sum_4;
+            float y_sq = (_e100 - ((_e101 * _e102) / 3.0));
+            float k_3 = (0.5 - y_sq);
+            if (!((k_3 > 0.0))) {
+                continue;
+            }
+            float w_2 = (k_3 * k_3);
+            uvec2 _e114 = cell_3[0];
+            uvec2 _e116 = wn_mix64_((_e37 ^ _e114));
+            uvec2 _e118 = cell_3[1];
+            uvec2 _e120 = wn_mix64_((_e116 ^ _e118));
+            float _e123 = wn_vertex_offset(_e120, 0u, n_13);
+            float _e124 = wn_offset_point(base_1.x, _e123, n_13);
+            float _e127 = wn_vertex_offset(_e120, 1u, n_13);
+            float _e128 = wn_offset_point(base_1.y, _e127, n_13);
+            vec2 q = vec2(_e124, _e128);
+            WnAxis _e131 = wn_lattice(q.x, n_13);
+            WnAxis _e133 = wn_lattice(q.y, n_13);
+            uvec3 _e135 = wn_neighbours(_e131.mid, n_13);
+            uvec3 _e137 = wn_neighbours(_e133.mid, n_13);
+            vec3 _e139 = wn_weights(_e131.t);
+            vec3 _e141 = wn_weights(_e133.t);
+            float _e142 = wn_sum_2d(tile_14, _e135, _e137, _e139, _e141);
+            float _e143 = acc;
+            acc = (_e143 + (w_2 * _e142));
+            float _e146 = weight_sq;
+            weight_sq = (_e146 + (w_2 * w_2));
+        }
+    }
+    float _e152 = weight_sq;
+    if ((_e152 > 0.0)) {
+        float _e155 = acc;
+        float _e156 = weight_sq;
+        return (_e155 / sqrt(_e156));
+    }
+    return 0.0;
+}
+
+float wn_aperiodic_band_3d(sampler3D tile_15, vec3 p_12, int e_4, uint n_14) {
+    uvec2 cell_4[3] = uvec2[3](uvec2(0u), uvec2(0u), uvec2(0u));
+    vec3 d_1 = vec3(0.0);
+    uvec3 order_1 = uvec3(0u, 1u, 2u);
+    float acc_1 = 0.0;
+    float weight_sq_1 = 0.0;
+    uint j_1 = 0u;
+    uvec2 c_1 = uvec2(0u);
+    float len_sq_1 = 0.0;
+    float sum_5 = 0.0;
+    float _e6 = wn_band_coordinate(p_12.x, e_4, 0u, n_14);
+    float _e9 = wn_band_coordinate(p_12.y, e_4, 1u, n_14);
+    float _e12 = wn_band_coordinate(p_12.z, e_4, 2u, n_14);
+    vec3 base_2 = vec3(_e6, _e9, _e12);
+    int _e14 = wn_cell_log2_(n_14);
+    int ce_1 = (e_4 - _e14);
+    WnCell _e17 = wn_cell_split(p_12.x, ce_1);
+    WnCell _e19 = wn_cell_split(p_12.y, ce_1);
+    WnCell _e21 = wn_cell_split(p_12.z, ce_1);
+    cell_4 = uvec2[3](_e17.cell, _e19.cell, _e21.cell);
+    d_1 = vec3(_e17.frac, _e19.frac, _e21.frac);
+    uint _e38 = order_1.y;
+    float _e40 = d_1[_e38];
+    uint _e42 = order_1.x;
+    float _e44 = d_1[_e42];
+    if ((_e40 > _e44)) {
+        uvec3 _e46 = order_1;
+        order_1 = _e46.yxz;
+    }
+    uint _e49 = order_1.z;
+    float _e51 = d_1[_e49];
+    uint _e53 = order_1.y;
+    float _e55 = d_1[_e53];
+    if ((_e51 > _e55)) {
+        uvec3 _e57 = order_1;
+        order_1 = _e57.xzy;
+        uint _e60 = order_1.y;
+        float _e62 = d_1[_e60];
+        uint _e64 = order_1.x;
+        float _e66 = d_1[_e64];
+        if ((_e62 > _e66)) {
+            uvec3 _e68 = order_1;
+            order_1 = _e68.yxz;
+        }
+    }
+    uvec2 _e70 = wn_band_seed(e_4);
+    bool loop_init_10 = true;
+    while(true) {
+        if (!loop_init_10) {
+            uint _e207 = j_1;
+            j_1 = (_e207 + 1u);
+        }
+        loop_init_10 = false;
+        uint _e77 = j_1;
+        if ((_e77 <= 3u)) {
+        } else {
+            break;
+        }
+        {
+            uint _e80 = j_1;
+            if ((_e80 > 0u)) {
+                uint _e83 = j_1;
+                uint axis_5 = order_1[(_e83 - 1u)];
+                uvec2 _e89 = cell_4[axis_5];
+                uvec2 _e93 = wn_add64_(_e89, uvec2(1u, 0u));
+                c_1 = _e93;
+                uint _e97 = c_1.y;
+                c_1.y = (_e97 & 16383u);
+                uvec2 _e101 = c_1;
+                cell_4[axis_5] = _e101;
+                float _e104 = d_1[axis_5];
+                d_1[axis_5] = (_e104 - 1.0);
+            }
+            len_sq_1 = 0.0;
+            sum_5 = 0.0;
+            float _e111 = len_sq_1;
+            float _e113 = d_1.x;
+            float _e115 = d_1.x;
+            len_sq_1 = (_e111 + (_e113 * _e115));
+            float _e118 = sum_5;
+            float _e120 = d_1.x;
+            sum_5 = (_e118 + _e120);
+            float _e122 = len_sq_1;
+            float _e124 = d_1.y;
+            float _e126 = d_1.y;
+            len_sq_1 = (_e122 + (_e124 * _e126));
+            float _e129 = sum_5;
+            float _e131 = d_1.y;
+            sum_5 = (_e129 + _e131);
+            float _e133 = len_sq_1;
+            float _e135 = d_1.z;
+            float _e137 = d_1.z;
+            len_sq_1 = (_e133 + (_e135 * _e137));
+            float _e140 = sum_5;
+            float _e142 = d_1.z;
+            sum_5 = (_e140 + _e142);
+            float _e144 = len_sq_1;
+            float _e145 = sum_5;
+            float _e146 = sum_5;
+            float y_sq_1 = (_e144 - ((_e145 * _e146) / 4.0));
+            float k_4 = (0.5 - y_sq_1);
+            if (!((k_4 > 0.0))) {
+                continue;
+            }
+            float w_3 = (k_4 * k_4);
+            uvec2 _e158 = cell_4[0];
+            uvec2 _e160 = wn_mix64_((_e70 ^ _e158));
+            uvec2 _e162 = cell_4[1];
+            uvec2 _e164 = wn_mix64_((_e160 ^ _e162));
+            uvec2 _e166 = cell_4[2];
+            uvec2 _e168 = wn_mix64_((_e164 ^ _e166));
+            float _e171 = wn_vertex_offset(_e168, 0u, n_14);
+            float _e172 = wn_offset_point(base_2.x, _e171, n_14);
+            float _e175 = wn_vertex_offset(_e168, 1u, n_14);
+            float _e176 = wn_offset_point(base_2.y, _e175, n_14);
+            float _e179 = wn_vertex_offset(_e168, 2u, n_14);
+            float _e180 = wn_offset_point(base_2.z, _e179, n_14);
+            vec3 q_1 = vec3(_e172, _e176, _e180);
+            WnAxis _e183 = wn_lattice(q_1.x, n_14);
+            WnAxis _e185 = wn_lattice(q_1.y, n_14);
+            WnAxis _e187 = wn_lattice(q_1.z, n_14);
+            uvec3 _e189 = wn_neighbours(_e183.mid, n_14);
+            uvec3 _e191 = wn_neighbours(_e185.mid, n_14);
+            uvec3 _e193 = wn_neighbours(_e187.mid, n_14);
+            vec3 _e195 = wn_weights(_e183.t);
+            vec3 _e197 = wn_weights(_e185.t);
+            vec3 _e199 = wn_weights(_e187.t);
+            float _e200 = wn_sum_3d(tile_15, _e189, _e191, _e193, _e195, _e197, _e199);
+            float _e201 = acc_1;
+            acc_1 = (_e201 + (w_3 * _e200));
+            float _e204 = weight_sq_1;
+            weight_sq_1 = (_e204 + (w_3 * w_3));
+        }
+    }
+    float _e210 = weight_sq_1;
+    if ((_e210 > 0.0)) {
+        float _e213 = acc_1;
+        float _e214 = weight_sq_1;
+        return (_e213 / sqrt(_e214));
+    }
+    return 0.0;
+}
+
+float wavelet_noise_multiband_aperiodic_2d(sampler2D tile_16, vec2 p_13, WnBands bands_4, float s_5) {
+    bool local_20 = false;
+    float sum_6 = 0.0;
+    uint b_7 = 0u;
+    bool _e5 = wn_is_finite(p_13.x);
+    if (_e5) {
+        bool _e9 = wn_is_finite(p_13.y);
+        local_20 = _e9;
+    } else {
+        local_20 = false;
+    }
+    bool _e11 = local_20;
+    if (!(_e11)) {
+        return 0.0;
+    }
+    uint n_23 = uvec2(textureSize(tile_16, 0).xy).x;
+    bool loop_init_11 = true;
+    while(true) {
+        if (!loop_init_11) {
+            uint _e51 = b_7;
+            b_7 = (_e51 + 1u);
+        }
+        loop_init_11 = false;
+        uint _e20 = b_7;
+        if ((_e20 < min(bands_4.count, 16u))) {
+        } else {
+            break;
+        }
+        {
+            uint _e25 = b_7;
+            float _e26 = wn_band_fade(bands_4, _e25, s_5);
+            if ((_e26 == 0.0)) {
+                break;
+            }
+            uint _e30 = b_7;
+            uint _e34 = b_7;
+            float weight_3 = (bands_4.weights[(_e30 >> 2u)][(_e34 & 3u)] * _e26);
+            if ((weight_3 == 0.0)) {
+                continue;
+            }
+            uint _e42 = b_7;
+            int e_10 = ((bands_4.first_band + int(_e42)) + 1);
+            float _e47 = sum_6;
+            float _e48 = wn_aperiodic_band_2d(tile_16, p_13, e_10, n_23);
+            sum_6 = (_e47 + (weight_3 * _e48));
+        }
+    }
+    float _e54 = sum_6;
+    return (_e54 * bands_4.scale);
+}
+
+float wavelet_noise_multiband_aperiodic_3d(sampler3D tile_17, vec3 p_14, WnBands bands_5, float s_6) {
+    bool local_21 = false;
+    bool local_22 = false;
+    float sum_7 = 0.0;
+    uint b_8 = 0u;
+    bool _e5 = wn_is_finite(p_14.x);
+    if (_e5) {
+        bool _e9 = wn_is_finite(p_14.y);
+        local_21 = _e9;
+    } else {
+        local_21 = false;
+    }
+    bool _e11 = local_21;
+    if (_e11) {
+        bool _e15 = wn_is_finite(p_14.z);
+        local_22 = _e15;
+    } else {
+        local_22 = false;
+    }
+    bool _e17 = local_22;
+    if (!(_e17)) {
+        return 0.0;
+    }
+    uint n_24 = uvec3(textureSize(tile_17, 0).xyz).x;
+    bool loop_init_12 = true;
+    while(true) {
+        if (!loop_init_12) {
+            uint _e57 = b_8;
+            b_8 = (_e57 + 1u);
+        }
+        loop_init_12 = false;
+        uint _e26 = b_8;
+        if ((_e26 < min(bands_5.count, 16u))) {
+        } else {
+            break;
+        }
+        {
+            uint _e31 = b_8;
+            float _e32 = wn_band_fade(bands_5, _e31, s_6);
+            if ((_e32 == 0.0)) {
+                break;
+            }
+            uint _e36 = b_8;
+            uint _e40 = b_8;
+            float weight_4 = (bands_5.weights[(_e36 >> 2u)][(_e40 & 3u)] * _e32);
+            if ((weight_4 == 0.0)) {
+                continue;
+            }
+            uint _e48 = b_8;
+            int e_11 = ((bands_5.first_band + int(_e48)) + 1);
+            float _e53 = sum_7;
+            float _e54 = wn_aperiodic_band_3d(tile_17, p_14, e_11, n_24);
+            sum_7 = (_e53 + (weight_4 * _e54));
+        }
+    }
+    float _e60 = sum_7;
+    return (_e60 * bands_5.scale);
+}
+
 void main() {
     vec3 world = _vs2fs_location0;
     vec3 normal = _vs2fs_location1;
@@ -955,7 +1456,12 @@ void main() {
     WnBands _e34 = _group_0_binding_3_fs;
     float _e35 = wavelet_noise_multiband_projected(_group_0_binding_1_fs, world, normal, _e34, _e4);
     float multiband = ((_e26 + _e30) + _e35);
-    _fs2p_location0 = vec4(single, multiband, gradients);
+    WnBands _e40 = _group_0_binding_2_fs;
+    float _e41 = wavelet_noise_multiband_aperiodic_2d(_group_0_binding_0_fs, world.xy, _e40, _e3);
+    WnBands _e44 = _group_0_binding_2_fs;
+    float _e45 = wavelet_noise_multiband_aperiodic_3d(_group_0_binding_1_fs, world, _e44, _e4);
+    float aperiodic = (_e41 + _e45);
+    _fs2p_location0 = vec4(single, (multiband + aperiodic), gradients);
     return;
 }
 

@@ -658,3 +658,312 @@ fn wavelet_noise_footprint_2d(p: vec2<f32>) -> f32 {
 fn wavelet_noise_footprint_3d(p: vec3<f32>) -> f32 {
     return wavelet_noise_log2_footprint(dpdx(p), dpdy(p));
 }
+
+// ---------------------------------------------------------------------------------------------
+// Aperiodic multiband noise
+
+// `Decorrelation::Aperiodic` bands (src/bands/aperiodic.rs `blend`), step by step in f32 and,
+// for the hashes, in 32-bit halves: each band's point lies in a cell of a grid of cubes of side
+// C = 2^cell_log2 lattice units (the largest power of two at most N / 2), split into the D!
+// Kuhn simplices; each vertex of the point's simplex draws an offset into the tile from
+// splitmix64 hashes of the band exponent and its 46-bit cell coordinates, and the band is
+// `sum_j w_j v(band point + offset_j) / sqrt(sum_j w_j^2)` with `w_j = max(0, 1/2 - |y_j|^2)^2`.
+// The band point, the lookup points and the weights round as the crate's do for an f32 point,
+// operation by operation. A one-band WnBands is the crate's single aperiodic band (a one-band
+// `Bands` with `Decorrelation::Aperiodic`: the crate has no other single-band aperiodic call).
+
+// A cell coordinate of the aperiodic grid: 46 bits as (low, high) 32-bit halves, and the
+// fraction of the point in the cell, in [0, 1].
+struct WnCell {
+    cell: vec2<u32>,
+    frac: f32,
+}
+
+// The crate's `mix`: the splitmix64 finaliser with its increment, in 32-bit halves.
+fn wn_mix64(v: vec2<u32>) -> vec2<u32> {
+    var z = wn_add64(v, vec2<u32>(0x7f4a7c15u, 0x9e3779b9u));
+    z = wn_mul64(z ^ wn_shr64(z, 30u), vec2<u32>(0x1ce4e5b9u, 0xbf58476du));
+    z = wn_mul64(z ^ wn_shr64(z, 27u), vec2<u32>(0x133111ebu, 0x94d049bbu));
+    return z ^ wn_shr64(z, 31u);
+}
+
+// The crate's `band_seed`: the hash of a band exponent, the seed of its vertices' hashes.
+fn wn_band_seed(exponent: i32) -> vec2<u32> {
+    return wn_mix64(vec2<u32>(bitcast<u32>(exponent), 0xa5e10d1cu));
+}
+
+// The crate's `cell_log2` for a tile of n (even) lattice points: log2 of the largest power of
+// two at most n / 2.
+fn wn_cell_log2(n: u32) -> i32 {
+    return i32(firstLeadingBit(max(n / 2u, 1u)));
+}
+
+// The crate's `cell_split`: the cell of `x * 2^e` on the grid of unit cells modulo 2^46 and the
+// fraction, exactly, for every finite `x` (|x| = m * 2^k with an integer m below 2^24, so the
+// integer part is m shifted and the fraction is the bits shifted out); the floor of a negative
+// coordinate is minus the ceiling of its magnitude, and its fraction `(low + 1) - r` rounds
+// once, as in the crate (`r` the magnitude's remainder modulo 2^23, `low` its floor).
+fn wn_cell_split(x: f32, e: i32) -> WnCell {
+    let bits = bitcast<u32>(x);
+    let biased = i32((bits >> 23u) & 0xffu);
+    var m = bits & 0x7fffffu;
+    var k = -149;
+    if (biased != 0) {
+        m = m | 0x800000u;
+        k = biased - 150;
+    }
+    let shift = k + e;
+    var whole = vec2<u32>(0u, 0u);
+    var part = 0.0;
+    if (shift >= 46) {
+        // Every bit of the integer part is at 2^46 or above: zero modulo 2^46.
+    } else if (shift >= 32) {
+        whole = vec2<u32>(0u, m << u32(shift - 32));
+    } else if (shift > 0) {
+        whole = vec2<u32>(m << u32(shift), m >> u32(32 - shift));
+    } else if (shift == 0) {
+        whole = vec2<u32>(m, 0u);
+    } else if (shift > -24) {
+        let s = u32(-shift);
+        whole = vec2<u32>(m >> s, 0u);
+        part = ldexp(f32(m & ((1u << s) - 1u)), shift);
+    } else {
+        part = ldexp(f32(m), shift);
+    }
+    whole.y = whole.y & 0x3fffu;
+    if ((bits >> 31u) == 0u) {
+        return WnCell(whole, part);
+    }
+    if (part == 0.0) {
+        // -whole modulo 2^46.
+        var neg = wn_add64(~whole, vec2<u32>(1u, 0u));
+        neg.y = neg.y & 0x3fffu;
+        return WnCell(neg, 0.0);
+    }
+    // -(whole + 1) modulo 2^46; a fraction means the magnitude is below 2^23, so its floor is
+    // `whole.x` and r = whole.x + part exactly.
+    let low = f32(whole.x);
+    return WnCell(vec2<u32>(~whole.x, (~whole.y) & 0x3fffu), (low + 1.0) - (low + part));
+}
+
+// The crate's `band_coordinate` of an f32 point: `x * 2^e` reduced modulo n (exact, except
+// that a negative coordinate within n / 2 of zero rounds once, to nearest, as the crate's
+// `reduce` does), plus the band's offset, rounded once, and reduced by n.
+fn wn_band_coordinate(x: f32, e: i32, axis: u32, n: u32) -> f32 {
+    let nf = f32(n);
+    let s = wn_scaled_split(abs(x), e, n);
+    var r = f32(s.cell) + s.frac;
+    if ((bitcast<u32>(x) >> 31u) != 0u) {
+        r = f32(n - s.cell) - s.frac;
+        if (r >= nf) {
+            r = 0.0;
+        }
+    }
+    let z = r + f32(wn_band_offset(e, axis, n)) * (1.0 / 256.0);
+    return select(z - nf, z, z < nf);
+}
+
+// The crate's `vertex_offset` along `axis` (0..=2) from the vertex hash `h`: 16 bits of the
+// hash scaled to 256 n steps of 1/256.
+fn wn_vertex_offset(h: vec2<u32>, axis: u32, n: u32) -> f32 {
+    let word = select(h.x, h.y, axis >= 2u);
+    let bits = (word >> (16u * (axis & 1u))) & 0xffffu;
+    return f32((bits * n) >> 8u) * (1.0 / 256.0);
+}
+
+// A lookup point: the band point plus a vertex's offset, reduced by n (as the crate's `blend`).
+fn wn_offset_point(base: f32, offset: f32, n: u32) -> f32 {
+    let nf = f32(n);
+    let z = base + offset;
+    var x = select(z - nf, z, z < nf);
+    if (!(x < nf)) {
+        x = 0.0;
+    }
+    return x;
+}
+
+// The crate's aperiodic blend of band `e` of a 2D tile at the finite point `p`.
+fn wn_aperiodic_band_2d(tile: texture_2d<f32>, p: vec2<f32>, e: i32, n: u32) -> f32 {
+    let base = vec2<f32>(wn_band_coordinate(p.x, e, 0u, n), wn_band_coordinate(p.y, e, 1u, n));
+    let ce = e - wn_cell_log2(n);
+    let sx = wn_cell_split(p.x, ce);
+    let sy = wn_cell_split(p.y, ce);
+    var cell = array<vec2<u32>, 2>(sx.cell, sy.cell);
+    var d = vec2<f32>(sx.frac, sy.frac);
+    // The axes by decreasing fraction (ties by axis): the path of the Kuhn simplex.
+    var order = vec2<u32>(0u, 1u);
+    if (d.y > d.x) {
+        order = vec2<u32>(1u, 0u);
+    }
+    let seed = wn_band_seed(e);
+    var acc = 0.0;
+    var weight_sq = 0.0;
+    for (var j = 0u; j <= 2u; j = j + 1u) {
+        if (j > 0u) {
+            let axis = order[j - 1u];
+            var c = wn_add64(cell[axis], vec2<u32>(1u, 0u));
+            c.y = c.y & 0x3fffu;
+            cell[axis] = c;
+            d[axis] = d[axis] - 1.0;
+        }
+        var len_sq = 0.0;
+        var sum = 0.0;
+        len_sq = len_sq + d.x * d.x;
+        sum = sum + d.x;
+        len_sq = len_sq + d.y * d.y;
+        sum = sum + d.y;
+        let y_sq = len_sq - sum * sum / 3.0;
+        let k = 0.5 - y_sq;
+        if (!(k > 0.0)) {
+            continue;
+        }
+        let w = k * k;
+        let h = wn_mix64(wn_mix64(seed ^ cell[0]) ^ cell[1]);
+        let q = vec2<f32>(
+            wn_offset_point(base.x, wn_vertex_offset(h, 0u, n), n),
+            wn_offset_point(base.y, wn_vertex_offset(h, 1u, n), n),
+        );
+        let ax = wn_lattice(q.x, n);
+        let ay = wn_lattice(q.y, n);
+        let x = wn_neighbours(ax.mid, n);
+        let y = wn_neighbours(ay.mid, n);
+        let v = wn_sum_2d(tile, x, y, wn_weights(ax.t), wn_weights(ay.t));
+        acc = acc + w * v;
+        weight_sq = weight_sq + w * w;
+    }
+    if (weight_sq > 0.0) {
+        return acc / sqrt(weight_sq);
+    }
+    return 0.0;
+}
+
+// The crate's aperiodic blend of band `e` of a 3D tile at the finite point `p`.
+fn wn_aperiodic_band_3d(tile: texture_3d<f32>, p: vec3<f32>, e: i32, n: u32) -> f32 {
+    let base = vec3<f32>(
+        wn_band_coordinate(p.x, e, 0u, n),
+        wn_band_coordinate(p.y, e, 1u, n),
+        wn_band_coordinate(p.z, e, 2u, n),
+    );
+    let ce = e - wn_cell_log2(n);
+    let sx = wn_cell_split(p.x, ce);
+    let sy = wn_cell_split(p.y, ce);
+    let sz = wn_cell_split(p.z, ce);
+    var cell = array<vec2<u32>, 3>(sx.cell, sy.cell, sz.cell);
+    var d = vec3<f32>(sx.frac, sy.frac, sz.frac);
+    // The axes by decreasing fraction (ties by axis), by the crate's insertion sort.
+    var order = vec3<u32>(0u, 1u, 2u);
+    if (d[order.y] > d[order.x]) {
+        order = order.yxz;
+    }
+    if (d[order.z] > d[order.y]) {
+        order = order.xzy;
+        if (d[order.y] > d[order.x]) {
+            order = order.yxz;
+        }
+    }
+    let seed = wn_band_seed(e);
+    var acc = 0.0;
+    var weight_sq = 0.0;
+    for (var j = 0u; j <= 3u; j = j + 1u) {
+        if (j > 0u) {
+            let axis = order[j - 1u];
+            var c = wn_add64(cell[axis], vec2<u32>(1u, 0u));
+            c.y = c.y & 0x3fffu;
+            cell[axis] = c;
+            d[axis] = d[axis] - 1.0;
+        }
+        var len_sq = 0.0;
+        var sum = 0.0;
+        len_sq = len_sq + d.x * d.x;
+        sum = sum + d.x;
+        len_sq = len_sq + d.y * d.y;
+        sum = sum + d.y;
+        len_sq = len_sq + d.z * d.z;
+        sum = sum + d.z;
+        let y_sq = len_sq - sum * sum / 4.0;
+        let k = 0.5 - y_sq;
+        if (!(k > 0.0)) {
+            continue;
+        }
+        let w = k * k;
+        let h = wn_mix64(wn_mix64(wn_mix64(seed ^ cell[0]) ^ cell[1]) ^ cell[2]);
+        let q = vec3<f32>(
+            wn_offset_point(base.x, wn_vertex_offset(h, 0u, n), n),
+            wn_offset_point(base.y, wn_vertex_offset(h, 1u, n), n),
+            wn_offset_point(base.z, wn_vertex_offset(h, 2u, n), n),
+        );
+        let ax = wn_lattice(q.x, n);
+        let ay = wn_lattice(q.y, n);
+        let az = wn_lattice(q.z, n);
+        let x = wn_neighbours(ax.mid, n);
+        let y = wn_neighbours(ay.mid, n);
+        let z = wn_neighbours(az.mid, n);
+        let v = wn_sum_3d(tile, x, y, z, wn_weights(ax.t), wn_weights(ay.t), wn_weights(az.t));
+        acc = acc + w * v;
+        weight_sq = weight_sq + w * w;
+    }
+    if (weight_sq > 0.0) {
+        return acc / sqrt(weight_sq);
+    }
+    return 0.0;
+}
+
+// Aperiodic multiband noise of a 2D tile at `p` with the footprint 2^s:
+// `Tile::<_, N, 2>::multiband(p, &bands, s)` for `bands` with `Decorrelation::Aperiodic`
+// (fill the uniform with `wavelet_noise_gpu::aperiodic_bands_uniform`). The culling, the fade
+// and the scale are those of `wavelet_noise_multiband_2d`; each band is the blend of up to 3
+// lookups.
+fn wavelet_noise_multiband_aperiodic_2d(
+    tile: texture_2d<f32>,
+    p: vec2<f32>,
+    bands: WnBands,
+    s: f32,
+) -> f32 {
+    if (!(wn_is_finite(p.x) && wn_is_finite(p.y))) {
+        return 0.0;
+    }
+    let n = textureDimensions(tile).x;
+    var sum = 0.0;
+    for (var b = 0u; b < min(bands.count, 16u); b = b + 1u) {
+        let fade = wn_band_fade(bands, b, s);
+        if (fade == 0.0) {
+            break;
+        }
+        let weight = bands.weights[b >> 2u][b & 3u] * fade;
+        if (weight == 0.0) {
+            continue;
+        }
+        let e = bands.first_band + i32(b) + 1;
+        sum = sum + weight * wn_aperiodic_band_2d(tile, p, e, n);
+    }
+    return sum * bands.scale;
+}
+
+// Aperiodic multiband noise of a 3D tile: `Tile::<_, N, 3>::multiband(p, &bands, s)` for
+// `bands` with `Decorrelation::Aperiodic`, as `wavelet_noise_multiband_aperiodic_2d`; each band
+// is the blend of up to 4 lookups.
+fn wavelet_noise_multiband_aperiodic_3d(
+    tile: texture_3d<f32>,
+    p: vec3<f32>,
+    bands: WnBands,
+    s: f32,
+) -> f32 {
+    if (!(wn_is_finite(p.x) && wn_is_finite(p.y) && wn_is_finite(p.z))) {
+        return 0.0;
+    }
+    let n = textureDimensions(tile).x;
+    var sum = 0.0;
+    for (var b = 0u; b < min(bands.count, 16u); b = b + 1u) {
+        let fade = wn_band_fade(bands, b, s);
+        if (fade == 0.0) {
+            break;
+        }
+        let weight = bands.weights[b >> 2u][b & 3u] * fade;
+        if (weight == 0.0) {
+            continue;
+        }
+        let e = bands.first_band + i32(b) + 1;
+        sum = sum + weight * wn_aperiodic_band_3d(tile, p, e, n);
+    }
+    return sum * bands.scale;
+}

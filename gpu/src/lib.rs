@@ -4,16 +4,23 @@
 //! the WGSL with naga (committed as `glsl/wavelet_noise.glsl` and `hlsl/wavelet_noise.hlsl`).
 //!
 //! ```
-//! use wavelet_noise::{Bands, FootprintBands};
+//! use wavelet_noise::{Bands, Decorrelation, FootprintBands};
 //! let bands = FootprintBands::new(Bands::new(-3, [1.0, 0.5, 0.25])?);
 //! let uniform = wavelet_noise_gpu::bands_uniform(&bands, 0.19).unwrap();
 //! // Four vec4 of weights, then first_band, count, the window and the scale.
 //! assert_eq!(uniform.len(), 24);
 //! assert_eq!(uniform[16], (-3i32) as u32);
 //! assert_eq!(uniform[17], 3);
-//! // The shaders decorrelate bands by offsets only.
-//! let rotated = bands.bands().with_decorrelation(wavelet_noise::Decorrelation::Rotations);
+//! // The periodic functions decorrelate bands by offsets; rotated bands have no shader.
+//! let rotated = bands.bands().with_decorrelation(Decorrelation::Rotations);
 //! assert!(wavelet_noise_gpu::bands_uniform(&rotated, 0.19).is_none());
+//! // Aperiodic bands fill the same uniform for the `_aperiodic_` functions.
+//! let aperiodic = bands.bands().with_decorrelation(Decorrelation::Aperiodic);
+//! let aperiodic = FootprintBands::with_window(aperiodic, bands.window());
+//! let same = wavelet_noise_gpu::aperiodic_bands_uniform(&aperiodic, 0.19).unwrap();
+//! assert_eq!(same, uniform);
+//! assert!(wavelet_noise_gpu::bands_uniform(&aperiodic, 0.19).is_none());
+//! assert!(wavelet_noise_gpu::aperiodic_bands_uniform(&bands, 0.19).is_none());
 //! # Ok::<(), wavelet_noise::Error>(())
 //! ```
 #![forbid(unsafe_code)]
@@ -36,13 +43,35 @@ pub const MAX_SHADER_BANDS: usize = 16;
 /// crate's flat tiles do).
 ///
 /// A `Bands` (rather than `FootprintBands`) has the paper's window. `None` for bands that the
-/// shaders do not reproduce: they mirror the default [`Decorrelation::Offsets`] only, not
-/// `Decorrelation::Rotations`. More than [`MAX_SHADER_BANDS`] bands do not fit the uniform: a
-/// compile-time error.
+/// periodic multiband functions do not reproduce: they mirror the default
+/// [`Decorrelation::Offsets`] only, not `Decorrelation::Rotations`, and
+/// `Decorrelation::Aperiodic` bands go to the `_aperiodic_` functions
+/// ([`aperiodic_bands_uniform`]). More than [`MAX_SHADER_BANDS`] bands do not fit the uniform:
+/// a compile-time error.
 pub fn bands_uniform<const K: usize>(bands: &impl BandSet<K>, variance: f32) -> Option<[u32; 24]> {
+    uniform_of(bands, variance, Decorrelation::Offsets)
+}
+
+/// The `WnBands` uniform of [`Decorrelation::Aperiodic`] bands, for
+/// `wavelet_noise_multiband_aperiodic_2d` and `_3d` (`Tile::multiband` of these bands): the
+/// same layout and values as [`bands_uniform`] (`variance` is `Tile::variance()`). `None` for
+/// bands with another decorrelation, which these functions would not reproduce.
+pub fn aperiodic_bands_uniform<const K: usize>(
+    bands: &impl BandSet<K>,
+    variance: f32,
+) -> Option<[u32; 24]> {
+    uniform_of(bands, variance, Decorrelation::Aperiodic)
+}
+
+/// The uniform of `bands` if their decorrelation is `decorrelation`.
+fn uniform_of<const K: usize>(
+    bands: &impl BandSet<K>,
+    variance: f32,
+    decorrelation: Decorrelation,
+) -> Option<[u32; 24]> {
     const { assert!(K <= MAX_SHADER_BANDS, "WnBands holds at most 16 bands") };
     let bands = bands.footprint_bands();
-    if bands.bands().decorrelation() != Decorrelation::Offsets {
+    if bands.bands().decorrelation() != decorrelation {
         return None;
     }
     let mut words = [0u32; 24];
@@ -100,7 +129,9 @@ fn wavelet_noise_example(
     let multiband = wavelet_noise_multiband_2d(wn_tile_2d, world.xy, wn_bands, s2)
         + wavelet_noise_multiband_3d(wn_tile_3d, world, wn_bands, s3)
         + wavelet_noise_multiband_projected(wn_tile_3d, world, normal, wn_bands_projected, s3);
-    return vec4<f32>(single, multiband, gradients);
+    let aperiodic = wavelet_noise_multiband_aperiodic_2d(wn_tile_2d, world.xy, wn_bands, s2)
+        + wavelet_noise_multiband_aperiodic_3d(wn_tile_3d, world, wn_bands, s3);
+    return vec4<f32>(single, multiband + aperiodic, gradients);
 }
 "#;
 

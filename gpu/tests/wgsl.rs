@@ -8,7 +8,7 @@ use wavelet_noise_gpu::{validate, SHADER};
 const GUIDE: &str = include_str!("../../docs/gpu.md");
 
 /// The public functions: name, argument count, and the number of `f32` components returned.
-const PUBLIC: [(&str, usize, u32); 13] = [
+const PUBLIC: [(&str, usize, u32); 15] = [
     ("wavelet_noise_2d", 2, 1),
     ("wavelet_noise_3d", 2, 1),
     ("wavelet_noise_projected", 3, 1),
@@ -17,6 +17,8 @@ const PUBLIC: [(&str, usize, u32); 13] = [
     ("wavelet_noise_multiband_2d", 4, 1),
     ("wavelet_noise_multiband_3d", 4, 1),
     ("wavelet_noise_multiband_projected", 5, 1),
+    ("wavelet_noise_multiband_aperiodic_2d", 4, 1),
+    ("wavelet_noise_multiband_aperiodic_3d", 4, 1),
     ("wavelet_noise_log2_footprint", 2, 1),
     ("wavelet_noise_log2_footprint_2d", 2, 1),
     ("wavelet_noise_footprint_2d", 1, 1),
@@ -96,7 +98,9 @@ fn fill(@builtin(global_invocation_id) id: vec3<u32>) {
     out[id.x * 8u + 5u] = wavelet_noise_multiband_2d(tile2, p.xy, bands, s);
     out[id.x * 8u + 6u] = wavelet_noise_multiband_3d(tile3, p, bands, s);
     out[id.x * 8u + 7u] =
-        wavelet_noise_multiband_projected(tile3, p, vec3<f32>(0.0, 0.6, 0.8), bands, s);
+        wavelet_noise_multiband_projected(tile3, p, vec3<f32>(0.0, 0.6, 0.8), bands, s)
+        + wavelet_noise_multiband_aperiodic_2d(tile2, p.xy, bands, s)
+        + wavelet_noise_multiband_aperiodic_3d(tile3, p, bands, s);
 }
 "#;
 
