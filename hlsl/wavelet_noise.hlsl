@@ -118,18 +118,18 @@ WnAxis wn_lattice(float p, uint n_2)
     float mid = (float)0;
     float t = (float)0;
 
-    float c_2 = floor(p);
-    mid = c_2;
+    float c = floor(p);
+    mid = c;
     if ((abs(p) < 4194304.0)) {
-        float h_1 = (c_2 + 0.5);
+        float h_1 = (c + 0.5);
         if ((p > h_1)) {
-            mid = (c_2 + 1.0);
-            t = ((c_2 + 1.5) - p);
+            mid = (c + 1.0);
+            t = ((c + 1.5) - p);
         } else {
             t = (h_1 - p);
         }
     } else {
-        t = (0.5 - (p - c_2));
+        t = (0.5 - (p - c));
     }
     float _e20 = mid;
     const uint _e21 = wn_wrap(_e20, n_2);
@@ -189,8 +189,8 @@ float wn_basis(float t_3)
     }
     bool _e38 = local_3;
     if (_e38) {
-        float c_3 = (3.0 - t_3);
-        return ((c_3 * c_3) * 0.5);
+        float c_1 = (3.0 - t_3);
+        return ((c_1 * c_1) * 0.5);
     }
     return 0.0;
 }
@@ -422,9 +422,9 @@ float wn_projected_at(Texture3D<float4> tile_9, uint3 cell_1, float3 frac_, floa
     int k0_ = (int)0;
 
     float3 support = ((3.0 * abs(nrm)) + (3.0 * sqrt((max(((1.0).xxx - (nrm * nrm)), (0.0).xxx) * 0.5))));
-    int3 lo = naga_f2i32(ceil((frac_ - support)));
-    int3 hi = naga_f2i32(floor((frac_ + support)));
-    k2_ = lo.z;
+    int3 lo_2 = naga_f2i32(ceil((frac_ - support)));
+    int3 hi_2 = naga_f2i32(floor((frac_ + support)));
+    k2_ = lo_2.z;
     uint2 loop_bound_1 = uint2(4294967295u, 4294967295u);
     bool loop_init_1 = true;
     while(true) {
@@ -436,7 +436,7 @@ float wn_projected_at(Texture3D<float4> tile_9, uint3 cell_1, float3 frac_, floa
         }
         loop_init_1 = false;
         int _e31 = k2_;
-        if ((_e31 <= hi.z)) {
+        if ((_e31 <= hi_2.z)) {
         } else {
             break;
         }
@@ -445,7 +445,7 @@ float wn_projected_at(Texture3D<float4> tile_9, uint3 cell_1, float3 frac_, floa
             float d2_ = (frac_.z - float(_e35));
             int _e39 = k2_;
             const uint _e40 = wn_offset(cell_1.z, _e39, n_4);
-            k1_ = lo.y;
+            k1_ = lo_2.y;
             uint2 loop_bound_2 = uint2(4294967295u, 4294967295u);
             bool loop_init_2 = true;
             while(true) {
@@ -457,7 +457,7 @@ float wn_projected_at(Texture3D<float4> tile_9, uint3 cell_1, float3 frac_, floa
                 }
                 loop_init_2 = false;
                 int _e43 = k1_;
-                if ((_e43 <= hi.y)) {
+                if ((_e43 <= hi_2.y)) {
                 } else {
                     break;
                 }
@@ -466,7 +466,7 @@ float wn_projected_at(Texture3D<float4> tile_9, uint3 cell_1, float3 frac_, floa
                     float d1_ = (frac_.y - float(_e47));
                     int _e51 = k1_;
                     const uint _e52 = wn_offset(cell_1.y, _e51, n_4);
-                    k0_ = lo.x;
+                    k0_ = lo_2.x;
                     uint2 loop_bound_3 = uint2(4294967295u, 4294967295u);
                     bool loop_init_3 = true;
                     while(true) {
@@ -478,7 +478,7 @@ float wn_projected_at(Texture3D<float4> tile_9, uint3 cell_1, float3 frac_, floa
                         }
                         loop_init_3 = false;
                         int _e55 = k0_;
-                        if ((_e55 <= hi.x)) {
+                        if ((_e55 <= hi_2.x)) {
                         } else {
                             break;
                         }
@@ -542,12 +542,12 @@ float wavelet_noise_projected(Texture3D<float4> tile_10, float3 p_5, float3 norm
         return 0.0;
     }
     uint n_19 = NagaDimensions3D(tile_10).x;
-    float3 c_4 = floor(p_5);
-    const uint _e29 = wn_wrap(c_4.x, n_19);
-    const uint _e31 = wn_wrap(c_4.y, n_19);
-    const uint _e33 = wn_wrap(c_4.z, n_19);
-    uint3 cell_5 = uint3(_e29, _e31, _e33);
-    const float _e36 = wn_projected_at(tile_10, cell_5, (p_5 - c_4), _e19, n_19);
+    float3 c_2 = floor(p_5);
+    const uint _e29 = wn_wrap(c_2.x, n_19);
+    const uint _e31 = wn_wrap(c_2.y, n_19);
+    const uint _e33 = wn_wrap(c_2.z, n_19);
+    uint3 cell_3 = uint3(_e29, _e31, _e33);
+    const float _e36 = wn_projected_at(tile_10, cell_3, (p_5 - c_2), _e19, n_19);
     return _e36;
 }
 
@@ -648,8 +648,8 @@ WnSplit wn_scaled_split(float x_7, int e, uint n_5)
 
 uint2 wn_add64_(uint2 a, uint2 b)
 {
-    uint lo_1 = (a.x + b.x);
-    return uint2(lo_1, ((a.y + b.y) + ((lo_1 < a.x) ? 1u : 0u)));
+    uint lo_3 = (a.x + b.x);
+    return uint2(lo_3, ((a.y + b.y) + ((lo_3 < a.x) ? 1u : 0u)));
 }
 
 uint2 wn_shr64_(uint2 a_1, uint s)
@@ -667,8 +667,8 @@ uint2 wn_mul32_(uint a_2, uint b_1)
     uint p01_ = (a0_ * b1_);
     uint p10_ = (a1_ * b0_);
     uint mid_2 = (((p00_ >> 16u) + (p01_ & 65535u)) + (p10_ & 65535u));
-    uint hi_1 = ((((a1_ * b1_) + (p01_ >> 16u)) + (p10_ >> 16u)) + (mid_2 >> 16u));
-    return uint2(((p00_ & 65535u) | (mid_2 << 16u)), hi_1);
+    uint hi_3 = ((((a1_ * b1_) + (p01_ >> 16u)) + (p10_ >> 16u)) + (mid_2 >> 16u));
+    return uint2(((p00_ & 65535u) | (mid_2 << 16u)), hi_3);
 }
 
 uint2 wn_mul64_(uint2 a_3, uint2 b_2)
@@ -987,10 +987,10 @@ float wavelet_noise_multiband_projected(Texture3D<float4> tile_13, float3 p_8, f
             const WnSplit _e62 = wn_band_split(p_8.x, e_9, 0u, n_22);
             const WnSplit _e65 = wn_band_split(p_8.y, e_9, 1u, n_22);
             const WnSplit _e68 = wn_band_split(p_8.z, e_9, 2u, n_22);
-            uint3 cell_6 = uint3(_e62.cell, _e65.cell, _e68.cell);
+            uint3 cell_4 = uint3(_e62.cell, _e65.cell, _e68.cell);
             float3 frac_2 = float3(_e62.frac_, _e65.frac_, _e68.frac_);
             float _e77 = sum_3;
-            const float _e78 = wn_projected_at(tile_13, cell_6, frac_2, _e21, n_22);
+            const float _e78 = wn_projected_at(tile_13, cell_4, frac_2, _e21, n_22);
             sum_3 = (_e77 + (weight_2 * _e78));
         }
     }
@@ -1222,21 +1222,15 @@ float wn_offset_point(float base, float offset, uint n_12)
     return _e13;
 }
 
-typedef uint2 ret_Constructarray2_uint2_[2];
-ret_Constructarray2_uint2_ Constructarray2_uint2_(uint2 arg0, uint2 arg1) {
-    uint2 ret[2] = { arg0, arg1 };
-    return ret;
-}
-
 float wn_aperiodic_band_2d(Texture2D<float4> tile_14, float2 p_11, int e_3, uint n_13)
 {
-    uint2 cell_3[2] = (uint2[2])0;
+    uint2 lo = (uint2)0;
+    uint2 hi = (uint2)0;
     float2 d = (float2)0;
     uint2 order = uint2(0u, 1u);
     float acc = 0.0;
     float weight_sq = 0.0;
     uint j = 0u;
-    uint2 c = (uint2)0;
     float len_sq = (float)0;
     float sum_4 = (float)0;
 
@@ -1247,115 +1241,110 @@ float wn_aperiodic_band_2d(Texture2D<float4> tile_14, float2 p_11, int e_3, uint
     int ce = asint(asuint(e_3) - asuint(_e11));
     const WnCell _e14 = wn_cell_split(p_11.x, ce);
     const WnCell _e16 = wn_cell_split(p_11.y, ce);
-    cell_3 = Constructarray2_uint2_(_e14.cell, _e16.cell);
+    lo = uint2(_e14.cell.x, _e16.cell.x);
+    hi = uint2(_e14.cell.y, _e16.cell.y);
     d = float2(_e14.frac_, _e16.frac_);
-    float _e30 = d.y;
-    float _e32 = d.x;
-    if ((_e30 > _e32)) {
+    float _e38 = d.y;
+    float _e40 = d.x;
+    if ((_e38 > _e40)) {
         order = uint2(1u, 0u);
     }
-    const uint2 _e37 = wn_band_seed(e_3);
+    const uint2 _e45 = wn_band_seed(e_3);
     uint2 loop_bound_9 = uint2(4294967295u, 4294967295u);
     bool loop_init_9 = true;
     while(true) {
         if (all(loop_bound_9 == uint2(0u, 0u))) { break; }
         loop_bound_9 -= uint2(loop_bound_9.y == 0u, 1u);
         if (!loop_init_9) {
-            uint _e149 = j;
-            j = (_e149 + 1u);
+            uint _e164 = j;
+            j = (_e164 + 1u);
         }
         loop_init_9 = false;
-        uint _e44 = j;
-        if ((_e44 <= 2u)) {
+        uint _e52 = j;
+        if ((_e52 <= 2u)) {
         } else {
             break;
         }
         {
-            uint _e47 = j;
-            if ((_e47 > 0u)) {
-                uint _e50 = j;
-                uint axis_4 = order[min(uint((_e50 - 1u)), 1u)];
-                uint2 _e56 = cell_3[min(uint(axis_4), 1u)];
-                const uint2 _e60 = wn_add64_(_e56, uint2(1u, 0u));
-                c = _e60;
-                uint _e64 = c.y;
-                c.y = (_e64 & 16383u);
-                uint2 _e68 = c;
-                cell_3[min(uint(axis_4), 1u)] = _e68;
-                float _e71 = d[min(uint(axis_4), 1u)];
-                d[min(uint(axis_4), 1u)] = (_e71 - 1.0);
+            uint _e55 = j;
+            if ((_e55 > 0u)) {
+                uint _e58 = j;
+                uint axis_4 = order[min(uint((_e58 - 1u)), 1u)];
+                uint _e64 = lo[min(uint(axis_4), 1u)];
+                uint _e66 = hi[min(uint(axis_4), 1u)];
+                const uint2 _e71 = wn_add64_(uint2(_e64, _e66), uint2(1u, 0u));
+                lo[min(uint(axis_4), 1u)] = _e71.x;
+                hi[min(uint(axis_4), 1u)] = (_e71.y & 16383u);
+                float _e80 = d[min(uint(axis_4), 1u)];
+                d[min(uint(axis_4), 1u)] = (_e80 - 1.0);
             }
             len_sq = 0.0;
             sum_4 = 0.0;
-            float _e78 = len_sq;
-            float _e80 = d.x;
-            float _e82 = d.x;
-            len_sq = (_e78 + (_e80 * _e82));
-            float _e85 = sum_4;
-            float _e87 = d.x;
-            sum_4 = (_e85 + _e87);
-            float _e89 = len_sq;
-            float _e91 = d.y;
-            float _e93 = d.y;
-            len_sq = (_e89 + (_e91 * _e93));
-            float _e96 = sum_4;
-            float _e98 = d.y;
-            sum_4 = (_e96 + _e98);
-            float _e100 = len_sq;
-            float _e101 = sum_4;
-            float _e102 = sum_4;
-            float y_sq = (_e100 - ((_e101 * _e102) / 3.0));
+            float _e87 = len_sq;
+            float _e89 = d.x;
+            float _e91 = d.x;
+            len_sq = (_e87 + (_e89 * _e91));
+            float _e94 = sum_4;
+            float _e96 = d.x;
+            sum_4 = (_e94 + _e96);
+            float _e98 = len_sq;
+            float _e100 = d.y;
+            float _e102 = d.y;
+            len_sq = (_e98 + (_e100 * _e102));
+            float _e105 = sum_4;
+            float _e107 = d.y;
+            sum_4 = (_e105 + _e107);
+            float _e109 = len_sq;
+            float _e110 = sum_4;
+            float _e111 = sum_4;
+            float y_sq = (_e109 - ((_e110 * _e111) / 3.0));
             float k_3 = (0.5 - y_sq);
             if (!((k_3 > 0.0))) {
                 continue;
             }
             float w_2 = (k_3 * k_3);
-            uint2 _e114 = cell_3[0];
-            const uint2 _e116 = wn_mix64_((_e37 ^ _e114));
-            uint2 _e118 = cell_3[1];
-            const uint2 _e120 = wn_mix64_((_e116 ^ _e118));
-            const float _e123 = wn_vertex_offset(_e120, 0u, n_13);
-            const float _e124 = wn_offset_point(base_1.x, _e123, n_13);
-            const float _e127 = wn_vertex_offset(_e120, 1u, n_13);
-            const float _e128 = wn_offset_point(base_1.y, _e127, n_13);
-            float2 q = float2(_e124, _e128);
-            const WnAxis _e131 = wn_lattice(q.x, n_13);
-            const WnAxis _e133 = wn_lattice(q.y, n_13);
-            const uint3 _e135 = wn_neighbours(_e131.mid, n_13);
-            const uint3 _e137 = wn_neighbours(_e133.mid, n_13);
-            const float3 _e139 = wn_weights(_e131.t);
-            const float3 _e141 = wn_weights(_e133.t);
-            const float _e142 = wn_sum_2d(tile_14, _e135, _e137, _e139, _e141);
-            float _e143 = acc;
-            acc = (_e143 + (w_2 * _e142));
-            float _e146 = weight_sq;
-            weight_sq = (_e146 + (w_2 * w_2));
+            uint _e123 = lo.x;
+            uint _e125 = hi.x;
+            const uint2 _e128 = wn_mix64_((_e45 ^ uint2(_e123, _e125)));
+            uint _e130 = lo.y;
+            uint _e132 = hi.y;
+            const uint2 _e135 = wn_mix64_((_e128 ^ uint2(_e130, _e132)));
+            const float _e138 = wn_vertex_offset(_e135, 0u, n_13);
+            const float _e139 = wn_offset_point(base_1.x, _e138, n_13);
+            const float _e142 = wn_vertex_offset(_e135, 1u, n_13);
+            const float _e143 = wn_offset_point(base_1.y, _e142, n_13);
+            float2 q = float2(_e139, _e143);
+            const WnAxis _e146 = wn_lattice(q.x, n_13);
+            const WnAxis _e148 = wn_lattice(q.y, n_13);
+            const uint3 _e150 = wn_neighbours(_e146.mid, n_13);
+            const uint3 _e152 = wn_neighbours(_e148.mid, n_13);
+            const float3 _e154 = wn_weights(_e146.t);
+            const float3 _e156 = wn_weights(_e148.t);
+            const float _e157 = wn_sum_2d(tile_14, _e150, _e152, _e154, _e156);
+            float _e158 = acc;
+            acc = (_e158 + (w_2 * _e157));
+            float _e161 = weight_sq;
+            weight_sq = (_e161 + (w_2 * w_2));
         }
     }
-    float _e152 = weight_sq;
-    if ((_e152 > 0.0)) {
-        float _e155 = acc;
-        float _e156 = weight_sq;
-        return (_e155 / sqrt(_e156));
+    float _e167 = weight_sq;
+    if ((_e167 > 0.0)) {
+        float _e170 = acc;
+        float _e171 = weight_sq;
+        return (_e170 / sqrt(_e171));
     }
     return 0.0;
 }
 
-typedef uint2 ret_Constructarray3_uint2_[3];
-ret_Constructarray3_uint2_ Constructarray3_uint2_(uint2 arg0, uint2 arg1, uint2 arg2) {
-    uint2 ret[3] = { arg0, arg1, arg2 };
-    return ret;
-}
-
 float wn_aperiodic_band_3d(Texture3D<float4> tile_15, float3 p_12, int e_4, uint n_14)
 {
-    uint2 cell_4[3] = (uint2[3])0;
+    uint3 lo_1 = (uint3)0;
+    uint3 hi_1 = (uint3)0;
     float3 d_1 = (float3)0;
     uint3 order_1 = uint3(0u, 1u, 2u);
     float acc_1 = 0.0;
     float weight_sq_1 = 0.0;
     uint j_1 = 0u;
-    uint2 c_1 = (uint2)0;
     float len_sq_1 = (float)0;
     float sum_5 = (float)0;
 
@@ -1368,129 +1357,131 @@ float wn_aperiodic_band_3d(Texture3D<float4> tile_15, float3 p_12, int e_4, uint
     const WnCell _e17 = wn_cell_split(p_12.x, ce_1);
     const WnCell _e19 = wn_cell_split(p_12.y, ce_1);
     const WnCell _e21 = wn_cell_split(p_12.z, ce_1);
-    cell_4 = Constructarray3_uint2_(_e17.cell, _e19.cell, _e21.cell);
+    lo_1 = uint3(_e17.cell.x, _e19.cell.x, _e21.cell.x);
+    hi_1 = uint3(_e17.cell.y, _e19.cell.y, _e21.cell.y);
     d_1 = float3(_e17.frac_, _e19.frac_, _e21.frac_);
-    uint _e38 = order_1.y;
-    float _e40 = d_1[min(uint(_e38), 2u)];
-    uint _e42 = order_1.x;
-    float _e44 = d_1[min(uint(_e42), 2u)];
-    if ((_e40 > _e44)) {
-        uint3 _e46 = order_1;
-        order_1 = _e46.yxz;
-    }
-    uint _e49 = order_1.z;
+    uint _e49 = order_1.y;
     float _e51 = d_1[min(uint(_e49), 2u)];
-    uint _e53 = order_1.y;
+    uint _e53 = order_1.x;
     float _e55 = d_1[min(uint(_e53), 2u)];
     if ((_e51 > _e55)) {
         uint3 _e57 = order_1;
-        order_1 = _e57.xzy;
-        uint _e60 = order_1.y;
-        float _e62 = d_1[min(uint(_e60), 2u)];
-        uint _e64 = order_1.x;
-        float _e66 = d_1[min(uint(_e64), 2u)];
-        if ((_e62 > _e66)) {
-            uint3 _e68 = order_1;
-            order_1 = _e68.yxz;
+        order_1 = _e57.yxz;
+    }
+    uint _e60 = order_1.z;
+    float _e62 = d_1[min(uint(_e60), 2u)];
+    uint _e64 = order_1.y;
+    float _e66 = d_1[min(uint(_e64), 2u)];
+    if ((_e62 > _e66)) {
+        uint3 _e68 = order_1;
+        order_1 = _e68.xzy;
+        uint _e71 = order_1.y;
+        float _e73 = d_1[min(uint(_e71), 2u)];
+        uint _e75 = order_1.x;
+        float _e77 = d_1[min(uint(_e75), 2u)];
+        if ((_e73 > _e77)) {
+            uint3 _e79 = order_1;
+            order_1 = _e79.yxz;
         }
     }
-    const uint2 _e70 = wn_band_seed(e_4);
+    const uint2 _e81 = wn_band_seed(e_4);
     uint2 loop_bound_10 = uint2(4294967295u, 4294967295u);
     bool loop_init_10 = true;
     while(true) {
         if (all(loop_bound_10 == uint2(0u, 0u))) { break; }
         loop_bound_10 -= uint2(loop_bound_10.y == 0u, 1u);
         if (!loop_init_10) {
-            uint _e207 = j_1;
-            j_1 = (_e207 + 1u);
+            uint _e228 = j_1;
+            j_1 = (_e228 + 1u);
         }
         loop_init_10 = false;
-        uint _e77 = j_1;
-        if ((_e77 <= 3u)) {
+        uint _e88 = j_1;
+        if ((_e88 <= 3u)) {
         } else {
             break;
         }
         {
-            uint _e80 = j_1;
-            if ((_e80 > 0u)) {
-                uint _e83 = j_1;
-                uint axis_5 = order_1[min(uint((_e83 - 1u)), 2u)];
-                uint2 _e89 = cell_4[min(uint(axis_5), 2u)];
-                const uint2 _e93 = wn_add64_(_e89, uint2(1u, 0u));
-                c_1 = _e93;
-                uint _e97 = c_1.y;
-                c_1.y = (_e97 & 16383u);
-                uint2 _e101 = c_1;
-                cell_4[min(uint(axis_5), 2u)] = _e101;
-                float _e104 = d_1[min(uint(axis_5), 2u)];
-                d_1[min(uint(axis_5), 2u)] = (_e104 - 1.0);
+            uint _e91 = j_1;
+            if ((_e91 > 0u)) {
+                uint _e94 = j_1;
+                uint axis_5 = order_1[min(uint((_e94 - 1u)), 2u)];
+                uint _e100 = lo_1[min(uint(axis_5), 2u)];
+                uint _e102 = hi_1[min(uint(axis_5), 2u)];
+                const uint2 _e107 = wn_add64_(uint2(_e100, _e102), uint2(1u, 0u));
+                lo_1[min(uint(axis_5), 2u)] = _e107.x;
+                hi_1[min(uint(axis_5), 2u)] = (_e107.y & 16383u);
+                float _e116 = d_1[min(uint(axis_5), 2u)];
+                d_1[min(uint(axis_5), 2u)] = (_e116 - 1.0);
             }
             len_sq_1 = 0.0;
             sum_5 = 0.0;
-            float _e111 = len_sq_1;
-            float _e113 = d_1.x;
-            float _e115 = d_1.x;
-            len_sq_1 = (_e111 + (_e113 * _e115));
-            float _e118 = sum_5;
-            float _e120 = d_1.x;
-            sum_5 = (_e118 + _e120);
-            float _e122 = len_sq_1;
-            float _e124 = d_1.y;
-            float _e126 = d_1.y;
-            len_sq_1 = (_e122 + (_e124 * _e126));
-            float _e129 = sum_5;
-            float _e131 = d_1.y;
-            sum_5 = (_e129 + _e131);
-            float _e133 = len_sq_1;
-            float _e135 = d_1.z;
-            float _e137 = d_1.z;
-            len_sq_1 = (_e133 + (_e135 * _e137));
-            float _e140 = sum_5;
-            float _e142 = d_1.z;
-            sum_5 = (_e140 + _e142);
-            float _e144 = len_sq_1;
-            float _e145 = sum_5;
-            float _e146 = sum_5;
-            float y_sq_1 = (_e144 - ((_e145 * _e146) / 4.0));
+            float _e123 = len_sq_1;
+            float _e125 = d_1.x;
+            float _e127 = d_1.x;
+            len_sq_1 = (_e123 + (_e125 * _e127));
+            float _e130 = sum_5;
+            float _e132 = d_1.x;
+            sum_5 = (_e130 + _e132);
+            float _e134 = len_sq_1;
+            float _e136 = d_1.y;
+            float _e138 = d_1.y;
+            len_sq_1 = (_e134 + (_e136 * _e138));
+            float _e141 = sum_5;
+            float _e143 = d_1.y;
+            sum_5 = (_e141 + _e143);
+            float _e145 = len_sq_1;
+            float _e147 = d_1.z;
+            float _e149 = d_1.z;
+            len_sq_1 = (_e145 + (_e147 * _e149));
+            float _e152 = sum_5;
+            float _e154 = d_1.z;
+            sum_5 = (_e152 + _e154);
+            float _e156 = len_sq_1;
+            float _e157 = sum_5;
+            float _e158 = sum_5;
+            float y_sq_1 = (_e156 - ((_e157 * _e158) / 4.0));
             float k_4 = (0.5 - y_sq_1);
             if (!((k_4 > 0.0))) {
                 continue;
             }
             float w_3 = (k_4 * k_4);
-            uint2 _e158 = cell_4[0];
-            const uint2 _e160 = wn_mix64_((_e70 ^ _e158));
-            uint2 _e162 = cell_4[1];
-            const uint2 _e164 = wn_mix64_((_e160 ^ _e162));
-            uint2 _e166 = cell_4[2];
-            const uint2 _e168 = wn_mix64_((_e164 ^ _e166));
-            const float _e171 = wn_vertex_offset(_e168, 0u, n_14);
-            const float _e172 = wn_offset_point(base_2.x, _e171, n_14);
-            const float _e175 = wn_vertex_offset(_e168, 1u, n_14);
-            const float _e176 = wn_offset_point(base_2.y, _e175, n_14);
-            const float _e179 = wn_vertex_offset(_e168, 2u, n_14);
-            const float _e180 = wn_offset_point(base_2.z, _e179, n_14);
-            float3 q_1 = float3(_e172, _e176, _e180);
-            const WnAxis _e183 = wn_lattice(q_1.x, n_14);
-            const WnAxis _e185 = wn_lattice(q_1.y, n_14);
-            const WnAxis _e187 = wn_lattice(q_1.z, n_14);
-            const uint3 _e189 = wn_neighbours(_e183.mid, n_14);
-            const uint3 _e191 = wn_neighbours(_e185.mid, n_14);
-            const uint3 _e193 = wn_neighbours(_e187.mid, n_14);
-            const float3 _e195 = wn_weights(_e183.t);
-            const float3 _e197 = wn_weights(_e185.t);
-            const float3 _e199 = wn_weights(_e187.t);
-            const float _e200 = wn_sum_3d(tile_15, _e189, _e191, _e193, _e195, _e197, _e199);
-            float _e201 = acc_1;
-            acc_1 = (_e201 + (w_3 * _e200));
-            float _e204 = weight_sq_1;
-            weight_sq_1 = (_e204 + (w_3 * w_3));
+            uint _e170 = lo_1.x;
+            uint _e172 = hi_1.x;
+            const uint2 _e175 = wn_mix64_((_e81 ^ uint2(_e170, _e172)));
+            uint _e177 = lo_1.y;
+            uint _e179 = hi_1.y;
+            const uint2 _e182 = wn_mix64_((_e175 ^ uint2(_e177, _e179)));
+            uint _e184 = lo_1.z;
+            uint _e186 = hi_1.z;
+            const uint2 _e189 = wn_mix64_((_e182 ^ uint2(_e184, _e186)));
+            const float _e192 = wn_vertex_offset(_e189, 0u, n_14);
+            const float _e193 = wn_offset_point(base_2.x, _e192, n_14);
+            const float _e196 = wn_vertex_offset(_e189, 1u, n_14);
+            const float _e197 = wn_offset_point(base_2.y, _e196, n_14);
+            const float _e200 = wn_vertex_offset(_e189, 2u, n_14);
+            const float _e201 = wn_offset_point(base_2.z, _e200, n_14);
+            float3 q_1 = float3(_e193, _e197, _e201);
+            const WnAxis _e204 = wn_lattice(q_1.x, n_14);
+            const WnAxis _e206 = wn_lattice(q_1.y, n_14);
+            const WnAxis _e208 = wn_lattice(q_1.z, n_14);
+            const uint3 _e210 = wn_neighbours(_e204.mid, n_14);
+            const uint3 _e212 = wn_neighbours(_e206.mid, n_14);
+            const uint3 _e214 = wn_neighbours(_e208.mid, n_14);
+            const float3 _e216 = wn_weights(_e204.t);
+            const float3 _e218 = wn_weights(_e206.t);
+            const float3 _e220 = wn_weights(_e208.t);
+            const float _e221 = wn_sum_3d(tile_15, _e210, _e212, _e214, _e216, _e218, _e220);
+            float _e222 = acc_1;
+            acc_1 = (_e222 + (w_3 * _e221));
+            float _e225 = weight_sq_1;
+            weight_sq_1 = (_e225 + (w_3 * w_3));
         }
     }
-    float _e210 = weight_sq_1;
-    if ((_e210 > 0.0)) {
-        float _e213 = acc_1;
-        float _e214 = weight_sq_1;
-        return (_e213 / sqrt(_e214));
+    float _e231 = weight_sq_1;
+    if ((_e231 > 0.0)) {
+        float _e234 = acc_1;
+        float _e235 = weight_sq_1;
+        return (_e234 / sqrt(_e235));
     }
     return 0.0;
 }

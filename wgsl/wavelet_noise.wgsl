@@ -788,7 +788,9 @@ fn wn_aperiodic_band_2d(tile: texture_2d<f32>, p: vec2<f32>, e: i32, n: u32) -> 
     let ce = e - wn_cell_log2(n);
     let sx = wn_cell_split(p.x, ce);
     let sy = wn_cell_split(p.y, ce);
-    var cell = array<vec2<u32>, 2>(sx.cell, sy.cell);
+    // The cells' low and high halves, one component per axis.
+    var lo = vec2<u32>(sx.cell.x, sy.cell.x);
+    var hi = vec2<u32>(sx.cell.y, sy.cell.y);
     var d = vec2<f32>(sx.frac, sy.frac);
     // The axes by decreasing fraction (ties by axis): the path of the Kuhn simplex.
     var order = vec2<u32>(0u, 1u);
@@ -801,9 +803,9 @@ fn wn_aperiodic_band_2d(tile: texture_2d<f32>, p: vec2<f32>, e: i32, n: u32) -> 
     for (var j = 0u; j <= 2u; j = j + 1u) {
         if (j > 0u) {
             let axis = order[j - 1u];
-            var c = wn_add64(cell[axis], vec2<u32>(1u, 0u));
-            c.y = c.y & 0x3fffu;
-            cell[axis] = c;
+            let c = wn_add64(vec2<u32>(lo[axis], hi[axis]), vec2<u32>(1u, 0u));
+            lo[axis] = c.x;
+            hi[axis] = c.y & 0x3fffu;
             d[axis] = d[axis] - 1.0;
         }
         var len_sq = 0.0;
@@ -818,7 +820,7 @@ fn wn_aperiodic_band_2d(tile: texture_2d<f32>, p: vec2<f32>, e: i32, n: u32) -> 
             continue;
         }
         let w = k * k;
-        let h = wn_mix64(wn_mix64(seed ^ cell[0]) ^ cell[1]);
+        let h = wn_mix64(wn_mix64(seed ^ vec2<u32>(lo.x, hi.x)) ^ vec2<u32>(lo.y, hi.y));
         let q = vec2<f32>(
             wn_offset_point(base.x, wn_vertex_offset(h, 0u, n), n),
             wn_offset_point(base.y, wn_vertex_offset(h, 1u, n), n),
@@ -848,7 +850,9 @@ fn wn_aperiodic_band_3d(tile: texture_3d<f32>, p: vec3<f32>, e: i32, n: u32) -> 
     let sx = wn_cell_split(p.x, ce);
     let sy = wn_cell_split(p.y, ce);
     let sz = wn_cell_split(p.z, ce);
-    var cell = array<vec2<u32>, 3>(sx.cell, sy.cell, sz.cell);
+    // The cells' low and high halves, one component per axis.
+    var lo = vec3<u32>(sx.cell.x, sy.cell.x, sz.cell.x);
+    var hi = vec3<u32>(sx.cell.y, sy.cell.y, sz.cell.y);
     var d = vec3<f32>(sx.frac, sy.frac, sz.frac);
     // The axes by decreasing fraction (ties by axis), by the crate's insertion sort.
     var order = vec3<u32>(0u, 1u, 2u);
@@ -867,9 +871,9 @@ fn wn_aperiodic_band_3d(tile: texture_3d<f32>, p: vec3<f32>, e: i32, n: u32) -> 
     for (var j = 0u; j <= 3u; j = j + 1u) {
         if (j > 0u) {
             let axis = order[j - 1u];
-            var c = wn_add64(cell[axis], vec2<u32>(1u, 0u));
-            c.y = c.y & 0x3fffu;
-            cell[axis] = c;
+            let c = wn_add64(vec2<u32>(lo[axis], hi[axis]), vec2<u32>(1u, 0u));
+            lo[axis] = c.x;
+            hi[axis] = c.y & 0x3fffu;
             d[axis] = d[axis] - 1.0;
         }
         var len_sq = 0.0;
@@ -886,7 +890,8 @@ fn wn_aperiodic_band_3d(tile: texture_3d<f32>, p: vec3<f32>, e: i32, n: u32) -> 
             continue;
         }
         let w = k * k;
-        let h = wn_mix64(wn_mix64(wn_mix64(seed ^ cell[0]) ^ cell[1]) ^ cell[2]);
+        let h0 = wn_mix64(seed ^ vec2<u32>(lo.x, hi.x));
+        let h = wn_mix64(wn_mix64(h0 ^ vec2<u32>(lo.y, hi.y)) ^ vec2<u32>(lo.z, hi.z));
         let q = vec3<f32>(
             wn_offset_point(base.x, wn_vertex_offset(h, 0u, n), n),
             wn_offset_point(base.y, wn_vertex_offset(h, 1u, n), n),
