@@ -44,59 +44,130 @@ fn aperiodic_3d(@builtin(global_invocation_id) id: vec3<u32>) {
 }
 "#;
 
-/// The bound on one aperiodic band, `Σ_j w_j v_j / sqrt(Σ_j w_j²)` over the `D + 1` vertices
-/// of the point's simplex, per unit of the largest coefficient magnitude `C`, on a tile of `n`
-/// lattice points. The GPU and the CPU make the same `f32` operations; each result is within a
-/// count of roundings (at most one ulp each on the GPU) of the exact value of the same inputs:
-/// - the lookups: each lookup point is the band point (the exact remainder, rounded for a
-///   negative coordinate near zero, plus the band offset) plus the vertex offset, three
-///   roundings of values below `2N` (an ulp at most `N u`) per axis, and the value moves by
-///   at most 2 per axis and unit of the point (the derivative weights); the value itself is
-///   within [`plain_bound`]; the normalised weights have unit Euclidean length, so the blend
-///   moves by at most `sqrt(D + 1)` times the largest lookup difference;
-/// - the kernels `k = 1/2 - (|d|² - (Σd)² / (D + 1))`: the offsets `d` in `[-1, 1]` carry two
-///   roundings (a negative coordinate's fraction, `d - 1`) and `k` moves by at most 4 per unit
-///   of each; the squares, sums, the division (3 ulp on a GPU) and the two subtractions round
-///   at magnitudes of at most `D` (`D²` for the squared sum), and an error of the sum enters
-///   twice; `w = k²` (`k <= 1/2`) moves by at most the error of `k`, plus its own rounding;
-/// - a weight's error moves the blend by at most `(1 + sqrt(D + 1)) / S` times it, `S` the
-///   norm of the weights, at least `(1/2 - R²)²` with `R² = D (D + 2) / (12 (D + 1))` (the
-///   squared distance from a Kuhn simplex's circumcentre to its vertices in the unskewed
-///   metric: `2/9` in 2D, `5/16` in 3D, so every point is that close to some vertex);
-/// - the blend's own arithmetic: `2 (D + 1)` roundings of the weighted sum (relative to
-///   `Σ w_j |v_j| <= sqrt(D + 1) S C`), `2 (D + 1)` of `Σ w²` (half of it in `S`), and the GPU's
-///   `sqrt` and division (3 ulp each), relative to the blend, at most `sqrt(D + 1) C`.
-fn blend_bound(d: usize, n: usize) -> f64 {
-    let (dd, n) = (d as f64, n as f64);
-    let vertices = dd + 1.0;
-    let point = 2.0 * 3.0 * n * ULP;
-    let lookup = plain_bound(d) + 2.0 * dd * point;
-    let inputs = 4.0 * dd * 2.0;
-    let squares = dd + (dd - 1.0) * dd;
-    let sums = 2.0 * (dd - 1.0) * dd;
-    let kernel = (inputs + squares + sums + dd * dd + 3.0 * dd + dd + 1.0) * ULP;
-    let weight = kernel + ULP;
-    let r_sq = dd * (dd + 2.0) / (12.0 * (dd + 1.0));
-    let s_min = (0.5 - r_sq) * (0.5 - r_sq);
-    let weights = 2.0 * vertices * weight * (1.0 + vertices.sqrt()) / s_min;
-    let arithmetic = 2.0 * vertices.sqrt() * (2.0 * vertices + vertices + 3.0 + 3.0) * ULP;
-    vertices.sqrt() * lookup + weights + arithmetic
+/// The bound on one aperiodic band, `B = Σ_j w_j v_j / S` with `S = sqrt(Σ_j w_j²)` over the
+/// `D + 1` vertices of the simplex of `p` (band exponent `exponent`, a tile of `n` lattice
+/// points), per unit of the largest coefficient magnitude `C`: a running rounding analysis at
+/// the point. The GPU and the CPU make the same `f32` operations, and each result is within the
+/// sum of its operations' errors, at most one ulp each (`u |x|`; three for a GPU's division
+/// and `sqrt`), of the exact value of the same inputs; the bound is twice that (one for each
+/// side), from the exact (`f64`) fractions, offsets and weights of the point:
+/// - the lookups: a lookup point is the band point (the exact remainder, rounded for a negative
+///   coordinate near zero, plus the band offset) plus the vertex offset, three roundings of
+///   values below `2N` per axis, and the value moves by at most 2 per axis and unit of the
+///   point (the derivative weights); the value itself is within [`plain_bound`]; the blend
+///   moves by the normalised weight `w_j / S` times its lookup's difference;
+/// - the kernels `k = 1/2 - (|d|² - (Σd)² / (D + 1))`: the offsets `d` carry the rounding of
+///   a negative coordinate's fraction and of `d - 1`, which move `k` by
+///   `2 |d_i - Σd / (D + 1)|` each; then each operation's own rounding, propagated (the sum's
+///   error enters the square twice); `w = k²` moves by `2 k` times the error of `k`, plus its
+///   own rounding; a vertex whose `k` is within its error of zero counts on either side;
+/// - a weight's error moves the blend by at most `(1 + Σ_i w_i / S · w_j / S) / S` times it
+///   (`∂B/∂w_j = v_j / S - B w_j / S²`, `|B| <= Σ_i w_i / S`);
+/// - the blend's own arithmetic: `2 (D + 1)` roundings of the weighted sum (its partial sums at
+///   most `Σ w_j C`), `2 (D + 1)` of `Σ w²` (half of that in `S`), the `sqrt` and the division,
+///   relative to `|B|`.
+fn blend_bound<const D: usize>(p: [f32; D], exponent: i32, n: usize) -> f64 {
+    let u = ULP;
+    let dims = (D + 1) as f64;
+    // The crate's cell side: the largest power of two at most n / 2.
+    let cell_log2 = (n / 2).max(1).ilog2() as i32;
+    let scale = 2f64.powi(exponent - cell_log2);
+    let mut frac = [0.0f64; D];
+    let mut input = [0.0f64; D];
+    for a in 0..D {
+        // Exact: an f32 times a power of two, and its floor, in f64.
+        let v = f64::from(p[a]) * scale;
+        frac[a] = v - v.floor();
+        // A negative coordinate's fraction, ceil - |v|, rounds once.
+        if v < 0.0 && frac[a] != 0.0 {
+            input[a] = u;
+        }
+    }
+    let mut order: Vec<usize> = (0..D).collect();
+    // Stable: ties by axis, as in the crate.
+    order.sort_by(|&a, &b| frac[b].partial_cmp(&frac[a]).unwrap());
+    let mut d = frac;
+    let mut weights = Vec::new();
+    for j in 0..=D {
+        if j > 0 {
+            let a = order[j - 1];
+            d[a] -= 1.0;
+            input[a] += u * d[a].abs();
+        }
+        let mut len_sq = 0.0f64;
+        let mut sum = 0.0f64;
+        let (mut len_err, mut sum_err) = (0.0f64, 0.0f64);
+        for a in 0..D {
+            len_sq += d[a] * d[a];
+            sum += d[a];
+            len_err += u * d[a] * d[a] + u * len_sq;
+            sum_err += u * sum.abs();
+        }
+        let square = sum * sum;
+        let square_err = 2.0 * sum.abs() * sum_err + u * square;
+        let quotient = square / dims;
+        let quotient_err = square_err / dims + 3.0 * u * quotient;
+        let y_sq = len_sq - quotient;
+        let k = 0.5 - y_sq;
+        let mut k_err = len_err + quotient_err + u * y_sq.abs() + u * k.abs();
+        for a in 0..D {
+            k_err += 2.0 * (d[a] - sum / dims).abs() * input[a];
+        }
+        if k + k_err <= 0.0 {
+            continue;
+        }
+        let k = k.max(0.0);
+        let w = k * k;
+        let w_err = 2.0 * (k + k_err) * k_err + u * (k + k_err) * (k + k_err);
+        weights.push((w, w_err));
+    }
+    let norm = weights.iter().map(|(w, _)| w * w).sum::<f64>().sqrt();
+    let total = weights.iter().map(|(w, _)| w).sum::<f64>() / norm;
+    // Below 2N, an ulp is at most N u (N a power of two).
+    let ulp_2n = n.next_power_of_two() as f64 * u;
+    let lookup = plain_bound(D) + 2.0 * 2.0 * D as f64 * 3.0 * ulp_2n;
+    let mut bound = 0.0;
+    for &(w, w_err) in &weights {
+        let normalised = w / norm;
+        bound += normalised * lookup;
+        bound += 2.0 * w_err * (1.0 + total * normalised) / norm;
+    }
+    let arithmetic = (2.0 * dims + dims + 3.0 + 3.0) * u * total;
+    bound + 2.0 * arithmetic
 }
 
-/// The bound on aperiodic multiband noise per unit of `scale · Σ_b |w_b| · C` at footprint `s`:
-/// each band as [`blend_bound`], plus the `f32` sum of `K` bands and the scale, plus the fade
+/// The bound on aperiodic multiband noise at `p` per unit of `scale · C` at footprint `s`:
+/// each shown band's [`blend_bound`] times its faded weight, plus, as gpu.rs's
+/// `multiband_bound`, the `f32` sum of `K` bands and the scale, and the fade
 /// (`j = s + first_band + b` rounds once in `f32`, which moves a fade by `ulp(|j|)` over the
-/// window's width), as gpu.rs's `multiband_bound`; those two terms are relative to a band's
-/// value, which is at most `sqrt(D + 1) C` here.
-fn aperiodic_bound(d: usize, n: usize, k: usize, s: f32, first_band: i32, width: f32) -> f64 {
-    let sum = (k + 4) as f64 * ULP;
+/// window's width, a culled band included), both relative to a band's value, at most
+/// `sqrt(D + 1) C`, times `Σ_b |w_b|`.
+fn aperiodic_bound<const D: usize, const K: usize>(
+    p: [f32; D],
+    n: usize,
+    bands: &FootprintBands<K>,
+    s: f32,
+) -> f64 {
+    let weights = bands.bands().unit_weights();
+    let mut blends = 0.0;
+    for (b, &w) in weights.iter().enumerate() {
+        let fade = bands.fade(b, s);
+        if w != 0.0 && fade != 0.0 {
+            let e = bands.bands().exponent(b);
+            blends += f64::from((w * fade).abs()) * blend_bound(p, e, n);
+        }
+    }
+    let first_band = bands.bands().first_band();
+    let width = bands.window().end() - bands.window().start();
+    let sum = (K + 4) as f64 * ULP;
     let j = if s.is_finite() {
-        (f64::from(s.abs()) + f64::from(first_band.unsigned_abs()) + k as f64) * ULP
+        (f64::from(s.abs()) + f64::from(first_band.unsigned_abs()) + K as f64) * ULP
     } else {
         0.0
     };
     let fade = j / f64::from(width.max(f32::MIN_POSITIVE));
-    blend_bound(d, n) + ((d + 1) as f64).sqrt() * (sum + fade)
+    let sum_w = weights.iter().map(|w| f64::from(w.abs())).sum::<f64>();
+    blends + ((D + 1) as f64).sqrt() * sum_w * (sum + fade)
 }
 
 /// Special points: non-finite coordinates, zero and signed zero.
@@ -121,6 +192,10 @@ fn coordinate(rng: &mut Rng, n: f64) -> f32 {
         1 => (rng.sign() * rng.range(20.0, 36.0).exp2()) as f32,
         _ => rng.coordinate(n),
     }
+}
+
+fn finite<const D: usize>(p: &[f32; D]) -> bool {
+    p.iter().all(|x| x.is_finite())
 }
 
 fn points(rng: &mut Rng, n: f64, count: usize) -> Vec<[f32; 4]> {
@@ -183,7 +258,6 @@ fn aperiodic_multiband_matches_the_crate_on_a_gpu() {
             .with_decorrelation(aperiodic),
         FadeWindow::CENTRED,
     );
-    let sum_w = |w: &[f32]| w.iter().map(|x| f64::from(x.abs())).sum::<f64>();
     let scale = |v: f32| 1.0 / f64::from(v).sqrt();
 
     let mut ap2 = Agreement::new("wavelet_noise_multiband_aperiodic_2d");
@@ -191,9 +265,6 @@ fn aperiodic_multiband_matches_the_crate_on_a_gpu() {
     macro_rules! runs {
         ($bands:expr, $k:expr) => {{
             let fb = BandSet::<$k>::footprint_bands(&$bands);
-            let width = fb.window().end() - fb.window().start();
-            let first = fb.bands().first_band();
-            let w = sum_w(fb.bands().unit_weights());
             let pts2 = points(&mut rng, N2 as f64, POINTS);
             let uniform2 = aperiodic_bands_uniform(&$bands, t2.variance()).expect("aperiodic");
             for (i, (p, g)) in pts2
@@ -201,9 +272,16 @@ fn aperiodic_multiband_matches_the_crate_on_a_gpu() {
                 .zip(gpu.run("aperiodic_2d", &uniform2, &pts2, &zeros))
                 .enumerate()
             {
-                let cpu = t2.multiband([p[0], p[1]], &$bands, p[3]);
-                let b = aperiodic_bound(2, N2, $k, p[3], first, width);
-                ap2.check(i, p, g[0], cpu, b * scale(t2.variance()) * w * c2);
+                let q = [p[0], p[1]];
+                let cpu = t2.multiband(q, &$bands, p[3]);
+                let b = finite(&q).then(|| aperiodic_bound(q, N2, &fb, p[3]));
+                ap2.check(
+                    i,
+                    p,
+                    g[0],
+                    cpu,
+                    b.unwrap_or(0.0) * scale(t2.variance()) * c2,
+                );
             }
             let pts3 = points(&mut rng, N3 as f64, POINTS);
             let uniform3 = aperiodic_bands_uniform(&$bands, t3.variance()).expect("aperiodic");
@@ -212,9 +290,16 @@ fn aperiodic_multiband_matches_the_crate_on_a_gpu() {
                 .zip(gpu.run("aperiodic_3d", &uniform3, &pts3, &zeros))
                 .enumerate()
             {
-                let cpu = t3.multiband([p[0], p[1], p[2]], &$bands, p[3]);
-                let b = aperiodic_bound(3, N3, $k, p[3], first, width);
-                ap3.check(i, p, g[0], cpu, b * scale(t3.variance()) * w * c3);
+                let q = [p[0], p[1], p[2]];
+                let cpu = t3.multiband(q, &$bands, p[3]);
+                let b = finite(&q).then(|| aperiodic_bound(q, N3, &fb, p[3]));
+                ap3.check(
+                    i,
+                    p,
+                    g[0],
+                    cpu,
+                    b.unwrap_or(0.0) * scale(t3.variance()) * c3,
+                );
             }
         }};
     }
