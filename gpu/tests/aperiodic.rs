@@ -97,10 +97,10 @@ fn blend_bound<const D: usize>(p: [f32; D], exponent: i32, n: usize) -> f64 {
         let mut len_sq = 0.0f64;
         let mut sum = 0.0f64;
         let (mut len_err, mut sum_err) = (0.0f64, 0.0f64);
-        for a in 0..D {
-            len_sq += d[a] * d[a];
-            sum += d[a];
-            len_err += u * d[a] * d[a] + u * len_sq;
+        for &x in &d {
+            len_sq += x * x;
+            sum += x;
+            len_err += u * x * x + u * len_sq;
             sum_err += u * sum.abs();
         }
         let square = sum * sum;
