@@ -2,7 +2,8 @@
 // evaluated from a tile texture: the same quadratic B-spline, periodic wrap and coefficient
 // layout as the `wavelet-noise` crate (`Tile::sample`, `Tile::sample_with_gradient`,
 // `Tile::sample_projected`, `Tile::multiband`, `Tile::multiband_projected` for 2D and 3D tiles,
-// and `Footprint::Differentials { dx, dy }.log2_width()` for the footprint).
+// `Tile::multiband` of aperiodic bands, and `Footprint::Differentials { dx, dy }.log2_width()`
+// for the footprint).
 //
 // Upload the tile's N^D coefficients (the body of the crate's raw export, little-endian f32) as
 // an `r32float` texture of N x N texels (2D tiles) or N x N x N texels (3D tiles): the
@@ -28,7 +29,8 @@
 //   `wn_band_offset`) and fades the band with the crate's window; the bands are summed in f32
 //   where the crate sums in f64, and the fraction plus the offset rounds once in f32 (in f64 in
 //   the crate). `Decorrelation::Rotations` is not mirrored: these functions are the default
-//   `Decorrelation::Offsets`.
+//   `Decorrelation::Offsets`; `Decorrelation::Aperiodic` bands have their own functions (the
+//   last section), which round as the crate does for an f32 point.
 // - A NaN or infinite coordinate gives 0.0, like the crate (tested through the bit pattern,
 //   since shader compilers may assume that NaN and infinity never occur).
 // What a GPU may still do differently: WGSL allows either neighbouring f32 for a rounded
