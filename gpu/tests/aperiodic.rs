@@ -183,13 +183,21 @@ fn specials() -> Vec<[f32; 4]> {
     v
 }
 
-/// A coordinate: half of them as gpu.rs draws them (a few periods, lattice points and their
-/// neighbours, magnitudes from 2^-30 to 2^40), a quarter within 1000 units of ±1e6, and a
-/// quarter of magnitudes from 2^20 to 2^36 with either sign.
+/// A coordinate: about half of them as gpu.rs draws them (a few periods, lattice points and
+/// their neighbours, magnitudes from 2^-30 to 2^40), a quarter within 1000 units of ±1e6, a
+/// quarter of magnitudes from 2^20 to 2^36 with either sign, and some edges of the cell split:
+/// powers of two from 2^-149 to 2^127 (subnormals included) and their neighbouring floats,
+/// with either sign.
 fn coordinate(rng: &mut Rng, n: f64) -> f32 {
-    match rng.next() % 4 {
-        0 => (rng.sign() * (1.0e6 + rng.range(-1000.0, 1000.0))) as f32,
-        1 => (rng.sign() * rng.range(20.0, 36.0).exp2()) as f32,
+    match rng.next() % 16 {
+        0..=3 => (rng.sign() * (1.0e6 + rng.range(-1000.0, 1000.0))) as f32,
+        4..=7 => (rng.sign() * rng.range(20.0, 36.0).exp2()) as f32,
+        8 => {
+            let e = (rng.next() % 277) as i32 - 149;
+            let x = (rng.sign() * 2f64.powi(e)) as f32;
+            let bits = i64::from(x.to_bits()) + (rng.next() % 3) as i64 - 1;
+            f32::from_bits(bits.max(1) as u32)
+        }
         _ => rng.coordinate(n),
     }
 }
