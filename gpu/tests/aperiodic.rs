@@ -4,8 +4,10 @@
 //! `Decorrelation::Aperiodic` bands, with a bound per point from a rounding analysis
 //! (docs/gpu.md, "How exact it is"), as gpu/tests/gpu.rs checks the periodic functions: points
 //! across a few periods, lattice points and their neighbouring floats, magnitudes from 2^-30 to
-//! 2^40, and points around ±1e6 and from 2^20 to 2^36 units, where the cells' coordinates need
-//! more than 32 bits for the finer bands and the hash takes both halves of them.
+//! 2^40, points around ±1e6 and from 2^20 to 2^36 units of either sign, where the cells'
+//! coordinates need more than 32 bits for the finer bands (or, negative, wrap modulo 2^46) and
+//! the hash takes both halves of them, and powers of two from 2^-149 to 2^127 with their
+//! neighbouring floats.
 //!
 //! Without an adapter the test prints a line starting with `SKIP` and passes; .ci/gpu.sh fails
 //! on that line, so CI cannot skip it silently.
@@ -50,7 +52,7 @@ fn aperiodic_3d(@builtin(global_invocation_id) id: vec3<u32>) {
 /// the point. The GPU and the CPU make the same `f32` operations, and each result is within the
 /// sum of its operations' errors, at most one ulp each (`u |x|`; three for a GPU's division
 /// and `sqrt`), of the exact value of the same inputs; the bound is twice that (one for each
-/// side), from the exact (`f64`) fractions, offsets and weights of the point:
+/// side), from the exact (`f64`) fractions and kernel weights of the point:
 /// - the lookups: a lookup point is the band point (the exact remainder, rounded for a negative
 ///   coordinate near zero, plus the band offset) plus the vertex offset, three roundings of
 ///   values below `2N` per axis, and the value moves by at most 2 per axis and unit of the
