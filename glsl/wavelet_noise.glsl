@@ -103,12 +103,12 @@ WnAxis wn_lattice(float p, uint n_2) {
     float c = floor(p);
     mid = c;
     if ((abs(p) < 4194304.0)) {
-        float h_1 = (c + 0.5);
-        if ((p > h_1)) {
+        float h_2 = (c + 0.5);
+        if ((p > h_2)) {
             mid = (c + 1.0);
             t = ((c + 1.5) - p);
         } else {
-            t = (h_1 - p);
+            t = (h_2 - p);
         }
     } else {
         t = (0.5 - (p - c));
@@ -157,8 +157,8 @@ float wn_basis(float t_3) {
     bool _e19 = local_2;
     if (_e19) {
         float a_7 = (t_3 - 1.0);
-        float b_9 = (2.0 - t_3);
-        return (1.0 - (((a_7 * a_7) + (b_9 * b_9)) * 0.5));
+        float b_12 = (2.0 - t_3);
+        return (1.0 - (((a_7 * a_7) + (b_12 * b_12)) * 0.5));
     }
     if ((t_3 >= 2.0)) {
         local_3 = (t_3 < 3.0);
@@ -200,11 +200,11 @@ float wavelet_noise_2d(sampler2D tile_2, vec2 p_1) {
     if (!(_e9)) {
         return 0.0;
     }
-    uint n_15 = uvec2(textureSize(tile_2, 0).xy).x;
-    WnAxis _e15 = wn_lattice(p_1.x, n_15);
-    WnAxis _e17 = wn_lattice(p_1.y, n_15);
-    uvec3 _e19 = wn_neighbours(_e15.mid, n_15);
-    uvec3 _e21 = wn_neighbours(_e17.mid, n_15);
+    uint n_16 = uvec2(textureSize(tile_2, 0).xy).x;
+    WnAxis _e15 = wn_lattice(p_1.x, n_16);
+    WnAxis _e17 = wn_lattice(p_1.y, n_16);
+    uvec3 _e19 = wn_neighbours(_e15.mid, n_16);
+    uvec3 _e21 = wn_neighbours(_e17.mid, n_16);
     vec3 _e23 = wn_weights(_e15.t);
     vec3 _e25 = wn_weights(_e17.t);
     float _e26 = wn_sum_2d(tile_2, _e19, _e21, _e23, _e25);
@@ -224,11 +224,11 @@ vec3 wavelet_noise_gradient_2d(sampler2D tile_3, vec2 p_2) {
     if (!(_e9)) {
         return vec3(0.0);
     }
-    uint n_16 = uvec2(textureSize(tile_3, 0).xy).x;
-    WnAxis _e16 = wn_lattice(p_2.x, n_16);
-    WnAxis _e18 = wn_lattice(p_2.y, n_16);
-    uvec3 _e20 = wn_neighbours(_e16.mid, n_16);
-    uvec3 _e22 = wn_neighbours(_e18.mid, n_16);
+    uint n_17 = uvec2(textureSize(tile_3, 0).xy).x;
+    WnAxis _e16 = wn_lattice(p_2.x, n_17);
+    WnAxis _e18 = wn_lattice(p_2.y, n_17);
+    uvec3 _e20 = wn_neighbours(_e16.mid, n_17);
+    uvec3 _e22 = wn_neighbours(_e18.mid, n_17);
     vec3 _e24 = wn_weights(_e16.t);
     vec3 _e26 = wn_weights(_e18.t);
     float _e27 = wn_sum_2d(tile_3, _e20, _e22, _e24, _e26);
@@ -281,13 +281,13 @@ float wavelet_noise_3d(sampler3D tile_7, vec3 p_3) {
     if (!(_e15)) {
         return 0.0;
     }
-    uint n_17 = uvec3(textureSize(tile_7, 0).xyz).x;
-    WnAxis _e21 = wn_lattice(p_3.x, n_17);
-    WnAxis _e23 = wn_lattice(p_3.y, n_17);
-    WnAxis _e25 = wn_lattice(p_3.z, n_17);
-    uvec3 _e27 = wn_neighbours(_e21.mid, n_17);
-    uvec3 _e29 = wn_neighbours(_e23.mid, n_17);
-    uvec3 _e31 = wn_neighbours(_e25.mid, n_17);
+    uint n_18 = uvec3(textureSize(tile_7, 0).xyz).x;
+    WnAxis _e21 = wn_lattice(p_3.x, n_18);
+    WnAxis _e23 = wn_lattice(p_3.y, n_18);
+    WnAxis _e25 = wn_lattice(p_3.z, n_18);
+    uvec3 _e27 = wn_neighbours(_e21.mid, n_18);
+    uvec3 _e29 = wn_neighbours(_e23.mid, n_18);
+    uvec3 _e31 = wn_neighbours(_e25.mid, n_18);
     vec3 _e33 = wn_weights(_e21.t);
     vec3 _e35 = wn_weights(_e23.t);
     vec3 _e37 = wn_weights(_e25.t);
@@ -316,13 +316,13 @@ vec4 wavelet_noise_gradient_3d(sampler3D tile_8, vec3 p_4) {
     if (!(_e15)) {
         return vec4(0.0);
     }
-    uint n_18 = uvec3(textureSize(tile_8, 0).xyz).x;
-    WnAxis _e22 = wn_lattice(p_4.x, n_18);
-    WnAxis _e24 = wn_lattice(p_4.y, n_18);
-    WnAxis _e26 = wn_lattice(p_4.z, n_18);
-    uvec3 _e28 = wn_neighbours(_e22.mid, n_18);
-    uvec3 _e30 = wn_neighbours(_e24.mid, n_18);
-    uvec3 _e32 = wn_neighbours(_e26.mid, n_18);
+    uint n_19 = uvec3(textureSize(tile_8, 0).xyz).x;
+    WnAxis _e22 = wn_lattice(p_4.x, n_19);
+    WnAxis _e24 = wn_lattice(p_4.y, n_19);
+    WnAxis _e26 = wn_lattice(p_4.z, n_19);
+    uvec3 _e28 = wn_neighbours(_e22.mid, n_19);
+    uvec3 _e30 = wn_neighbours(_e24.mid, n_19);
+    uvec3 _e32 = wn_neighbours(_e26.mid, n_19);
     vec3 _e34 = wn_weights(_e22.t);
     vec3 _e36 = wn_weights(_e24.t);
     vec3 _e38 = wn_weights(_e26.t);
@@ -355,8 +355,8 @@ vec3 wn_unit_normal(vec3 normal_1) {
         return vec3(0.0);
     }
     vec3 _e35 = v;
-    vec3 s_7 = (_e35 / vec3(largest));
-    return (s_7 / vec3(sqrt((((s_7.x * s_7.x) + (s_7.y * s_7.y)) + (s_7.z * s_7.z)))));
+    vec3 s_10 = (_e35 / vec3(largest));
+    return (s_10 / vec3(sqrt((((s_10.x * s_10.x) + (s_10.y * s_10.y)) + (s_10.z * s_10.z)))));
 }
 
 float wn_projected_at(sampler3D tile_9, uvec3 cell_1, vec3 frac, vec3 nrm, uint n_4) {
@@ -473,13 +473,13 @@ float wavelet_noise_projected(sampler3D tile_10, vec3 p_5, vec3 normal_2) {
     if (all(equal(_e19, vec3(0.0)))) {
         return 0.0;
     }
-    uint n_19 = uvec3(textureSize(tile_10, 0).xyz).x;
+    uint n_20 = uvec3(textureSize(tile_10, 0).xyz).x;
     vec3 c_2 = floor(p_5);
-    uint _e29 = wn_wrap(c_2.x, n_19);
-    uint _e31 = wn_wrap(c_2.y, n_19);
-    uint _e33 = wn_wrap(c_2.z, n_19);
-    uvec3 cell_3 = uvec3(_e29, _e31, _e33);
-    float _e36 = wn_projected_at(tile_10, cell_3, (p_5 - c_2), _e19, n_19);
+    uint _e29 = wn_wrap(c_2.x, n_20);
+    uint _e31 = wn_wrap(c_2.y, n_20);
+    uint _e33 = wn_wrap(c_2.z, n_20);
+    uvec3 cell_4 = uvec3(_e29, _e31, _e33);
+    float _e36 = wn_projected_at(tile_10, cell_4, (p_5 - c_2), _e19, n_20);
     return _e36;
 }
 
@@ -534,12 +534,12 @@ WnSplit wn_scaled_split(float x_7, int e, uint n_5) {
         }
     } else {
         if ((shift > -24)) {
-            uint s_8 = uint(-(shift));
+            uint s_11 = uint(-(shift));
             uint _e53 = m_1;
-            uint _e54 = (_e53 >> s_8);
+            uint _e54 = (_e53 >> s_11);
             whole = (_e54 - n_5 * (_e54 / n_5));
             uint _e56 = m_1;
-            part = ldexp(float((_e56 & ((1u << s_8) - 1u))), shift);
+            part = ldexp(float((_e56 & ((1u << s_11) - 1u))), shift);
         } else {
             uint _e64 = m_1;
             part = ldexp(float(_e64), shift);
@@ -699,7 +699,7 @@ float wavelet_noise_multiband_2d(sampler2D tile_11, vec2 p_6, WnBands bands_1, f
     if (!(_e11)) {
         return 0.0;
     }
-    uint n_20 = uvec2(textureSize(tile_11, 0).xy).x;
+    uint n_21 = uvec2(textureSize(tile_11, 0).xy).x;
     bool loop_init_6 = true;
     while(true) {
         if (!loop_init_6) {
@@ -726,12 +726,12 @@ float wavelet_noise_multiband_2d(sampler2D tile_11, vec2 p_6, WnBands bands_1, f
             }
             uint _e42 = b_4;
             int e_7 = ((bands_1.first_band + int(_e42)) + 1);
-            WnSplit _e49 = wn_band_split(p_6.x, e_7, 0u, n_20);
-            WnAxis _e50 = wn_lattice_split(_e49, n_20);
-            WnSplit _e53 = wn_band_split(p_6.y, e_7, 1u, n_20);
-            WnAxis _e54 = wn_lattice_split(_e53, n_20);
-            uvec3 _e56 = wn_neighbours(_e50.mid, n_20);
-            uvec3 _e58 = wn_neighbours(_e54.mid, n_20);
+            WnSplit _e49 = wn_band_split(p_6.x, e_7, 0u, n_21);
+            WnAxis _e50 = wn_lattice_split(_e49, n_21);
+            WnSplit _e53 = wn_band_split(p_6.y, e_7, 1u, n_21);
+            WnAxis _e54 = wn_lattice_split(_e53, n_21);
+            uvec3 _e56 = wn_neighbours(_e50.mid, n_21);
+            uvec3 _e58 = wn_neighbours(_e54.mid, n_21);
             float _e59 = sum_1;
             vec3 _e61 = wn_weights(_e50.t);
             vec3 _e63 = wn_weights(_e54.t);
@@ -766,7 +766,7 @@ float wavelet_noise_multiband_3d(sampler3D tile_12, vec3 p_7, WnBands bands_2, f
     if (!(_e17)) {
         return 0.0;
     }
-    uint n_21 = uvec3(textureSize(tile_12, 0).xyz).x;
+    uint n_22 = uvec3(textureSize(tile_12, 0).xyz).x;
     bool loop_init_7 = true;
     while(true) {
         if (!loop_init_7) {
@@ -793,15 +793,15 @@ float wavelet_noise_multiband_3d(sampler3D tile_12, vec3 p_7, WnBands bands_2, f
             }
             uint _e48 = b_5;
             int e_8 = ((bands_2.first_band + int(_e48)) + 1);
-            WnSplit _e55 = wn_band_split(p_7.x, e_8, 0u, n_21);
-            WnAxis _e56 = wn_lattice_split(_e55, n_21);
-            WnSplit _e59 = wn_band_split(p_7.y, e_8, 1u, n_21);
-            WnAxis _e60 = wn_lattice_split(_e59, n_21);
-            WnSplit _e63 = wn_band_split(p_7.z, e_8, 2u, n_21);
-            WnAxis _e64 = wn_lattice_split(_e63, n_21);
-            uvec3 _e66 = wn_neighbours(_e56.mid, n_21);
-            uvec3 _e68 = wn_neighbours(_e60.mid, n_21);
-            uvec3 _e70 = wn_neighbours(_e64.mid, n_21);
+            WnSplit _e55 = wn_band_split(p_7.x, e_8, 0u, n_22);
+            WnAxis _e56 = wn_lattice_split(_e55, n_22);
+            WnSplit _e59 = wn_band_split(p_7.y, e_8, 1u, n_22);
+            WnAxis _e60 = wn_lattice_split(_e59, n_22);
+            WnSplit _e63 = wn_band_split(p_7.z, e_8, 2u, n_22);
+            WnAxis _e64 = wn_lattice_split(_e63, n_22);
+            uvec3 _e66 = wn_neighbours(_e56.mid, n_22);
+            uvec3 _e68 = wn_neighbours(_e60.mid, n_22);
+            uvec3 _e70 = wn_neighbours(_e64.mid, n_22);
             vec3 _e72 = wn_weights(_e56.t);
             vec3 _e74 = wn_weights(_e60.t);
             vec3 _e76 = wn_weights(_e64.t);
@@ -841,7 +841,7 @@ float wavelet_noise_multiband_projected(sampler3D tile_13, vec3 p_8, vec3 normal
     if (all(equal(_e21, vec3(0.0)))) {
         return 0.0;
     }
-    uint n_22 = uvec3(textureSize(tile_13, 0).xyz).x;
+    uint n_23 = uvec3(textureSize(tile_13, 0).xyz).x;
     bool loop_init_8 = true;
     while(true) {
         if (!loop_init_8) {
@@ -868,13 +868,13 @@ float wavelet_noise_multiband_projected(sampler3D tile_13, vec3 p_8, vec3 normal
             }
             uint _e55 = b_6;
             int e_9 = ((bands_3.first_band + int(_e55)) + 1);
-            WnSplit _e62 = wn_band_split(p_8.x, e_9, 0u, n_22);
-            WnSplit _e65 = wn_band_split(p_8.y, e_9, 1u, n_22);
-            WnSplit _e68 = wn_band_split(p_8.z, e_9, 2u, n_22);
-            uvec3 cell_4 = uvec3(_e62.cell, _e65.cell, _e68.cell);
-            vec3 frac_2 = vec3(_e62.frac, _e65.frac, _e68.frac);
+            WnSplit _e62 = wn_band_split(p_8.x, e_9, 0u, n_23);
+            WnSplit _e65 = wn_band_split(p_8.y, e_9, 1u, n_23);
+            WnSplit _e68 = wn_band_split(p_8.z, e_9, 2u, n_23);
+            uvec3 cell_5 = uvec3(_e62.cell, _e65.cell, _e68.cell);
+            vec3 frac_3 = vec3(_e62.frac, _e65.frac, _e68.frac);
             float _e77 = sum_3;
-            float _e78 = wn_projected_at(tile_13, cell_4, frac_2, _e21, n_22);
+            float _e78 = wn_projected_at(tile_13, cell_5, frac_3, _e21, n_23);
             sum_3 = (_e77 + (weight_2 * _e78));
         }
     }
@@ -882,43 +882,447 @@ float wavelet_noise_multiband_projected(sampler3D tile_13, vec3 p_8, vec3 normal
     return (_e84 * bands_3.scale);
 }
 
-float wavelet_noise_log2_footprint(vec3 dx, vec3 dy) {
+float wn_saturate(float x_9) {
+    bool _e1 = wn_is_nan(x_9);
+    if (_e1) {
+        return 0.0;
+    }
+    float largest_1 = uintBitsToFloat(2139095039u);
+    return clamp(x_9, -(largest_1), largest_1);
+}
+
+vec3 wavelet_noise_multiband_gradient_2d(sampler2D tile_14, vec2 p_9, WnBands bands_4, float s_5) {
     bool local_18 = false;
+    float sum_4 = 0.0;
+    vec2 grad = vec2(0.0);
+    uint b_7 = 0u;
+    bool _e5 = wn_is_finite(p_9.x);
+    if (_e5) {
+        bool _e9 = wn_is_finite(p_9.y);
+        local_18 = _e9;
+    } else {
+        local_18 = false;
+    }
+    bool _e11 = local_18;
+    if (!(_e11)) {
+        return vec3(0.0);
+    }
+    uint n_24 = uvec2(textureSize(tile_14, 0).xy).x;
+    bool loop_init_9 = true;
+    while(true) {
+        if (!loop_init_9) {
+            uint _e82 = b_7;
+            b_7 = (_e82 + 1u);
+        }
+        loop_init_9 = false;
+        uint _e24 = b_7;
+        if ((_e24 < min(bands_4.count, 16u))) {
+        } else {
+            break;
+        }
+        {
+            uint _e29 = b_7;
+            float _e30 = wn_band_fade(bands_4, _e29, s_5);
+            if ((_e30 == 0.0)) {
+                break;
+            }
+            uint _e34 = b_7;
+            uint _e38 = b_7;
+            float weight_3 = (bands_4.weights[(_e34 >> 2u)][(_e38 & 3u)] * _e30);
+            if ((weight_3 == 0.0)) {
+                continue;
+            }
+            uint _e46 = b_7;
+            int e_10 = ((bands_4.first_band + int(_e46)) + 1);
+            WnSplit _e53 = wn_band_split(p_9.x, e_10, 0u, n_24);
+            WnAxis _e54 = wn_lattice_split(_e53, n_24);
+            WnSplit _e57 = wn_band_split(p_9.y, e_10, 1u, n_24);
+            WnAxis _e58 = wn_lattice_split(_e57, n_24);
+            uvec3 _e60 = wn_neighbours(_e54.mid, n_24);
+            uvec3 _e62 = wn_neighbours(_e58.mid, n_24);
+            vec3 _e64 = wn_weights(_e54.t);
+            vec3 _e66 = wn_weights(_e58.t);
+            float _e67 = sum_4;
+            float _e68 = wn_sum_2d(tile_14, _e60, _e62, _e64, _e66);
+            sum_4 = (_e67 + (weight_3 * _e68));
+            vec3 _e72 = wn_derivative_weights(_e54.t);
+            float _e73 = wn_sum_2d(tile_14, _e60, _e62, _e72, _e66);
+            vec3 _e75 = wn_derivative_weights(_e58.t);
+            float _e76 = wn_sum_2d(tile_14, _e60, _e62, _e64, _e75);
+            vec2 band = vec2(_e73, _e76);
+            vec2 _e78 = grad;
+            grad = (_e78 + (ldexp(weight_3, e_10) * band));
+        }
+    }
+    vec2 _e85 = grad;
+    vec2 g = (_e85 * bands_4.scale);
+    float _e88 = sum_4;
+    float _e92 = wn_saturate(g.x);
+    float _e94 = wn_saturate(g.y);
+    return vec3((_e88 * bands_4.scale), _e92, _e94);
+}
+
+vec4 wavelet_noise_multiband_gradient_3d(sampler3D tile_15, vec3 p_10, WnBands bands_5, float s_6) {
     bool local_19 = false;
+    bool local_20 = false;
+    float sum_5 = 0.0;
+    vec3 grad_1 = vec3(0.0);
+    uint b_8 = 0u;
+    bool _e5 = wn_is_finite(p_10.x);
+    if (_e5) {
+        bool _e9 = wn_is_finite(p_10.y);
+        local_19 = _e9;
+    } else {
+        local_19 = false;
+    }
+    bool _e11 = local_19;
+    if (_e11) {
+        bool _e15 = wn_is_finite(p_10.z);
+        local_20 = _e15;
+    } else {
+        local_20 = false;
+    }
+    bool _e17 = local_20;
+    if (!(_e17)) {
+        return vec4(0.0);
+    }
+    uint n_25 = uvec3(textureSize(tile_15, 0).xyz).x;
+    bool loop_init_10 = true;
+    while(true) {
+        if (!loop_init_10) {
+            uint _e99 = b_8;
+            b_8 = (_e99 + 1u);
+        }
+        loop_init_10 = false;
+        uint _e30 = b_8;
+        if ((_e30 < min(bands_5.count, 16u))) {
+        } else {
+            break;
+        }
+        {
+            uint _e35 = b_8;
+            float _e36 = wn_band_fade(bands_5, _e35, s_6);
+            if ((_e36 == 0.0)) {
+                break;
+            }
+            uint _e40 = b_8;
+            uint _e44 = b_8;
+            float weight_4 = (bands_5.weights[(_e40 >> 2u)][(_e44 & 3u)] * _e36);
+            if ((weight_4 == 0.0)) {
+                continue;
+            }
+            uint _e52 = b_8;
+            int e_11 = ((bands_5.first_band + int(_e52)) + 1);
+            WnSplit _e59 = wn_band_split(p_10.x, e_11, 0u, n_25);
+            WnAxis _e60 = wn_lattice_split(_e59, n_25);
+            WnSplit _e63 = wn_band_split(p_10.y, e_11, 1u, n_25);
+            WnAxis _e64 = wn_lattice_split(_e63, n_25);
+            WnSplit _e67 = wn_band_split(p_10.z, e_11, 2u, n_25);
+            WnAxis _e68 = wn_lattice_split(_e67, n_25);
+            uvec3 _e70 = wn_neighbours(_e60.mid, n_25);
+            uvec3 _e72 = wn_neighbours(_e64.mid, n_25);
+            uvec3 _e74 = wn_neighbours(_e68.mid, n_25);
+            vec3 _e76 = wn_weights(_e60.t);
+            vec3 _e78 = wn_weights(_e64.t);
+            vec3 _e80 = wn_weights(_e68.t);
+            float _e81 = sum_5;
+            float _e82 = wn_sum_3d(tile_15, _e70, _e72, _e74, _e76, _e78, _e80);
+            sum_5 = (_e81 + (weight_4 * _e82));
+            vec3 _e86 = wn_derivative_weights(_e60.t);
+            float _e87 = wn_sum_3d(tile_15, _e70, _e72, _e74, _e86, _e78, _e80);
+            vec3 _e89 = wn_derivative_weights(_e64.t);
+            float _e90 = wn_sum_3d(tile_15, _e70, _e72, _e74, _e76, _e89, _e80);
+            vec3 _e92 = wn_derivative_weights(_e68.t);
+            float _e93 = wn_sum_3d(tile_15, _e70, _e72, _e74, _e76, _e78, _e92);
+            vec3 band_1 = vec3(_e87, _e90, _e93);
+            vec3 _e95 = grad_1;
+            grad_1 = (_e95 + (ldexp(weight_4, e_11) * band_1));
+        }
+    }
+    vec3 _e102 = grad_1;
+    vec3 g_1 = (_e102 * bands_5.scale);
+    float _e105 = sum_5;
+    float _e109 = wn_saturate(g_1.x);
+    float _e111 = wn_saturate(g_1.y);
+    float _e113 = wn_saturate(g_1.z);
+    return vec4((_e105 * bands_5.scale), _e109, _e111, _e113);
+}
+
+float wn_basis_derivative(float t_4) {
+    bool local_21 = false;
+    bool local_22 = false;
+    bool local_23 = false;
+    if ((t_4 > 0.0)) {
+        local_21 = (t_4 < 1.0);
+    } else {
+        local_21 = false;
+    }
+    bool _e8 = local_21;
+    if (_e8) {
+        return t_4;
+    }
+    if ((t_4 >= 1.0)) {
+        local_22 = (t_4 < 2.0);
+    } else {
+        local_22 = false;
+    }
+    bool _e16 = local_22;
+    if (_e16) {
+        return (3.0 - (2.0 * t_4));
+    }
+    if ((t_4 >= 2.0)) {
+        local_23 = (t_4 < 3.0);
+    } else {
+        local_23 = false;
+    }
+    bool _e28 = local_23;
+    if (_e28) {
+        return (t_4 - 3.0);
+    }
+    return 0.0;
+}
+
+vec4 wn_projected_gradient_at(sampler3D tile_16, uvec3 cell_3, vec3 frac_2, vec3 nrm_1, uint n_9) {
+    float sum_6 = 0.0;
+    vec3 h = vec3(0.0);
+    int k2_1 = 0;
+    int k1_1 = 0;
+    int k0_1 = 0;
+    bool local_24 = false;
+    bool local_25 = false;
+    bool local_26 = false;
+    bool local_27 = false;
+    vec3 support_1 = ((3.0 * abs(nrm_1)) + (3.0 * sqrt((max((vec3(1.0) - (nrm_1 * nrm_1)), vec3(0.0)) * 0.5))));
+    ivec3 lo_4 = ivec3(ceil((frac_2 - support_1)));
+    ivec3 hi_4 = ivec3(floor((frac_2 + support_1)));
+    k2_1 = lo_4.z;
+    bool loop_init_11 = true;
+    while(true) {
+        if (!loop_init_11) {
+            int _e152 = k2_1;
+            k2_1 = (_e152 + 1);
+        }
+        loop_init_11 = false;
+        int _e34 = k2_1;
+        if ((_e34 <= hi_4.z)) {
+        } else {
+            break;
+        }
+        {
+            int _e38 = k2_1;
+            float d2_1 = (frac_2.z - float(_e38));
+            int _e42 = k2_1;
+            uint _e43 = wn_offset(cell_3.z, _e42, n_9);
+            k1_1 = lo_4.y;
+            bool loop_init_12 = true;
+            while(true) {
+                if (!loop_init_12) {
+                    int _e149 = k1_1;
+                    k1_1 = (_e149 + 1);
+                }
+                loop_init_12 = false;
+                int _e46 = k1_1;
+                if ((_e46 <= hi_4.y)) {
+                } else {
+                    break;
+                }
+                {
+                    int _e50 = k1_1;
+                    float d1_1 = (frac_2.y - float(_e50));
+                    int _e54 = k1_1;
+                    uint _e55 = wn_offset(cell_3.y, _e54, n_9);
+                    k0_1 = lo_4.x;
+                    bool loop_init_13 = true;
+                    while(true) {
+                        if (!loop_init_13) {
+                            int _e146 = k0_1;
+                            k0_1 = (_e146 + 1);
+                        }
+                        loop_init_13 = false;
+                        int _e58 = k0_1;
+                        if ((_e58 <= hi_4.x)) {
+                        } else {
+                            break;
+                        }
+                        {
+                            int _e62 = k0_1;
+                            float d0_1 = (frac_2.x - float(_e62));
+                            float along_1 = (((nrm_1.x * d0_1) + (nrm_1.y * d1_1)) + (nrm_1.z * d2_1));
+                            float half_along_1 = (along_1 * 0.5);
+                            float t0_ = ((1.5 - d0_1) + (nrm_1.x * half_along_1));
+                            float t1_ = ((1.5 - d1_1) + (nrm_1.y * half_along_1));
+                            float t2_ = ((1.5 - d2_1) + (nrm_1.z * half_along_1));
+                            float _e90 = wn_basis(t0_);
+                            float _e91 = wn_basis(t1_);
+                            float _e92 = wn_basis(t2_);
+                            if ((_e90 == 0.0)) {
+                                local_24 = (_e91 == 0.0);
+                            } else {
+                                local_24 = false;
+                            }
+                            bool _e100 = local_24;
+                            if (_e100) {
+                                local_25 = (_e92 == 0.0);
+                            } else {
+                                local_25 = false;
+                            }
+                            bool _e106 = local_25;
+                            if (_e106) {
+                                continue;
+                            }
+                            int _e108 = k0_1;
+                            uint _e109 = wn_offset(cell_3.x, _e108, n_9);
+                            vec4 _e112 = texelFetch(tile_16, ivec3(uvec3(_e109, _e55, _e43)), 0);
+                            float c_3 = _e112.x;
+                            if ((_e90 != 0.0)) {
+                                local_26 = (_e91 != 0.0);
+                            } else {
+                                local_26 = false;
+                            }
+                            bool _e121 = local_26;
+                            if (_e121) {
+                                local_27 = (_e92 != 0.0);
+                            } else {
+                                local_27 = false;
+                            }
+                            bool _e127 = local_27;
+                            if (_e127) {
+                                float _e128 = sum_6;
+                                sum_6 = (_e128 + (((_e90 * _e91) * _e92) * c_3));
+                            }
+                            float _e133 = wn_basis_derivative(t0_);
+                            float _e134 = wn_basis_derivative(t1_);
+                            float _e135 = wn_basis_derivative(t2_);
+                            vec3 _e136 = h;
+                            h = (_e136 + (c_3 * vec3(((_e133 * _e91) * _e92), ((_e90 * _e134) * _e92), ((_e90 * _e91) * _e135))));
+                        }
+                    }
+                }
+            }
+        }
+    }
+    float _e157 = h.x;
+    float _e161 = h.y;
+    float _e166 = h.z;
+    float along_2 = (((nrm_1.x * _e157) + (nrm_1.y * _e161)) + (nrm_1.z * _e166));
+    float _e169 = sum_6;
+    vec3 _e171 = h;
+    return vec4(_e169, ((nrm_1 * along_2) - _e171));
+}
+
+vec4 wavelet_noise_multiband_projected_gradient(sampler3D tile_17, vec3 p_11, vec3 normal_4, WnBands bands_6, float s_7) {
+    bool local_28 = false;
+    bool local_29 = false;
+    float sum_7 = 0.0;
+    vec3 grad_2 = vec3(0.0);
+    uint b_9 = 0u;
+    bool _e6 = wn_is_finite(p_11.x);
+    if (_e6) {
+        bool _e10 = wn_is_finite(p_11.y);
+        local_28 = _e10;
+    } else {
+        local_28 = false;
+    }
+    bool _e12 = local_28;
+    if (_e12) {
+        bool _e16 = wn_is_finite(p_11.z);
+        local_29 = _e16;
+    } else {
+        local_29 = false;
+    }
+    bool _e18 = local_29;
+    if (!(_e18)) {
+        return vec4(0.0);
+    }
+    vec3 _e22 = wn_unit_normal(normal_4);
+    if (all(equal(_e22, vec3(0.0)))) {
+        return vec4(0.0);
+    }
+    uint n_26 = uvec3(textureSize(tile_17, 0).xyz).x;
+    bool loop_init_14 = true;
+    while(true) {
+        if (!loop_init_14) {
+            uint _e92 = b_9;
+            b_9 = (_e92 + 1u);
+        }
+        loop_init_14 = false;
+        uint _e38 = b_9;
+        if ((_e38 < min(bands_6.count, 16u))) {
+        } else {
+            break;
+        }
+        {
+            uint _e43 = b_9;
+            float _e44 = wn_band_fade(bands_6, _e43, s_7);
+            if ((_e44 == 0.0)) {
+                break;
+            }
+            uint _e48 = b_9;
+            uint _e52 = b_9;
+            float weight_5 = (bands_6.weights[(_e48 >> 2u)][(_e52 & 3u)] * _e44);
+            if ((weight_5 == 0.0)) {
+                continue;
+            }
+            uint _e60 = b_9;
+            int e_12 = ((bands_6.first_band + int(_e60)) + 1);
+            WnSplit _e67 = wn_band_split(p_11.x, e_12, 0u, n_26);
+            WnSplit _e70 = wn_band_split(p_11.y, e_12, 1u, n_26);
+            WnSplit _e73 = wn_band_split(p_11.z, e_12, 2u, n_26);
+            uvec3 cell_6 = uvec3(_e67.cell, _e70.cell, _e73.cell);
+            vec3 frac_4 = vec3(_e67.frac, _e70.frac, _e73.frac);
+            vec4 _e82 = wn_projected_gradient_at(tile_17, cell_6, frac_4, _e22, n_26);
+            float _e83 = sum_7;
+            sum_7 = (_e83 + (weight_5 * _e82.x));
+            vec3 _e87 = grad_2;
+            grad_2 = (_e87 + (ldexp(weight_5, e_12) * _e82.yzw));
+        }
+    }
+    vec3 _e95 = grad_2;
+    vec3 g_2 = (_e95 * bands_6.scale);
+    float _e98 = sum_7;
+    float _e102 = wn_saturate(g_2.x);
+    float _e104 = wn_saturate(g_2.y);
+    float _e106 = wn_saturate(g_2.z);
+    return vec4((_e98 * bands_6.scale), _e102, _e104, _e106);
+}
+
+float wavelet_noise_log2_footprint(vec3 dx, vec3 dy) {
+    bool local_30 = false;
+    bool local_31 = false;
     uvec3 mx = (floatBitsToUint(dx) & uvec3(2147483647u));
     uvec3 my = (floatBitsToUint(dy) & uvec3(2147483647u));
     if (!(any(greaterThan(mx, uvec3(2139095040u))))) {
-        local_18 = any(greaterThan(my, uvec3(2139095040u)));
+        local_30 = any(greaterThan(my, uvec3(2139095040u)));
     } else {
-        local_18 = true;
+        local_30 = true;
     }
-    bool _e22 = local_18;
+    bool _e22 = local_30;
     if (_e22) {
         return uintBitsToFloat(2139095040u);
     }
     if (!(any(equal(mx, uvec3(2139095040u))))) {
-        local_19 = any(equal(my, uvec3(2139095040u)));
+        local_31 = any(equal(my, uvec3(2139095040u)));
     } else {
-        local_19 = true;
+        local_31 = true;
     }
-    bool _e37 = local_19;
+    bool _e37 = local_31;
     if (_e37) {
         return uintBitsToFloat(2139095040u);
     }
     vec3 a_8 = abs(dx);
-    vec3 b_10 = abs(dy);
-    float largest_1 = max(max(a_8.x, max(a_8.y, a_8.z)), max(b_10.x, max(b_10.y, b_10.z)));
-    if ((largest_1 == 0.0)) {
+    vec3 b_13 = abs(dy);
+    float largest_2 = max(max(a_8.x, max(a_8.y, a_8.z)), max(b_13.x, max(b_13.y, b_13.z)));
+    if ((largest_2 == 0.0)) {
         return uintBitsToFloat(4286578688u);
     }
-    vec3 u_1 = (dx / vec3(largest_1));
-    vec3 v_2 = (dy / vec3(largest_1));
+    vec3 u_1 = (dx / vec3(largest_2));
+    vec3 v_2 = (dy / vec3(largest_2));
     float uu = dot(u_1, u_1);
     float vv = dot(v_2, v_2);
     float uv = dot(u_1, v_2);
     float half_diff = (0.5 * (uu - vv));
     float sigma2_ = ((0.5 * (uu + vv)) + sqrt(((half_diff * half_diff) + (uv * uv))));
-    return (log2(largest_1) + (0.5 * log2(sigma2_)));
+    return (log2(largest_2) + (0.5 * log2(sigma2_)));
 }
 
 float wavelet_noise_log2_footprint_2d(vec2 dx_1, vec2 dy_1) {
@@ -926,16 +1330,16 @@ float wavelet_noise_log2_footprint_2d(vec2 dx_1, vec2 dy_1) {
     return _e6;
 }
 
-float wavelet_noise_footprint_2d(vec2 p_9) {
-    vec2 _e1 = dFdx(p_9);
-    vec2 _e2 = dFdy(p_9);
+float wavelet_noise_footprint_2d(vec2 p_12) {
+    vec2 _e1 = dFdx(p_12);
+    vec2 _e2 = dFdy(p_12);
     float _e3 = wavelet_noise_log2_footprint_2d(_e1, _e2);
     return _e3;
 }
 
-float wavelet_noise_footprint_3d(vec3 p_10) {
-    vec3 _e1 = dFdx(p_10);
-    vec3 _e2 = dFdy(p_10);
+float wavelet_noise_footprint_3d(vec3 p_13) {
+    vec3 _e1 = dFdx(p_13);
+    vec3 _e2 = dFdy(p_13);
     float _e3 = wavelet_noise_log2_footprint(_e1, _e2);
     return _e3;
 }
@@ -965,17 +1369,17 @@ uvec2 wn_band_seed(int exponent_2) {
     return _e4;
 }
 
-int wn_cell_log2_(uint n_9) {
-    return int(uint(findMSB(max((n_9 / 2u), 1u))));
+int wn_cell_log2_(uint n_10) {
+    return int(uint(findMSB(max((n_10 / 2u), 1u))));
 }
 
-WnCell wn_cell_split(float x_9, int e_1) {
+WnCell wn_cell_split(float x_10, int e_1) {
     uint m_3 = 0u;
     int k_2 = -149;
     uvec2 whole_1 = uvec2(0u, 0u);
     float part_1 = 0.0;
     uvec2 neg = uvec2(0u);
-    uint bits_2 = floatBitsToUint(x_9);
+    uint bits_2 = floatBitsToUint(x_10);
     int biased_1 = int(((bits_2 >> 23u) & 255u));
     m_3 = (bits_2 & 8388607u);
     if ((biased_1 != 0)) {
@@ -1001,11 +1405,11 @@ WnCell wn_cell_split(float x_9, int e_1) {
                     whole_1 = uvec2(_e52, 0u);
                 } else {
                     if ((shift_1 > -24)) {
-                        uint s_9 = uint(-(shift_1));
+                        uint s_12 = uint(-(shift_1));
                         uint _e59 = m_3;
-                        whole_1 = uvec2((_e59 >> s_9), 0u);
+                        whole_1 = uvec2((_e59 >> s_12), 0u);
                         uint _e63 = m_3;
-                        part_1 = ldexp(float((_e63 & ((1u << s_9) - 1u))), shift_1);
+                        part_1 = ldexp(float((_e63 & ((1u << s_12) - 1u))), shift_1);
                     } else {
                         uint _e71 = m_3;
                         part_1 = ldexp(float(_e71), shift_1);
@@ -1039,44 +1443,44 @@ WnCell wn_cell_split(float x_9, int e_1) {
     return WnCell(uvec2(~(_e108), (~(_e111) & 16383u)), ((low + 1.0) - (low + _e118)));
 }
 
-float wn_band_coordinate(float x_10, int e_2, uint axis_2, uint n_10) {
+float wn_band_coordinate(float x_11, int e_2, uint axis_2, uint n_11) {
     float r_2 = 0.0;
-    float nf = float(n_10);
-    WnSplit _e6 = wn_scaled_split(abs(x_10), e_2, n_10);
+    float nf = float(n_11);
+    WnSplit _e6 = wn_scaled_split(abs(x_11), e_2, n_11);
     r_2 = (float(_e6.cell) + _e6.frac);
-    if (((floatBitsToUint(x_10) >> 31u) != 0u)) {
-        r_2 = (float((n_10 - _e6.cell)) - _e6.frac);
+    if (((floatBitsToUint(x_11) >> 31u) != 0u)) {
+        r_2 = (float((n_11 - _e6.cell)) - _e6.frac);
         float _e22 = r_2;
         if ((_e22 >= nf)) {
             r_2 = 0.0;
         }
     }
     float _e25 = r_2;
-    uint _e26 = wn_band_offset(e_2, axis_2, n_10);
+    uint _e26 = wn_band_offset(e_2, axis_2, n_11);
     float z_5 = (_e25 + (float(_e26) * 0.00390625));
     return ((z_5 < nf) ? z_5 : (z_5 - nf));
 }
 
-float wn_vertex_offset(uvec2 h, uint axis_3, uint n_11) {
-    uint word_1 = ((axis_3 >= 2u) ? h.y : h.x);
+float wn_vertex_offset(uvec2 h_1, uint axis_3, uint n_12) {
+    uint word_1 = ((axis_3 >= 2u) ? h_1.y : h_1.x);
     uint bits_3 = ((word_1 >> (16u * (axis_3 & 1u))) & 65535u);
-    return (float(((bits_3 * n_11) >> 8u)) * 0.00390625);
+    return (float(((bits_3 * n_12) >> 8u)) * 0.00390625);
 }
 
-float wn_offset_point(float base, float offset, uint n_12) {
-    float x_11 = 0.0;
-    float nf_1 = float(n_12);
+float wn_offset_point(float base, float offset, uint n_13) {
+    float x_12 = 0.0;
+    float nf_1 = float(n_13);
     float z_6 = (base + offset);
-    x_11 = ((z_6 < nf_1) ? z_6 : (z_6 - nf_1));
-    float _e9 = x_11;
+    x_12 = ((z_6 < nf_1) ? z_6 : (z_6 - nf_1));
+    float _e9 = x_12;
     if (!((_e9 < nf_1))) {
-        x_11 = 0.0;
+        x_12 = 0.0;
     }
-    float _e13 = x_11;
+    float _e13 = x_12;
     return _e13;
 }
 
-float wn_aperiodic_band_2d(sampler2D tile_14, vec2 p_11, int e_3, uint n_13) {
+float wn_aperiodic_band_2d(sampler2D tile_18, vec2 p_14, int e_3, uint n_14) {
     uvec2 lo = uvec2(0u);
     uvec2 hi = uvec2(0u);
     vec2 d = vec2(0.0);
@@ -1085,14 +1489,14 @@ float wn_aperiodic_band_2d(sampler2D tile_14, vec2 p_11, int e_3, uint n_13) {
     float weight_sq = 0.0;
     uint j = 0u;
     float len_sq = 0.0;
-    float sum_4 = 0.0;
-    float _e6 = wn_band_coordinate(p_11.x, e_3, 0u, n_13);
-    float _e9 = wn_band_coordinate(p_11.y, e_3, 1u, n_13);
+    float sum_8 = 0.0;
+    float _e6 = wn_band_coordinate(p_14.x, e_3, 0u, n_14);
+    float _e9 = wn_band_coordinate(p_14.y, e_3, 1u, n_14);
     vec2 base_1 = vec2(_e6, _e9);
-    int _e11 = wn_cell_log2_(n_13);
+    int _e11 = wn_cell_log2_(n_14);
     int ce = (e_3 - _e11);
-    WnCell _e14 = wn_cell_split(p_11.x, ce);
-    WnCell _e16 = wn_cell_split(p_11.y, ce);
+    WnCell _e14 = wn_cell_split(p_14.x, ce);
+    WnCell _e16 = wn_cell_split(p_14.y, ce);
     lo = uvec2(_e14.cell.x, _e16.cell.x);
     hi = uvec2(_e14.cell.y, _e16.cell.y);
     d = vec2(_e14.frac, _e16.frac);
@@ -1102,13 +1506,13 @@ float wn_aperiodic_band_2d(sampler2D tile_14, vec2 p_11, int e_3, uint n_13) {
         order = uvec2(1u, 0u);
     }
     uvec2 _e45 = wn_band_seed(e_3);
-    bool loop_init_9 = true;
+    bool loop_init_15 = true;
     while(true) {
-        if (!loop_init_9) {
+        if (!loop_init_15) {
             uint _e164 = j;
             j = (_e164 + 1u);
         }
-        loop_init_9 = false;
+        loop_init_15 = false;
         uint _e52 = j;
         if ((_e52 <= 2u)) {
         } else {
@@ -1128,24 +1532,24 @@ float wn_aperiodic_band_2d(sampler2D tile_14, vec2 p_11, int e_3, uint n_13) {
                 d[axis_4] = (_e80 - 1.0);
             }
             len_sq = 0.0;
-            sum_4 = 0.0;
+            sum_8 = 0.0;
             float _e87 = len_sq;
             float _e89 = d.x;
             float _e91 = d.x;
             len_sq = (_e87 + (_e89 * _e91));
-            float _e94 = sum_4;
+            float _e94 = sum_8;
             float _e96 = d.x;
-            sum_4 = (_e94 + _e96);
+            sum_8 = (_e94 + _e96);
             float _e98 = len_sq;
             float _e100 = d.y;
             float _e102 = d.y;
             len_sq = (_e98 + (_e100 * _e102));
-            float _e105 = sum_4;
+            float _e105 = sum_8;
             float _e107 = d.y;
-            sum_4 = (_e105 + _e107);
+            sum_8 = (_e105 + _e107);
             float _e109 = len_sq;
-            float _e110 = sum_4;
-            float _e111 = sum_4;
+            float _e110 = sum_8;
+            float _e111 = sum_8;
             float y_sq = (_e109 - ((_e110 * _e111) / 3.0));
             float k_3 = (0.5 - y_sq);
             if (!((k_3 > 0.0))) {
@@ -1158,18 +1562,18 @@ float wn_aperiodic_band_2d(sampler2D tile_14, vec2 p_11, int e_3, uint n_13) {
             uint _e130 = lo.y;
             uint _e132 = hi.y;
             uvec2 _e135 = wn_mix64_((_e128 ^ uvec2(_e130, _e132)));
-            float _e138 = wn_vertex_offset(_e135, 0u, n_13);
-            float _e139 = wn_offset_point(base_1.x, _e138, n_13);
-            float _e142 = wn_vertex_offset(_e135, 1u, n_13);
-            float _e143 = wn_offset_point(base_1.y, _e142, n_13);
+            float _e138 = wn_vertex_offset(_e135, 0u, n_14);
+            float _e139 = wn_offset_point(base_1.x, _e138, n_14);
+            float _e142 = wn_vertex_offset(_e135, 1u, n_14);
+            float _e143 = wn_offset_point(base_1.y, _e142, n_14);
             vec2 q = vec2(_e139, _e143);
-            WnAxis _e146 = wn_lattice(q.x, n_13);
-            WnAxis _e148 = wn_lattice(q.y, n_13);
-            uvec3 _e150 = wn_neighbours(_e146.mid, n_13);
-            uvec3 _e152 = wn_neighbours(_e148.mid, n_13);
+            WnAxis _e146 = wn_lattice(q.x, n_14);
+            WnAxis _e148 = wn_lattice(q.y, n_14);
+            uvec3 _e150 = wn_neighbours(_e146.mid, n_14);
+            uvec3 _e152 = wn_neighbours(_e148.mid, n_14);
             vec3 _e154 = wn_weights(_e146.t);
             vec3 _e156 = wn_weights(_e148.t);
-            float _e157 = wn_sum_2d(tile_14, _e150, _e152, _e154, _e156);
+            float _e157 = wn_sum_2d(tile_18, _e150, _e152, _e154, _e156);
             float _e158 = acc;
             acc = (_e158 + (w_2 * _e157));
             float _e161 = weight_sq;
@@ -1185,7 +1589,7 @@ float wn_aperiodic_band_2d(sampler2D tile_14, vec2 p_11, int e_3, uint n_13) {
     return 0.0;
 }
 
-float wn_aperiodic_band_3d(sampler3D tile_15, vec3 p_12, int e_4, uint n_14) {
+float wn_aperiodic_band_3d(sampler3D tile_19, vec3 p_15, int e_4, uint n_15) {
     uvec3 lo_1 = uvec3(0u);
     uvec3 hi_1 = uvec3(0u);
     vec3 d_1 = vec3(0.0);
@@ -1194,16 +1598,16 @@ float wn_aperiodic_band_3d(sampler3D tile_15, vec3 p_12, int e_4, uint n_14) {
     float weight_sq_1 = 0.0;
     uint j_1 = 0u;
     float len_sq_1 = 0.0;
-    float sum_5 = 0.0;
-    float _e6 = wn_band_coordinate(p_12.x, e_4, 0u, n_14);
-    float _e9 = wn_band_coordinate(p_12.y, e_4, 1u, n_14);
-    float _e12 = wn_band_coordinate(p_12.z, e_4, 2u, n_14);
+    float sum_9 = 0.0;
+    float _e6 = wn_band_coordinate(p_15.x, e_4, 0u, n_15);
+    float _e9 = wn_band_coordinate(p_15.y, e_4, 1u, n_15);
+    float _e12 = wn_band_coordinate(p_15.z, e_4, 2u, n_15);
     vec3 base_2 = vec3(_e6, _e9, _e12);
-    int _e14 = wn_cell_log2_(n_14);
+    int _e14 = wn_cell_log2_(n_15);
     int ce_1 = (e_4 - _e14);
-    WnCell _e17 = wn_cell_split(p_12.x, ce_1);
-    WnCell _e19 = wn_cell_split(p_12.y, ce_1);
-    WnCell _e21 = wn_cell_split(p_12.z, ce_1);
+    WnCell _e17 = wn_cell_split(p_15.x, ce_1);
+    WnCell _e19 = wn_cell_split(p_15.y, ce_1);
+    WnCell _e21 = wn_cell_split(p_15.z, ce_1);
     lo_1 = uvec3(_e17.cell.x, _e19.cell.x, _e21.cell.x);
     hi_1 = uvec3(_e17.cell.y, _e19.cell.y, _e21.cell.y);
     d_1 = vec3(_e17.frac, _e19.frac, _e21.frac);
@@ -1232,13 +1636,13 @@ float wn_aperiodic_band_3d(sampler3D tile_15, vec3 p_12, int e_4, uint n_14) {
         }
     }
     uvec2 _e81 = wn_band_seed(e_4);
-    bool loop_init_10 = true;
+    bool loop_init_16 = true;
     while(true) {
-        if (!loop_init_10) {
+        if (!loop_init_16) {
             uint _e228 = j_1;
             j_1 = (_e228 + 1u);
         }
-        loop_init_10 = false;
+        loop_init_16 = false;
         uint _e88 = j_1;
         if ((_e88 <= 3u)) {
         } else {
@@ -1258,31 +1662,31 @@ float wn_aperiodic_band_3d(sampler3D tile_15, vec3 p_12, int e_4, uint n_14) {
                 d_1[axis_5] = (_e116 - 1.0);
             }
             len_sq_1 = 0.0;
-            sum_5 = 0.0;
+            sum_9 = 0.0;
             float _e123 = len_sq_1;
             float _e125 = d_1.x;
             float _e127 = d_1.x;
             len_sq_1 = (_e123 + (_e125 * _e127));
-            float _e130 = sum_5;
+            float _e130 = sum_9;
             float _e132 = d_1.x;
-            sum_5 = (_e130 + _e132);
+            sum_9 = (_e130 + _e132);
             float _e134 = len_sq_1;
             float _e136 = d_1.y;
             float _e138 = d_1.y;
             len_sq_1 = (_e134 + (_e136 * _e138));
-            float _e141 = sum_5;
+            float _e141 = sum_9;
             float _e143 = d_1.y;
-            sum_5 = (_e141 + _e143);
+            sum_9 = (_e141 + _e143);
             float _e145 = len_sq_1;
             float _e147 = d_1.z;
             float _e149 = d_1.z;
             len_sq_1 = (_e145 + (_e147 * _e149));
-            float _e152 = sum_5;
+            float _e152 = sum_9;
             float _e154 = d_1.z;
-            sum_5 = (_e152 + _e154);
+            sum_9 = (_e152 + _e154);
             float _e156 = len_sq_1;
-            float _e157 = sum_5;
-            float _e158 = sum_5;
+            float _e157 = sum_9;
+            float _e158 = sum_9;
             float y_sq_1 = (_e156 - ((_e157 * _e158) / 4.0));
             float k_4 = (0.5 - y_sq_1);
             if (!((k_4 > 0.0))) {
@@ -1298,23 +1702,23 @@ float wn_aperiodic_band_3d(sampler3D tile_15, vec3 p_12, int e_4, uint n_14) {
             uint _e184 = lo_1.z;
             uint _e186 = hi_1.z;
             uvec2 _e189 = wn_mix64_((_e182 ^ uvec2(_e184, _e186)));
-            float _e192 = wn_vertex_offset(_e189, 0u, n_14);
-            float _e193 = wn_offset_point(base_2.x, _e192, n_14);
-            float _e196 = wn_vertex_offset(_e189, 1u, n_14);
-            float _e197 = wn_offset_point(base_2.y, _e196, n_14);
-            float _e200 = wn_vertex_offset(_e189, 2u, n_14);
-            float _e201 = wn_offset_point(base_2.z, _e200, n_14);
+            float _e192 = wn_vertex_offset(_e189, 0u, n_15);
+            float _e193 = wn_offset_point(base_2.x, _e192, n_15);
+            float _e196 = wn_vertex_offset(_e189, 1u, n_15);
+            float _e197 = wn_offset_point(base_2.y, _e196, n_15);
+            float _e200 = wn_vertex_offset(_e189, 2u, n_15);
+            float _e201 = wn_offset_point(base_2.z, _e200, n_15);
             vec3 q_1 = vec3(_e193, _e197, _e201);
-            WnAxis _e204 = wn_lattice(q_1.x, n_14);
-            WnAxis _e206 = wn_lattice(q_1.y, n_14);
-            WnAxis _e208 = wn_lattice(q_1.z, n_14);
-            uvec3 _e210 = wn_neighbours(_e204.mid, n_14);
-            uvec3 _e212 = wn_neighbours(_e206.mid, n_14);
-            uvec3 _e214 = wn_neighbours(_e208.mid, n_14);
+            WnAxis _e204 = wn_lattice(q_1.x, n_15);
+            WnAxis _e206 = wn_lattice(q_1.y, n_15);
+            WnAxis _e208 = wn_lattice(q_1.z, n_15);
+            uvec3 _e210 = wn_neighbours(_e204.mid, n_15);
+            uvec3 _e212 = wn_neighbours(_e206.mid, n_15);
+            uvec3 _e214 = wn_neighbours(_e208.mid, n_15);
             vec3 _e216 = wn_weights(_e204.t);
             vec3 _e218 = wn_weights(_e206.t);
             vec3 _e220 = wn_weights(_e208.t);
-            float _e221 = wn_sum_3d(tile_15, _e210, _e212, _e214, _e216, _e218, _e220);
+            float _e221 = wn_sum_3d(tile_19, _e210, _e212, _e214, _e216, _e218, _e220);
             float _e222 = acc_1;
             acc_1 = (_e222 + (w_3 * _e221));
             float _e225 = weight_sq_1;
@@ -1330,114 +1734,114 @@ float wn_aperiodic_band_3d(sampler3D tile_15, vec3 p_12, int e_4, uint n_14) {
     return 0.0;
 }
 
-float wavelet_noise_multiband_aperiodic_2d(sampler2D tile_16, vec2 p_13, WnBands bands_4, float s_5) {
-    bool local_20 = false;
-    float sum_6 = 0.0;
-    uint b_7 = 0u;
-    bool _e5 = wn_is_finite(p_13.x);
+float wavelet_noise_multiband_aperiodic_2d(sampler2D tile_20, vec2 p_16, WnBands bands_7, float s_8) {
+    bool local_32 = false;
+    float sum_10 = 0.0;
+    uint b_10 = 0u;
+    bool _e5 = wn_is_finite(p_16.x);
     if (_e5) {
-        bool _e9 = wn_is_finite(p_13.y);
-        local_20 = _e9;
+        bool _e9 = wn_is_finite(p_16.y);
+        local_32 = _e9;
     } else {
-        local_20 = false;
+        local_32 = false;
     }
-    bool _e11 = local_20;
+    bool _e11 = local_32;
     if (!(_e11)) {
         return 0.0;
     }
-    uint n_23 = uvec2(textureSize(tile_16, 0).xy).x;
-    bool loop_init_11 = true;
+    uint n_27 = uvec2(textureSize(tile_20, 0).xy).x;
+    bool loop_init_17 = true;
     while(true) {
-        if (!loop_init_11) {
-            uint _e51 = b_7;
-            b_7 = (_e51 + 1u);
+        if (!loop_init_17) {
+            uint _e51 = b_10;
+            b_10 = (_e51 + 1u);
         }
-        loop_init_11 = false;
-        uint _e20 = b_7;
-        if ((_e20 < min(bands_4.count, 16u))) {
+        loop_init_17 = false;
+        uint _e20 = b_10;
+        if ((_e20 < min(bands_7.count, 16u))) {
         } else {
             break;
         }
         {
-            uint _e25 = b_7;
-            float _e26 = wn_band_fade(bands_4, _e25, s_5);
+            uint _e25 = b_10;
+            float _e26 = wn_band_fade(bands_7, _e25, s_8);
             if ((_e26 == 0.0)) {
                 break;
             }
-            uint _e30 = b_7;
-            uint _e34 = b_7;
-            float weight_3 = (bands_4.weights[(_e30 >> 2u)][(_e34 & 3u)] * _e26);
-            if ((weight_3 == 0.0)) {
+            uint _e30 = b_10;
+            uint _e34 = b_10;
+            float weight_6 = (bands_7.weights[(_e30 >> 2u)][(_e34 & 3u)] * _e26);
+            if ((weight_6 == 0.0)) {
                 continue;
             }
-            uint _e42 = b_7;
-            int e_10 = ((bands_4.first_band + int(_e42)) + 1);
-            float _e47 = sum_6;
-            float _e48 = wn_aperiodic_band_2d(tile_16, p_13, e_10, n_23);
-            sum_6 = (_e47 + (weight_3 * _e48));
+            uint _e42 = b_10;
+            int e_13 = ((bands_7.first_band + int(_e42)) + 1);
+            float _e47 = sum_10;
+            float _e48 = wn_aperiodic_band_2d(tile_20, p_16, e_13, n_27);
+            sum_10 = (_e47 + (weight_6 * _e48));
         }
     }
-    float _e54 = sum_6;
-    return (_e54 * bands_4.scale);
+    float _e54 = sum_10;
+    return (_e54 * bands_7.scale);
 }
 
-float wavelet_noise_multiband_aperiodic_3d(sampler3D tile_17, vec3 p_14, WnBands bands_5, float s_6) {
-    bool local_21 = false;
-    bool local_22 = false;
-    float sum_7 = 0.0;
-    uint b_8 = 0u;
-    bool _e5 = wn_is_finite(p_14.x);
+float wavelet_noise_multiband_aperiodic_3d(sampler3D tile_21, vec3 p_17, WnBands bands_8, float s_9) {
+    bool local_33 = false;
+    bool local_34 = false;
+    float sum_11 = 0.0;
+    uint b_11 = 0u;
+    bool _e5 = wn_is_finite(p_17.x);
     if (_e5) {
-        bool _e9 = wn_is_finite(p_14.y);
-        local_21 = _e9;
+        bool _e9 = wn_is_finite(p_17.y);
+        local_33 = _e9;
     } else {
-        local_21 = false;
+        local_33 = false;
     }
-    bool _e11 = local_21;
+    bool _e11 = local_33;
     if (_e11) {
-        bool _e15 = wn_is_finite(p_14.z);
-        local_22 = _e15;
+        bool _e15 = wn_is_finite(p_17.z);
+        local_34 = _e15;
     } else {
-        local_22 = false;
+        local_34 = false;
     }
-    bool _e17 = local_22;
+    bool _e17 = local_34;
     if (!(_e17)) {
         return 0.0;
     }
-    uint n_24 = uvec3(textureSize(tile_17, 0).xyz).x;
-    bool loop_init_12 = true;
+    uint n_28 = uvec3(textureSize(tile_21, 0).xyz).x;
+    bool loop_init_18 = true;
     while(true) {
-        if (!loop_init_12) {
-            uint _e57 = b_8;
-            b_8 = (_e57 + 1u);
+        if (!loop_init_18) {
+            uint _e57 = b_11;
+            b_11 = (_e57 + 1u);
         }
-        loop_init_12 = false;
-        uint _e26 = b_8;
-        if ((_e26 < min(bands_5.count, 16u))) {
+        loop_init_18 = false;
+        uint _e26 = b_11;
+        if ((_e26 < min(bands_8.count, 16u))) {
         } else {
             break;
         }
         {
-            uint _e31 = b_8;
-            float _e32 = wn_band_fade(bands_5, _e31, s_6);
+            uint _e31 = b_11;
+            float _e32 = wn_band_fade(bands_8, _e31, s_9);
             if ((_e32 == 0.0)) {
                 break;
             }
-            uint _e36 = b_8;
-            uint _e40 = b_8;
-            float weight_4 = (bands_5.weights[(_e36 >> 2u)][(_e40 & 3u)] * _e32);
-            if ((weight_4 == 0.0)) {
+            uint _e36 = b_11;
+            uint _e40 = b_11;
+            float weight_7 = (bands_8.weights[(_e36 >> 2u)][(_e40 & 3u)] * _e32);
+            if ((weight_7 == 0.0)) {
                 continue;
             }
-            uint _e48 = b_8;
-            int e_11 = ((bands_5.first_band + int(_e48)) + 1);
-            float _e53 = sum_7;
-            float _e54 = wn_aperiodic_band_3d(tile_17, p_14, e_11, n_24);
-            sum_7 = (_e53 + (weight_4 * _e54));
+            uint _e48 = b_11;
+            int e_14 = ((bands_8.first_band + int(_e48)) + 1);
+            float _e53 = sum_11;
+            float _e54 = wn_aperiodic_band_3d(tile_21, p_17, e_14, n_28);
+            sum_11 = (_e53 + (weight_7 * _e54));
         }
     }
-    float _e60 = sum_7;
-    return (_e60 * bands_5.scale);
+    float _e60 = sum_11;
+    return (_e60 * bands_8.scale);
 }
 
 void main() {
@@ -1464,7 +1868,14 @@ void main() {
     WnBands _e44 = _group_0_binding_2_fs;
     float _e45 = wavelet_noise_multiband_aperiodic_3d(_group_0_binding_1_fs, world, _e44, _e4);
     float aperiodic = (_e41 + _e45);
-    _fs2p_location0 = vec4(single, (multiband + aperiodic), gradients);
+    WnBands _e50 = _group_0_binding_2_fs;
+    vec3 _e51 = wavelet_noise_multiband_gradient_2d(_group_0_binding_0_fs, world.xy, _e50, _e3);
+    WnBands _e55 = _group_0_binding_2_fs;
+    vec4 _e56 = wavelet_noise_multiband_gradient_3d(_group_0_binding_1_fs, world, _e55, _e4);
+    WnBands _e61 = _group_0_binding_3_fs;
+    vec4 _e62 = wavelet_noise_multiband_projected_gradient(_group_0_binding_1_fs, world, normal, _e61, _e4);
+    vec2 multiband_gradients = ((_e51.yz + _e56.yz) + _e62.yz);
+    _fs2p_location0 = vec4(single, (multiband + aperiodic), (gradients + multiband_gradients));
     return;
 }
 

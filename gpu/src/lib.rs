@@ -131,7 +131,10 @@ fn wavelet_noise_example(
         + wavelet_noise_multiband_projected(wn_tile_3d, world, normal, wn_bands_projected, s3);
     let aperiodic = wavelet_noise_multiband_aperiodic_2d(wn_tile_2d, world.xy, wn_bands, s2)
         + wavelet_noise_multiband_aperiodic_3d(wn_tile_3d, world, wn_bands, s3);
-    return vec4<f32>(single, multiband + aperiodic, gradients);
+    let multiband_gradients = wavelet_noise_multiband_gradient_2d(wn_tile_2d, world.xy, wn_bands, s2).yz
+        + wavelet_noise_multiband_gradient_3d(wn_tile_3d, world, wn_bands, s3).yz
+        + wavelet_noise_multiband_projected_gradient(wn_tile_3d, world, normal, wn_bands_projected, s3).yz;
+    return vec4<f32>(single, multiband + aperiodic, gradients + multiband_gradients);
 }
 "#;
 

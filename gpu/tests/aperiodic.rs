@@ -14,21 +14,17 @@
 
 mod common;
 
-use common::{largest, plain_bound, Agreement, Gpu, Rng, ULP};
-use wavelet_noise::{BandSet, Bands, Decorrelation, FadeWindow, FootprintBands, Tile};
+use common::{
+    largest, plain_bound, points_drawn, start, sum_and_fade_bound, Agreement, Rng, N2, N3, ULP,
+};
+use wavelet_noise::{BandSet, Bands, Decorrelation, FadeWindow, FootprintBands};
 use wavelet_noise_gpu::aperiodic_bands_uniform;
 
 /// Points per band set and dimension.
 const POINTS: usize = 40_000;
 
+/// The entry points (on the harness's `BINDINGS`).
 const HARNESS: &str = r#"
-@group(0) @binding(0) var tile2: texture_2d<f32>;
-@group(0) @binding(1) var tile3: texture_3d<f32>;
-@group(0) @binding(2) var<uniform> bands: WnBands;
-@group(0) @binding(3) var<storage, read> a: array<vec4<f32>>;
-@group(0) @binding(4) var<storage, read> b: array<vec4<f32>>;
-@group(0) @binding(5) var<storage, read_write> out: array<vec4<f32>>;
-
 @compute @workgroup_size(64)
 fn aperiodic_2d(@builtin(global_invocation_id) id: vec3<u32>) {
     let i = id.x;
@@ -139,11 +135,9 @@ fn blend_bound<const D: usize>(p: [f32; D], exponent: i32, n: usize) -> f64 {
 }
 
 /// The bound on aperiodic multiband noise at `p` per unit of `scale · C` at footprint `s`:
-/// each shown band's [`blend_bound`] times its faded weight, plus, as gpu.rs's
-/// `multiband_bound`, the `f32` sum of `K` bands and the scale, and the fade
-/// (`j = s + first_band + b` rounds once in `f32`, which moves a fade by `ulp(|j|)` over the
-/// window's width, a culled band included), both relative to a band's value, at most
-/// `sqrt(D + 1) C`, times `Σ_b |w_b|`.
+/// each shown band's [`blend_bound`] times its faded weight, plus the periodic multiband
+/// functions' [`sum_and_fade_bound`] (a culled band's fade included), relative to a band's
+/// value, at most `sqrt(D + 1) C`, times `Σ_b |w_b|`.
 fn aperiodic_bound<const D: usize, const K: usize>(
     p: [f32; D],
     n: usize,
@@ -161,28 +155,8 @@ fn aperiodic_bound<const D: usize, const K: usize>(
     }
     let first_band = bands.bands().first_band();
     let width = bands.window().end() - bands.window().start();
-    let sum = (K + 4) as f64 * ULP;
-    let j = if s.is_finite() {
-        (f64::from(s.abs()) + f64::from(first_band.unsigned_abs()) + K as f64) * ULP
-    } else {
-        0.0
-    };
-    let fade = j / f64::from(width.max(f32::MIN_POSITIVE));
     let sum_w = weights.iter().map(|w| f64::from(w.abs())).sum::<f64>();
-    blends + ((D + 1) as f64).sqrt() * sum_w * (sum + fade)
-}
-
-/// Special points: non-finite coordinates, zero and signed zero.
-fn specials() -> Vec<[f32; 4]> {
-    let mut v = Vec::new();
-    for x in [f32::NAN, f32::INFINITY, f32::NEG_INFINITY] {
-        v.push([x, 1.5, 2.5, f32::NEG_INFINITY]);
-        v.push([0.5, x, 2.5, f32::NEG_INFINITY]);
-        v.push([0.5, 1.5, x, f32::NEG_INFINITY]);
-    }
-    v.push([0.0, -0.0, 0.0, f32::NEG_INFINITY]);
-    v.push([-0.0, -0.0, -0.0, f32::NEG_INFINITY]);
-    v
+    blends + ((D + 1) as f64).sqrt() * sum_w * sum_and_fade_bound(K, s, first_band, width)
 }
 
 /// A coordinate: about half of them as gpu.rs draws them (a few periods, lattice points and
@@ -209,39 +183,14 @@ fn finite<const D: usize>(p: &[f32; D]) -> bool {
 }
 
 fn points(rng: &mut Rng, n: f64, count: usize) -> Vec<[f32; 4]> {
-    let mut v = specials();
-    while v.len() < count {
-        let p = [0; 3].map(|_| coordinate(rng, n));
-        v.push([p[0], p[1], p[2], rng.s()]);
-    }
-    v
+    points_drawn(rng, count, true, |rng| coordinate(rng, n))
 }
 
 #[test]
 fn aperiodic_multiband_matches_the_crate_on_a_gpu() {
-    if std::env::var_os("XDG_RUNTIME_DIR").is_none() {
-        // Silences a harmless warning of the Vulkan loader.
-        std::env::set_var("XDG_RUNTIME_DIR", std::env::temp_dir());
-    }
-    const N2: usize = 64;
-    const N3: usize = 32;
-    let t2 = Tile::<_, N2, 2>::generate(vec![0.0f32; N2 * N2], 2005).unwrap();
-    let t3 = Tile::<_, N3, 3>::generate(vec![0.0f32; N3 * N3 * N3], 2005).unwrap();
-    let harness = Gpu::new(
-        HARNESS,
-        t2.coefficients(),
-        N2 as u32,
-        t3.coefficients(),
-        N3 as u32,
-    );
-    let (gpu, adapter) = match harness {
-        Ok(g) => g,
-        Err(why) => {
-            println!("SKIP: no GPU adapter ({why}); the GPU functions were not run");
-            return;
-        }
+    let Some((t2, t3, gpu)) = start(HARNESS, "the GPU functions") else {
+        return;
     };
-    println!("gpu: adapter {adapter}");
     let (c2, c3) = (largest(t2.coefficients()), largest(t3.coefficients()));
     let mut rng = Rng(0x5eed_a9e1);
     let zeros = vec![[0.0f32; 4]; POINTS];

@@ -1,26 +1,83 @@
-//! The harness of the GPU tests: a Vulkan device with the two tile textures, compute entry
-//! points run over points with a band uniform, the point generator and the agreement record
-//! (the pieces of gpu.rs's harness that aperiodic.rs shares, with the entry points passed in).
+//! The harness the GPU tests share (gpu/tests/gpu.rs, gradient.rs, aperiodic.rs): a wgpu
+//! device on the first Vulkan adapter with the tiles bound, compute entry points run over
+//! points, the points and normals they are run at, and the comparison with the CPU and its
+//! rounding bounds (docs/gpu.md, "How exact it is"). Each test binary uses a part of it.
 #![allow(dead_code)]
 
 use std::sync::mpsc;
 
+use wavelet_noise::Tile;
 use wavelet_noise_gpu::SHADER;
 use wgpu::util::DeviceExt as _;
+
+/// Points per function (per band set for the multiband functions).
+pub const POINTS: usize = 100_000;
 
 /// `f32` rounding as WGSL allows it: either neighbour of the exact result, one ulp of 1.
 pub const ULP: f64 = f32::EPSILON as f64;
 
+// ---------------------------------------------------------------------------------------------
+// The device
+
+/// The tiles' sizes: 64 x 64 in 2D, 32^3 in 3D.
+pub const N2: usize = 64;
+pub const N3: usize = 32;
+
+pub type Tile2 = Tile<Vec<f32>, N2, 2>;
+pub type Tile3 = Tile<Vec<f32>, N3, 3>;
+
+/// The two tiles every GPU test evaluates (seed 2005), and the device with the entry points
+/// `harness`, or `None` after printing a line starting with `SKIP` when there is no adapter
+/// (.ci/gpu.sh fails on that line); `what` names what was not run.
+pub fn start(harness: &str, what: &str) -> Option<(Tile2, Tile3, Gpu)> {
+    if std::env::var_os("XDG_RUNTIME_DIR").is_none() {
+        // Silences a harmless warning of the Vulkan loader.
+        std::env::set_var("XDG_RUNTIME_DIR", std::env::temp_dir());
+    }
+    let t2 = Tile::<_, N2, 2>::generate(vec![0.0f32; N2 * N2], 2005).unwrap();
+    let t3 = Tile::<_, N3, 3>::generate(vec![0.0f32; N3 * N3 * N3], 2005).unwrap();
+    match Gpu::new(
+        t2.coefficients(),
+        N2 as u32,
+        t3.coefficients(),
+        N3 as u32,
+        harness,
+    ) {
+        Ok((gpu, adapter)) => {
+            println!("gpu: adapter {adapter}");
+            Some((t2, t3, gpu))
+        }
+        Err(why) => {
+            println!("SKIP: no GPU adapter ({why}); {what} were not run");
+            None
+        }
+    }
+}
+
+/// The bindings every harness's entry points use, put between the shader and the harness: the
+/// two tiles, the bands, each point's inputs `a` and `b` and its results `out`.
+pub const BINDINGS: &str = r#"
+@group(0) @binding(0) var tile2: texture_2d<f32>;
+@group(0) @binding(1) var tile3: texture_3d<f32>;
+@group(0) @binding(2) var<uniform> bands: WnBands;
+@group(0) @binding(3) var<storage, read> a: array<vec4<f32>>;
+@group(0) @binding(4) var<storage, read> b: array<vec4<f32>>;
+@group(0) @binding(5) var<storage, read_write> out: array<vec4<f32>>;
+"#;
+
+/// A wgpu device with a harness's compute entry points, their bind group layout and the two
+/// tiles as textures.
 pub struct Gpu {
     pub device: wgpu::Device,
     pub queue: wgpu::Queue,
-    layout: wgpu::BindGroupLayout,
-    module: wgpu::ShaderModule,
-    tile2: wgpu::TextureView,
-    tile3: wgpu::TextureView,
+    pub layout: wgpu::BindGroupLayout,
+    pub module: wgpu::ShaderModule,
+    pub tile2: wgpu::TextureView,
+    pub tile3: wgpu::TextureView,
 }
 
-fn texture(
+/// The tile's coefficients as an `r32float` texture of `n` texels per axis (2D or 3D).
+pub fn texture(
     device: &wgpu::Device,
     queue: &wgpu::Queue,
     coefficients: &[f32],
@@ -67,14 +124,15 @@ fn texture(
 }
 
 impl Gpu {
-    /// The first adapter wgpu finds (Vulkan only in this build), or why there is none, with the
-    /// shader module of the evaluator followed by `harness` (its compute entry points).
+    /// The first adapter wgpu finds (Vulkan only in this build), with the compute entry points
+    /// `harness` (WGSL after the shader and [`BINDINGS`]), or why
+    /// there is none.
     pub fn new(
-        harness: &str,
         tile2: &[f32],
         n2: u32,
         tile3: &[f32],
         n3: u32,
+        harness: &str,
     ) -> Result<(Gpu, String), String> {
         let instance = wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle());
         let adapter = pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions {
@@ -92,7 +150,7 @@ impl Gpu {
             ..Default::default()
         }))
         .map_err(|e| e.to_string())?;
-        let source = format!("{SHADER}\n{harness}");
+        let source = format!("{SHADER}\n{BINDINGS}\n{harness}");
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("wavelet_noise.wgsl + harness"),
             source: wgpu::ShaderSource::Wgsl(source.into()),
@@ -259,6 +317,9 @@ pub fn read_back(device: &wgpu::Device, readback: &wgpu::Buffer) -> Vec<[f32; 4]
         .collect()
 }
 
+// ---------------------------------------------------------------------------------------------
+// Points
+
 /// splitmix64: the points do not need a better generator than this.
 pub struct Rng(pub u64);
 
@@ -302,6 +363,21 @@ impl Rng {
         }
     }
 
+    /// A normal of any length: random directions, axes, and tiny and huge scales.
+    pub fn normal(&mut self) -> [f32; 3] {
+        let v = [0; 3].map(|_| self.range(-1.0, 1.0) as f32);
+        match self.next() % 8 {
+            0 => {
+                let mut axis = [0.0f32; 3];
+                axis[(self.next() % 3) as usize] = self.sign() as f32;
+                axis
+            }
+            1 => v.map(|c| c * 1e-30),
+            2 => v.map(|c| c * 1e30),
+            _ => v,
+        }
+    }
+
     /// A log2 footprint: mostly across the band range, some integers and the specials.
     pub fn s(&mut self) -> f32 {
         match self.next() % 40 {
@@ -313,6 +389,58 @@ impl Rng {
         }
     }
 }
+
+/// Special points every function sees: non-finite coordinates, zero and signed zero.
+pub fn specials() -> Vec<[f32; 4]> {
+    let mut v = Vec::new();
+    for x in [f32::NAN, f32::INFINITY, f32::NEG_INFINITY] {
+        v.push([x, 1.5, 2.5, f32::NEG_INFINITY]);
+        v.push([0.5, x, 2.5, f32::NEG_INFINITY]);
+        v.push([0.5, 1.5, x, f32::NEG_INFINITY]);
+    }
+    v.push([0.0, -0.0, 0.0, f32::NEG_INFINITY]);
+    v.push([-0.0, -0.0, -0.0, f32::NEG_INFINITY]);
+    v
+}
+
+/// `count` points, [`specials`] first, with coordinates drawn by [`Rng::coordinate`] and, with
+/// `with_s`, a footprint by [`Rng::s`] (else 0).
+pub fn points(rng: &mut Rng, n: f64, count: usize, with_s: bool) -> Vec<[f32; 4]> {
+    points_drawn(rng, count, with_s, |rng| rng.coordinate(n))
+}
+
+/// [`points`] with the coordinates drawn by `coordinate`.
+pub fn points_drawn(
+    rng: &mut Rng,
+    count: usize,
+    with_s: bool,
+    mut coordinate: impl FnMut(&mut Rng) -> f32,
+) -> Vec<[f32; 4]> {
+    let mut v = specials();
+    while v.len() < count {
+        let p = [0; 3].map(|_| coordinate(rng));
+        let s = if with_s { rng.s() } else { 0.0 };
+        v.push([p[0], p[1], p[2], s]);
+    }
+    v
+}
+
+pub fn normals(rng: &mut Rng, count: usize) -> Vec<[f32; 4]> {
+    (0..count)
+        .map(|i| {
+            let n = match i % 997 {
+                0 => [0.0; 3],
+                1 => [f32::NAN, 0.0, 1.0],
+                2 => [f32::INFINITY, 1.0, 0.0],
+                _ => rng.normal(),
+            };
+            [n[0], n[1], n[2], 0.0]
+        })
+        .collect()
+}
+
+// ---------------------------------------------------------------------------------------------
+// Comparison
 
 /// The worst difference of one function over its points.
 pub struct Agreement {
@@ -384,6 +512,39 @@ impl Agreement {
 /// and two additions, and five in the weights), each rounding at most one ulp on the GPU.
 pub fn plain_bound(d: usize) -> f64 {
     2.0 * (3 * d + 5) as f64 * ULP
+}
+
+/// The same for the projected sum: the unit normal is normalised in `f32` on the GPU and in
+/// `f64` on the CPU, and a GPU's `sqrt` and division are within 3 ulp, which moves every
+/// weight's argument `t = 1.5 - d + n (n·d) / 2` (`|d| < 5`) by up to `16 ulp`; the weights of
+/// the box, with derivatives at most 1 and products of three, then move by at most that times
+/// the number of terms of a row through the support (at most 4 along each axis): `3 · 16 · 4`
+/// ulp of the largest coefficient, plus the rounding of the `f32` sum of up to 250 terms.
+pub fn projected_bound() -> f64 {
+    (3.0 * 16.0 * 4.0 + 2.0 * 40.0) * ULP
+}
+
+/// The bound on multiband noise per unit of `scale · Σ_b |w_b| · max|c|` at footprint `s`:
+/// each band's value as `plain_bound` (or `projected_bound`), plus the band point, whose
+/// fraction plus offset rounds once in `f32` (moving the value by at most its gradient, 2 per
+/// axis and unit coefficient, times one ulp of 2), plus [`sum_and_fade_bound`].
+pub fn multiband_bound(d: usize, k: usize, value: f64, s: f32, first_band: i32, width: f32) -> f64 {
+    let point = 2.0 * d as f64 * 2.0 * ULP;
+    value + point + sum_and_fade_bound(k, s, first_band, width)
+}
+
+/// The band sum's and the fade's part of [`multiband_bound`]: the `f32` sum of `K` bands and
+/// the scale, `(K + 4) u`, and `j = s + first_band + b` rounded once in `f32` (absolute
+/// `ulp(|j|)`, at most `(|s| + |first_band| + K) u`), which moves a fade by that over the
+/// window's width.
+pub fn sum_and_fade_bound(k: usize, s: f32, first_band: i32, width: f32) -> f64 {
+    let sum = (k + 4) as f64 * ULP;
+    let j = if s.is_finite() {
+        (f64::from(s.abs()) + f64::from(first_band.unsigned_abs()) + k as f64) * ULP
+    } else {
+        0.0
+    };
+    sum + j / f64::from(width.max(f32::MIN_POSITIVE))
 }
 
 pub fn largest(c: &[f32]) -> f64 {
