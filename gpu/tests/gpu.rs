@@ -401,7 +401,7 @@ fn every_shader_function_matches_the_crate_on_a_gpu() {
                 .enumerate()
             {
                 let cpu = t2.multiband([p[0], p[1]], &$bands, p[3]);
-                let b = multiband_bound(2, $k, plain_bound(2), p[3], first, width);
+                let b = multiband_bound(2, N2, $k, plain_bound(2), p[3], first, width);
                 mb2.check(i, p, g[0], cpu, b * scale(t2.variance()) * w * c2);
             }
             let uniform3 = bands_uniform(&$bands, t3.variance()).expect("offsets");
@@ -411,7 +411,7 @@ fn every_shader_function_matches_the_crate_on_a_gpu() {
                 .enumerate()
             {
                 let cpu = t3.multiband([p[0], p[1], p[2]], &$bands, p[3]);
-                let b = multiband_bound(3, $k, plain_bound(3), p[3], first, width);
+                let b = multiband_bound(3, N3, $k, plain_bound(3), p[3], first, width);
                 mb3.check(i, p, g[0], cpu, b * scale(t3.variance()) * w * c3);
             }
             let uniformp = bands_uniform(&$bands, t3.projected_variance()).expect("offsets");
@@ -424,7 +424,7 @@ fn every_shader_function_matches_the_crate_on_a_gpu() {
             {
                 let cpu =
                     t3.multiband_projected([p[0], p[1], p[2]], [n[0], n[1], n[2]], &$bands, p[3]);
-                let b = multiband_bound(3, $k, projected_bound(), p[3], first, width);
+                let b = multiband_bound(3, N3, $k, projected_bound(), p[3], first, width);
                 mbp.check(i, p, g[0], cpu, b * scale(t3.projected_variance()) * w * c3);
             }
         }};

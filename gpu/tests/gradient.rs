@@ -73,13 +73,14 @@ fn gradient_weight(weights: &[f32], first_band: i32, fade_end: f32, s: f32) -> f
 /// (the rounded band point); the chain-rule factor `2^e` is exact on both sides.
 fn multiband_gradient_bound(
     d: usize,
+    n: usize,
     k: usize,
     value: f64,
     s: f32,
     first_band: i32,
     width: f32,
 ) -> f64 {
-    2.0 * multiband_bound(d, k, value, s, first_band, width)
+    2.0 * multiband_bound(d, n, k, value, s, first_band, width)
 }
 
 /// The in-plane gradient of projected noise is `g = n (n·h) - h`, with `h_i` the terms of the
@@ -163,9 +164,9 @@ fn the_multiband_gradients_match_the_crate_on_a_gpu() {
             for (i, (p, g)) in pts2.iter().zip(out).enumerate() {
                 let (v, dv) = t2.multiband_with_gradient([p[0], p[1]], &$bands, p[3]);
                 let unit_bound = scale(t2.variance()) * c2;
-                let b = multiband_bound(2, $k, plain_bound(2), p[3], first, width);
+                let b = multiband_bound(2, N2, $k, plain_bound(2), p[3], first, width);
                 $ag[0].check(i, p, g[0], v, b * w * unit_bound);
-                let gb = multiband_gradient_bound(2, $k, plain_bound(2), p[3], first, width);
+                let gb = multiband_gradient_bound(2, N2, $k, plain_bound(2), p[3], first, width);
                 let gw = gradient_weight(unit, first, end, p[3]);
                 for a in 0..2 {
                     $ag[1].check(i, p, g[1 + a], dv[a], gb * gw * unit_bound);
@@ -179,9 +180,9 @@ fn the_multiband_gradients_match_the_crate_on_a_gpu() {
             for (i, (p, g)) in pts3.iter().zip(out).enumerate() {
                 let (v, dv) = t3.multiband_with_gradient([p[0], p[1], p[2]], &$bands, p[3]);
                 let unit_bound = scale(t3.variance()) * c3;
-                let b = multiband_bound(3, $k, plain_bound(3), p[3], first, width);
+                let b = multiband_bound(3, N3, $k, plain_bound(3), p[3], first, width);
                 $ag[2].check(i, p, g[0], v, b * w * unit_bound);
-                let gb = multiband_gradient_bound(3, $k, plain_bound(3), p[3], first, width);
+                let gb = multiband_gradient_bound(3, N3, $k, plain_bound(3), p[3], first, width);
                 let gw = gradient_weight(unit, first, end, p[3]);
                 for a in 0..3 {
                     $ag[3].check(i, p, g[1 + a], dv[a], gb * gw * unit_bound);
@@ -201,10 +202,18 @@ fn the_multiband_gradients_match_the_crate_on_a_gpu() {
                     p[3],
                 );
                 let unit_bound = scale(t3.projected_variance()) * c3;
-                let b = multiband_bound(3, $k, projected_bound(), p[3], first, width);
+                let b = multiband_bound(3, N3, $k, projected_bound(), p[3], first, width);
                 $ag[4].check(i, p, g[0], v, b * w * unit_bound);
                 let gb = projected_gradient_factor()
-                    * multiband_bound(3, $k, projected_gradient_value_bound(), p[3], first, width);
+                    * multiband_bound(
+                        3,
+                        N3,
+                        $k,
+                        projected_gradient_value_bound(),
+                        p[3],
+                        first,
+                        width,
+                    );
                 let gw = gradient_weight(unit, first, end, p[3]);
                 for a in 0..3 {
                     $ag[5].check(i, p, g[1 + a], dv[a], gb * gw * unit_bound);

@@ -524,13 +524,43 @@ pub fn projected_bound() -> f64 {
     (3.0 * 16.0 * 4.0 + 2.0 * 40.0) * ULP
 }
 
-/// The bound on multiband noise per unit of `scale · Σ_b |w_b| · max|c|` at footprint `s`:
-/// each band's value as `plain_bound` (or `projected_bound`), plus the band point, whose
-/// fraction plus offset rounds once in `f32` (moving the value by at most its gradient, 2 per
-/// axis and unit coefficient, times one ulp of 2), plus [`sum_and_fade_bound`].
-pub fn multiband_bound(d: usize, k: usize, value: f64, s: f32, first_band: i32, width: f32) -> f64 {
-    let point = 2.0 * d as f64 * 2.0 * ULP;
+/// The bound on multiband noise per unit of `scale · Σ_b |w_b| · max|c|` at footprint `s`, for
+/// a tile of `n` lattice points per axis: each band's value as `plain_bound` (or
+/// `projected_bound`), plus the band point ([`band_point_bound`] per axis, which moves the value
+/// by at most its gradient, 2 per axis and unit coefficient: the B-spline's derivative weights
+/// sum to at most 2 in magnitude), plus [`sum_and_fade_bound`].
+pub fn multiband_bound(
+    d: usize,
+    n: usize,
+    k: usize,
+    value: f64,
+    s: f32,
+    first_band: i32,
+    width: f32,
+) -> f64 {
+    let point = 2.0 * d as f64 * band_point_bound(n);
     value + point + sum_and_fade_bound(k, s, first_band, width)
+}
+
+/// How far the GPU's and the CPU's band points of one `f32` coordinate may lie apart, in units
+/// of the band's lattice, for a tile of `n` lattice points per axis. With `P` the power of two
+/// at or above `n`, an `f32` below `N` has an ulp of at most `P 2^-24 = P u / 2`, one below `2N`
+/// at most `P u`, one below 1 at most `u / 2` and one below 2 at most `u`:
+/// - the CPU (src/bands/geometry.rs `band_lane`, `band_coordinate`; docs/numerical-guarantees.md)
+///   reduces `x 2^e` modulo `N` exactly but for a negative one above `-N / 2`, whose `x + N`
+///   rounds to nearest below `N` (`P u / 4`), then adds the band's offset (in `[0, N)`) and
+///   rounds to nearest below `2N` (`P u / 2`); the final `- N` is exact;
+/// - the shader splits `x 2^e` into its cell and fraction exactly but for a negative one, whose
+///   `1 - part` rounds below 1 (either neighbour: `u / 2`), then adds the offset's fraction and
+///   rounds below 2 (`u`); the final `- 1` is exact;
+/// - a scaling `x 2^e` with `e < 0` that lands among the subnormals rounds (the CPU) or may be
+///   flushed to zero (a GPU): below `2^-126` on either side.
+///
+/// So they differ by at most `(3P / 4 + 3 / 2) u + 2^-125`, a difference that the rounding at
+/// the ulp of `2N` dominates for every tile of more than 2 points.
+pub fn band_point_bound(n: usize) -> f64 {
+    let p = n.next_power_of_two() as f64;
+    (0.75 * p + 1.5) * ULP + 2f64.powi(-125)
 }
 
 /// The band sum's and the fade's part of [`multiband_bound`]: the `f32` sum of `K` bands and
