@@ -528,7 +528,8 @@ pub fn projected_bound() -> f64 {
 /// a tile of `n` lattice points per axis: each band's value as `plain_bound` (or
 /// `projected_bound`), plus the band point ([`band_point_bound`] per axis, which moves the value
 /// by at most its gradient, 2 per axis and unit coefficient: the B-spline's derivative weights
-/// sum to at most 2 in magnitude), plus [`sum_and_fade_bound`].
+/// sum to at most 2 in magnitude; the projected bands take the same slope, which is not derived
+/// here), plus [`sum_and_fade_bound`].
 pub fn multiband_bound(
     d: usize,
     n: usize,
