@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # The GPU checks, called by .ci/run: the WGSL evaluator run as compute shaders on a
-# Vulkan implementation through wgpu against the CPU (gpu/tests/gpu.rs, gpu/tests/gradient.rs),
-# its naga validation, the GLSL and HLSL ports up to date with it, and the GLSL compiled by
-# glslangValidator for OpenGL and for Vulkan (SPIR-V). Installs Mesa's software Vulkan driver
-# (lavapipe) and glslang-tools with apt-get when they are missing, and fails if the GPU test
-# found no adapter.
+# Vulkan implementation through wgpu against the CPU (gpu/tests/gpu.rs, gradient.rs,
+# aperiodic.rs), its naga validation, the GLSL and HLSL ports up to date with it, and the GLSL
+# compiled by glslangValidator for OpenGL and for Vulkan (SPIR-V). Installs Mesa's software
+# Vulkan driver (lavapipe) and glslang-tools with apt-get when they are missing, and fails if
+# the GPU test found no adapter.
 # Run from anywhere: `bash .ci/gpu.sh`.
 set -euo pipefail
 cd "$(dirname "$0")/.."
