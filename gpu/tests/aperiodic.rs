@@ -15,9 +15,10 @@
 mod common;
 
 use common::{
-    largest, plain_bound, points_drawn, start, sum_and_fade_bound, Agreement, Rng, N2, N3, ULP,
+    band_sets, largest, plain_bound, points_drawn, start, sum_and_fade_bound, Agreement, Rng, N2,
+    N3, ULP,
 };
-use wavelet_noise::{BandSet, Bands, Decorrelation, FadeWindow, FootprintBands};
+use wavelet_noise::{BandSet, Decorrelation, FootprintBands};
 use wavelet_noise_gpu::aperiodic_bands_uniform;
 
 /// Points per band set and dimension.
@@ -196,27 +197,9 @@ fn aperiodic_multiband_matches_the_crate_on_a_gpu() {
     let zeros = vec![[0.0f32; 4]; POINTS];
     let aperiodic = Decorrelation::Aperiodic;
 
-    // The paper's window with 5 bands (exponents -2 to 2), the default `FootprintBands` window
-    // with all 16 weights (exponents -7 to 8: the finest cells are 2^3 per unit in 2D), and a
-    // centred window with 3.
-    let paper = Bands::new(-3, [1.0, 0.5, 0.25, 0.125, 0.0625])
-        .unwrap()
-        .with_decorrelation(aperiodic);
-    let mut sixteen = [0.0f32; 16];
-    for (b, w) in sixteen.iter_mut().enumerate() {
-        *w = 0.8f32.powi(b as i32) * if b == 5 { 0.0 } else { 1.0 };
-    }
-    let wide = FootprintBands::new(
-        Bands::new(-8, sixteen)
-            .unwrap()
-            .with_decorrelation(aperiodic),
-    );
-    let centred = FootprintBands::with_window(
-        Bands::new(-2, [1.0, -0.7, 0.4])
-            .unwrap()
-            .with_decorrelation(aperiodic),
-        FadeWindow::CENTRED,
-    );
+    // The band sets of the periodic checks, made aperiodic (the finest cells of `wide`, at
+    // exponent 8, are 2^3 per unit in 2D).
+    let (paper, wide, centred) = band_sets(aperiodic);
     let scale = |v: f32| 1.0 / f64::from(v).sqrt();
 
     let mut ap2 = Agreement::new("wavelet_noise_multiband_aperiodic_2d");

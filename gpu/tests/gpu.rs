@@ -9,7 +9,7 @@
 mod common;
 
 use common::*;
-use wavelet_noise::{Bands, FadeWindow, Footprint, FootprintBands};
+use wavelet_noise::{Decorrelation, Footprint};
 use wavelet_noise_gpu::{bands_uniform, SHADER};
 use wgpu::util::DeviceExt as _;
 
@@ -370,16 +370,7 @@ fn every_shader_function_matches_the_crate_on_a_gpu() {
 
     // Multiband noise: the paper's window (`Bands`), the default `FootprintBands` window with
     // all 16 weights, and a centred window.
-    let paper = Bands::new(-3, [1.0, 0.5, 0.25, 0.125, 0.0625]).unwrap();
-    let mut sixteen = [0.0f32; 16];
-    for (b, w) in sixteen.iter_mut().enumerate() {
-        *w = 0.8f32.powi(b as i32) * if b == 5 { 0.0 } else { 1.0 };
-    }
-    let wide = FootprintBands::new(Bands::new(-8, sixteen).unwrap());
-    let centred = FootprintBands::with_window(
-        Bands::new(-2, [1.0, -0.7, 0.4]).unwrap(),
-        FadeWindow::CENTRED,
-    );
+    let (paper, wide, centred) = band_sets(Decorrelation::Offsets);
     let sum_w = |w: &[f32]| w.iter().map(|x| f64::from(x.abs())).sum::<f64>();
     let scale = |v: f32| 1.0 / f64::from(v).sqrt();
 

@@ -11,7 +11,7 @@
 mod common;
 
 use common::*;
-use wavelet_noise::{Bands, FadeWindow, FootprintBands};
+use wavelet_noise::{Bands, Decorrelation};
 use wavelet_noise_gpu::bands_uniform;
 
 /// Points per function and band set: fewer than the value functions' (each point evaluates a
@@ -111,16 +111,7 @@ fn the_multiband_gradients_match_the_crate_on_a_gpu() {
 
     // The band sets of the value functions' check: the paper's window (`Bands`), the default
     // `FootprintBands` window with all 16 weights (one of them zero), and a centred window.
-    let paper = Bands::new(-3, [1.0, 0.5, 0.25, 0.125, 0.0625]).unwrap();
-    let mut sixteen = [0.0f32; 16];
-    for (b, w) in sixteen.iter_mut().enumerate() {
-        *w = 0.8f32.powi(b as i32) * if b == 5 { 0.0 } else { 1.0 };
-    }
-    let wide = FootprintBands::new(Bands::new(-8, sixteen).unwrap());
-    let centred = FootprintBands::with_window(
-        Bands::new(-2, [1.0, -0.7, 0.4]).unwrap(),
-        FadeWindow::CENTRED,
-    );
+    let (paper, wide, centred) = band_sets(Decorrelation::Offsets);
 
     // Separate agreements for the value part (against the value bound) and the gradient.
     // (value, gradient) of the 2D, 3D and projected functions.

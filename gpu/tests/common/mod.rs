@@ -6,7 +6,7 @@
 
 use std::sync::mpsc;
 
-use wavelet_noise::Tile;
+use wavelet_noise::{Bands, Decorrelation, FadeWindow, FootprintBands, Tile};
 use wavelet_noise_gpu::SHADER;
 use wgpu::util::DeviceExt as _;
 
@@ -388,6 +388,33 @@ impl Rng {
             _ => self.range(-10.0, 5.0) as f32,
         }
     }
+}
+
+/// The band sets of the multiband checks, with `decorrelation`: the paper's window with 5 bands
+/// (exponents -2 to 2, `Bands`), the default `FootprintBands` window with all 16 weights (one of
+/// them zero; exponents -7 to 8), and a centred window with 3.
+pub fn band_sets(
+    decorrelation: Decorrelation,
+) -> (Bands<5>, FootprintBands<16>, FootprintBands<3>) {
+    let paper = Bands::new(-3, [1.0, 0.5, 0.25, 0.125, 0.0625])
+        .unwrap()
+        .with_decorrelation(decorrelation);
+    let mut sixteen = [0.0f32; 16];
+    for (b, w) in sixteen.iter_mut().enumerate() {
+        *w = 0.8f32.powi(b as i32) * if b == 5 { 0.0 } else { 1.0 };
+    }
+    let wide = FootprintBands::new(
+        Bands::new(-8, sixteen)
+            .unwrap()
+            .with_decorrelation(decorrelation),
+    );
+    let centred = FootprintBands::with_window(
+        Bands::new(-2, [1.0, -0.7, 0.4])
+            .unwrap()
+            .with_decorrelation(decorrelation),
+        FadeWindow::CENTRED,
+    );
+    (paper, wide, centred)
 }
 
 /// Special points every function sees: non-finite coordinates, zero and signed zero.
