@@ -555,8 +555,10 @@ pub fn projected_bound() -> f64 {
 /// a tile of `n` lattice points per axis: each band's value as `plain_bound` (or
 /// `projected_bound`), plus the band point ([`band_point_bound`] per axis, which moves the value
 /// by at most its gradient, 2 per axis and unit coefficient: the B-spline's derivative weights
-/// sum to at most 2 in magnitude; the projected bands take the same slope, which is not derived
-/// here), plus [`sum_and_fade_bound`].
+/// sum to at most 2 in magnitude), plus [`sum_and_fade_bound`]. The projected bands take the
+/// same slope, which is not derived for them: their weights are stretched along the normal, and
+/// sampled over unit normals and cell offsets the sum over the box and the axes of
+/// `|∂w/∂p_b|` reaches about 9.5, above the `2D = 6` taken here.
 pub fn multiband_bound(
     d: usize,
     n: usize,
