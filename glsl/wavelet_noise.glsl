@@ -23,6 +23,10 @@ struct WnSplit {
     uint cell;
     float frac;
 };
+struct WnCell {
+    uvec2 cell;
+    float frac;
+};
 layout(binding = 0) uniform sampler2D _group_0_binding_0_fs;
 
 layout(binding = 1) uniform sampler3D _group_0_binding_1_fs;
@@ -49,7 +53,7 @@ uint wn_wrap(float m, uint n) {
         r = (_e6 - n * (_e6 / n));
     } else {
         uint bits = floatBitsToUint(a_6);
-        uint e_1 = ((bits >> 23u) - 150u);
+        uint e_5 = ((bits >> 23u) - 150u);
         uint _e16 = ((bits & 8388607u) | 8388608u);
         r = (_e16 - n * (_e16 / n));
         bool loop_init = true;
@@ -60,7 +64,7 @@ uint wn_wrap(float m, uint n) {
             }
             loop_init = false;
             uint _e20 = i;
-            if ((_e20 < e_1)) {
+            if ((_e20 < e_5)) {
             } else {
                 break;
             }
@@ -99,12 +103,12 @@ WnAxis wn_lattice(float p, uint n_2) {
     float c = floor(p);
     mid = c;
     if ((abs(p) < 4194304.0)) {
-        float h_1 = (c + 0.5);
-        if ((p > h_1)) {
+        float h_2 = (c + 0.5);
+        if ((p > h_2)) {
             mid = (c + 1.0);
             t = ((c + 1.5) - p);
         } else {
-            t = (h_1 - p);
+            t = (h_2 - p);
         }
     } else {
         t = (0.5 - (p - c));
@@ -153,8 +157,8 @@ float wn_basis(float t_3) {
     bool _e19 = local_2;
     if (_e19) {
         float a_7 = (t_3 - 1.0);
-        float b_10 = (2.0 - t_3);
-        return (1.0 - (((a_7 * a_7) + (b_10 * b_10)) * 0.5));
+        float b_12 = (2.0 - t_3);
+        return (1.0 - (((a_7 * a_7) + (b_12 * b_12)) * 0.5));
     }
     if ((t_3 >= 2.0)) {
         local_3 = (t_3 < 3.0);
@@ -196,11 +200,11 @@ float wavelet_noise_2d(sampler2D tile_2, vec2 p_1) {
     if (!(_e9)) {
         return 0.0;
     }
-    uint n_10 = uvec2(textureSize(tile_2, 0).xy).x;
-    WnAxis _e15 = wn_lattice(p_1.x, n_10);
-    WnAxis _e17 = wn_lattice(p_1.y, n_10);
-    uvec3 _e19 = wn_neighbours(_e15.mid, n_10);
-    uvec3 _e21 = wn_neighbours(_e17.mid, n_10);
+    uint n_16 = uvec2(textureSize(tile_2, 0).xy).x;
+    WnAxis _e15 = wn_lattice(p_1.x, n_16);
+    WnAxis _e17 = wn_lattice(p_1.y, n_16);
+    uvec3 _e19 = wn_neighbours(_e15.mid, n_16);
+    uvec3 _e21 = wn_neighbours(_e17.mid, n_16);
     vec3 _e23 = wn_weights(_e15.t);
     vec3 _e25 = wn_weights(_e17.t);
     float _e26 = wn_sum_2d(tile_2, _e19, _e21, _e23, _e25);
@@ -220,11 +224,11 @@ vec3 wavelet_noise_gradient_2d(sampler2D tile_3, vec2 p_2) {
     if (!(_e9)) {
         return vec3(0.0);
     }
-    uint n_11 = uvec2(textureSize(tile_3, 0).xy).x;
-    WnAxis _e16 = wn_lattice(p_2.x, n_11);
-    WnAxis _e18 = wn_lattice(p_2.y, n_11);
-    uvec3 _e20 = wn_neighbours(_e16.mid, n_11);
-    uvec3 _e22 = wn_neighbours(_e18.mid, n_11);
+    uint n_17 = uvec2(textureSize(tile_3, 0).xy).x;
+    WnAxis _e16 = wn_lattice(p_2.x, n_17);
+    WnAxis _e18 = wn_lattice(p_2.y, n_17);
+    uvec3 _e20 = wn_neighbours(_e16.mid, n_17);
+    uvec3 _e22 = wn_neighbours(_e18.mid, n_17);
     vec3 _e24 = wn_weights(_e16.t);
     vec3 _e26 = wn_weights(_e18.t);
     float _e27 = wn_sum_2d(tile_3, _e20, _e22, _e24, _e26);
@@ -277,13 +281,13 @@ float wavelet_noise_3d(sampler3D tile_7, vec3 p_3) {
     if (!(_e15)) {
         return 0.0;
     }
-    uint n_12 = uvec3(textureSize(tile_7, 0).xyz).x;
-    WnAxis _e21 = wn_lattice(p_3.x, n_12);
-    WnAxis _e23 = wn_lattice(p_3.y, n_12);
-    WnAxis _e25 = wn_lattice(p_3.z, n_12);
-    uvec3 _e27 = wn_neighbours(_e21.mid, n_12);
-    uvec3 _e29 = wn_neighbours(_e23.mid, n_12);
-    uvec3 _e31 = wn_neighbours(_e25.mid, n_12);
+    uint n_18 = uvec3(textureSize(tile_7, 0).xyz).x;
+    WnAxis _e21 = wn_lattice(p_3.x, n_18);
+    WnAxis _e23 = wn_lattice(p_3.y, n_18);
+    WnAxis _e25 = wn_lattice(p_3.z, n_18);
+    uvec3 _e27 = wn_neighbours(_e21.mid, n_18);
+    uvec3 _e29 = wn_neighbours(_e23.mid, n_18);
+    uvec3 _e31 = wn_neighbours(_e25.mid, n_18);
     vec3 _e33 = wn_weights(_e21.t);
     vec3 _e35 = wn_weights(_e23.t);
     vec3 _e37 = wn_weights(_e25.t);
@@ -312,13 +316,13 @@ vec4 wavelet_noise_gradient_3d(sampler3D tile_8, vec3 p_4) {
     if (!(_e15)) {
         return vec4(0.0);
     }
-    uint n_13 = uvec3(textureSize(tile_8, 0).xyz).x;
-    WnAxis _e22 = wn_lattice(p_4.x, n_13);
-    WnAxis _e24 = wn_lattice(p_4.y, n_13);
-    WnAxis _e26 = wn_lattice(p_4.z, n_13);
-    uvec3 _e28 = wn_neighbours(_e22.mid, n_13);
-    uvec3 _e30 = wn_neighbours(_e24.mid, n_13);
-    uvec3 _e32 = wn_neighbours(_e26.mid, n_13);
+    uint n_19 = uvec3(textureSize(tile_8, 0).xyz).x;
+    WnAxis _e22 = wn_lattice(p_4.x, n_19);
+    WnAxis _e24 = wn_lattice(p_4.y, n_19);
+    WnAxis _e26 = wn_lattice(p_4.z, n_19);
+    uvec3 _e28 = wn_neighbours(_e22.mid, n_19);
+    uvec3 _e30 = wn_neighbours(_e24.mid, n_19);
+    uvec3 _e32 = wn_neighbours(_e26.mid, n_19);
     vec3 _e34 = wn_weights(_e22.t);
     vec3 _e36 = wn_weights(_e24.t);
     vec3 _e38 = wn_weights(_e26.t);
@@ -351,8 +355,8 @@ vec3 wn_unit_normal(vec3 normal_1) {
         return vec3(0.0);
     }
     vec3 _e35 = v;
-    vec3 s_8 = (_e35 / vec3(largest));
-    return (s_8 / vec3(sqrt((((s_8.x * s_8.x) + (s_8.y * s_8.y)) + (s_8.z * s_8.z)))));
+    vec3 s_10 = (_e35 / vec3(largest));
+    return (s_10 / vec3(sqrt((((s_10.x * s_10.x) + (s_10.y * s_10.y)) + (s_10.z * s_10.z)))));
 }
 
 float wn_projected_at(sampler3D tile_9, uvec3 cell_1, vec3 frac, vec3 nrm, uint n_4) {
@@ -361,9 +365,9 @@ float wn_projected_at(sampler3D tile_9, uvec3 cell_1, vec3 frac, vec3 nrm, uint 
     int k1_ = 0;
     int k0_ = 0;
     vec3 support = ((3.0 * abs(nrm)) + (3.0 * sqrt((max((vec3(1.0) - (nrm * nrm)), vec3(0.0)) * 0.5))));
-    ivec3 lo = ivec3(ceil((frac - support)));
-    ivec3 hi = ivec3(floor((frac + support)));
-    k2_ = lo.z;
+    ivec3 lo_2 = ivec3(ceil((frac - support)));
+    ivec3 hi_2 = ivec3(floor((frac + support)));
+    k2_ = lo_2.z;
     bool loop_init_1 = true;
     while(true) {
         if (!loop_init_1) {
@@ -372,7 +376,7 @@ float wn_projected_at(sampler3D tile_9, uvec3 cell_1, vec3 frac, vec3 nrm, uint 
         }
         loop_init_1 = false;
         int _e31 = k2_;
-        if ((_e31 <= hi.z)) {
+        if ((_e31 <= hi_2.z)) {
         } else {
             break;
         }
@@ -381,7 +385,7 @@ float wn_projected_at(sampler3D tile_9, uvec3 cell_1, vec3 frac, vec3 nrm, uint 
             float d2_ = (frac.z - float(_e35));
             int _e39 = k2_;
             uint _e40 = wn_offset(cell_1.z, _e39, n_4);
-            k1_ = lo.y;
+            k1_ = lo_2.y;
             bool loop_init_2 = true;
             while(true) {
                 if (!loop_init_2) {
@@ -390,7 +394,7 @@ float wn_projected_at(sampler3D tile_9, uvec3 cell_1, vec3 frac, vec3 nrm, uint 
                 }
                 loop_init_2 = false;
                 int _e43 = k1_;
-                if ((_e43 <= hi.y)) {
+                if ((_e43 <= hi_2.y)) {
                 } else {
                     break;
                 }
@@ -399,7 +403,7 @@ float wn_projected_at(sampler3D tile_9, uvec3 cell_1, vec3 frac, vec3 nrm, uint 
                     float d1_ = (frac.y - float(_e47));
                     int _e51 = k1_;
                     uint _e52 = wn_offset(cell_1.y, _e51, n_4);
-                    k0_ = lo.x;
+                    k0_ = lo_2.x;
                     bool loop_init_3 = true;
                     while(true) {
                         if (!loop_init_3) {
@@ -408,7 +412,7 @@ float wn_projected_at(sampler3D tile_9, uvec3 cell_1, vec3 frac, vec3 nrm, uint 
                         }
                         loop_init_3 = false;
                         int _e55 = k0_;
-                        if ((_e55 <= hi.x)) {
+                        if ((_e55 <= hi_2.x)) {
                         } else {
                             break;
                         }
@@ -469,13 +473,13 @@ float wavelet_noise_projected(sampler3D tile_10, vec3 p_5, vec3 normal_2) {
     if (all(equal(_e19, vec3(0.0)))) {
         return 0.0;
     }
-    uint n_14 = uvec3(textureSize(tile_10, 0).xyz).x;
+    uint n_20 = uvec3(textureSize(tile_10, 0).xyz).x;
     vec3 c_2 = floor(p_5);
-    uint _e29 = wn_wrap(c_2.x, n_14);
-    uint _e31 = wn_wrap(c_2.y, n_14);
-    uint _e33 = wn_wrap(c_2.z, n_14);
+    uint _e29 = wn_wrap(c_2.x, n_20);
+    uint _e31 = wn_wrap(c_2.y, n_20);
+    uint _e33 = wn_wrap(c_2.z, n_20);
     uvec3 cell_4 = uvec3(_e29, _e31, _e33);
-    float _e36 = wn_projected_at(tile_10, cell_4, (p_5 - c_2), _e19, n_14);
+    float _e36 = wn_projected_at(tile_10, cell_4, (p_5 - c_2), _e19, n_20);
     return _e36;
 }
 
@@ -530,12 +534,12 @@ WnSplit wn_scaled_split(float x_7, int e, uint n_5) {
         }
     } else {
         if ((shift > -24)) {
-            uint s_9 = uint(-(shift));
+            uint s_11 = uint(-(shift));
             uint _e53 = m_1;
-            uint _e54 = (_e53 >> s_9);
+            uint _e54 = (_e53 >> s_11);
             whole = (_e54 - n_5 * (_e54 / n_5));
             uint _e56 = m_1;
-            part = ldexp(float((_e56 & ((1u << s_9) - 1u))), shift);
+            part = ldexp(float((_e56 & ((1u << s_11) - 1u))), shift);
         } else {
             uint _e64 = m_1;
             part = ldexp(float(_e64), shift);
@@ -558,8 +562,8 @@ WnSplit wn_scaled_split(float x_7, int e, uint n_5) {
 }
 
 uvec2 wn_add64_(uvec2 a, uvec2 b) {
-    uint lo_1 = (a.x + b.x);
-    return uvec2(lo_1, ((a.y + b.y) + ((lo_1 < a.x) ? 1u : 0u)));
+    uint lo_3 = (a.x + b.x);
+    return uvec2(lo_3, ((a.y + b.y) + ((lo_3 < a.x) ? 1u : 0u)));
 }
 
 uvec2 wn_shr64_(uvec2 a_1, uint s) {
@@ -575,8 +579,8 @@ uvec2 wn_mul32_(uint a_2, uint b_1) {
     uint p01_ = (a0_ * b1_);
     uint p10_ = (a1_ * b0_);
     uint mid_2 = (((p00_ >> 16u) + (p01_ & 65535u)) + (p10_ & 65535u));
-    uint hi_1 = ((((a1_ * b1_) + (p01_ >> 16u)) + (p10_ >> 16u)) + (mid_2 >> 16u));
-    return uvec2(((p00_ & 65535u) | (mid_2 << 16u)), hi_1);
+    uint hi_3 = ((((a1_ * b1_) + (p01_ >> 16u)) + (p10_ >> 16u)) + (mid_2 >> 16u));
+    return uvec2(((p00_ & 65535u) | (mid_2 << 16u)), hi_3);
 }
 
 uvec2 wn_mul64_(uvec2 a_3, uvec2 b_2) {
@@ -614,8 +618,8 @@ uint wn_mod64_(uvec2 a_4, uint m_2) {
 
 uint wn_band_offset(int exponent, uint axis, uint n_6) {
     uvec2 z_3 = uvec2(0u);
-    uint e_2 = uint(exponent);
-    z_3 = uvec2(((e_2 << 8u) | axis), (e_2 >> 24u));
+    uint e_6 = uint(exponent);
+    z_3 = uvec2(((e_6 << 8u) | axis), (e_6 >> 24u));
     uvec2 _e11 = z_3;
     uvec2 _e15 = wn_add64_(_e11, uvec2(2135587861u, 2654435769u));
     z_3 = _e15;
@@ -670,14 +674,14 @@ float wn_band_fade(WnBands bands, uint b_3, float s_1) {
     if (_e3) {
         return 1.0;
     }
-    float j = (s_1 + float((bands.first_band + int(b_3))));
-    if ((j >= bands.fade_end)) {
+    float j_2 = (s_1 + float((bands.first_band + int(b_3))));
+    if ((j_2 >= bands.fade_end)) {
         return 0.0;
     }
-    if ((j <= bands.fade_start)) {
+    if ((j_2 <= bands.fade_start)) {
         return 1.0;
     }
-    return ((bands.fade_end - j) / (bands.fade_end - bands.fade_start));
+    return ((bands.fade_end - j_2) / (bands.fade_end - bands.fade_start));
 }
 
 float wavelet_noise_multiband_2d(sampler2D tile_11, vec2 p_6, WnBands bands_1, float s_2) {
@@ -695,7 +699,7 @@ float wavelet_noise_multiband_2d(sampler2D tile_11, vec2 p_6, WnBands bands_1, f
     if (!(_e11)) {
         return 0.0;
     }
-    uint n_15 = uvec2(textureSize(tile_11, 0).xy).x;
+    uint n_21 = uvec2(textureSize(tile_11, 0).xy).x;
     bool loop_init_6 = true;
     while(true) {
         if (!loop_init_6) {
@@ -721,13 +725,13 @@ float wavelet_noise_multiband_2d(sampler2D tile_11, vec2 p_6, WnBands bands_1, f
                 continue;
             }
             uint _e42 = b_4;
-            int e_3 = ((bands_1.first_band + int(_e42)) + 1);
-            WnSplit _e49 = wn_band_split(p_6.x, e_3, 0u, n_15);
-            WnAxis _e50 = wn_lattice_split(_e49, n_15);
-            WnSplit _e53 = wn_band_split(p_6.y, e_3, 1u, n_15);
-            WnAxis _e54 = wn_lattice_split(_e53, n_15);
-            uvec3 _e56 = wn_neighbours(_e50.mid, n_15);
-            uvec3 _e58 = wn_neighbours(_e54.mid, n_15);
+            int e_7 = ((bands_1.first_band + int(_e42)) + 1);
+            WnSplit _e49 = wn_band_split(p_6.x, e_7, 0u, n_21);
+            WnAxis _e50 = wn_lattice_split(_e49, n_21);
+            WnSplit _e53 = wn_band_split(p_6.y, e_7, 1u, n_21);
+            WnAxis _e54 = wn_lattice_split(_e53, n_21);
+            uvec3 _e56 = wn_neighbours(_e50.mid, n_21);
+            uvec3 _e58 = wn_neighbours(_e54.mid, n_21);
             float _e59 = sum_1;
             vec3 _e61 = wn_weights(_e50.t);
             vec3 _e63 = wn_weights(_e54.t);
@@ -762,7 +766,7 @@ float wavelet_noise_multiband_3d(sampler3D tile_12, vec3 p_7, WnBands bands_2, f
     if (!(_e17)) {
         return 0.0;
     }
-    uint n_16 = uvec3(textureSize(tile_12, 0).xyz).x;
+    uint n_22 = uvec3(textureSize(tile_12, 0).xyz).x;
     bool loop_init_7 = true;
     while(true) {
         if (!loop_init_7) {
@@ -788,16 +792,16 @@ float wavelet_noise_multiband_3d(sampler3D tile_12, vec3 p_7, WnBands bands_2, f
                 continue;
             }
             uint _e48 = b_5;
-            int e_4 = ((bands_2.first_band + int(_e48)) + 1);
-            WnSplit _e55 = wn_band_split(p_7.x, e_4, 0u, n_16);
-            WnAxis _e56 = wn_lattice_split(_e55, n_16);
-            WnSplit _e59 = wn_band_split(p_7.y, e_4, 1u, n_16);
-            WnAxis _e60 = wn_lattice_split(_e59, n_16);
-            WnSplit _e63 = wn_band_split(p_7.z, e_4, 2u, n_16);
-            WnAxis _e64 = wn_lattice_split(_e63, n_16);
-            uvec3 _e66 = wn_neighbours(_e56.mid, n_16);
-            uvec3 _e68 = wn_neighbours(_e60.mid, n_16);
-            uvec3 _e70 = wn_neighbours(_e64.mid, n_16);
+            int e_8 = ((bands_2.first_band + int(_e48)) + 1);
+            WnSplit _e55 = wn_band_split(p_7.x, e_8, 0u, n_22);
+            WnAxis _e56 = wn_lattice_split(_e55, n_22);
+            WnSplit _e59 = wn_band_split(p_7.y, e_8, 1u, n_22);
+            WnAxis _e60 = wn_lattice_split(_e59, n_22);
+            WnSplit _e63 = wn_band_split(p_7.z, e_8, 2u, n_22);
+            WnAxis _e64 = wn_lattice_split(_e63, n_22);
+            uvec3 _e66 = wn_neighbours(_e56.mid, n_22);
+            uvec3 _e68 = wn_neighbours(_e60.mid, n_22);
+            uvec3 _e70 = wn_neighbours(_e64.mid, n_22);
             vec3 _e72 = wn_weights(_e56.t);
             vec3 _e74 = wn_weights(_e60.t);
             vec3 _e76 = wn_weights(_e64.t);
@@ -837,7 +841,7 @@ float wavelet_noise_multiband_projected(sampler3D tile_13, vec3 p_8, vec3 normal
     if (all(equal(_e21, vec3(0.0)))) {
         return 0.0;
     }
-    uint n_17 = uvec3(textureSize(tile_13, 0).xyz).x;
+    uint n_23 = uvec3(textureSize(tile_13, 0).xyz).x;
     bool loop_init_8 = true;
     while(true) {
         if (!loop_init_8) {
@@ -863,14 +867,14 @@ float wavelet_noise_multiband_projected(sampler3D tile_13, vec3 p_8, vec3 normal
                 continue;
             }
             uint _e55 = b_6;
-            int e_5 = ((bands_3.first_band + int(_e55)) + 1);
-            WnSplit _e62 = wn_band_split(p_8.x, e_5, 0u, n_17);
-            WnSplit _e65 = wn_band_split(p_8.y, e_5, 1u, n_17);
-            WnSplit _e68 = wn_band_split(p_8.z, e_5, 2u, n_17);
+            int e_9 = ((bands_3.first_band + int(_e55)) + 1);
+            WnSplit _e62 = wn_band_split(p_8.x, e_9, 0u, n_23);
+            WnSplit _e65 = wn_band_split(p_8.y, e_9, 1u, n_23);
+            WnSplit _e68 = wn_band_split(p_8.z, e_9, 2u, n_23);
             uvec3 cell_5 = uvec3(_e62.cell, _e65.cell, _e68.cell);
             vec3 frac_3 = vec3(_e62.frac, _e65.frac, _e68.frac);
             float _e77 = sum_3;
-            float _e78 = wn_projected_at(tile_13, cell_5, frac_3, _e21, n_17);
+            float _e78 = wn_projected_at(tile_13, cell_5, frac_3, _e21, n_23);
             sum_3 = (_e77 + (weight_2 * _e78));
         }
     }
@@ -903,7 +907,7 @@ vec3 wavelet_noise_multiband_gradient_2d(sampler2D tile_14, vec2 p_9, WnBands ba
     if (!(_e11)) {
         return vec3(0.0);
     }
-    uint n_18 = uvec2(textureSize(tile_14, 0).xy).x;
+    uint n_24 = uvec2(textureSize(tile_14, 0).xy).x;
     bool loop_init_9 = true;
     while(true) {
         if (!loop_init_9) {
@@ -929,13 +933,13 @@ vec3 wavelet_noise_multiband_gradient_2d(sampler2D tile_14, vec2 p_9, WnBands ba
                 continue;
             }
             uint _e46 = b_7;
-            int e_6 = ((bands_4.first_band + int(_e46)) + 1);
-            WnSplit _e53 = wn_band_split(p_9.x, e_6, 0u, n_18);
-            WnAxis _e54 = wn_lattice_split(_e53, n_18);
-            WnSplit _e57 = wn_band_split(p_9.y, e_6, 1u, n_18);
-            WnAxis _e58 = wn_lattice_split(_e57, n_18);
-            uvec3 _e60 = wn_neighbours(_e54.mid, n_18);
-            uvec3 _e62 = wn_neighbours(_e58.mid, n_18);
+            int e_10 = ((bands_4.first_band + int(_e46)) + 1);
+            WnSplit _e53 = wn_band_split(p_9.x, e_10, 0u, n_24);
+            WnAxis _e54 = wn_lattice_split(_e53, n_24);
+            WnSplit _e57 = wn_band_split(p_9.y, e_10, 1u, n_24);
+            WnAxis _e58 = wn_lattice_split(_e57, n_24);
+            uvec3 _e60 = wn_neighbours(_e54.mid, n_24);
+            uvec3 _e62 = wn_neighbours(_e58.mid, n_24);
             vec3 _e64 = wn_weights(_e54.t);
             vec3 _e66 = wn_weights(_e58.t);
             float _e67 = sum_4;
@@ -947,7 +951,7 @@ vec3 wavelet_noise_multiband_gradient_2d(sampler2D tile_14, vec2 p_9, WnBands ba
             float _e76 = wn_sum_2d(tile_14, _e60, _e62, _e64, _e75);
             vec2 band = vec2(_e73, _e76);
             vec2 _e78 = grad;
-            grad = (_e78 + (ldexp(weight_3, e_6) * band));
+            grad = (_e78 + (ldexp(weight_3, e_10) * band));
         }
     }
     vec2 _e85 = grad;
@@ -982,7 +986,7 @@ vec4 wavelet_noise_multiband_gradient_3d(sampler3D tile_15, vec3 p_10, WnBands b
     if (!(_e17)) {
         return vec4(0.0);
     }
-    uint n_19 = uvec3(textureSize(tile_15, 0).xyz).x;
+    uint n_25 = uvec3(textureSize(tile_15, 0).xyz).x;
     bool loop_init_10 = true;
     while(true) {
         if (!loop_init_10) {
@@ -1008,16 +1012,16 @@ vec4 wavelet_noise_multiband_gradient_3d(sampler3D tile_15, vec3 p_10, WnBands b
                 continue;
             }
             uint _e52 = b_8;
-            int e_7 = ((bands_5.first_band + int(_e52)) + 1);
-            WnSplit _e59 = wn_band_split(p_10.x, e_7, 0u, n_19);
-            WnAxis _e60 = wn_lattice_split(_e59, n_19);
-            WnSplit _e63 = wn_band_split(p_10.y, e_7, 1u, n_19);
-            WnAxis _e64 = wn_lattice_split(_e63, n_19);
-            WnSplit _e67 = wn_band_split(p_10.z, e_7, 2u, n_19);
-            WnAxis _e68 = wn_lattice_split(_e67, n_19);
-            uvec3 _e70 = wn_neighbours(_e60.mid, n_19);
-            uvec3 _e72 = wn_neighbours(_e64.mid, n_19);
-            uvec3 _e74 = wn_neighbours(_e68.mid, n_19);
+            int e_11 = ((bands_5.first_band + int(_e52)) + 1);
+            WnSplit _e59 = wn_band_split(p_10.x, e_11, 0u, n_25);
+            WnAxis _e60 = wn_lattice_split(_e59, n_25);
+            WnSplit _e63 = wn_band_split(p_10.y, e_11, 1u, n_25);
+            WnAxis _e64 = wn_lattice_split(_e63, n_25);
+            WnSplit _e67 = wn_band_split(p_10.z, e_11, 2u, n_25);
+            WnAxis _e68 = wn_lattice_split(_e67, n_25);
+            uvec3 _e70 = wn_neighbours(_e60.mid, n_25);
+            uvec3 _e72 = wn_neighbours(_e64.mid, n_25);
+            uvec3 _e74 = wn_neighbours(_e68.mid, n_25);
             vec3 _e76 = wn_weights(_e60.t);
             vec3 _e78 = wn_weights(_e64.t);
             vec3 _e80 = wn_weights(_e68.t);
@@ -1032,7 +1036,7 @@ vec4 wavelet_noise_multiband_gradient_3d(sampler3D tile_15, vec3 p_10, WnBands b
             float _e93 = wn_sum_3d(tile_15, _e70, _e72, _e74, _e76, _e78, _e92);
             vec3 band_1 = vec3(_e87, _e90, _e93);
             vec3 _e95 = grad_1;
-            grad_1 = (_e95 + (ldexp(weight_4, e_7) * band_1));
+            grad_1 = (_e95 + (ldexp(weight_4, e_11) * band_1));
         }
     }
     vec3 _e102 = grad_1;
@@ -1089,9 +1093,9 @@ vec4 wn_projected_gradient_at(sampler3D tile_16, uvec3 cell_3, vec3 frac_2, vec3
     bool local_26 = false;
     bool local_27 = false;
     vec3 support_1 = ((3.0 * abs(nrm_1)) + (3.0 * sqrt((max((vec3(1.0) - (nrm_1 * nrm_1)), vec3(0.0)) * 0.5))));
-    ivec3 lo_2 = ivec3(ceil((frac_2 - support_1)));
-    ivec3 hi_2 = ivec3(floor((frac_2 + support_1)));
-    k2_1 = lo_2.z;
+    ivec3 lo_4 = ivec3(ceil((frac_2 - support_1)));
+    ivec3 hi_4 = ivec3(floor((frac_2 + support_1)));
+    k2_1 = lo_4.z;
     bool loop_init_11 = true;
     while(true) {
         if (!loop_init_11) {
@@ -1100,7 +1104,7 @@ vec4 wn_projected_gradient_at(sampler3D tile_16, uvec3 cell_3, vec3 frac_2, vec3
         }
         loop_init_11 = false;
         int _e34 = k2_1;
-        if ((_e34 <= hi_2.z)) {
+        if ((_e34 <= hi_4.z)) {
         } else {
             break;
         }
@@ -1109,7 +1113,7 @@ vec4 wn_projected_gradient_at(sampler3D tile_16, uvec3 cell_3, vec3 frac_2, vec3
             float d2_1 = (frac_2.z - float(_e38));
             int _e42 = k2_1;
             uint _e43 = wn_offset(cell_3.z, _e42, n_9);
-            k1_1 = lo_2.y;
+            k1_1 = lo_4.y;
             bool loop_init_12 = true;
             while(true) {
                 if (!loop_init_12) {
@@ -1118,7 +1122,7 @@ vec4 wn_projected_gradient_at(sampler3D tile_16, uvec3 cell_3, vec3 frac_2, vec3
                 }
                 loop_init_12 = false;
                 int _e46 = k1_1;
-                if ((_e46 <= hi_2.y)) {
+                if ((_e46 <= hi_4.y)) {
                 } else {
                     break;
                 }
@@ -1127,7 +1131,7 @@ vec4 wn_projected_gradient_at(sampler3D tile_16, uvec3 cell_3, vec3 frac_2, vec3
                     float d1_1 = (frac_2.y - float(_e50));
                     int _e54 = k1_1;
                     uint _e55 = wn_offset(cell_3.y, _e54, n_9);
-                    k0_1 = lo_2.x;
+                    k0_1 = lo_4.x;
                     bool loop_init_13 = true;
                     while(true) {
                         if (!loop_init_13) {
@@ -1136,7 +1140,7 @@ vec4 wn_projected_gradient_at(sampler3D tile_16, uvec3 cell_3, vec3 frac_2, vec3
                         }
                         loop_init_13 = false;
                         int _e58 = k0_1;
-                        if ((_e58 <= hi_2.x)) {
+                        if ((_e58 <= hi_4.x)) {
                         } else {
                             break;
                         }
@@ -1234,7 +1238,7 @@ vec4 wavelet_noise_multiband_projected_gradient(sampler3D tile_17, vec3 p_11, ve
     if (all(equal(_e22, vec3(0.0)))) {
         return vec4(0.0);
     }
-    uint n_20 = uvec3(textureSize(tile_17, 0).xyz).x;
+    uint n_26 = uvec3(textureSize(tile_17, 0).xyz).x;
     bool loop_init_14 = true;
     while(true) {
         if (!loop_init_14) {
@@ -1260,17 +1264,17 @@ vec4 wavelet_noise_multiband_projected_gradient(sampler3D tile_17, vec3 p_11, ve
                 continue;
             }
             uint _e60 = b_9;
-            int e_8 = ((bands_6.first_band + int(_e60)) + 1);
-            WnSplit _e67 = wn_band_split(p_11.x, e_8, 0u, n_20);
-            WnSplit _e70 = wn_band_split(p_11.y, e_8, 1u, n_20);
-            WnSplit _e73 = wn_band_split(p_11.z, e_8, 2u, n_20);
+            int e_12 = ((bands_6.first_band + int(_e60)) + 1);
+            WnSplit _e67 = wn_band_split(p_11.x, e_12, 0u, n_26);
+            WnSplit _e70 = wn_band_split(p_11.y, e_12, 1u, n_26);
+            WnSplit _e73 = wn_band_split(p_11.z, e_12, 2u, n_26);
             uvec3 cell_6 = uvec3(_e67.cell, _e70.cell, _e73.cell);
             vec3 frac_4 = vec3(_e67.frac, _e70.frac, _e73.frac);
-            vec4 _e82 = wn_projected_gradient_at(tile_17, cell_6, frac_4, _e22, n_20);
+            vec4 _e82 = wn_projected_gradient_at(tile_17, cell_6, frac_4, _e22, n_26);
             float _e83 = sum_7;
             sum_7 = (_e83 + (weight_5 * _e82.x));
             vec3 _e87 = grad_2;
-            grad_2 = (_e87 + (ldexp(weight_5, e_8) * _e82.yzw));
+            grad_2 = (_e87 + (ldexp(weight_5, e_12) * _e82.yzw));
         }
     }
     vec3 _e95 = grad_2;
@@ -1306,16 +1310,16 @@ float wavelet_noise_log2_footprint(vec3 dx, vec3 dy) {
         return uintBitsToFloat(2139095040u);
     }
     vec3 a_8 = abs(dx);
-    vec3 b_11 = abs(dy);
-    float largest_2 = max(max(a_8.x, max(a_8.y, a_8.z)), max(b_11.x, max(b_11.y, b_11.z)));
+    vec3 b_13 = abs(dy);
+    float largest_2 = max(max(a_8.x, max(a_8.y, a_8.z)), max(b_13.x, max(b_13.y, b_13.z)));
     if ((largest_2 == 0.0)) {
         return uintBitsToFloat(4286578688u);
     }
     vec3 u_1 = (dx / vec3(largest_2));
-    vec3 v_1 = (dy / vec3(largest_2));
+    vec3 v_2 = (dy / vec3(largest_2));
     float uu = dot(u_1, u_1);
-    float vv = dot(v_1, v_1);
-    float uv = dot(u_1, v_1);
+    float vv = dot(v_2, v_2);
+    float uv = dot(u_1, v_2);
     float half_diff = (0.5 * (uu - vv));
     float sigma2_ = ((0.5 * (uu + vv)) + sqrt(((half_diff * half_diff) + (uv * uv))));
     return (log2(largest_2) + (0.5 * log2(sigma2_)));
@@ -1340,6 +1344,506 @@ float wavelet_noise_footprint_3d(vec3 p_13) {
     return _e3;
 }
 
+uvec2 wn_mix64_(uvec2 v_1) {
+    uvec2 z_4 = uvec2(0u);
+    uvec2 _e4 = wn_add64_(v_1, uvec2(2135587861u, 2654435769u));
+    z_4 = _e4;
+    uvec2 _e6 = z_4;
+    uvec2 _e7 = z_4;
+    uvec2 _e9 = wn_shr64_(_e7, 30u);
+    uvec2 _e14 = wn_mul64_((_e6 ^ _e9), uvec2(484763065u, 3210233709u));
+    z_4 = _e14;
+    uvec2 _e15 = z_4;
+    uvec2 _e16 = z_4;
+    uvec2 _e18 = wn_shr64_(_e16, 27u);
+    uvec2 _e23 = wn_mul64_((_e15 ^ _e18), uvec2(321982955u, 2496678331u));
+    z_4 = _e23;
+    uvec2 _e24 = z_4;
+    uvec2 _e25 = z_4;
+    uvec2 _e27 = wn_shr64_(_e25, 31u);
+    return (_e24 ^ _e27);
+}
+
+uvec2 wn_band_seed(int exponent_2) {
+    uvec2 _e4 = wn_mix64_(uvec2(uint(exponent_2), 2782989596u));
+    return _e4;
+}
+
+int wn_cell_log2_(uint n_10) {
+    return int(uint(findMSB(max((n_10 / 2u), 1u))));
+}
+
+WnCell wn_cell_split(float x_10, int e_1) {
+    uint m_3 = 0u;
+    int k_2 = -149;
+    uvec2 whole_1 = uvec2(0u, 0u);
+    float part_1 = 0.0;
+    uvec2 neg = uvec2(0u);
+    uint bits_2 = floatBitsToUint(x_10);
+    int biased_1 = int(((bits_2 >> 23u) & 255u));
+    m_3 = (bits_2 & 8388607u);
+    if ((biased_1 != 0)) {
+        uint _e15 = m_3;
+        m_3 = (_e15 | 8388608u);
+        k_2 = (biased_1 - 150);
+    }
+    int _e20 = k_2;
+    int shift_1 = (_e20 + e_1);
+    if ((shift_1 >= 46)) {
+    } else {
+        if ((shift_1 >= 32)) {
+            uint _e33 = m_3;
+            whole_1 = uvec2(0u, (_e33 << uint((shift_1 - 32))));
+        } else {
+            if ((shift_1 > 0)) {
+                uint _e41 = m_3;
+                uint _e44 = m_3;
+                whole_1 = uvec2((_e41 << uint(shift_1)), (_e44 >> uint((32 - shift_1))));
+            } else {
+                if ((shift_1 == 0)) {
+                    uint _e52 = m_3;
+                    whole_1 = uvec2(_e52, 0u);
+                } else {
+                    if ((shift_1 > -24)) {
+                        uint s_12 = uint(-(shift_1));
+                        uint _e59 = m_3;
+                        whole_1 = uvec2((_e59 >> s_12), 0u);
+                        uint _e63 = m_3;
+                        part_1 = ldexp(float((_e63 & ((1u << s_12) - 1u))), shift_1);
+                    } else {
+                        uint _e71 = m_3;
+                        part_1 = ldexp(float(_e71), shift_1);
+                    }
+                }
+            }
+        }
+    }
+    uint _e76 = whole_1.y;
+    whole_1.y = (_e76 & 16383u);
+    if (((bits_2 >> 31u) == 0u)) {
+        uvec2 _e83 = whole_1;
+        float _e84 = part_1;
+        return WnCell(_e83, _e84);
+    }
+    float _e86 = part_1;
+    if ((_e86 == 0.0)) {
+        uvec2 _e89 = whole_1;
+        uvec2 _e94 = wn_add64_(~(_e89), uvec2(1u, 0u));
+        neg = _e94;
+        uint _e98 = neg.y;
+        neg.y = (_e98 & 16383u);
+        uvec2 _e101 = neg;
+        return WnCell(_e101, 0.0);
+    }
+    uint _e105 = whole_1.x;
+    float low = float(_e105);
+    uint _e108 = whole_1.x;
+    uint _e111 = whole_1.y;
+    float _e118 = part_1;
+    return WnCell(uvec2(~(_e108), (~(_e111) & 16383u)), ((low + 1.0) - (low + _e118)));
+}
+
+float wn_band_coordinate(float x_11, int e_2, uint axis_2, uint n_11) {
+    float r_2 = 0.0;
+    float nf = float(n_11);
+    WnSplit _e6 = wn_scaled_split(abs(x_11), e_2, n_11);
+    r_2 = (float(_e6.cell) + _e6.frac);
+    if (((floatBitsToUint(x_11) >> 31u) != 0u)) {
+        r_2 = (float((n_11 - _e6.cell)) - _e6.frac);
+        float _e22 = r_2;
+        if ((_e22 >= nf)) {
+            r_2 = 0.0;
+        }
+    }
+    float _e25 = r_2;
+    uint _e26 = wn_band_offset(e_2, axis_2, n_11);
+    float z_5 = (_e25 + (float(_e26) * 0.00390625));
+    return ((z_5 < nf) ? z_5 : (z_5 - nf));
+}
+
+float wn_vertex_offset(uvec2 h_1, uint axis_3, uint n_12) {
+    uint word_1 = ((axis_3 >= 2u) ? h_1.y : h_1.x);
+    uint bits_3 = ((word_1 >> (16u * (axis_3 & 1u))) & 65535u);
+    return (float(((bits_3 * n_12) >> 8u)) * 0.00390625);
+}
+
+float wn_offset_point(float base, float offset, uint n_13) {
+    float x_12 = 0.0;
+    float nf_1 = float(n_13);
+    float z_6 = (base + offset);
+    x_12 = ((z_6 < nf_1) ? z_6 : (z_6 - nf_1));
+    float _e9 = x_12;
+    if (!((_e9 < nf_1))) {
+        x_12 = 0.0;
+    }
+    float _e13 = x_12;
+    return _e13;
+}
+
+float wn_aperiodic_band_2d(sampler2D tile_18, vec2 p_14, int e_3, uint n_14) {
+    uvec2 lo = uvec2(0u);
+    uvec2 hi = uvec2(0u);
+    vec2 d = vec2(0.0);
+    uvec2 order = uvec2(0u, 1u);
+    float acc = 0.0;
+    float weight_sq = 0.0;
+    uint j = 0u;
+    float len_sq = 0.0;
+    float sum_8 = 0.0;
+    float _e6 = wn_band_coordinate(p_14.x, e_3, 0u, n_14);
+    float _e9 = wn_band_coordinate(p_14.y, e_3, 1u, n_14);
+    vec2 base_1 = vec2(_e6, _e9);
+    int _e11 = wn_cell_log2_(n_14);
+    int ce = (e_3 - _e11);
+    WnCell _e14 = wn_cell_split(p_14.x, ce);
+    WnCell _e16 = wn_cell_split(p_14.y, ce);
+    lo = uvec2(_e14.cell.x, _e16.cell.x);
+    hi = uvec2(_e14.cell.y, _e16.cell.y);
+    d = vec2(_e14.frac, _e16.frac);
+    float _e38 = d.y;
+    float _e40 = d.x;
+    if ((_e38 > _e40)) {
+        order = uvec2(1u, 0u);
+    }
+    uvec2 _e45 = wn_band_seed(e_3);
+    bool loop_init_15 = true;
+    while(true) {
+        if (!loop_init_15) {
+            uint _e164 = j;
+            j = (_e164 + 1u);
+        }
+        loop_init_15 = false;
+        uint _e52 = j;
+        if ((_e52 <= 2u)) {
+        } else {
+            break;
+        }
+        {
+            uint _e55 = j;
+            if ((_e55 > 0u)) {
+                uint _e58 = j;
+                uint axis_4 = order[(_e58 - 1u)];
+                uint _e64 = lo[axis_4];
+                uint _e66 = hi[axis_4];
+                uvec2 _e71 = wn_add64_(uvec2(_e64, _e66), uvec2(1u, 0u));
+                lo[axis_4] = _e71.x;
+                hi[axis_4] = (_e71.y & 16383u);
+                float _e80 = d[axis_4];
+                d[axis_4] = (_e80 - 1.0);
+            }
+            len_sq = 0.0;
+            sum_8 = 0.0;
+            float _e87 = len_sq;
+            float _e89 = d.x;
+            float _e91 = d.x;
+            len_sq = (_e87 + (_e89 * _e91));
+            float _e94 = sum_8;
+            float _e96 = d.x;
+            sum_8 = (_e94 + _e96);
+            float _e98 = len_sq;
+            float _e100 = d.y;
+            float _e102 = d.y;
+            len_sq = (_e98 + (_e100 * _e102));
+            float _e105 = sum_8;
+            float _e107 = d.y;
+            sum_8 = (_e105 + _e107);
+            float _e109 = len_sq;
+            float _e110 = sum_8;
+            float _e111 = sum_8;
+            float y_sq = (_e109 - ((_e110 * _e111) / 3.0));
+            float k_3 = (0.5 - y_sq);
+            if (!((k_3 > 0.0))) {
+                continue;
+            }
+            float w_2 = (k_3 * k_3);
+            uint _e123 = lo.x;
+            uint _e125 = hi.x;
+            uvec2 _e128 = wn_mix64_((_e45 ^ uvec2(_e123, _e125)));
+            uint _e130 = lo.y;
+            uint _e132 = hi.y;
+            uvec2 _e135 = wn_mix64_((_e128 ^ uvec2(_e130, _e132)));
+            float _e138 = wn_vertex_offset(_e135, 0u, n_14);
+            float _e139 = wn_offset_point(base_1.x, _e138, n_14);
+            float _e142 = wn_vertex_offset(_e135, 1u, n_14);
+            float _e143 = wn_offset_point(base_1.y, _e142, n_14);
+            vec2 q = vec2(_e139, _e143);
+            WnAxis _e146 = wn_lattice(q.x, n_14);
+            WnAxis _e148 = wn_lattice(q.y, n_14);
+            uvec3 _e150 = wn_neighbours(_e146.mid, n_14);
+            uvec3 _e152 = wn_neighbours(_e148.mid, n_14);
+            vec3 _e154 = wn_weights(_e146.t);
+            vec3 _e156 = wn_weights(_e148.t);
+            float _e157 = wn_sum_2d(tile_18, _e150, _e152, _e154, _e156);
+            float _e158 = acc;
+            acc = (_e158 + (w_2 * _e157));
+            float _e161 = weight_sq;
+            weight_sq = (_e161 + (w_2 * w_2));
+        }
+    }
+    float _e167 = weight_sq;
+    if ((_e167 > 0.0)) {
+        float _e170 = acc;
+        float _e171 = weight_sq;
+        return (_e170 / sqrt(_e171));
+    }
+    return 0.0;
+}
+
+float wn_aperiodic_band_3d(sampler3D tile_19, vec3 p_15, int e_4, uint n_15) {
+    uvec3 lo_1 = uvec3(0u);
+    uvec3 hi_1 = uvec3(0u);
+    vec3 d_1 = vec3(0.0);
+    uvec3 order_1 = uvec3(0u, 1u, 2u);
+    float acc_1 = 0.0;
+    float weight_sq_1 = 0.0;
+    uint j_1 = 0u;
+    float len_sq_1 = 0.0;
+    float sum_9 = 0.0;
+    float _e6 = wn_band_coordinate(p_15.x, e_4, 0u, n_15);
+    float _e9 = wn_band_coordinate(p_15.y, e_4, 1u, n_15);
+    float _e12 = wn_band_coordinate(p_15.z, e_4, 2u, n_15);
+    vec3 base_2 = vec3(_e6, _e9, _e12);
+    int _e14 = wn_cell_log2_(n_15);
+    int ce_1 = (e_4 - _e14);
+    WnCell _e17 = wn_cell_split(p_15.x, ce_1);
+    WnCell _e19 = wn_cell_split(p_15.y, ce_1);
+    WnCell _e21 = wn_cell_split(p_15.z, ce_1);
+    lo_1 = uvec3(_e17.cell.x, _e19.cell.x, _e21.cell.x);
+    hi_1 = uvec3(_e17.cell.y, _e19.cell.y, _e21.cell.y);
+    d_1 = vec3(_e17.frac, _e19.frac, _e21.frac);
+    uint _e49 = order_1.y;
+    float _e51 = d_1[_e49];
+    uint _e53 = order_1.x;
+    float _e55 = d_1[_e53];
+    if ((_e51 > _e55)) {
+        uvec3 _e57 = order_1;
+        order_1 = _e57.yxz;
+    }
+    uint _e60 = order_1.z;
+    float _e62 = d_1[_e60];
+    uint _e64 = order_1.y;
+    float _e66 = d_1[_e64];
+    if ((_e62 > _e66)) {
+        uvec3 _e68 = order_1;
+        order_1 = _e68.xzy;
+        uint _e71 = order_1.y;
+        float _e73 = d_1[_e71];
+        uint _e75 = order_1.x;
+        float _e77 = d_1[_e75];
+        if ((_e73 > _e77)) {
+            uvec3 _e79 = order_1;
+            order_1 = _e79.yxz;
+        }
+    }
+    uvec2 _e81 = wn_band_seed(e_4);
+    bool loop_init_16 = true;
+    while(true) {
+        if (!loop_init_16) {
+            uint _e228 = j_1;
+            j_1 = (_e228 + 1u);
+        }
+        loop_init_16 = false;
+        uint _e88 = j_1;
+        if ((_e88 <= 3u)) {
+        } else {
+            break;
+        }
+        {
+            uint _e91 = j_1;
+            if ((_e91 > 0u)) {
+                uint _e94 = j_1;
+                uint axis_5 = order_1[(_e94 - 1u)];
+                uint _e100 = lo_1[axis_5];
+                uint _e102 = hi_1[axis_5];
+                uvec2 _e107 = wn_add64_(uvec2(_e100, _e102), uvec2(1u, 0u));
+                lo_1[axis_5] = _e107.x;
+                hi_1[axis_5] = (_e107.y & 16383u);
+                float _e116 = d_1[axis_5];
+                d_1[axis_5] = (_e116 - 1.0);
+            }
+            len_sq_1 = 0.0;
+            sum_9 = 0.0;
+            float _e123 = len_sq_1;
+            float _e125 = d_1.x;
+            float _e127 = d_1.x;
+            len_sq_1 = (_e123 + (_e125 * _e127));
+            float _e130 = sum_9;
+            float _e132 = d_1.x;
+            sum_9 = (_e130 + _e132);
+            float _e134 = len_sq_1;
+            float _e136 = d_1.y;
+            float _e138 = d_1.y;
+            len_sq_1 = (_e134 + (_e136 * _e138));
+            float _e141 = sum_9;
+            float _e143 = d_1.y;
+            sum_9 = (_e141 + _e143);
+            float _e145 = len_sq_1;
+            float _e147 = d_1.z;
+            float _e149 = d_1.z;
+            len_sq_1 = (_e145 + (_e147 * _e149));
+            float _e152 = sum_9;
+            float _e154 = d_1.z;
+            sum_9 = (_e152 + _e154);
+            float _e156 = len_sq_1;
+            float _e157 = sum_9;
+            float _e158 = sum_9;
+            float y_sq_1 = (_e156 - ((_e157 * _e158) / 4.0));
+            float k_4 = (0.5 - y_sq_1);
+            if (!((k_4 > 0.0))) {
+                continue;
+            }
+            float w_3 = (k_4 * k_4);
+            uint _e170 = lo_1.x;
+            uint _e172 = hi_1.x;
+            uvec2 _e175 = wn_mix64_((_e81 ^ uvec2(_e170, _e172)));
+            uint _e177 = lo_1.y;
+            uint _e179 = hi_1.y;
+            uvec2 _e182 = wn_mix64_((_e175 ^ uvec2(_e177, _e179)));
+            uint _e184 = lo_1.z;
+            uint _e186 = hi_1.z;
+            uvec2 _e189 = wn_mix64_((_e182 ^ uvec2(_e184, _e186)));
+            float _e192 = wn_vertex_offset(_e189, 0u, n_15);
+            float _e193 = wn_offset_point(base_2.x, _e192, n_15);
+            float _e196 = wn_vertex_offset(_e189, 1u, n_15);
+            float _e197 = wn_offset_point(base_2.y, _e196, n_15);
+            float _e200 = wn_vertex_offset(_e189, 2u, n_15);
+            float _e201 = wn_offset_point(base_2.z, _e200, n_15);
+            vec3 q_1 = vec3(_e193, _e197, _e201);
+            WnAxis _e204 = wn_lattice(q_1.x, n_15);
+            WnAxis _e206 = wn_lattice(q_1.y, n_15);
+            WnAxis _e208 = wn_lattice(q_1.z, n_15);
+            uvec3 _e210 = wn_neighbours(_e204.mid, n_15);
+            uvec3 _e212 = wn_neighbours(_e206.mid, n_15);
+            uvec3 _e214 = wn_neighbours(_e208.mid, n_15);
+            vec3 _e216 = wn_weights(_e204.t);
+            vec3 _e218 = wn_weights(_e206.t);
+            vec3 _e220 = wn_weights(_e208.t);
+            float _e221 = wn_sum_3d(tile_19, _e210, _e212, _e214, _e216, _e218, _e220);
+            float _e222 = acc_1;
+            acc_1 = (_e222 + (w_3 * _e221));
+            float _e225 = weight_sq_1;
+            weight_sq_1 = (_e225 + (w_3 * w_3));
+        }
+    }
+    float _e231 = weight_sq_1;
+    if ((_e231 > 0.0)) {
+        float _e234 = acc_1;
+        float _e235 = weight_sq_1;
+        return (_e234 / sqrt(_e235));
+    }
+    return 0.0;
+}
+
+float wavelet_noise_multiband_aperiodic_2d(sampler2D tile_20, vec2 p_16, WnBands bands_7, float s_8) {
+    bool local_32 = false;
+    float sum_10 = 0.0;
+    uint b_10 = 0u;
+    bool _e5 = wn_is_finite(p_16.x);
+    if (_e5) {
+        bool _e9 = wn_is_finite(p_16.y);
+        local_32 = _e9;
+    } else {
+        local_32 = false;
+    }
+    bool _e11 = local_32;
+    if (!(_e11)) {
+        return 0.0;
+    }
+    uint n_27 = uvec2(textureSize(tile_20, 0).xy).x;
+    bool loop_init_17 = true;
+    while(true) {
+        if (!loop_init_17) {
+            uint _e51 = b_10;
+            b_10 = (_e51 + 1u);
+        }
+        loop_init_17 = false;
+        uint _e20 = b_10;
+        if ((_e20 < min(bands_7.count, 16u))) {
+        } else {
+            break;
+        }
+        {
+            uint _e25 = b_10;
+            float _e26 = wn_band_fade(bands_7, _e25, s_8);
+            if ((_e26 == 0.0)) {
+                break;
+            }
+            uint _e30 = b_10;
+            uint _e34 = b_10;
+            float weight_6 = (bands_7.weights[(_e30 >> 2u)][(_e34 & 3u)] * _e26);
+            if ((weight_6 == 0.0)) {
+                continue;
+            }
+            uint _e42 = b_10;
+            int e_13 = ((bands_7.first_band + int(_e42)) + 1);
+            float _e47 = sum_10;
+            float _e48 = wn_aperiodic_band_2d(tile_20, p_16, e_13, n_27);
+            sum_10 = (_e47 + (weight_6 * _e48));
+        }
+    }
+    float _e54 = sum_10;
+    return (_e54 * bands_7.scale);
+}
+
+float wavelet_noise_multiband_aperiodic_3d(sampler3D tile_21, vec3 p_17, WnBands bands_8, float s_9) {
+    bool local_33 = false;
+    bool local_34 = false;
+    float sum_11 = 0.0;
+    uint b_11 = 0u;
+    bool _e5 = wn_is_finite(p_17.x);
+    if (_e5) {
+        bool _e9 = wn_is_finite(p_17.y);
+        local_33 = _e9;
+    } else {
+        local_33 = false;
+    }
+    bool _e11 = local_33;
+    if (_e11) {
+        bool _e15 = wn_is_finite(p_17.z);
+        local_34 = _e15;
+    } else {
+        local_34 = false;
+    }
+    bool _e17 = local_34;
+    if (!(_e17)) {
+        return 0.0;
+    }
+    uint n_28 = uvec3(textureSize(tile_21, 0).xyz).x;
+    bool loop_init_18 = true;
+    while(true) {
+        if (!loop_init_18) {
+            uint _e57 = b_11;
+            b_11 = (_e57 + 1u);
+        }
+        loop_init_18 = false;
+        uint _e26 = b_11;
+        if ((_e26 < min(bands_8.count, 16u))) {
+        } else {
+            break;
+        }
+        {
+            uint _e31 = b_11;
+            float _e32 = wn_band_fade(bands_8, _e31, s_9);
+            if ((_e32 == 0.0)) {
+                break;
+            }
+            uint _e36 = b_11;
+            uint _e40 = b_11;
+            float weight_7 = (bands_8.weights[(_e36 >> 2u)][(_e40 & 3u)] * _e32);
+            if ((weight_7 == 0.0)) {
+                continue;
+            }
+            uint _e48 = b_11;
+            int e_14 = ((bands_8.first_band + int(_e48)) + 1);
+            float _e53 = sum_11;
+            float _e54 = wn_aperiodic_band_3d(tile_21, p_17, e_14, n_28);
+            sum_11 = (_e53 + (weight_7 * _e54));
+        }
+    }
+    float _e60 = sum_11;
+    return (_e60 * bands_8.scale);
+}
+
 void main() {
     vec3 world = _vs2fs_location0;
     vec3 normal = _vs2fs_location1;
@@ -1360,13 +1864,18 @@ void main() {
     float _e35 = wavelet_noise_multiband_projected(_group_0_binding_1_fs, world, normal, _e34, _e4);
     float multiband = ((_e26 + _e30) + _e35);
     WnBands _e40 = _group_0_binding_2_fs;
-    vec3 _e41 = wavelet_noise_multiband_gradient_2d(_group_0_binding_0_fs, world.xy, _e40, _e3);
-    WnBands _e45 = _group_0_binding_2_fs;
-    vec4 _e46 = wavelet_noise_multiband_gradient_3d(_group_0_binding_1_fs, world, _e45, _e4);
-    WnBands _e51 = _group_0_binding_3_fs;
-    vec4 _e52 = wavelet_noise_multiband_projected_gradient(_group_0_binding_1_fs, world, normal, _e51, _e4);
-    vec2 multiband_gradients = ((_e41.yz + _e46.yz) + _e52.yz);
-    _fs2p_location0 = vec4(single, multiband, (gradients + multiband_gradients));
+    float _e41 = wavelet_noise_multiband_aperiodic_2d(_group_0_binding_0_fs, world.xy, _e40, _e3);
+    WnBands _e44 = _group_0_binding_2_fs;
+    float _e45 = wavelet_noise_multiband_aperiodic_3d(_group_0_binding_1_fs, world, _e44, _e4);
+    float aperiodic = (_e41 + _e45);
+    WnBands _e50 = _group_0_binding_2_fs;
+    vec3 _e51 = wavelet_noise_multiband_gradient_2d(_group_0_binding_0_fs, world.xy, _e50, _e3);
+    WnBands _e55 = _group_0_binding_2_fs;
+    vec4 _e56 = wavelet_noise_multiband_gradient_3d(_group_0_binding_1_fs, world, _e55, _e4);
+    WnBands _e61 = _group_0_binding_3_fs;
+    vec4 _e62 = wavelet_noise_multiband_projected_gradient(_group_0_binding_1_fs, world, normal, _e61, _e4);
+    vec2 multiband_gradients = ((_e51.yz + _e56.yz) + _e62.yz);
+    _fs2p_location0 = vec4(single, (multiband + aperiodic), (gradients + multiband_gradients));
     return;
 }
 

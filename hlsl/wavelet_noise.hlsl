@@ -27,6 +27,12 @@ struct WnSplit {
     float frac_;
 };
 
+struct WnCell {
+    uint2 cell;
+    float frac_;
+    int _end_pad_0;
+};
+
 bool wn_is_finite(float x)
 {
     return ((asuint(x) & 2139095040u) != 2139095040u);
@@ -51,7 +57,7 @@ uint wn_wrap(float m, uint n)
         r = naga_mod(naga_f2u32(a_6), n);
     } else {
         uint bits = asuint(a_6);
-        uint e_1 = ((bits >> 23u) - 150u);
+        uint e_5 = ((bits >> 23u) - 150u);
         r = naga_mod(((bits & 8388607u) | 8388608u), n);
         uint2 loop_bound = uint2(4294967295u, 4294967295u);
         bool loop_init = true;
@@ -64,7 +70,7 @@ uint wn_wrap(float m, uint n)
             }
             loop_init = false;
             uint _e20 = i;
-            if ((_e20 < e_1)) {
+            if ((_e20 < e_5)) {
             } else {
                 break;
             }
@@ -115,12 +121,12 @@ WnAxis wn_lattice(float p, uint n_2)
     float c = floor(p);
     mid = c;
     if ((abs(p) < 4194304.0)) {
-        float h_1 = (c + 0.5);
-        if ((p > h_1)) {
+        float h_2 = (c + 0.5);
+        if ((p > h_2)) {
             mid = (c + 1.0);
             t = ((c + 1.5) - p);
         } else {
-            t = (h_1 - p);
+            t = (h_2 - p);
         }
     } else {
         t = (0.5 - (p - c));
@@ -173,8 +179,8 @@ float wn_basis(float t_3)
     bool _e19 = local_2;
     if (_e19) {
         float a_7 = (t_3 - 1.0);
-        float b_10 = (2.0 - t_3);
-        return (1.0 - (((a_7 * a_7) + (b_10 * b_10)) * 0.5));
+        float b_12 = (2.0 - t_3);
+        return (1.0 - (((a_7 * a_7) + (b_12 * b_12)) * 0.5));
     }
     if ((t_3 >= 2.0)) {
         local_3 = (t_3 < 3.0);
@@ -227,11 +233,11 @@ float wavelet_noise_2d(Texture2D<float4> tile_2, float2 p_1)
     if (!(_e9)) {
         return 0.0;
     }
-    uint n_10 = NagaDimensions2D(tile_2).x;
-    const WnAxis _e15 = wn_lattice(p_1.x, n_10);
-    const WnAxis _e17 = wn_lattice(p_1.y, n_10);
-    const uint3 _e19 = wn_neighbours(_e15.mid, n_10);
-    const uint3 _e21 = wn_neighbours(_e17.mid, n_10);
+    uint n_16 = NagaDimensions2D(tile_2).x;
+    const WnAxis _e15 = wn_lattice(p_1.x, n_16);
+    const WnAxis _e17 = wn_lattice(p_1.y, n_16);
+    const uint3 _e19 = wn_neighbours(_e15.mid, n_16);
+    const uint3 _e21 = wn_neighbours(_e17.mid, n_16);
     const float3 _e23 = wn_weights(_e15.t);
     const float3 _e25 = wn_weights(_e17.t);
     const float _e26 = wn_sum_2d(tile_2, _e19, _e21, _e23, _e25);
@@ -253,11 +259,11 @@ float3 wavelet_noise_gradient_2d(Texture2D<float4> tile_3, float2 p_2)
     if (!(_e9)) {
         return (0.0).xxx;
     }
-    uint n_11 = NagaDimensions2D(tile_3).x;
-    const WnAxis _e16 = wn_lattice(p_2.x, n_11);
-    const WnAxis _e18 = wn_lattice(p_2.y, n_11);
-    const uint3 _e20 = wn_neighbours(_e16.mid, n_11);
-    const uint3 _e22 = wn_neighbours(_e18.mid, n_11);
+    uint n_17 = NagaDimensions2D(tile_3).x;
+    const WnAxis _e16 = wn_lattice(p_2.x, n_17);
+    const WnAxis _e18 = wn_lattice(p_2.y, n_17);
+    const uint3 _e20 = wn_neighbours(_e16.mid, n_17);
+    const uint3 _e22 = wn_neighbours(_e18.mid, n_17);
     const float3 _e24 = wn_weights(_e16.t);
     const float3 _e26 = wn_weights(_e18.t);
     const float _e27 = wn_sum_2d(tile_3, _e20, _e22, _e24, _e26);
@@ -322,13 +328,13 @@ float wavelet_noise_3d(Texture3D<float4> tile_7, float3 p_3)
     if (!(_e15)) {
         return 0.0;
     }
-    uint n_12 = NagaDimensions3D(tile_7).x;
-    const WnAxis _e21 = wn_lattice(p_3.x, n_12);
-    const WnAxis _e23 = wn_lattice(p_3.y, n_12);
-    const WnAxis _e25 = wn_lattice(p_3.z, n_12);
-    const uint3 _e27 = wn_neighbours(_e21.mid, n_12);
-    const uint3 _e29 = wn_neighbours(_e23.mid, n_12);
-    const uint3 _e31 = wn_neighbours(_e25.mid, n_12);
+    uint n_18 = NagaDimensions3D(tile_7).x;
+    const WnAxis _e21 = wn_lattice(p_3.x, n_18);
+    const WnAxis _e23 = wn_lattice(p_3.y, n_18);
+    const WnAxis _e25 = wn_lattice(p_3.z, n_18);
+    const uint3 _e27 = wn_neighbours(_e21.mid, n_18);
+    const uint3 _e29 = wn_neighbours(_e23.mid, n_18);
+    const uint3 _e31 = wn_neighbours(_e25.mid, n_18);
     const float3 _e33 = wn_weights(_e21.t);
     const float3 _e35 = wn_weights(_e23.t);
     const float3 _e37 = wn_weights(_e25.t);
@@ -359,13 +365,13 @@ float4 wavelet_noise_gradient_3d(Texture3D<float4> tile_8, float3 p_4)
     if (!(_e15)) {
         return (0.0).xxxx;
     }
-    uint n_13 = NagaDimensions3D(tile_8).x;
-    const WnAxis _e22 = wn_lattice(p_4.x, n_13);
-    const WnAxis _e24 = wn_lattice(p_4.y, n_13);
-    const WnAxis _e26 = wn_lattice(p_4.z, n_13);
-    const uint3 _e28 = wn_neighbours(_e22.mid, n_13);
-    const uint3 _e30 = wn_neighbours(_e24.mid, n_13);
-    const uint3 _e32 = wn_neighbours(_e26.mid, n_13);
+    uint n_19 = NagaDimensions3D(tile_8).x;
+    const WnAxis _e22 = wn_lattice(p_4.x, n_19);
+    const WnAxis _e24 = wn_lattice(p_4.y, n_19);
+    const WnAxis _e26 = wn_lattice(p_4.z, n_19);
+    const uint3 _e28 = wn_neighbours(_e22.mid, n_19);
+    const uint3 _e30 = wn_neighbours(_e24.mid, n_19);
+    const uint3 _e32 = wn_neighbours(_e26.mid, n_19);
     const float3 _e34 = wn_weights(_e22.t);
     const float3 _e36 = wn_weights(_e24.t);
     const float3 _e38 = wn_weights(_e26.t);
@@ -400,8 +406,8 @@ float3 wn_unit_normal(float3 normal)
         return (0.0).xxx;
     }
     float3 _e35 = v;
-    float3 s_8 = (_e35 / (largest).xxx);
-    return (s_8 / (sqrt((((s_8.x * s_8.x) + (s_8.y * s_8.y)) + (s_8.z * s_8.z)))).xxx);
+    float3 s_10 = (_e35 / (largest).xxx);
+    return (s_10 / (sqrt((((s_10.x * s_10.x) + (s_10.y * s_10.y)) + (s_10.z * s_10.z)))).xxx);
 }
 
 int3 naga_f2i32(float3 value) {
@@ -416,9 +422,9 @@ float wn_projected_at(Texture3D<float4> tile_9, uint3 cell_1, float3 frac_, floa
     int k0_ = (int)0;
 
     float3 support = ((3.0 * abs(nrm)) + (3.0 * sqrt((max(((1.0).xxx - (nrm * nrm)), (0.0).xxx) * 0.5))));
-    int3 lo = naga_f2i32(ceil((frac_ - support)));
-    int3 hi = naga_f2i32(floor((frac_ + support)));
-    k2_ = lo.z;
+    int3 lo_2 = naga_f2i32(ceil((frac_ - support)));
+    int3 hi_2 = naga_f2i32(floor((frac_ + support)));
+    k2_ = lo_2.z;
     uint2 loop_bound_1 = uint2(4294967295u, 4294967295u);
     bool loop_init_1 = true;
     while(true) {
@@ -430,7 +436,7 @@ float wn_projected_at(Texture3D<float4> tile_9, uint3 cell_1, float3 frac_, floa
         }
         loop_init_1 = false;
         int _e31 = k2_;
-        if ((_e31 <= hi.z)) {
+        if ((_e31 <= hi_2.z)) {
         } else {
             break;
         }
@@ -439,7 +445,7 @@ float wn_projected_at(Texture3D<float4> tile_9, uint3 cell_1, float3 frac_, floa
             float d2_ = (frac_.z - float(_e35));
             int _e39 = k2_;
             const uint _e40 = wn_offset(cell_1.z, _e39, n_4);
-            k1_ = lo.y;
+            k1_ = lo_2.y;
             uint2 loop_bound_2 = uint2(4294967295u, 4294967295u);
             bool loop_init_2 = true;
             while(true) {
@@ -451,7 +457,7 @@ float wn_projected_at(Texture3D<float4> tile_9, uint3 cell_1, float3 frac_, floa
                 }
                 loop_init_2 = false;
                 int _e43 = k1_;
-                if ((_e43 <= hi.y)) {
+                if ((_e43 <= hi_2.y)) {
                 } else {
                     break;
                 }
@@ -460,7 +466,7 @@ float wn_projected_at(Texture3D<float4> tile_9, uint3 cell_1, float3 frac_, floa
                     float d1_ = (frac_.y - float(_e47));
                     int _e51 = k1_;
                     const uint _e52 = wn_offset(cell_1.y, _e51, n_4);
-                    k0_ = lo.x;
+                    k0_ = lo_2.x;
                     uint2 loop_bound_3 = uint2(4294967295u, 4294967295u);
                     bool loop_init_3 = true;
                     while(true) {
@@ -472,7 +478,7 @@ float wn_projected_at(Texture3D<float4> tile_9, uint3 cell_1, float3 frac_, floa
                         }
                         loop_init_3 = false;
                         int _e55 = k0_;
-                        if ((_e55 <= hi.x)) {
+                        if ((_e55 <= hi_2.x)) {
                         } else {
                             break;
                         }
@@ -535,13 +541,13 @@ float wavelet_noise_projected(Texture3D<float4> tile_10, float3 p_5, float3 norm
     if (all((_e19 == (0.0).xxx))) {
         return 0.0;
     }
-    uint n_14 = NagaDimensions3D(tile_10).x;
+    uint n_20 = NagaDimensions3D(tile_10).x;
     float3 c_2 = floor(p_5);
-    const uint _e29 = wn_wrap(c_2.x, n_14);
-    const uint _e31 = wn_wrap(c_2.y, n_14);
-    const uint _e33 = wn_wrap(c_2.z, n_14);
+    const uint _e29 = wn_wrap(c_2.x, n_20);
+    const uint _e31 = wn_wrap(c_2.y, n_20);
+    const uint _e33 = wn_wrap(c_2.z, n_20);
     uint3 cell_4 = uint3(_e29, _e31, _e33);
-    const float _e36 = wn_projected_at(tile_10, cell_4, (p_5 - c_2), _e19, n_14);
+    const float _e36 = wn_projected_at(tile_10, cell_4, (p_5 - c_2), _e19, n_20);
     return _e36;
 }
 
@@ -612,11 +618,11 @@ WnSplit wn_scaled_split(float x_7, int e, uint n_5)
         }
     } else {
         if ((shift > int(-24))) {
-            uint s_9 = uint(naga_neg(shift));
+            uint s_11 = uint(naga_neg(shift));
             uint _e53 = m_1;
-            whole = naga_mod((_e53 >> s_9), n_5);
+            whole = naga_mod((_e53 >> s_11), n_5);
             uint _e56 = m_1;
-            part = ldexp(float((_e56 & ((1u << s_9) - 1u))), shift);
+            part = ldexp(float((_e56 & ((1u << s_11) - 1u))), shift);
         } else {
             uint _e64 = m_1;
             part = ldexp(float(_e64), shift);
@@ -642,8 +648,8 @@ WnSplit wn_scaled_split(float x_7, int e, uint n_5)
 
 uint2 wn_add64_(uint2 a, uint2 b)
 {
-    uint lo_1 = (a.x + b.x);
-    return uint2(lo_1, ((a.y + b.y) + ((lo_1 < a.x) ? 1u : 0u)));
+    uint lo_3 = (a.x + b.x);
+    return uint2(lo_3, ((a.y + b.y) + ((lo_3 < a.x) ? 1u : 0u)));
 }
 
 uint2 wn_shr64_(uint2 a_1, uint s)
@@ -661,8 +667,8 @@ uint2 wn_mul32_(uint a_2, uint b_1)
     uint p01_ = (a0_ * b1_);
     uint p10_ = (a1_ * b0_);
     uint mid_2 = (((p00_ >> 16u) + (p01_ & 65535u)) + (p10_ & 65535u));
-    uint hi_1 = ((((a1_ * b1_) + (p01_ >> 16u)) + (p10_ >> 16u)) + (mid_2 >> 16u));
-    return uint2(((p00_ & 65535u) | (mid_2 << 16u)), hi_1);
+    uint hi_3 = ((((a1_ * b1_) + (p01_ >> 16u)) + (p10_ >> 16u)) + (mid_2 >> 16u));
+    return uint2(((p00_ & 65535u) | (mid_2 << 16u)), hi_3);
 }
 
 uint2 wn_mul64_(uint2 a_3, uint2 b_2)
@@ -707,8 +713,8 @@ uint wn_band_offset(int exponent, uint axis, uint n_6)
 {
     uint2 z_3 = (uint2)0;
 
-    uint e_2 = asuint(exponent);
-    z_3 = uint2(((e_2 << 8u) | axis), (e_2 >> 24u));
+    uint e_6 = asuint(exponent);
+    z_3 = uint2(((e_6 << 8u) | axis), (e_6 >> 24u));
     uint2 _e11 = z_3;
     const uint2 _e15 = wn_add64_(_e11, uint2(2135587861u, 2654435769u));
     z_3 = _e15;
@@ -769,14 +775,14 @@ float wn_band_fade(WnBands bands, uint b_3, float s_1)
     if (_e3) {
         return 1.0;
     }
-    float j = (s_1 + float(asint(asuint(bands.first_band) + asuint(int(b_3)))));
-    if ((j >= bands.fade_end)) {
+    float j_2 = (s_1 + float(asint(asuint(bands.first_band) + asuint(int(b_3)))));
+    if ((j_2 >= bands.fade_end)) {
         return 0.0;
     }
-    if ((j <= bands.fade_start)) {
+    if ((j_2 <= bands.fade_start)) {
         return 1.0;
     }
-    return ((bands.fade_end - j) / (bands.fade_end - bands.fade_start));
+    return ((bands.fade_end - j_2) / (bands.fade_end - bands.fade_start));
 }
 
 float wavelet_noise_multiband_2d(Texture2D<float4> tile_11, float2 p_6, WnBands bands_1, float s_2)
@@ -796,7 +802,7 @@ float wavelet_noise_multiband_2d(Texture2D<float4> tile_11, float2 p_6, WnBands 
     if (!(_e11)) {
         return 0.0;
     }
-    uint n_15 = NagaDimensions2D(tile_11).x;
+    uint n_21 = NagaDimensions2D(tile_11).x;
     uint2 loop_bound_6 = uint2(4294967295u, 4294967295u);
     bool loop_init_6 = true;
     while(true) {
@@ -825,13 +831,13 @@ float wavelet_noise_multiband_2d(Texture2D<float4> tile_11, float2 p_6, WnBands 
                 continue;
             }
             uint _e42 = b_4;
-            int e_3 = asint(asuint(asint(asuint(bands_1.first_band) + asuint(int(_e42)))) + asuint(int(1)));
-            const WnSplit _e49 = wn_band_split(p_6.x, e_3, 0u, n_15);
-            const WnAxis _e50 = wn_lattice_split(_e49, n_15);
-            const WnSplit _e53 = wn_band_split(p_6.y, e_3, 1u, n_15);
-            const WnAxis _e54 = wn_lattice_split(_e53, n_15);
-            const uint3 _e56 = wn_neighbours(_e50.mid, n_15);
-            const uint3 _e58 = wn_neighbours(_e54.mid, n_15);
+            int e_7 = asint(asuint(asint(asuint(bands_1.first_band) + asuint(int(_e42)))) + asuint(int(1)));
+            const WnSplit _e49 = wn_band_split(p_6.x, e_7, 0u, n_21);
+            const WnAxis _e50 = wn_lattice_split(_e49, n_21);
+            const WnSplit _e53 = wn_band_split(p_6.y, e_7, 1u, n_21);
+            const WnAxis _e54 = wn_lattice_split(_e53, n_21);
+            const uint3 _e56 = wn_neighbours(_e50.mid, n_21);
+            const uint3 _e58 = wn_neighbours(_e54.mid, n_21);
             float _e59 = sum_1;
             const float3 _e61 = wn_weights(_e50.t);
             const float3 _e63 = wn_weights(_e54.t);
@@ -868,7 +874,7 @@ float wavelet_noise_multiband_3d(Texture3D<float4> tile_12, float3 p_7, WnBands 
     if (!(_e17)) {
         return 0.0;
     }
-    uint n_16 = NagaDimensions3D(tile_12).x;
+    uint n_22 = NagaDimensions3D(tile_12).x;
     uint2 loop_bound_7 = uint2(4294967295u, 4294967295u);
     bool loop_init_7 = true;
     while(true) {
@@ -897,16 +903,16 @@ float wavelet_noise_multiband_3d(Texture3D<float4> tile_12, float3 p_7, WnBands 
                 continue;
             }
             uint _e48 = b_5;
-            int e_4 = asint(asuint(asint(asuint(bands_2.first_band) + asuint(int(_e48)))) + asuint(int(1)));
-            const WnSplit _e55 = wn_band_split(p_7.x, e_4, 0u, n_16);
-            const WnAxis _e56 = wn_lattice_split(_e55, n_16);
-            const WnSplit _e59 = wn_band_split(p_7.y, e_4, 1u, n_16);
-            const WnAxis _e60 = wn_lattice_split(_e59, n_16);
-            const WnSplit _e63 = wn_band_split(p_7.z, e_4, 2u, n_16);
-            const WnAxis _e64 = wn_lattice_split(_e63, n_16);
-            const uint3 _e66 = wn_neighbours(_e56.mid, n_16);
-            const uint3 _e68 = wn_neighbours(_e60.mid, n_16);
-            const uint3 _e70 = wn_neighbours(_e64.mid, n_16);
+            int e_8 = asint(asuint(asint(asuint(bands_2.first_band) + asuint(int(_e48)))) + asuint(int(1)));
+            const WnSplit _e55 = wn_band_split(p_7.x, e_8, 0u, n_22);
+            const WnAxis _e56 = wn_lattice_split(_e55, n_22);
+            const WnSplit _e59 = wn_band_split(p_7.y, e_8, 1u, n_22);
+            const WnAxis _e60 = wn_lattice_split(_e59, n_22);
+            const WnSplit _e63 = wn_band_split(p_7.z, e_8, 2u, n_22);
+            const WnAxis _e64 = wn_lattice_split(_e63, n_22);
+            const uint3 _e66 = wn_neighbours(_e56.mid, n_22);
+            const uint3 _e68 = wn_neighbours(_e60.mid, n_22);
+            const uint3 _e70 = wn_neighbours(_e64.mid, n_22);
             const float3 _e72 = wn_weights(_e56.t);
             const float3 _e74 = wn_weights(_e60.t);
             const float3 _e76 = wn_weights(_e64.t);
@@ -948,7 +954,7 @@ float wavelet_noise_multiband_projected(Texture3D<float4> tile_13, float3 p_8, f
     if (all((_e21 == (0.0).xxx))) {
         return 0.0;
     }
-    uint n_17 = NagaDimensions3D(tile_13).x;
+    uint n_23 = NagaDimensions3D(tile_13).x;
     uint2 loop_bound_8 = uint2(4294967295u, 4294967295u);
     bool loop_init_8 = true;
     while(true) {
@@ -977,14 +983,14 @@ float wavelet_noise_multiband_projected(Texture3D<float4> tile_13, float3 p_8, f
                 continue;
             }
             uint _e55 = b_6;
-            int e_5 = asint(asuint(asint(asuint(bands_3.first_band) + asuint(int(_e55)))) + asuint(int(1)));
-            const WnSplit _e62 = wn_band_split(p_8.x, e_5, 0u, n_17);
-            const WnSplit _e65 = wn_band_split(p_8.y, e_5, 1u, n_17);
-            const WnSplit _e68 = wn_band_split(p_8.z, e_5, 2u, n_17);
+            int e_9 = asint(asuint(asint(asuint(bands_3.first_band) + asuint(int(_e55)))) + asuint(int(1)));
+            const WnSplit _e62 = wn_band_split(p_8.x, e_9, 0u, n_23);
+            const WnSplit _e65 = wn_band_split(p_8.y, e_9, 1u, n_23);
+            const WnSplit _e68 = wn_band_split(p_8.z, e_9, 2u, n_23);
             uint3 cell_5 = uint3(_e62.cell, _e65.cell, _e68.cell);
             float3 frac_3 = float3(_e62.frac_, _e65.frac_, _e68.frac_);
             float _e77 = sum_3;
-            const float _e78 = wn_projected_at(tile_13, cell_5, frac_3, _e21, n_17);
+            const float _e78 = wn_projected_at(tile_13, cell_5, frac_3, _e21, n_23);
             sum_3 = (_e77 + (weight_2 * _e78));
         }
     }
@@ -1020,7 +1026,7 @@ float3 wavelet_noise_multiband_gradient_2d(Texture2D<float4> tile_14, float2 p_9
     if (!(_e11)) {
         return (0.0).xxx;
     }
-    uint n_18 = NagaDimensions2D(tile_14).x;
+    uint n_24 = NagaDimensions2D(tile_14).x;
     uint2 loop_bound_9 = uint2(4294967295u, 4294967295u);
     bool loop_init_9 = true;
     while(true) {
@@ -1049,13 +1055,13 @@ float3 wavelet_noise_multiband_gradient_2d(Texture2D<float4> tile_14, float2 p_9
                 continue;
             }
             uint _e46 = b_7;
-            int e_6 = asint(asuint(asint(asuint(bands_4.first_band) + asuint(int(_e46)))) + asuint(int(1)));
-            const WnSplit _e53 = wn_band_split(p_9.x, e_6, 0u, n_18);
-            const WnAxis _e54 = wn_lattice_split(_e53, n_18);
-            const WnSplit _e57 = wn_band_split(p_9.y, e_6, 1u, n_18);
-            const WnAxis _e58 = wn_lattice_split(_e57, n_18);
-            const uint3 _e60 = wn_neighbours(_e54.mid, n_18);
-            const uint3 _e62 = wn_neighbours(_e58.mid, n_18);
+            int e_10 = asint(asuint(asint(asuint(bands_4.first_band) + asuint(int(_e46)))) + asuint(int(1)));
+            const WnSplit _e53 = wn_band_split(p_9.x, e_10, 0u, n_24);
+            const WnAxis _e54 = wn_lattice_split(_e53, n_24);
+            const WnSplit _e57 = wn_band_split(p_9.y, e_10, 1u, n_24);
+            const WnAxis _e58 = wn_lattice_split(_e57, n_24);
+            const uint3 _e60 = wn_neighbours(_e54.mid, n_24);
+            const uint3 _e62 = wn_neighbours(_e58.mid, n_24);
             const float3 _e64 = wn_weights(_e54.t);
             const float3 _e66 = wn_weights(_e58.t);
             float _e67 = sum_4;
@@ -1067,7 +1073,7 @@ float3 wavelet_noise_multiband_gradient_2d(Texture2D<float4> tile_14, float2 p_9
             const float _e76 = wn_sum_2d(tile_14, _e60, _e62, _e64, _e75);
             float2 band = float2(_e73, _e76);
             float2 _e78 = grad;
-            grad = (_e78 + (ldexp(weight_3, e_6) * band));
+            grad = (_e78 + (ldexp(weight_3, e_10) * band));
         }
     }
     float2 _e85 = grad;
@@ -1104,7 +1110,7 @@ float4 wavelet_noise_multiband_gradient_3d(Texture3D<float4> tile_15, float3 p_1
     if (!(_e17)) {
         return (0.0).xxxx;
     }
-    uint n_19 = NagaDimensions3D(tile_15).x;
+    uint n_25 = NagaDimensions3D(tile_15).x;
     uint2 loop_bound_10 = uint2(4294967295u, 4294967295u);
     bool loop_init_10 = true;
     while(true) {
@@ -1133,16 +1139,16 @@ float4 wavelet_noise_multiband_gradient_3d(Texture3D<float4> tile_15, float3 p_1
                 continue;
             }
             uint _e52 = b_8;
-            int e_7 = asint(asuint(asint(asuint(bands_5.first_band) + asuint(int(_e52)))) + asuint(int(1)));
-            const WnSplit _e59 = wn_band_split(p_10.x, e_7, 0u, n_19);
-            const WnAxis _e60 = wn_lattice_split(_e59, n_19);
-            const WnSplit _e63 = wn_band_split(p_10.y, e_7, 1u, n_19);
-            const WnAxis _e64 = wn_lattice_split(_e63, n_19);
-            const WnSplit _e67 = wn_band_split(p_10.z, e_7, 2u, n_19);
-            const WnAxis _e68 = wn_lattice_split(_e67, n_19);
-            const uint3 _e70 = wn_neighbours(_e60.mid, n_19);
-            const uint3 _e72 = wn_neighbours(_e64.mid, n_19);
-            const uint3 _e74 = wn_neighbours(_e68.mid, n_19);
+            int e_11 = asint(asuint(asint(asuint(bands_5.first_band) + asuint(int(_e52)))) + asuint(int(1)));
+            const WnSplit _e59 = wn_band_split(p_10.x, e_11, 0u, n_25);
+            const WnAxis _e60 = wn_lattice_split(_e59, n_25);
+            const WnSplit _e63 = wn_band_split(p_10.y, e_11, 1u, n_25);
+            const WnAxis _e64 = wn_lattice_split(_e63, n_25);
+            const WnSplit _e67 = wn_band_split(p_10.z, e_11, 2u, n_25);
+            const WnAxis _e68 = wn_lattice_split(_e67, n_25);
+            const uint3 _e70 = wn_neighbours(_e60.mid, n_25);
+            const uint3 _e72 = wn_neighbours(_e64.mid, n_25);
+            const uint3 _e74 = wn_neighbours(_e68.mid, n_25);
             const float3 _e76 = wn_weights(_e60.t);
             const float3 _e78 = wn_weights(_e64.t);
             const float3 _e80 = wn_weights(_e68.t);
@@ -1157,7 +1163,7 @@ float4 wavelet_noise_multiband_gradient_3d(Texture3D<float4> tile_15, float3 p_1
             const float _e93 = wn_sum_3d(tile_15, _e70, _e72, _e74, _e76, _e78, _e92);
             float3 band_1 = float3(_e87, _e90, _e93);
             float3 _e95 = grad_1;
-            grad_1 = (_e95 + (ldexp(weight_4, e_7) * band_1));
+            grad_1 = (_e95 + (ldexp(weight_4, e_11) * band_1));
         }
     }
     float3 _e102 = grad_1;
@@ -1218,9 +1224,9 @@ float4 wn_projected_gradient_at(Texture3D<float4> tile_16, uint3 cell_3, float3 
     bool local_27 = (bool)0;
 
     float3 support_1 = ((3.0 * abs(nrm_1)) + (3.0 * sqrt((max(((1.0).xxx - (nrm_1 * nrm_1)), (0.0).xxx) * 0.5))));
-    int3 lo_2 = naga_f2i32(ceil((frac_2 - support_1)));
-    int3 hi_2 = naga_f2i32(floor((frac_2 + support_1)));
-    k2_1 = lo_2.z;
+    int3 lo_4 = naga_f2i32(ceil((frac_2 - support_1)));
+    int3 hi_4 = naga_f2i32(floor((frac_2 + support_1)));
+    k2_1 = lo_4.z;
     uint2 loop_bound_11 = uint2(4294967295u, 4294967295u);
     bool loop_init_11 = true;
     while(true) {
@@ -1232,7 +1238,7 @@ float4 wn_projected_gradient_at(Texture3D<float4> tile_16, uint3 cell_3, float3 
         }
         loop_init_11 = false;
         int _e34 = k2_1;
-        if ((_e34 <= hi_2.z)) {
+        if ((_e34 <= hi_4.z)) {
         } else {
             break;
         }
@@ -1241,7 +1247,7 @@ float4 wn_projected_gradient_at(Texture3D<float4> tile_16, uint3 cell_3, float3 
             float d2_1 = (frac_2.z - float(_e38));
             int _e42 = k2_1;
             const uint _e43 = wn_offset(cell_3.z, _e42, n_9);
-            k1_1 = lo_2.y;
+            k1_1 = lo_4.y;
             uint2 loop_bound_12 = uint2(4294967295u, 4294967295u);
             bool loop_init_12 = true;
             while(true) {
@@ -1253,7 +1259,7 @@ float4 wn_projected_gradient_at(Texture3D<float4> tile_16, uint3 cell_3, float3 
                 }
                 loop_init_12 = false;
                 int _e46 = k1_1;
-                if ((_e46 <= hi_2.y)) {
+                if ((_e46 <= hi_4.y)) {
                 } else {
                     break;
                 }
@@ -1262,7 +1268,7 @@ float4 wn_projected_gradient_at(Texture3D<float4> tile_16, uint3 cell_3, float3 
                     float d1_1 = (frac_2.y - float(_e50));
                     int _e54 = k1_1;
                     const uint _e55 = wn_offset(cell_3.y, _e54, n_9);
-                    k0_1 = lo_2.x;
+                    k0_1 = lo_4.x;
                     uint2 loop_bound_13 = uint2(4294967295u, 4294967295u);
                     bool loop_init_13 = true;
                     while(true) {
@@ -1274,7 +1280,7 @@ float4 wn_projected_gradient_at(Texture3D<float4> tile_16, uint3 cell_3, float3 
                         }
                         loop_init_13 = false;
                         int _e58 = k0_1;
-                        if ((_e58 <= hi_2.x)) {
+                        if ((_e58 <= hi_4.x)) {
                         } else {
                             break;
                         }
@@ -1374,7 +1380,7 @@ float4 wavelet_noise_multiband_projected_gradient(Texture3D<float4> tile_17, flo
     if (all((_e22 == (0.0).xxx))) {
         return (0.0).xxxx;
     }
-    uint n_20 = NagaDimensions3D(tile_17).x;
+    uint n_26 = NagaDimensions3D(tile_17).x;
     uint2 loop_bound_14 = uint2(4294967295u, 4294967295u);
     bool loop_init_14 = true;
     while(true) {
@@ -1403,17 +1409,17 @@ float4 wavelet_noise_multiband_projected_gradient(Texture3D<float4> tile_17, flo
                 continue;
             }
             uint _e60 = b_9;
-            int e_8 = asint(asuint(asint(asuint(bands_6.first_band) + asuint(int(_e60)))) + asuint(int(1)));
-            const WnSplit _e67 = wn_band_split(p_11.x, e_8, 0u, n_20);
-            const WnSplit _e70 = wn_band_split(p_11.y, e_8, 1u, n_20);
-            const WnSplit _e73 = wn_band_split(p_11.z, e_8, 2u, n_20);
+            int e_12 = asint(asuint(asint(asuint(bands_6.first_band) + asuint(int(_e60)))) + asuint(int(1)));
+            const WnSplit _e67 = wn_band_split(p_11.x, e_12, 0u, n_26);
+            const WnSplit _e70 = wn_band_split(p_11.y, e_12, 1u, n_26);
+            const WnSplit _e73 = wn_band_split(p_11.z, e_12, 2u, n_26);
             uint3 cell_6 = uint3(_e67.cell, _e70.cell, _e73.cell);
             float3 frac_4 = float3(_e67.frac_, _e70.frac_, _e73.frac_);
-            const float4 _e82 = wn_projected_gradient_at(tile_17, cell_6, frac_4, _e22, n_20);
+            const float4 _e82 = wn_projected_gradient_at(tile_17, cell_6, frac_4, _e22, n_26);
             float _e83 = sum_7;
             sum_7 = (_e83 + (weight_5 * _e82.x));
             float3 _e87 = grad_2;
-            grad_2 = (_e87 + (ldexp(weight_5, e_8) * _e82.yzw));
+            grad_2 = (_e87 + (ldexp(weight_5, e_12) * _e82.yzw));
         }
     }
     float3 _e95 = grad_2;
@@ -1451,16 +1457,16 @@ float wavelet_noise_log2_footprint(float3 dx, float3 dy)
         return asfloat(2139095040u);
     }
     float3 a_8 = abs(dx);
-    float3 b_11 = abs(dy);
-    float largest_2 = max(max(a_8.x, max(a_8.y, a_8.z)), max(b_11.x, max(b_11.y, b_11.z)));
+    float3 b_13 = abs(dy);
+    float largest_2 = max(max(a_8.x, max(a_8.y, a_8.z)), max(b_13.x, max(b_13.y, b_13.z)));
     if ((largest_2 == 0.0)) {
         return asfloat(4286578688u);
     }
     float3 u_1 = (dx / (largest_2).xxx);
-    float3 v_1 = (dy / (largest_2).xxx);
+    float3 v_2 = (dy / (largest_2).xxx);
     float uu = dot(u_1, u_1);
-    float vv = dot(v_1, v_1);
-    float uv = dot(u_1, v_1);
+    float vv = dot(v_2, v_2);
+    float uv = dot(u_1, v_2);
     float half_diff = (0.5 * (uu - vv));
     float sigma2_ = ((0.5 * (uu + vv)) + sqrt(((half_diff * half_diff) + (uv * uv))));
     return (log2(largest_2) + (0.5 * log2(sigma2_)));
@@ -1486,5 +1492,550 @@ float wavelet_noise_footprint_3d(float3 p_13)
     float3 _e2 = ddy(p_13);
     const float _e3 = wavelet_noise_log2_footprint(_e1, _e2);
     return _e3;
+}
+
+uint2 wn_mix64_(uint2 v_1)
+{
+    uint2 z_4 = (uint2)0;
+
+    const uint2 _e4 = wn_add64_(v_1, uint2(2135587861u, 2654435769u));
+    z_4 = _e4;
+    uint2 _e6 = z_4;
+    uint2 _e7 = z_4;
+    const uint2 _e9 = wn_shr64_(_e7, 30u);
+    const uint2 _e14 = wn_mul64_((_e6 ^ _e9), uint2(484763065u, 3210233709u));
+    z_4 = _e14;
+    uint2 _e15 = z_4;
+    uint2 _e16 = z_4;
+    const uint2 _e18 = wn_shr64_(_e16, 27u);
+    const uint2 _e23 = wn_mul64_((_e15 ^ _e18), uint2(321982955u, 2496678331u));
+    z_4 = _e23;
+    uint2 _e24 = z_4;
+    uint2 _e25 = z_4;
+    const uint2 _e27 = wn_shr64_(_e25, 31u);
+    return (_e24 ^ _e27);
+}
+
+uint2 wn_band_seed(int exponent_2)
+{
+    const uint2 _e4 = wn_mix64_(uint2(asuint(exponent_2), 2782989596u));
+    return _e4;
+}
+
+uint naga_div(uint lhs, uint rhs) {
+    return lhs / (rhs == 0u ? 1u : rhs);
+}
+
+int wn_cell_log2_(uint n_10)
+{
+    return int(firstbithigh(max(naga_div(n_10, 2u), 1u)));
+}
+
+WnCell ConstructWnCell(uint2 arg0, float arg1) {
+    WnCell ret = (WnCell)0;
+    ret.cell = arg0;
+    ret.frac_ = arg1;
+    return ret;
+}
+
+WnCell wn_cell_split(float x_10, int e_1)
+{
+    uint m_3 = (uint)0;
+    int k_2 = int(-149);
+    uint2 whole_1 = uint2(0u, 0u);
+    float part_1 = 0.0;
+    uint2 neg = (uint2)0;
+
+    uint bits_2 = asuint(x_10);
+    int biased_1 = int(((bits_2 >> 23u) & 255u));
+    m_3 = (bits_2 & 8388607u);
+    if ((biased_1 != int(0))) {
+        uint _e15 = m_3;
+        m_3 = (_e15 | 8388608u);
+        k_2 = asint(asuint(biased_1) - asuint(int(150)));
+    }
+    int _e20 = k_2;
+    int shift_1 = asint(asuint(_e20) + asuint(e_1));
+    if ((shift_1 >= int(46))) {
+    } else {
+        if ((shift_1 >= int(32))) {
+            uint _e33 = m_3;
+            whole_1 = uint2(0u, (_e33 << uint(asint(asuint(shift_1) - asuint(int(32))))));
+        } else {
+            if ((shift_1 > int(0))) {
+                uint _e41 = m_3;
+                uint _e44 = m_3;
+                whole_1 = uint2((_e41 << uint(shift_1)), (_e44 >> uint(asint(asuint(int(32)) - asuint(shift_1)))));
+            } else {
+                if ((shift_1 == int(0))) {
+                    uint _e52 = m_3;
+                    whole_1 = uint2(_e52, 0u);
+                } else {
+                    if ((shift_1 > int(-24))) {
+                        uint s_12 = uint(naga_neg(shift_1));
+                        uint _e59 = m_3;
+                        whole_1 = uint2((_e59 >> s_12), 0u);
+                        uint _e63 = m_3;
+                        part_1 = ldexp(float((_e63 & ((1u << s_12) - 1u))), shift_1);
+                    } else {
+                        uint _e71 = m_3;
+                        part_1 = ldexp(float(_e71), shift_1);
+                    }
+                }
+            }
+        }
+    }
+    uint _e76 = whole_1.y;
+    whole_1.y = (_e76 & 16383u);
+    if (((bits_2 >> 31u) == 0u)) {
+        uint2 _e83 = whole_1;
+        float _e84 = part_1;
+        const WnCell wncell = ConstructWnCell(_e83, _e84);
+        return wncell;
+    }
+    float _e86 = part_1;
+    if ((_e86 == 0.0)) {
+        uint2 _e89 = whole_1;
+        const uint2 _e94 = wn_add64_(~(_e89), uint2(1u, 0u));
+        neg = _e94;
+        uint _e98 = neg.y;
+        neg.y = (_e98 & 16383u);
+        uint2 _e101 = neg;
+        const WnCell wncell_1 = ConstructWnCell(_e101, 0.0);
+        return wncell_1;
+    }
+    uint _e105 = whole_1.x;
+    float low = float(_e105);
+    uint _e108 = whole_1.x;
+    uint _e111 = whole_1.y;
+    float _e118 = part_1;
+    const WnCell wncell_2 = ConstructWnCell(uint2(~(_e108), (~(_e111) & 16383u)), ((low + 1.0) - (low + _e118)));
+    return wncell_2;
+}
+
+float wn_band_coordinate(float x_11, int e_2, uint axis_2, uint n_11)
+{
+    float r_2 = (float)0;
+
+    float nf = float(n_11);
+    const WnSplit _e6 = wn_scaled_split(abs(x_11), e_2, n_11);
+    r_2 = (float(_e6.cell) + _e6.frac_);
+    if (((asuint(x_11) >> 31u) != 0u)) {
+        r_2 = (float((n_11 - _e6.cell)) - _e6.frac_);
+        float _e22 = r_2;
+        if ((_e22 >= nf)) {
+            r_2 = 0.0;
+        }
+    }
+    float _e25 = r_2;
+    const uint _e26 = wn_band_offset(e_2, axis_2, n_11);
+    float z_5 = (_e25 + (float(_e26) * 0.00390625));
+    return ((z_5 < nf) ? z_5 : (z_5 - nf));
+}
+
+float wn_vertex_offset(uint2 h_1, uint axis_3, uint n_12)
+{
+    uint word_1 = ((axis_3 >= 2u) ? h_1.y : h_1.x);
+    uint bits_3 = ((word_1 >> (16u * (axis_3 & 1u))) & 65535u);
+    return (float(((bits_3 * n_12) >> 8u)) * 0.00390625);
+}
+
+float wn_offset_point(float base, float offset, uint n_13)
+{
+    float x_12 = (float)0;
+
+    float nf_1 = float(n_13);
+    float z_6 = (base + offset);
+    x_12 = ((z_6 < nf_1) ? z_6 : (z_6 - nf_1));
+    float _e9 = x_12;
+    if (!((_e9 < nf_1))) {
+        x_12 = 0.0;
+    }
+    float _e13 = x_12;
+    return _e13;
+}
+
+float wn_aperiodic_band_2d(Texture2D<float4> tile_18, float2 p_14, int e_3, uint n_14)
+{
+    uint2 lo = (uint2)0;
+    uint2 hi = (uint2)0;
+    float2 d = (float2)0;
+    uint2 order = uint2(0u, 1u);
+    float acc = 0.0;
+    float weight_sq = 0.0;
+    uint j = 0u;
+    float len_sq = (float)0;
+    float sum_8 = (float)0;
+
+    const float _e6 = wn_band_coordinate(p_14.x, e_3, 0u, n_14);
+    const float _e9 = wn_band_coordinate(p_14.y, e_3, 1u, n_14);
+    float2 base_1 = float2(_e6, _e9);
+    const int _e11 = wn_cell_log2_(n_14);
+    int ce = asint(asuint(e_3) - asuint(_e11));
+    const WnCell _e14 = wn_cell_split(p_14.x, ce);
+    const WnCell _e16 = wn_cell_split(p_14.y, ce);
+    lo = uint2(_e14.cell.x, _e16.cell.x);
+    hi = uint2(_e14.cell.y, _e16.cell.y);
+    d = float2(_e14.frac_, _e16.frac_);
+    float _e38 = d.y;
+    float _e40 = d.x;
+    if ((_e38 > _e40)) {
+        order = uint2(1u, 0u);
+    }
+    const uint2 _e45 = wn_band_seed(e_3);
+    uint2 loop_bound_15 = uint2(4294967295u, 4294967295u);
+    bool loop_init_15 = true;
+    while(true) {
+        if (all(loop_bound_15 == uint2(0u, 0u))) { break; }
+        loop_bound_15 -= uint2(loop_bound_15.y == 0u, 1u);
+        if (!loop_init_15) {
+            uint _e164 = j;
+            j = (_e164 + 1u);
+        }
+        loop_init_15 = false;
+        uint _e52 = j;
+        if ((_e52 <= 2u)) {
+        } else {
+            break;
+        }
+        {
+            uint _e55 = j;
+            if ((_e55 > 0u)) {
+                uint _e58 = j;
+                uint axis_4 = order[min(uint((_e58 - 1u)), 1u)];
+                uint _e64 = lo[min(uint(axis_4), 1u)];
+                uint _e66 = hi[min(uint(axis_4), 1u)];
+                const uint2 _e71 = wn_add64_(uint2(_e64, _e66), uint2(1u, 0u));
+                lo[min(uint(axis_4), 1u)] = _e71.x;
+                hi[min(uint(axis_4), 1u)] = (_e71.y & 16383u);
+                float _e80 = d[min(uint(axis_4), 1u)];
+                d[min(uint(axis_4), 1u)] = (_e80 - 1.0);
+            }
+            len_sq = 0.0;
+            sum_8 = 0.0;
+            float _e87 = len_sq;
+            float _e89 = d.x;
+            float _e91 = d.x;
+            len_sq = (_e87 + (_e89 * _e91));
+            float _e94 = sum_8;
+            float _e96 = d.x;
+            sum_8 = (_e94 + _e96);
+            float _e98 = len_sq;
+            float _e100 = d.y;
+            float _e102 = d.y;
+            len_sq = (_e98 + (_e100 * _e102));
+            float _e105 = sum_8;
+            float _e107 = d.y;
+            sum_8 = (_e105 + _e107);
+            float _e109 = len_sq;
+            float _e110 = sum_8;
+            float _e111 = sum_8;
+            float y_sq = (_e109 - ((_e110 * _e111) / 3.0));
+            float k_3 = (0.5 - y_sq);
+            if (!((k_3 > 0.0))) {
+                continue;
+            }
+            float w_2 = (k_3 * k_3);
+            uint _e123 = lo.x;
+            uint _e125 = hi.x;
+            const uint2 _e128 = wn_mix64_((_e45 ^ uint2(_e123, _e125)));
+            uint _e130 = lo.y;
+            uint _e132 = hi.y;
+            const uint2 _e135 = wn_mix64_((_e128 ^ uint2(_e130, _e132)));
+            const float _e138 = wn_vertex_offset(_e135, 0u, n_14);
+            const float _e139 = wn_offset_point(base_1.x, _e138, n_14);
+            const float _e142 = wn_vertex_offset(_e135, 1u, n_14);
+            const float _e143 = wn_offset_point(base_1.y, _e142, n_14);
+            float2 q = float2(_e139, _e143);
+            const WnAxis _e146 = wn_lattice(q.x, n_14);
+            const WnAxis _e148 = wn_lattice(q.y, n_14);
+            const uint3 _e150 = wn_neighbours(_e146.mid, n_14);
+            const uint3 _e152 = wn_neighbours(_e148.mid, n_14);
+            const float3 _e154 = wn_weights(_e146.t);
+            const float3 _e156 = wn_weights(_e148.t);
+            const float _e157 = wn_sum_2d(tile_18, _e150, _e152, _e154, _e156);
+            float _e158 = acc;
+            acc = (_e158 + (w_2 * _e157));
+            float _e161 = weight_sq;
+            weight_sq = (_e161 + (w_2 * w_2));
+        }
+    }
+    float _e167 = weight_sq;
+    if ((_e167 > 0.0)) {
+        float _e170 = acc;
+        float _e171 = weight_sq;
+        return (_e170 / sqrt(_e171));
+    }
+    return 0.0;
+}
+
+float wn_aperiodic_band_3d(Texture3D<float4> tile_19, float3 p_15, int e_4, uint n_15)
+{
+    uint3 lo_1 = (uint3)0;
+    uint3 hi_1 = (uint3)0;
+    float3 d_1 = (float3)0;
+    uint3 order_1 = uint3(0u, 1u, 2u);
+    float acc_1 = 0.0;
+    float weight_sq_1 = 0.0;
+    uint j_1 = 0u;
+    float len_sq_1 = (float)0;
+    float sum_9 = (float)0;
+
+    const float _e6 = wn_band_coordinate(p_15.x, e_4, 0u, n_15);
+    const float _e9 = wn_band_coordinate(p_15.y, e_4, 1u, n_15);
+    const float _e12 = wn_band_coordinate(p_15.z, e_4, 2u, n_15);
+    float3 base_2 = float3(_e6, _e9, _e12);
+    const int _e14 = wn_cell_log2_(n_15);
+    int ce_1 = asint(asuint(e_4) - asuint(_e14));
+    const WnCell _e17 = wn_cell_split(p_15.x, ce_1);
+    const WnCell _e19 = wn_cell_split(p_15.y, ce_1);
+    const WnCell _e21 = wn_cell_split(p_15.z, ce_1);
+    lo_1 = uint3(_e17.cell.x, _e19.cell.x, _e21.cell.x);
+    hi_1 = uint3(_e17.cell.y, _e19.cell.y, _e21.cell.y);
+    d_1 = float3(_e17.frac_, _e19.frac_, _e21.frac_);
+    uint _e49 = order_1.y;
+    float _e51 = d_1[min(uint(_e49), 2u)];
+    uint _e53 = order_1.x;
+    float _e55 = d_1[min(uint(_e53), 2u)];
+    if ((_e51 > _e55)) {
+        uint3 _e57 = order_1;
+        order_1 = _e57.yxz;
+    }
+    uint _e60 = order_1.z;
+    float _e62 = d_1[min(uint(_e60), 2u)];
+    uint _e64 = order_1.y;
+    float _e66 = d_1[min(uint(_e64), 2u)];
+    if ((_e62 > _e66)) {
+        uint3 _e68 = order_1;
+        order_1 = _e68.xzy;
+        uint _e71 = order_1.y;
+        float _e73 = d_1[min(uint(_e71), 2u)];
+        uint _e75 = order_1.x;
+        float _e77 = d_1[min(uint(_e75), 2u)];
+        if ((_e73 > _e77)) {
+            uint3 _e79 = order_1;
+            order_1 = _e79.yxz;
+        }
+    }
+    const uint2 _e81 = wn_band_seed(e_4);
+    uint2 loop_bound_16 = uint2(4294967295u, 4294967295u);
+    bool loop_init_16 = true;
+    while(true) {
+        if (all(loop_bound_16 == uint2(0u, 0u))) { break; }
+        loop_bound_16 -= uint2(loop_bound_16.y == 0u, 1u);
+        if (!loop_init_16) {
+            uint _e228 = j_1;
+            j_1 = (_e228 + 1u);
+        }
+        loop_init_16 = false;
+        uint _e88 = j_1;
+        if ((_e88 <= 3u)) {
+        } else {
+            break;
+        }
+        {
+            uint _e91 = j_1;
+            if ((_e91 > 0u)) {
+                uint _e94 = j_1;
+                uint axis_5 = order_1[min(uint((_e94 - 1u)), 2u)];
+                uint _e100 = lo_1[min(uint(axis_5), 2u)];
+                uint _e102 = hi_1[min(uint(axis_5), 2u)];
+                const uint2 _e107 = wn_add64_(uint2(_e100, _e102), uint2(1u, 0u));
+                lo_1[min(uint(axis_5), 2u)] = _e107.x;
+                hi_1[min(uint(axis_5), 2u)] = (_e107.y & 16383u);
+                float _e116 = d_1[min(uint(axis_5), 2u)];
+                d_1[min(uint(axis_5), 2u)] = (_e116 - 1.0);
+            }
+            len_sq_1 = 0.0;
+            sum_9 = 0.0;
+            float _e123 = len_sq_1;
+            float _e125 = d_1.x;
+            float _e127 = d_1.x;
+            len_sq_1 = (_e123 + (_e125 * _e127));
+            float _e130 = sum_9;
+            float _e132 = d_1.x;
+            sum_9 = (_e130 + _e132);
+            float _e134 = len_sq_1;
+            float _e136 = d_1.y;
+            float _e138 = d_1.y;
+            len_sq_1 = (_e134 + (_e136 * _e138));
+            float _e141 = sum_9;
+            float _e143 = d_1.y;
+            sum_9 = (_e141 + _e143);
+            float _e145 = len_sq_1;
+            float _e147 = d_1.z;
+            float _e149 = d_1.z;
+            len_sq_1 = (_e145 + (_e147 * _e149));
+            float _e152 = sum_9;
+            float _e154 = d_1.z;
+            sum_9 = (_e152 + _e154);
+            float _e156 = len_sq_1;
+            float _e157 = sum_9;
+            float _e158 = sum_9;
+            float y_sq_1 = (_e156 - ((_e157 * _e158) / 4.0));
+            float k_4 = (0.5 - y_sq_1);
+            if (!((k_4 > 0.0))) {
+                continue;
+            }
+            float w_3 = (k_4 * k_4);
+            uint _e170 = lo_1.x;
+            uint _e172 = hi_1.x;
+            const uint2 _e175 = wn_mix64_((_e81 ^ uint2(_e170, _e172)));
+            uint _e177 = lo_1.y;
+            uint _e179 = hi_1.y;
+            const uint2 _e182 = wn_mix64_((_e175 ^ uint2(_e177, _e179)));
+            uint _e184 = lo_1.z;
+            uint _e186 = hi_1.z;
+            const uint2 _e189 = wn_mix64_((_e182 ^ uint2(_e184, _e186)));
+            const float _e192 = wn_vertex_offset(_e189, 0u, n_15);
+            const float _e193 = wn_offset_point(base_2.x, _e192, n_15);
+            const float _e196 = wn_vertex_offset(_e189, 1u, n_15);
+            const float _e197 = wn_offset_point(base_2.y, _e196, n_15);
+            const float _e200 = wn_vertex_offset(_e189, 2u, n_15);
+            const float _e201 = wn_offset_point(base_2.z, _e200, n_15);
+            float3 q_1 = float3(_e193, _e197, _e201);
+            const WnAxis _e204 = wn_lattice(q_1.x, n_15);
+            const WnAxis _e206 = wn_lattice(q_1.y, n_15);
+            const WnAxis _e208 = wn_lattice(q_1.z, n_15);
+            const uint3 _e210 = wn_neighbours(_e204.mid, n_15);
+            const uint3 _e212 = wn_neighbours(_e206.mid, n_15);
+            const uint3 _e214 = wn_neighbours(_e208.mid, n_15);
+            const float3 _e216 = wn_weights(_e204.t);
+            const float3 _e218 = wn_weights(_e206.t);
+            const float3 _e220 = wn_weights(_e208.t);
+            const float _e221 = wn_sum_3d(tile_19, _e210, _e212, _e214, _e216, _e218, _e220);
+            float _e222 = acc_1;
+            acc_1 = (_e222 + (w_3 * _e221));
+            float _e225 = weight_sq_1;
+            weight_sq_1 = (_e225 + (w_3 * w_3));
+        }
+    }
+    float _e231 = weight_sq_1;
+    if ((_e231 > 0.0)) {
+        float _e234 = acc_1;
+        float _e235 = weight_sq_1;
+        return (_e234 / sqrt(_e235));
+    }
+    return 0.0;
+}
+
+float wavelet_noise_multiband_aperiodic_2d(Texture2D<float4> tile_20, float2 p_16, WnBands bands_7, float s_8)
+{
+    bool local_32 = (bool)0;
+    float sum_10 = 0.0;
+    uint b_10 = 0u;
+
+    const bool _e5 = wn_is_finite(p_16.x);
+    if (_e5) {
+        const bool _e9 = wn_is_finite(p_16.y);
+        local_32 = _e9;
+    } else {
+        local_32 = false;
+    }
+    bool _e11 = local_32;
+    if (!(_e11)) {
+        return 0.0;
+    }
+    uint n_27 = NagaDimensions2D(tile_20).x;
+    uint2 loop_bound_17 = uint2(4294967295u, 4294967295u);
+    bool loop_init_17 = true;
+    while(true) {
+        if (all(loop_bound_17 == uint2(0u, 0u))) { break; }
+        loop_bound_17 -= uint2(loop_bound_17.y == 0u, 1u);
+        if (!loop_init_17) {
+            uint _e51 = b_10;
+            b_10 = (_e51 + 1u);
+        }
+        loop_init_17 = false;
+        uint _e20 = b_10;
+        if ((_e20 < min(bands_7.count, 16u))) {
+        } else {
+            break;
+        }
+        {
+            uint _e25 = b_10;
+            const float _e26 = wn_band_fade(bands_7, _e25, s_8);
+            if ((_e26 == 0.0)) {
+                break;
+            }
+            uint _e30 = b_10;
+            uint _e34 = b_10;
+            float weight_6 = (bands_7.weights[min(uint((_e30 >> 2u)), 3u)][min(uint((_e34 & 3u)), 3u)] * _e26);
+            if ((weight_6 == 0.0)) {
+                continue;
+            }
+            uint _e42 = b_10;
+            int e_13 = asint(asuint(asint(asuint(bands_7.first_band) + asuint(int(_e42)))) + asuint(int(1)));
+            float _e47 = sum_10;
+            const float _e48 = wn_aperiodic_band_2d(tile_20, p_16, e_13, n_27);
+            sum_10 = (_e47 + (weight_6 * _e48));
+        }
+    }
+    float _e54 = sum_10;
+    return (_e54 * bands_7.scale);
+}
+
+float wavelet_noise_multiband_aperiodic_3d(Texture3D<float4> tile_21, float3 p_17, WnBands bands_8, float s_9)
+{
+    bool local_33 = (bool)0;
+    bool local_34 = (bool)0;
+    float sum_11 = 0.0;
+    uint b_11 = 0u;
+
+    const bool _e5 = wn_is_finite(p_17.x);
+    if (_e5) {
+        const bool _e9 = wn_is_finite(p_17.y);
+        local_33 = _e9;
+    } else {
+        local_33 = false;
+    }
+    bool _e11 = local_33;
+    if (_e11) {
+        const bool _e15 = wn_is_finite(p_17.z);
+        local_34 = _e15;
+    } else {
+        local_34 = false;
+    }
+    bool _e17 = local_34;
+    if (!(_e17)) {
+        return 0.0;
+    }
+    uint n_28 = NagaDimensions3D(tile_21).x;
+    uint2 loop_bound_18 = uint2(4294967295u, 4294967295u);
+    bool loop_init_18 = true;
+    while(true) {
+        if (all(loop_bound_18 == uint2(0u, 0u))) { break; }
+        loop_bound_18 -= uint2(loop_bound_18.y == 0u, 1u);
+        if (!loop_init_18) {
+            uint _e57 = b_11;
+            b_11 = (_e57 + 1u);
+        }
+        loop_init_18 = false;
+        uint _e26 = b_11;
+        if ((_e26 < min(bands_8.count, 16u))) {
+        } else {
+            break;
+        }
+        {
+            uint _e31 = b_11;
+            const float _e32 = wn_band_fade(bands_8, _e31, s_9);
+            if ((_e32 == 0.0)) {
+                break;
+            }
+            uint _e36 = b_11;
+            uint _e40 = b_11;
+            float weight_7 = (bands_8.weights[min(uint((_e36 >> 2u)), 3u)][min(uint((_e40 & 3u)), 3u)] * _e32);
+            if ((weight_7 == 0.0)) {
+                continue;
+            }
+            uint _e48 = b_11;
+            int e_14 = asint(asuint(asint(asuint(bands_8.first_band) + asuint(int(_e48)))) + asuint(int(1)));
+            float _e53 = sum_11;
+            const float _e54 = wn_aperiodic_band_3d(tile_21, p_17, e_14, n_28);
+            sum_11 = (_e53 + (weight_7 * _e54));
+        }
+    }
+    float _e60 = sum_11;
+    return (_e60 * bands_8.scale);
 }
 

@@ -9,20 +9,13 @@
 mod common;
 
 use common::*;
-use wavelet_noise::{Bands, FadeWindow, Footprint, FootprintBands, Tile};
+use wavelet_noise::{Decorrelation, Footprint};
 use wavelet_noise_gpu::{bands_uniform, SHADER};
 use wgpu::util::DeviceExt as _;
 
 /// The compute entry points: one per shader function. `a` and `b` hold each point's inputs,
 /// `out` its results.
 const HARNESS: &str = r#"
-@group(0) @binding(0) var tile2: texture_2d<f32>;
-@group(0) @binding(1) var tile3: texture_3d<f32>;
-@group(0) @binding(2) var<uniform> bands: WnBands;
-@group(0) @binding(3) var<storage, read> a: array<vec4<f32>>;
-@group(0) @binding(4) var<storage, read> b: array<vec4<f32>>;
-@group(0) @binding(5) var<storage, read_write> out: array<vec4<f32>>;
-
 @compute @workgroup_size(64)
 fn plain_2d(@builtin(global_invocation_id) id: vec3<u32>) {
     let i = id.x;
@@ -297,28 +290,9 @@ fn exact_derivatives(rng: &mut Rng) -> Vec<[f32; 4]> {
 
 #[test]
 fn every_shader_function_matches_the_crate_on_a_gpu() {
-    if std::env::var_os("XDG_RUNTIME_DIR").is_none() {
-        // Silences a harmless warning of the Vulkan loader.
-        std::env::set_var("XDG_RUNTIME_DIR", std::env::temp_dir());
-    }
-    const N2: usize = 64;
-    const N3: usize = 32;
-    let t2 = Tile::<_, N2, 2>::generate(vec![0.0f32; N2 * N2], 2005).unwrap();
-    let t3 = Tile::<_, N3, 3>::generate(vec![0.0f32; N3 * N3 * N3], 2005).unwrap();
-    let (gpu, adapter) = match Gpu::new(
-        t2.coefficients(),
-        N2 as u32,
-        t3.coefficients(),
-        N3 as u32,
-        HARNESS,
-    ) {
-        Ok(g) => g,
-        Err(why) => {
-            println!("SKIP: no GPU adapter ({why}); the GPU functions were not run");
-            return;
-        }
+    let Some((t2, t3, gpu)) = start(HARNESS, "the GPU functions") else {
+        return;
     };
-    println!("gpu: adapter {adapter}");
     let (c2, c3) = (largest(t2.coefficients()), largest(t3.coefficients()));
     let mut rng = Rng(0x5eed_0016);
     let none = [0u32; 24];
@@ -396,16 +370,7 @@ fn every_shader_function_matches_the_crate_on_a_gpu() {
 
     // Multiband noise: the paper's window (`Bands`), the default `FootprintBands` window with
     // all 16 weights, and a centred window.
-    let paper = Bands::new(-3, [1.0, 0.5, 0.25, 0.125, 0.0625]).unwrap();
-    let mut sixteen = [0.0f32; 16];
-    for (b, w) in sixteen.iter_mut().enumerate() {
-        *w = 0.8f32.powi(b as i32) * if b == 5 { 0.0 } else { 1.0 };
-    }
-    let wide = FootprintBands::new(Bands::new(-8, sixteen).unwrap());
-    let centred = FootprintBands::with_window(
-        Bands::new(-2, [1.0, -0.7, 0.4]).unwrap(),
-        FadeWindow::CENTRED,
-    );
+    let (paper, wide, centred) = band_sets(Decorrelation::Offsets);
     let sum_w = |w: &[f32]| w.iter().map(|x| f64::from(x.abs())).sum::<f64>();
     let scale = |v: f32| 1.0 / f64::from(v).sqrt();
 
@@ -427,7 +392,7 @@ fn every_shader_function_matches_the_crate_on_a_gpu() {
                 .enumerate()
             {
                 let cpu = t2.multiband([p[0], p[1]], &$bands, p[3]);
-                let b = multiband_bound(2, $k, plain_bound(2), p[3], first, width);
+                let b = multiband_bound(2, N2, $k, plain_bound(2), p[3], first, width);
                 mb2.check(i, p, g[0], cpu, b * scale(t2.variance()) * w * c2);
             }
             let uniform3 = bands_uniform(&$bands, t3.variance()).expect("offsets");
@@ -437,7 +402,7 @@ fn every_shader_function_matches_the_crate_on_a_gpu() {
                 .enumerate()
             {
                 let cpu = t3.multiband([p[0], p[1], p[2]], &$bands, p[3]);
-                let b = multiband_bound(3, $k, plain_bound(3), p[3], first, width);
+                let b = multiband_bound(3, N3, $k, plain_bound(3), p[3], first, width);
                 mb3.check(i, p, g[0], cpu, b * scale(t3.variance()) * w * c3);
             }
             let uniformp = bands_uniform(&$bands, t3.projected_variance()).expect("offsets");
@@ -450,7 +415,7 @@ fn every_shader_function_matches_the_crate_on_a_gpu() {
             {
                 let cpu =
                     t3.multiband_projected([p[0], p[1], p[2]], [n[0], n[1], n[2]], &$bands, p[3]);
-                let b = multiband_bound(3, $k, projected_bound(), p[3], first, width);
+                let b = multiband_bound(3, N3, $k, projected_bound(), p[3], first, width);
                 mbp.check(i, p, g[0], cpu, b * scale(t3.projected_variance()) * w * c3);
             }
         }};

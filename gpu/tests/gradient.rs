@@ -11,22 +11,15 @@
 mod common;
 
 use common::*;
-use wavelet_noise::{Bands, FadeWindow, FootprintBands, Tile};
+use wavelet_noise::{Bands, Decorrelation};
 use wavelet_noise_gpu::bands_uniform;
 
 /// Points per function and band set: fewer than the value functions' (each point evaluates a
 /// value and two or three derivatives per band, on the GPU and on the CPU).
 const GRADIENT_POINTS: usize = POINTS / 4;
 
-/// The entry points, with the bindings of gpu/tests/gpu.rs's harness.
+/// The entry points (on the harness's `BINDINGS`).
 const HARNESS: &str = r#"
-@group(0) @binding(0) var tile2: texture_2d<f32>;
-@group(0) @binding(1) var tile3: texture_3d<f32>;
-@group(0) @binding(2) var<uniform> bands: WnBands;
-@group(0) @binding(3) var<storage, read> a: array<vec4<f32>>;
-@group(0) @binding(4) var<storage, read> b: array<vec4<f32>>;
-@group(0) @binding(5) var<storage, read_write> out: array<vec4<f32>>;
-
 @compute @workgroup_size(64)
 fn multiband_gradient_2d(@builtin(global_invocation_id) id: vec3<u32>) {
     let i = id.x;
@@ -80,13 +73,14 @@ fn gradient_weight(weights: &[f32], first_band: i32, fade_end: f32, s: f32) -> f
 /// (the rounded band point); the chain-rule factor `2^e` is exact on both sides.
 fn multiband_gradient_bound(
     d: usize,
+    n: usize,
     k: usize,
     value: f64,
     s: f32,
     first_band: i32,
     width: f32,
 ) -> f64 {
-    2.0 * multiband_bound(d, k, value, s, first_band, width)
+    2.0 * multiband_bound(d, n, k, value, s, first_band, width)
 }
 
 /// The in-plane gradient of projected noise is `g = n (n·h) - h`, with `h_i` the terms of the
@@ -107,28 +101,9 @@ fn projected_gradient_value_bound() -> f64 {
 
 #[test]
 fn the_multiband_gradients_match_the_crate_on_a_gpu() {
-    if std::env::var_os("XDG_RUNTIME_DIR").is_none() {
-        // Silences a harmless warning of the Vulkan loader.
-        std::env::set_var("XDG_RUNTIME_DIR", std::env::temp_dir());
-    }
-    const N2: usize = 64;
-    const N3: usize = 32;
-    let t2 = Tile::<_, N2, 2>::generate(vec![0.0f32; N2 * N2], 2005).unwrap();
-    let t3 = Tile::<_, N3, 3>::generate(vec![0.0f32; N3 * N3 * N3], 2005).unwrap();
-    let (gpu, adapter) = match Gpu::new(
-        t2.coefficients(),
-        N2 as u32,
-        t3.coefficients(),
-        N3 as u32,
-        HARNESS,
-    ) {
-        Ok(g) => g,
-        Err(why) => {
-            println!("SKIP: no GPU adapter ({why}); the GPU gradients were not run");
-            return;
-        }
+    let Some((t2, t3, gpu)) = start(HARNESS, "the GPU gradients") else {
+        return;
     };
-    println!("gpu: adapter {adapter}");
     let (c2, c3) = (largest(t2.coefficients()), largest(t3.coefficients()));
     let mut rng = Rng(0x5eed_0017);
     let scale = |v: f32| 1.0 / f64::from(v).sqrt();
@@ -136,16 +111,7 @@ fn the_multiband_gradients_match_the_crate_on_a_gpu() {
 
     // The band sets of the value functions' check: the paper's window (`Bands`), the default
     // `FootprintBands` window with all 16 weights (one of them zero), and a centred window.
-    let paper = Bands::new(-3, [1.0, 0.5, 0.25, 0.125, 0.0625]).unwrap();
-    let mut sixteen = [0.0f32; 16];
-    for (b, w) in sixteen.iter_mut().enumerate() {
-        *w = 0.8f32.powi(b as i32) * if b == 5 { 0.0 } else { 1.0 };
-    }
-    let wide = FootprintBands::new(Bands::new(-8, sixteen).unwrap());
-    let centred = FootprintBands::with_window(
-        Bands::new(-2, [1.0, -0.7, 0.4]).unwrap(),
-        FadeWindow::CENTRED,
-    );
+    let (paper, wide, centred) = band_sets(Decorrelation::Offsets);
 
     // Separate agreements for the value part (against the value bound) and the gradient.
     // (value, gradient) of the 2D, 3D and projected functions.
@@ -189,9 +155,9 @@ fn the_multiband_gradients_match_the_crate_on_a_gpu() {
             for (i, (p, g)) in pts2.iter().zip(out).enumerate() {
                 let (v, dv) = t2.multiband_with_gradient([p[0], p[1]], &$bands, p[3]);
                 let unit_bound = scale(t2.variance()) * c2;
-                let b = multiband_bound(2, $k, plain_bound(2), p[3], first, width);
+                let b = multiband_bound(2, N2, $k, plain_bound(2), p[3], first, width);
                 $ag[0].check(i, p, g[0], v, b * w * unit_bound);
-                let gb = multiband_gradient_bound(2, $k, plain_bound(2), p[3], first, width);
+                let gb = multiband_gradient_bound(2, N2, $k, plain_bound(2), p[3], first, width);
                 let gw = gradient_weight(unit, first, end, p[3]);
                 for a in 0..2 {
                     $ag[1].check(i, p, g[1 + a], dv[a], gb * gw * unit_bound);
@@ -205,9 +171,9 @@ fn the_multiband_gradients_match_the_crate_on_a_gpu() {
             for (i, (p, g)) in pts3.iter().zip(out).enumerate() {
                 let (v, dv) = t3.multiband_with_gradient([p[0], p[1], p[2]], &$bands, p[3]);
                 let unit_bound = scale(t3.variance()) * c3;
-                let b = multiband_bound(3, $k, plain_bound(3), p[3], first, width);
+                let b = multiband_bound(3, N3, $k, plain_bound(3), p[3], first, width);
                 $ag[2].check(i, p, g[0], v, b * w * unit_bound);
-                let gb = multiband_gradient_bound(3, $k, plain_bound(3), p[3], first, width);
+                let gb = multiband_gradient_bound(3, N3, $k, plain_bound(3), p[3], first, width);
                 let gw = gradient_weight(unit, first, end, p[3]);
                 for a in 0..3 {
                     $ag[3].check(i, p, g[1 + a], dv[a], gb * gw * unit_bound);
@@ -227,10 +193,18 @@ fn the_multiband_gradients_match_the_crate_on_a_gpu() {
                     p[3],
                 );
                 let unit_bound = scale(t3.projected_variance()) * c3;
-                let b = multiband_bound(3, $k, projected_bound(), p[3], first, width);
+                let b = multiband_bound(3, N3, $k, projected_bound(), p[3], first, width);
                 $ag[4].check(i, p, g[0], v, b * w * unit_bound);
                 let gb = projected_gradient_factor()
-                    * multiband_bound(3, $k, projected_gradient_value_bound(), p[3], first, width);
+                    * multiband_bound(
+                        3,
+                        N3,
+                        $k,
+                        projected_gradient_value_bound(),
+                        p[3],
+                        first,
+                        width,
+                    );
                 let gw = gradient_weight(unit, first, end, p[3]);
                 for a in 0..3 {
                     $ag[5].check(i, p, g[1 + a], dv[a], gb * gw * unit_bound);

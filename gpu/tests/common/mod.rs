@@ -1,11 +1,12 @@
-//! The harness the GPU tests share (gpu/tests/gpu.rs, gpu/tests/gradient.rs): a wgpu device on
-//! the first Vulkan adapter with the tiles bound, compute entry points run over points, the
-//! points and normals they are run at, and the comparison with the CPU and its rounding bounds
-//! (docs/gpu.md, "How exact it is"). Each test binary uses a part of it.
+//! The harness the GPU tests share (gpu/tests/gpu.rs, gradient.rs, aperiodic.rs): a wgpu
+//! device on the first Vulkan adapter with the tiles bound, compute entry points run over
+//! points, the points and normals they are run at, and the comparison with the CPU and its
+//! rounding bounds (docs/gpu.md, "How exact it is"). Each test binary uses a part of it.
 #![allow(dead_code)]
 
 use std::sync::mpsc;
 
+use wavelet_noise::{Bands, Decorrelation, FadeWindow, FootprintBands, Tile};
 use wavelet_noise_gpu::SHADER;
 use wgpu::util::DeviceExt as _;
 
@@ -17,6 +18,52 @@ pub const ULP: f64 = f32::EPSILON as f64;
 
 // ---------------------------------------------------------------------------------------------
 // The device
+
+/// The tiles' sizes: 64 x 64 in 2D, 32^3 in 3D.
+pub const N2: usize = 64;
+pub const N3: usize = 32;
+
+pub type Tile2 = Tile<Vec<f32>, N2, 2>;
+pub type Tile3 = Tile<Vec<f32>, N3, 3>;
+
+/// The two tiles every GPU test evaluates (seed 2005), and the device with the entry points
+/// `harness`, or `None` after printing a line starting with `SKIP` when there is no adapter
+/// (.ci/gpu.sh fails on that line); `what` names what was not run.
+pub fn start(harness: &str, what: &str) -> Option<(Tile2, Tile3, Gpu)> {
+    if std::env::var_os("XDG_RUNTIME_DIR").is_none() {
+        // Silences a harmless warning of the Vulkan loader.
+        std::env::set_var("XDG_RUNTIME_DIR", std::env::temp_dir());
+    }
+    let t2 = Tile::<_, N2, 2>::generate(vec![0.0f32; N2 * N2], 2005).unwrap();
+    let t3 = Tile::<_, N3, 3>::generate(vec![0.0f32; N3 * N3 * N3], 2005).unwrap();
+    match Gpu::new(
+        t2.coefficients(),
+        N2 as u32,
+        t3.coefficients(),
+        N3 as u32,
+        harness,
+    ) {
+        Ok((gpu, adapter)) => {
+            println!("gpu: adapter {adapter}");
+            Some((t2, t3, gpu))
+        }
+        Err(why) => {
+            println!("SKIP: no GPU adapter ({why}); {what} were not run");
+            None
+        }
+    }
+}
+
+/// The bindings every harness's entry points use, put between the shader and the harness: the
+/// two tiles, the bands, each point's inputs `a` and `b` and its results `out`.
+pub const BINDINGS: &str = r#"
+@group(0) @binding(0) var tile2: texture_2d<f32>;
+@group(0) @binding(1) var tile3: texture_3d<f32>;
+@group(0) @binding(2) var<uniform> bands: WnBands;
+@group(0) @binding(3) var<storage, read> a: array<vec4<f32>>;
+@group(0) @binding(4) var<storage, read> b: array<vec4<f32>>;
+@group(0) @binding(5) var<storage, read_write> out: array<vec4<f32>>;
+"#;
 
 /// A wgpu device with a harness's compute entry points, their bind group layout and the two
 /// tiles as textures.
@@ -78,7 +125,7 @@ pub fn texture(
 
 impl Gpu {
     /// The first adapter wgpu finds (Vulkan only in this build), with the compute entry points
-    /// `harness` (WGSL after the shader, bindings as in gpu/tests/gpu.rs's `HARNESS`), or why
+    /// `harness` (WGSL after the shader and [`BINDINGS`]), or why
     /// there is none.
     pub fn new(
         tile2: &[f32],
@@ -103,7 +150,7 @@ impl Gpu {
             ..Default::default()
         }))
         .map_err(|e| e.to_string())?;
-        let source = format!("{SHADER}\n{harness}");
+        let source = format!("{SHADER}\n{BINDINGS}\n{harness}");
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("wavelet_noise.wgsl + harness"),
             source: wgpu::ShaderSource::Wgsl(source.into()),
@@ -343,6 +390,33 @@ impl Rng {
     }
 }
 
+/// The band sets of the multiband checks, with `decorrelation`: the paper's window with 5 bands
+/// (exponents -2 to 2, `Bands`), the default `FootprintBands` window with all 16 weights (one of
+/// them zero; exponents -7 to 8), and a centred window with 3.
+pub fn band_sets(
+    decorrelation: Decorrelation,
+) -> (Bands<5>, FootprintBands<16>, FootprintBands<3>) {
+    let paper = Bands::new(-3, [1.0, 0.5, 0.25, 0.125, 0.0625])
+        .unwrap()
+        .with_decorrelation(decorrelation);
+    let mut sixteen = [0.0f32; 16];
+    for (b, w) in sixteen.iter_mut().enumerate() {
+        *w = 0.8f32.powi(b as i32) * if b == 5 { 0.0 } else { 1.0 };
+    }
+    let wide = FootprintBands::new(
+        Bands::new(-8, sixteen)
+            .unwrap()
+            .with_decorrelation(decorrelation),
+    );
+    let centred = FootprintBands::with_window(
+        Bands::new(-2, [1.0, -0.7, 0.4])
+            .unwrap()
+            .with_decorrelation(decorrelation),
+        FadeWindow::CENTRED,
+    );
+    (paper, wide, centred)
+}
+
 /// Special points every function sees: non-finite coordinates, zero and signed zero.
 pub fn specials() -> Vec<[f32; 4]> {
     let mut v = Vec::new();
@@ -352,13 +426,26 @@ pub fn specials() -> Vec<[f32; 4]> {
         v.push([0.5, 1.5, x, f32::NEG_INFINITY]);
     }
     v.push([0.0, -0.0, 0.0, f32::NEG_INFINITY]);
+    v.push([-0.0, -0.0, -0.0, f32::NEG_INFINITY]);
     v
 }
 
+/// `count` points, [`specials`] first, with coordinates drawn by [`Rng::coordinate`] and, with
+/// `with_s`, a footprint by [`Rng::s`] (else 0).
 pub fn points(rng: &mut Rng, n: f64, count: usize, with_s: bool) -> Vec<[f32; 4]> {
+    points_drawn(rng, count, with_s, |rng| rng.coordinate(n))
+}
+
+/// [`points`] with the coordinates drawn by `coordinate`.
+pub fn points_drawn(
+    rng: &mut Rng,
+    count: usize,
+    with_s: bool,
+    mut coordinate: impl FnMut(&mut Rng) -> f32,
+) -> Vec<[f32; 4]> {
     let mut v = specials();
     while v.len() < count {
-        let p = [0; 3].map(|_| rng.coordinate(n));
+        let p = [0; 3].map(|_| coordinate(rng));
         let s = if with_s { rng.s() } else { 0.0 };
         v.push([p[0], p[1], p[2], s]);
     }
@@ -464,21 +551,60 @@ pub fn projected_bound() -> f64 {
     (3.0 * 16.0 * 4.0 + 2.0 * 40.0) * ULP
 }
 
-/// The bound on multiband noise per unit of `scale · Σ_b |w_b| · max|c|` at footprint `s`:
-/// each band's value as `plain_bound` (or `projected_bound`), plus the band point, whose
-/// fraction plus offset rounds once in `f32` (moving the value by at most its gradient, 2 per
-/// axis and unit coefficient, times one ulp of 2), plus the `f32` sum of `K` bands and the
-/// scale, plus the fade: `j = s + first_band + b` rounds once in `f32` (absolute `ulp(|j|)`),
-/// which moves a fade by that over the window's width.
-pub fn multiband_bound(d: usize, k: usize, value: f64, s: f32, first_band: i32, width: f32) -> f64 {
-    let point = 2.0 * d as f64 * 2.0 * ULP;
+/// The bound on multiband noise per unit of `scale · Σ_b |w_b| · max|c|` at footprint `s`, for
+/// a tile of `n` lattice points per axis: each band's value as `plain_bound` (or
+/// `projected_bound`), plus the band point ([`band_point_bound`] per axis, which moves the value
+/// by at most its gradient, 2 per axis and unit coefficient: the B-spline's derivative weights
+/// sum to at most 2 in magnitude), plus [`sum_and_fade_bound`]. The projected bands take the
+/// same slope, which is not derived for them: their weights are stretched along the normal, and
+/// sampled over unit normals and cell offsets the sum over the box and the axes of
+/// `|∂w/∂p_b|` reaches about 9.5, above the `2D = 6` taken here.
+pub fn multiband_bound(
+    d: usize,
+    n: usize,
+    k: usize,
+    value: f64,
+    s: f32,
+    first_band: i32,
+    width: f32,
+) -> f64 {
+    let point = 2.0 * d as f64 * band_point_bound(n);
+    value + point + sum_and_fade_bound(k, s, first_band, width)
+}
+
+/// How far the GPU's and the CPU's band points of one `f32` coordinate may lie apart, in units
+/// of the band's lattice, for a tile of `n` lattice points per axis. With `P` the power of two
+/// at or above `n`, an `f32` below `N` has an ulp of at most `P 2^-24 = P u / 2`, one below `2N`
+/// at most `P u`, one below 1 at most `u / 2` and one below 2 at most `u`:
+/// - the CPU (src/bands/geometry.rs `band_lane`, `band_coordinate`; docs/numerical-guarantees.md)
+///   reduces `x 2^e` modulo `N` exactly but for a negative one above `-N / 2`, whose `x + N`
+///   rounds to nearest below `N` (`P u / 4`), then adds the band's offset (in `[0, N)`) and
+///   rounds to nearest below `2N` (`P u / 2`); the final `- N` is exact;
+/// - the shader splits `x 2^e` into its cell and fraction exactly but for a negative one, whose
+///   `1 - part` rounds below 1 (either neighbour: `u / 2`), then adds the offset's fraction and
+///   rounds below 2 (`u`); the final `- 1` is exact;
+/// - a scaling `x 2^e` with `e < 0` that lands among the subnormals rounds (the CPU) or may be
+///   flushed to zero (a GPU): below `2^-126` on either side.
+///
+/// So they differ by at most `(3P / 4 + 3 / 2) u + 2^-125`, a difference that the rounding at
+/// the ulp of `2N` dominates for every tile of more than 2 points.
+pub fn band_point_bound(n: usize) -> f64 {
+    let p = n.next_power_of_two() as f64;
+    (0.75 * p + 1.5) * ULP + 2f64.powi(-125)
+}
+
+/// The band sum's and the fade's part of [`multiband_bound`]: the `f32` sum of `K` bands and
+/// the scale, `(K + 4) u`, and `j = s + first_band + b` rounded once in `f32` (absolute
+/// `ulp(|j|)`, at most `(|s| + |first_band| + K) u`), which moves a fade by that over the
+/// window's width.
+pub fn sum_and_fade_bound(k: usize, s: f32, first_band: i32, width: f32) -> f64 {
     let sum = (k + 4) as f64 * ULP;
     let j = if s.is_finite() {
         (f64::from(s.abs()) + f64::from(first_band.unsigned_abs()) + k as f64) * ULP
     } else {
         0.0
     };
-    value + point + sum + j / f64::from(width.max(f32::MIN_POSITIVE))
+    sum + j / f64::from(width.max(f32::MIN_POSITIVE))
 }
 
 pub fn largest(c: &[f32]) -> f64 {
