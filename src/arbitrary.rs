@@ -31,11 +31,16 @@ fn finite_f64(u: &mut Unstructured<'_>) -> Result<f64> {
 }
 
 impl<'a> Arbitrary<'a> for Decorrelation {
+    /// All three variants from one byte, as `bool` reads it: an even byte is
+    /// [`Decorrelation::Offsets`], `1 mod 4` [`Decorrelation::Rotations`], `3 mod 4`
+    /// [`Decorrelation::Aperiodic`]. An input decodes the same values after the decorrelation as
+    /// when only the first two were generated, so the fuzz corpora keep their coverage.
     fn arbitrary(u: &mut Unstructured<'a>) -> Result<Self> {
-        Ok(if u.arbitrary()? {
-            Decorrelation::Rotations
-        } else {
-            Decorrelation::Offsets
+        let byte: u8 = u.arbitrary()?;
+        Ok(match byte & 3 {
+            0 | 2 => Decorrelation::Offsets,
+            1 => Decorrelation::Rotations,
+            _ => Decorrelation::Aperiodic,
         })
     }
 }
@@ -198,5 +203,46 @@ mod tests {
             let radius = options.filter.radius();
             assert!((1..=MAX_ANALYSIS_RADIUS).contains(&radius));
         }
+    }
+
+    /// Every decorrelation is generated, alone and inside bands: a harness reaches the
+    /// offsets, the rotations and the aperiodic blend.
+    #[test]
+    fn every_decorrelation_is_generated() {
+        let all = [
+            Decorrelation::Offsets,
+            Decorrelation::Rotations,
+            Decorrelation::Aperiodic,
+        ];
+        for (byte, expected) in [
+            (0u8, 0),
+            (1, 1),
+            (2, 0),
+            (3, 2),
+            (0xfe, 0),
+            (0xfd, 1),
+            (0xff, 2),
+        ] {
+            let got: Decorrelation = Unstructured::new(&[byte]).arbitrary().unwrap();
+            assert_eq!(got, all[expected], "byte {byte:#x}");
+        }
+        let mut seen = [false; 3];
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut bytes = [0u8; 64];
+        for _ in 0..300 {
+            for b in &mut bytes {
+                state ^= state << 13;
+                state ^= state >> 7;
+                state ^= state << 17;
+                *b = (state >> 24) as u8;
+            }
+            let bands: Bands<2> = Unstructured::new(&bytes).arbitrary().unwrap();
+            let index = all
+                .iter()
+                .position(|&d| d == bands.decorrelation())
+                .unwrap();
+            seen[index] = true;
+        }
+        assert_eq!(seen, [true; 3]);
     }
 }

@@ -62,6 +62,46 @@
 #define WN_EVAL_MULTIBAND_PROJECTED 3
 
 /**
+ * `WnEval::mode`: the plain noise and its gradient (`wn_sample_gradient`): `d + 1` floats per
+ * point, `[value, d/dp0, ..., d/dp(d-1)]`, point after point.
+ */
+#define WN_EVAL_PLAIN_GRADIENT 4
+
+/**
+ * `WnEval::mode`: multiband noise and its gradient (`wn_multiband_gradient`): `d + 1` floats
+ * per point, `[value, d/dp0, ..., d/dp(d-1)]`, point after point.
+ */
+#define WN_EVAL_MULTIBAND_GRADIENT 5
+
+/**
+ * `WnEval::mode`: multiband projected noise and its gradient in the surface's plane (the
+ * component along the normal is zero); 3D tiles only: 4 floats per point,
+ * `[value, d/dx, d/dy, d/dz]`, point after point.
+ */
+#define WN_EVAL_MULTIBAND_PROJECTED_GRADIENT 6
+
+/**
+ * Or-ed into `WnEval::mode` of a multiband mode: a fixed offset per band (the default, also
+ * when no decorrelation is or-ed in), the core's `Decorrelation::Offsets`.
+ */
+#define WN_DECORRELATION_OFFSETS 0
+
+/**
+ * Or-ed into `WnEval::mode` of a multiband mode: the offset and a fixed rational rotation per
+ * band on 2D and 3D tiles (1D and 4D tiles: the offsets alone), the core's
+ * `Decorrelation::Rotations`.
+ */
+#define WN_DECORRELATION_ROTATIONS 256
+
+/**
+ * Or-ed into `WnEval::mode` of a multiband mode: noise that does not repeat, each band a
+ * variance-preserving blend of `d + 1` randomly offset lookups per simplex of a cell grid, the
+ * core's `Decorrelation::Aperiodic`. Costs up to `d + 1` lookups per band; not seamless, and
+ * not in the gradient modes (`WN_ERR_UNSUPPORTED`).
+ */
+#define WN_DECORRELATION_APERIODIC 512
+
+/**
  * The result of every fallible call. `WN_OK` is zero; every error is positive. On an error the
  * call's outputs are left unwritten (except `wn_tile_new*`, which set `*out` to NULL), and
  * after `WN_ERR_PANIC` they are unspecified.
@@ -135,8 +175,10 @@ typedef struct WnTile WnTile;
  */
 typedef struct WnEval {
     /**
-     * One of `WN_EVAL_PLAIN`, `WN_EVAL_PROJECTED`, `WN_EVAL_MULTIBAND`,
-     * `WN_EVAL_MULTIBAND_PROJECTED`; anything else is `WN_ERR_UNSUPPORTED`.
+     * One of the `WN_EVAL_*` modes; in a multiband mode (`WN_EVAL_MULTIBAND`,
+     * `WN_EVAL_MULTIBAND_PROJECTED` and their `_GRADIENT` modes) or-ed with at most one of the
+     * `WN_DECORRELATION_*` constants (none: offsets). Anything else, a decorrelation in a mode
+     * without bands and aperiodic bands in a gradient mode included, is `WN_ERR_UNSUPPORTED`.
      */
     uint32_t mode;
     /**
@@ -476,21 +518,25 @@ enum WnStatus wn_multiband_4d(const struct WnTile *tile,
                               float *out);
 
 /**
- * Fill `out[0..count]` with `eval` (NULL: plain noise) at the points
+ * Fill `out` with `eval` (NULL: plain noise) at the `count` points
  * `p_i[a] = origin[a] + (double)i * step[a]`, `a < dims` (one product and one sum per
  * coordinate, in double: no error accumulates along the row). The values equal those of the
- * single-point calls at the same points.
+ * single-point calls at the same points. A value mode writes one float per point,
+ * `out[0..count]`; a gradient mode (`WN_EVAL_*_GRADIENT`) writes `d + 1` per point,
+ * `out[i * (d + 1)]` the value at point `i` and `out[i * (d + 1) + 1 + a]` its derivative along
+ * axis `a`, `(d + 1) * count` floats in all.
  *
  * Errors, in the order checked: `WN_ERR_NULL` / `WN_ERR_ALIGN` (`tile`, `eval`'s alignment,
  * `origin`, `step`, `out`), `WN_ERR_DIMENSION` (`dims != d`, or a projected mode on a tile
- * that is not 3D), `WN_ERR_UNSUPPORTED` (an unknown mode), the band errors of
- * `wn_multiband`, `WN_ERR_SIZE` (`count` floats exceed the address space). Nothing is
- * written on an error.
+ * that is not 3D), `WN_ERR_UNSUPPORTED` (an unknown mode or decorrelation, or a decorrelation
+ * in a mode without bands), the band errors of `wn_multiband`, `WN_ERR_SIZE` (the output's
+ * floats exceed the address space). Nothing is written on an error.
  *
  * # Safety
  * `tile` must be a live tile; `eval` NULL or a readable `WnEval` (with `band_count` readable
  * weights in the multiband modes); `origin` and `step` valid for reading `dims` doubles;
- * `out` valid for writing `count` floats and overlapping none of the inputs.
+ * `out` valid for writing `count` floats (`(d + 1) * count` in a gradient mode) and
+ * overlapping none of the inputs.
  */
 enum WnStatus wn_fill_row(const struct WnTile *tile,
                           const struct WnEval *eval,
@@ -501,20 +547,23 @@ enum WnStatus wn_fill_row(const struct WnTile *tile,
                           float *out);
 
 /**
- * Fill a `width` x `height` plane: row `j` (at `out + j * row_stride`, `row_stride >= width`
- * floats apart) is `wn_fill_row` from the origin `o_j[a] = origin[a] + (double)j * step_v[a]`
- * with step `step_u`, so `out[j * row_stride + i]` is `eval` at `o_j + (double)i * step_u`.
- * The floats between rows (`row_stride > width`) are not touched, so a plane can fill a
- * sub-rectangle of a larger image.
+ * Fill a `width` x `height` plane: row `j` (at `out + j * row_stride`, `row_stride` floats
+ * apart) is `wn_fill_row` of `width` points from the origin
+ * `o_j[a] = origin[a] + (double)j * step_v[a]` with step `step_u`, so `out[j * row_stride + i]`
+ * is `eval` at `o_j + (double)i * step_u`. A row holds `width` floats, or `(d + 1) * width` in
+ * a gradient mode (point `i` of row `j` at `out[j * row_stride + i * (d + 1)]`, laid out as in
+ * `wn_fill_row`), and `row_stride` must be at least that. The floats between rows are not
+ * touched, so a plane can fill a sub-rectangle of a larger image.
  *
  * Errors: as `wn_fill_row` (`step_v` is checked after `step_u`), and `WN_ERR_SIZE` if
- * `row_stride < width` or the plane's extent overflows. Nothing is written on an error. An
- * empty plane (`width` or `height` 0) is `WN_OK` at once after the pointer, dimension and
- * `eval` checks, whatever the other sizes: a fill's work is bounded by its output.
+ * `row_stride` is less than a row's floats or the plane's extent overflows. Nothing is written
+ * on an error. An empty plane (`width` or `height` 0) is `WN_OK` at once after the pointer,
+ * dimension and `eval` checks, whatever the other sizes: a fill's work is bounded by its
+ * output.
  *
  * # Safety
  * As `wn_fill_row`, with `step_u` and `step_v` valid for reading `dims` doubles and `out`
- * valid for writing the `width` floats of each of the `height` rows.
+ * valid for writing the floats of each of the `height` rows.
  */
 enum WnStatus wn_fill_plane(const struct WnTile *tile,
                             const struct WnEval *eval,
@@ -534,15 +583,18 @@ enum WnStatus wn_fill_plane(const struct WnTile *tile,
  * runs along tile axis `g`; the tile's other axes stay at `origin`. `eval` NULL or
  * `WN_EVAL_PLAIN`: plain noise, period `n`; `WN_EVAL_MULTIBAND`: multiband noise, period
  * `n * 2^-(first_band + 1)`, culled by the texel's longer side, `period / min(sizes)`
- * (`eval->footprint` is not used). Texel `(i, j, ...)` is at `origin + (i * period) / sizes[0]`
+ * (`eval->footprint` is not used), with offsets (`WN_DECORRELATION_OFFSETS`, the default) on
+ * any tile or rotations (`WN_DECORRELATION_ROTATIONS`) on a 1D or 4D tile, where they are the
+ * offsets alone: rotated 2D and 3D bands share no period and aperiodic ones have none. Texel `(i, j, ...)` is at `origin + (i * period) / sizes[0]`
  * along axis 0 (and so on) and is written at `out[i + sizes[0] * (j + sizes[1] * ...)]`.
  *
  * Errors, in the order checked: `WN_ERR_NULL` / `WN_ERR_ALIGN` (`tile`, `eval`'s alignment,
  * `origin`, `sizes`, `out`), `WN_ERR_DIMENSION` (`dims != d`, or a projected mode on a tile that
- * is not 3D), `WN_ERR_UNSUPPORTED` (a projected or unknown mode), the band errors of
- * `wn_multiband`, `WN_ERR_SIZE` (`axes` not in `1..=d`, a size of 0 or too large for exact
- * texel positions, a non-finite origin, or the product of the sizes overflowing). Nothing is
- * written on an error.
+ * is not 3D), `WN_ERR_UNSUPPORTED` (an unknown mode or decorrelation), the band errors of
+ * `wn_multiband`, `WN_ERR_UNSUPPORTED` (a projected or gradient mode, aperiodic bands, or
+ * rotated bands on a 2D or 3D tile), `WN_ERR_SIZE` (`axes` not in `1..=d`, a size of 0 or too
+ * large for exact texel positions, a non-finite origin, or the product of the sizes
+ * overflowing). Nothing is written on an error.
  *
  * # Safety
  * `tile` must be a live tile; `eval` NULL or a readable `WnEval` (with `band_count` readable

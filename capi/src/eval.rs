@@ -1,11 +1,14 @@
-//! What to evaluate: plain, projected or multiband noise, checked once per call.
+//! What to evaluate: plain, projected or multiband noise, with or without its gradient, and how
+//! the bands are decorrelated; checked once per call.
 //!
 //! C passes band parameters as `(first_band, weights, count)` with a run-time count; the core's
 //! `Bands<K>` has a compile-time one. Every count is mapped onto `Bands<WN_MAX_BANDS>` with the
 //! missing weights zero, which gives the same bits as `Bands<count>` (see [`padded_bands`]), so
 //! one instantiation per tile size serves every count.
 
-use wavelet_noise::{Bands, Footprint, FootprintBands, PerPoint, MAX_BAND, MIN_BAND};
+use wavelet_noise::{
+    Bands, Decorrelation, Footprint, FootprintBands, PerPoint, MAX_BAND, MIN_BAND,
+};
 
 use crate::ptr;
 use crate::status::WnStatus;
@@ -22,14 +25,42 @@ pub const WN_EVAL_PROJECTED: u32 = 1;
 pub const WN_EVAL_MULTIBAND: u32 = 2;
 /// `WnEval::mode`: multiband projected noise (`wn_multiband_projected`); 3D tiles only.
 pub const WN_EVAL_MULTIBAND_PROJECTED: u32 = 3;
+/// `WnEval::mode`: the plain noise and its gradient (`wn_sample_gradient`): `d + 1` floats per
+/// point, `[value, d/dp0, ..., d/dp(d-1)]`, point after point.
+pub const WN_EVAL_PLAIN_GRADIENT: u32 = 4;
+/// `WnEval::mode`: multiband noise and its gradient (`wn_multiband_gradient`): `d + 1` floats
+/// per point, `[value, d/dp0, ..., d/dp(d-1)]`, point after point.
+pub const WN_EVAL_MULTIBAND_GRADIENT: u32 = 5;
+/// `WnEval::mode`: multiband projected noise and its gradient in the surface's plane (the
+/// component along the normal is zero); 3D tiles only: 4 floats per point,
+/// `[value, d/dx, d/dy, d/dz]`, point after point.
+pub const WN_EVAL_MULTIBAND_PROJECTED_GRADIENT: u32 = 6;
+
+/// Or-ed into `WnEval::mode` of a multiband mode: a fixed offset per band (the default, also
+/// when no decorrelation is or-ed in), the core's `Decorrelation::Offsets`.
+pub const WN_DECORRELATION_OFFSETS: u32 = 0;
+/// Or-ed into `WnEval::mode` of a multiband mode: the offset and a fixed rational rotation per
+/// band on 2D and 3D tiles (1D and 4D tiles: the offsets alone), the core's
+/// `Decorrelation::Rotations`.
+pub const WN_DECORRELATION_ROTATIONS: u32 = 0x100;
+/// Or-ed into `WnEval::mode` of a multiband mode: noise that does not repeat, each band a
+/// variance-preserving blend of `d + 1` randomly offset lookups per simplex of a cell grid, the
+/// core's `Decorrelation::Aperiodic`. Costs up to `d + 1` lookups per band; not seamless, and
+/// not in the gradient modes (`WN_ERR_UNSUPPORTED`).
+pub const WN_DECORRELATION_APERIODIC: u32 = 0x200;
+
+/// The bits of `WnEval::mode` that hold the evaluation mode; the decorrelation is above them.
+const MODE_BITS: u32 = 0xff;
 
 /// What a fill evaluates at each of its points. Fields a mode does not use are ignored (and
 /// `weights` may then be NULL).
 #[repr(C)]
 #[derive(Clone, Copy, Debug)]
 pub struct WnEval {
-    /// One of `WN_EVAL_PLAIN`, `WN_EVAL_PROJECTED`, `WN_EVAL_MULTIBAND`,
-    /// `WN_EVAL_MULTIBAND_PROJECTED`; anything else is `WN_ERR_UNSUPPORTED`.
+    /// One of the `WN_EVAL_*` modes; in a multiband mode (`WN_EVAL_MULTIBAND`,
+    /// `WN_EVAL_MULTIBAND_PROJECTED` and their `_GRADIENT` modes) or-ed with at most one of the
+    /// `WN_DECORRELATION_*` constants (none: offsets). Anything else, a decorrelation in a mode
+    /// without bands and aperiodic bands in a gradient mode included, is `WN_ERR_UNSUPPORTED`.
     pub mode: u32,
     /// The first band (multiband modes): band `b` is evaluated at `p * 2^(first_band + b + 1)`.
     pub first_band: i32,
@@ -77,6 +108,34 @@ pub enum Eval {
         /// log2 of the footprint's width.
         log2_width: f32,
     },
+    /// `Tile::sample_with_gradient`: `D + 1` floats per point.
+    PlainGradient,
+    /// `Tile::multiband_with_gradient`: `D + 1` floats per point.
+    MultibandGradient {
+        /// The bands, padded to `WN_MAX_BANDS`.
+        bands: Bands<WN_MAX_BANDS>,
+        /// log2 of the footprint's width.
+        log2_width: f32,
+    },
+    /// `Tile::multiband_projected_with_gradient` (3D tiles only): 4 floats per point.
+    MultibandProjectedGradient {
+        /// The normal as given.
+        normal: [f32; 3],
+        /// The bands, padded to `WN_MAX_BANDS`.
+        bands: Bands<WN_MAX_BANDS>,
+        /// log2 of the footprint's width.
+        log2_width: f32,
+    },
+}
+
+/// The decorrelation or-ed into a mode (the bits above [`MODE_BITS`]), if it is a known one.
+fn decorrelation(mode: u32) -> Option<Decorrelation> {
+    match mode & !MODE_BITS {
+        WN_DECORRELATION_OFFSETS => Some(Decorrelation::Offsets),
+        WN_DECORRELATION_ROTATIONS => Some(Decorrelation::Rotations),
+        WN_DECORRELATION_APERIODIC => Some(Decorrelation::Aperiodic),
+        _ => None,
+    }
 }
 
 impl Eval {
@@ -91,28 +150,79 @@ impl Eval {
         }
         // SAFETY: forwarded: the caller guarantees a readable `WnEval`.
         let [e] = unsafe { ptr::read_array::<WnEval, 1>(eval) }?;
-        let projected = matches!(e.mode, WN_EVAL_PROJECTED | WN_EVAL_MULTIBAND_PROJECTED);
+        let base = e.mode & MODE_BITS;
+        let projected = matches!(
+            base,
+            WN_EVAL_PROJECTED | WN_EVAL_MULTIBAND_PROJECTED | WN_EVAL_MULTIBAND_PROJECTED_GRADIENT
+        );
         if projected && d != 3 {
             return Err(WnStatus::WnErrDimension);
+        }
+        let decorrelation = decorrelation(e.mode).ok_or(WnStatus::WnErrUnsupported)?;
+        let banded = matches!(
+            base,
+            WN_EVAL_MULTIBAND
+                | WN_EVAL_MULTIBAND_PROJECTED
+                | WN_EVAL_MULTIBAND_GRADIENT
+                | WN_EVAL_MULTIBAND_PROJECTED_GRADIENT
+        );
+        // A decorrelation names how bands are kept apart: in a mode without bands it is a
+        // mistake the caller hears of, not a bit silently dropped.
+        if !banded && decorrelation != Decorrelation::Offsets {
+            return Err(WnStatus::WnErrUnsupported);
+        }
+        // The core's gradients take aperiodic bands as offsets (they leave out the gradient of
+        // the blend weights), so their value would not be the aperiodic value: refused rather
+        // than answered with other noise.
+        let gradient = matches!(
+            base,
+            WN_EVAL_MULTIBAND_GRADIENT | WN_EVAL_MULTIBAND_PROJECTED_GRADIENT
+        );
+        if gradient && decorrelation == Decorrelation::Aperiodic {
+            return Err(WnStatus::WnErrUnsupported);
         }
         let bands = || {
             // SAFETY: forwarded: the caller guarantees `weights` for the multiband modes.
             unsafe { Eval::bands(e.first_band, e.weights, e.band_count, e.footprint) }
+                .map(|(bands, log2_width)| (bands.with_decorrelation(decorrelation), log2_width))
         };
-        match e.mode {
+        let normal = e.normal;
+        match base {
             WN_EVAL_PLAIN => Ok(Eval::Plain),
-            WN_EVAL_PROJECTED => Ok(Eval::Projected { normal: e.normal }),
+            WN_EVAL_PROJECTED => Ok(Eval::Projected { normal }),
             WN_EVAL_MULTIBAND => {
                 bands().map(|(bands, log2_width)| Eval::Multiband { bands, log2_width })
             }
             WN_EVAL_MULTIBAND_PROJECTED => {
                 bands().map(|(bands, log2_width)| Eval::MultibandProjected {
-                    normal: e.normal,
+                    normal,
+                    bands,
+                    log2_width,
+                })
+            }
+            WN_EVAL_PLAIN_GRADIENT => Ok(Eval::PlainGradient),
+            WN_EVAL_MULTIBAND_GRADIENT => {
+                bands().map(|(bands, log2_width)| Eval::MultibandGradient { bands, log2_width })
+            }
+            WN_EVAL_MULTIBAND_PROJECTED_GRADIENT => {
+                bands().map(|(bands, log2_width)| Eval::MultibandProjectedGradient {
+                    normal,
                     bands,
                     log2_width,
                 })
             }
             _ => Err(WnStatus::WnErrUnsupported),
+        }
+    }
+
+    /// The floats a fill writes per point on a tile of dimension `d`: 1, or `d + 1` for the
+    /// gradient modes (the core's `Eval::floats_per_point`).
+    pub fn floats_per_point(&self, d: usize) -> usize {
+        match self {
+            Eval::PlainGradient
+            | Eval::MultibandGradient { .. }
+            | Eval::MultibandProjectedGradient { .. } => d + 1,
+            _ => 1,
         }
     }
 
@@ -136,6 +246,15 @@ impl Eval {
                 bands,
                 log2_width,
             } => wavelet_noise::Eval::multiband_projected(normal, &bands, log2_width),
+            Eval::PlainGradient => wavelet_noise::Eval::PlainGradient,
+            Eval::MultibandGradient { bands, log2_width } => {
+                wavelet_noise::Eval::multiband_with_gradient(&bands, log2_width)
+            }
+            Eval::MultibandProjectedGradient {
+                normal,
+                bands,
+                log2_width,
+            } => wavelet_noise::Eval::multiband_projected_with_gradient(normal, &bands, log2_width),
         }
     }
 

@@ -128,9 +128,10 @@ pub trait Kernel: Send + Sync {
         p: &[f64; 4],
         footprint: Option<(&Footprint<3>, &FootprintBands<WN_MAX_BANDS>)>,
     ) -> Result<[f32; 3], WnStatus>;
-    /// `out[i]` = the value of `eval` at `origin + i * step` (per coordinate, in `f64`): the
-    /// core's batched fill of a [`Grid::row`], which computes its points the same way and
-    /// reproduces the single-point values bit for bit.
+    /// `out[i]` = the value of `eval` at `origin + i * step` (per coordinate, in `f64`; `D + 1`
+    /// floats per point in a gradient mode, `out` a whole number of points): the core's batched
+    /// fill of a [`Grid::row`], which computes its points the same way and reproduces the
+    /// single-point values bit for bit.
     fn fill_row(
         &self,
         eval: &Eval,
@@ -213,7 +214,8 @@ impl<const N: usize, const D: usize> Kernel for Tile<Box<[f32]>, N, D> {
         // coordinate, exactly as `Grid::point` computes it.
         let origin: [f64; D] = core::array::from_fn(|a| origin[a]);
         let step: [f64; D] = core::array::from_fn(|a| step[a]);
-        let grid = Grid::row(origin, step, out.len());
+        // `out` holds the points' floats: one each, or `D + 1` in a gradient mode.
+        let grid = Grid::row(origin, step, out.len() / eval.floats_per_point(D));
         self.fill(&grid, &eval.to_core::<D>(), out)?;
         Ok(())
     }

@@ -29,8 +29,12 @@ mod status;
 use core::ffi::c_char;
 use core::ptr::null_mut;
 
+use wavelet_noise::Decorrelation;
+
 pub use eval::{
-    WnEval, WN_EVAL_MULTIBAND, WN_EVAL_MULTIBAND_PROJECTED, WN_EVAL_PLAIN, WN_EVAL_PROJECTED,
+    WnEval, WN_DECORRELATION_APERIODIC, WN_DECORRELATION_OFFSETS, WN_DECORRELATION_ROTATIONS,
+    WN_EVAL_MULTIBAND, WN_EVAL_MULTIBAND_GRADIENT, WN_EVAL_MULTIBAND_PROJECTED,
+    WN_EVAL_MULTIBAND_PROJECTED_GRADIENT, WN_EVAL_PLAIN, WN_EVAL_PLAIN_GRADIENT, WN_EVAL_PROJECTED,
     WN_MAX_BANDS,
 };
 pub use kernel::{WN_MAX_N_1D, WN_MAX_N_2D, WN_MAX_N_3D, WN_MAX_N_4D, WN_MIN_N};
@@ -729,21 +733,25 @@ unsafe fn fill_inputs<'a, const P: usize>(
     Ok((tile, eval, read))
 }
 
-/// Fill `out[0..count]` with `eval` (NULL: plain noise) at the points
+/// Fill `out` with `eval` (NULL: plain noise) at the `count` points
 /// `p_i[a] = origin[a] + (double)i * step[a]`, `a < dims` (one product and one sum per
 /// coordinate, in double: no error accumulates along the row). The values equal those of the
-/// single-point calls at the same points.
+/// single-point calls at the same points. A value mode writes one float per point,
+/// `out[0..count]`; a gradient mode (`WN_EVAL_*_GRADIENT`) writes `d + 1` per point,
+/// `out[i * (d + 1)]` the value at point `i` and `out[i * (d + 1) + 1 + a]` its derivative along
+/// axis `a`, `(d + 1) * count` floats in all.
 ///
 /// Errors, in the order checked: `WN_ERR_NULL` / `WN_ERR_ALIGN` (`tile`, `eval`'s alignment,
 /// `origin`, `step`, `out`), `WN_ERR_DIMENSION` (`dims != d`, or a projected mode on a tile
-/// that is not 3D), `WN_ERR_UNSUPPORTED` (an unknown mode), the band errors of
-/// `wn_multiband`, `WN_ERR_SIZE` (`count` floats exceed the address space). Nothing is
-/// written on an error.
+/// that is not 3D), `WN_ERR_UNSUPPORTED` (an unknown mode or decorrelation, or a decorrelation
+/// in a mode without bands), the band errors of `wn_multiband`, `WN_ERR_SIZE` (the output's
+/// floats exceed the address space). Nothing is written on an error.
 ///
 /// # Safety
 /// `tile` must be a live tile; `eval` NULL or a readable `WnEval` (with `band_count` readable
 /// weights in the multiband modes); `origin` and `step` valid for reading `dims` doubles;
-/// `out` valid for writing `count` floats and overlapping none of the inputs.
+/// `out` valid for writing `count` floats (`(d + 1) * count` in a gradient mode) and
+/// overlapping none of the inputs.
 #[no_mangle]
 pub unsafe extern "C" fn wn_fill_row(
     tile: *const WnTile,
@@ -759,27 +767,34 @@ pub unsafe extern "C" fn wn_fill_row(
         // readable doubles at `origin` and `step`; they are copied before `out` is borrowed.
         let (tile, eval, [origin, step]) =
             unsafe { fill_inputs(tile, eval, [origin, step], dims, out) }?;
-        // SAFETY: the caller guarantees `count` writable floats at `out`, overlapping no input.
-        let out = unsafe { ptr::slice_mut(out, count) }?;
+        let len = count
+            .checked_mul(eval.floats_per_point(dims))
+            .ok_or(WnStatus::WnErrSize)?;
+        // SAFETY: the caller guarantees `count` writable floats per point at `out` (`d + 1`
+        // in a gradient mode), overlapping no input.
+        let out = unsafe { ptr::slice_mut(out, len) }?;
         tile.kernel.fill_row(&eval, &origin, &step, out)?;
         Ok(())
     })
 }
 
-/// Fill a `width` x `height` plane: row `j` (at `out + j * row_stride`, `row_stride >= width`
-/// floats apart) is `wn_fill_row` from the origin `o_j[a] = origin[a] + (double)j * step_v[a]`
-/// with step `step_u`, so `out[j * row_stride + i]` is `eval` at `o_j + (double)i * step_u`.
-/// The floats between rows (`row_stride > width`) are not touched, so a plane can fill a
-/// sub-rectangle of a larger image.
+/// Fill a `width` x `height` plane: row `j` (at `out + j * row_stride`, `row_stride` floats
+/// apart) is `wn_fill_row` of `width` points from the origin
+/// `o_j[a] = origin[a] + (double)j * step_v[a]` with step `step_u`, so `out[j * row_stride + i]`
+/// is `eval` at `o_j + (double)i * step_u`. A row holds `width` floats, or `(d + 1) * width` in
+/// a gradient mode (point `i` of row `j` at `out[j * row_stride + i * (d + 1)]`, laid out as in
+/// `wn_fill_row`), and `row_stride` must be at least that. The floats between rows are not
+/// touched, so a plane can fill a sub-rectangle of a larger image.
 ///
 /// Errors: as `wn_fill_row` (`step_v` is checked after `step_u`), and `WN_ERR_SIZE` if
-/// `row_stride < width` or the plane's extent overflows. Nothing is written on an error. An
-/// empty plane (`width` or `height` 0) is `WN_OK` at once after the pointer, dimension and
-/// `eval` checks, whatever the other sizes: a fill's work is bounded by its output.
+/// `row_stride` is less than a row's floats or the plane's extent overflows. Nothing is written
+/// on an error. An empty plane (`width` or `height` 0) is `WN_OK` at once after the pointer,
+/// dimension and `eval` checks, whatever the other sizes: a fill's work is bounded by its
+/// output.
 ///
 /// # Safety
 /// As `wn_fill_row`, with `step_u` and `step_v` valid for reading `dims` doubles and `out`
-/// valid for writing the `width` floats of each of the `height` rows.
+/// valid for writing the floats of each of the `height` rows.
 #[no_mangle]
 pub unsafe extern "C" fn wn_fill_plane(
     tile: *const WnTile,
@@ -804,15 +819,18 @@ pub unsafe extern "C" fn wn_fill_plane(
         if width == 0 || height == 0 {
             return Ok(());
         }
-        if row_stride < width {
+        let row_len = width
+            .checked_mul(eval.floats_per_point(dims))
+            .ok_or(WnStatus::WnErrSize)?;
+        if row_stride < row_len {
             return Err(WnStatus::WnErrSize);
         }
-        // The last float written is at (height - 1) * row_stride + width - 1.
+        // The last float written is at (height - 1) * row_stride + row_len - 1.
         let extent = match height.checked_sub(1) {
             None => 0,
             Some(last) => last
                 .checked_mul(row_stride)
-                .and_then(|x| x.checked_add(width))
+                .and_then(|x| x.checked_add(row_len))
                 .ok_or(WnStatus::WnErrSize)?,
         };
         if extent > isize::MAX as usize / core::mem::size_of::<f32>() {
@@ -821,10 +839,10 @@ pub unsafe extern "C" fn wn_fill_plane(
         for j in 0..height {
             let t = j as f64;
             let row_origin: [f64; 4] = core::array::from_fn(|a| origin[a] + t * step_v[a]);
-            // SAFETY: `j * row_stride + width <= extent` fits the address space (checked), and
-            // the caller guarantees the `width` floats of row `j` are writable and overlap no
-            // input; rows do not overlap each other because `row_stride >= width`.
-            let row = unsafe { ptr::slice_mut(out.add(j * row_stride), width) }?;
+            // SAFETY: `j * row_stride + row_len <= extent` fits the address space (checked), and
+            // the caller guarantees the `row_len` floats of row `j` are writable and overlap no
+            // input; rows do not overlap each other because `row_stride >= row_len`.
+            let row = unsafe { ptr::slice_mut(out.add(j * row_stride), row_len) }?;
             tile.kernel.fill_row(&eval, &row_origin, &step_u, row)?;
         }
         Ok(())
@@ -837,15 +855,18 @@ pub unsafe extern "C" fn wn_fill_plane(
 /// runs along tile axis `g`; the tile's other axes stay at `origin`. `eval` NULL or
 /// `WN_EVAL_PLAIN`: plain noise, period `n`; `WN_EVAL_MULTIBAND`: multiband noise, period
 /// `n * 2^-(first_band + 1)`, culled by the texel's longer side, `period / min(sizes)`
-/// (`eval->footprint` is not used). Texel `(i, j, ...)` is at `origin + (i * period) / sizes[0]`
+/// (`eval->footprint` is not used), with offsets (`WN_DECORRELATION_OFFSETS`, the default) on
+/// any tile or rotations (`WN_DECORRELATION_ROTATIONS`) on a 1D or 4D tile, where they are the
+/// offsets alone: rotated 2D and 3D bands share no period and aperiodic ones have none. Texel `(i, j, ...)` is at `origin + (i * period) / sizes[0]`
 /// along axis 0 (and so on) and is written at `out[i + sizes[0] * (j + sizes[1] * ...)]`.
 ///
 /// Errors, in the order checked: `WN_ERR_NULL` / `WN_ERR_ALIGN` (`tile`, `eval`'s alignment,
 /// `origin`, `sizes`, `out`), `WN_ERR_DIMENSION` (`dims != d`, or a projected mode on a tile that
-/// is not 3D), `WN_ERR_UNSUPPORTED` (a projected or unknown mode), the band errors of
-/// `wn_multiband`, `WN_ERR_SIZE` (`axes` not in `1..=d`, a size of 0 or too large for exact
-/// texel positions, a non-finite origin, or the product of the sizes overflowing). Nothing is
-/// written on an error.
+/// is not 3D), `WN_ERR_UNSUPPORTED` (an unknown mode or decorrelation), the band errors of
+/// `wn_multiband`, `WN_ERR_UNSUPPORTED` (a projected or gradient mode, aperiodic bands, or
+/// rotated bands on a 2D or 3D tile), `WN_ERR_SIZE` (`axes` not in `1..=d`, a size of 0 or too
+/// large for exact texel positions, a non-finite origin, or the product of the sizes
+/// overflowing). Nothing is written on an error.
 ///
 /// # Safety
 /// `tile` must be a live tile; `eval` NULL or a readable `WnEval` (with `band_count` readable
@@ -867,6 +888,20 @@ pub unsafe extern "C" fn wn_fill_seamless(
         // SAFETY: the caller guarantees a live tile, `eval` NULL or readable, and `dims`
         // readable doubles at `origin`; they are copied before `out` is borrowed.
         let (tile, eval, [origin]) = unsafe { fill_inputs(tile, eval, [origin], dims, out) }?;
+        let periodic = match &eval {
+            Eval::Plain => true,
+            // Rotations turn the bands of 2D and 3D tiles only (elsewhere they are the offsets);
+            // the core refuses the others too, but only once the sizes have been checked.
+            Eval::Multiband { bands, .. } => match bands.decorrelation() {
+                Decorrelation::Offsets => true,
+                Decorrelation::Rotations => !matches!(tile.d, 2 | 3),
+                _ => false,
+            },
+            _ => false,
+        };
+        if !periodic {
+            return Err(WnStatus::WnErrUnsupported);
+        }
         if axes == 0 || axes > tile.d as usize {
             return Err(WnStatus::WnErrSize);
         }

@@ -213,10 +213,12 @@ fn check_point<const N: usize, const D: usize, const K: usize>(
     // Every band is periodic in p with period N * 2^-exponent, so the sum is periodic with
     // the largest of them (N for bands at exponents >= 0). Not so for rotated bands in 2D and
     // 3D (only the structured bands rotate here): a rotation's lattice repeats only every
-    // m N 2^-exponent, with an m of up to 61 per band that the API does not expose.
+    // m N 2^-exponent, with an m of up to 61 per band that the API does not expose. Nor for
+    // aperiodic bands (structured only), which are built not to repeat.
     let lowest = bands.exponent(0).min(0);
     let rotated = bands.decorrelation() == Decorrelation::Rotations && (D == 2 || D == 3);
-    if K > 0 && lowest > -40 && !rotated {
+    let aperiodic = bands.decorrelation() == Decorrelation::Aperiodic;
+    if K > 0 && lowest > -40 && !rotated && !aperiodic {
         let period = nf * (1u64 << -lowest) as f64;
         for axis in 0..D {
             if let Some(q) = exact_sum64(p64[axis], period) {
@@ -353,7 +355,7 @@ fn check_projected<const N: usize, const K: usize>(
 
 /// One evaluate case with `K` bands: raw band parameters (their refusal checked), or with
 /// `structured` a valid band set of any shape from the crate's `Arbitrary` impl (any first
-/// band in range, any finite weights, offsets or rotations).
+/// band in range, any finite weights, offsets, rotations or aperiodic bands).
 fn check_evaluate_k<const K: usize>(input: &mut Bytes<'_>, which: u8, structured: bool) {
     let f = fixed();
     let (bands, s) = if structured {
