@@ -13,7 +13,7 @@
 
 use std::fmt::Write as _;
 
-use wavelet_noise::{Bands, Footprint, FootprintBands, Tile};
+use wavelet_noise::{Bands, Decorrelation, Footprint, FootprintBands, Tile};
 
 use wavelet_noise_testkit::golden;
 
@@ -471,6 +471,150 @@ fn row_cases() -> Vec<RowCase> {
     ]
 }
 
+const WN_EVAL_PLAIN_GRADIENT: u32 = 4;
+const WN_EVAL_MULTIBAND_GRADIENT: u32 = 5;
+const WN_EVAL_MULTIBAND_PROJECTED_GRADIENT: u32 = 6;
+const WN_DECORRELATION_ROTATIONS: u32 = 0x100;
+const WN_DECORRELATION_APERIODIC: u32 = 0x200;
+/// The points of a row of the decorrelation and gradient modes.
+const MODE_ROW: usize = 8;
+
+/// A row of `MODE_ROW` points in a mode with a decorrelation or a gradient: `floats` per point.
+struct ModeRow {
+    n: usize,
+    d: usize,
+    seed: u64,
+    mode: u32,
+    bands: BandCase,
+    origin: [f64; 4],
+    step: [f64; 4],
+    floats: usize,
+    values: Vec<f32>,
+}
+
+/// The core's value (and gradient) of `mode` at each point, with `Bands<K>` of the exact count
+/// and the mode's decorrelation.
+struct ModeValues<'a, const N: usize, const D: usize> {
+    tile: &'a Tile<Vec<f32>, N, D>,
+    points: &'a [[f64; D]],
+    mode: u32,
+}
+
+impl<const N: usize, const D: usize> ModeValues<'_, N, D> {
+    fn decorrelation(&self) -> Decorrelation {
+        match self.mode & !0xff {
+            WN_DECORRELATION_ROTATIONS => Decorrelation::Rotations,
+            WN_DECORRELATION_APERIODIC => Decorrelation::Aperiodic,
+            _ => Decorrelation::Offsets,
+        }
+    }
+}
+
+impl<const N: usize, const D: usize> BandsFn<Vec<f32>> for ModeValues<'_, N, D> {
+    fn call<const K: usize>(self, bands: &Bands<K>) -> Vec<f32> {
+        let bands = bands.with_decorrelation(self.decorrelation());
+        let mut out = Vec::new();
+        for &p in self.points {
+            out.extend(mode_value(self.tile, p, self.mode, &bands));
+        }
+        out
+    }
+}
+
+/// The core's floats of `mode` at one point of a mode row.
+fn mode_value<const N: usize, const D: usize, const K: usize>(
+    tile: &Tile<Vec<f32>, N, D>,
+    p: [f64; D],
+    mode: u32,
+    bands: &Bands<K>,
+) -> Vec<f32> {
+    let s = s_of(MODE_FOOTPRINT);
+    let p3 = || [p[0], p[1], p[2]];
+    let tile3 = || {
+        (tile as &dyn core::any::Any)
+            .downcast_ref::<Tile<Vec<f32>, N, 3>>()
+            .expect("a projected mode on a 3D tile")
+    };
+    match mode & 0xff {
+        WN_EVAL_MULTIBAND => vec![tile.multiband(p, bands, s)],
+        WN_EVAL_MULTIBAND_PROJECTED => {
+            vec![tile3().multiband_projected(p3(), ROW_NORMAL, bands, s)]
+        }
+        WN_EVAL_PLAIN_GRADIENT => {
+            let (v, g) = tile.sample_with_gradient(p);
+            core::iter::once(v).chain(g).collect()
+        }
+        WN_EVAL_MULTIBAND_GRADIENT => {
+            let (v, g) = tile.multiband_with_gradient(p, bands, s);
+            core::iter::once(v).chain(g).collect()
+        }
+        WN_EVAL_MULTIBAND_PROJECTED_GRADIENT => {
+            let (v, g) = tile3().multiband_projected_with_gradient(p3(), ROW_NORMAL, bands, s);
+            core::iter::once(v).chain(g).collect()
+        }
+        m => panic!("mode {m} has no mode row"),
+    }
+}
+
+/// The footprint of every mode row.
+const MODE_FOOTPRINT: f64 = 0.01;
+
+fn mode_row<const N: usize, const D: usize>(seed: u64, mode: u32, weights: &[f32]) -> ModeRow {
+    let tile =
+        Tile::<_, N, D>::generate(vec![0.0f32; Tile::<Vec<f32>, N, D>::LEN], seed).expect("tile");
+    let origin = [0.1, -3.7, 1.0e3 + 0.5, 2.25];
+    let step = [0.37, 0.011, -0.25, 0.125];
+    let points: Vec<[f64; D]> = (0..MODE_ROW)
+        .map(|i| core::array::from_fn(|a| origin[a] + i as f64 * step[a]))
+        .collect();
+    let bands = BandCase {
+        first: -4,
+        weights: weights.to_vec(),
+        footprint: MODE_FOOTPRINT,
+    };
+    let values = with_bands(
+        &bands,
+        ModeValues {
+            tile: &tile,
+            points: &points,
+            mode,
+        },
+    );
+    let floats = values.len() / MODE_ROW;
+    ModeRow {
+        n: N,
+        d: D,
+        seed,
+        mode,
+        bands,
+        origin,
+        step,
+        floats,
+        values,
+    }
+}
+
+/// Every decorrelation in the value modes and every gradient mode, in each dimension.
+fn mode_rows() -> Vec<ModeRow> {
+    let three = [1.0f32, 0.6, 0.3];
+    let sixteen: Vec<f32> = band_cases()[1].weights.clone();
+    let (rot, ap) = (WN_DECORRELATION_ROTATIONS, WN_DECORRELATION_APERIODIC);
+    vec![
+        mode_row::<64, 1>(2, WN_EVAL_MULTIBAND | ap, &three),
+        mode_row::<32, 2>(11, WN_EVAL_MULTIBAND | rot, &three),
+        mode_row::<32, 2>(11, WN_EVAL_MULTIBAND | ap, &three),
+        mode_row::<16, 3>(0, WN_EVAL_MULTIBAND | ap, &sixteen),
+        mode_row::<16, 3>(0, WN_EVAL_MULTIBAND_PROJECTED | rot, &three),
+        mode_row::<16, 3>(0, WN_EVAL_MULTIBAND_PROJECTED | ap, &three),
+        mode_row::<8, 4>(1, WN_EVAL_MULTIBAND | ap, &sixteen),
+        mode_row::<32, 2>(11, WN_EVAL_PLAIN_GRADIENT, &[]),
+        mode_row::<64, 1>(2, WN_EVAL_MULTIBAND_GRADIENT | rot, &three),
+        mode_row::<16, 3>(0, WN_EVAL_MULTIBAND_GRADIENT | rot, &three),
+        mode_row::<16, 3>(0, WN_EVAL_MULTIBAND_PROJECTED_GRADIENT, &three),
+        mode_row::<8, 4>(1, WN_EVAL_MULTIBAND_GRADIENT, &sixteen),
+    ]
+}
+
 macro_rules! all_sizes {
     ($($n:literal x $d:literal),* $(,)?) => {
         vec![$(($n, $d, size_seed($n, $d), {
@@ -681,18 +825,43 @@ fn main() {
         .unwrap();
     }
     writeln!(h, "}};").unwrap();
+    writeln!(h, "\n/* Decorrelations (WN_DECORRELATION_* in the mode) and gradient modes: `floats` per point. */").unwrap();
+    writeln!(h, "#define WN_EXPECT_MODE_ROW {MODE_ROW}").unwrap();
+    writeln!(h, "typedef struct {{\n    uint32_t n, d; uint64_t seed; uint32_t mode; WnExpectBands bands;\n    uint64_t origin[4], step[4]; uint32_t floats; uint32_t values[WN_EXPECT_MODE_ROW * 5];\n}} WnExpectModeRow;").unwrap();
+    writeln!(h, "static const WnExpectModeRow WN_EXPECT_MODE_ROWS[] = {{").unwrap();
+    let mode_rows = mode_rows();
+    for r in &mode_rows {
+        let mut values = r.values.clone();
+        values.resize(MODE_ROW * 5, 0.0);
+        writeln!(
+            h,
+            "    {{{}u, {}u, {}ull, 0x{:x}u, {{{}}}, {{{}}}, {{{}}}, {}u, {{{}}}}},",
+            r.n,
+            r.d,
+            r.seed,
+            r.mode,
+            bands_fields(&r.bands),
+            hex_doubles(&r.origin),
+            hex_doubles(&r.step),
+            r.floats,
+            hex_floats(&values),
+        )
+        .unwrap();
+    }
+    writeln!(h, "}};").unwrap();
     std::fs::write(&path, h).expect("write the expected-values header");
     if let Some(cs_path) = &cs_path {
-        let cs = csharp(&sizes, &points, &flows, &rows);
+        let cs = csharp(&sizes, &points, &flows, &rows, &mode_rows);
         std::fs::write(cs_path, cs).expect("write the expected-values C# file");
         println!("expected values, C#: the same tables -> {cs_path}");
     }
     println!(
-        "expected values: {} tile sizes, {} points, {} curl and time cases, {} rows -> {path}",
+        "expected values: {} tile sizes, {} points, {} curl and time cases, {} rows, {} mode rows -> {path}",
         sizes.len(),
         points.len(),
         flows.len(),
-        6
+        rows.len(),
+        mode_rows.len()
     );
 }
 
@@ -729,6 +898,7 @@ fn csharp(
     points: &[PointCase],
     flows: &[FlowCase],
     rows: &[RowCase],
+    mode_rows: &[ModeRow],
 ) -> String {
     use core::mem::{offset_of, size_of};
     use wavelet_noise_capi::WnEval;
@@ -751,6 +921,7 @@ fn csharp(
     writeln!(w, "    // d = 3: Curl and CurlFootprint; d = 4: the time-varying multiband value in Curl[0], time = P[3].").unwrap();
     writeln!(w, "    sealed class FlowCase {{ public int N, D; public ulong Seed; public ulong[] P; public BandCase Bands; public uint[] Curl, CurlFootprint; }}").unwrap();
     writeln!(w, "    sealed class RowCase {{ public int N, D; public ulong Seed; public uint Mode; public uint[] Normal; public BandCase Bands; public ulong[] Origin, Step; public uint[] Values; }}").unwrap();
+    writeln!(w, "    sealed class ModeRowCase {{ public int N, D; public ulong Seed; public uint Mode; public BandCase Bands; public ulong[] Origin, Step; public int Floats; public uint[] Values; }}").unwrap();
     writeln!(w, "    static class Expected\n    {{").unwrap();
     for (name, value) in [
         ("SizeofEval", size_of::<WnEval>()),
@@ -874,6 +1045,22 @@ fn csharp(
             "            new RowCase {{ N = {}, D = {}, Seed = {}UL, Mode = {}u, Normal = {}, Bands = {}, Origin = {}, Step = {}, Values = {} }},",
             r.n, r.d, r.seed, r.mode, cs_floats(&r.normal), cs_bands(&r.bands), cs_doubles(&r.origin),
             cs_doubles(&r.step), cs_floats(&r.values)
+        )
+        .unwrap();
+    }
+    writeln!(w, "        }};").unwrap();
+    writeln!(w, "        public const int ModeRow = {MODE_ROW};").unwrap();
+    writeln!(
+        w,
+        "        public static readonly ModeRowCase[] ModeRows = {{"
+    )
+    .unwrap();
+    for r in mode_rows {
+        writeln!(
+            w,
+            "            new ModeRowCase {{ N = {}, D = {}, Seed = {}UL, Mode = 0x{:x}u, Bands = {}, Origin = {}, Step = {}, Floats = {}, Values = {} }},",
+            r.n, r.d, r.seed, r.mode, cs_bands(&r.bands), cs_doubles(&r.origin), cs_doubles(&r.step), r.floats,
+            cs_floats(&r.values)
         )
         .unwrap();
     }

@@ -118,13 +118,31 @@ namespace WaveletNoise
         public static Footprint None { get { return new Footprint(0.0); } }
     }
 
-    /// <summary>The WnEval modes.</summary>
+    /// <summary>
+    /// The WnEval modes. The gradient modes write D + 1 floats per point (4 for
+    /// MultibandProjectedGradient): the value, then the derivative along each axis.
+    /// </summary>
     public enum EvalMode : uint
     {
         Plain = 0,
         Projected = 1,
         Multiband = 2,
         MultibandProjected = 3,
+        PlainGradient = 4,
+        MultibandGradient = 5,
+        MultibandProjectedGradient = 6,
+    }
+
+    /// <summary>
+    /// How the bands of a multiband mode are kept off each other's lattice (WN_DECORRELATION_*,
+    /// or-ed into the mode): fixed offsets (the default), offsets and rotations (2D and 3D tiles),
+    /// or noise that does not repeat (not in the gradient modes, not seamless).
+    /// </summary>
+    public enum Decorrelation : uint
+    {
+        Offsets = 0,
+        Rotations = 0x100,
+        Aperiodic = 0x200,
     }
 
     /// <summary>What a fill evaluates at each point (the WnEval of the C ABI).</summary>
@@ -137,8 +155,50 @@ namespace WaveletNoise
         public Bands Bands;
         /// <summary>The footprint of the multiband modes.</summary>
         public Footprint Footprint;
+        /// <summary>The decorrelation of the multiband modes (Offsets in the others).</summary>
+        public Decorrelation Decorrelation;
 
         public static Eval Plain { get { return new Eval(); } }
+
+        public static Eval PlainGradient { get { return new Eval { Mode = EvalMode.PlainGradient }; } }
+
+        public static Eval MultibandGradient(Bands bands, Footprint footprint)
+        {
+            return new Eval { Mode = EvalMode.MultibandGradient, Bands = bands, Footprint = footprint };
+        }
+
+        public static Eval MultibandProjectedGradient(Float3 normal, Bands bands, Footprint footprint)
+        {
+            return new Eval
+            {
+                Mode = EvalMode.MultibandProjectedGradient,
+                Normal = normal,
+                Bands = bands,
+                Footprint = footprint,
+            };
+        }
+
+        /// <summary>This evaluation with its bands decorrelated by decorrelation.</summary>
+        public Eval With(Decorrelation decorrelation)
+        {
+            Eval e = this;
+            e.Decorrelation = decorrelation;
+            return e;
+        }
+
+        /// <summary>The floats a fill writes per point on a tile of dimension d: 1, or d + 1 in a gradient mode.</summary>
+        public int FloatsPerPoint(int d)
+        {
+            switch (Mode)
+            {
+                case EvalMode.PlainGradient:
+                case EvalMode.MultibandGradient:
+                case EvalMode.MultibandProjectedGradient:
+                    return d + 1;
+                default:
+                    return 1;
+            }
+        }
 
         public static Eval Projected(Float3 normal)
         {
@@ -421,6 +481,16 @@ namespace WaveletNoise
             return v;
         }
 
+        /// <summary>Multiband noise at p (Multiband's value) and its gradient (the first D components).</summary>
+        public float MultibandGradient(Point p, Bands bands, Footprint footprint, out Float4 gradient)
+        {
+            float v;
+            WaveletNoiseException.Check(Native.wn_multiband_gradient(
+                handle, ref p, Dims(p), bands.FirstBand, bands.Weights, Count(bands), footprint.Width,
+                out v, out gradient));
+            return v;
+        }
+
         /// <summary>Multiband projected noise (3D tiles, 3D points).</summary>
         public float MultibandProjected(Point p, Float3 normal, Bands bands, Footprint footprint)
         {
@@ -464,22 +534,30 @@ namespace WaveletNoise
 
         /// <summary>
         /// output[offset + i] = eval at origin + i * step, for i &lt; count (each point computed
-        /// in double from i, so no error accumulates).
+        /// in double from i, so no error accumulates). A gradient mode writes
+        /// eval.FloatsPerPoint(D) floats per point: count times that from offset on.
         /// </summary>
         public void FillRow(Eval eval, Point origin, Point step, float[] output, int offset, int count)
         {
-            CheckRange(output, offset, count);
-            FillRow(eval, origin, step, ref Target(output, count)[count == 0 ? 0 : offset], count);
+            if (count < 0)
+                throw new ArgumentOutOfRangeException("count");
+            long floats = (long)count * eval.FloatsPerPoint(D);
+            if (floats > int.MaxValue)
+                throw new ArgumentOutOfRangeException("count");
+            CheckRange(output, offset, (int)floats);
+            FillRow(eval, origin, step, ref Target(output, floats)[floats == 0 ? 0 : offset], count);
         }
 
         /// <summary>
         /// A width x height plane: output[offset + j * rowStride + i] = eval at
-        /// origin + j * stepV + i * stepU. The floats between rows are not touched.
+        /// origin + j * stepV + i * stepU (in a gradient mode point i of row j starts at
+        /// offset + j * rowStride + i * eval.FloatsPerPoint(D), and rowStride counts floats).
+        /// The floats between rows are not touched.
         /// </summary>
         public void FillPlane(Eval eval, Point origin, Point stepU, Point stepV,
                               int width, int height, float[] output, int offset, int rowStride)
         {
-            long extent = PlaneExtent(width, height, rowStride);
+            long extent = PlaneExtent(width, height, rowStride, eval.FloatsPerPoint(D));
             if (output == null)
                 throw new ArgumentNullException("output");
             if (offset < 0 || offset > output.Length || extent > output.Length - offset)
@@ -489,23 +567,92 @@ namespace WaveletNoise
         }
 
 #if !WAVELET_NOISE_NO_SPAN
-        /// <summary>output[i] = eval at origin + i * step, for every i of output.</summary>
+        /// <summary>
+        /// output[i] = eval at origin + i * step, for every i of output (in a gradient mode the
+        /// points are output.Length / eval.FloatsPerPoint(D), which must divide it).
+        /// </summary>
         public void FillRow(Eval eval, Point origin, Point step, Span<float> output)
         {
-            FillRow(eval, origin, step, ref MemoryMarshal.GetReference(NonEmpty(output)), output.Length);
+            int floats = eval.FloatsPerPoint(D);
+            if (output.Length % floats != 0)
+                throw new ArgumentException("not a whole number of points", "output");
+            FillRow(eval, origin, step, ref MemoryMarshal.GetReference(NonEmpty(output)), output.Length / floats);
         }
 
         /// <summary>The plane of the array overload into output (at least the plane's extent).</summary>
         public void FillPlane(Eval eval, Point origin, Point stepU, Point stepV,
                               int width, int height, Span<float> output, int rowStride)
         {
-            long extent = PlaneExtent(width, height, rowStride);
+            long extent = PlaneExtent(width, height, rowStride, eval.FloatsPerPoint(D));
             if (extent > output.Length)
                 throw new ArgumentOutOfRangeException("output", "the plane does not fit in the span");
             FillPlane(eval, origin, stepU, stepV, width, height,
                       ref MemoryMarshal.GetReference(extent == 0 ? new Span<float>(Empty) : output), rowStride);
         }
 #endif
+
+        /// <summary>
+        /// A seamless texture of sizes.Length (1 to D) axes that spans one period of the noise
+        /// and wraps, into output[offset ..] (the product of the sizes floats, axis 0 fastest):
+        /// Eval.Plain, or Eval.Multiband with Offsets (Rotations on 1D and 4D tiles), culled by
+        /// the texel's size (eval.Footprint is not used).
+        /// </summary>
+        public void FillSeamless(Eval eval, Point origin, int[] sizes, float[] output, int offset)
+        {
+            long floats = SeamlessFloats(sizes);
+            if (output == null)
+                throw new ArgumentNullException("output");
+            if (offset < 0 || offset > output.Length || floats > output.Length - offset)
+                throw new ArgumentOutOfRangeException("offset", "the texture does not fit in the array");
+            FillSeamless(eval, origin, sizes, ref Target(output, floats)[floats == 0 ? 0 : offset]);
+        }
+
+#if !WAVELET_NOISE_NO_SPAN
+        /// <summary>The seamless texture of the array overload into output (at least the product of the sizes).</summary>
+        public void FillSeamless(Eval eval, Point origin, int[] sizes, Span<float> output)
+        {
+            long floats = SeamlessFloats(sizes);
+            if (floats > output.Length)
+                throw new ArgumentOutOfRangeException("output", "the texture does not fit in the span");
+            FillSeamless(eval, origin, sizes, ref MemoryMarshal.GetReference(NonEmpty(output)));
+        }
+#endif
+
+        void FillSeamless(Eval eval, Point origin, int[] sizes, ref float output)
+        {
+            var native = new UIntPtr[sizes.Length == 0 ? 1 : sizes.Length];
+            for (int g = 0; g < sizes.Length; g++)
+                native[g] = (UIntPtr)(uint)sizes[g];
+            GCHandle pin;
+            Native.WnEval e = Lower(eval, out pin);
+            try
+            {
+                WaveletNoiseException.Check(Native.wn_fill_seamless(
+                    handle, ref e, ref origin, Dims(origin), native, (UIntPtr)(uint)sizes.Length, ref output));
+            }
+            finally
+            {
+                if (pin.IsAllocated)
+                    pin.Free();
+            }
+        }
+
+        // The floats of a seamless texture; the library reports a size of 0 and too many axes.
+        static long SeamlessFloats(int[] sizes)
+        {
+            if (sizes == null)
+                throw new ArgumentNullException("sizes");
+            long floats = 1;
+            foreach (int size in sizes)
+            {
+                if (size < 0)
+                    throw new ArgumentOutOfRangeException("sizes", "a negative size");
+                floats *= size;
+                if (floats > int.MaxValue)
+                    throw new ArgumentOutOfRangeException("sizes", "more texels than an array holds");
+            }
+            return floats;
+        }
 
         void FillRow(Eval eval, Point origin, Point step, ref float output, int count)
         {
@@ -550,7 +697,7 @@ namespace WaveletNoise
             pin = default(GCHandle);
             var native = new Native.WnEval
             {
-                Mode = (uint)eval.Mode,
+                Mode = (uint)eval.Mode | (uint)eval.Decorrelation,
                 FirstBand = eval.Bands.FirstBand,
                 Normal = eval.Normal,
                 Weights = IntPtr.Zero,
@@ -620,14 +767,16 @@ namespace WaveletNoise
                 throw new ArgumentOutOfRangeException("count");
         }
 
-        // The floats a plane spans; the library reports a stride below the width (Size).
-        static long PlaneExtent(int width, int height, int rowStride)
+        // The floats a plane spans (floatsPerPoint per point); the library reports a stride
+        // below a row's floats (Size).
+        static long PlaneExtent(int width, int height, int rowStride, int floatsPerPoint)
         {
             if (width < 0 || height < 0 || rowStride < 0)
                 throw new ArgumentOutOfRangeException("width", "negative plane size or stride");
-            if (width == 0 || height == 0 || rowStride < width)
+            long row = (long)width * floatsPerPoint;
+            if (width == 0 || height == 0 || rowStride < row)
                 return 0;
-            return (long)(height - 1) * rowStride + width;
+            return (long)(height - 1) * rowStride + row;
         }
     }
 
@@ -701,6 +850,11 @@ namespace WaveletNoise
             double footprint, out float value);
 
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern Status wn_multiband_gradient(
+            TileHandle tile, ref Point p, UIntPtr dims, int firstBand, float[] weights, UIntPtr count,
+            double footprint, out float value, out Float4 gradient);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
         internal static extern Status wn_multiband_projected(
             TileHandle tile, ref Point p, ref Float3 normal, int firstBand, float[] weights, UIntPtr count,
             double footprint, out float value);
@@ -727,5 +881,10 @@ namespace WaveletNoise
         internal static extern Status wn_fill_plane(
             TileHandle tile, ref WnEval eval, ref Point origin, ref Point stepU, ref Point stepV, UIntPtr dims,
             UIntPtr width, UIntPtr height, ref float output, UIntPtr rowStride);
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        internal static extern Status wn_fill_seamless(
+            TileHandle tile, ref WnEval eval, ref Point origin, UIntPtr dims, UIntPtr[] sizes, UIntPtr axes,
+            ref float output);
     }
 }

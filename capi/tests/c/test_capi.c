@@ -633,6 +633,106 @@ static void test_seamless(void) {
     wn_tile_free(t);
 }
 
+/* Decorrelations or-ed into the mode and the gradient modes (d + 1 floats per point): rows
+ * against the Rust core, a gradient plane's rows against its row fills, and the modes the
+ * library refuses. */
+static void test_modes(void) {
+    for (size_t r = 0; r < COUNT(WN_EXPECT_MODE_ROWS); r++) {
+        const WnExpectModeRow *e = &WN_EXPECT_MODE_ROWS[r];
+        WnTile *t = generated(e->n, e->d, e->seed);
+        float w[16];
+        WnEval ev;
+        memset(&ev, 0, sizeof ev);
+        ev.mode = e->mode;
+        ev.first_band = e->bands.first_band;
+        ev.normal[0] = 0.2f;
+        ev.normal[1] = 0.9f;
+        ev.normal[2] = -0.1f;
+        bands_of(&e->bands, w);
+        ev.weights = w;
+        ev.band_count = e->bands.count;
+        ev.footprint = bits_double(e->bands.footprint);
+        double origin[4], step[4], step_v[4];
+        for (int a = 0; a < 4; a++) {
+            origin[a] = bits_double(e->origin[a]);
+            step[a] = bits_double(e->step[a]);
+            step_v[a] = 0.125 * (a + 1) - 0.3;
+        }
+        enum { MAX = WN_EXPECT_MODE_ROW * 5 };
+        size_t floats = WN_EXPECT_MODE_ROW * e->floats;
+        float row[MAX + 1];
+        for (size_t k = 0; k <= MAX; k++) row[k] = SENTINEL;
+        WnStatus s = wn_fill_row(t, &ev, origin, step, e->d, WN_EXPECT_MODE_ROW, row);
+        CHECK(s == WN_OK, "mode row %zu (mode 0x%x): %s", r, e->mode, wn_status_message(s));
+        CHECK(row[floats] == SENTINEL, "mode row %zu written past its floats", r);
+        for (size_t k = 0; k < floats; k++)
+            CHECK(float_bits(row[k]) == e->values[k], "mode row %zu [%zu]: 0x%08x, want 0x%08x", r,
+                  k, float_bits(row[k]), e->values[k]);
+        /* A plane of 3 rows, each a row's floats plus a gap of 2. */
+        enum { H = 3 };
+        size_t stride = floats + 2;
+        float plane[H * (MAX + 2)];
+        for (size_t k = 0; k < COUNT(plane); k++) plane[k] = SENTINEL;
+        CHECK(wn_fill_plane(t, &ev, origin, step, step_v, e->d, WN_EXPECT_MODE_ROW, H, plane,
+                            floats - 1) == WN_ERR_SIZE,
+              "mode plane %zu: a stride below a row's floats", r);
+        s = wn_fill_plane(t, &ev, origin, step, step_v, e->d, WN_EXPECT_MODE_ROW, H, plane, stride);
+        CHECK(s == WN_OK, "mode plane %zu: %s", r, wn_status_message(s));
+        for (int j = 0; j < H; j++) {
+            double oj[4];
+            float expect[MAX];
+            for (int a = 0; a < 4; a++) oj[a] = origin[a] + (double)j * step_v[a];
+            CHECK(wn_fill_row(t, &ev, oj, step, e->d, WN_EXPECT_MODE_ROW, expect) == WN_OK,
+                  "mode row fill");
+            CHECK(memcmp(expect, &plane[j * stride], sizeof(float) * floats) == 0,
+                  "mode plane %zu row %d differs from its row fill", r, j);
+            CHECK(plane[j * stride + floats] == SENTINEL && plane[j * stride + floats + 1] == SENTINEL,
+                  "mode plane %zu: gap written", r);
+        }
+        wn_tile_free(t);
+    }
+    WnTile *t = generated(16, 2, 5);
+    const double o[2] = {0.25, 0.5}, st[2] = {0.1, 0.3};
+    const float w[2] = {1.0f, 0.5f};
+    float out[12];
+    for (size_t k = 0; k < COUNT(out); k++) out[k] = SENTINEL;
+    WnEval e;
+    memset(&e, 0, sizeof e);
+    e.first_band = -3;
+    e.weights = w;
+    e.band_count = 2;
+    const uint32_t refused[] = {
+        WN_EVAL_MULTIBAND | 0x300u,
+        WN_EVAL_MULTIBAND | 0x10000u,
+        WN_EVAL_PLAIN | WN_DECORRELATION_APERIODIC,
+        WN_EVAL_PLAIN_GRADIENT | WN_DECORRELATION_ROTATIONS,
+        WN_EVAL_MULTIBAND_GRADIENT | WN_DECORRELATION_APERIODIC,
+        7u,
+    };
+    for (size_t k = 0; k < COUNT(refused); k++) {
+        e.mode = refused[k];
+        CHECK(wn_fill_row(t, &e, o, st, 2, 4, out) == WN_ERR_UNSUPPORTED, "mode 0x%x refused",
+              refused[k]);
+    }
+    e.mode = WN_EVAL_MULTIBAND_PROJECTED_GRADIENT;
+    CHECK(wn_fill_row(t, &e, o, st, 2, 4, out) == WN_ERR_DIMENSION, "projected gradient in 2D");
+    size_t sizes[2] = {8, 8};
+    float texture[64];
+    e.mode = WN_EVAL_MULTIBAND | WN_DECORRELATION_APERIODIC;
+    CHECK(wn_fill_seamless(t, &e, o, 2, sizes, 2, texture) == WN_ERR_UNSUPPORTED,
+          "aperiodic seamless");
+    e.mode = WN_EVAL_MULTIBAND | WN_DECORRELATION_ROTATIONS;
+    CHECK(wn_fill_seamless(t, &e, o, 2, sizes, 2, texture) == WN_ERR_UNSUPPORTED,
+          "rotated seamless in 2D");
+    int untouched = 1;
+    for (size_t k = 0; k < COUNT(out); k++) untouched &= out[k] == SENTINEL;
+    CHECK(untouched, "refused modes write nothing");
+    e.mode = WN_EVAL_MULTIBAND_GRADIENT | WN_DECORRELATION_ROTATIONS;
+    CHECK(wn_fill_row(t, &e, o, st, 2, 4, out) == WN_OK, "rotated gradient row");
+    CHECK(out[11] != SENTINEL, "4 points of 3 floats written");
+    wn_tile_free(t);
+}
+
 int main(void) {
     test_abi();
     test_golden_hashes();
@@ -646,6 +746,7 @@ int main(void) {
     test_errors();
     test_threads();
     test_seamless();
+    test_modes();
     printf("%d passed, %d failed\n", passed, failed);
     return failed == 0 ? 0 : 1;
 }

@@ -567,6 +567,131 @@ namespace WaveletNoise.Tests
             }
         }
 
+        // The decorrelations and gradient modes of the C test's mode rows, bit for bit, through
+        // the array and span fills; a gradient plane; the modes the library refuses.
+        static void TestModes()
+        {
+            foreach (var e in Expected.ModeRows)
+            {
+                using (var t = Tile.Generate(e.N, e.D, e.Seed))
+                {
+                    string at = "mode row " + e.N + "^" + e.D + " mode 0x" + e.Mode.ToString("x") + ": ";
+                    var ev = new Eval
+                    {
+                        Mode = (EvalMode)(e.Mode & 0xffu),
+                        Normal = new Float3(0.2f, 0.9f, -0.1f),
+                        Bands = BandsOf(e.Bands),
+                        Footprint = FootprintOf(e.Bands),
+                    }.With((Decorrelation)(e.Mode & ~0xffu));
+                    Check(ev.FloatsPerPoint(e.D) == e.Floats, at + "floats per point");
+                    Point origin = PointOf(e.Origin, e.D), step = PointOf(e.Step, e.D);
+                    int floats = Expected.ModeRow * e.Floats;
+                    float[] row = Filled(floats + 2, Sentinel);
+                    t.FillRow(ev, origin, step, row, 1, Expected.ModeRow);
+                    bool same = row[0] == Sentinel && row[floats + 1] == Sentinel;
+                    for (int k = 0; k < floats; k++)
+                        same &= Bits(row[k + 1]) == e.Values[k];
+                    Check(same, at + "row fill equals the core");
+#if !WAVELET_NOISE_NO_SPAN
+                    var span = new float[floats];
+                    t.FillRow(ev, origin, step, new Span<float>(span));
+                    bool spanSame = true;
+                    for (int k = 0; k < floats; k++)
+                        spanSame &= Bits(span[k]) == e.Values[k];
+                    Check(spanSame, at + "span fill equals the core");
+                    Check(Throws<ArgumentException>(() => t.FillRow(ev, origin, step, new Span<float>(new float[floats + (e.Floats > 1 ? 1 : 0)])))
+                          == (e.Floats > 1), at + "a span of no whole number of points");
+#endif
+                    // Two rows a row's floats plus 3 apart.
+                    int stride = floats + 3;
+                    float[] plane = Filled(2 * stride, Sentinel);
+                    t.FillPlane(ev, origin, step, step, Expected.ModeRow, 2, plane, 0, stride);
+                    bool rows = true, gaps = true;
+                    for (int k = 0; k < floats; k++)
+                        rows &= Bits(plane[k]) == e.Values[k];
+                    for (int k = floats; k < stride; k++)
+                        gaps &= plane[k] == Sentinel;
+                    Check(rows && gaps, at + "plane row 0 is the row, the gap untouched");
+                    Check(StatusOf(() => t.FillPlane(ev, origin, step, step, Expected.ModeRow, 2, plane, 0, floats - 1))
+                          == Status.Size, at + "a stride below a row's floats");
+                    Check(Throws<ArgumentOutOfRangeException>(() => t.FillRow(ev, origin, step, new float[floats - 1], 0, Expected.ModeRow)),
+                          at + "an array too short for the points' floats");
+                }
+            }
+            using (var t = Tile.Generate(16, 2, 5))
+            {
+                var bands = new Bands(-3, 1.0f, 0.5f);
+                var p = new Point(0.25, 0.5);
+                var step = new Point(0.1, 0.3);
+                var out4 = Filled(12, Sentinel);
+                Check(StatusOf(() => t.FillRow(Eval.MultibandGradient(bands, Footprint.None).With(Decorrelation.Aperiodic), p, step, out4, 0, 4))
+                      == Status.Unsupported, "aperiodic gradient refused");
+                Check(StatusOf(() => t.FillRow(Eval.Plain.With(Decorrelation.Rotations), p, step, out4, 0, 4))
+                      == Status.Unsupported, "a decorrelation without bands refused");
+                Check(StatusOf(() => t.FillRow(Eval.Multiband(bands, Footprint.None).With((Decorrelation)0x300u), p, step, out4, 0, 4))
+                      == Status.Unsupported, "an unknown decorrelation refused");
+                bool untouched = true;
+                foreach (float v in out4)
+                    untouched &= v == Sentinel;
+                Check(untouched, "refused modes write nothing");
+                // The single-point gradient call is the gradient fill's first point.
+                Float4 g;
+                float v0 = t.MultibandGradient(p, bands, new Footprint(0.05), out g);
+                t.FillRow(Eval.MultibandGradient(bands, new Footprint(0.05)), p, step, out4, 0, 4);
+                Check(Bits(v0) == Bits(out4[0]) && Bits(g.X) == Bits(out4[1]) && Bits(g.Y) == Bits(out4[2]),
+                      "MultibandGradient equals the gradient fill");
+                Check(Bits(v0) == Bits(t.Multiband(p, bands, new Footprint(0.05))), "MultibandGradient's value is Multiband's");
+            }
+        }
+
+        // FillSeamless: the texels are the single-point calls at origin + (i * period) / size, the
+        // texture wraps, and aperiodic and rotated (2D) bands are refused.
+        static void TestSeamless()
+        {
+            using (var t = Tile.Generate(16, 2, 5))
+            {
+                int[] sizes = { 12, 5 };
+                var origin = new Point(0.25, -1.5);
+                float[] a = Filled(60 + 2, Sentinel);
+                t.FillSeamless(Eval.Plain, origin, sizes, a, 1);
+                bool same = a[0] == Sentinel && a[61] == Sentinel;
+                for (int j = 0; j < 5; j++)
+                    for (int i = 0; i < 12; i++)
+                    {
+                        var q = new Point(0.25 + (i * 16.0) / 12, -1.5 + (j * 16.0) / 5);
+                        same &= Bits(a[1 + i + 12 * j]) == Bits(t.Sample(q));
+                    }
+                Check(same, "seamless plain texels are the samples at their points");
+                var bands = new Bands(-2, 1.0f, 0.5f, 0.25f);
+                var b = new float[60];
+                var c = new float[60];
+                t.FillSeamless(Eval.Multiband(bands, Footprint.None), origin, sizes, b, 0);
+                // One texel along axis 0 is period / 12 = 32 / 12 units: the same texture shifted.
+                var shifted = new Point(0.25 + 32.0 / 12, -1.5);
+                t.FillSeamless(Eval.Multiband(bands, Footprint.None), shifted, sizes, c, 0);
+                bool wraps = true;
+                for (int j = 0; j < 5; j++)
+                    for (int i = 0; i < 12; i++)
+                        wraps &= Math.Abs(c[i + 12 * j] - b[(i + 1) % 12 + 12 * j]) < 1e-4f;
+                Check(wraps, "seamless multiband texture wraps");
+#if !WAVELET_NOISE_NO_SPAN
+                var span = new float[60];
+                t.FillSeamless(Eval.Multiband(bands, Footprint.None), origin, sizes, new Span<float>(span));
+                bool spanSame = true;
+                for (int k = 0; k < 60; k++)
+                    spanSame &= Bits(span[k]) == Bits(b[k]);
+                Check(spanSame, "seamless span fill equals the array fill");
+#endif
+                Check(StatusOf(() => t.FillSeamless(Eval.Multiband(bands, Footprint.None).With(Decorrelation.Aperiodic), origin, sizes, b, 0))
+                      == Status.Unsupported, "aperiodic seamless refused");
+                Check(StatusOf(() => t.FillSeamless(Eval.Multiband(bands, Footprint.None).With(Decorrelation.Rotations), origin, sizes, b, 0))
+                      == Status.Unsupported, "rotated seamless refused in 2D");
+                Check(StatusOf(() => t.FillSeamless(Eval.Plain, origin, new int[] { 12, 0 }, b, 0)) == Status.Size, "seamless size 0");
+                Check(Throws<ArgumentOutOfRangeException>(() => t.FillSeamless(Eval.Plain, origin, sizes, new float[59], 0)),
+                      "seamless array too short");
+            }
+        }
+
         static int Main()
         {
             TestLayoutAndStatuses();
@@ -575,6 +700,8 @@ namespace WaveletNoise.Tests
             TestPoints();
             TestFlows();
             TestFills();
+            TestModes();
+            TestSeamless();
             TestErrors();
             TestThreads();
             TestLifetime();
