@@ -193,7 +193,11 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
     /// the exact gradient of the faded band sum, `Σ_b w_b · fade_b · 2^(first_band + b + 1) ·
     /// ∇noise_b` (each band's gradient turned back by its rotation with
     /// [`Decorrelation::Rotations`](crate::Decorrelation::Rotations)), over the bands the value
-    /// shows and normalised as it is. The value is `multiband`'s, bit for bit.
+    /// shows and normalised as it is. The value is `multiband`'s, bit for bit, except for bands
+    /// with [`Decorrelation::Aperiodic`](crate::Decorrelation::Aperiodic): the gradients (this
+    /// call, the footprint and projected gradients and the gradient `Eval` modes) take those as
+    /// [`Offsets`](crate::Decorrelation::Offsets), value and gradient both (the gradient of the
+    /// blend's weights is not implemented).
     ///
     /// A gradient component beyond `f32::MAX` (band exponents above about 120) saturates to
     /// `±f32::MAX`, and one whose sum overflows both ways is `0.0`: the result is always
