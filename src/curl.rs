@@ -8,13 +8,14 @@
 //! construction, not by correction. Each band is band-limited (a derivative keeps a band in
 //! its octave), so the field culls by footprint exactly as the scalar noise does.
 
-use crate::bands::{shown_at, BandRotation, FootprintBands};
+use crate::bands::{blend_with_gradient, shown_at, BandRotation, FootprintBands};
 use crate::coord::finite;
 use crate::coord::{reduce, Coord};
 use crate::float::Real;
 use crate::footprint::{Footprint, Probes};
 use crate::sample::value_and_gradient_reduced;
 use crate::tile::Tile;
+use crate::Decorrelation;
 
 /// The offsets, in tile units, of the three components of the vector potential of a tile of
 /// size `n`: component `c` of the potential is the noise at `p + curl_offset(n, c)`.
@@ -173,6 +174,9 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
         log2_width: f32,
         bands: &FootprintBands<K>,
     ) -> [F; 3] {
+        if bands.bands().decorrelation() == Decorrelation::Aperiodic {
+            return self.aperiodic_curl_sum(p, log2_width, bands);
+        }
         let c = self.coefficients();
         let mut sum = [F::ZERO; 3];
         for (band, at) in shown_at::<N, 3, K, F>(p, log2_width, bands) {
@@ -183,6 +187,40 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
                 Some(rotation) => rotated_curl_at::<N, F>(c, at.point, rotation),
                 None => curl_at::<N, F>(c, at.point).map(F::from_f32),
             };
+            for (acc, &vk) in sum.iter_mut().zip(&v) {
+                *acc += scale * vk;
+            }
+        }
+        sum
+    }
+
+    /// [`curl_sum`](Self::curl_sum) of [`Decorrelation::Aperiodic`] bands: potential component
+    /// `c` of a band is its blend with every vertex's lookup at the lookup point plus
+    /// [`curl_offset`]`(N, c)` (as an offset band's lookup is), and the band's curl is taken from
+    /// the three blends' exact gradients ([`blend_with_gradient`]). Out of line, so that the
+    /// periodic sums keep their code and their stack frame.
+    #[inline(never)]
+    fn aperiodic_curl_sum<const K: usize, F: Real>(
+        &self,
+        p: [F; 3],
+        log2_width: f32,
+        bands: &FootprintBands<K>,
+    ) -> [F; 3] {
+        let coeffs = self.coefficients();
+        let n = F::from_usize(N);
+        let mut sum = [F::ZERO; 3];
+        for band in bands.shown::<F>(log2_width) {
+            let scale = F::from_f32(band.weight).scale(band.exponent);
+            let g = [0, 1, 2].map(|c| {
+                let o = offset_in::<F>(N, c);
+                blend_with_gradient::<N, 3, F>(p, band.exponent, &mut |at| {
+                    let q = [0, 1, 2].map(|i| reduce(at.point[i] + o, n));
+                    let (v, g) = value_and_gradient_reduced::<N, 3, F>(coeffs, q);
+                    (v, g.map(F::from_f32))
+                })
+                .1
+            });
+            let v = [g[2][1] - g[1][2], g[0][2] - g[2][0], g[1][0] - g[0][1]];
             for (acc, &vk) in sum.iter_mut().zip(&v) {
                 *acc += scale * vk;
             }

@@ -15,7 +15,9 @@
 //! part in the plane is `-(I - n nᵀ)`: the in-plane gradient is `-(I - n nᵀ) h`, `h_i` the sum of
 //! the coefficients weighted by `B'(t_i)` and the other two axes' `B`.
 
-use crate::bands::{band_normal, shown_at, BandSet, FootprintBands, ShownPoints};
+use crate::bands::{
+    band_normal, blend_with_gradient, shown_at, BandSet, FootprintBands, ShownPoints,
+};
 use crate::coord::{as_3d, finite, Coord};
 use crate::eval::{footprint_3d, unit, Eval, PerPoint};
 use crate::float::Real;
@@ -23,6 +25,7 @@ use crate::footprint::{Footprint, Probes};
 use crate::projected::{projected_value, unit_normal};
 use crate::sample::value_and_gradient_reduced;
 use crate::tile::Tile;
+use crate::Decorrelation;
 
 /// A gradient component as `f32`: beyond the range it saturates to `±f32::MAX`, and a NaN (a
 /// sum that overflowed both ways, or an infinite band scale times zero) is `0.0`, so that the
@@ -67,6 +70,9 @@ pub(crate) fn gradient_sum<const N: usize, const D: usize, const K: usize, F: Re
         }
         return (sum, grad);
     }
+    if bands.bands().decorrelation() == Decorrelation::Aperiodic {
+        return aperiodic_gradient_sum::<N, D, K, F>(c, p, log2_width, bands);
+    }
     for (band, at) in shown_at::<N, D, K, F>(p, log2_width, bands) {
         let (v, g) = value_and_gradient_reduced::<N, D, F>(c, at.point);
         let w = F::from_f32(band.weight);
@@ -79,6 +85,70 @@ pub(crate) fn gradient_sum<const N: usize, const D: usize, const K: usize, F: Re
         };
         for (acc, &ga) in grad.iter_mut().zip(&g) {
             *acc += scale * ga;
+        }
+    }
+    (sum, grad)
+}
+
+/// [`gradient_sum`] of [`Decorrelation::Aperiodic`] bands: each band's blend and its exact
+/// gradient ([`blend_with_gradient`]), in band order, the value sum with the bits of the value
+/// path's. Out of line, so that the periodic sums keep their code and their stack frame.
+#[inline(never)]
+fn aperiodic_gradient_sum<const N: usize, const D: usize, const K: usize, F: Real>(
+    c: &[f32],
+    p: [F; D],
+    log2_width: f32,
+    bands: &FootprintBands<K>,
+) -> (F, [F; D]) {
+    let mut sum = F::ZERO;
+    let mut grad = [F::ZERO; D];
+    for band in bands.shown::<F>(log2_width) {
+        let (b, g) = blend_with_gradient::<N, D, F>(p, band.exponent, &mut |at| {
+            let (v, g) = value_and_gradient_reduced::<N, D, F>(c, at.point);
+            (v, g.map(F::from_f32))
+        });
+        let w = F::from_f32(band.weight);
+        sum += w * b;
+        // The blend's gradient is per unit of the band point `p · 2^e`.
+        let scale = w.scale(band.exponent);
+        for (acc, &ga) in grad.iter_mut().zip(&g) {
+            *acc += scale * ga;
+        }
+    }
+    (sum, grad)
+}
+
+/// [`projected_gradient_sum`](Tile::projected_gradient_sum) of [`Decorrelation::Aperiodic`]
+/// bands: each band's blend of projected lookups (the normal is not turned) and its gradient in
+/// the plane. The lookups' gradients are in the plane already; the weights' are not, so the
+/// blend's gradient is projected into the plane, `g − n (n · g)` (the projection is linear and
+/// leaves the lookups' parts as they are). Out of line, as [`aperiodic_gradient_sum`].
+#[inline(never)]
+fn aperiodic_projected_gradient_sum<const N: usize, const K: usize, F: Real>(
+    c: &[f32],
+    p: [F; 3],
+    unit_normal: [f32; 3],
+    bands: &FootprintBands<K>,
+    log2_width: f32,
+) -> (F, [F; 3]) {
+    let normal = band_normal::<F>(unit_normal, None);
+    let nf = normal.map(F::from_f32);
+    let mut sum = F::ZERO;
+    let mut grad = [F::ZERO; 3];
+    for band in bands.shown::<F>(log2_width) {
+        let (b, g) = blend_with_gradient::<N, 3, F>(p, band.exponent, &mut |at| {
+            let v = projected_value(c, N, at.point, normal);
+            (
+                v,
+                projected_gradient(c, N, at.point, normal).map(F::from_f32),
+            )
+        });
+        let w = F::from_f32(band.weight);
+        sum += w * b;
+        let along = (nf[0] * g[0] + nf[1] * g[1]) + nf[2] * g[2];
+        let scale = w.scale(band.exponent);
+        for ((acc, &ga), &n) in grad.iter_mut().zip(&g).zip(&nf) {
+            *acc += scale * (ga - n * along);
         }
     }
     (sum, grad)
@@ -282,6 +352,15 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
         log2_width: f32,
     ) -> (F, [F; 3]) {
         let c = self.coefficients();
+        if bands.bands().decorrelation() == Decorrelation::Aperiodic {
+            return aperiodic_projected_gradient_sum::<N, K, F>(
+                c,
+                p,
+                unit_normal,
+                bands,
+                log2_width,
+            );
+        }
         let mut sum = F::ZERO;
         let mut grad = [F::ZERO; 3];
         for (band, at) in shown_at::<N, 3, K, F>(p, log2_width, bands) {

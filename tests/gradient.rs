@@ -44,7 +44,11 @@ fn footprints<const D: usize>(u: &mut Points) -> [Footprint<D>; 4] {
 fn value_parts_are_the_value_calls<const N: usize, const D: usize>(seed: u64) {
     let t = tile::<N, D>(seed);
     let mut u = Points(seed);
-    for decorrelation in [Decorrelation::Offsets, Decorrelation::Rotations] {
+    for decorrelation in [
+        Decorrelation::Offsets,
+        Decorrelation::Rotations,
+        Decorrelation::Aperiodic,
+    ] {
         let iso = bands(decorrelation);
         let aniso = iso.with_max_anisotropy(16);
         for _ in 0..200 {

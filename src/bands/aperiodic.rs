@@ -131,16 +131,27 @@ fn vertex_offset<F: Real>(h: u64, axis: usize, n: usize) -> F {
     F::from_small(steps as i32) / F::from_usize(256)
 }
 
-/// The aperiodic value of the band with frequency exponent `exponent` at the finite point `p`:
-/// the blend of the `D + 1` lookups `value` makes at the offset band points (see the module
-/// documentation), in the point's precision. Vertices whose weight is exactly zero are not
-/// looked up.
-#[inline]
-pub(crate) fn blend<const N: usize, const D: usize, F: Real>(
+/// A vertex of the point's simplex whose weight is not zero, as [`walk`] hands it on.
+struct Vertex<'a, const D: usize, F> {
+    /// The kernel `k = 1/2 − |y|²` (positive): the weight is `k²`.
+    k: F,
+    /// The vector `d` from the vertex to the point, in cell units.
+    d: &'a [F; D],
+    /// `Σ d`.
+    sum: F,
+    /// Where the vertex's lookup is made.
+    at: BandAt<D, F>,
+}
+
+/// The vertex walk of the blend of the band with frequency exponent `exponent` at the finite
+/// point `p`: `vertex` is called for each vertex of the point's simplex whose weight is not
+/// zero, in path order (see the module documentation).
+#[inline(always)]
+fn walk<const N: usize, const D: usize, F: Real>(
     p: [F; D],
     exponent: i32,
-    value: &mut impl FnMut(&BandAt<D, F>) -> f32,
-) -> F {
+    mut vertex: impl FnMut(Vertex<'_, D, F>),
+) {
     let n = F::from_usize(N);
     let cell_exponent = exponent.saturating_sub(cell_log2(N));
     let mut base = [F::ZERO; D];
@@ -185,8 +196,6 @@ pub(crate) fn blend<const N: usize, const D: usize, F: Real>(
     let radius_sq = F::from_f32(KERNEL_RADIUS_SQ);
     let dims = F::from_usize(D + 1);
     let mut d = frac;
-    let mut acc = F::ZERO;
-    let mut weight_sq = F::ZERO;
     for j in 0..=D {
         if j > 0 {
             // Step to the next vertex along the j-th axis of the path.
@@ -208,7 +217,6 @@ pub(crate) fn blend<const N: usize, const D: usize, F: Real>(
         if k <= F::ZERO || k.is_nan() {
             continue;
         }
-        let w = k * k;
         let h = vertex_hash(seed, &cell);
         let mut point = base;
         for (axis, x) in point.iter_mut().enumerate() {
@@ -218,17 +226,94 @@ pub(crate) fn blend<const N: usize, const D: usize, F: Real>(
                 *x = F::ZERO;
             }
         }
-        let v = value(&BandAt {
-            point,
-            rotation: None,
+        vertex(Vertex {
+            k,
+            d: &d,
+            sum,
+            at: BandAt {
+                point,
+                rotation: None,
+            },
         });
+    }
+}
+
+/// The aperiodic value of the band with frequency exponent `exponent` at the finite point `p`:
+/// the blend of the `D + 1` lookups `value` makes at the offset band points (see the module
+/// documentation), in the point's precision. Vertices whose weight is exactly zero are not
+/// looked up.
+#[inline]
+pub(crate) fn blend<const N: usize, const D: usize, F: Real>(
+    p: [F; D],
+    exponent: i32,
+    value: &mut impl FnMut(&BandAt<D, F>) -> f32,
+) -> F {
+    let mut acc = F::ZERO;
+    let mut weight_sq = F::ZERO;
+    walk::<N, D, F>(p, exponent, |vertex| {
+        let w = vertex.k * vertex.k;
+        let v = value(&vertex.at);
         acc += w * F::from_f32(v);
         weight_sq += w * w;
-    }
+    });
     if weight_sq > F::ZERO {
         acc / weight_sq.sqrt()
     } else {
         F::ZERO
+    }
+}
+
+/// [`blend`] and its exact gradient with respect to the band point `s = p · 2^exponent` (per
+/// lattice unit): `lookup` gives the value and the gradient (per lattice unit) of the lookup
+/// at a vertex's point. The value has [`blend`]'s bits: the same terms, in the same order.
+///
+/// With `A = Σ w_j v_j` and `S = Σ w_j²`, the blend `A / √S` has the gradient
+/// `(Σ_j ∇w_j v_j + w_j ∇v_j) / √S − (A / √S) (Σ_j w_j ∇w_j) / S`; the weight `w = k²`,
+/// `k = 1/2 − |y|²`, `|y|² = |d|² − (Σ d)² / (D + 1)` with `d` in cell units (`∇_s d = I / C`)
+/// has `∇w = −4 k (d − Σ d / (D + 1)) / C`.
+#[inline]
+pub(crate) fn blend_with_gradient<const N: usize, const D: usize, F: Real>(
+    p: [F; D],
+    exponent: i32,
+    lookup: &mut impl FnMut(&BandAt<D, F>) -> (f32, [F; D]),
+) -> (F, [F; D]) {
+    // 1 / C, exact: C is a power of two.
+    let inv_cell = F::pow2(-cell_log2(N));
+    let dims = F::from_usize(D + 1);
+    let mut acc = F::ZERO;
+    let mut weight_sq = F::ZERO;
+    // Σ ∇w_j v_j + w_j ∇v_j and Σ w_j ∇w_j.
+    let mut acc_grad = [F::ZERO; D];
+    let mut weight_grad = [F::ZERO; D];
+    walk::<N, D, F>(p, exponent, |vertex| {
+        let w = vertex.k * vertex.k;
+        let (v, g) = lookup(&vertex.at);
+        let v = F::from_f32(v);
+        acc += w * v;
+        weight_sq += w * w;
+        let mean = vertex.sum / dims;
+        let factor = F::from_small(-4) * vertex.k * inv_cell;
+        for (((a, s), &x), &gv) in acc_grad
+            .iter_mut()
+            .zip(weight_grad.iter_mut())
+            .zip(vertex.d)
+            .zip(&g)
+        {
+            let gw = factor * (x - mean);
+            *a += gw * v + w * gv;
+            *s += w * gw;
+        }
+    });
+    if weight_sq > F::ZERO {
+        let root = weight_sq.sqrt();
+        let value = acc / root;
+        let mut grad = [F::ZERO; D];
+        for ((g, &a), &s) in grad.iter_mut().zip(&acc_grad).zip(&weight_grad) {
+            *g = a / root - value * s / weight_sq;
+        }
+        (value, grad)
+    } else {
+        (F::ZERO, [F::ZERO; D])
     }
 }
 

@@ -15,6 +15,7 @@ mod geometry;
 mod sum;
 mod window;
 
+pub(crate) use aperiodic::blend_with_gradient;
 #[cfg(test)]
 pub(crate) use geometry::band_offset;
 pub(crate) use geometry::{band_coordinate, band_lanes, band_normal, BandAt, BandRotation};
