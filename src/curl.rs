@@ -216,7 +216,7 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
                 blend_with_gradient::<N, 3, F>(p, band.exponent, &mut |at| {
                     let q = [0, 1, 2].map(|i| reduce(at.point[i] + o, n));
                     let (v, g) = value_and_gradient_reduced::<N, 3, F>(coeffs, q);
-                    (v, g.map(F::from_f32))
+                    (F::from_f32(v), g.map(F::from_f32))
                 })
                 .1
             });
@@ -300,7 +300,11 @@ mod tests {
     fn rotated_bands_give_the_curl_of_the_rotated_potential() {
         let t = T3::generate([0.0f32; 4096], 31).unwrap();
         let bands = Bands::new(-3, [1.0, 0.5, 0.25]).unwrap();
-        for decorrelation in [Decorrelation::Offsets, Decorrelation::Rotations] {
+        for decorrelation in [
+            Decorrelation::Offsets,
+            Decorrelation::Rotations,
+            Decorrelation::Aperiodic,
+        ] {
             let fb = FootprintBands::new(bands.with_decorrelation(decorrelation));
             let (err, norm) = curl_against_differences(&t, &fb, decorrelation);
             #[cfg(feature = "std")]
@@ -316,6 +320,18 @@ mod tests {
         #[cfg(feature = "std")]
         std::println!(
             "rotated field against the unrotated potential: {:.2e}",
+            err / norm
+        );
+        assert!(
+            err > 0.5 * norm,
+            "the test must be able to fail: {err} vs {norm}"
+        );
+        // Nor is the aperiodic field the curl of the offset potential it was taken as.
+        let aperiodic = FootprintBands::new(bands.with_decorrelation(Decorrelation::Aperiodic));
+        let (err, norm) = curl_against_differences(&t, &aperiodic, Decorrelation::Offsets);
+        #[cfg(feature = "std")]
+        std::println!(
+            "aperiodic field against the offset potential: {:.2e}",
             err / norm
         );
         assert!(

@@ -105,7 +105,7 @@ fn aperiodic_gradient_sum<const N: usize, const D: usize, const K: usize, F: Rea
     for band in bands.shown::<F>(log2_width) {
         let (b, g) = blend_with_gradient::<N, D, F>(p, band.exponent, &mut |at| {
             let (v, g) = value_and_gradient_reduced::<N, D, F>(c, at.point);
-            (v, g.map(F::from_f32))
+            (F::from_f32(v), g.map(F::from_f32))
         });
         let w = F::from_f32(band.weight);
         sum += w * b;
@@ -137,7 +137,7 @@ fn aperiodic_projected_gradient_sum<const N: usize, const K: usize, F: Real>(
     let mut grad = [F::ZERO; 3];
     for band in bands.shown::<F>(log2_width) {
         let (b, g) = blend_with_gradient::<N, 3, F>(p, band.exponent, &mut |at| {
-            let v = projected_value(c, N, at.point, normal);
+            let v = F::from_f32(projected_value(c, N, at.point, normal));
             (
                 v,
                 projected_gradient(c, N, at.point, normal).map(F::from_f32),

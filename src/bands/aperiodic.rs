@@ -265,7 +265,8 @@ pub(crate) fn blend<const N: usize, const D: usize, F: Real>(
 
 /// [`blend`] and its exact gradient with respect to the band point `s = p · 2^exponent` (per
 /// lattice unit): `lookup` gives the value and the gradient (per lattice unit) of the lookup
-/// at a vertex's point. The value has [`blend`]'s bits: the same terms, in the same order.
+/// at a vertex's point. For a value that is `F::from_f32` of what [`blend`]'s `value` returns,
+/// the value has [`blend`]'s bits: the same terms, in the same order.
 ///
 /// With `A = Σ w_j v_j` and `S = Σ w_j²`, the blend `A / √S` has the gradient
 /// `(Σ_j ∇w_j v_j + w_j ∇v_j) / √S − (A / √S) (Σ_j w_j ∇w_j) / S`; the weight `w = k²`,
@@ -275,7 +276,7 @@ pub(crate) fn blend<const N: usize, const D: usize, F: Real>(
 pub(crate) fn blend_with_gradient<const N: usize, const D: usize, F: Real>(
     p: [F; D],
     exponent: i32,
-    lookup: &mut impl FnMut(&BandAt<D, F>) -> (f32, [F; D]),
+    lookup: &mut impl FnMut(&BandAt<D, F>) -> (F, [F; D]),
 ) -> (F, [F; D]) {
     // 1 / C, exact: C is a power of two.
     let inv_cell = F::pow2(-cell_log2(N));
@@ -288,7 +289,6 @@ pub(crate) fn blend_with_gradient<const N: usize, const D: usize, F: Real>(
     walk::<N, D, F>(p, exponent, |vertex| {
         let w = vertex.k * vertex.k;
         let (v, g) = lookup(&vertex.at);
-        let v = F::from_f32(v);
         acc += w * v;
         weight_sq += w * w;
         let mean = vertex.sum / dims;
@@ -359,6 +359,106 @@ mod tests {
         assert_eq!(cell_split(x, -3), (137_439_084_544, 0.0));
         // A band exponent scales first: 6 · 2^-2 = 1.5.
         assert_eq!(cell_split(6.0f32, -2), (1, 0.5));
+    }
+
+    /// A smooth lookup of period `N` on every axis, in `f64`, and its gradient:
+    /// `Σ_a sin(τ m_a x_a / N + a) (1 + cos(τ x_(a+1) / N) / 2)`.
+    fn smooth<const N: usize, const D: usize>(x: &[f64; D]) -> (f64, [f64; D]) {
+        let tau = 2.0 * core::f64::consts::PI / N as f64;
+        let mut v = 0.0;
+        let mut g = [0.0; D];
+        for a in 0..D {
+            let b = (a + 1) % D;
+            let m = (a + 1) as f64;
+            let (s, c) = (libm::sin(tau * m * x[a] + a as f64), libm::cos(tau * x[b]));
+            let ds = tau * m * libm::cos(tau * m * x[a] + a as f64);
+            let dc = -tau * libm::sin(tau * x[b]);
+            v += s * (1.0 + c / 2.0);
+            g[a] += ds * (1.0 + c / 2.0);
+            g[b] += s * dc / 2.0;
+        }
+        (v, g)
+    }
+
+    /// The gradient of the blend against central differences of its value, with a smooth `f64`
+    /// lookup: the blend is `C²` away from the faces where a vertex's kernel reaches zero, so
+    /// there the error of a central difference is `O(h²)` and shrinks about 4 times when `h`
+    /// halves (`h` is large enough for the `f64` rounding, `~1e-16 / h`, to be far below it). A
+    /// gradient with a wrong term (the weights' gradients dropped, the blend's normalisation
+    /// differentiated wrongly) has an error that does not shrink with `h`, and fails. The few
+    /// differences whose interval crosses such a face (an error `O(h)` from the jump of the
+    /// second derivative) are allowed for: at least 95 % of them must converge. The value is
+    /// `blend`'s, bit for bit, for a lookup whose values are `f32`.
+    fn blend_gradient_converges<const N: usize, const D: usize>(exponent: i32) -> [f64; 3] {
+        let mut z = 0x9e37_79b9_7f4a_7c15u64 ^ (D as u64) << 32 ^ exponent as u64;
+        let mut next = || {
+            z ^= z << 13;
+            z ^= z >> 7;
+            z ^= z << 17;
+            (z >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let at = |p: [f64; D]| {
+            blend_with_gradient::<N, D, f64>(p, exponent, &mut |at| smooth::<N, D>(&at.point))
+        };
+        let h = 1e-2 * 2f64.powi(-exponent);
+        let (mut converged, mut count, mut g2, mut worst) = (0usize, 0usize, 0.0f64, 0.0f64);
+        for _ in 0..200 {
+            let p: [f64; D] = core::array::from_fn(|_| (next() * 2.0 - 1.0) * 60.0);
+            let (v, g) = at(p);
+            let f32_lookup = |at: &BandAt<D, f64>| smooth::<N, D>(&at.point).0 as f32;
+            let rounded = blend_with_gradient::<N, D, f64>(p, exponent, &mut |at| {
+                (f64::from(f32_lookup(at)), smooth::<N, D>(&at.point).1)
+            });
+            assert_eq!(
+                rounded.0.to_bits(),
+                blend::<N, D, f64>(p, exponent, &mut |at| f32_lookup(at)).to_bits()
+            );
+            assert!((v - rounded.0).abs() < 1e-6);
+            for a in 0..D {
+                // Per unit of p: the blend's gradient is per unit of the band point p · 2^e.
+                let want = g[a] * 2f64.powi(exponent);
+                let error = |h: f64| {
+                    let (mut hi, mut lo) = (p, p);
+                    hi[a] += h;
+                    lo[a] -= h;
+                    ((at(hi).0 - at(lo).0) / (hi[a] - lo[a]) - want).abs()
+                };
+                let (e1, e2) = (error(h), error(h / 2.0));
+                if e2 <= e1 / 3.0 {
+                    converged += 1;
+                }
+                worst = worst.max(e2);
+                g2 += want * want;
+                count += 1;
+            }
+        }
+        let rms = libm::sqrt(g2 / count as f64);
+        assert!(rms > 0.01, "the gradients are not trivially small: {rms}");
+        assert!(
+            converged * 100 >= count * 95,
+            "D={D} e={exponent}: {converged} of {count} differences converge"
+        );
+        [rms, worst, converged as f64 / count as f64]
+    }
+
+    #[test]
+    fn the_blend_gradient_is_the_derivative_of_the_blend() {
+        for e in [0, -1, 2] {
+            let figures = [
+                blend_gradient_converges::<64, 1>(e),
+                blend_gradient_converges::<16, 2>(e),
+                blend_gradient_converges::<16, 3>(e),
+                blend_gradient_converges::<8, 4>(e),
+            ];
+            #[cfg(feature = "std")]
+            for [rms, worst, converged] in figures {
+                std::println!(
+                    "exponent {e}: gradient RMS {rms:.2e}, worst error at h / 2 {worst:.2e}, \
+                     converging {converged:.3}"
+                );
+            }
+            let _ = figures;
+        }
     }
 
     #[test]
