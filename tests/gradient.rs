@@ -91,7 +91,11 @@ fn the_value_part_is_the_value_only_call() {
 fn projected_value_parts_are_the_value_only_calls() {
     let t = tile::<16, 3>(7);
     let mut u = Points(70);
-    for decorrelation in [Decorrelation::Offsets, Decorrelation::Rotations] {
+    for decorrelation in [
+        Decorrelation::Offsets,
+        Decorrelation::Rotations,
+        Decorrelation::Aperiodic,
+    ] {
         let iso = bands(decorrelation);
         let aniso = iso.with_max_anisotropy(16);
         for _ in 0..60 {
@@ -263,11 +267,15 @@ fn gradients_are_the_derivatives_of_the_values() {
     differences::<8, 4>(14);
 }
 
-fn fills_give_per_point_bits<const N: usize, const D: usize>(seed: u64) {
+fn fills_give_per_point_bits<const N: usize, const D: usize>(
+    seed: u64,
+    iso: Decorrelation,
+    aniso: Decorrelation,
+) {
     let t = tile::<N, D>(seed);
     let mut u = Points(seed);
-    let iso = bands(Decorrelation::Rotations);
-    let aniso = bands(Decorrelation::Offsets).with_max_anisotropy(8);
+    let iso = bands(iso);
+    let aniso = bands(aniso).with_max_anisotropy(8);
     let fps = footprints::<D>(&mut u);
     let slice: Vec<[f64; D]> = (0..37).map(|_| random_point::<D>(&mut u, 20.0)).collect();
     let slice32: Vec<[f32; D]> = slice.iter().map(|p| p.map(|x| x as f32)).collect();
@@ -356,26 +364,85 @@ fn fills_give_per_point_bits<const N: usize, const D: usize>(seed: u64) {
 
 #[test]
 fn fills_write_the_per_point_gradients() {
-    fills_give_per_point_bits::<64, 1>(21);
-    fills_give_per_point_bits::<16, 2>(22);
-    fills_give_per_point_bits::<16, 3>(23);
-    fills_give_per_point_bits::<8, 4>(24);
+    for (iso, aniso) in [
+        (Decorrelation::Rotations, Decorrelation::Offsets),
+        (Decorrelation::Aperiodic, Decorrelation::Aperiodic),
+    ] {
+        fills_give_per_point_bits::<64, 1>(21, iso, aniso);
+        fills_give_per_point_bits::<16, 2>(22, iso, aniso);
+        fills_give_per_point_bits::<16, 3>(23, iso, aniso);
+        fills_give_per_point_bits::<8, 4>(24, iso, aniso);
+    }
 }
 
 #[test]
 fn projected_fills_write_the_per_point_gradients() {
     let t = tile::<16, 3>(31);
     let mut u = Points(31);
-    let b = bands(Decorrelation::Offsets);
-    let slice: Vec<[f64; 3]> = (0..21).map(|_| random_point::<3>(&mut u, 20.0)).collect();
-    let normals: Vec<[f32; 3]> = (0..21)
-        .map(|_| random_point::<3>(&mut u, 1.0).map(|x| x as f32))
-        .collect();
-    let mut out = vec![0.0f32; 21 * 4];
-    let eval = Eval::multiband_projected_with_gradient(PerPoint::Each(&normals), &b, -1.0);
-    t.fill(&slice[..], &eval, &mut out).unwrap();
-    for i in 0..21 {
-        let (v, g) = t.multiband_projected_with_gradient(slice[i], normals[i], &b, -1.0);
-        assert_eq!(out[i * 4..i * 4 + 4], [v, g[0], g[1], g[2]]);
+    for decorrelation in [Decorrelation::Offsets, Decorrelation::Aperiodic] {
+        let b = bands(decorrelation);
+        let slice: Vec<[f64; 3]> = (0..21).map(|_| random_point::<3>(&mut u, 20.0)).collect();
+        let normals: Vec<[f32; 3]> = (0..21)
+            .map(|_| random_point::<3>(&mut u, 1.0).map(|x| x as f32))
+            .collect();
+        let mut out = vec![0.0f32; 21 * 4];
+        let eval = Eval::multiband_projected_with_gradient(PerPoint::Each(&normals), &b, -1.0);
+        t.fill(&slice[..], &eval, &mut out).unwrap();
+        for i in 0..21 {
+            let (v, g) = t.multiband_projected_with_gradient(slice[i], normals[i], &b, -1.0);
+            let got: Vec<u32> = out[i * 4..i * 4 + 4].iter().map(|x| x.to_bits()).collect();
+            let want: Vec<u32> = [v, g[0], g[1], g[2]].iter().map(|x| x.to_bits()).collect();
+            assert_eq!(got, want, "{decorrelation:?} {i}");
+        }
     }
+}
+
+/// Aperiodic bands: the gradient against central differences of the `f32` value, as the RMS of
+/// the error over the RMS of the gradient. The derived bound of [`against_differences`] does not
+/// carry over (the blend's second derivative has no such simple bound), so this is the
+/// tile-level check, and the blend's own gradient is checked for `O(h²)` convergence in
+/// `bands::aperiodic`'s unit tests. With `h = 1e-3` the value's rounding (`~1e-7`) adds about
+/// `1e-4` of the gradient per difference, and the limit, `2e-3`, is twenty times that; the
+/// weights' gradients are of order `1 / C` per lattice unit (`C` the cell side, 32 on the 1D
+/// tile, its largest), so a gradient without them is off by a few percent of the gradient in 1D
+/// and by more in higher dimensions, beyond the limit.
+fn aperiodic_differences<const N: usize, const D: usize>(seed: u64) {
+    let t = tile::<N, D>(seed);
+    let mut u = Points(seed * 29);
+    let iso = bands(Decorrelation::Aperiodic);
+    let aniso = iso.with_max_anisotropy(16);
+    let [width, grazing, ..] = footprints::<D>(&mut u);
+    let h = 1e-3;
+    for (name, b, f) in [
+        ("all bands", &iso, Footprint::Width(0.0)),
+        ("culled", &iso, width),
+        ("anisotropic", &aniso, grazing),
+    ] {
+        let (mut err2, mut g2) = (0.0f64, 0.0f64);
+        for _ in 0..200 {
+            let p = random_point::<D>(&mut u, 50.0);
+            let (_, g) = t.multiband_footprint_with_gradient(p, &f, b);
+            for a in 0..D {
+                let (mut hi, mut lo) = (p, p);
+                hi[a] += h;
+                lo[a] -= h;
+                let v = |q: [f64; D]| f64::from(t.multiband_footprint(q, &f, b));
+                let cd = (v(hi) - v(lo)) / (hi[a] - lo[a]);
+                err2 += (f64::from(g[a]) - cd).powi(2);
+                g2 += f64::from(g[a]).powi(2);
+            }
+        }
+        let ratio = (err2 / g2).sqrt();
+        println!("D={D} Aperiodic {name}: |g - differences| / |g| = {ratio:.2e}");
+        assert!(g2 > 0.0, "D={D} {name}: no gradient to check");
+        assert!(ratio < 2e-3, "D={D} Aperiodic {name}: {ratio}");
+    }
+}
+
+#[test]
+fn aperiodic_gradients_are_the_derivatives_of_the_values() {
+    aperiodic_differences::<64, 1>(41);
+    aperiodic_differences::<16, 2>(42);
+    aperiodic_differences::<16, 3>(43);
+    aperiodic_differences::<8, 4>(44);
 }
