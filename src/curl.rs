@@ -114,7 +114,10 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
     /// [`FootprintBands::with_max_anisotropy`] above 1 an anisotropic footprint takes each band's
     /// curl at the same probes, band by band). Bands decorrelated by
     /// [`Decorrelation::Rotations`](crate::Decorrelation::Rotations) are rotated here too: their
-    /// gradients are turned back to the axes of `p` before the curl is taken.
+    /// gradients are turned back to the axes of `p` before the curl is taken. Bands decorrelated
+    /// by [`Decorrelation::Aperiodic`] are blends here too: potential component `c` is the blend
+    /// of the lookups at each vertex's point plus `curl_offset(N, c)`, and the curl is taken from
+    /// the blends' exact gradients (up to 12 lookups with gradients per band).
     ///
     /// The potential is normalised as multiband noise is (variance 1 when nothing is culled); the
     /// field is its curl per unit of `p`, so band `b` contributes in proportion to `w_b ·

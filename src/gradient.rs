@@ -5,7 +5,10 @@
 //! `Σ_b w_b · fade_b · noise(band point of p)` is `Σ_b w_b · fade_b · 2^e_b · Rᵀ ∇noise`: each
 //! band's analytic gradient in band coordinates, times the chain-rule factor of its scaling
 //! `p · 2^e_b`, turned back to the axes of `p` by the transpose of its rotation
-//! ([`Decorrelation::Rotations`](crate::Decorrelation::Rotations)). The probes of an anisotropic
+//! ([`Decorrelation::Rotations`](crate::Decorrelation::Rotations)). A band of
+//! [`Decorrelation::Aperiodic`] is a blend of lookups with weights that vary with the point: its
+//! gradient is the blend's exact gradient, the weights' gradients included
+//! (`bands::aperiodic::blend_with_gradient`), times the same `2^e_b`. The probes of an anisotropic
 //! footprint sit at fixed offsets from `p`, so the gradient of their mean is the mean of their
 //! gradients, taken through the same probe mean as the values. The value part of every result
 //! is the value-only call's, bit for bit: the same terms, summed in the same order.
@@ -262,8 +265,9 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
     /// [`multiband`](Self::multiband) and its gradient (per unit of `p`): `(value, gradient)`,
     /// the exact gradient of the faded band sum, `Σ_b w_b · fade_b · 2^(first_band + b + 1) ·
     /// ∇noise_b` (each band's gradient turned back by its rotation with
-    /// [`Decorrelation::Rotations`](crate::Decorrelation::Rotations)), over the bands the value
-    /// shows and normalised as it is. The value is `multiband`'s, bit for bit.
+    /// [`Decorrelation::Rotations`](crate::Decorrelation::Rotations); with
+    /// [`Decorrelation::Aperiodic`] the exact gradient of each band's blend), over the bands the
+    /// value shows and normalised as it is. The value is `multiband`'s, bit for bit.
     ///
     /// A gradient component beyond `f32::MAX` (band exponents above about 120) saturates to
     /// `±f32::MAX`, and one whose sum overflows both ways is `0.0`: the result is always

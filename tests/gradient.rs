@@ -439,6 +439,56 @@ fn aperiodic_differences<const N: usize, const D: usize>(seed: u64) {
     }
 }
 
+/// Projected noise with aperiodic bands: the in-plane gradient against central differences of
+/// the value along two tangents of the plane, as [`aperiodic_differences`] (the same limit).
+#[test]
+fn aperiodic_projected_gradients_are_the_derivatives_of_the_values() {
+    let t = tile::<16, 3>(45);
+    let mut u = Points(45 * 29);
+    let b = bands(Decorrelation::Aperiodic);
+    let h = 1e-3;
+    let (mut err2, mut g2) = (0.0f64, 0.0f64);
+    for _ in 0..150 {
+        let p = random_point::<3>(&mut u, 50.0);
+        let n = random_point::<3>(&mut u, 1.0);
+        let len = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+        if len < 0.1 {
+            continue;
+        }
+        let n = n.map(|x| x / len);
+        let normal = n.map(|x| x as f32);
+        // Two unit tangents.
+        let a = if n[0].abs() < 0.6 {
+            [1.0, 0.0, 0.0]
+        } else {
+            [0.0, 1.0, 0.0]
+        };
+        let along = a[0] * n[0] + a[1] * n[1] + a[2] * n[2];
+        let t1 = [0, 1, 2].map(|i| a[i] - along * n[i]);
+        let l1 = (t1[0] * t1[0] + t1[1] * t1[1] + t1[2] * t1[2]).sqrt();
+        let t1 = t1.map(|x| x / l1);
+        let t2 = [
+            n[1] * t1[2] - n[2] * t1[1],
+            n[2] * t1[0] - n[0] * t1[2],
+            n[0] * t1[1] - n[1] * t1[0],
+        ];
+        let (_, g) = t.multiband_projected_with_gradient(p, normal, &b, -2.0);
+        let v = |q: [f64; 3]| f64::from(t.multiband_projected(q, normal, &b, -2.0));
+        for dir in [t1, t2] {
+            let hi = [0, 1, 2].map(|i| p[i] + h * dir[i]);
+            let lo = [0, 1, 2].map(|i| p[i] - h * dir[i]);
+            let cd = (v(hi) - v(lo)) / (2.0 * h);
+            let got = (0..3).map(|i| f64::from(g[i]) * dir[i]).sum::<f64>();
+            err2 += (got - cd).powi(2);
+            g2 += got * got;
+        }
+    }
+    let ratio = (err2 / g2).sqrt();
+    println!("projected Aperiodic: |g - differences| / |g| = {ratio:.2e}");
+    assert!(g2 > 0.0, "no gradient to check");
+    assert!(ratio < 2e-3, "projected Aperiodic: {ratio}");
+}
+
 #[test]
 fn aperiodic_gradients_are_the_derivatives_of_the_values() {
     aperiodic_differences::<64, 1>(41);

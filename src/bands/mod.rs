@@ -110,8 +110,10 @@ pub enum Decorrelation {
     ///
     /// Costs `D + 1` lookups per band (fewer where a vertex's weight is zero), plus a hash per
     /// vertex. A single band that does not repeat is a one-band [`Bands`] with this
-    /// decorrelation. Curl noise ([`Tile::curl_footprint`](crate::Tile::curl_footprint)) takes these bands as
-    /// [`Offsets`](Self::Offsets) (its potentials would need the weights' gradients).
+    /// decorrelation. The filtered gradients
+    /// ([`Tile::multiband_with_gradient`](crate::Tile::multiband_with_gradient) and the others)
+    /// and curl noise ([`Tile::curl_footprint`](crate::Tile::curl_footprint)) differentiate the
+    /// blend exactly, the weights' gradients included.
     Aperiodic,
 }
 
