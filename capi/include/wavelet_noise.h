@@ -178,7 +178,7 @@ typedef struct WnEval {
      * One of the `WN_EVAL_*` modes; in a multiband mode (`WN_EVAL_MULTIBAND`,
      * `WN_EVAL_MULTIBAND_PROJECTED` and their `_GRADIENT` modes) or-ed with at most one of the
      * `WN_DECORRELATION_*` constants (none: offsets). Anything else, a decorrelation in a mode
-     * without bands and aperiodic bands in a gradient mode included, is `WN_ERR_UNSUPPORTED`.
+     * without bands included, is `WN_ERR_UNSUPPORTED`.
      */
     uint32_t mode;
     /**

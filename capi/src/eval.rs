@@ -60,7 +60,7 @@ pub struct WnEval {
     /// One of the `WN_EVAL_*` modes; in a multiband mode (`WN_EVAL_MULTIBAND`,
     /// `WN_EVAL_MULTIBAND_PROJECTED` and their `_GRADIENT` modes) or-ed with at most one of the
     /// `WN_DECORRELATION_*` constants (none: offsets). Anything else, a decorrelation in a mode
-    /// without bands and aperiodic bands in a gradient mode included, is `WN_ERR_UNSUPPORTED`.
+    /// without bands included, is `WN_ERR_UNSUPPORTED`.
     pub mode: u32,
     /// The first band (multiband modes): band `b` is evaluated at `p * 2^(first_band + b + 1)`.
     pub first_band: i32,
@@ -169,16 +169,6 @@ impl Eval {
         // A decorrelation names how bands are kept apart: in a mode without bands it is a
         // mistake the caller hears of, not a bit silently dropped.
         if !banded && decorrelation != Decorrelation::Offsets {
-            return Err(WnStatus::WnErrUnsupported);
-        }
-        // The core's gradients take aperiodic bands as offsets (they leave out the gradient of
-        // the blend weights), so their value would not be the aperiodic value: refused rather
-        // than answered with other noise.
-        let gradient = matches!(
-            base,
-            WN_EVAL_MULTIBAND_GRADIENT | WN_EVAL_MULTIBAND_PROJECTED_GRADIENT
-        );
-        if gradient && decorrelation == Decorrelation::Aperiodic {
             return Err(WnStatus::WnErrUnsupported);
         }
         let bands = || {

@@ -1,7 +1,7 @@
 //! The decorrelations (`WN_DECORRELATION_*`, or-ed into `WnEval::mode`) and the gradient modes
 //! (`WN_EVAL_*_GRADIENT`) of the fills: equal bit for bit to the core's `Bands<K>` of the exact
 //! count with that decorrelation and to its `*_with_gradient` calls, in every dimension; the
-//! gradient layout (`d + 1` floats per point); aperiodic bands refused in the gradient modes
+//! gradient layout (`d + 1` floats per point); aperiodic bands in the gradient modes too
 //! (the core's gradients take them as offsets); and every invalid mode refused with
 //! `WN_ERR_UNSUPPORTED` (or `WN_ERR_DIMENSION`, `WN_ERR_SIZE`) with nothing written.
 #![allow(clippy::undocumented_unsafe_blocks)] // every call below passes valid, live pointers
@@ -83,24 +83,6 @@ fn fill_row(
     out
 }
 
-/// The status of a fill of 4 points that must fail, its output checked untouched.
-fn refused(t: &Handle, e: &WnEval, origin: &[f64], step: &[f64]) -> WnStatus {
-    let mut out = [SENTINEL; 20];
-    let s = unsafe {
-        wn_fill_row(
-            t.0,
-            e,
-            origin.as_ptr(),
-            step.as_ptr(),
-            origin.len(),
-            4,
-            out.as_mut_ptr(),
-        )
-    };
-    assert_eq!(out, [SENTINEL; 20]);
-    s
-}
-
 fn bits(v: &[f32]) -> Vec<u32> {
     v.iter().map(|x| x.to_bits()).collect()
 }
@@ -151,10 +133,6 @@ fn check_multiband<const N: usize, const D: usize, const K: usize>(
                 &w,
                 width,
             );
-            if decorrelation == Decorrelation::Aperiodic {
-                assert_eq!(refused(&t, &e, &origin, &step), WnStatus::WnErrUnsupported);
-                continue;
-            }
             let got = fill_row(&t, &e, &origin, &step, COUNT, D + 1);
             let want: Vec<f32> = (0..COUNT)
                 .flat_map(|i| {
@@ -204,10 +182,6 @@ fn check_projected<const N: usize, const K: usize>(first: i32, width: f64) {
             &w,
             width,
         );
-        if decorrelation == Decorrelation::Aperiodic {
-            assert_eq!(refused(&t, &e, &origin, &step), WnStatus::WnErrUnsupported);
-            continue;
-        }
         let got = fill_row(&t, &e, &origin, &step, COUNT, 4);
         let want: Vec<f32> = (0..COUNT)
             .flat_map(|i| {
@@ -380,7 +354,6 @@ fn invalid_modes_are_refused_and_write_nothing() {
         WN_EVAL_PLAIN | WN_DECORRELATION_ROTATIONS,
         WN_EVAL_PLAIN | WN_DECORRELATION_APERIODIC,
         WN_EVAL_PLAIN_GRADIENT | WN_DECORRELATION_APERIODIC,
-        WN_EVAL_MULTIBAND_GRADIENT | WN_DECORRELATION_APERIODIC,
         7,
         0xff,
         7 | WN_DECORRELATION_APERIODIC,

@@ -706,7 +706,6 @@ static void test_modes(void) {
         WN_EVAL_MULTIBAND | 0x10000u,
         WN_EVAL_PLAIN | WN_DECORRELATION_APERIODIC,
         WN_EVAL_PLAIN_GRADIENT | WN_DECORRELATION_ROTATIONS,
-        WN_EVAL_MULTIBAND_GRADIENT | WN_DECORRELATION_APERIODIC,
         7u,
     };
     for (size_t k = 0; k < COUNT(refused); k++) {

@@ -624,8 +624,8 @@ namespace WaveletNoise.Tests
                 var p = new Point(0.25, 0.5);
                 var step = new Point(0.1, 0.3);
                 var out4 = Filled(12, Sentinel);
-                Check(StatusOf(() => t.FillRow(Eval.MultibandGradient(bands, Footprint.None).With(Decorrelation.Aperiodic), p, step, out4, 0, 4))
-                      == Status.Unsupported, "aperiodic gradient refused");
+                Check(StatusOf(() => t.FillRow(Eval.Plain.With(Decorrelation.Aperiodic), p, step, out4, 0, 4))
+                      == Status.Unsupported, "a decorrelation without bands refused");
                 Check(StatusOf(() => t.FillRow(Eval.Plain.With(Decorrelation.Rotations), p, step, out4, 0, 4))
                       == Status.Unsupported, "a decorrelation without bands refused");
                 Check(StatusOf(() => t.FillRow(Eval.Multiband(bands, Footprint.None).With((Decorrelation)0x300u), p, step, out4, 0, 4))
