@@ -63,8 +63,9 @@ pub(crate) fn sample_points<T: Coord, const N: usize, const D: usize>(
 }
 
 /// `out[i] = Σ weight_b · sample(band b's point of points[i])` over the bands `bands` shows at
-/// `log2_width` (decorrelated by offsets, else `false` and nothing written), in band order and in the points' precision, then `finish(sum)`: the multiband values of `points`
-/// (`finish` normalises), with the bits of the per-point [`ShownPoints::value_sum`]. A chunk
+/// `log2_width` (decorrelated by offsets; else `false`, nothing written), in band order and in
+/// the points' precision, then `finish(sum)`: the multiband values of `points` (`finish`
+/// normalises), with the bits of the per-point [`ShownPoints::value_sum`]. A chunk
 /// with a coordinate that is not finite, or beyond the range of the band lanes (see
 /// [`band_lanes`]), takes `each` for every point of it, as does the rest of the slice.
 ///
