@@ -278,12 +278,37 @@ impl<const D: usize, F: Real> Probes<D, F> {
         p: [F; D],
         count: u32,
     ) -> impl Iterator<Item = Option<[F; D]>> + '_ {
-        let n = F::from_small(count as i32);
         (0..count).map(move |i| {
-            let t = (F::from_small(i as i32) + F::HALF) / n - F::HALF;
+            let t = Self::position(count, i);
             let q: [F; D] = core::array::from_fn(|a| p[a] + t * self.major[a]);
             q.iter().all(|x| x.is_finite()).then_some(q)
         })
+    }
+
+    /// Probe `i` of `count` at each of the [`LANES`](crate::float::LANES) points `x` (per axis
+    /// and lane), as [`points`](Self::points) places it; not checked for finiteness.
+    #[inline(always)]
+    pub(crate) fn lanes(
+        &self,
+        x: &[[F; crate::float::LANES]; D],
+        count: u32,
+        i: u32,
+    ) -> [[F; crate::float::LANES]; D] {
+        let t = Self::position(count, i);
+        let mut q = *x;
+        for (q, &m) in q.iter_mut().zip(&self.major) {
+            for q in q.iter_mut() {
+                *q += t * m;
+            }
+        }
+        q
+    }
+
+    /// Where probe `i` of `count` lies along the longer axis, in units of `major`.
+    #[inline(always)]
+    fn position(count: u32, i: u32) -> F {
+        let n = F::from_small(count as i32);
+        (F::from_small(i as i32) + F::HALF) / n - F::HALF
     }
 
     /// The filtered value at `p`: for each group of bands, in band order, the mean over its

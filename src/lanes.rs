@@ -122,7 +122,20 @@ fn multiband_chunk<T: Coord, const N: usize, const D: usize, const K: usize>(
     if !finite {
         return None;
     }
-    let mut sum = [zero; LANES];
+    band_sums::<N, D, K, T::Float>(c, shown, &x)
+}
+
+/// `Σ weight_b · sample(band b's point)` of the shown bands `shown` at the finite points `x`
+/// (per axis and lane), in band order, or `None` where a band point is beyond the range of
+/// the band lanes: the multiband sums of [`multiband_chunk`], for points already in the
+/// points' precision (probes of a footprint, for example).
+#[inline(always)]
+pub(crate) fn band_sums<const N: usize, const D: usize, const K: usize, F: Real>(
+    c: &[f32],
+    shown: &ShownBands<D, K, F>,
+    x: &[Lanes<F>; D],
+) -> Option<Lanes<F>> {
+    let mut sum = [F::ZERO; LANES];
     for l in 0..shown.count.min(K) {
         let mut splits = LaneSplits::<D> {
             mid: [[0usize; LANES]; D],
@@ -146,9 +159,9 @@ fn multiband_chunk<T: Coord, const N: usize, const D: usize, const K: usize>(
         } else {
             splits.values::<N>(c)
         };
-        let weight = <T::Float as Real>::from_f32(shown.weights[l]);
+        let weight = F::from_f32(shown.weights[l]);
         for (s, &v) in sum.iter_mut().zip(&values) {
-            *s += weight * <T::Float as Real>::from_f32(v);
+            *s += weight * F::from_f32(v);
         }
     }
     Some(sum)

@@ -241,3 +241,95 @@ fn multiband_fills_over_points_have_the_bits_of_multiband() {
     check_multiband::<6, 3>(400);
     check_multiband::<8, 4>(300);
 }
+
+/// Footprints of every kind the footprint fill treats differently: widths (zero, NaN and
+/// infinite included), isotropic and nearly isotropic differentials, and anisotropic ones from
+/// just over 2:1 to 1000:1 in random directions, some of them at a scale that shows no band
+/// or only coarse ones.
+fn footprint<const D: usize>(u: &mut Uniform) -> wavelet_noise::Footprint<D> {
+    use wavelet_noise::Footprint;
+    let direction =
+        |u: &mut Uniform| -> [f32; D] { core::array::from_fn(|_| (u.unit() * 2.0 - 1.0) as f32) };
+    let scale = 2f64.powi(u.below(14) as i32 - 10) as f32;
+    match u.below(8) {
+        0 => Footprint::Width([0.0, 0.05, 0.3, 2.0, f32::NAN, f32::INFINITY][u.below(6)]),
+        1 => {
+            let dx = direction(u).map(|c| c * scale);
+            Footprint::Differentials { dx, dy: dx }
+        }
+        _ => {
+            let ratio = [2.1f32, 3.0, 8.0, 40.0, 1000.0][u.below(5)];
+            let a = direction(u);
+            let b = direction(u);
+            Footprint::Differentials {
+                dx: a.map(|c| c * scale),
+                dy: b.map(|c| c * scale / ratio),
+            }
+        }
+    }
+}
+
+fn check_footprint<const N: usize, const D: usize>(count: usize) {
+    use wavelet_noise::{Bands, Decorrelation, Eval, FootprintBands};
+    let tile = random_tile::<N, D>(N as u64 * 13 + D as u64);
+    let mut u = Uniform(0xf007 + N as u64 * 19 + D as u64);
+    let mixed: Vec<[f64; D]> = (0..count)
+        .map(|_| core::array::from_fn(|_| coordinate(&mut u, N)))
+        .collect();
+    let moderate: Vec<[f64; D]> = mixed
+        .iter()
+        .filter(|p| p.iter().all(|x| x.abs() < 1e6))
+        .copied()
+        .collect();
+    let weights = [1.0, 0.8, 0.64, 0.5, 0.4, 0.3, 0.25, 0.2];
+    let (mut nonzero, mut compared) = (0usize, 0usize);
+    for decorrelation in [
+        Decorrelation::Offsets,
+        Decorrelation::Rotations,
+        Decorrelation::Aperiodic,
+    ] {
+        let bands = Bands::new(-5, weights)
+            .unwrap()
+            .with_decorrelation(decorrelation);
+        for max_anisotropy in [1, 4, 16, 64] {
+            let bands = FootprintBands::new(bands).with_max_anisotropy(max_anisotropy);
+            for _ in 0..6 {
+                let f = footprint::<D>(&mut u);
+                let eval = Eval::footprint(f, &bands);
+                for points in [&mixed, &moderate] {
+                    let points32: Vec<[f32; D]> =
+                        points.iter().map(|p| p.map(|x| x as f32)).collect();
+                    for len in [0, 7, 8, 19, points.len()] {
+                        let mut out = vec![f32::NAN; len];
+                        tile.fill(&points[..len], &eval, &mut out).unwrap();
+                        for (p, v) in points[..len].iter().zip(&out) {
+                            let want = tile.multiband_footprint(*p, &f, &bands);
+                            assert_eq!(v.to_bits(), want.to_bits(), "N={N} D={D} {f:?} {p:?}");
+                        }
+                        let mut out = vec![f32::NAN; len];
+                        tile.fill(&points32[..len], &eval, &mut out).unwrap();
+                        for (p, v) in points32[..len].iter().zip(&out) {
+                            let want = tile.multiband_footprint(*p, &f, &bands);
+                            assert_eq!(v.to_bits(), want.to_bits(), "N={N} D={D} {f:?} {p:?}");
+                            nonzero += usize::from(*v != 0.0);
+                            compared += 1;
+                        }
+                    }
+                }
+            }
+        }
+    }
+    assert!(moderate.len() > count / 4);
+    assert!(nonzero > compared / 2, "{nonzero} of {compared}");
+}
+
+/// A fill with one footprint for every point (its probes found once, the points in lanes)
+/// gives the bits of `multiband_footprint` at each point.
+#[test]
+fn footprint_fills_over_points_have_the_bits_of_multiband_footprint() {
+    check_footprint::<8, 1>(120);
+    check_footprint::<30, 2>(120);
+    check_footprint::<16, 3>(120);
+    check_footprint::<6, 3>(120);
+    check_footprint::<8, 4>(80);
+}

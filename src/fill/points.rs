@@ -72,6 +72,24 @@ impl<T: Coord, const D: usize> Batch<D> for [[T; D]] {
             {
                 return
             }
+            // One footprint for every point: its probes and bands once, 8 points at a time.
+            Eval::Footprint {
+                footprint: PerPoint::All(footprint),
+                bands,
+                normal: None,
+            } if lanes::VECTOR_UNITS
+                && super::footprint::footprint_points::<T, N, D, K>(
+                    tile.coefficients_exact(),
+                    footprint,
+                    bands,
+                    points,
+                    out,
+                    |sum| tile.normalised_in(sum).to_f32(),
+                    |p| tile.multiband_footprint(p, footprint, bands),
+                ) =>
+            {
+                return
+            }
             _ => {}
         }
         for (k, (p, v)) in indexed(points.iter().zip(out.iter_mut())) {

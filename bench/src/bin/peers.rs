@@ -51,6 +51,13 @@ fn case<'a>(
 /// fades the two finest of the eight bands (the default window).
 const GRADIENT_FOOTPRINT: wavelet_noise::Footprint<3> = wavelet_noise::Footprint::Width(0.25);
 
+/// An anisotropic footprint, 8:1, a quarter of a lattice unit long: the finer bands are
+/// averaged over up to 8 probes along it (at most 16 allowed).
+const ANISOTROPIC: wavelet_noise::Footprint<3> = wavelet_noise::Footprint::Differentials {
+    dx: [0.25, 0.0, 0.0],
+    dy: [0.0, 0.03125, 0.0],
+};
+
 fn main() {
     let rounds: usize = std::env::args()
         .nth(1)
@@ -93,6 +100,8 @@ fn main() {
     let (mut batch, mut small_batch) = (vec![0.0f32; POINTS], vec![0.0f32; POINTS]);
     let (mut projected_batch, mut projected_batch64) = (vec![0.0f32; sub], vec![0.0f32; sub]);
     let mut multiband_batch = vec![0.0f32; sub];
+    let mut footprint_batch = vec![0.0f32; sub];
+    let anisotropic_bands = footprint_bands.with_max_anisotropy(16);
     let points64: Vec<[f64; 3]> = points.iter().map(|p| p.map(f64::from)).collect();
 
     let mut cases = vec![
@@ -220,6 +229,30 @@ fn main() {
             || {
                 let f = |p| small.multiband_footprint(p, &GRADIENT_FOOTPRINT, &footprint_bands);
                 points.iter().take(sub).map(|&p| f(black_box(p))).sum()
+            },
+        ),
+        case(
+            "multiband_footprint, 8 bands, 8:1 footprint, N = 32 tile (fits L2)",
+            sub,
+            rounds,
+            || {
+                let f = |p| small.multiband_footprint(p, &ANISOTROPIC, &anisotropic_bands);
+                points.iter().take(sub).map(|&p| f(black_box(p))).sum()
+            },
+        ),
+        case(
+            "fill footprint over points, 8 bands, 8:1 footprint, N = 32 tile (fits L2)",
+            sub,
+            rounds,
+            || {
+                small
+                    .fill(
+                        black_box(&points[..sub]),
+                        &wavelet_noise::Eval::footprint(ANISOTROPIC, &anisotropic_bands),
+                        &mut footprint_batch[..sub],
+                    )
+                    .unwrap();
+                footprint_batch[1]
             },
         ),
         case(
@@ -538,6 +571,11 @@ fn main() {
         (
             "fill multiband over points, 8 bands, N = 32 tile (fits L2)",
             "multiband, 8 bands, N = 32 tile (fits L2)",
+            None,
+        ),
+        (
+            "fill footprint over points, 8 bands, 8:1 footprint, N = 32 tile (fits L2)",
+            "multiband_footprint, 8 bands, 8:1 footprint, N = 32 tile (fits L2)",
             None,
         ),
         ("multiband, 2 of 8 visible", "multiband, 8 bands", Some(0.3)),

@@ -79,6 +79,7 @@ const BOUNDS: &[(&str, usize)] = &[
     ("from_coefficients_4d", 61760),
     ("fill_points_multiband_projected_3d", 5952),
     ("fill_points_footprint_2d", 2368),
+    ("fill_points_uniform_footprint_3d", 7296),
     ("log2_width_3d", 256),
     ("footprint_in_plane", 320),
     ("footprint_transfer", 256),
@@ -217,6 +218,7 @@ fn cases(i: &Inputs) -> Vec<Case<'_>> {
         from_coefficients_4d(t4_coefficients());
         fill_points_multiband_projected_3d(&i.t3, &i.p3, &i.normals, &i.b, out);
         fill_points_footprint_2d(&i.t2, &i.p2, &i.f2, &i.fb, out);
+        fill_points_uniform_footprint_3d(&i.t3, &i.p3, &i.f3, &i.fb.with_max_anisotropy(16), out);
         log2_width_3d(&i.f3);
         footprint_in_plane(&i.f3, [0.0, 1.0, 0.0]);
         footprint_transfer([0.0, -1.0, 0.0], [[0.01, 0.0, 0.0], [0.0, 0.0, 0.01]], 2.0, [0.0, 1.0, 0.0]);
