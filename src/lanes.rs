@@ -90,28 +90,40 @@ pub(crate) fn multiband_points<T: Coord, const N: usize, const D: usize, const K
         return true;
     };
     let shown = &shown;
+    by_chunks(points, out, each, |p| {
+        let x = lane_coordinates(p)?;
+        Some(band_sums::<N, D, K, T::Float>(c, shown, &x)?.map(&finish))
+    });
+    true
+}
+
+/// `out[i]` for every point of `points`: `chunk` for each whole chunk of [`LANES`] points, or,
+/// where it returns `None` (a lane that cannot vouch for its bits), `each` for every point of
+/// that chunk, as for the rest of the slice.
+#[inline(always)]
+pub(crate) fn by_chunks<T: Coord, const D: usize>(
+    points: &[[T; D]],
+    out: &mut [f32],
+    each: impl Fn([T; D]) -> f32,
+    mut chunk: impl FnMut(&[[T; D]; LANES]) -> Option<Lanes<f32>>,
+) {
     let (point_chunks, point_rest) = points.as_chunks::<LANES>();
     let (out_chunks, out_rest) = out.as_chunks_mut::<LANES>();
     for (p, o) in point_chunks.iter().zip(out_chunks) {
-        *o = multiband_chunk::<T, N, D, K>(c, shown, p)
-            .map_or_else(|| p.map(&each), |sum| sum.map(&finish));
+        *o = chunk(p).unwrap_or_else(|| p.map(&each));
     }
     for (p, o) in point_rest.iter().zip(out_rest) {
         *o = each(*p);
     }
-    true
 }
 
-/// The band sums of one chunk of [`multiband_points`], or `None` where a lane cannot vouch for
-/// its bits.
+/// The coordinates of a chunk of points in their precision, per axis and lane, or `None` if
+/// one is not finite.
 #[inline(always)]
-fn multiband_chunk<T: Coord, const N: usize, const D: usize, const K: usize>(
-    c: &[f32],
-    shown: &ShownBands<D, K, T::Float>,
+pub(crate) fn lane_coordinates<T: Coord, const D: usize>(
     p: &[[T; D]; LANES],
-) -> Option<Lanes<T::Float>> {
-    let zero = <T::Float as Real>::ZERO;
-    let mut x = [[zero; LANES]; D];
+) -> Option<[Lanes<T::Float>; D]> {
+    let mut x = [[<T::Float as Real>::ZERO; LANES]; D];
     let mut finite = true;
     for (lane, q) in p.iter().enumerate() {
         for (x, c) in x.iter_mut().zip(q) {
@@ -119,16 +131,13 @@ fn multiband_chunk<T: Coord, const N: usize, const D: usize, const K: usize>(
             finite &= x[lane].is_finite();
         }
     }
-    if !finite {
-        return None;
-    }
-    band_sums::<N, D, K, T::Float>(c, shown, &x)
+    finite.then_some(x)
 }
 
 /// `Σ weight_b · sample(band b's point)` of the shown bands `shown` at the finite points `x`
 /// (per axis and lane), in band order, or `None` where a band point is beyond the range of
-/// the band lanes: the multiband sums of [`multiband_chunk`], for points already in the
-/// points' precision (probes of a footprint, for example).
+/// the band lanes: the multiband sums of a chunk of [`multiband_points`], or of the probes of
+/// a footprint.
 #[inline(always)]
 pub(crate) fn band_sums<const N: usize, const D: usize, const K: usize, F: Real>(
     c: &[f32],

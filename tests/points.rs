@@ -183,19 +183,28 @@ fn a_length_mismatch_is_an_error_and_leaves_out_untouched() {
 /// of points summed lane-wise) against `Tile::multiband` per point, bit for bit: points of
 /// every kind, f32 and f64, footprints that show every band, some or none, and decorrelations
 /// that take the per-point path.
-fn check_multiband<const N: usize, const D: usize>(count: usize) {
-    use wavelet_noise::{Bands, Decorrelation, Eval};
-    let tile = random_tile::<N, D>(N as u64 * 11 + D as u64);
-    let mut u = Uniform(0xba5d + N as u64 * 17 + D as u64);
+/// `count` points of every kind ([`coordinate`]), and those of them with moderate coordinates
+/// only, so that most of their chunks stay on the lanes.
+fn point_sets<const N: usize, const D: usize>(
+    seed: u64,
+    count: usize,
+) -> (Vec<[f64; D]>, Vec<[f64; D]>) {
+    let mut u = Uniform(seed);
     let mixed: Vec<[f64; D]> = (0..count)
         .map(|_| core::array::from_fn(|_| coordinate(&mut u, N)))
         .collect();
-    // Mostly moderate coordinates, so that most chunks stay on the lanes.
-    let moderate: Vec<[f64; D]> = mixed
+    let moderate = mixed
         .iter()
         .filter(|p| p.iter().all(|x| x.abs() < 1e6))
         .copied()
         .collect();
+    (mixed, moderate)
+}
+
+fn check_multiband<const N: usize, const D: usize>(count: usize) {
+    use wavelet_noise::{Bands, Decorrelation, Eval};
+    let tile = random_tile::<N, D>(N as u64 * 11 + D as u64);
+    let (mixed, moderate) = point_sets::<N, D>(0xba5d + N as u64 * 17 + D as u64, count);
     let weights = [1.0, 0.8, 0.64, 0.5, 0.4, 0.3, 0.25, 0.2];
     let mut nonzero = 0usize;
     for decorrelation in [
@@ -272,15 +281,8 @@ fn footprint<const D: usize>(u: &mut Uniform) -> wavelet_noise::Footprint<D> {
 fn check_footprint<const N: usize, const D: usize>(count: usize) {
     use wavelet_noise::{Bands, Decorrelation, Eval, FootprintBands};
     let tile = random_tile::<N, D>(N as u64 * 13 + D as u64);
-    let mut u = Uniform(0xf007 + N as u64 * 19 + D as u64);
-    let mixed: Vec<[f64; D]> = (0..count)
-        .map(|_| core::array::from_fn(|_| coordinate(&mut u, N)))
-        .collect();
-    let moderate: Vec<[f64; D]> = mixed
-        .iter()
-        .filter(|p| p.iter().all(|x| x.abs() < 1e6))
-        .copied()
-        .collect();
+    let (mixed, moderate) = point_sets::<N, D>(0xf007 + N as u64 * 19 + D as u64, count);
+    let mut u = Uniform(0xf00d + N as u64);
     let weights = [1.0, 0.8, 0.64, 0.5, 0.4, 0.3, 0.25, 0.2];
     let (mut nonzero, mut compared) = (0usize, 0usize);
     for decorrelation in [

@@ -59,15 +59,9 @@ pub(crate) fn footprint_points<T: Coord, const N: usize, const D: usize, const K
     let Some(c) = coeffs.get(..N.pow(D as u32)) else {
         return true;
     };
-    let (point_chunks, point_rest) = points.as_chunks::<LANES>();
-    let (out_chunks, out_rest) = out.as_chunks_mut::<LANES>();
-    for (p, o) in point_chunks.iter().zip(out_chunks) {
-        *o = chunk::<T, N, D, K>(c, &probes, &groups, p)
-            .map_or_else(|| p.map(&each), |mean| mean.map(&finish));
-    }
-    for (p, o) in point_rest.iter().zip(out_rest) {
-        *o = each(*p);
-    }
+    lanes::by_chunks(points, out, each, |p| {
+        Some(chunk::<T, N, D, K>(c, &probes, &groups, p)?.map(&finish))
+    });
     true
 }
 
@@ -81,18 +75,8 @@ fn chunk<T: Coord, const N: usize, const D: usize, const K: usize>(
     groups: &[Option<Group<D, K, T::Float>>; GROUPS],
     p: &[[T; D]; LANES],
 ) -> Option<[T::Float; LANES]> {
+    let x = lanes::lane_coordinates(p)?;
     let zero = <T::Float as Real>::ZERO;
-    let mut x = [[zero; LANES]; D];
-    let mut finite = true;
-    for (lane, q) in p.iter().enumerate() {
-        for (x, c) in x.iter_mut().zip(q) {
-            x[lane] = c.to_float();
-            finite &= x[lane].is_finite();
-        }
-    }
-    if !finite {
-        return None;
-    }
     let mut total = [zero; LANES];
     for (count, shown) in groups.iter().flatten() {
         let mut sum = [zero; LANES];

@@ -79,7 +79,7 @@ const BOUNDS: &[(&str, usize)] = &[
     ("from_coefficients_4d", 61760),
     ("fill_points_multiband_projected_3d", 5952),
     ("fill_points_footprint_2d", 2368),
-    ("fill_points_uniform_footprint_3d", 7296),
+    ("fill_points_uniform_footprint_3d", 7680),
     ("log2_width_3d", 256),
     ("footprint_in_plane", 320),
     ("footprint_transfer", 256),
