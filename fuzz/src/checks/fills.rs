@@ -313,6 +313,15 @@ fn check_point_fills<const N: usize, const K: usize>(
         &|i| t.multiband_footprint(points[i], &footprints[i], &fb),
         "footprint, per-point footprints",
     );
+    // One footprint for every point (the batch finds its probes once), anisotropic probes on.
+    if let Some(&f) = footprints.first() {
+        let fb = fb.with_max_anisotropy(16);
+        run(
+            &Eval::footprint(f, &fb),
+            &|i| t.multiband_footprint(points[i], &f, &fb),
+            "footprint, one for every point",
+        );
+    }
     run(
         &Eval::footprint_on_surface(&footprints[..], &normals[..], &fb),
         &|i| {
