@@ -13,6 +13,7 @@ use crate::coord::finite;
 use crate::coord::{reduce, Coord};
 use crate::float::Real;
 use crate::footprint::{Footprint, Probes};
+use crate::gradient::add_scaled;
 use crate::sample::value_and_gradient_reduced;
 use crate::tile::Tile;
 use crate::Decorrelation;
@@ -190,9 +191,7 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
                 Some(rotation) => rotated_curl_at::<N, F>(c, at.point, rotation),
                 None => curl_at::<N, F>(c, at.point).map(F::from_f32),
             };
-            for (acc, &vk) in sum.iter_mut().zip(&v) {
-                *acc += scale * vk;
-            }
+            add_scaled(&mut sum, scale, v);
         }
         sum
     }
@@ -224,9 +223,7 @@ impl<S: AsRef<[f32]>, const N: usize> Tile<S, N, 3> {
                 .1
             });
             let v = [g[2][1] - g[1][2], g[0][2] - g[2][0], g[1][0] - g[0][1]];
-            for (acc, &vk) in sum.iter_mut().zip(&v) {
-                *acc += scale * vk;
-            }
+            add_scaled(&mut sum, scale, v);
         }
         sum
     }

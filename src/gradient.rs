@@ -47,6 +47,32 @@ fn saturated<F: Real>(v: F) -> f32 {
     }
 }
 
+/// One band's terms of a value and gradient sum: `sum += w · v` and `grad += (w · 2^e) · g`,
+/// with `g` per unit of the band point: d/dp of noise(p · 2^e) is 2^e times the gradient in
+/// band coordinates (`scale` is correctly rounded; an `f32` scale beyond the range is infinite
+/// and saturates).
+#[inline(always)]
+fn add_band<F: Real, const D: usize>(
+    sum: &mut F,
+    grad: &mut [F; D],
+    weight: f32,
+    exponent: i32,
+    v: F,
+    g: [F; D],
+) {
+    let w = F::from_f32(weight);
+    *sum += w * v;
+    add_scaled(grad, w.scale(exponent), g);
+}
+
+/// `acc += scale · v`, component by component.
+#[inline(always)]
+pub(crate) fn add_scaled<F: Real, const D: usize>(acc: &mut [F; D], scale: F, v: [F; D]) {
+    for (a, v) in acc.iter_mut().zip(v) {
+        *a += scale * v;
+    }
+}
+
 /// The un-normalised value and gradient sums of the bands `bands` shows at `log2_width`, at the
 /// finite point `p`: the value sum has the bits of the value-only band sum (its terms, in band
 /// order).
@@ -62,14 +88,15 @@ pub(crate) fn gradient_sum<const N: usize, const D: usize, const K: usize, F: Re
     if let Some(shown) = ShownPoints::<D, K, F>::of::<N>(p, log2_width, bands) {
         for l in 0..shown.count.min(K) {
             let (v, g) = value_and_gradient_reduced::<N, D, F>(c, shown.point(l));
-            let w = F::from_f32(shown.weights[l]);
-            sum += w * F::from_f32(v);
-            // d/dp of noise(p · 2^e) is 2^e times the gradient in band coordinates (`scale`
-            // is correctly rounded; an f32 scale beyond the range is infinite and saturates).
-            let scale = w.scale(shown.exponents[l]);
-            for (acc, &ga) in grad.iter_mut().zip(&g) {
-                *acc += scale * F::from_f32(ga);
-            }
+            let (v, g) = (F::from_f32(v), g.map(F::from_f32));
+            add_band(
+                &mut sum,
+                &mut grad,
+                shown.weights[l],
+                shown.exponents[l],
+                v,
+                g,
+            );
         }
         return (sum, grad);
     }
@@ -78,17 +105,19 @@ pub(crate) fn gradient_sum<const N: usize, const D: usize, const K: usize, F: Re
     }
     for (band, at) in shown_at::<N, D, K, F>(p, log2_width, bands) {
         let (v, g) = value_and_gradient_reduced::<N, D, F>(c, at.point);
-        let w = F::from_f32(band.weight);
-        sum += w * F::from_f32(v);
-        let scale = w.scale(band.exponent);
         let g = g.map(F::from_f32);
         let g = match &at.rotation {
             Some(rotation) => rotation.rotate_back_axes(g),
             None => g,
         };
-        for (acc, &ga) in grad.iter_mut().zip(&g) {
-            *acc += scale * ga;
-        }
+        add_band(
+            &mut sum,
+            &mut grad,
+            band.weight,
+            band.exponent,
+            F::from_f32(v),
+            g,
+        );
     }
     (sum, grad)
 }
@@ -110,13 +139,8 @@ fn aperiodic_gradient_sum<const N: usize, const D: usize, const K: usize, F: Rea
             let (v, g) = value_and_gradient_reduced::<N, D, F>(c, at.point);
             (F::from_f32(v), g.map(F::from_f32))
         });
-        let w = F::from_f32(band.weight);
-        sum += w * b;
         // The blend's gradient is per unit of the band point `p · 2^e`.
-        let scale = w.scale(band.exponent);
-        for (acc, &ga) in grad.iter_mut().zip(&g) {
-            *acc += scale * ga;
-        }
+        add_band(&mut sum, &mut grad, band.weight, band.exponent, b, g);
     }
     (sum, grad)
 }
@@ -146,13 +170,9 @@ fn aperiodic_projected_gradient_sum<const N: usize, const K: usize, F: Real>(
                 projected_gradient(c, N, at.point, normal).map(F::from_f32),
             )
         });
-        let w = F::from_f32(band.weight);
-        sum += w * b;
         let along = (nf[0] * g[0] + nf[1] * g[1]) + nf[2] * g[2];
-        let scale = w.scale(band.exponent);
-        for ((acc, &ga), &n) in grad.iter_mut().zip(&g).zip(&nf) {
-            *acc += scale * (ga - n * along);
-        }
+        let in_plane = [0, 1, 2].map(|i| g[i] - nf[i] * along);
+        add_band(&mut sum, &mut grad, band.weight, band.exponent, b, in_plane);
     }
     (sum, grad)
 }
@@ -369,17 +389,13 @@ impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
         let mut grad = [F::ZERO; 3];
         for (band, at) in shown_at::<N, 3, K, F>(p, log2_width, bands) {
             let normal = band_normal::<F>(unit_normal, at.rotation.as_ref());
-            let w = F::from_f32(band.weight);
-            sum += w * F::from_f32(projected_value(c, N, at.point, normal));
+            let v = F::from_f32(projected_value(c, N, at.point, normal));
             let g = projected_gradient(c, N, at.point, normal).map(F::from_f32);
             let g = match &at.rotation {
                 Some(rotation) => rotation.rotate_back_axes(g),
                 None => g,
             };
-            let scale = w.scale(band.exponent);
-            for (acc, &ga) in grad.iter_mut().zip(&g) {
-                *acc += scale * ga;
-            }
+            add_band(&mut sum, &mut grad, band.weight, band.exponent, v, g);
         }
         (sum, grad)
     }
