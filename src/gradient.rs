@@ -255,7 +255,7 @@ fn projected_gradient<F: Real>(coeffs: &[f32], n: usize, r: [F; 3], normal: [f32
 impl<S: AsRef<[f32]>, const N: usize, const D: usize> Tile<S, N, D> {
     /// The value and the normalised, saturated gradient of the sums.
     #[inline]
-    fn finish_gradient<F: Real>(&self, sum: F, grad: [F; D]) -> (f32, [f32; D]) {
+    pub(crate) fn finish_gradient<F: Real>(&self, sum: F, grad: [F; D]) -> (f32, [f32; D]) {
         (
             self.normalised_in(sum).to_f32(),
             grad.map(|g| saturated(self.normalised_in(g))),

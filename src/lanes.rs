@@ -17,7 +17,7 @@ use crate::bands::{band_lanes, FootprintBands, ShownBands, ShownPoints};
 use crate::bspline;
 use crate::coord::{wrap_mid, Coord};
 use crate::float::Real;
-use crate::sample::{sample_point, tap, Split, Stencil};
+use crate::sample::{sample_point, sample_point_with_gradient, tap, Split, Stencil};
 use crate::{Error, Tile};
 
 use crate::float::LANES;
@@ -102,6 +102,191 @@ pub(crate) fn multiband_points<T: Coord, const N: usize, const D: usize, const K
     true
 }
 
+/// `sample_with_gradient` at every point of `points`, into `out` (`D + 1` floats per point, the
+/// value then the gradient; `out.len() == points.len() * (D + 1)`, checked by the caller), with
+/// the bits of the per-point [`sample_point_with_gradient`]: the lanes of [`sample_points`],
+/// whose stencil weights are replaced by their derivatives one axis at a time, as
+/// `gradient_exact` replaces them, over the same offsets. Out of line, so that the fills of the
+/// other modes keep their stack frames.
+#[inline(never)]
+pub(crate) fn sample_points_with_gradient<T: Coord, const N: usize, const D: usize>(
+    coeffs: &[f32],
+    points: &[[T; D]],
+    out: &mut [f32],
+) {
+    let Some(c) = coeffs.get(..N.pow(D as u32)) else {
+        return;
+    };
+    let large = N.pow(D as u32) * 4 > LARGE_TILE_BYTES;
+    let (point_chunks, point_rest) = points.as_chunks::<LANES>();
+    let (out_chunks, out_rest) = split_out::<D>(out, point_chunks.len());
+    let mut chunks = point_chunks
+        .iter()
+        .zip(out_chunks.chunks_exact_mut(LANES * (D + 1)))
+        .map(|(p, o)| (p, o, LaneSplits::<D>::of::<T, N>(p)));
+    // As in `sample_points`: the next chunk's rows requested before the current one is summed.
+    let mut next = chunks.next();
+    while let Some((p, o, current)) = next {
+        next = chunks.next();
+        if let (true, Some((_, _, Some(splits)))) = (large, &next) {
+            splits.touch::<N>(c);
+        }
+        match current {
+            Some(splits) => {
+                let (value, grad) = if lane_indices::<N, D>() {
+                    splits.lane_values_with_gradient::<N>(c)
+                } else {
+                    splits.values_with_gradient::<N>(c)
+                };
+                write_lanes(o, &value, &grad);
+            }
+            None => {
+                for (q, o) in p.iter().zip(o.chunks_exact_mut(D + 1)) {
+                    let (v, g) = sample_point_with_gradient::<T, N, D>(c, *q);
+                    write_point(o, v, &g);
+                }
+            }
+        }
+    }
+    for (q, o) in point_rest.iter().zip(out_rest.chunks_exact_mut(D + 1)) {
+        let (v, g) = sample_point_with_gradient::<T, N, D>(c, *q);
+        write_point(o, v, &g);
+    }
+}
+
+/// The multiband values and gradients of `points` into `out` (`D + 1` floats per point, as
+/// [`sample_points_with_gradient`]), with the bits of the per-point `gradient_sum`: per band,
+/// in band order, `sum += w · v` and `grad += w·2^e · g` lane by lane, then `finish(sum, grad)`
+/// (the normalisation and saturation of `multiband_with_gradient`). The shown bands and their
+/// offsets are found once, the band points of a chunk reduced lane-wise as in
+/// [`multiband_points`], and `false` (nothing written) unless the bands are decorrelated by
+/// offsets; a chunk with a coordinate that is not finite or beyond the band lanes takes `each`
+/// for every point of it, as does the rest of the slice. Out of line, as `multiband_points`.
+#[inline(never)]
+#[allow(clippy::type_complexity)]
+pub(crate) fn multiband_points_with_gradient<
+    T: Coord,
+    const N: usize,
+    const D: usize,
+    const K: usize,
+>(
+    coeffs: &[f32],
+    bands: &FootprintBands<K>,
+    log2_width: f32,
+    points: &[[T; D]],
+    out: &mut [f32],
+    finish: impl Fn(T::Float, [T::Float; D]) -> (f32, [f32; D]),
+    each: impl Fn([T; D]) -> (f32, [f32; D]),
+) -> bool {
+    let Some(shown) = ShownBands::<D, K, T::Float>::of::<N>(log2_width, bands) else {
+        return false;
+    };
+    let Some(c) = coeffs.get(..N.pow(D as u32)) else {
+        return true;
+    };
+    let shown = &shown;
+    let (point_chunks, point_rest) = points.as_chunks::<LANES>();
+    let (out_chunks, out_rest) = split_out::<D>(out, point_chunks.len());
+    for (p, o) in point_chunks
+        .iter()
+        .zip(out_chunks.chunks_exact_mut(LANES * (D + 1)))
+    {
+        match multiband_gradient_chunk::<T, N, D, K>(c, shown, p) {
+            Some((sum, grad)) => {
+                for (l, o) in o.chunks_exact_mut(D + 1).enumerate().take(LANES) {
+                    let mut g = [<T::Float as Real>::ZERO; D];
+                    for (g, axis) in g.iter_mut().zip(&grad) {
+                        *g = axis.get(l).copied().unwrap_or(<T::Float as Real>::ZERO);
+                    }
+                    let s = sum.get(l).copied().unwrap_or(<T::Float as Real>::ZERO);
+                    let (v, g) = finish(s, g);
+                    write_point(o, v, &g);
+                }
+            }
+            None => {
+                for (q, o) in p.iter().zip(o.chunks_exact_mut(D + 1)) {
+                    let (v, g) = each(*q);
+                    write_point(o, v, &g);
+                }
+            }
+        }
+    }
+    for (q, o) in point_rest.iter().zip(out_rest.chunks_exact_mut(D + 1)) {
+        let (v, g) = each(*q);
+        write_point(o, v, &g);
+    }
+    true
+}
+
+/// The band value and gradient sums of one chunk of [`multiband_points_with_gradient`], or
+/// `None` where a lane cannot vouch for its bits.
+#[inline(always)]
+#[allow(clippy::type_complexity)]
+fn multiband_gradient_chunk<T: Coord, const N: usize, const D: usize, const K: usize>(
+    c: &[f32],
+    shown: &ShownBands<D, K, T::Float>,
+    p: &[[T; D]; LANES],
+) -> Option<(Lanes<T::Float>, [Lanes<T::Float>; D])> {
+    let x = chunk_coordinates(p)?;
+    let zero = <T::Float as Real>::ZERO;
+    let mut sum = [zero; LANES];
+    let mut grad = [[zero; LANES]; D];
+    for l in 0..shown.count.min(K) {
+        let splits = band_splits::<N, D, K, T::Float>(&x, shown, l)?;
+        let (values, gradients) = if lane_indices::<N, D>() {
+            splits.lane_values_with_gradient::<N>(c)
+        } else {
+            splits.values_with_gradient::<N>(c)
+        };
+        // As `gradient_sum` takes each band: the value term, then `w · 2^e` times each
+        // component of the band's gradient.
+        let weight = <T::Float as Real>::from_f32(shown.weights[l]);
+        let scale = weight.scale(shown.exponents[l]);
+        for (s, &v) in sum.iter_mut().zip(&values) {
+            *s += weight * <T::Float as Real>::from_f32(v);
+        }
+        for (acc, g) in grad.iter_mut().zip(&gradients) {
+            for (a, &ga) in acc.iter_mut().zip(g) {
+                *a += scale * <T::Float as Real>::from_f32(ga);
+            }
+        }
+    }
+    Some((sum, grad))
+}
+
+/// `out` split after the floats of `chunks` chunks of [`LANES`] points of `D + 1` floats (all of
+/// it if it is shorter).
+#[inline(always)]
+fn split_out<const D: usize>(out: &mut [f32], chunks: usize) -> (&mut [f32], &mut [f32]) {
+    let at = chunks.saturating_mul(LANES * (D + 1)).min(out.len());
+    out.split_at_mut(at)
+}
+
+/// One point's value and gradient into its `D + 1` floats.
+#[inline(always)]
+fn write_point<const D: usize>(out: &mut [f32], value: f32, grad: &[f32; D]) {
+    if let Some((first, rest)) = out.split_first_mut() {
+        *first = value;
+        for (o, &g) in rest.iter_mut().zip(grad) {
+            *o = g;
+        }
+    }
+}
+
+/// The values and gradients of a chunk's lanes into its `LANES · (D + 1)` floats, point after
+/// point.
+#[inline(always)]
+fn write_lanes<const D: usize>(out: &mut [f32], value: &Lanes<f32>, grad: &[Lanes<f32>; D]) {
+    for (l, o) in out.chunks_exact_mut(D + 1).enumerate().take(LANES) {
+        if let Some((first, rest)) = o.split_first_mut() {
+            *first = value.get(l).copied().unwrap_or(0.0);
+            for (o, g) in rest.iter_mut().zip(grad) {
+                *o = g.get(l).copied().unwrap_or(0.0);
+            }
+        }
+    }
+}
+
 /// The band sums of one chunk of [`multiband_points`], or `None` where a lane cannot vouch for
 /// its bits.
 #[inline(always)]
@@ -110,37 +295,10 @@ fn multiband_chunk<T: Coord, const N: usize, const D: usize, const K: usize>(
     shown: &ShownBands<D, K, T::Float>,
     p: &[[T; D]; LANES],
 ) -> Option<Lanes<T::Float>> {
-    let zero = <T::Float as Real>::ZERO;
-    let mut x = [[zero; LANES]; D];
-    let mut finite = true;
-    for (lane, q) in p.iter().enumerate() {
-        for (x, c) in x.iter_mut().zip(q) {
-            x[lane] = c.to_float();
-            finite &= x[lane].is_finite();
-        }
-    }
-    if !finite {
-        return None;
-    }
-    let mut sum = [zero; LANES];
+    let x = chunk_coordinates(p)?;
+    let mut sum = [<T::Float as Real>::ZERO; LANES];
     for l in 0..shown.count.min(K) {
-        let mut splits = LaneSplits::<D> {
-            mid: [[0usize; LANES]; D],
-            t: [[0.0f32; LANES]; D],
-        };
-        let mut near = true;
-        for (axis, x) in crate::indexed(x.iter()) {
-            let (w, w_near) =
-                band_lanes::<N, LANES, _>(x, shown.exponents[l], shown.offsets[axis][l]);
-            near &= w_near;
-            // A band point is in [0, N), below 2^51: split_point is split_near there.
-            for (lane, w) in w.iter().enumerate() {
-                (splits.mid[axis][lane], splits.t[axis][lane]) = w.split_near::<N>();
-            }
-        }
-        if !near {
-            return None;
-        }
+        let splits = band_splits::<N, D, K, T::Float>(&x, shown, l)?;
         let values = if lane_indices::<N, D>() {
             splits.lane_values::<N>(c)
         } else {
@@ -152,6 +310,47 @@ fn multiband_chunk<T: Coord, const N: usize, const D: usize, const K: usize>(
         }
     }
     Some(sum)
+}
+
+/// The coordinates of a chunk per axis and lane in the points' precision, or `None` if one is
+/// not finite.
+#[inline(always)]
+fn chunk_coordinates<T: Coord, const D: usize>(
+    p: &[[T; D]; LANES],
+) -> Option<[Lanes<T::Float>; D]> {
+    let mut x = [[<T::Float as Real>::ZERO; LANES]; D];
+    let mut finite = true;
+    for (lane, q) in p.iter().enumerate() {
+        for (x, c) in x.iter_mut().zip(q) {
+            x[lane] = c.to_float();
+            finite &= x[lane].is_finite();
+        }
+    }
+    finite.then_some(x)
+}
+
+/// The lattice splits of band `l`'s points of the chunk coordinates `x`, or `None` if a lane's
+/// band point is beyond the range of the band lanes (see [`band_lanes`]).
+#[inline(always)]
+fn band_splits<const N: usize, const D: usize, const K: usize, F: Real>(
+    x: &[Lanes<F>; D],
+    shown: &ShownBands<D, K, F>,
+    l: usize,
+) -> Option<LaneSplits<D>> {
+    let mut splits = LaneSplits::<D> {
+        mid: [[0usize; LANES]; D],
+        t: [[0.0f32; LANES]; D],
+    };
+    let mut near = true;
+    for (axis, x) in crate::indexed(x.iter()) {
+        let (w, w_near) = band_lanes::<N, LANES, _>(x, shown.exponents[l], shown.offsets[axis][l]);
+        near &= w_near;
+        // A band point is in [0, N), below 2^51: split_point is split_near there.
+        for (lane, w) in w.iter().enumerate() {
+            (splits.mid[axis][lane], splits.t[axis][lane]) = w.split_near::<N>();
+        }
+    }
+    near.then_some(splits)
 }
 
 /// Whether the target has vector units for [`LaneSplits::lane_values`]'s lane-wise arithmetic.
@@ -252,6 +451,14 @@ impl<const D: usize> LaneSplits<D> {
     /// For tiles of at most `2^31` coefficients (the indices are `u32` lanes).
     #[inline(always)]
     fn lane_values<const N: usize>(&self, c: &[f32]) -> Lanes<f32> {
+        let (off, w) = self.lane_stencil::<N>();
+        lane_sum::<N, D>(c, &off, &w)
+    }
+
+    /// The offsets and weights of the lanes' stencils, lane-wise, as [`Split::stencil`] builds
+    /// each lane's.
+    #[inline(always)]
+    fn lane_stencil<const N: usize>(&self) -> LaneStencil<D> {
         let mut off = [[[0u32; LANES]; 3]; D];
         let mut w = [[[0.0f32; LANES]; 3]; D];
         let mut stride = 1u32;
@@ -269,20 +476,77 @@ impl<const D: usize> LaneSplits<D> {
             }
             stride = stride.wrapping_mul(N as u32);
         }
-        match D {
-            1 => lane_row::<N>(c, &[0; LANES], &off[0], &w[0]),
-            2 => lane_plane::<N, D>(c, &[0; LANES], &off, &w),
-            3 => lane_volume::<N, D>(c, &[0; LANES], &off, &w),
-            _ => {
-                // No closures (`array::from_fn`) here or below: a closure that is not inlined
-                // is compiled without the caller's target features.
-                let parts = [
-                    lane_volume::<N, D>(c, &off[3][0], &off, &w),
-                    lane_volume::<N, D>(c, &off[3][1], &off, &w),
-                    lane_volume::<N, D>(c, &off[3][2], &off, &w),
-                ];
-                lane_weighted(&w[3], &parts)
+        (off, w)
+    }
+
+    /// The values and gradients of the lanes, lane-wise: [`lane_values`](Self::lane_values)'
+    /// sum, then one per axis over the same offsets with that axis' weights replaced by their
+    /// derivatives, as [`gradient_exact`](crate::sample::Stencil::gradient_exact) takes them:
+    /// each lane's operations are those of `value_exact` and `gradient_exact`, so the value
+    /// and the gradient have their bits.
+    #[inline(always)]
+    fn lane_values_with_gradient<const N: usize>(
+        &self,
+        c: &[f32],
+    ) -> (Lanes<f32>, [Lanes<f32>; D]) {
+        let (off, w) = self.lane_stencil::<N>();
+        let value = lane_sum::<N, D>(c, &off, &w);
+        let mut grad = [[0.0f32; LANES]; D];
+        for (axis, (g, t)) in grad.iter_mut().zip(&self.t).enumerate() {
+            let mut weights = w;
+            if let Some(wa) = weights.get_mut(axis) {
+                for l in 0..LANES {
+                    let [d0, d1, d2] = bspline::derivative_weights(t[l]);
+                    (wa[0][l], wa[1][l], wa[2][l]) = (d0, d1, d2);
+                }
             }
+            *g = lane_sum::<N, D>(c, &off, &weights);
+        }
+        (value, grad)
+    }
+
+    /// The values and gradients of the lanes, one stencil per lane (the same bits as
+    /// [`lane_values_with_gradient`](Self::lane_values_with_gradient)).
+    #[inline(always)]
+    fn values_with_gradient<const N: usize>(&self, c: &[f32]) -> (Lanes<f32>, [Lanes<f32>; D]) {
+        let mut value = [0.0f32; LANES];
+        let mut grad = [[0.0f32; LANES]; D];
+        for (l, v) in value.iter_mut().enumerate() {
+            let stencil = self.stencil::<N>(l);
+            *v = stencil.value_exact::<N>(c);
+            for (g, x) in grad.iter_mut().zip(stencil.gradient_exact::<N>(c)) {
+                g[l] = x;
+            }
+        }
+        (value, grad)
+    }
+}
+
+/// The offsets (times the axis strides) and weights of [`LANES`] stencils, per axis, tap and
+/// lane.
+type LaneStencil<const D: usize> = ([[Lanes<u32>; 3]; D], [[Lanes<f32>; 3]; D]);
+
+/// The lanes' sums `Σ Π_axis w[axis][j_axis] · c[Σ off[axis][j_axis]]` in `tile_sum`'s order,
+/// level by level (for tiles of at most `2^31` coefficients).
+#[inline(always)]
+fn lane_sum<const N: usize, const D: usize>(
+    c: &[f32],
+    off: &[[Lanes<u32>; 3]; D],
+    w: &[[Lanes<f32>; 3]; D],
+) -> Lanes<f32> {
+    match D {
+        1 => lane_row::<N>(c, &[0; LANES], &off[0], &w[0]),
+        2 => lane_plane::<N, D>(c, &[0; LANES], off, w),
+        3 => lane_volume::<N, D>(c, &[0; LANES], off, w),
+        _ => {
+            // No closures (`array::from_fn`) here or below: a closure that is not inlined
+            // is compiled without the caller's target features.
+            let parts = [
+                lane_volume::<N, D>(c, &off[3][0], off, w),
+                lane_volume::<N, D>(c, &off[3][1], off, w),
+                lane_volume::<N, D>(c, &off[3][2], off, w),
+            ];
+            lane_weighted(&w[3], &parts)
         }
     }
 }

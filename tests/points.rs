@@ -241,3 +241,121 @@ fn multiband_fills_over_points_have_the_bits_of_multiband() {
     check_multiband::<6, 3>(400);
     check_multiband::<8, 4>(300);
 }
+
+/// A coordinate for the gradient fills: those of [`coordinate`], and exact lattice and
+/// half-lattice points (where a weight's derivative is zero or the split changes cell).
+fn gradient_coordinate(u: &mut Uniform, n: usize) -> f64 {
+    match u.below(6) {
+        0 => (u.below(8 * n) as f64 - 4.0 * n as f64) * 0.5,
+        _ => coordinate(u, n),
+    }
+}
+
+/// `fill` over points with `Eval::plain_with_gradient` and `Eval::multiband_with_gradient` (the
+/// lanes of the value fills with the gradient sums beside the value's) against
+/// `Tile::sample_with_gradient` and `Tile::multiband_with_gradient` per point, bit for bit, every
+/// float of every point: points of every kind, f32 and f64, batch lengths that are not
+/// multiples of the lane count, footprints that show every band, some or none, and
+/// decorrelations that take the per-point path.
+fn check_gradients<const N: usize, const D: usize>(count: usize) {
+    use wavelet_noise::{Bands, Decorrelation, Eval};
+    let tile = random_tile::<N, D>(N as u64 * 13 + D as u64);
+    let mut u = Uniform(0x9a7d + N as u64 * 19 + D as u64);
+    let mixed: Vec<[f64; D]> = (0..count)
+        .map(|_| core::array::from_fn(|_| gradient_coordinate(&mut u, N)))
+        .collect();
+    // Mostly moderate coordinates, so that most chunks stay on the lanes.
+    let moderate: Vec<[f64; D]> = mixed
+        .iter()
+        .filter(|p| p.iter().all(|x| x.abs() < 1e6))
+        .copied()
+        .collect();
+    assert!(moderate.len() > count / 4);
+    let stride = D + 1;
+    let lengths = || (0..=19).chain([count / 2 + 3]);
+    // Every float of the fill against the per-point call's `[value, gradient…]`.
+    fn expect<const D: usize, P: core::fmt::Debug>(
+        points: &[P],
+        out: &[f32],
+        want: impl Fn(&P) -> (f32, [f32; D]),
+        what: &str,
+    ) -> usize {
+        let mut nonzero = 0;
+        for (p, o) in points.iter().zip(out.chunks_exact(D + 1)) {
+            let (v, g) = want(p);
+            let mut w = vec![v];
+            w.extend_from_slice(&g);
+            let got: Vec<u32> = o.iter().map(|x| x.to_bits()).collect();
+            let w: Vec<u32> = w.iter().map(|x| x.to_bits()).collect();
+            assert_eq!(got, w, "{what} D={D} p={p:?}");
+            nonzero += usize::from(g.iter().all(|x| *x != 0.0));
+        }
+        nonzero
+    }
+    let (mut plain_nonzero, mut band_nonzero) = (0usize, 0usize);
+    for points in [&mixed, &moderate] {
+        let points32: Vec<[f32; D]> = points.iter().map(|p| p.map(|x| x as f32)).collect();
+        for len in lengths().filter(|&len| len <= points.len()) {
+            let eval = Eval::plain_with_gradient();
+            let mut out = vec![f32::NAN; len * stride];
+            tile.fill(&points[..len], &eval, &mut out).unwrap();
+            plain_nonzero += expect(
+                &points[..len],
+                &out,
+                |p| tile.sample_with_gradient(*p),
+                "plain",
+            );
+            tile.fill(&points32[..len], &eval, &mut out).unwrap();
+            plain_nonzero += expect(
+                &points32[..len],
+                &out,
+                |p| tile.sample_with_gradient(*p),
+                "plain f32",
+            );
+        }
+    }
+    let weights = [1.0, 0.8, 0.64, 0.5, 0.4, 0.3, 0.25, 0.2];
+    for decorrelation in [
+        Decorrelation::Offsets,
+        Decorrelation::Rotations,
+        Decorrelation::Aperiodic,
+    ] {
+        // Band exponents from -6 (coarse) to 1, and from 117 (gradients that saturate in f32).
+        for first_band in [-7, 116] {
+            let bands = Bands::new(first_band, weights)
+                .unwrap()
+                .with_decorrelation(decorrelation);
+            for log2_width in [f32::NEG_INFINITY, -1.5, 2.25, 9.0] {
+                let eval = Eval::multiband_with_gradient(&bands, log2_width);
+                for points in [&mixed, &moderate] {
+                    let points32: Vec<[f32; D]> =
+                        points.iter().map(|p| p.map(|x| x as f32)).collect();
+                    for len in lengths().filter(|&len| len <= points.len()) {
+                        let mut out = vec![f32::NAN; len * stride];
+                        tile.fill(&points[..len], &eval, &mut out).unwrap();
+                        let want = |p: &[f64; D]| tile.multiband_with_gradient(*p, &bands, log2_width);
+                        band_nonzero += expect(&points[..len], &out, want, "multiband");
+                        tile.fill(&points32[..len], &eval, &mut out).unwrap();
+                        let want = |p: &[f32; D]| tile.multiband_with_gradient(*p, &bands, log2_width);
+                        band_nonzero += expect(&points32[..len], &out, want, "multiband f32");
+                    }
+                }
+            }
+        }
+    }
+    assert!(plain_nonzero > count / 2, "{plain_nonzero}");
+    assert!(band_nonzero > count, "{band_nonzero}");
+}
+
+#[test]
+fn gradient_fills_over_points_have_the_bits_of_the_per_point_gradients() {
+    check_gradients::<8, 1>(300);
+    check_gradients::<30, 1>(300);
+    check_gradients::<30, 2>(300);
+    check_gradients::<16, 2>(300);
+    check_gradients::<16, 3>(300);
+    check_gradients::<32, 3>(300);
+    check_gradients::<6, 3>(300);
+    check_gradients::<8, 4>(200);
+    check_gradients::<6, 4>(200);
+}
