@@ -157,6 +157,17 @@ fn evaluation(c: &mut Criterion) {
                     .sum::<f32>()
             })
         });
+        // The same values and gradients through `fill` over the point slice (the lanes of
+        // `sample_points`, with the gradient sums beside the value's).
+        let mut with_gradient = vec![0.0f32; pts3.len() * 4];
+        group.bench_function(format!("D3_N32_gradient_fill/{layout}"), |b| {
+            b.iter(|| {
+                tile3
+                    .fill(&pts3[..], &Eval::plain_with_gradient(), &mut with_gradient)
+                    .expect("four floats per point");
+                with_gradient[1]
+            })
+        });
         group.bench_function(format!("D3_N32_projected/{layout}"), |b| {
             b.iter(|| {
                 pts3.iter()
@@ -222,6 +233,27 @@ fn multiband_cases<const K: usize>(
                     })
                 });
             }
+            // Values and gradients, offsets: per point, then through `fill` over the slice.
+            let bands = &offsets;
+            group.bench_function(format!("K{K}_{cull}_offsets_gradient/{layout}"), |b| {
+                b.iter(|| {
+                    pts.iter()
+                        .map(|&p| {
+                            let (v, g) = tile.multiband_with_gradient(p, bands, black_box(s));
+                            v + g[0] + g[1] + g[2]
+                        })
+                        .sum::<f32>()
+                })
+            });
+            let mut out = vec![0.0f32; pts.len() * 4];
+            group.bench_function(format!("K{K}_{cull}_offsets_gradient_fill/{layout}"), |b| {
+                b.iter(|| {
+                    let eval = Eval::multiband_with_gradient(bands, black_box(s));
+                    tile.fill(pts, &eval, &mut out)
+                        .expect("four floats per point");
+                    out[1]
+                })
+            });
         }
     }
 }

@@ -333,10 +333,12 @@ fn check_gradients<const N: usize, const D: usize>(count: usize) {
                     for len in lengths().filter(|&len| len <= points.len()) {
                         let mut out = vec![f32::NAN; len * stride];
                         tile.fill(&points[..len], &eval, &mut out).unwrap();
-                        let want = |p: &[f64; D]| tile.multiband_with_gradient(*p, &bands, log2_width);
+                        let want =
+                            |p: &[f64; D]| tile.multiband_with_gradient(*p, &bands, log2_width);
                         band_nonzero += expect(&points[..len], &out, want, "multiband");
                         tile.fill(&points32[..len], &eval, &mut out).unwrap();
-                        let want = |p: &[f32; D]| tile.multiband_with_gradient(*p, &bands, log2_width);
+                        let want =
+                            |p: &[f32; D]| tile.multiband_with_gradient(*p, &bands, log2_width);
                         band_nonzero += expect(&points32[..len], &out, want, "multiband f32");
                     }
                 }

@@ -93,6 +93,8 @@ fn main() {
     let (mut batch, mut small_batch) = (vec![0.0f32; POINTS], vec![0.0f32; POINTS]);
     let (mut projected_batch, mut projected_batch64) = (vec![0.0f32; sub], vec![0.0f32; sub]);
     let mut multiband_batch = vec![0.0f32; sub];
+    let (mut gradient_batch, mut multiband_gradient_batch) =
+        (vec![0.0f32; POINTS * 4], vec![0.0f32; sub * 4]);
     let points64: Vec<[f64; 3]> = points.iter().map(|p| p.map(f64::from)).collect();
 
     let mut cases = vec![
@@ -207,6 +209,60 @@ fn main() {
                     )
                     .unwrap();
                 multiband_batch[1]
+            },
+        ),
+        case(
+            "sample_with_gradient, N = 32 tile (fits L2)",
+            POINTS,
+            rounds,
+            || {
+                let f = |p| {
+                    let (v, g) = small.sample_with_gradient(p);
+                    v + g[0] + g[1] + g[2]
+                };
+                points.iter().map(|&p| f(black_box(p))).sum()
+            },
+        ),
+        case(
+            "fill plain gradient over points, N = 32 tile (fits L2)",
+            POINTS,
+            rounds,
+            || {
+                small
+                    .fill(
+                        black_box(&points[..]),
+                        &wavelet_noise::Eval::plain_with_gradient(),
+                        &mut gradient_batch,
+                    )
+                    .unwrap();
+                gradient_batch[1]
+            },
+        ),
+        case(
+            "multiband_with_gradient, 8 bands, N = 32 tile (fits L2)",
+            sub,
+            rounds,
+            || {
+                let f = |p| {
+                    let (v, g) = small.multiband_with_gradient(p, &bands, f32::NEG_INFINITY);
+                    v + g[0] + g[1] + g[2]
+                };
+                points.iter().take(sub).map(|&p| f(black_box(p))).sum()
+            },
+        ),
+        case(
+            "fill multiband gradient over points, 8 bands, N = 32 tile (fits L2)",
+            sub,
+            rounds,
+            || {
+                small
+                    .fill(
+                        black_box(&points[..sub]),
+                        &wavelet_noise::Eval::multiband_with_gradient(&bands, f32::NEG_INFINITY),
+                        &mut multiband_gradient_batch,
+                    )
+                    .unwrap();
+                multiband_gradient_batch[1]
             },
         ),
         case("multiband, 2 of 8 visible", sub, rounds, || {
@@ -537,6 +593,26 @@ fn main() {
         ),
         (
             "fill multiband over points, 8 bands, N = 32 tile (fits L2)",
+            "multiband, 8 bands, N = 32 tile (fits L2)",
+            None,
+        ),
+        (
+            "fill plain gradient over points, N = 32 tile (fits L2)",
+            "sample_with_gradient, N = 32 tile (fits L2)",
+            None,
+        ),
+        (
+            "sample_with_gradient, N = 32 tile (fits L2)",
+            "sample, N = 32 tile (fits L2)",
+            None,
+        ),
+        (
+            "fill multiband gradient over points, 8 bands, N = 32 tile (fits L2)",
+            "multiband_with_gradient, 8 bands, N = 32 tile (fits L2)",
+            None,
+        ),
+        (
+            "multiband_with_gradient, 8 bands, N = 32 tile (fits L2)",
             "multiband, 8 bands, N = 32 tile (fits L2)",
             None,
         ),
