@@ -452,7 +452,8 @@ impl<const D: usize> LaneSplits<D> {
     #[inline(always)]
     fn lane_values<const N: usize>(&self, c: &[f32]) -> Lanes<f32> {
         let (off, w) = self.lane_stencil::<N>();
-        lane_sum::<N, D>(c, &off, &w)
+        let [value] = lane_sum::<N, D, 1>(c, &off, &[w]);
+        value
     }
 
     /// The offsets and weights of the lanes' stencils, lane-wise, as [`Split::stencil`] builds
@@ -480,29 +481,47 @@ impl<const D: usize> LaneSplits<D> {
     }
 
     /// The values and gradients of the lanes, lane-wise: [`lane_values`](Self::lane_values)'
-    /// sum, then one per axis over the same offsets with that axis' weights replaced by their
-    /// derivatives, as [`gradient_exact`](crate::sample::Stencil::gradient_exact) takes them:
-    /// each lane's operations are those of `value_exact` and `gradient_exact`, so the value
-    /// and the gradient have their bits.
+    /// sum, and one per axis over the same offsets with that axis' weights replaced by their
+    /// derivatives, as [`gradient_exact`](crate::sample::Stencil::gradient_exact) takes them
+    /// (the `D + 1` sums share each tap's load): each lane's operations are those of
+    /// `value_exact` and `gradient_exact`, so the value and the gradient have their bits.
     #[inline(always)]
     fn lane_values_with_gradient<const N: usize>(
         &self,
         c: &[f32],
     ) -> (Lanes<f32>, [Lanes<f32>; D]) {
+        // `D + 1` weight sets, as a constant per dimension (tiles have 1 to 4).
+        match D {
+            1 => self.lane_gradient_sums::<N, 2>(c),
+            2 => self.lane_gradient_sums::<N, 3>(c),
+            3 => self.lane_gradient_sums::<N, 4>(c),
+            _ => self.lane_gradient_sums::<N, 5>(c),
+        }
+    }
+
+    /// [`lane_values_with_gradient`](Self::lane_values_with_gradient) with `M = D + 1` weight
+    /// sets: the value's, then axis `a`'s derivative in set `a + 1`.
+    #[inline(always)]
+    fn lane_gradient_sums<const N: usize, const M: usize>(
+        &self,
+        c: &[f32],
+    ) -> (Lanes<f32>, [Lanes<f32>; D]) {
         let (off, w) = self.lane_stencil::<N>();
-        let value = lane_sum::<N, D>(c, &off, &w);
-        let mut grad = [[0.0f32; LANES]; D];
-        for (axis, (g, t)) in grad.iter_mut().zip(&self.t).enumerate() {
-            let mut weights = w;
-            if let Some(wa) = weights.get_mut(axis) {
+        let mut sets = [w; M];
+        for (axis, t) in self.t.iter().enumerate() {
+            if let Some(wa) = sets.get_mut(axis + 1).and_then(|set| set.get_mut(axis)) {
                 for l in 0..LANES {
                     let [d0, d1, d2] = bspline::derivative_weights(t[l]);
                     (wa[0][l], wa[1][l], wa[2][l]) = (d0, d1, d2);
                 }
             }
-            *g = lane_sum::<N, D>(c, &off, &weights);
         }
-        (value, grad)
+        let sums = lane_sum::<N, D, M>(c, &off, &sets);
+        let mut grad = [[0.0f32; LANES]; D];
+        for (g, sum) in grad.iter_mut().zip(sums.iter().skip(1)) {
+            *g = *sum;
+        }
+        (sums[0], grad)
     }
 
     /// The values and gradients of the lanes, one stencil per lane (the same bits as
@@ -526,27 +545,28 @@ impl<const D: usize> LaneSplits<D> {
 /// lane.
 type LaneStencil<const D: usize> = ([[Lanes<u32>; 3]; D], [[Lanes<f32>; 3]; D]);
 
-/// The lanes' sums `Σ Π_axis w[axis][j_axis] · c[Σ off[axis][j_axis]]` in `tile_sum`'s order,
-/// level by level (for tiles of at most `2^31` coefficients).
+/// The lanes' sums `Σ Π_axis w[m][axis][j_axis] · c[Σ off[axis][j_axis]]` in `tile_sum`'s
+/// order, level by level, for each of the `M` weight sets `w[m]` over the same offsets (each
+/// tap is loaded once for all of them); for tiles of at most `2^31` coefficients.
 #[inline(always)]
-fn lane_sum<const N: usize, const D: usize>(
+fn lane_sum<const N: usize, const D: usize, const M: usize>(
     c: &[f32],
     off: &[[Lanes<u32>; 3]; D],
-    w: &[[Lanes<f32>; 3]; D],
-) -> Lanes<f32> {
+    w: &[[[Lanes<f32>; 3]; D]; M],
+) -> [Lanes<f32>; M] {
     match D {
-        1 => lane_row::<N>(c, &[0; LANES], &off[0], &w[0]),
-        2 => lane_plane::<N, D>(c, &[0; LANES], off, w),
-        3 => lane_volume::<N, D>(c, &[0; LANES], off, w),
+        1 => lane_row::<N, D, M>(c, &[0; LANES], &off[0], w),
+        2 => lane_plane::<N, D, M>(c, &[0; LANES], off, w),
+        3 => lane_volume::<N, D, M>(c, &[0; LANES], off, w),
         _ => {
             // No closures (`array::from_fn`) here or below: a closure that is not inlined
             // is compiled without the caller's target features.
             let parts = [
-                lane_volume::<N, D>(c, &off[3][0], off, w),
-                lane_volume::<N, D>(c, &off[3][1], off, w),
-                lane_volume::<N, D>(c, &off[3][2], off, w),
+                lane_volume::<N, D, M>(c, &off[3][0], off, w),
+                lane_volume::<N, D, M>(c, &off[3][1], off, w),
+                lane_volume::<N, D, M>(c, &off[3][2], off, w),
             ];
-            lane_weighted(&w[3], &parts)
+            lane_level::<D, M>(w, 3, &parts)
         }
     }
 }
@@ -572,6 +592,21 @@ fn lane_weighted(w: &[Lanes<f32>; 3], v: &[Lanes<f32>; 3]) -> Lanes<f32> {
     sum
 }
 
+/// One level of the stencil's sum along `axis` for each weight set: [`lane_weighted`] of set
+/// `m`'s weights of `axis` and the three sums `parts[j][m]` below.
+#[inline(always)]
+fn lane_level<const D: usize, const M: usize>(
+    w: &[[[Lanes<f32>; 3]; D]; M],
+    axis: usize,
+    parts: &[[Lanes<f32>; M]; 3],
+) -> [Lanes<f32>; M] {
+    let mut sums = [[0.0f32; LANES]; M];
+    for (m, (sum, w)) in sums.iter_mut().zip(w).enumerate() {
+        *sum = lane_weighted(&w[axis], &[parts[0][m], parts[1][m], parts[2][m]]);
+    }
+    sums
+}
+
 /// `a + b` lane by lane (coefficient indices, below `2^31`).
 #[inline(always)]
 fn lane_add(a: &Lanes<u32>, b: &Lanes<u32>) -> Lanes<u32> {
@@ -582,53 +617,58 @@ fn lane_add(a: &Lanes<u32>, b: &Lanes<u32>) -> Lanes<u32> {
     sum
 }
 
-/// The axis-0 sums of the rows starting at `base` (per lane): three taps each.
+/// The axis-0 sums of the rows starting at `base` (per lane): three taps each, loaded once
+/// for the `M` weight sets.
 #[inline(always)]
-fn lane_row<const N: usize>(
+fn lane_row<const N: usize, const D: usize, const M: usize>(
     c: &[f32],
     base: &Lanes<u32>,
     off: &[Lanes<u32>; 3],
-    w: &[Lanes<f32>; 3],
-) -> Lanes<f32> {
+    w: &[[[Lanes<f32>; 3]; D]; M],
+) -> [Lanes<f32>; M] {
     let mut taps = [[0.0f32; LANES]; 3];
     for (lane_taps, o) in taps.iter_mut().zip(off) {
         for l in 0..LANES {
             lane_taps[l] = tap::<N>(c, base[l].wrapping_add(o[l]) as usize);
         }
     }
-    lane_weighted(w, &taps)
+    let mut sums = [[0.0f32; LANES]; M];
+    for (sum, w) in sums.iter_mut().zip(w) {
+        *sum = lane_weighted(&w[0], &taps);
+    }
+    sums
 }
 
 /// The sums over axes 0 and 1 from `base`.
 #[inline(always)]
-fn lane_plane<const N: usize, const D: usize>(
+fn lane_plane<const N: usize, const D: usize, const M: usize>(
     c: &[f32],
     base: &Lanes<u32>,
     off: &[[Lanes<u32>; 3]; D],
-    w: &[[Lanes<f32>; 3]; D],
-) -> Lanes<f32> {
+    w: &[[[Lanes<f32>; 3]; D]; M],
+) -> [Lanes<f32>; M] {
     let rows = [
-        lane_row::<N>(c, &lane_add(base, &off[1][0]), &off[0], &w[0]),
-        lane_row::<N>(c, &lane_add(base, &off[1][1]), &off[0], &w[0]),
-        lane_row::<N>(c, &lane_add(base, &off[1][2]), &off[0], &w[0]),
+        lane_row::<N, D, M>(c, &lane_add(base, &off[1][0]), &off[0], w),
+        lane_row::<N, D, M>(c, &lane_add(base, &off[1][1]), &off[0], w),
+        lane_row::<N, D, M>(c, &lane_add(base, &off[1][2]), &off[0], w),
     ];
-    lane_weighted(&w[1], &rows)
+    lane_level::<D, M>(w, 1, &rows)
 }
 
 /// The sums over axes 0, 1 and 2 from `base`.
 #[inline(always)]
-fn lane_volume<const N: usize, const D: usize>(
+fn lane_volume<const N: usize, const D: usize, const M: usize>(
     c: &[f32],
     base: &Lanes<u32>,
     off: &[[Lanes<u32>; 3]; D],
-    w: &[[Lanes<f32>; 3]; D],
-) -> Lanes<f32> {
+    w: &[[[Lanes<f32>; 3]; D]; M],
+) -> [Lanes<f32>; M] {
     let planes = [
-        lane_plane::<N, D>(c, &lane_add(base, &off[2][0]), off, w),
-        lane_plane::<N, D>(c, &lane_add(base, &off[2][1]), off, w),
-        lane_plane::<N, D>(c, &lane_add(base, &off[2][2]), off, w),
+        lane_plane::<N, D, M>(c, &lane_add(base, &off[2][0]), off, w),
+        lane_plane::<N, D, M>(c, &lane_add(base, &off[2][1]), off, w),
+        lane_plane::<N, D, M>(c, &lane_add(base, &off[2][2]), off, w),
     ];
-    lane_weighted(&w[2], &planes)
+    lane_level::<D, M>(w, 2, &planes)
 }
 
 /// Read both ends of every coefficient row a stencil uses (the OR of their bits, which the
