@@ -102,6 +102,18 @@ checked! {
     ) -> Result<(), Error> {
         t.fill(p, &Eval::footprint_with_gradient(f, b), out)
     }
+    fill_points_plain_gradient_3d(t: &T3, p: &[[f64; 3]], out: &mut [f32]) -> Result<(), Error> {
+        t.fill(p, &Eval::plain_with_gradient(), out)
+    }
+    fill_points_multiband_gradient_3d(
+        t: &T3,
+        p: &[[f64; 3]],
+        b: &B,
+        s: f32,
+        out: &mut [f32]
+    ) -> Result<(), Error> {
+        t.fill(p, &Eval::multiband_with_gradient(b, s), out)
+    }
     fill_points_plain_2d(t: &T2, p: &[[f32; 2]], out: &mut [f32]) -> Result<(), Error> {
         t.fill(p, &Eval::plain(), out)
     }
@@ -316,6 +328,24 @@ fn main() {
         black_box(&p2),
         black_box(&f2),
         black_box(&fb),
+        black_box(&mut with_gradient),
+    )
+    .expect("fill");
+    sum += with_gradient.iter().sum::<f32>();
+    let mut with_gradient = [0.0f32; 16 * 4];
+    let p3_64 = p3.map(|p| p.map(f64::from));
+    fill_points_plain_gradient_3d(
+        black_box(&t3),
+        black_box(&p3_64[..16]),
+        black_box(&mut with_gradient),
+    )
+    .expect("fill");
+    sum += with_gradient.iter().sum::<f32>();
+    fill_points_multiband_gradient_3d(
+        black_box(&t3),
+        black_box(&p3_64[..16]),
+        black_box(&b),
+        black_box(-1.0),
         black_box(&mut with_gradient),
     )
     .expect("fill");

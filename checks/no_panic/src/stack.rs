@@ -86,6 +86,8 @@ const BOUNDS: &[(&str, usize)] = &[
     ("footprint_gradient_3d", 2304),
     ("multiband_projected_gradient_3d", 4544),
     ("fill_points_footprint_gradient_2d", 1984),
+    ("fill_points_plain_gradient_3d", 3776),
+    ("fill_points_multiband_gradient_3d", 5056),
 ];
 
 /// The bound the rule of [`BOUNDS`] gives for a measurement.
@@ -107,6 +109,7 @@ struct Inputs {
     volume: Grid<3, 3>,
     p2: Vec<[f32; 2]>,
     p3: Vec<[f32; 3]>,
+    p3_64: Vec<[f64; 3]>,
     fps: Vec<Footprint<3>>,
     normals: Vec<[f32; 3]>,
     f2: Vec<Footprint<2>>,
@@ -139,6 +142,7 @@ impl Inputs {
             ),
             p2: vec![[0.5, 1.0]; OUT],
             p3: vec![[0.5, 1.0, 2.0]; OUT],
+            p3_64: vec![[0.5, 1.0, 2.0]; OUT],
             fps: vec![f3; OUT],
             normals: vec![[0.0, 0.0, 1.0]; OUT],
             f2: vec![Footprint::Width(0.05); OUT],
@@ -224,6 +228,8 @@ fn cases(i: &Inputs) -> Vec<Case<'_>> {
         footprint_gradient_3d(&i.t3, [0.3, 0.4, 0.5], &i.f3, &i.fb);
         multiband_projected_gradient_3d(&i.t3, [0.3, 0.4, 0.5], [0.2, 0.3, 0.9], &i.b, -1.0);
         fill_points_footprint_gradient_2d(&i.t2, &i.p2[..OUT / 3], &i.f2[..OUT / 3], &i.fb, &mut out[..OUT / 3 * 3]);
+        fill_points_plain_gradient_3d(&i.t3, &i.p3_64[..OUT / 4], &mut out[..OUT / 4 * 4]);
+        fill_points_multiband_gradient_3d(&i.t3, &i.p3_64[..OUT / 4], &i.b, -1.0, &mut out[..OUT / 4 * 4]);
     }
 }
 
