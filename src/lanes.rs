@@ -117,21 +117,13 @@ pub(crate) fn sample_points_with_gradient<T: Coord, const N: usize, const D: usi
     let Some(c) = coeffs.get(..N.pow(D as u32)) else {
         return;
     };
-    let large = N.pow(D as u32) * 4 > LARGE_TILE_BYTES;
     let (point_chunks, point_rest) = points.as_chunks::<LANES>();
     let (out_chunks, out_rest) = split_out::<D>(out, point_chunks.len());
-    let mut chunks = point_chunks
+    for (p, o) in point_chunks
         .iter()
         .zip(out_chunks.chunks_exact_mut(LANES * (D + 1)))
-        .map(|(p, o)| (p, o, LaneSplits::<D>::of::<T, N>(p)));
-    // As in `sample_points`: the next chunk's rows requested before the current one is summed.
-    let mut next = chunks.next();
-    while let Some((p, o, current)) = next {
-        next = chunks.next();
-        if let (true, Some((_, _, Some(splits)))) = (large, &next) {
-            splits.touch::<N>(c);
-        }
-        match current {
+    {
+        match LaneSplits::<D>::of::<T, N>(p) {
             Some(splits) => {
                 let (value, grad) = if lane_indices::<N, D>() {
                     splits.lane_values_with_gradient::<N>(c)
@@ -561,12 +553,22 @@ fn lane_sum<const N: usize, const D: usize, const M: usize>(
         _ => {
             // No closures (`array::from_fn`) here or below: a closure that is not inlined
             // is compiled without the caller's target features.
-            let parts = [
-                lane_volume::<N, D, M>(c, &off[3][0], off, w),
-                lane_volume::<N, D, M>(c, &off[3][1], off, w),
-                lane_volume::<N, D, M>(c, &off[3][2], off, w),
-            ];
-            lane_level::<D, M>(w, 3, &parts)
+            let mut acc = lane_first(w, 3, &lane_volume::<N, D, M>(c, &off[3][0], off, w));
+            lane_then(
+                &mut acc,
+                w,
+                3,
+                1,
+                &lane_volume::<N, D, M>(c, &off[3][1], off, w),
+            );
+            lane_then(
+                &mut acc,
+                w,
+                3,
+                2,
+                &lane_volume::<N, D, M>(c, &off[3][2], off, w),
+            );
+            acc
         }
     }
 }
@@ -590,6 +592,44 @@ fn lane_weighted(w: &[Lanes<f32>; 3], v: &[Lanes<f32>; 3]) -> Lanes<f32> {
         sum[l] = w[0][l] * v[0][l] + w[1][l] * v[1][l] + w[2][l] * v[2][l];
     }
     sum
+}
+
+/// The first term of a level of the stencil's sum along `axis`, for each weight set:
+/// `w[m][axis][0] · part[m]` lane by lane. With [`lane_then`] for the second and the third, the
+/// level is `(w0·v0 + w1·v1) + w2·v2`, [`lane_weighted`]'s order, with one sum below it live at
+/// a time.
+#[inline(always)]
+fn lane_first<const D: usize, const M: usize>(
+    w: &[[[Lanes<f32>; 3]; D]; M],
+    axis: usize,
+    part: &[Lanes<f32>; M],
+) -> [Lanes<f32>; M] {
+    let mut acc = [[0.0f32; LANES]; M];
+    for ((acc, w), part) in acc.iter_mut().zip(w).zip(part) {
+        let w = &w[axis][0];
+        for l in 0..LANES {
+            acc[l] = w[l] * part[l];
+        }
+    }
+    acc
+}
+
+/// `acc[m] + w[m][axis][j] · part[m]` lane by lane: term `j` of a level added (see
+/// [`lane_first`]).
+#[inline(always)]
+fn lane_then<const D: usize, const M: usize>(
+    acc: &mut [Lanes<f32>; M],
+    w: &[[[Lanes<f32>; 3]; D]; M],
+    axis: usize,
+    j: usize,
+    part: &[Lanes<f32>; M],
+) {
+    for ((acc, w), part) in acc.iter_mut().zip(w).zip(part) {
+        let w = &w[axis][j];
+        for l in 0..LANES {
+            acc[l] += w[l] * part[l];
+        }
+    }
 }
 
 /// One level of the stencil's sum along `axis` for each weight set: [`lane_weighted`] of set
@@ -647,12 +687,26 @@ fn lane_plane<const N: usize, const D: usize, const M: usize>(
     off: &[[Lanes<u32>; 3]; D],
     w: &[[[Lanes<f32>; 3]; D]; M],
 ) -> [Lanes<f32>; M] {
-    let rows = [
-        lane_row::<N, D, M>(c, &lane_add(base, &off[1][0]), &off[0], w),
-        lane_row::<N, D, M>(c, &lane_add(base, &off[1][1]), &off[0], w),
-        lane_row::<N, D, M>(c, &lane_add(base, &off[1][2]), &off[0], w),
-    ];
-    lane_level::<D, M>(w, 1, &rows)
+    let mut acc = lane_first(
+        w,
+        1,
+        &lane_row::<N, D, M>(c, &lane_add(base, &off[1][0]), &off[0], w),
+    );
+    lane_then(
+        &mut acc,
+        w,
+        1,
+        1,
+        &lane_row::<N, D, M>(c, &lane_add(base, &off[1][1]), &off[0], w),
+    );
+    lane_then(
+        &mut acc,
+        w,
+        1,
+        2,
+        &lane_row::<N, D, M>(c, &lane_add(base, &off[1][2]), &off[0], w),
+    );
+    acc
 }
 
 /// The sums over axes 0, 1 and 2 from `base`.

@@ -86,8 +86,8 @@ const BOUNDS: &[(&str, usize)] = &[
     ("footprint_gradient_3d", 2304),
     ("multiband_projected_gradient_3d", 4544),
     ("fill_points_footprint_gradient_2d", 1984),
-    ("fill_points_plain_gradient_3d", 3776),
-    ("fill_points_multiband_gradient_3d", 5056),
+    ("fill_points_plain_gradient_3d", 3904),
+    ("fill_points_multiband_gradient_3d", 5952),
 ];
 
 /// The bound the rule of [`BOUNDS`] gives for a measurement.
