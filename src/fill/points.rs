@@ -33,29 +33,10 @@ impl<T: Coord, const D: usize> Batch<D> for [[T; D]] {
         let stride = eval.floats_per_point();
         if stride > 1 {
             // The lanes of the value modes, with the gradient sums beside the value's.
-            match eval {
-                Eval::PlainGradient if lanes::VECTOR_UNITS => {
-                    return lanes::sample_points_with_gradient::<T, N, D>(
-                        tile.coefficients_exact(),
-                        points,
-                        out,
-                    )
-                }
-                Eval::MultibandGradient { bands, log2_width }
-                    if lanes::VECTOR_UNITS
-                        && lanes::multiband_points_with_gradient::<T, N, D, K>(
-                            tile.coefficients_exact(),
-                            bands,
-                            *log2_width,
-                            points,
-                            out,
-                            |sum, grad| tile.finish_gradient(sum, grad),
-                            |p| tile.multiband_with_gradient(p, bands, *log2_width),
-                        ) =>
-                {
-                    return
-                }
-                _ => {}
+            if lanes::VECTOR_UNITS
+                && lanes::gradient_points::<S, T, N, D, K>(tile, eval, points, out)
+            {
+                return;
             }
             for (k, (p, v)) in indexed(points.iter().zip(out.chunks_exact_mut(stride))) {
                 eval.gradient_at(tile, *p, first.wrapping_add(k), v);
