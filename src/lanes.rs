@@ -146,23 +146,7 @@ pub(crate) fn band_sums<const N: usize, const D: usize, const K: usize, F: Real>
 ) -> Option<Lanes<F>> {
     let mut sum = [F::ZERO; LANES];
     for l in 0..shown.count.min(K) {
-        let mut splits = LaneSplits::<D> {
-            mid: [[0usize; LANES]; D],
-            t: [[0.0f32; LANES]; D],
-        };
-        let mut near = true;
-        for (axis, x) in crate::indexed(x.iter()) {
-            let (w, w_near) =
-                band_lanes::<N, LANES, _>(x, shown.exponents[l], shown.offsets[axis][l]);
-            near &= w_near;
-            // A band point is in [0, N), below 2^51: split_point is split_near there.
-            for (lane, w) in w.iter().enumerate() {
-                (splits.mid[axis][lane], splits.t[axis][lane]) = w.split_near::<N>();
-            }
-        }
-        if !near {
-            return None;
-        }
+        let splits = band_splits::<N, D, K, F>(x, shown, l)?;
         let values = if lane_indices::<N, D>() {
             splits.lane_values::<N>(c)
         } else {
@@ -174,6 +158,79 @@ pub(crate) fn band_sums<const N: usize, const D: usize, const K: usize, F: Real>
         }
     }
     Some(sum)
+}
+
+/// The lattice splits of band `l`'s points of the chunk coordinates `x`, or `None` if a lane's
+/// band point is beyond the range of the band lanes (see [`band_lanes`]).
+#[inline(always)]
+fn band_splits<const N: usize, const D: usize, const K: usize, F: Real>(
+    x: &[Lanes<F>; D],
+    shown: &ShownBands<D, K, F>,
+    l: usize,
+) -> Option<LaneSplits<D>> {
+    let mut splits = LaneSplits::<D> {
+        mid: [[0usize; LANES]; D],
+        t: [[0.0f32; LANES]; D],
+    };
+    let mut near = true;
+    for (axis, x) in crate::indexed(x.iter()) {
+        let (w, w_near) = band_lanes::<N, LANES, _>(x, shown.exponents[l], shown.offsets[axis][l]);
+        near &= w_near;
+        // A band point is in [0, N), below 2^51: split_point is split_near there.
+        for (lane, w) in w.iter().enumerate() {
+            (splits.mid[axis][lane], splits.t[axis][lane]) = w.split_near::<N>();
+        }
+    }
+    near.then_some(splits)
+}
+
+// The gradient fills over points (`gradients.rs` beside this file), compiled only for the
+// targets of `VECTOR_UNITS` (the same list): elsewhere even calls behind `if VECTOR_UNITS`
+// moved the code the optimiser lays out for the other entry points (the Cortex-M4F firmware's
+// instruction counts).
+#[cfg(any(
+    target_arch = "x86",
+    target_arch = "x86_64",
+    target_arch = "aarch64",
+    all(target_arch = "arm", target_feature = "neon"),
+    all(target_arch = "wasm32", target_feature = "simd128"),
+    target_arch = "powerpc64",
+))]
+mod gradients;
+#[cfg(any(
+    target_arch = "x86",
+    target_arch = "x86_64",
+    target_arch = "aarch64",
+    all(target_arch = "arm", target_feature = "neon"),
+    all(target_arch = "wasm32", target_feature = "simd128"),
+    target_arch = "powerpc64",
+))]
+pub(crate) use gradients::gradient_points;
+
+/// Where the targets have no vector units, the gradient fills over points take the per-point
+/// path (`false`: nothing written).
+#[cfg(not(any(
+    target_arch = "x86",
+    target_arch = "x86_64",
+    target_arch = "aarch64",
+    all(target_arch = "arm", target_feature = "neon"),
+    all(target_arch = "wasm32", target_feature = "simd128"),
+    target_arch = "powerpc64",
+)))]
+#[inline(always)]
+pub(crate) fn gradient_points<
+    S: AsRef<[f32]>,
+    T: Coord,
+    const N: usize,
+    const D: usize,
+    const K: usize,
+>(
+    _tile: &Tile<S, N, D>,
+    _eval: &crate::eval::Eval<'_, D, K>,
+    _points: &[[T; D]],
+    _out: &mut [f32],
+) -> bool {
+    false
 }
 
 /// Whether the target has vector units for [`LaneSplits::lane_values`]'s lane-wise arithmetic.
@@ -274,6 +331,15 @@ impl<const D: usize> LaneSplits<D> {
     /// For tiles of at most `2^31` coefficients (the indices are `u32` lanes).
     #[inline(always)]
     fn lane_values<const N: usize>(&self, c: &[f32]) -> Lanes<f32> {
+        let (off, w) = self.lane_stencil::<N>();
+        let [value] = lane_sum::<N, D, 1>(c, &off, &[w]);
+        value
+    }
+
+    /// The offsets and weights of the lanes' stencils, lane-wise, as [`Split::stencil`] builds
+    /// each lane's.
+    #[inline(always)]
+    fn lane_stencil<const N: usize>(&self) -> LaneStencil<D> {
         let mut off = [[[0u32; LANES]; 3]; D];
         let mut w = [[[0.0f32; LANES]; 3]; D];
         let mut stride = 1u32;
@@ -291,20 +357,46 @@ impl<const D: usize> LaneSplits<D> {
             }
             stride = stride.wrapping_mul(N as u32);
         }
-        match D {
-            1 => lane_row::<N>(c, &[0; LANES], &off[0], &w[0]),
-            2 => lane_plane::<N, D>(c, &[0; LANES], &off, &w),
-            3 => lane_volume::<N, D>(c, &[0; LANES], &off, &w),
-            _ => {
-                // No closures (`array::from_fn`) here or below: a closure that is not inlined
-                // is compiled without the caller's target features.
-                let parts = [
-                    lane_volume::<N, D>(c, &off[3][0], &off, &w),
-                    lane_volume::<N, D>(c, &off[3][1], &off, &w),
-                    lane_volume::<N, D>(c, &off[3][2], &off, &w),
-                ];
-                lane_weighted(&w[3], &parts)
-            }
+        (off, w)
+    }
+}
+
+/// The offsets (times the axis strides) and weights of [`LANES`] stencils, per axis, tap and
+/// lane.
+type LaneStencil<const D: usize> = ([[Lanes<u32>; 3]; D], [[Lanes<f32>; 3]; D]);
+
+/// The lanes' sums `Σ Π_axis w[m][axis][j_axis] · c[Σ off[axis][j_axis]]` in `tile_sum`'s
+/// order, level by level, for each of the `M` weight sets `w[m]` over the same offsets (each
+/// tap is loaded once for all of them); for tiles of at most `2^31` coefficients.
+#[inline(always)]
+fn lane_sum<const N: usize, const D: usize, const M: usize>(
+    c: &[f32],
+    off: &[[Lanes<u32>; 3]; D],
+    w: &[[[Lanes<f32>; 3]; D]; M],
+) -> [Lanes<f32>; M] {
+    match D {
+        1 => lane_row::<N, D, M>(c, &[0; LANES], &off[0], w),
+        2 => lane_plane::<N, D, M>(c, &[0; LANES], off, w),
+        3 => lane_volume::<N, D, M>(c, &[0; LANES], off, w),
+        _ => {
+            // No closures (`array::from_fn`) here or below: a closure that is not inlined
+            // is compiled without the caller's target features.
+            let mut acc = lane_first(w, 3, &lane_volume::<N, D, M>(c, &off[3][0], off, w));
+            lane_then(
+                &mut acc,
+                w,
+                3,
+                1,
+                &lane_volume::<N, D, M>(c, &off[3][1], off, w),
+            );
+            lane_then(
+                &mut acc,
+                w,
+                3,
+                2,
+                &lane_volume::<N, D, M>(c, &off[3][2], off, w),
+            );
+            acc
         }
     }
 }
@@ -330,6 +422,59 @@ fn lane_weighted(w: &[Lanes<f32>; 3], v: &[Lanes<f32>; 3]) -> Lanes<f32> {
     sum
 }
 
+/// The first term of a level of the stencil's sum along `axis`, for each weight set:
+/// `w[m][axis][0] · part[m]` lane by lane. With [`lane_then`] for the second and the third, the
+/// level is `(w0·v0 + w1·v1) + w2·v2`, [`lane_weighted`]'s order, with one sum below it live at
+/// a time.
+#[inline(always)]
+fn lane_first<const D: usize, const M: usize>(
+    w: &[[[Lanes<f32>; 3]; D]; M],
+    axis: usize,
+    part: &[Lanes<f32>; M],
+) -> [Lanes<f32>; M] {
+    let mut acc = [[0.0f32; LANES]; M];
+    for ((acc, w), part) in acc.iter_mut().zip(w).zip(part) {
+        let w = &w[axis][0];
+        for l in 0..LANES {
+            acc[l] = w[l] * part[l];
+        }
+    }
+    acc
+}
+
+/// `acc[m] + w[m][axis][j] · part[m]` lane by lane: term `j` of a level added (see
+/// [`lane_first`]).
+#[inline(always)]
+fn lane_then<const D: usize, const M: usize>(
+    acc: &mut [Lanes<f32>; M],
+    w: &[[[Lanes<f32>; 3]; D]; M],
+    axis: usize,
+    j: usize,
+    part: &[Lanes<f32>; M],
+) {
+    for ((acc, w), part) in acc.iter_mut().zip(w).zip(part) {
+        let w = &w[axis][j];
+        for l in 0..LANES {
+            acc[l] += w[l] * part[l];
+        }
+    }
+}
+
+/// One level of the stencil's sum along `axis` for each weight set: [`lane_weighted`] of set
+/// `m`'s weights of `axis` and the three sums `parts[j][m]` below.
+#[inline(always)]
+fn lane_level<const D: usize, const M: usize>(
+    w: &[[[Lanes<f32>; 3]; D]; M],
+    axis: usize,
+    parts: &[[Lanes<f32>; M]; 3],
+) -> [Lanes<f32>; M] {
+    let mut sums = [[0.0f32; LANES]; M];
+    for (m, (sum, w)) in sums.iter_mut().zip(w).enumerate() {
+        *sum = lane_weighted(&w[axis], &[parts[0][m], parts[1][m], parts[2][m]]);
+    }
+    sums
+}
+
 /// `a + b` lane by lane (coefficient indices, below `2^31`).
 #[inline(always)]
 fn lane_add(a: &Lanes<u32>, b: &Lanes<u32>) -> Lanes<u32> {
@@ -340,53 +485,72 @@ fn lane_add(a: &Lanes<u32>, b: &Lanes<u32>) -> Lanes<u32> {
     sum
 }
 
-/// The axis-0 sums of the rows starting at `base` (per lane): three taps each.
+/// The axis-0 sums of the rows starting at `base` (per lane): three taps each, loaded once
+/// for the `M` weight sets.
 #[inline(always)]
-fn lane_row<const N: usize>(
+fn lane_row<const N: usize, const D: usize, const M: usize>(
     c: &[f32],
     base: &Lanes<u32>,
     off: &[Lanes<u32>; 3],
-    w: &[Lanes<f32>; 3],
-) -> Lanes<f32> {
+    w: &[[[Lanes<f32>; 3]; D]; M],
+) -> [Lanes<f32>; M] {
     let mut taps = [[0.0f32; LANES]; 3];
     for (lane_taps, o) in taps.iter_mut().zip(off) {
         for l in 0..LANES {
             lane_taps[l] = tap::<N>(c, base[l].wrapping_add(o[l]) as usize);
         }
     }
-    lane_weighted(w, &taps)
+    let mut sums = [[0.0f32; LANES]; M];
+    for (sum, w) in sums.iter_mut().zip(w) {
+        *sum = lane_weighted(&w[0], &taps);
+    }
+    sums
 }
 
 /// The sums over axes 0 and 1 from `base`.
 #[inline(always)]
-fn lane_plane<const N: usize, const D: usize>(
+fn lane_plane<const N: usize, const D: usize, const M: usize>(
     c: &[f32],
     base: &Lanes<u32>,
     off: &[[Lanes<u32>; 3]; D],
-    w: &[[Lanes<f32>; 3]; D],
-) -> Lanes<f32> {
-    let rows = [
-        lane_row::<N>(c, &lane_add(base, &off[1][0]), &off[0], &w[0]),
-        lane_row::<N>(c, &lane_add(base, &off[1][1]), &off[0], &w[0]),
-        lane_row::<N>(c, &lane_add(base, &off[1][2]), &off[0], &w[0]),
-    ];
-    lane_weighted(&w[1], &rows)
+    w: &[[[Lanes<f32>; 3]; D]; M],
+) -> [Lanes<f32>; M] {
+    let mut acc = lane_first(
+        w,
+        1,
+        &lane_row::<N, D, M>(c, &lane_add(base, &off[1][0]), &off[0], w),
+    );
+    lane_then(
+        &mut acc,
+        w,
+        1,
+        1,
+        &lane_row::<N, D, M>(c, &lane_add(base, &off[1][1]), &off[0], w),
+    );
+    lane_then(
+        &mut acc,
+        w,
+        1,
+        2,
+        &lane_row::<N, D, M>(c, &lane_add(base, &off[1][2]), &off[0], w),
+    );
+    acc
 }
 
 /// The sums over axes 0, 1 and 2 from `base`.
 #[inline(always)]
-fn lane_volume<const N: usize, const D: usize>(
+fn lane_volume<const N: usize, const D: usize, const M: usize>(
     c: &[f32],
     base: &Lanes<u32>,
     off: &[[Lanes<u32>; 3]; D],
-    w: &[[Lanes<f32>; 3]; D],
-) -> Lanes<f32> {
+    w: &[[[Lanes<f32>; 3]; D]; M],
+) -> [Lanes<f32>; M] {
     let planes = [
-        lane_plane::<N, D>(c, &lane_add(base, &off[2][0]), off, w),
-        lane_plane::<N, D>(c, &lane_add(base, &off[2][1]), off, w),
-        lane_plane::<N, D>(c, &lane_add(base, &off[2][2]), off, w),
+        lane_plane::<N, D, M>(c, &lane_add(base, &off[2][0]), off, w),
+        lane_plane::<N, D, M>(c, &lane_add(base, &off[2][1]), off, w),
+        lane_plane::<N, D, M>(c, &lane_add(base, &off[2][2]), off, w),
     ];
-    lane_weighted(&w[2], &planes)
+    lane_level::<D, M>(w, 2, &planes)
 }
 
 /// Read both ends of every coefficient row a stencil uses (the OR of their bits, which the

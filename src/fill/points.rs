@@ -32,6 +32,12 @@ impl<T: Coord, const D: usize> Batch<D> for [[T; D]] {
         };
         let stride = eval.floats_per_point();
         if stride > 1 {
+            // The lanes of the value modes, with the gradient sums beside the value's.
+            if lanes::VECTOR_UNITS
+                && lanes::gradient_points::<S, T, N, D, K>(tile, eval, points, out)
+            {
+                return;
+            }
             for (k, (p, v)) in indexed(points.iter().zip(out.chunks_exact_mut(stride))) {
                 eval.gradient_at(tile, *p, first.wrapping_add(k), v);
             }
