@@ -47,6 +47,18 @@ fn saturated<F: Real>(v: F) -> f32 {
     }
 }
 
+/// One point's value and gradient into its floats of a gradient fill: the value, then the
+/// components (as many as `out` holds after the value).
+#[inline(always)]
+pub(crate) fn write_point(out: &mut [f32], value: f32, grad: &[f32]) {
+    if let Some((first, rest)) = out.split_first_mut() {
+        *first = value;
+        for (o, &g) in rest.iter_mut().zip(grad) {
+            *o = g;
+        }
+    }
+}
+
 /// One band's terms of a value and gradient sum: `sum += w · v` and `grad += (w · 2^e) · g`,
 /// with `g` per unit of the band point: d/dp of noise(p · 2^e) is 2^e times the gradient in
 /// band coordinates (`scale` is correctly rounded; an `f32` scale beyond the range is infinite
@@ -616,14 +628,7 @@ impl<'a, const D: usize, const K: usize> Eval<'a, D, K> {
         i: usize,
         out: &mut [f32],
     ) {
-        let mut write = |v: f32, g: &[f32]| {
-            if let Some((first, rest)) = out.split_first_mut() {
-                *first = v;
-                for (o, &x) in rest.iter_mut().zip(g) {
-                    *o = x;
-                }
-            }
-        };
+        let mut write = |v: f32, g: &[f32]| write_point(out, v, g);
         match self {
             Eval::PlainGradient => {
                 let (v, g) = tile.sample_with_gradient(p);

@@ -1,4 +1,4 @@
-//! The gradient fills over points in the lanes of [`sample_points`](super::sample_points)(super::sample_points) and
+//! The gradient fills over points in the lanes of [`sample_points`](super::sample_points) and
 //! [`multiband_points`](super::multiband_points): `D + 1` floats per point, the value then the
 //! gradient, with the bits of the per-point calls.
 
@@ -8,6 +8,7 @@ use crate::bspline;
 use crate::coord::Coord;
 use crate::eval::Eval;
 use crate::float::Real;
+use crate::gradient::write_point;
 use crate::sample::sample_point_with_gradient;
 use crate::Tile;
 
@@ -197,17 +198,6 @@ fn multiband_gradient_chunk<T: Coord, const N: usize, const D: usize, const K: u
 fn split_out<const D: usize>(out: &mut [f32], chunks: usize) -> (&mut [f32], &mut [f32]) {
     let at = chunks.saturating_mul(LANES * (D + 1)).min(out.len());
     out.split_at_mut(at)
-}
-
-/// One point's value and gradient into its `D + 1` floats.
-#[inline(always)]
-fn write_point<const D: usize>(out: &mut [f32], value: f32, grad: &[f32; D]) {
-    if let Some((first, rest)) = out.split_first_mut() {
-        *first = value;
-        for (o, &g) in rest.iter_mut().zip(grad) {
-            *o = g;
-        }
-    }
 }
 
 /// The values and gradients of a chunk's lanes into its `LANES · (D + 1)` floats, point after
