@@ -469,8 +469,13 @@ fn lane_level<const D: usize, const M: usize>(
     parts: &[[Lanes<f32>; M]; 3],
 ) -> [Lanes<f32>; M] {
     let mut sums = [[0.0f32; LANES]; M];
-    for (m, (sum, w)) in sums.iter_mut().zip(w).enumerate() {
-        *sum = lane_weighted(&w[axis], &[parts[0][m], parts[1][m], parts[2][m]]);
+    let [p0, p1, p2] = parts;
+    // Zipped rather than indexed by `m`: with overflow checks, an enumerated index is a
+    // counter that the no-panic proof cannot bound.
+    for ((((sum, w), v0), v1), v2) in sums.iter_mut().zip(w).zip(p0).zip(p1).zip(p2) {
+        if let Some(w) = w.get(axis) {
+            *sum = lane_weighted(w, &[*v0, *v1, *v2]);
+        }
     }
     sums
 }
