@@ -184,66 +184,64 @@ fn band_splits<const N: usize, const D: usize, const K: usize, F: Real>(
     near.then_some(splits)
 }
 
-// The gradient fills over points (`gradients.rs` beside this file), compiled only for the
-// targets of `VECTOR_UNITS` (the same list): elsewhere even calls behind `if VECTOR_UNITS`
-// moved the code the optimiser lays out for the other entry points (the Cortex-M4F firmware's
-// instruction counts).
-#[cfg(any(
-    target_arch = "x86",
-    target_arch = "x86_64",
-    target_arch = "aarch64",
-    all(target_arch = "arm", target_feature = "neon"),
-    all(target_arch = "wasm32", target_feature = "simd128"),
-    target_arch = "powerpc64",
-))]
-mod gradients;
-#[cfg(any(
-    target_arch = "x86",
-    target_arch = "x86_64",
-    target_arch = "aarch64",
-    all(target_arch = "arm", target_feature = "neon"),
-    all(target_arch = "wasm32", target_feature = "simd128"),
-    target_arch = "powerpc64",
-))]
-pub(crate) use gradients::gradient_points;
-
-/// Where the targets have no vector units, the gradient fills over points take the per-point
-/// path (`false`: nothing written).
-#[cfg(not(any(
-    target_arch = "x86",
-    target_arch = "x86_64",
-    target_arch = "aarch64",
-    all(target_arch = "arm", target_feature = "neon"),
-    all(target_arch = "wasm32", target_feature = "simd128"),
-    target_arch = "powerpc64",
-)))]
-#[inline(always)]
-pub(crate) fn gradient_points<
-    S: AsRef<[f32]>,
-    T: Coord,
-    const N: usize,
-    const D: usize,
-    const K: usize,
->(
-    _tile: &Tile<S, N, D>,
-    _eval: &crate::eval::Eval<'_, D, K>,
-    _points: &[[T; D]],
-    _out: &mut [f32],
-) -> bool {
-    false
+/// The targets with vector units for the lane-wise arithmetic, written once: `$yes` compiled
+/// for them, `$no` for the others.
+macro_rules! vector_units {
+    ({ $($yes:item)* } else { $($no:item)* }) => {
+        vector_units! {
+            @ (any(
+                target_arch = "x86",
+                target_arch = "x86_64",
+                target_arch = "aarch64",
+                all(target_arch = "arm", target_feature = "neon"),
+                all(target_arch = "wasm32", target_feature = "simd128"),
+                target_arch = "powerpc64",
+            ))
+            { $($yes)* } { $($no)* }
+        }
+    };
+    (@ $targets:tt { $($yes:item)* } { $($no:item)* }) => {
+        $( #[cfg $targets] $yes )*
+        $( #[cfg(not $targets)] $no )*
+    };
 }
 
-/// Whether the target has vector units for [`LaneSplits::lane_values`]'s lane-wise arithmetic.
-/// Without them (a Cortex-M, for example) the lane-wise arrays cost more than they save, and
-/// the lanes take the per-lane stencils, which give the same bits.
-pub(crate) const VECTOR_UNITS: bool = cfg!(any(
-    target_arch = "x86",
-    target_arch = "x86_64",
-    target_arch = "aarch64",
-    all(target_arch = "arm", target_feature = "neon"),
-    all(target_arch = "wasm32", target_feature = "simd128"),
-    target_arch = "powerpc64",
-));
+vector_units! {
+    {
+        /// Whether the target has vector units for [`LaneSplits::lane_values`]'s lane-wise
+        /// arithmetic. Without them (a Cortex-M, for example) the lane-wise arrays cost more
+        /// than they save, and the lanes take the per-lane stencils, which give the same bits.
+        pub(crate) const VECTOR_UNITS: bool = true;
+
+        // The gradient fills over points (`gradients.rs` beside this file), compiled only for
+        // these targets: elsewhere even calls behind `if VECTOR_UNITS` moved the code the
+        // optimiser lays out for the other entry points (the Cortex-M4F firmware's instruction
+        // counts).
+        mod gradients;
+        pub(crate) use gradients::gradient_points;
+    } else {
+        /// Whether the target has vector units (see the other targets' definition): no.
+        pub(crate) const VECTOR_UNITS: bool = false;
+
+        /// Where the targets have no vector units, the gradient fills over points take the
+        /// per-point path (`false`: nothing written).
+        #[inline(always)]
+        pub(crate) fn gradient_points<
+            S: AsRef<[f32]>,
+            T: Coord,
+            const N: usize,
+            const D: usize,
+            const K: usize,
+        >(
+            _tile: &Tile<S, N, D>,
+            _eval: &crate::eval::Eval<'_, D, K>,
+            _points: &[[T; D]],
+            _out: &mut [f32],
+        ) -> bool {
+            false
+        }
+    }
+}
 
 /// Whether the coefficient indices of an `N^D` tile fit the `u32` lanes of
 /// [`LaneSplits::lane_values`] (at most `2^31` coefficients: 8 GiB).
