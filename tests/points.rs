@@ -284,7 +284,7 @@ fn check_footprint<const N: usize, const D: usize>(count: usize) {
     let (mixed, moderate) = point_sets::<N, D>(0xf007 + N as u64 * 19 + D as u64, count);
     let mut u = Uniform(0xf00d + N as u64);
     let weights = [1.0, 0.8, 0.64, 0.5, 0.4, 0.3, 0.25, 0.2];
-    let (mut nonzero, mut compared) = (0usize, 0usize);
+    let (mut nonzero, mut compared, mut gradient_nonzero) = (0usize, 0usize, 0usize);
     for decorrelation in [
         Decorrelation::Offsets,
         Decorrelation::Rotations,
@@ -316,6 +316,20 @@ fn check_footprint<const N: usize, const D: usize>(count: usize) {
                             nonzero += usize::from(*v != 0.0);
                             compared += 1;
                         }
+                        // The gradient mode with the same footprint: every float of the fill
+                        // against `multiband_footprint_with_gradient`'s `[value, gradient…]`.
+                        let eval = Eval::footprint_with_gradient(f, &bands);
+                        let mut out = vec![f32::NAN; len * (D + 1)];
+                        tile.fill(&points[..len], &eval, &mut out).unwrap();
+                        let want =
+                            |p: &[f64; D]| tile.multiband_footprint_with_gradient(*p, &f, &bands);
+                        gradient_nonzero +=
+                            expect_gradients(&points[..len], &out, want, "footprint");
+                        tile.fill(&points32[..len], &eval, &mut out).unwrap();
+                        let want =
+                            |p: &[f32; D]| tile.multiband_footprint_with_gradient(*p, &f, &bands);
+                        gradient_nonzero +=
+                            expect_gradients(&points32[..len], &out, want, "footprint f32");
                     }
                 }
             }
@@ -323,6 +337,31 @@ fn check_footprint<const N: usize, const D: usize>(count: usize) {
     }
     assert!(moderate.len() > count / 4);
     assert!(nonzero > compared / 2, "{nonzero} of {compared}");
+    assert!(
+        gradient_nonzero > compared / 4,
+        "{gradient_nonzero} of {compared}"
+    );
+}
+
+/// Every float of a gradient fill (`D + 1` per point) against the per-point call's `[value,
+/// gradient…]`, bit for bit; the number of points whose gradient has no zero component.
+fn expect_gradients<const D: usize, P: core::fmt::Debug>(
+    points: &[P],
+    out: &[f32],
+    want: impl Fn(&P) -> (f32, [f32; D]),
+    what: &str,
+) -> usize {
+    let mut nonzero = 0;
+    for (p, o) in points.iter().zip(out.chunks_exact(D + 1)) {
+        let (v, g) = want(p);
+        let mut w = vec![v];
+        w.extend_from_slice(&g);
+        let got: Vec<u32> = o.iter().map(|x| x.to_bits()).collect();
+        let w: Vec<u32> = w.iter().map(|x| x.to_bits()).collect();
+        assert_eq!(got, w, "{what} D={D} p={p:?}");
+        nonzero += usize::from(g.iter().all(|x| *x != 0.0));
+    }
+    nonzero
 }
 
 /// A fill with one footprint for every point (its probes found once, the points in lanes)
@@ -367,25 +406,6 @@ fn check_gradients<const N: usize, const D: usize>(count: usize) {
     assert!(moderate.len() > count / 4);
     let stride = D + 1;
     let lengths = || (0..=19).chain([count / 2 + 3]);
-    // Every float of the fill against the per-point call's `[value, gradient…]`.
-    fn expect<const D: usize, P: core::fmt::Debug>(
-        points: &[P],
-        out: &[f32],
-        want: impl Fn(&P) -> (f32, [f32; D]),
-        what: &str,
-    ) -> usize {
-        let mut nonzero = 0;
-        for (p, o) in points.iter().zip(out.chunks_exact(D + 1)) {
-            let (v, g) = want(p);
-            let mut w = vec![v];
-            w.extend_from_slice(&g);
-            let got: Vec<u32> = o.iter().map(|x| x.to_bits()).collect();
-            let w: Vec<u32> = w.iter().map(|x| x.to_bits()).collect();
-            assert_eq!(got, w, "{what} D={D} p={p:?}");
-            nonzero += usize::from(g.iter().all(|x| *x != 0.0));
-        }
-        nonzero
-    }
     let (mut plain_nonzero, mut band_nonzero) = (0usize, 0usize);
     for points in [&mixed, &moderate] {
         let points32: Vec<[f32; D]> = points.iter().map(|p| p.map(|x| x as f32)).collect();
@@ -393,14 +413,14 @@ fn check_gradients<const N: usize, const D: usize>(count: usize) {
             let eval = Eval::plain_with_gradient();
             let mut out = vec![f32::NAN; len * stride];
             tile.fill(&points[..len], &eval, &mut out).unwrap();
-            plain_nonzero += expect(
+            plain_nonzero += expect_gradients(
                 &points[..len],
                 &out,
                 |p| tile.sample_with_gradient(*p),
                 "plain",
             );
             tile.fill(&points32[..len], &eval, &mut out).unwrap();
-            plain_nonzero += expect(
+            plain_nonzero += expect_gradients(
                 &points32[..len],
                 &out,
                 |p| tile.sample_with_gradient(*p),
@@ -429,11 +449,12 @@ fn check_gradients<const N: usize, const D: usize>(count: usize) {
                         tile.fill(&points[..len], &eval, &mut out).unwrap();
                         let want =
                             |p: &[f64; D]| tile.multiband_with_gradient(*p, &bands, log2_width);
-                        band_nonzero += expect(&points[..len], &out, want, "multiband");
+                        band_nonzero += expect_gradients(&points[..len], &out, want, "multiband");
                         tile.fill(&points32[..len], &eval, &mut out).unwrap();
                         let want =
                             |p: &[f32; D]| tile.multiband_with_gradient(*p, &bands, log2_width);
-                        band_nonzero += expect(&points32[..len], &out, want, "multiband f32");
+                        band_nonzero +=
+                            expect_gradients(&points32[..len], &out, want, "multiband f32");
                     }
                 }
             }

@@ -17,10 +17,10 @@ use crate::lanes;
 /// Groups of bands (bands that share a probe count) a batch keeps. The counts at least double
 /// from group to group up to [`MAX_ANISOTROPY`](crate::MAX_ANISOTROPY) (64), so a footprint
 /// has at most eight; more would take the per-point path.
-const GROUPS: usize = 8;
+pub(crate) const GROUPS: usize = 8;
 
 /// One group of bands: its probe count and the bands it shows at its culling.
-type Group<const D: usize, const K: usize, F> = (u32, ShownBands<D, K, F>);
+pub(crate) type Group<const D: usize, const K: usize, F> = (u32, ShownBands<D, K, F>);
 
 /// `out[i] = multiband_footprint(points[i], footprint, bands)` for bands decorrelated by
 /// offsets (else `false`, nothing written), where `finish` normalises a sum and `each` is the
@@ -44,56 +44,73 @@ pub(crate) fn footprint_points<T: Coord, const N: usize, const D: usize, const K
             coeffs, bands, log2_width, points, out, finish, each,
         );
     };
-    let mut groups: [Option<Group<D, K, T::Float>>; GROUPS] = [None; GROUPS];
-    let mut slots = groups.iter_mut();
-    for (count, range) in probes.groups() {
-        let (Some(slot), Some(shown)) = (
-            slots.next(),
-            ShownBands::of::<N>(probes.log2_width(count), &bands.only(range)),
-        ) else {
-            return false;
-        };
-        *slot = Some((count, shown));
-    }
+    let Some(groups) = groups::<N, D, K, T::Float>(&probes, bands) else {
+        return false;
+    };
     // A shorter slice is not a tile's coefficients (the tile checks them): nothing to write.
     let Some(c) = coeffs.get(..N.pow(D as u32)) else {
         return true;
     };
     lanes::by_chunks(points, out, each, |p| {
-        Some(chunk::<T, N, D, K>(c, &probes, &groups, p)?.map(&finish))
+        let x = lanes::lane_coordinates(p)?;
+        let [mean] = probe_means(&probes, &groups, &x, |shown, q| {
+            Some([lanes::band_sums::<N, D, K, T::Float>(c, shown, q)?])
+        })?;
+        Some(mean.map(&finish))
     });
     true
 }
 
-/// The un-normalised footprint means of one chunk, as `Probes::mean` forms them: per group in
-/// band order the sum of its probes' band sums in probe order, divided by the count, added to
-/// the total; `None` where a lane cannot vouch for its bits.
+/// The groups of `probes` (at most [`GROUPS`]) with the bands each shows at its culling, or
+/// `None` where there are more or a group's bands take the per-point path (not decorrelated by
+/// offsets).
 #[inline(always)]
-fn chunk<T: Coord, const N: usize, const D: usize, const K: usize>(
-    c: &[f32],
-    probes: &Probes<D, T::Float>,
-    groups: &[Option<Group<D, K, T::Float>>; GROUPS],
-    p: &[[T; D]; LANES],
-) -> Option<[T::Float; LANES]> {
-    let x = lanes::lane_coordinates(p)?;
-    let zero = <T::Float as Real>::ZERO;
-    let mut total = [zero; LANES];
+pub(crate) fn groups<const N: usize, const D: usize, const K: usize, F: Real>(
+    probes: &Probes<D, F>,
+    bands: &FootprintBands<K>,
+) -> Option<[Option<Group<D, K, F>>; GROUPS]> {
+    let mut groups: [Option<Group<D, K, F>>; GROUPS] = [None; GROUPS];
+    let mut slots = groups.iter_mut();
+    for (count, range) in probes.groups() {
+        let slot = slots.next()?;
+        let shown = ShownBands::of::<N>(probes.log2_width(count), &bands.only(range))?;
+        *slot = Some((count, shown));
+    }
+    Some(groups)
+}
+
+/// The un-normalised footprint means of the `M` components `sums` gives for the probe points
+/// of a chunk (`x`, per axis and lane), as [`Probes::mean`] forms them: per group in band order
+/// the sum of its probes' components in probe order, divided by the count, added to the total;
+/// `None` where a lane cannot vouch for its bits (a probe beyond the finite numbers, or `sums`
+/// declining).
+#[inline(always)]
+pub(crate) fn probe_means<const D: usize, const K: usize, const M: usize, F: Real>(
+    probes: &Probes<D, F>,
+    groups: &[Option<Group<D, K, F>>; GROUPS],
+    x: &[[F; LANES]; D],
+    sums: impl Fn(&ShownBands<D, K, F>, &[[F; LANES]; D]) -> Option<[[F; LANES]; M]>,
+) -> Option<[[F; LANES]; M]> {
+    let mut total = [[F::ZERO; LANES]; M];
     for (count, shown) in groups.iter().flatten() {
-        let mut sum = [zero; LANES];
+        let mut sum = [[F::ZERO; LANES]; M];
         for i in 0..*count {
-            let q = probes.lanes(&x, *count, i);
+            let q = probes.lanes(x, *count, i);
             // A probe beyond the finite numbers adds nothing per point: that chunk goes there.
             if !q.iter().flatten().all(|v| v.is_finite()) {
                 return None;
             }
-            let values = lanes::band_sums::<N, D, K, T::Float>(c, shown, &q)?;
-            for (s, v) in sum.iter_mut().zip(values) {
-                *s += v;
+            for (s, v) in sum.iter_mut().zip(sums(shown, &q)?) {
+                for (s, v) in s.iter_mut().zip(v) {
+                    *s += v;
+                }
             }
         }
-        let n = <T::Float as Real>::from_small(*count as i32);
+        let n = F::from_small(*count as i32);
         for (t, s) in total.iter_mut().zip(sum) {
-            *t += s / n;
+            for (t, s) in t.iter_mut().zip(s) {
+                *t += s / n;
+            }
         }
     }
     Some(total)

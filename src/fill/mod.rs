@@ -10,7 +10,7 @@
 //! coefficient row, which leaves about three taps per point instead of 27 in 3D.
 
 mod cache;
-mod footprint;
+pub(crate) mod footprint;
 mod grid;
 mod kernel;
 mod points;

@@ -6,8 +6,10 @@ use super::{band_splits, lane_coordinates, lane_indices, lane_sum, LaneSplits, L
 use crate::bands::{FootprintBands, ShownBands};
 use crate::bspline;
 use crate::coord::Coord;
-use crate::eval::Eval;
+use crate::eval::{Eval, PerPoint};
+use crate::fill::footprint;
 use crate::float::Real;
+use crate::footprint::{Footprint, Probes};
 use crate::gradient::write_point;
 use crate::sample::sample_point_with_gradient;
 use crate::Tile;
@@ -33,6 +35,19 @@ pub(crate) fn gradient_points<
             sample_points_with_gradient::<T, N, D>(tile.coefficients_exact(), points, out);
             true
         }
+        Eval::FootprintGradient {
+            footprint: PerPoint::All(footprint),
+            bands,
+            normal: None,
+        } => footprint_points_with_gradient::<T, N, D, K>(
+            tile.coefficients_exact(),
+            footprint,
+            bands,
+            points,
+            out,
+            |sum, grad| tile.finish_gradient(sum, grad),
+            |p| tile.multiband_footprint_with_gradient(p, footprint, bands),
+        ),
         Eval::MultibandGradient { bands, log2_width } => {
             multiband_points_with_gradient::<T, N, D, K>(
                 tile.coefficients_exact(),
@@ -123,13 +138,36 @@ pub(crate) fn multiband_points_with_gradient<
         return true;
     };
     let shown = &shown;
+    gradient_chunks(
+        points,
+        out,
+        each,
+        |p| band_gradient_sums::<N, D, K, T::Float>(c, shown, &lane_coordinates(p)?),
+        finish,
+    );
+    true
+}
+
+/// `D + 1` floats per point of `points` into `out` (the value then the gradient): for each
+/// whole chunk of [`LANES`] points the sums `chunk` gives, made floats by `finish` lane by lane,
+/// or, where it returns `None` (a lane that cannot vouch for its bits), `each` for every point
+/// of that chunk, as for the rest of the slice.
+#[inline(always)]
+#[allow(clippy::type_complexity)]
+fn gradient_chunks<T: Coord, const D: usize>(
+    points: &[[T; D]],
+    out: &mut [f32],
+    each: impl Fn([T; D]) -> (f32, [f32; D]),
+    mut chunk: impl FnMut(&[[T; D]; LANES]) -> Option<(Lanes<T::Float>, [Lanes<T::Float>; D])>,
+    finish: impl Fn(T::Float, [T::Float; D]) -> (f32, [f32; D]),
+) {
     let (point_chunks, point_rest) = points.as_chunks::<LANES>();
     let (out_chunks, out_rest) = split_out::<D>(out, point_chunks.len());
     for (p, o) in point_chunks
         .iter()
         .zip(out_chunks.chunks_exact_mut(LANES * (D + 1)))
     {
-        match multiband_gradient_chunk::<T, N, D, K>(c, shown, p) {
+        match chunk(p) {
             Some((sum, grad)) => {
                 for (l, o) in o.chunks_exact_mut(D + 1).enumerate().take(LANES) {
                     let mut g = [<T::Float as Real>::ZERO; D];
@@ -153,24 +191,26 @@ pub(crate) fn multiband_points_with_gradient<
         let (v, g) = each(*q);
         write_point(o, v, &g);
     }
-    true
 }
 
-/// The band value and gradient sums of one chunk of [`multiband_points_with_gradient`], or
-/// `None` where a lane cannot vouch for its bits.
+/// The band value and gradient sums of the shown bands `shown` at the finite points `x` (per
+/// axis and lane), in band order, as `gradient_sum` forms them, or `None` where a band point is
+/// beyond the range of the band lanes: a chunk of [`multiband_points_with_gradient`], or the
+/// probes of a footprint.
 #[inline(always)]
 #[allow(clippy::type_complexity)]
-fn multiband_gradient_chunk<T: Coord, const N: usize, const D: usize, const K: usize>(
+fn band_gradient_sums<const N: usize, const D: usize, const K: usize, F: Real>(
     c: &[f32],
-    shown: &ShownBands<D, K, T::Float>,
-    p: &[[T; D]; LANES],
-) -> Option<(Lanes<T::Float>, [Lanes<T::Float>; D])> {
-    let x = lane_coordinates(p)?;
-    let zero = <T::Float as Real>::ZERO;
-    let mut sum = [zero; LANES];
-    let mut grad = [[zero; LANES]; D];
+    shown: &ShownBands<D, K, F>,
+    x: &[Lanes<F>; D],
+) -> Option<(Lanes<F>, [Lanes<F>; D])> {
+    // The tile's length again: the callers' closures that take this are not always inlined
+    // into the function that checked it, and the taps' indices are in range only for it.
+    let c = c.get(..N.pow(D as u32))?;
+    let mut sum = [F::ZERO; LANES];
+    let mut grad = [[F::ZERO; LANES]; D];
     for l in 0..shown.count.min(K) {
-        let splits = band_splits::<N, D, K, T::Float>(&x, shown, l)?;
+        let splits = band_splits::<N, D, K, F>(x, shown, l)?;
         let (values, gradients) = if lane_indices::<N, D>() {
             splits.lane_values_with_gradient::<N>(c)
         } else {
@@ -178,18 +218,89 @@ fn multiband_gradient_chunk<T: Coord, const N: usize, const D: usize, const K: u
         };
         // As `gradient_sum` takes each band: the value term, then `w · 2^e` times each
         // component of the band's gradient.
-        let weight = <T::Float as Real>::from_f32(shown.weights[l]);
+        let weight = F::from_f32(shown.weights[l]);
         let scale = weight.scale(shown.exponents[l]);
         for (s, &v) in sum.iter_mut().zip(&values) {
-            *s += weight * <T::Float as Real>::from_f32(v);
+            *s += weight * F::from_f32(v);
         }
         for (acc, g) in grad.iter_mut().zip(&gradients) {
             for (a, &ga) in acc.iter_mut().zip(g) {
-                *a += scale * <T::Float as Real>::from_f32(ga);
+                *a += scale * F::from_f32(ga);
             }
         }
     }
     Some((sum, grad))
+}
+
+/// The footprint values and gradients of `points` into `out` (`D + 1` floats per point, as
+/// [`sample_points_with_gradient`]) for one footprint and bands decorrelated by offsets (else
+/// `false`, nothing written), with the bits of the per-point `multiband_footprint_with_gradient`:
+/// the probes and each group's shown bands once for the batch, as the footprint fill finds them
+/// (`fill::footprint`), the probe points of a chunk placed lane-wise and their band sums and
+/// gradients taken as [`multiband_points_with_gradient`] takes a point's, the means formed
+/// component by component in the order of `Probes::mean`, then `finish(sum, grad)`. An isotropic
+/// footprint is the multiband gradient fill at its width; a chunk with a coordinate or a probe
+/// that is not finite or beyond the band lanes takes `each` for every point of it, as does the
+/// rest of the slice. Out of line, as `multiband_points`.
+#[inline(never)]
+#[allow(clippy::type_complexity)]
+pub(crate) fn footprint_points_with_gradient<
+    T: Coord,
+    const N: usize,
+    const D: usize,
+    const K: usize,
+>(
+    coeffs: &[f32],
+    footprint: &Footprint<D>,
+    bands: &FootprintBands<K>,
+    points: &[[T; D]],
+    out: &mut [f32],
+    finish: impl Fn(T::Float, [T::Float; D]) -> (f32, [f32; D]),
+    each: impl Fn([T; D]) -> (f32, [f32; D]),
+) -> bool {
+    // The five components of a mean below hold the gradients of tiles of up to four dimensions.
+    if D > 4 {
+        return false;
+    }
+    let Some(probes) = Probes::<D, T::Float>::of(footprint, bands) else {
+        let log2_width = footprint.log2_width_in::<T::Float>();
+        return multiband_points_with_gradient::<T, N, D, K>(
+            coeffs, bands, log2_width, points, out, finish, each,
+        );
+    };
+    let Some(groups) = footprint::groups::<N, D, K, T::Float>(&probes, bands) else {
+        return false;
+    };
+    let Some(c) = coeffs.get(..N.pow(D as u32)) else {
+        return true;
+    };
+    gradient_chunks(
+        points,
+        out,
+        each,
+        |p| {
+            let x = lane_coordinates(p)?;
+            // The value and up to four gradient components as five, as the per-point mean takes
+            // them (tiles have one to four dimensions).
+            let m =
+                footprint::probe_means::<D, K, 5, T::Float>(&probes, &groups, &x, |shown, q| {
+                    let (sum, grad) = band_gradient_sums::<N, D, K, T::Float>(c, shown, q)?;
+                    let mut m = [[<T::Float as Real>::ZERO; LANES]; 5];
+                    m[0] = sum;
+                    for (m, g) in m[1..].iter_mut().zip(grad) {
+                        *m = g;
+                    }
+                    Some(m)
+                })?;
+            let mut grad = [[<T::Float as Real>::ZERO; LANES]; D];
+            for (g, m) in grad.iter_mut().zip(&m[1..]) {
+                *g = *m;
+            }
+            Some((m[0], grad))
+        },
+        finish,
+    );
+    true
 }
 
 /// `out` split after the floats of `chunks` chunks of [`LANES`] points of `D + 1` floats (all of

@@ -101,6 +101,7 @@ fn main() {
     let (mut projected_batch, mut projected_batch64) = (vec![0.0f32; sub], vec![0.0f32; sub]);
     let mut multiband_batch = vec![0.0f32; sub];
     let mut footprint_batch = vec![0.0f32; sub];
+    let mut footprint_gradient_batch = vec![0.0f32; sub * 4];
     let anisotropic_bands = footprint_bands.with_max_anisotropy(16);
     let (mut gradient_batch, mut multiband_gradient_batch) =
         (vec![0.0f32; POINTS * 4], vec![0.0f32; sub * 4]);
@@ -309,6 +310,40 @@ fn main() {
                     )
                     .unwrap();
                 footprint_batch[1]
+            },
+        ),
+        case(
+            "multiband_footprint_with_gradient, 8 bands, 8:1 footprint, N = 32 tile (fits L2)",
+            sub,
+            rounds,
+            || {
+                let f = |p| {
+                    let (v, g) = small.multiband_footprint_with_gradient(
+                        p,
+                        &ANISOTROPIC,
+                        &anisotropic_bands,
+                    );
+                    v + g[0] + g[1] + g[2]
+                };
+                points.iter().take(sub).map(|&p| f(black_box(p))).sum()
+            },
+        ),
+        case(
+            "fill footprint gradient over points, 8 bands, 8:1 footprint, N = 32 tile (fits L2)",
+            sub,
+            rounds,
+            || {
+                small
+                    .fill(
+                        black_box(&points[..sub]),
+                        &wavelet_noise::Eval::footprint_with_gradient(
+                            ANISOTROPIC,
+                            &anisotropic_bands,
+                        ),
+                        &mut footprint_gradient_batch,
+                    )
+                    .unwrap();
+                footprint_gradient_batch[1]
             },
         ),
         case(
@@ -632,6 +667,11 @@ fn main() {
         (
             "fill footprint over points, 8 bands, 8:1 footprint, N = 32 tile (fits L2)",
             "multiband_footprint, 8 bands, 8:1 footprint, N = 32 tile (fits L2)",
+            None,
+        ),
+        (
+            "fill footprint gradient over points, 8 bands, 8:1 footprint, N = 32 tile (fits L2)",
+            "multiband_footprint_with_gradient, 8 bands, 8:1 footprint, N = 32 tile (fits L2)",
             None,
         ),
         (

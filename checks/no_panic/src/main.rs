@@ -166,6 +166,15 @@ checked! {
     ) -> Result<(), Error> {
         t.fill(p, &Eval::footprint(*f, b), out)
     }
+    fill_points_uniform_footprint_gradient_3d(
+        t: &T3,
+        p: &[[f32; 3]],
+        f: &Footprint<3>,
+        b: &FB,
+        out: &mut [f32]
+    ) -> Result<(), Error> {
+        t.fill(p, &Eval::footprint_with_gradient(*f, b), out)
+    }
     log2_width_3d(f: &Footprint<3>) -> f32 { f.log2_width() }
     footprint_in_plane(f: &Footprint<3>, n: [f32; 3]) -> Footprint<3> { f.in_plane(n) }
     footprint_transfer(d: [f32; 3], dd: [[f32; 3]; 2], t: f32, n: [f32; 3]) -> Footprint<3> {
@@ -364,6 +373,15 @@ fn main() {
         black_box(&p3_64[..16]),
         black_box(&b),
         black_box(-1.0),
+        black_box(&mut with_gradient),
+    )
+    .expect("fill");
+    sum += with_gradient.iter().sum::<f32>();
+    fill_points_uniform_footprint_gradient_3d(
+        black_box(&t3),
+        black_box(&p3[..16]),
+        black_box(&f3),
+        black_box(&fb.with_max_anisotropy(16)),
         black_box(&mut with_gradient),
     )
     .expect("fill");

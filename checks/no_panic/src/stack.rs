@@ -89,6 +89,7 @@ const BOUNDS: &[(&str, usize)] = &[
     ("fill_points_footprint_gradient_2d", 1984),
     ("fill_points_plain_gradient_3d", 3904),
     ("fill_points_multiband_gradient_3d", 5952),
+    ("fill_points_uniform_footprint_gradient_3d", 13632),
 ];
 
 /// The bound the rule of [`BOUNDS`] gives for a measurement.
@@ -232,6 +233,7 @@ fn cases(i: &Inputs) -> Vec<Case<'_>> {
         fill_points_footprint_gradient_2d(&i.t2, &i.p2[..OUT / 3], &i.f2[..OUT / 3], &i.fb, &mut out[..OUT / 3 * 3]);
         fill_points_plain_gradient_3d(&i.t3, &i.p3_64[..OUT / 4], &mut out[..OUT / 4 * 4]);
         fill_points_multiband_gradient_3d(&i.t3, &i.p3_64[..OUT / 4], &i.b, -1.0, &mut out[..OUT / 4 * 4]);
+        fill_points_uniform_footprint_gradient_3d(&i.t3, &i.p3[..OUT / 4], &i.f3, &i.fb.with_max_anisotropy(16), &mut out[..OUT / 4 * 4]);
     }
 }
 

@@ -322,6 +322,41 @@ fn check_point_fills<const N: usize, const K: usize>(
             "footprint, one for every point",
         );
     }
+    // The gradient fills over points (the gradient lanes on vector-unit targets), every float
+    // against the per-point call's `[value, gradient…]`.
+    let run_gradient = |fill: &dyn Fn(&mut [f32]) -> Result<(), wavelet_noise::Error>,
+                        want: &dyn Fn(usize) -> (f32, [f32; 3]),
+                        what: &str| {
+        let mut out = vec![0.0f32; n * 4];
+        fill(&mut out).expect("checked lengths");
+        for (i, o) in out.chunks_exact(4).enumerate() {
+            let (v, g) = want(i);
+            for (got, want) in o.iter().zip([v, g[0], g[1], g[2]]) {
+                assert!(
+                    same_value(*got, want),
+                    "{what} at point {i}: {got} vs {want}"
+                );
+            }
+        }
+    };
+    run_gradient(
+        &|o| t.fill(&points[..], &Eval::plain_with_gradient(), o),
+        &|i| t.sample_with_gradient(points[i]),
+        "plain gradient",
+    );
+    run_gradient(
+        &|o| t.fill(&points[..], &Eval::multiband_with_gradient(bands, s), o),
+        &|i| t.multiband_with_gradient(points[i], bands, s),
+        "multiband gradient",
+    );
+    if let Some(&f) = footprints.first() {
+        let fb = fb.with_max_anisotropy(16);
+        run_gradient(
+            &|o| t.fill(&points[..], &Eval::footprint_with_gradient(f, &fb), o),
+            &|i| t.multiband_footprint_with_gradient(points[i], &f, &fb),
+            "footprint gradient, one for every point",
+        );
+    }
     run(
         &Eval::footprint_on_surface(&footprints[..], &normals[..], &fb),
         &|i| {
