@@ -34,8 +34,8 @@ if [ "${#missing[@]}" -gt 0 ]; then
 fi
 
 step "shared library: exactly the header's wn_* functions exported, versioned soname"
-# With the example, so that this is the build capi/run-c-test.sh left (nothing to redo).
-cargo build --release -p wavelet-noise-capi --lib --example expected
+# The build capi/run-c-test.sh left (nothing to redo).
+cargo build --release -p wavelet-noise-capi --lib
 so="$release/libwavelet_noise_capi.so"
 nm -D --defined-only "$so" | awk '{ print $3 }' | sort >"$out/exported.txt"
 grep -o '\bwn_[a-z0-9_]*(' capi/include/wavelet_noise.h | tr -d '(' | sort -u >"$out/declared.txt"
@@ -49,7 +49,8 @@ echo "soname: $soname"
 step "the C test linked against the shared library"
 cs="$out/csharp"
 mkdir -p "$cs"
-cargo run --release -p wavelet-noise-capi --example expected -- "$out/wn_expected.h" "$cs/WnExpected.cs"
+# The test-profile build of the C ABI step: the values are the core's bits in any profile.
+cargo run --profile test -p wavelet-noise-capi --example expected -- "$out/wn_expected.h" "$cs/WnExpected.cs"
 # The loader looks the library up by its soname: the file under that name, and the link name.
 mkdir -p "$out/lib"
 cp "$so" "$out/lib/$soname"

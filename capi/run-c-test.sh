@@ -13,11 +13,14 @@ target="${CARGO_TARGET_DIR:-../target}"
 out="$target/c-test"
 mkdir -p "$out"
 
-step "format"
-cargo fmt --all -- --check
+# .ci/run sets WN_CAPI_LINTED=1: its format and workspace clippy steps have covered this crate.
+if [ "${WN_CAPI_LINTED:-0}" != 1 ]; then
+  step "format"
+  cargo fmt --all -- --check
 
-step "clippy (all targets)"
-cargo clippy --all-targets -- -D warnings
+  step "clippy (all targets)"
+  cargo clippy --all-targets -- -D warnings
+fi
 
 step "Rust tests (error codes, equality with the core, header up to date)"
 cargo test
@@ -31,7 +34,8 @@ lib="$target/release/libwavelet_noise_capi.a"
 ls -l "$lib"
 
 step "expected values, computed by the Rust core"
-cargo run --release --example expected -- "$out/wn_expected.h"
+# The build `cargo test` left (the test profile): the values are the core's bits in any profile.
+cargo run --profile test --example expected -- "$out/wn_expected.h"
 
 step "C test: cc -std=c99 -Wall -Wextra -Werror -pedantic"
 cc --version | head -n 1

@@ -54,8 +54,7 @@ macro_rules! with_tile_size {
 }
 
 /// `true` if `(n, d)` is a supported tile size.
-#[cfg(test)]
-fn is_supported(n: u32, d: u32) -> bool {
+pub fn is_supported(n: u32, d: u32) -> bool {
     with_tile_size!(n as usize, d as usize, |N, D| true, false)
 }
 
@@ -258,55 +257,4 @@ fn seamless<const N: usize, const D: usize, const G: usize>(
         _ => return Err(WnStatus::WnErrUnsupported),
     }
     Ok(())
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn max_n(d: u32) -> u32 {
-        match d {
-            1 => WN_MAX_N_1D,
-            2 => WN_MAX_N_2D,
-            3 => WN_MAX_N_3D,
-            4 => WN_MAX_N_4D,
-            _ => 0,
-        }
-    }
-
-    #[test]
-    fn supported_sizes_follow_the_documented_rule() {
-        let mut count = 0;
-        for d in 0..=6u32 {
-            for n in 0..=9000u32 {
-                let rule = n.is_power_of_two() && n >= WN_MIN_N && n <= max_n(d);
-                assert_eq!(is_supported(n, d), rule, "n = {n}, d = {d}");
-                assert_eq!(tile_len(n, d).is_ok(), rule);
-                if rule {
-                    assert_eq!(tile_len(n, d), Ok((n as usize).pow(d)));
-                    count += 1;
-                }
-            }
-        }
-        assert_eq!(count, 30);
-        for (n, d) in [(u32::MAX, 1), (1 << 31, 2), (8, u32::MAX)] {
-            assert!(!is_supported(n, d));
-        }
-    }
-
-    #[test]
-    fn generate_into_checks_size_and_length() {
-        let mut buf = vec![0.0f32; 64];
-        assert_eq!(
-            generate_into(&mut buf, 6, 2, 0),
-            Err(WnStatus::WnErrUnsupported)
-        );
-        assert_eq!(
-            generate_into(&mut buf[..63], 8, 2, 0),
-            Err(WnStatus::WnErrSize)
-        );
-        assert_eq!(generate_into(&mut buf, 8, 2, 0), Ok(()));
-        let direct = Tile::<_, 8, 2>::generate(vec![0.0f32; 64], 0).unwrap();
-        assert_eq!(buf.as_slice(), direct.coefficients());
-    }
 }

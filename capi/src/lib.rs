@@ -26,6 +26,15 @@ mod eval;
 mod ptr;
 mod status;
 
+/// The library's internal conversions and guards, for its integration tests
+/// (`tests/internals.rs`): neither part of the C API nor a Rust API.
+#[doc(hidden)]
+pub mod internals {
+    pub use crate::eval::{footprint_log2, footprint_width, padded_bands};
+    pub use crate::kernel::{generate_into, is_supported, tile_len};
+    pub use crate::status::{guard, ALL_STATUSES};
+}
+
 use core::ffi::c_char;
 use core::ptr::null_mut;
 
