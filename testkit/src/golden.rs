@@ -269,7 +269,7 @@ pub const SAMPLED_F32: GoldenF32 = GoldenF32 {
 /// surface, every `Eval` mode of the fills over grids and point slices, in 1 to 4 dimensions):
 /// FNV-1a over each mode's values at hard points on the tiles of [`TILE_HASHES`], labelled as
 /// [`modes`](crate::modes) labels them (which says what each evaluates).
-pub const MODES: [(&str, u64); 128] = [
+pub const MODES: [(&str, u64); 136] = [
     (
         "band fades (windows, visible, Bands::fade)",
         0x1e9a_6a38_b5c0_0d45,
@@ -548,4 +548,24 @@ pub const MODES: [(&str, u64); 128] = [
     ("D=3 multiband gradients, f32 points", 0x7723_c94d_fa01_a3d1),
     ("D=4 multiband gradients, f32 points", 0x8721_9e0b_9fa9_2472),
     ("D=3 projected gradients", 0x2179_7286_67f4_484a),
+    ("D=1 fill points in lanes", 0xcf60_f5bc_98e1_902f),
+    ("D=2 fill points in lanes", 0xceba_a0b7_fbbd_0d83),
+    ("D=3 fill points in lanes", 0x0306_1f5f_a094_e649),
+    ("D=4 fill points in lanes", 0x09d5_d8f2_0bb5_cd38),
+    (
+        "D=1 fill points in lanes, f32 points",
+        0x14c1_aac2_fb00_4452,
+    ),
+    (
+        "D=2 fill points in lanes, f32 points",
+        0xd4e4_19a2_8c1d_4f38,
+    ),
+    (
+        "D=3 fill points in lanes, f32 points",
+        0x82bb_4c20_15bc_4b9e,
+    ),
+    (
+        "D=4 fill points in lanes, f32 points",
+        0x3350_e610_4c5d_b4c9,
+    ),
 ];

@@ -12,12 +12,16 @@
 //! footprint on a surface, every [`Eval`] mode of [`Tile::fill`] over rows, planes, volumes
 //! and slices of points, in every dimension 1 to 4 where the mode exists; and the filtered
 //! gradients (`multiband_with_gradient`, `multiband_footprint_with_gradient`, projected and on
-//! a surface), for `f64` points and, already in `f32` arithmetic, for `f32` points.
+//! a surface), for `f64` points and, already in `f32` arithmetic, for `f32` points. The slice
+//! fills of `lane_points` are the ones the batched lanes take (the others have a coordinate
+//! beyond the band lanes' range in their first chunk): plain, multiband and one footprint for
+//! every point, as values and with the gradient, of `f64` and `f32` points.
 //!
 //! # `f32` points
-//! Not pinned here: the evaluations of `f32` points (multiband, footprint, curl, projected,
-//! fills over `f32` point slices) and the distribution functions, which move to `f32`
-//! arithmetic with their own pins. Their place is marked in [`all`].
+//! Not pinned here, apart from the gradients and the lanes' slice fills: the evaluations of
+//! `f32` points (multiband, footprint, curl, projected, the other fills over `f32` point
+//! slices) and the distribution functions, which move to `f32` arithmetic with their own
+//! pins. Their place is marked in [`all`].
 
 use wavelet_noise::{
     tile_len, Bands, Batch, Decorrelation, Eval, FadeWindow, Footprint, FootprintBands, Grid, Tile,
@@ -695,6 +699,71 @@ fn gradient_modes<const N: usize, const D: usize>(tile: &Pinned<N, D>, f32_point
     })
 }
 
+/// Points of the slice fills that the lanes take: finite and within 2^40 periods of every
+/// band, two chunks of eight and a tail of three. The origin, negative zero, a point next to
+/// the tile's period, a subnormal one, then points on and off the lattice on both sides of
+/// zero.
+fn lane_points<const D: usize, const N: usize>() -> Vec<[f64; D]> {
+    let below_period = N as f64 - 1e-9;
+    let special = [0.0, -0.0, below_period, 1e-310];
+    (0..19u32)
+        .map(|i| {
+            core::array::from_fn(|axis| match special.get(i as usize) {
+                Some(&x) => x,
+                None => {
+                    let k = (i * 37 + axis as u32 * 11) % 97;
+                    let off_lattice = if i % 3 == 0 { 0.0 } else { f64::from(i) * 1e-3 };
+                    f64::from(k) * 0.25 - 12.0 + off_lattice
+                }
+            })
+        })
+        .collect()
+}
+
+/// `eval` filled over `points`, or (`f32_points`) over the points rounded to `f32`.
+fn fill_points<const N: usize, const D: usize, const K: usize>(
+    h: &mut Fnv,
+    tile: &Pinned<N, D>,
+    points: &[[f64; D]],
+    f32_points: bool,
+    eval: &Eval<'_, D, K>,
+) {
+    let mut out = vec![0.0f32; points.len() * eval.floats_per_point()];
+    if f32_points {
+        let narrow: Vec<[f32; D]> = points.iter().map(|p| p.map(|x| x as f32)).collect();
+        tile.fill(&narrow[..], eval, &mut out)
+    } else {
+        tile.fill(points, eval, &mut out)
+    }
+    .expect("fill");
+    out.iter().for_each(|&v| h.write_f32(v));
+}
+
+/// The fills over a slice of [`lane_points`] (in the lanes where the target has vector units,
+/// else point by point, with the same bits): plain, multiband at [`FILL_S`], one footprint
+/// for every point (a width, and differentials with probes), each as values and with the
+/// gradient; for `f32` points (`f32_points == true`) the same fills of the points rounded to
+/// `f32`.
+fn lane_fill_modes<const N: usize, const D: usize>(tile: &Pinned<N, D>, f32_points: bool) -> u64 {
+    let wide = FootprintBands::new(bands());
+    let anisotropic = wide.with_max_anisotropy(8);
+    let skewed = differentials::<D>()[2];
+    let points = lane_points::<D, N>();
+    hash(|h| {
+        let mut run = |eval: &Eval<'_, D, 5>| fill_points(h, tile, &points, f32_points, eval);
+        for s in FILL_S {
+            run(&Eval::multiband(&wide, s));
+            run(&Eval::multiband_with_gradient(&wide, s));
+        }
+        for (f, b) in [(Footprint::Width(0.3), &wide), (skewed, &anisotropic)] {
+            run(&Eval::footprint(f, b));
+            run(&Eval::footprint_with_gradient(f, b));
+        }
+        fill_points(h, tile, &points, f32_points, &Eval::plain());
+        fill_points(h, tile, &points, f32_points, &Eval::plain_with_gradient());
+    })
+}
+
 /// Projected gradients on the 3D tile: `multiband_projected_with_gradient` at every normal and
 /// [`S_VALUES`], and the footprint-on-surface gradient fill over a slice of the points with
 /// per-point footprints and normals, with offsets, rotations and probes.
@@ -763,6 +832,26 @@ pub fn all() -> Vec<(&'static str, u64)> {
             gradient_modes(&t4, true),
         ),
         ("D=3 projected gradients", projected_gradient_modes(&t3)),
+        ("D=1 fill points in lanes", lane_fill_modes(&t1, false)),
+        ("D=2 fill points in lanes", lane_fill_modes(&t2, false)),
+        ("D=3 fill points in lanes", lane_fill_modes(&t3, false)),
+        ("D=4 fill points in lanes", lane_fill_modes(&t4, false)),
+        (
+            "D=1 fill points in lanes, f32 points",
+            lane_fill_modes(&t1, true),
+        ),
+        (
+            "D=2 fill points in lanes, f32 points",
+            lane_fill_modes(&t2, true),
+        ),
+        (
+            "D=3 fill points in lanes, f32 points",
+            lane_fill_modes(&t3, true),
+        ),
+        (
+            "D=4 fill points in lanes, f32 points",
+            lane_fill_modes(&t4, true),
+        ),
     ]);
     // F32 POINTS: the modes of `f32` points (multiband, footprint, curl, projected, the fills
     // over `f32` point slices) and the distribution functions (`to_uniform`,
