@@ -53,8 +53,10 @@ deb() {
 }
 # Rust's wasm32-wasip1 links its own copy of wasi-libc by default, which Debian does not ship:
 # link Debian's wasi-libc instead, with its start file for a command (a `_start` that calls
-# `main` and exits with its status).
-wasi_flags="-C link-self-contained=no -L /usr/lib/wasm32-wasi -C link-arg=/usr/lib/wasm32-wasi/crt1-command.o"
+# `main` and exits with its status). With `simd128` (which every current engine runs), so that
+# the fills over points take the batched lanes there as on x86_64; armv7 (no NEON) runs the
+# per-point path.
+wasi_flags="-C link-self-contained=no -L /usr/lib/wasm32-wasi -C link-arg=/usr/lib/wasm32-wasi/crt1-command.o -C target-feature=+simd128"
 
 targets=(wasm32-wasip1 aarch64-unknown-linux-gnu armv7-unknown-linux-gnueabihf
   powerpc64-unknown-linux-gnu i686-unknown-linux-gnu)
