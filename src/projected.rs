@@ -585,7 +585,7 @@ mod tests {
     use super::*;
     use crate::bspline::basis;
 
-    /// The canonical loop (the test kit's transcription, shared with tests/canonical.rs).
+    /// The canonical loop (the test kit's transcription, shared with tests/suite/canonical.rs).
     fn canonical(c: &[f32], n: usize, r: [f64; 3], nrm: [f32; 3]) -> f32 {
         wavelet_noise_testkit::reference::projected_reduced(c, n, r, nrm, basis)
     }

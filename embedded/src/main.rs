@@ -3,7 +3,7 @@
 //! 1. checks that the clock counts instructions (`-icount shift=0`) and that the stack paint
 //!    measures a frame of known size;
 //! 2. generates the 16³ tile of the golden table into a static buffer at boot and checks its
-//!    hash and the pinned sampled values (f64 points, as tests/core.rs checks them);
+//!    hash and the pinned sampled values (f64 points, as tests/suite/basics.rs checks them);
 //! 3. wraps the flash-baked table (src/flash.rs) with `Tile::from_coefficients` and checks it
 //!    is the generated tile, bit for bit;
 //! 4. prints, for each entry point of src/calls.rs, the instructions per call and the stack it

@@ -1,4 +1,4 @@
-//! The determinism fingerprints, pinned by `tests/stability/` against
+//! The determinism fingerprints, pinned by `tests/suite/stability/` against
 //! [`golden::FINGERPRINTS`](crate::golden::FINGERPRINTS) and printed by the `fingerprints`
 //! binary (which `.ci/determinism.sh` runs in debug, release and release with
 //! `-C target-cpu=native`, and `.ci/cross.sh` on the other targets): FNV-1a over the `f32` bit

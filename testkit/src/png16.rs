@@ -1,7 +1,7 @@
 //! 16-bit grayscale PNGs of quantised tile images (through the `png` crate), each carrying the
 //! map back to coefficients, `value = offset + scale * sample`, in two tEXt chunks.
 //!
-//! Shared by the `gpu_export` example and tests/export.rs (which includes this file by path),
+//! Shared by the `gpu_export` example and tests/suite/export.rs (both through the test kit),
 //! so the test decodes exactly what the example writes.
 #![allow(dead_code)]
 

@@ -11,7 +11,7 @@
 //! The published copy fills `temp1[i++]` with `ix` outermost, so the value it adds at
 //! `(x, y, z)` is the one at `(z + o, y + o, x + o)`: the tile is added to a shifted *and
 //! transposed* copy of itself. [`OddOffsetCopy::Published`] keeps that loop as printed, and
-//! tests/published.rs shows both that the aligned copy gives the crate's tiles bit for bit and
+//! tests/suite/published.rs shows both that the aligned copy gives the crate's tiles bit for bit and
 //! that the published one differs from them by exactly the transposition. The Gaussian values
 //! come from the crate's documented stream (PCG32, Box–Muller through libm), so for the sizes
 //! the benches use (`N = 0 mod 4`) the transcription's tile has exactly the crate's bits and

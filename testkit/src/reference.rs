@@ -92,7 +92,7 @@ impl<R: rand_core::Rng> Gaussians<R> {
 /// the core's `src/projected.rs`, terms of zero weight skipped. At a reduced point `r` and a
 /// unit normal `nrm`; `basis` is the quadratic B-spline (`bspline::basis`), passed in so that
 /// the core's unit tests can use this function (only plain types cross). Shared by the unit
-/// tests of `src/projected.rs` and `tests/canonical.rs`.
+/// tests of `src/projected.rs` and `tests/suite/canonical.rs`.
 pub fn projected_reduced(
     c: &[f32],
     n: usize,

@@ -1,4 +1,4 @@
-//! The paper's classic test scene, shared by `examples/scene.rs` and `tests/scene.rs`: a
+//! The paper's classic test scene, shared by `examples/scene.rs` and `tests/suite/scene.rs`: a
 //! noise-textured infinite plane receding to the horizon under a perspective camera, with a
 //! noise-textured sphere resting on it. Every pixel's footprint comes from the camera (ray
 //! differentials transferred to the surface, `Footprint::transfer`).

@@ -8,7 +8,7 @@
 //! scene of `examples/scene.rs`, on both its spectra, the probes have at most 0.45 times the
 //! RMS error of one lookup (0.5 times where the anisotropy is 8 or more).
 
-mod common;
+use crate::common;
 use wavelet_noise_testkit::scene;
 
 use common::Points;

@@ -8,7 +8,7 @@
 //!   quarter cycle per lattice unit) at most 1.5 times the periodic noise's;
 //! - continuity, and the same bits from `multiband` and the fills.
 
-mod common;
+use crate::common;
 use common::Points;
 use wavelet_noise::{Bands, Decorrelation, Tile};
 use wavelet_noise_testkit::spectrum::band_energy;

@@ -1,7 +1,7 @@
 //! Behaviour of the core kernel seen from outside: filters, tile construction, evaluation,
 //! bands, errors, golden values.
 
-mod common;
+use crate::common;
 
 use common::*;
 use proptest::prelude::*;

@@ -2,7 +2,7 @@
 //! transcription of the canonical arithmetic (the order `src/sample.rs` and
 //! `src/projected.rs` define), checked bit for bit at many points, tile sizes and normals.
 
-mod common;
+use crate::common;
 use wavelet_noise_testkit::reference as projected_reference;
 
 use common::Points;

@@ -1,7 +1,7 @@
 //! Curl noise: divergence-free by finite differences, equal to the curl assembled from the
 //! public gradients, decorrelated components, per-band chain rule, culling.
 
-mod common;
+use crate::common;
 
 use common::Points;
 use wavelet_noise::{curl_offset, Bands, Footprint, FootprintBands, Tile};

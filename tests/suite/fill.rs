@@ -2,7 +2,7 @@
 //! rows, planes and volumes of every orientation, tile sizes and dimensions; wrong buffer
 //! sizes are errors.
 
-mod common;
+use crate::common;
 
 use common::Points;
 use wavelet_noise::{Bands, Error, Grid, Tile};

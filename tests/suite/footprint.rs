@@ -1,7 +1,7 @@
 //! The footprint-driven entry points seen from outside: `log2_width` from a footprint, the fade window,
 //! the visible band range, ray-differential transfer, and their agreement with `multiband`.
 
-mod common;
+use crate::common;
 
 use common::Points;
 use wavelet_noise::{Bands, Error, FadeWindow, Footprint, FootprintBands, Tile};

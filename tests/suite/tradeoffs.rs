@@ -1,7 +1,7 @@
 //! The accuracy knobs: analysis filters, generation options, band rotations. Each test checks a
 //! property that the documentation (the API docs, docs/tradeoffs.md) claims for a knob.
 
-mod common;
+use crate::common;
 
 use common::*;
 use rand_pcg::Pcg32;
@@ -23,7 +23,7 @@ fn default_options_give_the_golden_bits() {
         GenerateOptions::new().with_filter(AnalysisFilter::PUBLISHED),
         GenerateOptions::new().with_filter(published_16),
     ];
-    // The golden hashes (`common/golden.rs`), also pinned for `Tile::generate` in tests/core.rs.
+    // The golden hashes (`common/golden.rs`), also pinned for `Tile::generate` in tests/suite/basics.rs.
     for options in &all {
         assert_eq!(golden_tiles(Some(options)), golden::TILE_HASHES);
     }
@@ -39,7 +39,7 @@ fn default_options_give_the_golden_bits() {
 
 #[test]
 fn default_decorrelation_gives_the_golden_multiband_bits() {
-    // The golden values (`common/golden.rs`), also pinned for the default bands in tests/core.rs.
+    // The golden values (`common/golden.rs`), also pinned for the default bands in tests/suite/basics.rs.
     let g = golden::SAMPLED;
     assert_eq!((g.tile.n, g.tile.d), (16, 3));
     let tile = Tile::<_, 16, 3>::generate(vec![0.0; 4096], g.tile.seed).unwrap();

@@ -1,6 +1,6 @@
 //! Builds a 16^3 tile in a stack buffer without std or alloc, samples it, and checks the
 //! tile's bits against the hash pinned for the std build (`golden::TILE_HASHES[0]`, the table
-//! of the test kit that tests/core.rs checks).
+//! of the test kit that tests/suite/basics.rs checks).
 //! Exit status 0 and a `no_std tile hash ...` line mean the no_std build gives the same bits
 //! as the std build.
 #![no_std]

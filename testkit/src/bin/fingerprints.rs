@@ -2,7 +2,7 @@
 //! from them) and the mode pins (every other evaluation path of `f64` points), one
 //! `label: hash` line each. `.ci/determinism.sh` runs it in debug, release and release with
 //! `-C target-cpu=native` and fails unless all three print the same lines; `.ci/cross.sh` runs
-//! it on other architectures and on wasm32; `tests/stability/` and `tests/modes.rs` pin the same
+//! it on other architectures and on wasm32; `tests/suite/stability/` and `tests/modes.rs` pin the same
 //! hashes. With `--pinned` it prints the pinned tables (`golden::FINGERPRINTS`, then
 //! `golden::MODES`) in the same form instead, so that a script can compare a run with the pins
 //! by `diff`.

@@ -1,8 +1,8 @@
 //! Bands: extreme band exponents, weights and footprints, and arbitrary bit patterns for all
 //! three.
 
+use super::coordinates::any_coordinate;
 use super::*;
-use crate::coordinates::any_coordinate;
 
 /// `(p·2^e mod N)·2^-e`, exactly: the point below `N·2^-e` that band `e` sees as `p` does.
 /// `None` when `p·2^e` is not exactly representable.

@@ -1,8 +1,8 @@
 //! Continuity: across cell boundaries, lattice points and tile seams the kernel adds no jump of
 //! its own, in value and gradient, and multiband noise is continuous in `s`.
 
+use super::coordinates::plain_bound;
 use super::*;
-use crate::coordinates::plain_bound;
 
 /// Across every cell boundary (half-integers), lattice point and tile seam (near and far), in
 /// `f64` and `f32`, the change of value and gradient between neighbouring points equals the

@@ -323,7 +323,7 @@ fn prop_coordinates_arbitrary_f64_bits() {
 
 /// Arbitrary `f32` points equal the same points read as `f64`, bit for bit, in the plain entry
 /// points (which compute the lattice split of either in its own type, exactly). The band,
-/// footprint and projected entry points compute an `f32` point in `f32`: `tests/f32_points.rs`
+/// footprint and projected entry points compute an `f32` point in `f32`: `tests/suite/f32_points.rs`
 /// bounds their difference; here they must at least agree on the non-finite inputs.
 #[test]
 fn prop_coordinates_f32_equals_f64() {

@@ -5,9 +5,9 @@
 //! bound `|kernel - reference| <= k * u * Σ|w·c|` (`u = 2^-24`, the `f32` unit roundoff, and
 //! `Σ|w·c|` the sum of the magnitudes of the terms) measures the error the kernel adds itself.
 //! Each test prints its worst measured error next to the asserted bound:
-//! `cargo test --test stability -- --nocapture --test-threads 1 | grep stability:`.
+//! `cargo test --test suite stability:: -- --nocapture --test-threads 1 | grep stability:`.
 //!
-//! `tests/core.rs` covers the basic properties (filters against naive sums, spectrum, lattice
+//! `tests/suite/basics.rs` covers the basic properties (filters against naive sums, spectrum, lattice
 //! weights, periodicity, gradient against differences, storage, golden values); this crate
 //! covers what happens at the edges, one module per kind of input.
 

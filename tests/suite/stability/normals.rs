@@ -1,8 +1,8 @@
 //! Normals and projected noise: projected values against the `f64` reference for unit,
 //! unnormalised, degenerate and arbitrary normals, and continuity through the axes.
 
+use super::coordinates::any_coordinate;
 use super::*;
-use crate::coordinates::any_coordinate;
 
 /// The direction the documentation promises for a normal: `n / |n|`, with infinite components
 /// dominating (as ±1, the finite ones dropped); `None` for zero and NaN.

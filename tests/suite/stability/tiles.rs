@@ -1,9 +1,9 @@
 //! Tiles: coefficients within the bound any seed allows, variances against quadrature, for
 //! small, odd and large sizes, scaled and extreme coefficients, and no half-period symmetry.
 
+use super::coordinates::plain_bound;
+use super::normals::projected_points;
 use super::*;
-use crate::coordinates::plain_bound;
-use crate::normals::projected_points;
 
 /// `sqrt(-2 ln 2^-53)`: the largest magnitude the Box–Muller stream can produce.
 const GAUSS_MAX: f64 = 8.572_749_7;

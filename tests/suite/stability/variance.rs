@@ -156,7 +156,7 @@ fn variance_plain_3d_4d() {
 }
 
 /// 4D tiles of 64^4 (64 MiB, about 20 s to generate in debug):
-/// `cargo test --release --test stability -- --ignored`. (128^4 would take 1 GiB.)
+/// `cargo test --release --test suite stability:: -- --ignored`. (128^4 would take 1 GiB.)
 #[test]
 #[ignore]
 fn variance_plain_4d_64() {
@@ -183,7 +183,7 @@ fn variance_projected() {
 /// mean over 64 tiles has sd 0.05%. The bounds: |mean error| below 0.2% (4 of those sd) and a
 /// spread (sd) below 0.6%; an estimated normalisation with a per-tile error of its own, as the
 /// former 16384-point estimate had, widens the spread.
-/// `cargo test --release --test stability -- --ignored`.
+/// `cargo test --release --test suite stability:: -- --ignored`.
 #[test]
 #[ignore]
 fn variance_projected_statistics() {
