@@ -7,9 +7,9 @@
 //! Each test prints its worst measured error next to the asserted bound:
 //! `cargo test --test suite stability:: -- --nocapture --test-threads 1 | grep stability:`.
 //!
-//! `tests/suite/basics.rs` covers the basic properties (filters against naive sums, spectrum, lattice
-//! weights, periodicity, gradient against differences, storage, golden values); this crate
-//! covers what happens at the edges, one module per kind of input.
+//! `tests/suite/basics.rs` covers the basic properties (filters against naive sums, spectrum,
+//! lattice weights, periodicity, gradient against differences, storage, golden values); this
+//! module covers what happens at the edges, one submodule per kind of input.
 
 use wavelet_noise_testkit::{determinism as fingerprint, golden};
 
